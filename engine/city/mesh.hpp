@@ -1,0 +1,82 @@
+// Building meshes: triangulated faces with flat normals and semantic classes,
+// and classified feature edges with the normals of both adjacent faces.
+#pragma once
+
+#include "city/city.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace vedute::city {
+
+// Semantic class of a face; selects the palette entry.
+enum class SurfaceClass : uint8_t {
+    Wall = 0,
+    Roof = 1,
+    Ground = 2,  // a building's bottom face
+    Street = 3,  // the street surface under the city
+    Block = 4,   // the top of a built patch
+    Park = 5,
+    Square = 6,
+};
+inline constexpr int kSurfaceClassCount = 7;
+const char* surfaceClassName(SurfaceClass c);
+
+enum class EdgeClass : uint8_t {
+    GroundOutline = 0,   // wall meets ground
+    VerticalCorner = 1,  // wall meets wall
+    Eave = 2,            // wall top meets a sloped roof plane along the slope's foot
+    Ridge = 3,           // two roof planes meet at the top
+    Hip = 4,             // two roof planes meet along a sloped line
+    Rake = 5,            // gable wall meets a roof plane (sloped roof outline)
+    RoofOutline = 6,     // wall top meets a flat roof
+};
+inline constexpr int kEdgeClassCount = 7;
+const char* edgeClassName(EdgeClass c);
+// Structural importance in [0, 1] by class (outlines and ridges highest).
+float edgeImportance(EdgeClass c);
+
+struct MeshVertex {
+    glm::vec3 pos;
+    glm::vec3 normal;   // the face normal (faces are flat)
+    SurfaceClass surface;
+    bool landmark;
+    uint32_t building;  // building index, or kNoBuilding for ground surfaces
+};
+inline constexpr uint32_t kNoBuilding = 0xffffffffu;
+
+struct MeshEdge {
+    glm::vec3 p0, p1;
+    glm::vec3 n0, n1;  // normals of the two adjacent faces
+    EdgeClass cls;
+    float importance;
+    uint32_t building;
+};
+
+// Ranges of one building inside a CityMesh.
+struct BuildingRange {
+    uint32_t firstIndex = 0, indexCount = 0;
+    uint32_t firstEdge = 0, edgeCount = 0;
+};
+
+struct CityMesh {
+    std::vector<MeshVertex> vertices;
+    std::vector<uint32_t> indices;     // triangle list, counter-clockwise seen from outside
+    std::vector<MeshEdge> edges;
+    std::vector<BuildingRange> buildings;  // one per City::buildings entry
+    uint32_t groundFirstIndex = 0, groundIndexCount = 0;  // street + patch surfaces
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+};
+
+// Appends one building's faces (walls, roof, bottom) and feature edges, and
+// its BuildingRange to out.buildings; grows out's bounds.
+// Each face polygon is one planar polygon (e.g. a gable-end wall is one
+// pentagon), so no edges are emitted between coplanar triangles.
+void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out);
+
+// Meshes the whole city: ground (street plane + patch surfaces) and every building.
+CityMesh meshCity(const City& c);
+
+}  // namespace vedute::city

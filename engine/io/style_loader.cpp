@@ -1,0 +1,199 @@
+#include "io/style_loader.hpp"
+
+#include "core/error.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace vedute::io {
+
+namespace styles {  // generated from styles/*.json by engine/CMakeLists.txt
+struct Builtin { const char* name; const char* json; };
+extern const Builtin kBuiltins[];
+extern const size_t kBuiltinCount;
+}  // namespace styles
+
+namespace {
+
+using nlohmann::json;
+
+struct Ctx {
+    std::string origin;
+    [[noreturn]] void fail(const std::string& path, const std::string& why) const {
+        throw Error(origin + ": " + path + ": " + why);
+    }
+};
+
+const char* typeName(const json& j) { return j.type_name(); }
+
+void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::initializer_list<const char*> keys) {
+    if (!obj.is_object()) c.fail(path.empty() ? "/" : path, std::string("expected an object, got ") + typeName(obj));
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        bool known = false;
+        for (const char* k : keys) known |= it.key() == k;
+        if (!known) {
+            std::string list;
+            for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+            c.fail(path + "/" + it.key(), "unknown key (expected one of: " + list + ")");
+        }
+    }
+}
+
+float number(const Ctx& c, const json& j, const std::string& path, float lo, float hi) {
+    if (!j.is_number()) c.fail(path, std::string("expected a number, got ") + typeName(j));
+    double v = j.get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi) {
+        std::ostringstream s;
+        s << "must be between " << lo << " and " << hi << " (got " << v << ")";
+        c.fail(path, s.str());
+    }
+    return float(v);
+}
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+glm::vec3 color(const Ctx& c, const json& j, const std::string& path) {
+    if (j.is_string()) {
+        const std::string s = j.get<std::string>();
+        bool ok = s.size() == 7 && s[0] == '#';
+        for (size_t i = 1; ok && i < s.size(); ++i) ok = std::isxdigit(static_cast<unsigned char>(s[i])) != 0;
+        if (!ok) c.fail(path, "expected a colour \"#rrggbb\", got \"" + s + "\"");
+        unsigned v = unsigned(std::stoul(s.substr(1), nullptr, 16));
+        return {srgbToLinear(float((v >> 16) & 255) / 255.0f), srgbToLinear(float((v >> 8) & 255) / 255.0f),
+                srgbToLinear(float(v & 255) / 255.0f)};
+    }
+    if (j.is_array() && j.size() == 3) {
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) out[i] = srgbToLinear(number(c, j[i], path + "/" + std::to_string(i), 0.0f, 1.0f));
+        return out;
+    }
+    c.fail(path, std::string("expected a colour \"#rrggbb\" or [r, g, b] in 0..1, got ") + typeName(j));
+}
+
+void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
+    allowKeys(c, j, "/tone", {"levels", "thresholds"});
+    if (j.contains("levels")) {
+        const json& l = j["levels"];
+        if (!l.is_number_integer() || (l.get<int>() != 2 && l.get<int>() != 3))
+            c.fail("/tone/levels", "must be 2 or 3 (got " + l.dump() + ")");
+        t.levels = l.get<int>();
+    }
+    if (j.contains("thresholds")) {
+        const json& th = j["thresholds"];
+        if (!th.is_array() || th.size() != 2)
+            c.fail("/tone/thresholds", "expected [dark_below, light_above], two numbers in -1..1");
+        t.darkBelow = number(c, th[0], "/tone/thresholds/0", -1.0f, 1.0f);
+        t.lightAbove = number(c, th[1], "/tone/thresholds/1", -1.0f, 1.0f);
+        if (t.darkBelow > t.lightAbove) c.fail("/tone/thresholds", "dark_below must not exceed light_above");
+    }
+}
+
+void parseLight(const Ctx& c, const json& j, render::LightStyle& l) {
+    allowKeys(c, j, "/light", {"azimuth", "elevation", "relative_to"});
+    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", -360.0f, 360.0f);
+    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", 0.0f, 90.0f);
+    if (j.contains("relative_to")) {
+        const json& r = j["relative_to"];
+        if (r == "world") l.space = render::LightSpace::World;
+        else if (r == "camera") l.space = render::LightSpace::Camera;
+        else c.fail("/light/relative_to", "must be \"world\" or \"camera\" (got " + r.dump() + ")");
+    }
+}
+
+void parseFog(const Ctx& c, const json& j, render::FogStyle& f) {
+    allowKeys(c, j, "/fog", {"enabled", "color", "start", "end", "strength"});
+    if (j.contains("enabled")) {
+        if (!j["enabled"].is_boolean()) c.fail("/fog/enabled", std::string("expected true or false, got ") + typeName(j["enabled"]));
+        f.enabled = j["enabled"].get<bool>();
+    }
+    if (j.contains("color")) f.color = color(c, j["color"], "/fog/color");
+    if (j.contains("start")) f.start = number(c, j["start"], "/fog/start", 0.0f, 100.0f);
+    if (j.contains("end")) f.end = number(c, j["end"], "/fog/end", 0.0f, 100.0f);
+    if (j.contains("strength")) f.strength = number(c, j["strength"], "/fog/strength", 0.0f, 1.0f);
+    if (f.end <= f.start) c.fail("/fog/end", "must be greater than /fog/start");
+}
+
+void parsePalette(const Ctx& c, const json& j, render::Style& s) {
+    if (!j.is_object()) c.fail("/palette", std::string("expected an object, got ") + typeName(j));
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        int row = -1;
+        for (int r = 0; r < render::kPaletteRows; ++r)
+            if (it.key() == render::kPaletteRowNames[r]) row = r;
+        std::string path = "/palette/" + it.key();
+        if (row < 0) {
+            std::string list;
+            for (const char* k : render::kPaletteRowNames) list += (list.empty() ? "" : ", ") + std::string(k);
+            c.fail(path, "unknown key (expected one of: " + list + ")");
+        }
+        const json& v = it.value();
+        if (v.is_array() && v.size() == 3 && !v[0].is_number()) {
+            for (int t = 0; t < 3; ++t) s.palette[row][t] = color(c, v[t], path + "/" + std::to_string(t));
+        } else if (v.is_string()) {
+            glm::vec3 one = color(c, v, path);  // one colour for every tone
+            s.palette[row] = {one, one, one};
+        } else {
+            c.fail(path, "expected [dark, mid, light] colours or one colour");
+        }
+    }
+}
+
+}  // namespace
+
+render::Style parseStyle(const std::string& text, const std::string& origin) {
+    Ctx c{origin};
+    json j;
+    try {
+        j = json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann's message carries the byte position: keep just that part.
+        std::string what = e.what();
+        auto pos = what.find("parse error");
+        throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
+    }
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette"});
+    render::Style s;
+    // Defaults for rows a style leaves out come from the built-in default look.
+    s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
+    if (j.contains("name")) {
+        if (!j["name"].is_string()) c.fail("/name", std::string("expected a string, got ") + typeName(j["name"]));
+        s.name = j["name"].get<std::string>();
+    }
+    if (j.contains("description") && !j["description"].is_string())
+        c.fail("/description", std::string("expected a string, got ") + typeName(j["description"]));
+    if (j.contains("sky")) s.sky = color(c, j["sky"], "/sky");
+    if (j.contains("tone")) parseTone(c, j["tone"], s.tone);
+    if (j.contains("light")) parseLight(c, j["light"], s.light);
+    if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
+    if (j.contains("palette")) parsePalette(c, j["palette"], s);
+    return s;
+}
+
+std::vector<std::string> builtinStyleNames() {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < styles::kBuiltinCount; ++i) names.emplace_back(styles::kBuiltins[i].name);
+    return names;
+}
+
+render::Style loadStyle(const std::string& spec) {
+    bool looksLikePath = spec.find('/') != std::string::npos || spec.find('.') != std::string::npos;
+    if (!looksLikePath) {
+        for (size_t i = 0; i < styles::kBuiltinCount; ++i)
+            if (spec == styles::kBuiltins[i].name) return parseStyle(styles::kBuiltins[i].json, spec + ".json");
+        std::string list;
+        for (const auto& n : builtinStyleNames()) list += (list.empty() ? "" : ", ") + n;
+        throw Error("--style " + spec + ": no such built-in style (have " + list + "; or give a .json path)");
+    }
+    std::ifstream in(spec, std::ios::binary);
+    if (!in) throw Error(spec + ": cannot read style: " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw Error(spec + ": cannot read style: " + std::strerror(errno));
+    return parseStyle(ss.str(), spec);
+}
+
+}  // namespace vedute::io

@@ -1,0 +1,113 @@
+#include "render/offscreen_target.hpp"
+
+#include "vk/context.hpp"
+
+#include <glm/gtc/packing.hpp>
+
+namespace vedute::render {
+
+VkSampleCountFlagBits supportedSamples(const vk::Context& ctx, uint32_t want) {
+    const auto& l = ctx.properties().limits;
+    VkSampleCountFlags ok = l.framebufferColorSampleCounts & l.framebufferDepthSampleCounts;
+    for (uint32_t s = 64; s > 1; s >>= 1)
+        if (s <= want && (ok & s)) return VkSampleCountFlagBits(s);
+    return VK_SAMPLE_COUNT_1_BIT;
+}
+
+OffscreenTarget::OffscreenTarget(vk::Context& ctx, uint32_t width, uint32_t height, VkSampleCountFlagBits samples)
+    : width_(width), height_(height) {
+    formats_.samples = samples;
+    vk::ImageDesc c{width, height, formats_.color,
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+    color_ = vk::Image(ctx, c, "colour target");
+    if (samples != VK_SAMPLE_COUNT_1_BIT) {
+        vk::ImageDesc m{width, height, formats_.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples};
+        msaaColor_ = vk::Image(ctx, m, "multisampled colour target");
+    }
+    vk::ImageDesc d{width, height, formats_.depth, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples};
+    depth_ = vk::Image(ctx, d, "depth target");
+    readback_ = vk::Buffer(ctx, VkDeviceSize(width) * height * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::Readback, "read-back buffer");
+}
+
+void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const {
+    const vk::Image& draw = msaaColor_ ? msaaColor_ : color_;
+    vk::imageBarrier(cmd, draw.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    if (msaaColor_)
+        vk::imageBarrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                         VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
+    vk::imageBarrier(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                     VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = draw.view();
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = msaaColor_ ? VK_ATTACHMENT_STORE_OP_DONT_CARE : VK_ATTACHMENT_STORE_OP_STORE;
+    ca.clearValue.color = {{clearColor[0], clearColor[1], clearColor[2], clearColor[3]}};
+    if (msaaColor_) {
+        ca.resolveMode = VK_RESOLVE_MODE_AVERAGE_BIT;
+        ca.resolveImageView = color_.view();
+        ca.resolveImageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    }
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = depth_.view();
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    da.clearValue.depthStencil = {0.0f, 0};  // reversed Z: far is 0
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {width_, height_}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+
+    VkViewport vp{0.0f, 0.0f, float(width_), float(height_), 0.0f, 1.0f};
+    VkRect2D sc{{0, 0}, {width_, height_}};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &sc);
+}
+
+void OffscreenTarget::endRenderingAndCopy(VkCommandBuffer cmd) const {
+    vkCmdEndRendering(cmd);
+    vk::imageBarrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                     VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferImageCopy region{};
+    region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.imageExtent = {width_, height_, 1};
+    vkCmdCopyImageToBuffer(cmd, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, readback_.get(), 1, &region);
+    VkBufferMemoryBarrier2 bb{VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2};
+    bb.srcStageMask = VK_PIPELINE_STAGE_2_COPY_BIT;
+    bb.srcAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT;
+    bb.dstStageMask = VK_PIPELINE_STAGE_2_HOST_BIT;
+    bb.dstAccessMask = VK_ACCESS_2_HOST_READ_BIT;
+    bb.srcQueueFamilyIndex = bb.dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED;
+    bb.buffer = readback_.get();
+    bb.size = VK_WHOLE_SIZE;
+    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
+    dep.bufferMemoryBarrierCount = 1;
+    dep.pBufferMemoryBarriers = &bb;
+    vkCmdPipelineBarrier2(cmd, &dep);
+}
+
+ImageRGBA OffscreenTarget::read() const {
+    readback_.invalidate();
+    ImageRGBA img;
+    img.width = width_;
+    img.height = height_;
+    img.pixels.resize(size_t(width_) * height_ * 4);
+    const auto* half = static_cast<const uint16_t*>(readback_.mapped());
+    for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = glm::unpackHalf1x16(half[i]);
+    return img;
+}
+
+}  // namespace vedute::render

@@ -1,0 +1,46 @@
+// An offscreen render target: colour (multisampled when asked) resolved to a
+// single-sample image, a depth buffer, and a host-visible read-back buffer.
+#pragma once
+
+#include "render/tone_pass.hpp"
+#include "vk/buffer.hpp"
+#include "vk/image.hpp"
+
+#include <vector>
+
+namespace vedute::render {
+
+struct ImageRGBA {
+    uint32_t width = 0, height = 0;
+    std::vector<float> pixels;  // linear RGBA, row-major, top row first
+    const float* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 4]; }
+};
+
+class OffscreenTarget {
+public:
+    OffscreenTarget(vk::Context& ctx, uint32_t width, uint32_t height, VkSampleCountFlagBits samples);
+
+    uint32_t width() const { return width_; }
+    uint32_t height() const { return height_; }
+    const TargetFormats& formats() const { return formats_; }
+
+    // Records: clear + begin dynamic rendering into the target.
+    void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
+    // Records: end rendering (resolving MSAA) and copy the colour to the read-back buffer.
+    void endRenderingAndCopy(VkCommandBuffer cmd) const;
+    // After the frame completed: the pixels as linear float RGBA.
+    ImageRGBA read() const;
+
+private:
+    uint32_t width_, height_;
+    TargetFormats formats_;
+    vk::Image msaaColor_;  // only when samples > 1
+    vk::Image color_;      // single-sample (resolve target)
+    vk::Image depth_;
+    vk::Buffer readback_;
+};
+
+// Largest supported sample count not above `want` for colour and depth.
+VkSampleCountFlagBits supportedSamples(const vk::Context& ctx, uint32_t want);
+
+}  // namespace vedute::render

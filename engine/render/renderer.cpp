@@ -1,0 +1,137 @@
+#include "render/renderer.hpp"
+
+#include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/scene_buffers.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+#include <chrono>
+#include <cstring>
+
+namespace vedute::render {
+
+namespace {
+double msSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), formats_(formats) {
+    VkDevice dev = ctx.device();
+    VkDescriptorSetLayoutBinding b{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+    VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
+    lci.bindingCount = 1;
+    lci.pBindings = &b;
+    VkDescriptorSetLayout layout;
+    vk::check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &layout), "vkCreateDescriptorSetLayout");
+    frameLayout_ = vk::DescriptorSetLayout(dev, layout);
+
+    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight};
+    VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
+    pci.maxSets = kFramesInFlight;
+    pci.poolSizeCount = 1;
+    pci.pPoolSizes = &ps;
+    VkDescriptorPool pool;
+    vk::check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool");
+    pool_ = vk::DescriptorPool(dev, pool);
+
+    VkCommandPoolCreateInfo cci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
+    cci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
+    cci.queueFamilyIndex = ctx.queueFamily();
+    VkCommandPool cp;
+    vk::check(vkCreateCommandPool(dev, &cci, nullptr, &cp), "vkCreateCommandPool");
+    cmdPool_ = vk::CommandPool(dev, cp);
+
+    for (Frame& f : frames_) {
+        f.uniforms = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+                                vk::MemoryUse::Upload, "frame uniforms");
+        VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
+        ai.descriptorPool = pool_.get();
+        ai.descriptorSetCount = 1;
+        ai.pSetLayouts = &layout;
+        vk::check(vkAllocateDescriptorSets(dev, &ai, &f.set), "vkAllocateDescriptorSets");
+        VkDescriptorBufferInfo bi{f.uniforms.get(), 0, sizeof(gpu::FrameUniforms)};
+        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+        w.dstSet = f.set;
+        w.descriptorCount = 1;
+        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+        w.pBufferInfo = &bi;
+        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+
+        VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
+        cai.commandPool = cmdPool_.get();
+        cai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
+        cai.commandBufferCount = 1;
+        vk::check(vkAllocateCommandBuffers(dev, &cai, &f.cmd), "vkAllocateCommandBuffers");
+
+        VkFenceCreateInfo fci{VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+        fci.flags = VK_FENCE_CREATE_SIGNALED_BIT;
+        VkFence fence;
+        vk::check(vkCreateFence(dev, &fci, nullptr, &fence), "vkCreateFence");
+        f.fence = vk::Fence(dev, fence);
+        f.timer = vk::GpuTimer(ctx, 8);
+    }
+    tonePass_ = std::make_unique<TonePass>(ctx, layout, formats);
+}
+
+Renderer::~Renderer() {
+    ctx_.waitIdle();
+    deletions_.flush();
+}
+
+Renderer::Frame& Renderer::beginFrame() {
+    Frame& f = frames_[frameNumber_ % kFramesInFlight];
+    VkFence fence = f.fence.get();
+    vk::check(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    completedFrame_ = std::max(completedFrame_, f.number);
+    deletions_.collect(completedFrame_);
+    vk::check(vkResetFences(ctx_.device(), 1, &fence), "vkResetFences");
+    vk::check(vkResetCommandBuffer(f.cmd, 0), "vkResetCommandBuffer");
+    f.number = ++frameNumber_;
+    return f;
+}
+
+FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
+                                     const Style& style) {
+    auto t0 = std::chrono::steady_clock::now();
+    Frame& f = beginFrame();
+    float aspect = float(target.width()) / float(target.height());
+    gpu::FrameUniforms u = frameUniforms(style, cam, aspect);
+    std::memcpy(f.uniforms.mapped(), &u, sizeof(u));
+    f.uniforms.flush();
+
+    VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
+    bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
+    vk::check(vkBeginCommandBuffer(f.cmd, &bi), "vkBeginCommandBuffer");
+    f.timer.reset(f.cmd);
+    const float clear[4] = {style.sky.r, style.sky.g, style.sky.b, 1.0f};
+    f.timer.begin(f.cmd, "tone");
+    target.beginRendering(f.cmd, clear);
+    tonePass_->record(f.cmd, f.set, scene);
+    target.endRenderingAndCopy(f.cmd);
+    f.timer.end(f.cmd);
+    vk::check(vkEndCommandBuffer(f.cmd), "vkEndCommandBuffer");
+
+    VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
+    cbi.commandBuffer = f.cmd;
+    VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
+    si.commandBufferInfoCount = 1;
+    si.pCommandBufferInfos = &cbi;
+    vk::check(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence.get()), "vkQueueSubmit2");
+    FrameStats stats;
+    stats.cpuRecordMs = msSince(t0);
+
+    VkFence fence = f.fence.get();
+    vk::check(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    completedFrame_ = f.number;
+    deletions_.collect(completedFrame_);
+    stats.wallMs = msSince(t0);
+    stats.passes = f.timer.results();
+    for (const auto& p : stats.passes) stats.gpuMs += p.ms;
+    stats.trianglesSubmitted = scene.indexCount() / 3;
+    return stats;
+}
+
+}  // namespace vedute::render

@@ -1,0 +1,70 @@
+// Records and submits frames: per-frame uniforms and command buffers (a ring
+// of frames in flight, each with its fence), GPU timestamps per pass, and
+// deferred deletion. Passes are owned here and never reach into each other.
+#pragma once
+
+#include "render/style.hpp"
+#include "render/tone_pass.hpp"
+#include "vk/buffer.hpp"
+#include "vk/deletion_queue.hpp"
+#include "vk/gpu_timer.hpp"
+
+#include <array>
+#include <memory>
+#include <vector>
+
+namespace vedute::render {
+
+struct Camera;
+class SceneBuffers;
+class OffscreenTarget;
+
+struct FrameStats {
+    double gpuMs = 0.0;                 // sum of the passes' GPU times
+    std::vector<vk::PassTime> passes;   // per pass, from timestamps
+    double cpuRecordMs = 0.0;           // recording + submit on the host
+    double wallMs = 0.0;                // submit to completion, host clock
+    uint64_t trianglesSubmitted = 0;
+};
+
+class Renderer {
+public:
+    static constexpr uint32_t kFramesInFlight = 2;
+
+    Renderer(vk::Context& ctx, const TargetFormats& formats);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    // Renders one frame into the target, waits for it, and leaves the pixels
+    // in the target's read-back buffer.
+    FrameStats renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
+                               const Style& style);
+
+    vk::DeletionQueue& deletionQueue() { return deletions_; }
+    uint64_t frameNumber() const { return frameNumber_; }
+
+private:
+    struct Frame {
+        vk::Buffer uniforms;
+        VkDescriptorSet set = VK_NULL_HANDLE;
+        VkCommandBuffer cmd = VK_NULL_HANDLE;
+        vk::Fence fence;
+        vk::GpuTimer timer;
+        uint64_t number = 0;  // frame number last submitted in this slot
+    };
+    Frame& beginFrame();  // waits for the slot's previous use, collects deletions
+
+    vk::Context& ctx_;
+    TargetFormats formats_;
+    vk::DescriptorSetLayout frameLayout_;
+    vk::DescriptorPool pool_;
+    vk::CommandPool cmdPool_;
+    std::array<Frame, kFramesInFlight> frames_;
+    std::unique_ptr<TonePass> tonePass_;
+    vk::DeletionQueue deletions_;
+    uint64_t frameNumber_ = 0;
+    uint64_t completedFrame_ = 0;
+};
+
+}  // namespace vedute::render

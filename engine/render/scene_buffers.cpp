@@ -1,0 +1,48 @@
+#include "render/scene_buffers.hpp"
+
+#include "city/mesh.hpp"
+#include "core/error.hpp"
+#include "shared_types.h"
+#include "vk/context.hpp"
+
+#include <cmath>
+#include <vector>
+
+namespace vedute::render {
+
+namespace {
+int8_t snorm8(float v) { return int8_t(std::lround(std::fmax(-1.0f, std::fmin(1.0f, v)) * 127.0f)); }
+}
+
+uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
+    uint32_t b = building == city::kNoBuilding ? 0xffffffu : (building & 0xffffffu);
+    return (surfaceClass & MATERIAL_CLASS_MASK) | (landmark ? MATERIAL_LANDMARK_BIT : 0u) |
+           (b << MATERIAL_BUILDING_SHIFT);
+}
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh) {
+    if (mesh.vertices.empty() || mesh.indices.empty()) throw Error("scene: the city mesh is empty");
+    std::vector<FaceVertex> verts(mesh.vertices.size());
+    for (size_t i = 0; i < verts.size(); ++i) {
+        const auto& v = mesh.vertices[i];
+        verts[i] = {{v.pos.x, v.pos.y, v.pos.z},
+                    {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), 0},
+                    packMaterial(uint8_t(v.surface), v.landmark, v.building)};
+    }
+    VkDeviceSize vbytes = verts.size() * sizeof(FaceVertex);
+    VkDeviceSize ibytes = mesh.indices.size() * sizeof(uint32_t);
+    vertices_ = vk::Buffer(ctx, vbytes,
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::DeviceLocal, "vertex buffer");
+    indices_ = vk::Buffer(ctx, ibytes,
+                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          vk::MemoryUse::DeviceLocal, "index buffer");
+    vk::uploadBuffer(ctx, vertices_, verts.data(), vbytes);
+    vk::uploadBuffer(ctx, indices_, mesh.indices.data(), ibytes);
+    indexCount_ = uint32_t(mesh.indices.size());
+    vertexCount_ = uint32_t(mesh.vertices.size());
+}
+
+}  // namespace vedute::render

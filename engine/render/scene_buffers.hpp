@@ -1,0 +1,42 @@
+// The city's faces on the GPU: one vertex buffer and one index buffer for
+// every building and the ground, uploaded once. Later passes (edges,
+// culling) get their own buffers beside these.
+#pragma once
+
+#include "vk/buffer.hpp"
+
+#include <cstdint>
+
+namespace vedute::city { struct CityMesh; }
+namespace vedute::vk { class Context; }
+
+namespace vedute::render {
+
+// 20 bytes: position, snorm8 normal, packed material (see shared_types.h).
+struct FaceVertex {
+    float pos[3];
+    int8_t normal[4];
+    uint32_t material;
+};
+static_assert(sizeof(FaceVertex) == 20);
+
+uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building);
+
+class SceneBuffers {
+public:
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh);
+
+    VkBuffer vertexBuffer() const { return vertices_.get(); }
+    VkBuffer indexBuffer() const { return indices_.get(); }
+    uint32_t indexCount() const { return indexCount_; }
+    uint32_t vertexCount() const { return vertexCount_; }
+    uint64_t bytes() const { return vertices_.size() + indices_.size(); }
+
+private:
+    vk::Buffer vertices_;
+    vk::Buffer indices_;
+    uint32_t indexCount_ = 0;
+    uint32_t vertexCount_ = 0;
+};
+
+}  // namespace vedute::render

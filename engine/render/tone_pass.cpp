@@ -1,0 +1,39 @@
+#include "render/tone_pass.hpp"
+
+#include "render/scene_buffers.hpp"
+#include "vk/pipeline.hpp"
+
+#include <cstddef>
+
+namespace vedute::render {
+
+TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats) {
+    layout_ = vk::createPipelineLayout(ctx, {frameLayout});
+    vk::GraphicsPipelineDesc d;
+    d.layout = layout_.get();
+    d.vertexShader = "tone.vert";
+    d.fragmentShader = "tone.frag";
+    d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.attributes = {
+        {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FaceVertex, pos)},
+        {1, 0, VK_FORMAT_R8G8B8A8_SNORM, offsetof(FaceVertex, normal)},
+        {2, 0, VK_FORMAT_R32_UINT, offsetof(FaceVertex, material)},
+    };
+    d.cullMode = VK_CULL_MODE_BACK_BIT;  // buildings are closed; ground faces up
+    d.colorFormat = formats.color;
+    d.depthFormat = formats.depth;
+    d.samples = formats.samples;
+    pipeline_ = vk::createGraphicsPipeline(ctx, d);
+}
+
+void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &frameSet, 0, nullptr);
+    VkBuffer vb = scene.vertexBuffer();
+    VkDeviceSize off = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &off);
+    vkCmdBindIndexBuffer(cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdDrawIndexed(cmd, scene.indexCount(), 1, 0, 0, 0);
+}
+
+}  // namespace vedute::render

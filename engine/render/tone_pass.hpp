@@ -1,0 +1,30 @@
+// The tone-shading pass: every face, two- or three-tone by dot(N, L),
+// coloured from the style's palette by semantic class; depth-tested.
+#pragma once
+
+#include "vk/handle.hpp"
+
+namespace vedute::vk { class Context; }
+
+namespace vedute::render {
+
+class SceneBuffers;
+
+struct TargetFormats {
+    VkFormat color = VK_FORMAT_R16G16B16A16_SFLOAT;
+    VkFormat depth = VK_FORMAT_D32_SFLOAT;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+};
+
+class TonePass {
+public:
+    TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
+    // Inside dynamic rendering, with viewport and scissor set.
+    void record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const;
+
+private:
+    vk::PipelineLayout layout_;
+    vk::Pipeline pipeline_;
+};
+
+}  // namespace vedute::render

@@ -1,0 +1,109 @@
+#include "vk/buffer.hpp"
+
+#include "core/error.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace vedute::vk {
+
+Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, MemoryUse use, const char* what)
+    : device_(ctx.device()), size_(size) {
+    if (size == 0) throw Error(std::string(what) + ": cannot create an empty buffer");
+    VkBufferCreateInfo bci{VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO};
+    bci.size = size;
+    bci.usage = usage;
+    bci.sharingMode = VK_SHARING_MODE_EXCLUSIVE;
+    VkBuffer b;
+    check(vkCreateBuffer(device_, &bci, nullptr, &b), "vkCreateBuffer");
+    buffer_ = RawBuffer(device_, b);
+
+    VkMemoryRequirements req;
+    vkGetBufferMemoryRequirements(device_, b, &req);
+    VkMemoryPropertyFlags required = 0, preferred = 0;
+    switch (use) {
+        case MemoryUse::DeviceLocal:
+            // Unified-memory devices offer device-local + host-visible: map it
+            // and skip staging.
+            required = VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT;
+            preferred = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT | VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            break;
+        case MemoryUse::Upload:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+            preferred = VK_MEMORY_PROPERTY_HOST_COHERENT_BIT;
+            break;
+        case MemoryUse::Readback:
+            required = VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT;
+            preferred = VK_MEMORY_PROPERTY_HOST_CACHED_BIT;
+            break;
+    }
+    uint32_t type;
+    try {
+        type = ctx.memoryType(req.memoryTypeBits, required, preferred);
+    } catch (const Error&) {
+        type = ctx.memoryType(req.memoryTypeBits, 0, 0);  // any memory will do for device-local
+    }
+    if (use == MemoryUse::DeviceLocal) {
+        // On discrete GPUs a small host-visible device-local heap (BAR) exists;
+        // don't spend it on big static buffers: prefer plain device-local there.
+        const auto& mp = ctx.memoryProperties();
+        uint32_t heap = mp.memoryTypes[type].heapIndex;
+        if ((mp.memoryTypes[type].propertyFlags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) &&
+            mp.memoryHeaps[heap].size < (VkDeviceSize(1) << 30) && ctx.properties().deviceType == VK_PHYSICAL_DEVICE_TYPE_DISCRETE_GPU) {
+            type = ctx.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
+        }
+    }
+    VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
+    ai.allocationSize = req.size;
+    ai.memoryTypeIndex = type;
+    VkDeviceMemory m;
+    VkResult r = vkAllocateMemory(device_, &ai, nullptr, &m);
+    if (r != VK_SUCCESS)
+        throw Error(std::string(what) + ": cannot allocate " + std::to_string(req.size >> 20) + " MiB (" +
+                    resultName(r) + ")");
+    memory_ = Memory(device_, m);
+    check(vkBindBufferMemory(device_, b, m, 0), "vkBindBufferMemory");
+
+    VkMemoryPropertyFlags flags = ctx.memoryProperties().memoryTypes[type].propertyFlags;
+    coherent_ = (flags & VK_MEMORY_PROPERTY_HOST_COHERENT_BIT) != 0;
+    bool mapIt = (flags & VK_MEMORY_PROPERTY_HOST_VISIBLE_BIT) && !(use == MemoryUse::DeviceLocal && ctx.forceStaging());
+    if (mapIt)
+        check(vkMapMemory(device_, m, 0, VK_WHOLE_SIZE, 0, &mapped_), "vkMapMemory");
+}
+
+void Buffer::flush() const {
+    if (!mapped_ || coherent_) return;
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, nullptr, memory_.get(), 0, VK_WHOLE_SIZE};
+    vkFlushMappedMemoryRanges(device_, 1, &range);
+}
+
+void Buffer::invalidate() const {
+    if (!mapped_ || coherent_) return;
+    VkMappedMemoryRange range{VK_STRUCTURE_TYPE_MAPPED_MEMORY_RANGE, nullptr, memory_.get(), 0, VK_WHOLE_SIZE};
+    vkInvalidateMappedMemoryRanges(device_, 1, &range);
+}
+
+void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size, VkDeviceSize offset) {
+    if (size == 0) return;
+    if (offset + size > dst.size()) throw Error("uploadBuffer: write past the end of the buffer");
+    if (dst.mapped()) {
+        std::memcpy(static_cast<char*>(dst.mapped()) + offset, data, size);
+        dst.flush();
+        return;
+    }
+    constexpr VkDeviceSize kChunk = VkDeviceSize(64) << 20;
+    Buffer staging(ctx, std::min(size, kChunk), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload, "staging buffer");
+    for (VkDeviceSize done = 0; done < size; done += kChunk) {
+        VkDeviceSize n = std::min(kChunk, size - done);
+        std::memcpy(staging.mapped(), static_cast<const char*>(data) + done, n);
+        staging.flush();
+        ctx.submitAndWait([&](VkCommandBuffer cmd) {
+            VkBufferCopy region{0, offset + done, n};
+            vkCmdCopyBuffer(cmd, staging.get(), dst.get(), 1, &region);
+        });
+    }
+}
+
+}  // namespace vedute::vk

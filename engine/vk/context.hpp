@@ -1,0 +1,118 @@
+// The Vulkan instance, the chosen physical device, the logical device and
+// its one graphics+compute queue. Headless: no surface is needed.
+#pragma once
+
+#include "vk/handle.hpp"
+
+#include <vulkan/vulkan.h>
+
+#include <atomic>
+#include <functional>
+#include <mutex>
+#include <string>
+#include <vector>
+
+namespace vedute::vk {
+
+struct ContextOptions {
+    bool validate = false;           // Khronos validation layer + debug messenger
+    std::string device;              // "" = best; else an index or a name substring
+    std::vector<const char*> instanceExtensions;  // e.g. WSI extensions for a viewer
+    std::vector<const char*> deviceExtensions;
+    bool quiet = false;              // don't echo validation messages to stderr
+    // Never map device-local buffers, so uploads take the staging path that
+    // discrete GPUs need even on unified-memory devices (for tests).
+    bool forceStaging = false;
+};
+
+struct DeviceInfo {
+    uint32_t index;
+    std::string name;
+    VkPhysicalDeviceType type;
+    uint32_t apiVersion;
+    bool usable;          // Vulkan 1.3 with the features Vedute needs
+    std::string whyNot;   // when not usable
+};
+
+const char* deviceTypeName(VkPhysicalDeviceType t);
+
+// Optional device features that were available and enabled.
+struct EnabledFeatures {
+    bool geometryShader = false;
+    bool pipelineStatistics = false;
+    bool drawIndirectCount = false;
+    bool multiDrawIndirect = false;
+    bool fillModeNonSolid = false;
+    bool wideLines = false;
+    bool samplerAnisotropy = false;
+};
+
+class Context {
+public:
+    explicit Context(const ContextOptions& opts = {});
+    ~Context();
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+
+    // Every device the loader sees (no logical device is created).
+    static std::vector<DeviceInfo> listDevices();
+
+    VkInstance instance() const { return instance_; }
+    VkPhysicalDevice physicalDevice() const { return physical_; }
+    VkDevice device() const { return device_; }
+    VkQueue queue() const { return queue_; }
+    uint32_t queueFamily() const { return queueFamily_; }
+    const VkPhysicalDeviceProperties& properties() const { return props_; }
+    const VkPhysicalDeviceMemoryProperties& memoryProperties() const { return memProps_; }
+    const EnabledFeatures& features() const { return features_; }
+    std::string deviceName() const { return props_.deviceName; }
+    std::string driverName() const { return driverName_; }    // e.g. "llvmpipe"
+    std::string driverInfo() const { return driverInfo_; }    // e.g. "Mesa 22.3.6 (LLVM 15.0.6)"
+    // "llvmpipe (LLVM 15.0.6, 256 bits), CPU, Mesa 22.3.6 (LLVM 15.0.6)"
+    std::string describe() const;
+    bool validationEnabled() const { return validate_; }
+    bool forceStaging() const { return forceStaging_; }
+
+    // Memory type with all `required` flags (and `preferred` if possible);
+    // throws when none fits.
+    uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
+                        VkMemoryPropertyFlags preferred = 0) const;
+
+    // Validation messages of ERROR severity seen so far (tests assert 0).
+    uint32_t validationErrors() const { return validationErrors_.load(); }
+    std::vector<std::string> validationMessages() const;
+
+    // Records a one-shot command buffer, submits it and waits. For uploads
+    // and read-backs outside the frame loop, never inside a frame.
+    void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
+
+    void waitIdle() const;
+
+private:
+    static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(
+        VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
+        const VkDebugUtilsMessengerCallbackDataEXT* data, void* user);
+    void createInstance(const ContextOptions& opts);
+    void pickDevice(const std::string& want);
+    void createDevice(const ContextOptions& opts);
+
+    VkInstance instance_ = VK_NULL_HANDLE;
+    VkDebugUtilsMessengerEXT messenger_ = VK_NULL_HANDLE;
+    VkPhysicalDevice physical_ = VK_NULL_HANDLE;
+    VkDevice device_ = VK_NULL_HANDLE;
+    VkQueue queue_ = VK_NULL_HANDLE;
+    uint32_t queueFamily_ = 0;
+    VkPhysicalDeviceProperties props_{};
+    VkPhysicalDeviceMemoryProperties memProps_{};
+    EnabledFeatures features_;
+    std::string driverName_, driverInfo_;
+    bool validate_ = false;
+    bool quiet_ = false;
+    bool forceStaging_ = false;
+    CommandPool oneShotPool_;
+    std::atomic<uint32_t> validationErrors_{0};
+    mutable std::mutex messagesMutex_;
+    std::vector<std::string> messages_;
+};
+
+}  // namespace vedute::vk

@@ -1,0 +1,30 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Real test data (shared/data next to the checkout); tests that need it skip
+# with a message when the folder is absent, as in a user's fresh clone.
+set(VEDUTE_TEST_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder with real test models")
+
+add_library(vedute_test_support STATIC support/test_support.cpp)
+target_include_directories(vedute_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(vedute_test_support PUBLIC vedute_engine GTest::gtest PRIVATE vedute_warnings)
+target_compile_definitions(vedute_test_support PUBLIC
+  VEDUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  VEDUTE_DEFAULT_TEST_DATA="${VEDUTE_TEST_DATA}")
+
+# One test executable per folder: tests/<area>/*.cpp -> vedute_<area>_tests.
+foreach(area city render apps)
+  file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
+  if(area_sources)
+    add_executable(vedute_${area}_tests ${area_sources})
+    target_link_libraries(vedute_${area}_tests PRIVATE vedute_test_support vedute_engine GTest::gtest_main vedute_warnings)
+    gtest_discover_tests(vedute_${area}_tests
+      PROPERTIES ENVIRONMENT "VEDUTE_TEST_DATA=${VEDUTE_TEST_DATA}"
+      DISCOVERY_TIMEOUT 60)
+  endif()
+endforeach()
+
+if(TARGET vedute_apps_tests)
+  add_dependencies(vedute_apps_tests vedute-capture)
+  target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_CAPTURE_EXE="$<TARGET_FILE:vedute-capture>")
+endif()

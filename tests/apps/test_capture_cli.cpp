@@ -1,0 +1,132 @@
+// vedute-capture as a user runs it: documented errors and exit codes for bad
+// input, --help, and a real small capture (with validation on).
+#include "test_support.hpp"
+
+#include "io/image_io.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct CliResult {
+    int exitCode;
+    std::string output;  // stdout and stderr
+};
+
+CliResult capture(const std::string& args, const std::string& env = "") {
+    std::string cmd = env + " " + VEDUTE_CAPTURE_EXE + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return {-1, "popen failed"};
+    std::string out;
+    std::array<char, 4096> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+    int status = pclose(p);
+    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path tempDir() {
+    fs::path d = fs::temp_directory_path() / ("vedute_cli_test_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    return d;
+}
+
+size_t lines(const std::string& s) { return size_t(std::count(s.begin(), s.end(), '\n')); }
+
+TEST(CaptureCli, HelpListsEveryOptionWithDefaults) {
+    CliResult r = capture("--help");
+    EXPECT_EQ(r.exitCode, 0);
+    for (const char* opt : {"--buildings N", "--seed S", "--width PX", "--height PX", "--camera PRESET", "--eye",
+                            "--target", "--fov", "--ortho", "--out FILE", "--style", "--device", "--validate", "--msaa"})
+        EXPECT_NE(r.output.find(opt), std::string::npos) << opt;
+    EXPECT_NE(r.output.find("(default: 5000)"), std::string::npos);
+    EXPECT_NE(r.output.find("(default: birdseye)"), std::string::npos);
+    EXPECT_NE(r.output.find("(default: vedute.png)"), std::string::npos);
+}
+
+TEST(CaptureCli, BadNumbersAreOneLineErrors) {
+    CliResult r = capture("--width 0");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--width: must be a whole number between 1 and 16384 (got 0)"), std::string::npos) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    r = capture("--buildings -1");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--buildings: must be a whole number between 1 and"), std::string::npos) << r.output;
+    r = capture("--buildings 12abc");
+    EXPECT_EQ(r.exitCode, 1);
+    r = capture("--fov nan --eye 0,0,100");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--fov"), std::string::npos) << r.output;
+    r = capture("--msaa 3");
+    EXPECT_EQ(r.exitCode, 1);
+}
+
+TEST(CaptureCli, UnknownOptionsAndPresetsAreNamed) {
+    CliResult r = capture("--widht 100");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--widht: unknown option"), std::string::npos) << r.output;
+    r = capture("--camera sideways");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("--camera: unknown preset 'sideways'"), std::string::npos) << r.output;
+    r = capture("--eye 1,2");
+    EXPECT_EQ(r.exitCode, 1);
+}
+
+TEST(CaptureCli, UnwritableOutputFailsBeforeRendering) {
+    CliResult r = capture("--out /nonexistent/dir/city.png");
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.output.find("/nonexistent/dir/city.png: cannot write"), std::string::npos) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    r = capture("--out city.bmpx");
+    EXPECT_EQ(r.exitCode, 3);
+    EXPECT_NE(r.output.find("unknown image format"), std::string::npos) << r.output;
+}
+
+TEST(CaptureCli, MalformedStyleNamesTheFile) {
+    fs::path style = tempDir() / "broken.json";
+    std::ofstream(style) << "{ \"sky\": \"#ffffff\", ";
+    CliResult r = capture("--style " + style.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find(style.string() + ": malformed JSON"), std::string::npos) << r.output;
+    std::ofstream(style) << R"({"palette": {"wall": "#ffffff"}, "fogg": {}})";
+    r = capture("--style " + style.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find("/fogg: unknown key"), std::string::npos) << r.output;
+}
+
+TEST(CaptureCli, NoVulkanDeviceIsExitCode2) {
+    fs::path out = tempDir() / "nodevice.png";
+    CliResult r = capture("--buildings 10 --out " + out.string(), "VK_ICD_FILENAMES=/nonexistent/icd.json VK_DRIVER_FILES=/nonexistent/icd.json");
+    EXPECT_EQ(r.exitCode, 2) << r.output;
+    EXPECT_NE(r.output.find("no Vulkan device: install mesa-vulkan-drivers for CPU rendering"), std::string::npos)
+        << r.output;
+    EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(CaptureCli, SmallCaptureWritesTheImageWithValidationOn) {
+    fs::path out = tempDir() / "small.png";
+    fs::path stats = tempDir() / "small.json";
+    CliResult r = capture("--buildings 60 --seed 7 --width 96 --height 64 --validate --out " + out.string() +
+                    " --stats " + stats.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("validation error"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("wrote " + out.string()), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("device: "), std::string::npos);
+    EXPECT_NE(r.output.find("frame time: "), std::string::npos);
+    vedute::io::Image8 img = vedute::io::readImage8(out.string());
+    EXPECT_EQ(img.width, 96u);
+    EXPECT_EQ(img.height, 64u);
+    // Not a blank frame: the centre (the city) differs from the corner (the sky).
+    const uint8_t* sky = img.at(0, 0);
+    const uint8_t* mid = img.at(48, 40);
+    EXPECT_NE(std::vector<uint8_t>(sky, sky + 3), std::vector<uint8_t>(mid, mid + 3));
+    EXPECT_TRUE(fs::exists(stats));
+}
+
+}  // namespace

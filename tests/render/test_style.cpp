@@ -1,0 +1,96 @@
+// Style JSON: every built-in style parses; bad input names the file and key.
+#include "core/error.hpp"
+#include "io/style_loader.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+using namespace vedute;
+
+namespace {
+
+std::string errorOf(const std::string& json) {
+    try {
+        io::parseStyle(json, "bad.json");
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return "";
+}
+
+TEST(Style, BuiltinStylesParse) {
+    auto names = io::builtinStyleNames();
+    ASSERT_GE(names.size(), 2u);
+    for (const auto& n : names) {
+        render::Style s = io::loadStyle(n);
+        EXPECT_EQ(s.name, n);
+        EXPECT_TRUE(s.tone.levels == 2 || s.tone.levels == 3);
+    }
+}
+
+TEST(Style, DefaultIsPanoramaWithThreeTones) {
+    render::Style s = io::loadStyle(io::kDefaultStyle);
+    EXPECT_EQ(s.name, "panorama");
+    EXPECT_EQ(s.tone.levels, 3);
+    // Three distinct wall tones, dark < mid < light in luminance.
+    auto lum = [](glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; };
+    const auto& wall = s.palette[int(render::PaletteRow::Wall)];
+    EXPECT_LT(lum(wall[0]), lum(wall[1]));
+    EXPECT_LT(lum(wall[1]), lum(wall[2]));
+}
+
+TEST(Style, HexColoursAreConvertedToLinear) {
+    render::Style s = io::parseStyle(R"({"sky": "#808080", "palette": {"wall": "#ffffff"}})", "t.json");
+    EXPECT_NEAR(s.sky.r, 0.2158f, 1e-3f);  // sRGB 128 -> linear 0.2158
+    EXPECT_FLOAT_EQ(s.palette[0][1].g, 1.0f);
+}
+
+TEST(Style, MalformedJsonNamesTheFile) {
+    std::string e = errorOf("{\"sky\": ");
+    EXPECT_NE(e.find("bad.json: malformed JSON"), std::string::npos) << e;
+}
+
+TEST(Style, UnknownKeysAreNamed) {
+    EXPECT_NE(errorOf(R"({"skye": "#ffffff"})").find("/skye: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"tone": {"level": 3}})").find("/tone/level: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"palette": {"walls": "#ffffff"}})").find("/palette/walls: unknown key"), std::string::npos);
+}
+
+TEST(Style, WrongTypesAndRangesAreNamed) {
+    EXPECT_NE(errorOf(R"({"tone": {"levels": "three"}})").find("/tone/levels: must be 2 or 3"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"tone": {"levels": 4}})").find("/tone/levels"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"sky": "red"})").find("/sky: expected a colour"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"light": {"elevation": 95}})").find("/light/elevation: must be between 0 and 90"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"tone": {"thresholds": [0.6, 0.2]}})").find("/tone/thresholds"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"fog": {"enabled": 1}})").find("/fog/enabled: expected true or false"), std::string::npos);
+    EXPECT_NE(errorOf(R"([1, 2])").find("bad.json: /: expected an object"), std::string::npos);
+}
+
+TEST(Style, FilesAreLoadedAndMissingFilesNamed) {
+    auto path = std::filesystem::temp_directory_path() / "vedute_test_style.json";
+    {
+        std::ofstream f(path);
+        f << R"({"name": "mine", "tone": {"levels": 2, "thresholds": [0.2, 0.2]}})";
+    }
+    render::Style s = io::loadStyle(path.string());
+    EXPECT_EQ(s.name, "mine");
+    EXPECT_EQ(s.tone.levels, 2);
+    std::filesystem::remove(path);
+    try {
+        io::loadStyle("/nonexistent/dir/x.json");
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.json: cannot read style"), std::string::npos);
+    }
+    try {
+        io::loadStyle("nosuchstyle");
+        FAIL() << "expected an error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("no such built-in style"), std::string::npos);
+    }
+}
+
+}  // namespace

@@ -1,0 +1,52 @@
+#include "test_support.hpp"
+
+#include "io/style_loader.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+namespace vedute::test {
+
+vk::Context& gpu() {
+    static std::unique_ptr<vk::Context> ctx = [] {
+        vk::ContextOptions o;
+        o.validate = true;  // always: a validation error fails the test
+        return std::make_unique<vk::Context>(o);
+    }();
+    return *ctx;
+}
+
+void GpuTest::SetUp() { errorsBefore_ = gpu().validationErrors(); }
+
+void GpuTest::TearDown() {
+    EXPECT_EQ(gpu().validationErrors(), errorsBefore_) << "Vulkan validation reported errors during this test";
+}
+
+render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+                             uint32_t width, uint32_t height, uint32_t msaa) {
+    vk::Context& ctx = gpu();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, width, height, render::supportedSamples(ctx, msaa));
+    render::Renderer renderer(ctx, target.formats());
+    renderer.renderOffscreen(target, scene, cam, style);
+    return target.read();
+}
+
+render::Style testStyle() {
+    render::Style s = io::loadStyle(io::kDefaultStyle);
+    s.fog.enabled = false;
+    return s;
+}
+
+std::optional<std::string> testDataDir() {
+    std::string dir = VEDUTE_DEFAULT_TEST_DATA;
+    if (const char* env = std::getenv("VEDUTE_TEST_DATA"); env && *env) dir = env;
+    if (!std::filesystem::is_directory(dir)) return std::nullopt;
+    return dir;
+}
+
+std::string sourceDir() { return VEDUTE_SOURCE_DIR; }
+
+}  // namespace vedute::test

@@ -1,0 +1,47 @@
+// Shared test helpers: a lavapipe/GPU context with validation always on
+// (any validation error fails the test), headless frame rendering, and the
+// location of real test data.
+#pragma once
+
+#include "city/city.hpp"
+#include "city/mesh.hpp"
+#include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/style.hpp"
+#include "vk/context.hpp"
+
+#include <gtest/gtest.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace vedute::test {
+
+// One Vulkan context per test binary (device creation is slow on lavapipe),
+// created with the validation layer on.
+vk::Context& gpu();
+
+// Fixture for GPU tests: fails the test when validation reported errors.
+class GpuTest : public ::testing::Test {
+protected:
+    void SetUp() override;
+    void TearDown() override;
+    uint32_t errorsBefore_ = 0;
+};
+
+// Renders a mesh headless and returns the resolved linear pixels.
+render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+                             uint32_t width, uint32_t height, uint32_t msaa = 1);
+
+// A style with known, distinct flat colours (no fog) for pixel tests.
+render::Style testStyle();
+
+// Folder of real test models ($VEDUTE_TEST_DATA, default ../shared/data);
+// nullopt (and the caller skips) when it does not exist.
+std::optional<std::string> testDataDir();
+
+// The source tree (for reference images and styles).
+std::string sourceDir();
+
+}  // namespace vedute::test
