@@ -42,6 +42,11 @@ target_compile_options(vedute_warnings INTERFACE -Wall -Wextra -Wshadow=local -W
 if(VEDUTE_WERROR)
   target_compile_options(vedute_warnings INTERFACE -Werror)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports -Wrestrict false positives inside libstdc++'s std::string
+  # concatenation at -O2/-O3 (GCC bug 105329), not in our code.
+  target_compile_options(vedute_warnings INTERFACE -Wno-restrict)
+endif()
 if(VEDUTE_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
