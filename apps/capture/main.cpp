@@ -176,8 +176,14 @@ int capture(int argc, char** argv) {
         std::printf("wrote %s (%ux%u, %zu buildings, style %s, %s camera)\n", out.c_str(), width, height,
                     c.buildings.size(), style.name.c_str(), args.given("eye") ? "explicit" : render::cameraPresetName(*preset));
         std::printf("device: %s\n", ctx.describe().c_str());
-        std::printf("frame time: %.2f ms GPU, %.2f ms wall%s; %zu triangles\n", median.gpuMs, median.wallMs,
-                    frames > 1 ? " (median)" : "", mesh.indices.size() / 3);
+        std::string passes;
+        for (const auto& pt : median.passes) {
+            char buf[64];
+            std::snprintf(buf, sizeof buf, "%s%s %.2f", passes.empty() ? "" : ", ", pt.name.c_str(), pt.ms);
+            passes += buf;
+        }
+        std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles\n", median.gpuMs, passes.c_str(),
+                    median.wallMs, frames > 1 ? " (median)" : "", mesh.indices.size() / 3);
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
     }
     return 0;

@@ -92,6 +92,19 @@ Framing framingOf(const city::City& c) {
         f.streetEye = glm::vec3(float(p.x), float(p.y), 1.7f);
         f.streetDir = glm::vec3(float(dir.x), float(dir.y), 0.0f);
     }
+    // Keep in view: the ring through the farthest patch corner from the box
+    // centre, on the ground, and the tallest height above the centre.
+    glm::vec2 mid = (c.bounds.min + c.bounds.max) * 0.5f;
+    float radius = 0.0f;
+    for (const auto& p : c.patches)
+        for (glm::vec2 v : p.outline) radius = std::max(radius, glm::length(v - mid));
+    if (radius > 0.0f) {
+        for (int i = 0; i < 48; ++i) {
+            float a = float(i) * 6.2831853f / 48.0f;
+            f.keepInView.emplace_back(mid.x + radius * std::cos(a), mid.y + radius * std::sin(a), 0.0f);
+        }
+        f.keepInView.emplace_back(mid.x, mid.y, f.max.z);
+    }
     return f;
 }
 
@@ -113,26 +126,27 @@ void fitClipPlanes(Camera& cam, const Framing& f) {
 
 namespace {
 
-// Distance along -dir from the target at which every box corner projects
-// inside [-margin, margin] of the view (bisection; projection is monotonic).
+// Distance along -dir from the target at which every point to keep in view
+// projects inside [-margin, margin] of the image (bisection; monotonic).
 float fitDistance(const Camera& base, glm::vec3 dir, const Framing& f, float aspect, float margin) {
-    float lo = 1.0f, hi = 1.0f;
-    std::array<glm::vec3, 8> corners;
-    for (int i = 0; i < 8; ++i)
-        corners[i] = glm::vec3((i & 1) ? f.max.x : f.min.x, (i & 2) ? f.max.y : f.min.y, (i & 4) ? f.max.z : f.min.z);
+    std::vector<glm::vec3> points = f.keepInView;
+    if (points.empty())
+        for (int i = 0; i < 8; ++i)
+            points.emplace_back((i & 1) ? f.max.x : f.min.x, (i & 2) ? f.max.y : f.min.y, (i & 4) ? f.max.z : f.min.z);
     auto fits = [&](float dist) {
         Camera c = base;
         c.eye = base.target - dir * dist;
         c.nearPlane = 0.01f;
         c.farPlane = dist * 10.0f + 1000.0f;
         glm::mat4 vp = c.viewProjection(aspect);
-        for (const auto& p : corners) {
+        for (const auto& p : points) {
             glm::vec4 q = vp * glm::vec4(p, 1.0f);
             if (q.w <= 0.0f) return false;
             if (std::abs(q.x / q.w) > margin || std::abs(q.y / q.w) > margin) return false;
         }
         return true;
     };
+    float lo = 1.0f, hi = 1.0f;
     while (!fits(hi) && hi < 1e8f) hi *= 2.0f;
     for (int i = 0; i < 40; ++i) {
         float mid = 0.5f * (lo + hi);

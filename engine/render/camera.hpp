@@ -7,6 +7,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace vedute::city { struct City; }
 
@@ -37,6 +38,9 @@ const char* cameraPresetName(CameraPreset p);
 // a street and a direction along it.
 struct Framing {
     glm::vec3 min{0.0f}, max{0.0f};
+    // Points the perspective presets must keep in view (default: the box
+    // corners). A round city frames tighter by its outline than by its box.
+    std::vector<glm::vec3> keepInView;
     glm::vec3 streetEye{0.0f};
     glm::vec3 streetDir{0.0f, 1.0f, 0.0f};
 };

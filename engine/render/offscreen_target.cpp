@@ -75,8 +75,9 @@ void OffscreenTarget::beginRendering(VkCommandBuffer cmd, const float clearColor
     vkCmdSetScissor(cmd, 0, 1, &sc);
 }
 
-void OffscreenTarget::endRenderingAndCopy(VkCommandBuffer cmd) const {
-    vkCmdEndRendering(cmd);
+void OffscreenTarget::endRendering(VkCommandBuffer cmd) const { vkCmdEndRendering(cmd); }
+
+void OffscreenTarget::copyToReadback(VkCommandBuffer cmd) const {
     vk::imageBarrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,

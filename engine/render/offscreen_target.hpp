@@ -26,8 +26,10 @@ public:
 
     // Records: clear + begin dynamic rendering into the target.
     void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
-    // Records: end rendering (resolving MSAA) and copy the colour to the read-back buffer.
-    void endRenderingAndCopy(VkCommandBuffer cmd) const;
+    // Records: end rendering (resolving MSAA).
+    void endRendering(VkCommandBuffer cmd) const;
+    // Records: copy the colour to the read-back buffer (after endRendering).
+    void copyToReadback(VkCommandBuffer cmd) const;
     // After the frame completed: the pixels as linear float RGBA.
     ImageRGBA read() const;
 

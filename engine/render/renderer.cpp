@@ -110,7 +110,10 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     f.timer.begin(f.cmd, "tone");
     target.beginRendering(f.cmd, clear);
     tonePass_->record(f.cmd, f.set, scene);
-    target.endRenderingAndCopy(f.cmd);
+    target.endRendering(f.cmd);
+    f.timer.end(f.cmd);
+    f.timer.begin(f.cmd, "readback");
+    target.copyToReadback(f.cmd);
     f.timer.end(f.cmd);
     vk::check(vkEndCommandBuffer(f.cmd), "vkEndCommandBuffer");
 

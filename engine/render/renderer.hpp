@@ -20,7 +20,7 @@ class SceneBuffers;
 class OffscreenTarget;
 
 struct FrameStats {
-    double gpuMs = 0.0;                 // sum of the passes' GPU times
+    double gpuMs = 0.0;                 // sum of the passes' GPU times (read-back included)
     std::vector<vk::PassTime> passes;   // per pass, from timestamps
     double cpuRecordMs = 0.0;           // recording + submit on the host
     double wallMs = 0.0;                // submit to completion, host clock

@@ -103,3 +103,27 @@ TEST(Camera, CameraRelativeLightComesFromTheUpperLeft) {
 }
 
 }  // namespace
+
+#include "city/generator.hpp"
+
+namespace {
+
+TEST(Camera, BirdseyeKeepsEveryPatchOfAGeneratedCityInView) {
+    city::GeneratorConfig cfg;
+    cfg.buildings = 800;
+    cfg.seed = 5;
+    city::City c = city::generateCity(cfg);
+    const float aspect = 16.0f / 9.0f;
+    render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(c), aspect);
+    float widest = 0.0f;
+    for (const auto& p : c.patches)
+        for (glm::vec2 v : p.outline) {
+            glm::vec3 q = ndc(cam, glm::vec3(v, 0.0f), aspect);
+            ASSERT_LE(std::abs(q.x), 1.0f);
+            ASSERT_LE(std::abs(q.y), 1.0f);
+            widest = std::max({widest, std::abs(q.x), std::abs(q.y)});
+        }
+    EXPECT_GT(widest, 0.85f);  // the city fills the frame
+}
+
+}  // namespace

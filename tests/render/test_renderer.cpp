@@ -55,9 +55,11 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
     std::vector<float> first;
     for (int i = 0; i < 3; ++i) {  // more frames than frames in flight: slots are reused
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
-        ASSERT_EQ(s.passes.size(), 1u);
+        ASSERT_EQ(s.passes.size(), 2u);
         EXPECT_EQ(s.passes[0].name, "tone");
+        EXPECT_EQ(s.passes[1].name, "readback");
         EXPECT_GT(s.passes[0].ms, 0.0);
+        EXPECT_LE(s.passes[0].ms + s.passes[1].ms, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
         EXPECT_EQ(s.trianglesSubmitted, scene.indexCount() / 3);
         auto img = target.read();
         if (i == 0) first = img.pixels;
