@@ -6,11 +6,13 @@
 #ifdef __cplusplus
 #include <glm/mat4x4.hpp>
 #include <glm/vec4.hpp>
+#include <glm/ext/vector_uint4.hpp>
 #include <cstdint>
 namespace vedute::gpu {
 using mat4 = glm::mat4;
 using vec4 = glm::vec4;
 using uint = uint32_t;
+using uvec4 = glm::uvec4;
 #define VEDUTE_STRUCT(name) struct alignas(16) name
 #else
 #define VEDUTE_STRUCT(name) struct name
@@ -45,7 +47,54 @@ VEDUTE_STRUCT(FrameUniforms) {
     vec4 sky;          // background colour (linear RGB), w unused
     vec4 fogColor;     // rgb fog colour (linear)
     vec4 fogRange;     // x: start distance, y: end distance (metres), z: strength 0..1 (0 = off)
+    vec4 viewDir;      // xyz unit view direction; w: 1 for orthographic, 0 for perspective
+    vec4 viewport;     // x, y: target size in pixels; z: world size of one pixel at unit
+                       // distance (perspective) or of one pixel (orthographic); w unused
     vec4 palette[PALETTE_ROWS * 3];  // [row * 3 + tone], tone 0 dark, 1 mid, 2 light; linear RGB
+};
+
+// Edge classes (must match vedute::city::EdgeClass).
+#define EDGE_GROUND_OUTLINE 0
+#define EDGE_VERTICAL_CORNER 1
+#define EDGE_EAVE 2
+#define EDGE_RIDGE 3
+#define EDGE_HIP 4
+#define EDGE_RAKE 5
+#define EDGE_ROOF_OUTLINE 6
+#define EDGE_CREASE 7
+#define EDGE_SMOOTH 8
+#define EDGE_BOUNDARY 9
+#define EDGE_CLASS_COUNT 10
+
+// info.z of an edge: bits 0-7 class, bit 8 landmark.
+#define EDGE_CLASS_MASK 0xffu
+#define EDGE_LANDMARK_BIT 0x100u
+
+// One feature edge, 48 bytes, read by the edge pass through a buffer
+// device address (vertex pulling; no vertex buffers, no 128 MiB range limit).
+VEDUTE_STRUCT(GpuEdge) {
+    vec4 p0;     // xyz start; w: importance 0..1
+    vec4 p1;     // xyz end; w: building index (as float bits)
+    uvec4 info;  // x: n0 as snorm8x4, y: n1 as snorm8x4 (zero: boundary), z: class | flags, w: per-edge seed
+};
+
+// Edge-pass flags (EdgeUniforms.flags.x).
+#define EDGE_FLAG_WORLD_WIDTH 1u      // widths in metres, not pixels
+#define EDGE_FLAG_FEATURES 2u         // select by crease angle / silhouette, not by class
+#define EDGE_FLAG_RELATIVE_LENGTH 4u  // overshoot as a fraction of the edge's screen length
+#define EDGE_FLAG_MIDDLE_ONLY 8u      // no start/end caps (the LOD tier "middle only")
+#define EDGE_FLAG_KEEP_BACKFACING 16u // keep edges whose faces both face away (for hidden-edge drawing)
+
+// Per-style edge constants, one uniform buffer per frame in flight.
+VEDUTE_STRUCT(EdgeUniforms) {
+    vec4 classColor[EDGE_CLASS_COUNT];   // rgb: colour x brightness (linear), a: alpha (0: class not drawn)
+    vec4 classWidth[EDGE_CLASS_COUNT];   // x: width (px or m), yzw unused
+    vec4 overshoot;   // x: mean, y: spread (px, or fractions of the length), z: tilt mean, w: tilt spread (radians)
+    vec4 jitter;      // x: width spread, y: brightness spread, z: alpha spread (relative, 0..1), w: seed
+    vec4 stroke;      // x: cap length px, y: middle period px, z: first texture layer (start; +1 middle, +2 end), w: unused
+    vec4 depth;       // x: constant bias (fraction of distance), y: slope factor, z: max slope, w: cos(crease angle)
+    vec4 hidden;      // x: alpha multiplier for hidden edges, y: dash period px (0: solid), zw unused
+    uvec4 flags;      // x: EDGE_FLAG_*, yzw unused
 };
 
 #ifdef __cplusplus

@@ -32,8 +32,13 @@ enum class EdgeClass : uint8_t {
     Hip = 4,             // two roof planes meet along a sloped line
     Rake = 5,            // gable wall meets a roof plane (sloped roof outline)
     RoofOutline = 6,     // wall top meets a flat roof
+    // Edges of general meshes (not from the building mesher):
+    Crease = 7,          // dihedral angle above the feature threshold
+    Smooth = 8,          // nearly coplanar faces: drawn only where it is a silhouette
+    Boundary = 9,        // one adjacent face only (n1 is zero)
 };
-inline constexpr int kEdgeClassCount = 7;
+inline constexpr int kEdgeClassCount = 10;
+inline constexpr int kBuildingEdgeClassCount = 7;  // the classes the building mesher emits
 const char* edgeClassName(EdgeClass c);
 // Structural importance in [0, 1] by class (outlines and ridges highest).
 float edgeImportance(EdgeClass c);

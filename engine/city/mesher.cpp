@@ -265,6 +265,9 @@ const char* edgeClassName(EdgeClass c) {
         case EdgeClass::Hip: return "hip";
         case EdgeClass::Rake: return "rake";
         case EdgeClass::RoofOutline: return "roof-outline";
+        case EdgeClass::Crease: return "crease";
+        case EdgeClass::Smooth: return "smooth";
+        case EdgeClass::Boundary: return "boundary";
     }
     return "unknown";
 }
@@ -278,6 +281,9 @@ float edgeImportance(EdgeClass c) {
         case EdgeClass::Rake: return 0.8f;
         case EdgeClass::Hip: return 0.7f;
         case EdgeClass::GroundOutline: return 0.6f;
+        case EdgeClass::Boundary: return 0.9f;
+        case EdgeClass::Crease: return 0.8f;
+        case EdgeClass::Smooth: return 0.5f;
     }
     return 0.0f;
 }

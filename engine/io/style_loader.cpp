@@ -1,6 +1,8 @@
 #include "io/style_loader.hpp"
 
 #include "core/error.hpp"
+#include "io/edge_style_loader.hpp"
+#include "io/json_checks.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -21,59 +23,7 @@ extern const size_t kBuiltinCount;
 namespace {
 
 using nlohmann::json;
-
-struct Ctx {
-    std::string origin;
-    [[noreturn]] void fail(const std::string& path, const std::string& why) const {
-        throw Error(origin + ": " + path + ": " + why);
-    }
-};
-
-const char* typeName(const json& j) { return j.type_name(); }
-
-void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::initializer_list<const char*> keys) {
-    if (!obj.is_object()) c.fail(path.empty() ? "/" : path, std::string("expected an object, got ") + typeName(obj));
-    for (auto it = obj.begin(); it != obj.end(); ++it) {
-        bool known = false;
-        for (const char* k : keys) known |= it.key() == k;
-        if (!known) {
-            std::string list;
-            for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
-            c.fail(path + "/" + it.key(), "unknown key (expected one of: " + list + ")");
-        }
-    }
-}
-
-float number(const Ctx& c, const json& j, const std::string& path, float lo, float hi) {
-    if (!j.is_number()) c.fail(path, std::string("expected a number, got ") + typeName(j));
-    double v = j.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) {
-        std::ostringstream s;
-        s << "must be between " << lo << " and " << hi << " (got " << v << ")";
-        c.fail(path, s.str());
-    }
-    return float(v);
-}
-
-float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
-
-glm::vec3 color(const Ctx& c, const json& j, const std::string& path) {
-    if (j.is_string()) {
-        const std::string s = j.get<std::string>();
-        bool ok = s.size() == 7 && s[0] == '#';
-        for (size_t i = 1; ok && i < s.size(); ++i) ok = std::isxdigit(static_cast<unsigned char>(s[i])) != 0;
-        if (!ok) c.fail(path, "expected a colour \"#rrggbb\", got \"" + s + "\"");
-        unsigned v = unsigned(std::stoul(s.substr(1), nullptr, 16));
-        return {srgbToLinear(float((v >> 16) & 255) / 255.0f), srgbToLinear(float((v >> 8) & 255) / 255.0f),
-                srgbToLinear(float(v & 255) / 255.0f)};
-    }
-    if (j.is_array() && j.size() == 3) {
-        glm::vec3 out;
-        for (int i = 0; i < 3; ++i) out[i] = srgbToLinear(number(c, j[i], path + "/" + std::to_string(i), 0.0f, 1.0f));
-        return out;
-    }
-    c.fail(path, std::string("expected a colour \"#rrggbb\" or [r, g, b] in 0..1, got ") + typeName(j));
-}
+using namespace json_checks;
 
 void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
     allowKeys(c, j, "/tone", {"levels", "thresholds"});
@@ -107,10 +57,7 @@ void parseLight(const Ctx& c, const json& j, render::LightStyle& l) {
 
 void parseFog(const Ctx& c, const json& j, render::FogStyle& f) {
     allowKeys(c, j, "/fog", {"enabled", "color", "start", "end", "strength"});
-    if (j.contains("enabled")) {
-        if (!j["enabled"].is_boolean()) c.fail("/fog/enabled", std::string("expected true or false, got ") + typeName(j["enabled"]));
-        f.enabled = j["enabled"].get<bool>();
-    }
+    if (j.contains("enabled")) f.enabled = boolean(c, j["enabled"], "/fog/enabled");
     if (j.contains("color")) f.color = color(c, j["color"], "/fog/color");
     if (j.contains("start")) f.start = number(c, j["start"], "/fog/start", 0.0f, 100.0f);
     if (j.contains("end")) f.end = number(c, j["end"], "/fog/end", 0.0f, 100.0f);
@@ -155,21 +102,19 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
         auto pos = what.find("parse error");
         throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
     }
-    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette"});
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "edges"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
-    if (j.contains("name")) {
-        if (!j["name"].is_string()) c.fail("/name", std::string("expected a string, got ") + typeName(j["name"]));
-        s.name = j["name"].get<std::string>();
-    }
-    if (j.contains("description") && !j["description"].is_string())
-        c.fail("/description", std::string("expected a string, got ") + typeName(j["description"]));
+    if (j.contains("name")) s.name = string(c, j["name"], "/name");
+    if (j.contains("description")) string(c, j["description"], "/description");
     if (j.contains("sky")) s.sky = color(c, j["sky"], "/sky");
     if (j.contains("tone")) parseTone(c, j["tone"], s.tone);
     if (j.contains("light")) parseLight(c, j["light"], s.light);
     if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
     if (j.contains("palette")) parsePalette(c, j["palette"], s);
+    s.edges = defaultEdgeStyle();
+    if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);
     return s;
 }
 

@@ -24,11 +24,13 @@ public:
     uint32_t height() const { return height_; }
     const TargetFormats& formats() const { return formats_; }
 
-    // Records: clear + begin dynamic rendering into the target.
-    void beginRendering(VkCommandBuffer cmd, const float clearColor[4]) const;
-    // Records: end rendering (resolving MSAA).
-    void endRendering(VkCommandBuffer cmd) const;
-    // Records: copy the colour to the read-back buffer (after endRendering).
+    // Records the start of one render pass into the target. The first pass
+    // of a frame clears colour and depth; later ones load what the earlier
+    // left (passes are separate renderings so timestamps can sit between);
+    // the last one resolves multisampling when it ends.
+    void beginPass(VkCommandBuffer cmd, bool first, bool last, const float clearColor[4]) const;
+    void endPass(VkCommandBuffer cmd) const;
+    // Records: copy the colour to the read-back buffer (after the last pass).
     void copyToReadback(VkCommandBuffer cmd) const;
     // After the frame completed: the pixels as linear float RGBA.
     ImageRGBA read() const;

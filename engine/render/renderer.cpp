@@ -74,6 +74,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
         f.timer = vk::GpuTimer(ctx, 8);
     }
     tonePass_ = std::make_unique<TonePass>(ctx, layout, formats);
+    edgePass_ = std::make_unique<EdgePass>(ctx, layout, formats);
 }
 
 Renderer::~Renderer() {
@@ -96,9 +97,21 @@ Renderer::Frame& Renderer::beginFrame() {
 FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
                                      const Style& style) {
     auto t0 = std::chrono::steady_clock::now();
+    const bool edges = style.edges.enabled && scene.edges().count() > 0;
+    if (edges) {
+        const EdgeStyle& e = style.edges;
+        std::string key = e.startImage.empty() ? "procedural:" + e.procedural
+                                               : e.startImage + "|" + e.middleImage + "|" + e.endImage;
+        if (key != strokeKey_) {
+            // Frames up to the last submitted one may still sample the old strokes.
+            edgePass_->setStrokes(strokeSetFor(e), deletions_, frameNumber_);
+            strokeKey_ = key;
+        }
+    }
     Frame& f = beginFrame();
-    float aspect = float(target.width()) / float(target.height());
-    gpu::FrameUniforms u = frameUniforms(style, cam, aspect);
+    const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
+    if (edges) edgePass_->prepare(slot, style.edges);
+    gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
     std::memcpy(f.uniforms.mapped(), &u, sizeof(u));
     f.uniforms.flush();
 
@@ -108,10 +121,17 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     f.timer.reset(f.cmd);
     const float clear[4] = {style.sky.r, style.sky.g, style.sky.b, 1.0f};
     f.timer.begin(f.cmd, "tone");
-    target.beginRendering(f.cmd, clear);
+    target.beginPass(f.cmd, true, !edges, clear);
     tonePass_->record(f.cmd, f.set, scene);
-    target.endRendering(f.cmd);
+    target.endPass(f.cmd);
     f.timer.end(f.cmd);
+    if (edges) {
+        f.timer.begin(f.cmd, "edges");
+        target.beginPass(f.cmd, false, true, clear);
+        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled);
+        target.endPass(f.cmd);
+        f.timer.end(f.cmd);
+    }
     f.timer.begin(f.cmd, "readback");
     target.copyToReadback(f.cmd);
     f.timer.end(f.cmd);
@@ -134,6 +154,7 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     stats.passes = f.timer.results();
     for (const auto& p : stats.passes) stats.gpuMs += p.ms;
     stats.trianglesSubmitted = scene.indexCount() / 3;
+    stats.edgesSubmitted = edges ? scene.edges().count() : 0;
     return stats;
 }
 

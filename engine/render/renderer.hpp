@@ -3,6 +3,7 @@
 // deferred deletion. Passes are owned here and never reach into each other.
 #pragma once
 
+#include "render/edge_pass.hpp"
 #include "render/style.hpp"
 #include "render/tone_pass.hpp"
 #include "vk/buffer.hpp"
@@ -11,6 +12,7 @@
 
 #include <array>
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace vedute::render {
@@ -25,6 +27,7 @@ struct FrameStats {
     double cpuRecordMs = 0.0;           // recording + submit on the host
     double wallMs = 0.0;                // submit to completion, host clock
     uint64_t trianglesSubmitted = 0;
+    uint64_t edgesSubmitted = 0;
 };
 
 class Renderer {
@@ -62,6 +65,8 @@ private:
     vk::CommandPool cmdPool_;
     std::array<Frame, kFramesInFlight> frames_;
     std::unique_ptr<TonePass> tonePass_;
+    std::unique_ptr<EdgePass> edgePass_;
+    std::string strokeKey_;  // which stroke textures the edge pass holds
     vk::DeletionQueue deletions_;
     uint64_t frameNumber_ = 0;
     uint64_t completedFrame_ = 0;

@@ -5,6 +5,7 @@
 #include "shared_types.h"
 #include "vk/context.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <vector>
 
@@ -20,8 +21,9 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
            (b << MATERIAL_BUILDING_SHIFT);
 }
 
-SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh) {
-    if (mesh.vertices.empty() || mesh.indices.empty()) throw Error("scene: the city mesh is empty");
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh) : edges_(ctx, mesh) {
+    if (mesh.indices.empty() && mesh.edges.empty()) throw Error("scene: the mesh has no faces and no edges");
+    if (mesh.indices.size() % 3 != 0) throw Error("scene: index count is not a multiple of 3");
     std::vector<FaceVertex> verts(mesh.vertices.size());
     for (size_t i = 0; i < verts.size(); ++i) {
         const auto& v = mesh.vertices[i];
@@ -29,8 +31,9 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh) {
                     {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), 0},
                     packMaterial(uint8_t(v.surface), v.landmark, v.building)};
     }
-    VkDeviceSize vbytes = verts.size() * sizeof(FaceVertex);
-    VkDeviceSize ibytes = mesh.indices.size() * sizeof(uint32_t);
+    // Edge-only scenes keep tiny face buffers so bindings stay valid.
+    VkDeviceSize vbytes = std::max<size_t>(verts.size(), 1) * sizeof(FaceVertex);
+    VkDeviceSize ibytes = std::max<size_t>(mesh.indices.size(), 3) * sizeof(uint32_t);
     vertices_ = vk::Buffer(ctx, vbytes,
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                                VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -39,8 +42,8 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh) {
                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           vk::MemoryUse::DeviceLocal, "index buffer");
-    vk::uploadBuffer(ctx, vertices_, verts.data(), vbytes);
-    vk::uploadBuffer(ctx, indices_, mesh.indices.data(), ibytes);
+    vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
+    vk::uploadBuffer(ctx, indices_, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     indexCount_ = uint32_t(mesh.indices.size());
     vertexCount_ = uint32_t(mesh.vertices.size());
 }

@@ -1,8 +1,8 @@
-// The city's faces on the GPU: one vertex buffer and one index buffer for
-// every building and the ground, uploaded once. Later passes (edges,
-// culling) get their own buffers beside these.
+// The scene on the GPU, uploaded once: one vertex and one index buffer for
+// every building's and the ground's faces, and the edge buffer.
 #pragma once
 
+#include "render/edge_buffer.hpp"
 #include "vk/buffer.hpp"
 
 #include <cstdint>
@@ -30,9 +30,11 @@ public:
     VkBuffer indexBuffer() const { return indices_.get(); }
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
-    uint64_t bytes() const { return vertices_.size() + indices_.size(); }
+    const EdgeBuffer& edges() const { return edges_; }
+    uint64_t bytes() const { return vertices_.size() + indices_.size() + edges_.bytes(); }
 
 private:
+    EdgeBuffer edges_;
     vk::Buffer vertices_;
     vk::Buffer indices_;
     uint32_t indexCount_ = 0;

@@ -48,6 +48,43 @@ inline constexpr int kPaletteRows = PALETTE_ROWS;
 // JSON key of each palette row, in row order.
 extern const std::array<const char*, kPaletteRows> kPaletteRowNames;
 
+// Expressive edges (paper section 5): textured strokes along feature edges.
+struct EdgeClassStyle {
+    bool enabled = true;
+    float width = 1.0f;           // px or m (EdgeStyle::worldUnits)
+    glm::vec3 color{0.1f};        // linear
+    float brightness = 1.0f;      // multiplies the colour
+    float alpha = 1.0f;           // transparency: 0 invisible .. 1 opaque
+};
+
+struct Jitter {
+    float mean = 0.0f, spread = 0.0f;  // value = mean + spread * r, r uniform in [-1, 1] per edge
+};
+
+struct EdgeStyle {
+    bool enabled = false;
+    // Stroke textures: a procedural set ("ink", "pencil", "brush", "dashed",
+    // "charcoal") or three image files.
+    std::string procedural = "ink";
+    std::string startImage, middleImage, endImage;  // all three set: use these files
+    bool worldUnits = false;      // widths in metres instead of pixels
+    float capLengthPx = 10.0f;    // length of the start and end textures along the stroke
+    float periodPx = 40.0f;       // length over which the middle texture repeats once
+    Jitter overshoot{2.0f, 1.5f}; // px (or fractions of the edge length with relativeLength); < 0 stops short
+    bool relativeLength = false;
+    Jitter tiltDeg{0.0f, 1.0f};   // rotation of the stroke about its midpoint, degrees
+    float widthSpread = 0.0f, brightnessSpread = 0.0f, alphaSpread = 0.0f;  // relative per-edge jitter
+    uint32_t seed = 1;            // jitter seed: same seed, same strokes
+    bool selectFeatures = false;  // select by crease angle and silhouette instead of by class
+    float creaseAngleDeg = 30.0f;
+    float depthBias = 0.0005f;    // constant view-space pull toward the eye, fraction of distance
+    float slopeBias = 1.0f;       // scales the slope-dependent pull (see edge_pass.cpp)
+    bool hiddenEnabled = false;   // draw hidden edges faint (and dashed) instead of removing them
+    float hiddenAlpha = 0.25f;
+    float hiddenDashPx = 6.0f;    // 0: solid
+    std::array<EdgeClassStyle, 10> classes{};  // by city::EdgeClass
+};
+
 struct Style {
     std::string name = "default";
     glm::vec3 sky{0.6f, 0.7f, 0.8f};  // linear RGB
@@ -56,12 +93,16 @@ struct Style {
     FogStyle fog;
     // [row][tone]: dark, mid, light, linear RGB.
     std::array<std::array<glm::vec3, 3>, kPaletteRows> palette{};
+    EdgeStyle edges;
 };
 
 // The unit vector toward the light for a camera.
 glm::vec3 lightDirection(const LightStyle& l, const Camera& cam);
 
-// Fills the per-frame uniforms from a style and camera.
-gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, float aspect);
+// Fills the per-frame uniforms from a style and camera for a target size.
+gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t width, uint32_t height);
+// Fills the edge pass's uniforms; firstLayer is where the style's stroke set
+// starts in the stroke texture array.
+gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e, uint32_t firstLayer);
 
 }  // namespace vedute::render

@@ -27,6 +27,7 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
 }
 
 void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
+    if (scene.indexCount() == 0) return;
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &frameSet, 0, nullptr);
     VkBuffer vb = scene.vertexBuffer();

@@ -24,6 +24,8 @@ public:
 
     VkBuffer get() const { return buffer_.get(); }
     VkDeviceSize size() const { return size_; }
+    // GPU address (buffers created with VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT).
+    VkDeviceAddress address() const { return address_; }
     // Non-null when the memory is host-visible (always for Upload/Readback;
     // also for DeviceLocal on unified-memory devices such as lavapipe).
     void* mapped() const { return mapped_; }
@@ -37,6 +39,7 @@ private:
     Memory memory_;
     VkDevice device_ = VK_NULL_HANDLE;
     VkDeviceSize size_ = 0;
+    VkDeviceAddress address_ = 0;
     void* mapped_ = nullptr;
     bool coherent_ = true;
 };

@@ -88,11 +88,15 @@ DeviceInfo describeDevice(VkPhysicalDevice pd, uint32_t index) {
         return info;
     }
     VkPhysicalDeviceVulkan13Features f13{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
-    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f13};
+    VkPhysicalDeviceVulkan12Features f12{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_2_FEATURES, &f13};
+    VkPhysicalDeviceFeatures2 f2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, &f12};
     vkGetPhysicalDeviceFeatures2(pd, &f2);
     if (!f13.dynamicRendering || !f13.synchronization2) {
         info.usable = false;
         info.whyNot = "dynamicRendering/synchronization2 not supported";
+    } else if (!f12.bufferDeviceAddress) {
+        info.usable = false;
+        info.whyNot = "bufferDeviceAddress not supported";
     } else if (findQueueFamily(pd) < 0) {
         info.usable = false;
         info.whyNot = "no graphics+compute queue";
@@ -278,7 +282,7 @@ void Context::createDevice(const ContextOptions& opts) {
     e12.hostQueryReset = a12.hostQueryReset;
     e12.timelineSemaphore = a12.timelineSemaphore;
     e12.scalarBlockLayout = a12.scalarBlockLayout;
-    e12.bufferDeviceAddress = a12.bufferDeviceAddress;
+    e12.bufferDeviceAddress = VK_TRUE;  // required (checked in describeDevice): vertex pulling
     e12.storageBuffer8BitAccess = a12.storageBuffer8BitAccess;
     e12.shaderInt8 = a12.shaderInt8;
     e12.samplerFilterMinmax = a12.samplerFilterMinmax;

@@ -117,7 +117,7 @@ std::array<int, kEdgeClassCount> edgeCounts(const CityMesh& m) {
     return n;
 }
 
-using Counts = std::array<int, kEdgeClassCount>;  // GroundOutline, VerticalCorner, Eave, Ridge, Hip, Rake, RoofOutline
+using Counts = std::array<int, kEdgeClassCount>;  // GroundOutline, VerticalCorner, Eave, Ridge, Hip, Rake, RoofOutline, (general-mesh classes)
 
 // Every feature edge is the shared side of two triangles of different faces,
 // whose normals are the edge's n0 and n1; coplanar faces never get an edge.

@@ -37,6 +37,7 @@ render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& c
 render::Style testStyle() {
     render::Style s = io::loadStyle(io::kDefaultStyle);
     s.fog.enabled = false;
+    s.edges.enabled = false;  // faces only; edge tests switch strokes on explicitly
     return s;
 }
 

@@ -34,7 +34,7 @@ protected:
 render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa = 1);
 
-// A style with known, distinct flat colours (no fog) for pixel tests.
+// The default style without fog and without edges, for face pixel tests.
 render::Style testStyle();
 
 // Folder of real test models ($VEDUTE_TEST_DATA, default ../shared/data);

@@ -1,0 +1,156 @@
+#include "io/edge_style_loader.hpp"
+
+#include "render/stroke_textures.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace vedute::io {
+
+using namespace json_checks;
+using nlohmann::json;
+
+const std::array<const char*, 10> kEdgeClassKeys = {
+    "ground_outline", "vertical_corner", "eave", "ridge", "hip", "rake", "roof_outline", "crease", "smooth", "boundary"};
+
+render::EdgeStyle defaultEdgeStyle() {
+    render::EdgeStyle e;
+    e.enabled = false;
+    for (auto& k : e.classes) k = render::EdgeClassStyle{};
+    return e;
+}
+
+namespace {
+
+void parseJitter(const Ctx& c, const json& j, const std::string& path, render::Jitter& out, float lo, float hi,
+                 bool* relative = nullptr) {
+    if (j.is_number()) {
+        out = {number(c, j, path, lo, hi), 0.0f};
+        return;
+    }
+    if (relative) allowKeys(c, j, path, {"mean", "spread", "relative"});
+    else allowKeys(c, j, path, {"mean", "spread"});
+    if (j.contains("mean")) out.mean = number(c, j["mean"], path + "/mean", lo, hi);
+    if (j.contains("spread")) out.spread = number(c, j["spread"], path + "/spread", 0.0f, hi - lo);
+    if (relative && j.contains("relative")) *relative = boolean(c, j["relative"], path + "/relative");
+}
+
+std::string strokePath(const Ctx& c, const json& j, const std::string& path) {
+    std::string p = string(c, j, path);
+    if (p.empty()) c.fail(path, "empty file name");
+    std::filesystem::path fp(p);
+    if (fp.is_relative() && std::filesystem::exists(c.origin))
+        fp = std::filesystem::path(c.origin).parent_path() / fp;
+    return fp.string();
+}
+
+void parseStroke(const Ctx& c, const json& j, render::EdgeStyle& e) {
+    if (j.is_string()) {
+        std::string name = j.get<std::string>();
+        auto names = render::proceduralStrokeNames();
+        if (std::find(names.begin(), names.end(), name) == names.end()) {
+            std::string list;
+            for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+            c.fail("/edges/stroke", "unknown procedural stroke \"" + name + "\" (have " + list +
+                                        "; or give {\"start\", \"middle\", \"end\"} image files)");
+        }
+        e.procedural = name;
+        e.startImage.clear();
+        e.middleImage.clear();
+        e.endImage.clear();
+        return;
+    }
+    allowKeys(c, j, "/edges/stroke", {"start", "middle", "end"});
+    for (const char* k : {"start", "middle", "end"})
+        if (!j.contains(k)) c.fail(std::string("/edges/stroke/") + k, "missing (all of start, middle, end are needed)");
+    e.startImage = strokePath(c, j["start"], "/edges/stroke/start");
+    e.middleImage = strokePath(c, j["middle"], "/edges/stroke/middle");
+    e.endImage = strokePath(c, j["end"], "/edges/stroke/end");
+}
+
+// Width, colour, brightness, alpha: defaults for all classes, or one class.
+void parseLook(const Ctx& c, const json& j, const std::string& path, render::EdgeClassStyle& k) {
+    if (j.contains("width")) k.width = number(c, j["width"], path + "/width", 0.0f, 256.0f);
+    if (j.contains("color")) k.color = color(c, j["color"], path + "/color");
+    if (j.contains("brightness")) k.brightness = number(c, j["brightness"], path + "/brightness", 0.0f, 4.0f);
+    if (j.contains("alpha")) k.alpha = number(c, j["alpha"], path + "/alpha", 0.0f, 1.0f);
+}
+
+}  // namespace
+
+void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
+    allowKeys(c, j, "/edges",
+              {"enabled", "stroke", "units", "width", "color", "brightness", "alpha", "cap_length", "period",
+               "overshoot", "tilt", "jitter", "seed", "select", "crease_angle", "depth_bias", "slope_bias", "hidden",
+               "classes"});
+    e.enabled = j.contains("enabled") ? boolean(c, j["enabled"], "/edges/enabled") : true;
+    if (j.contains("stroke")) parseStroke(c, j["stroke"], e);
+    if (j.contains("units")) {
+        std::string u = string(c, j["units"], "/edges/units");
+        if (u != "px" && u != "m") c.fail("/edges/units", "must be \"px\" or \"m\" (got \"" + u + "\")");
+        e.worldUnits = u == "m";
+    }
+    render::EdgeClassStyle all = e.classes[0];
+    parseLook(c, j, "/edges", all);
+    for (auto& k : e.classes) k = all;
+    if (j.contains("cap_length")) e.capLengthPx = number(c, j["cap_length"], "/edges/cap_length", 0.0f, 1024.0f);
+    if (j.contains("period")) e.periodPx = number(c, j["period"], "/edges/period", 1.0f, 4096.0f);
+    if (j.contains("overshoot")) {
+        parseJitter(c, j["overshoot"], "/edges/overshoot", e.overshoot, -256.0f, 256.0f, &e.relativeLength);
+        if (e.relativeLength && (e.overshoot.mean < -0.5f || e.overshoot.mean > 1.0f))
+            c.fail("/edges/overshoot/mean", "relative overshoot must be between -0.5 and 1 (fractions of the length)");
+    }
+    if (j.contains("tilt")) parseJitter(c, j["tilt"], "/edges/tilt", e.tiltDeg, -45.0f, 45.0f);
+    if (j.contains("jitter")) {
+        const json& jj = j["jitter"];
+        allowKeys(c, jj, "/edges/jitter", {"width", "brightness", "alpha"});
+        if (jj.contains("width")) e.widthSpread = number(c, jj["width"], "/edges/jitter/width", 0.0f, 1.0f);
+        if (jj.contains("brightness")) e.brightnessSpread = number(c, jj["brightness"], "/edges/jitter/brightness", 0.0f, 1.0f);
+        if (jj.contains("alpha")) e.alphaSpread = number(c, jj["alpha"], "/edges/jitter/alpha", 0.0f, 1.0f);
+    }
+    if (j.contains("seed")) {
+        if (!j["seed"].is_number_integer() || j["seed"].get<int64_t>() < 0 || j["seed"].get<int64_t>() > 16777215)
+            c.fail("/edges/seed", "must be a whole number between 0 and 16777215 (got " + j["seed"].dump() + ")");
+        e.seed = j["seed"].get<uint32_t>();
+    }
+    if (j.contains("select")) {
+        std::string s = string(c, j["select"], "/edges/select");
+        if (s != "classes" && s != "features") c.fail("/edges/select", "must be \"classes\" or \"features\" (got \"" + s + "\")");
+        e.selectFeatures = s == "features";
+    }
+    if (j.contains("crease_angle")) e.creaseAngleDeg = number(c, j["crease_angle"], "/edges/crease_angle", 0.0f, 180.0f);
+    if (j.contains("depth_bias")) e.depthBias = number(c, j["depth_bias"], "/edges/depth_bias", 0.0f, 0.1f);
+    if (j.contains("slope_bias")) e.slopeBias = number(c, j["slope_bias"], "/edges/slope_bias", 0.0f, 16.0f);
+    if (j.contains("hidden")) {
+        const json& h = j["hidden"];
+        allowKeys(c, h, "/edges/hidden", {"enabled", "alpha", "dash"});
+        e.hiddenEnabled = h.contains("enabled") ? boolean(c, h["enabled"], "/edges/hidden/enabled") : true;
+        if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", 0.0f, 1.0f);
+        if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", 0.0f, 1024.0f);
+    }
+    if (j.contains("classes")) {
+        const json& cl = j["classes"];
+        if (!cl.is_object()) c.fail("/edges/classes", std::string("expected an object, got ") + typeName(cl));
+        for (auto it = cl.begin(); it != cl.end(); ++it) {
+            std::string path = "/edges/classes/" + it.key();
+            int idx = -1;
+            for (int i = 0; i < int(kEdgeClassKeys.size()); ++i)
+                if (it.key() == kEdgeClassKeys[i]) idx = i;
+            if (idx < 0) {
+                std::string list;
+                for (const char* k : kEdgeClassKeys) list += (list.empty() ? "" : ", ") + std::string(k);
+                c.fail(path, "unknown edge class (expected one of: " + list + ")");
+            }
+            const json& v = it.value();
+            if (v.is_boolean()) {
+                e.classes[idx].enabled = v.get<bool>();
+                continue;
+            }
+            allowKeys(c, v, path, {"enabled", "width", "color", "brightness", "alpha"});
+            if (v.contains("enabled")) e.classes[idx].enabled = boolean(c, v["enabled"], path + "/enabled");
+            parseLook(c, v, path, e.classes[idx]);
+        }
+    }
+}
+
+}  // namespace vedute::io

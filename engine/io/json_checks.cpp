@@ -1,0 +1,69 @@
+#include "io/json_checks.hpp"
+
+#include "core/error.hpp"
+
+#include <cctype>
+#include <cmath>
+#include <sstream>
+
+namespace vedute::io::json_checks {
+
+void Ctx::fail(const std::string& path, const std::string& why) const { throw Error(origin + ": " + path + ": " + why); }
+
+const char* typeName(const json& j) { return j.type_name(); }
+
+void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::initializer_list<const char*> keys) {
+    if (!obj.is_object()) c.fail(path.empty() ? "/" : path, std::string("expected an object, got ") + typeName(obj));
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+        bool known = false;
+        for (const char* k : keys) known |= it.key() == k;
+        if (!known) {
+            std::string list;
+            for (const char* k : keys) list += (list.empty() ? "" : ", ") + std::string(k);
+            c.fail(path + "/" + it.key(), "unknown key (expected one of: " + list + ")");
+        }
+    }
+}
+
+float number(const Ctx& c, const json& j, const std::string& path, float lo, float hi) {
+    if (!j.is_number()) c.fail(path, std::string("expected a number, got ") + typeName(j));
+    double v = j.get<double>();
+    if (!std::isfinite(v) || v < lo || v > hi) {
+        std::ostringstream s;
+        s << "must be between " << lo << " and " << hi << " (got " << v << ")";
+        c.fail(path, s.str());
+    }
+    return float(v);
+}
+
+bool boolean(const Ctx& c, const json& j, const std::string& path) {
+    if (!j.is_boolean()) c.fail(path, std::string("expected true or false, got ") + typeName(j));
+    return j.get<bool>();
+}
+
+std::string string(const Ctx& c, const json& j, const std::string& path) {
+    if (!j.is_string()) c.fail(path, std::string("expected a string, got ") + typeName(j));
+    return j.get<std::string>();
+}
+
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+
+glm::vec3 color(const Ctx& c, const json& j, const std::string& path) {
+    if (j.is_string()) {
+        const std::string s = j.get<std::string>();
+        bool ok = s.size() == 7 && s[0] == '#';
+        for (size_t i = 1; ok && i < s.size(); ++i) ok = std::isxdigit(static_cast<unsigned char>(s[i])) != 0;
+        if (!ok) c.fail(path, "expected a colour \"#rrggbb\", got \"" + s + "\"");
+        unsigned v = unsigned(std::stoul(s.substr(1), nullptr, 16));
+        return {srgbToLinear(float((v >> 16) & 255) / 255.0f), srgbToLinear(float((v >> 8) & 255) / 255.0f),
+                srgbToLinear(float(v & 255) / 255.0f)};
+    }
+    if (j.is_array() && j.size() == 3) {
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) out[i] = srgbToLinear(number(c, j[i], path + "/" + std::to_string(i), 0.0f, 1.0f));
+        return out;
+    }
+    c.fail(path, std::string("expected a colour \"#rrggbb\" or [r, g, b] in 0..1, got ") + typeName(j));
+}
+
+}  // namespace vedute::io::json_checks

@@ -1,0 +1,36 @@
+// All feature edges of a scene in one storage buffer, read by the edge pass
+// through its device address (vertex pulling: no vertex buffers).
+#pragma once
+
+#include "vk/buffer.hpp"
+
+#include "shared_types.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace vedute::city { struct CityMesh; }
+namespace vedute::vk { class Context; }
+
+namespace vedute::render {
+
+// A frame-stable seed per edge: from its building and its index there, so
+// an edge keeps its jitter whatever else is in the scene.
+uint32_t edgeSeed(uint32_t building, uint32_t indexInBuilding);
+uint32_t packSnorm8(float x, float y, float z);
+std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh);
+
+class EdgeBuffer {
+public:
+    EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh);
+
+    VkDeviceAddress address() const { return buffer_.address(); }
+    uint32_t count() const { return count_; }
+    uint64_t bytes() const { return count_ ? buffer_.size() : 0; }
+
+private:
+    vk::Buffer buffer_;
+    uint32_t count_ = 0;
+};
+
+}  // namespace vedute::render

@@ -1,0 +1,11 @@
+// Shared by edge.vert and edge.frag: the edge pass's bindings.
+#include "shared_types.h"
+
+layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 1, binding = 0, std140) uniform Edges { EdgeUniforms style; };
+
+layout(push_constant) uniform Push {
+    uvec2 edgeAddress;  // device address of the GpuEdge array
+    uint firstEdge;
+    uint hiddenPass;    // 1: drawing the hidden parts (depth test inverted)
+} pc;
