@@ -10,6 +10,7 @@
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
+#include "render/stroke_atlas.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/context.hpp"
 
@@ -101,6 +102,7 @@ int capture(int argc, char** argv) {
     io::checkImageOutput(out);
     const std::string statsPath = args.str("stats");
     render::Style style = io::loadStyle(args.str("style"));
+    if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
 
     auto t0 = std::chrono::steady_clock::now();
     cli::ProgressLine progress("generating " + std::to_string(cityCfg.buildings) + " buildings", !quiet);

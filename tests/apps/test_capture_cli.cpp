@@ -130,3 +130,22 @@ TEST(CaptureCli, SmallCaptureWritesTheImageWithValidationOn) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CaptureCli, StylePresetFilesRenderAndMissingStrokeTexturesAreNamed) {
+    fs::path out = tempDir() / "pencil.png";
+    CliResult r = capture("--buildings 40 --width 80 --height 60 --validate --style " + std::string(VEDUTE_SOURCE_DIR) +
+                          "/styles/pencil.json --out " + out.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+    fs::path style = tempDir() / "strokes.json";
+    std::ofstream(style) << R"({"edges": {"stroke": {"start": "nope.png", "middle": "nope.png", "end": "nope.png"}}})";
+    r = capture("--buildings 40 --width 80 --height 60 --style " + style.string() + " --out " + out.string());
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.output.find((tempDir() / "nope.png").string() + ": cannot read stroke texture"), std::string::npos)
+        << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+}
+
+}  // namespace
