@@ -53,6 +53,8 @@ cli::Parser makeParser() {
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
              "                            frame (shader compilation, first-touch costs) is rendered first (1..1000)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
+    p.option("edge-source", "pulled|expanded", "pulled",
+             "benchmark baseline: edges pulled from the edge buffer, or from a pre-expanded vertex buffer");
     p.section("Device");
     p.option("device", "INDEX|NAME", "", "Vulkan device by index or name substring (default: $VEDUTE_DEVICE, else the best)");
     p.flag("validate", "enable the Khronos validation layer; validation errors fail the run");
@@ -101,6 +103,9 @@ int capture(int argc, char** argv) {
     const std::string out = args.str("out");
     io::checkImageOutput(out);
     const std::string statsPath = args.str("stats");
+    const std::string edgeSource = args.str("edge-source");
+    if (edgeSource != "pulled" && edgeSource != "expanded")
+        throw Error("--edge-source: must be pulled or expanded (got " + edgeSource + ")");
     render::Style style = io::loadStyle(args.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
 
@@ -119,7 +124,7 @@ int capture(int argc, char** argv) {
     vk::Context ctx(co);
 
     t0 = std::chrono::steady_clock::now();
-    render::SceneBuffers scene(ctx, mesh);
+    render::SceneBuffers scene(ctx, mesh, edgeSource == "expanded");
     double uploadS = secondsSince(t0);
 
     const float aspect = float(width) / float(height);
@@ -141,6 +146,7 @@ int capture(int argc, char** argv) {
     VkSampleCountFlagBits samples = render::supportedSamples(ctx, uint32_t(msaa));
     render::OffscreenTarget target(ctx, width, height, samples);
     render::Renderer renderer(ctx, target.formats());
+    if (edgeSource == "expanded") renderer.setEdgeSource(render::EdgeSource::Expanded);
     std::vector<render::FrameStats> stats;
     if (frames > 1) renderer.renderOffscreen(target, scene, cam, style);  // warm-up, not counted
     for (int i = 0; i < frames; ++i) stats.push_back(renderer.renderOffscreen(target, scene, cam, style));
@@ -159,6 +165,7 @@ int capture(int argc, char** argv) {
                        {"driver", ctx.driverInfo()}};
         j["city"] = {{"buildings", c.buildings.size()}, {"patches", c.patches.size()}, {"seed", cityCfg.seed},
                      {"triangles", mesh.indices.size() / 3}, {"edges", mesh.edges.size()}};
+        j["edge_source"] = edgeSource;
         j["times_s"] = {{"generate", genS}, {"mesh", meshS}, {"upload", uploadS}};
         j["style"] = style.name;
         j["camera"] = render::cameraPresetName(*preset);
@@ -166,10 +173,14 @@ int capture(int argc, char** argv) {
         for (const auto& s : stats) {
             nlohmann::json passes = nlohmann::json::object();
             for (const auto& p : s.passes) passes[p.name] = p.ms;
-            fr.push_back({{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs}, {"passes_ms", passes}});
+            fr.push_back({{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs},
+                          {"passes_ms", passes}, {"triangles_submitted", s.trianglesSubmitted},
+                          {"edges_submitted", s.edgesSubmitted}});
         }
         j["frames"] = fr;
-        j["median"] = {{"gpu_ms", median.gpuMs}, {"wall_ms", median.wallMs}};
+        nlohmann::json medianPasses = nlohmann::json::object();
+        for (const auto& p : median.passes) medianPasses[p.name] = p.ms;
+        j["median"] = {{"gpu_ms", median.gpuMs}, {"wall_ms", median.wallMs}, {"passes_ms", medianPasses}};
         std::ofstream f(statsPath);
         f << j.dump(2) << "\n";
         if (!f) throw Error(statsPath + ": cannot write statistics", kExitOutput);
@@ -184,8 +195,9 @@ int capture(int argc, char** argv) {
             std::snprintf(buf, sizeof buf, "%s%s %.2f", passes.empty() ? "" : ", ", pt.name.c_str(), pt.ms);
             passes += buf;
         }
-        std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles\n", median.gpuMs, passes.c_str(),
-                    median.wallMs, frames > 1 ? " (median)" : "", mesh.indices.size() / 3);
+        std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles, %llu edges\n", median.gpuMs,
+                    passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", mesh.indices.size() / 3,
+                    (unsigned long long)median.edgesSubmitted);
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
     }
     return 0;

@@ -3,6 +3,7 @@
 #include "city/mesh.hpp"
 #include "vk/context.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 
@@ -44,7 +45,7 @@ std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh) {
     return out;
 }
 
-EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
+EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, bool withExpanded) {
     std::vector<gpu::GpuEdge> edges = packEdges(mesh);
     count_ = uint32_t(edges.size());
     // Keep a valid (tiny) buffer even without edges so the pass can bind it.
@@ -54,6 +55,15 @@ EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, "edge buffer");
     if (!edges.empty()) vk::uploadBuffer(ctx, buffer_, edges.data(), edges.size() * sizeof(gpu::GpuEdge));
+    if (withExpanded && !edges.empty()) {
+        std::vector<gpu::GpuEdge> six;
+        six.reserve(edges.size() * 6);
+        for (const auto& e : edges) six.insert(six.end(), 6, e);
+        expanded_ = vk::Buffer(ctx, six.size() * sizeof(gpu::GpuEdge),
+                               VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                               vk::MemoryUse::DeviceLocal, "pre-expanded edge vertices");
+        vk::uploadBuffer(ctx, expanded_, six.data(), six.size() * sizeof(gpu::GpuEdge));
+    }
 }
 
 }  // namespace vedute::render

@@ -22,14 +22,18 @@ std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh);
 
 class EdgeBuffer {
 public:
-    EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh);
+    // withExpanded: also build the benchmark baseline's vertex buffer (each
+    // edge stored six times, once per quad corner).
+    EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, bool withExpanded = false);
 
     VkDeviceAddress address() const { return buffer_.address(); }
     uint32_t count() const { return count_; }
-    uint64_t bytes() const { return count_ ? buffer_.size() : 0; }
+    uint64_t bytes() const { return (count_ ? buffer_.size() : 0) + (expanded_ ? expanded_.size() : 0); }
+    VkBuffer expandedVertices() const { return expanded_.get(); }  // VK_NULL_HANDLE unless built
 
 private:
     vk::Buffer buffer_;
+    vk::Buffer expanded_;
     uint32_t count_ = 0;
 };
 

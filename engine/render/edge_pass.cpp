@@ -7,6 +7,7 @@
 #include "vk/context.hpp"
 #include "vk/pipeline.hpp"
 
+#include <cstddef>
 #include <cstring>
 
 namespace vedute::render {
@@ -75,6 +76,15 @@ EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     visible_ = vk::createGraphicsPipeline(ctx, d);
     d.depthCompare = VK_COMPARE_OP_LESS;  // reversed Z: behind the faces
     hidden_ = vk::createGraphicsPipeline(ctx, d);
+
+    d.vertexShader = "edge_expanded.vert";
+    d.bindings = {{0, sizeof(gpu::GpuEdge), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::GpuEdge, p0)},
+                    {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::GpuEdge, p1)},
+                    {2, 0, VK_FORMAT_R32G32B32A32_UINT, offsetof(gpu::GpuEdge, info)}};
+    hiddenExpanded_ = vk::createGraphicsPipeline(ctx, d);
+    d.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
+    visibleExpanded_ = vk::createGraphicsPipeline(ctx, d);
 }
 
 void EdgePass::setStrokes(const StrokeSet& set, vk::DeletionQueue& deletions, uint64_t lastUse) {
@@ -108,8 +118,16 @@ void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
 }
 
 void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                      bool drawHidden) const {
+                      bool drawHidden, EdgeSource source) const {
     if (edges.count() == 0) return;
+    const bool expanded = source == EdgeSource::Expanded;
+    if (expanded && !edges.expandedVertices())
+        throw Error("edge pass: the pre-expanded edge buffer was not built for this scene");
+    if (expanded) {
+        VkBuffer vb = edges.expandedVertices();
+        VkDeviceSize off = 0;
+        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &off);
+    }
     const Slot& s = slots_[slot % kSlots];
     VkDescriptorSet sets[2] = {frameSet, s.set};
     PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), 0, 0};
@@ -117,12 +135,12 @@ void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameS
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     if (drawHidden) {
         pc.hiddenPass = 1;
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, hidden_.get());
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, expanded ? hiddenExpanded_.get() : hidden_.get());
         vkCmdPushConstants(cmd, pipelineLayout_.get(), stages, 0, sizeof pc, &pc);
         vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
         pc.hiddenPass = 0;
     }
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, visible_.get());
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, expanded ? visibleExpanded_.get() : visible_.get());
     vkCmdPushConstants(cmd, pipelineLayout_.get(), stages, 0, sizeof pc, &pc);
     vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
 }

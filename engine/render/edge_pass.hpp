@@ -34,6 +34,10 @@ namespace vedute::render {
 class EdgeBuffer;
 struct EdgeStyle;
 
+// Where the vertex stage gets edges from: pulled from the edge buffer (the
+// engine's way), or a pre-expanded vertex buffer (a benchmark baseline).
+enum class EdgeSource { Pulled, Expanded };
+
 class EdgePass {
 public:
     static constexpr uint32_t kSlots = 2;  // frames in flight
@@ -50,14 +54,15 @@ public:
     void prepare(uint32_t slot, const EdgeStyle& style);
     // Inside dynamic rendering, after the tone pass.
     void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                bool drawHidden) const;
+                bool drawHidden, EdgeSource source = EdgeSource::Pulled) const;
 
 private:
     vk::Context& ctx_;
     vk::DescriptorSetLayout layout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_;
-    vk::Pipeline visible_, hidden_;
+    vk::Pipeline visible_, hidden_;                  // vertex-pulled
+    vk::Pipeline visibleExpanded_, hiddenExpanded_;  // pre-expanded baseline
     std::unique_ptr<StrokeAtlas> atlas_;
     uint64_t atlasVersion_ = 0;
     struct Slot {

@@ -128,7 +128,7 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     if (edges) {
         f.timer.begin(f.cmd, "edges");
         target.beginPass(f.cmd, false, true, clear);
-        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled);
+        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled, edgeSource_);
         target.endPass(f.cmd);
         f.timer.end(f.cmd);
     }

@@ -44,6 +44,9 @@ public:
     FrameStats renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
                                const Style& style);
 
+    // Benchmark baselines (see BENCHMARKS.md); the default is the engine's way.
+    void setEdgeSource(EdgeSource s) { edgeSource_ = s; }
+
     vk::DeletionQueue& deletionQueue() { return deletions_; }
     uint64_t frameNumber() const { return frameNumber_; }
 
@@ -67,6 +70,7 @@ private:
     std::unique_ptr<TonePass> tonePass_;
     std::unique_ptr<EdgePass> edgePass_;
     std::string strokeKey_;  // which stroke textures the edge pass holds
+    EdgeSource edgeSource_ = EdgeSource::Pulled;
     vk::DeletionQueue deletions_;
     uint64_t frameNumber_ = 0;
     uint64_t completedFrame_ = 0;

@@ -24,7 +24,8 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building);
 
 class SceneBuffers {
 public:
-    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh);
+    // expandedEdges: also build the pre-expanded edge vertex buffer (benchmark baseline).
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges = false);
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }

@@ -337,3 +337,70 @@ TEST(EdgeBuffer, SeedsDependOnlyOnBuildingAndIndex) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST_F(Edges, PreExpandedBaselineDrawsTheSameImage) {
+    city::GeneratorConfig cfg;
+    cfg.buildings = 200;
+    cfg.seed = 9;
+    city::City c = city::generateCity(cfg);
+    city::CityMesh mesh = city::meshCity(c);
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, mesh, true);
+    render::OffscreenTarget target(ctx, 160, 120, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
+    render::Style s = io::loadStyle("pencil");
+    renderer.renderOffscreen(target, scene, cam, s);
+    auto pulled = target.read();
+    renderer.setEdgeSource(render::EdgeSource::Expanded);
+    render::FrameStats st = renderer.renderOffscreen(target, scene, cam, s);
+    auto expanded = target.read();
+    EXPECT_EQ(st.edgesSubmitted, mesh.edges.size());
+    EXPECT_EQ(pulled.pixels, expanded.pixels);
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Edges, WorldUnitWidthsFollowTheDistance) {
+    const uint32_t w = 600, h = 200;
+    render::Camera cam = frontCamera();  // 150 m from the edge
+    for (float metres : {1.0f, 2.0f}) {
+        render::Style s = test::exactEdgeStyle(metres, "world");
+        s.edges.worldUnits = true;
+        auto img = test::renderMesh(lineMesh({0.0f}), cam, s, w, h);
+        const float f = 0.5f * float(h) / std::tan(0.5f * cam.fovYDeg * 3.14159265f / 180.0f);
+        const float expectPx = metres * f / 150.0f;
+        glm::vec2 mid = projectPx(cam, {0, 0, 0}, w, h);
+        EXPECT_NEAR(test::runLength(img, mid, {0, 1}), expectPx, 1.0f) << metres << " m";
+    }
+}
+
+TEST_F(Edges, EdgesSeenEndOnBecomeDotsNotSliversOrBlowUps) {
+    const uint32_t w = 200, h = 200;
+    city::CityMesh m;
+    m.edges.push_back({{0, 0, 0}, {0, 0, 10}, {1, 0, 0}, {0, 1, 0}, city::EdgeClass::VerticalCorner, 1.0f, 0});
+    for (bool ortho : {false, true}) {
+        render::Camera cam;
+        cam.eye = {0.0f, 0.0f, 60.0f};  // straight down the edge
+        cam.target = {0, 0, 0};
+        cam.up = {0, 1, 0};
+        cam.orthographic = ortho;
+        cam.orthoHeight = 40.0f;
+        cam.nearPlane = 1.0f;
+        cam.farPlane = 200.0f;
+        render::Style s = test::exactEdgeStyle(5.0f, "endon");
+        auto img = test::renderMesh(m, cam, s, w, h);
+        int covered = 0;
+        for (uint32_t y = 0; y < h; ++y)
+            for (uint32_t x = 0; x < w; ++x) covered += isMagenta(img, {x + 0.5f, y + 0.5f});
+        EXPECT_GE(covered, 9) << (ortho ? "orthographic" : "perspective") << ": the edge vanished";
+        EXPECT_LE(covered, 64) << (ortho ? "orthographic" : "perspective") << ": the quad exploded";
+        EXPECT_TRUE(isMagenta(img, {100.0f, 100.0f}));
+    }
+}
+
+}  // namespace

@@ -1,0 +1,147 @@
+// The body of the edge pass's vertex stage, shared by the vertex-pulled
+// shader (edge.vert) and the pre-expanded baseline (edge_expanded.vert).
+// Included after edge_common.glsl.
+
+layout(location = 0) noperspective out float outAlong;   // pixels from the stroke's start
+layout(location = 1) noperspective out float outAcross;  // 0..1 across the stroke
+layout(location = 2) flat out float outLength;           // stroke length in pixels
+layout(location = 3) flat out vec4 outColor;             // linear rgb, alpha
+
+uint hash(uint x) {
+    x ^= x >> 16; x *= 0x7feb352du;
+    x ^= x >> 15; x *= 0x846ca68bu;
+    x ^= x >> 16;
+    return x;
+}
+
+// Uniform in [-1, 1), fixed per edge and draw k: the same every frame.
+float rnd(uint seed, uint k) {
+    return float(hash(seed ^ (k * 0x9e3779b9u)) >> 8) * (2.0 / 16777216.0) - 1.0;
+}
+
+void cull() {
+    gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
+    outAlong = 0.0; outAcross = 0.0; outLength = 0.0; outColor = vec4(0.0);
+}
+
+// World size of one pixel at point p.
+float pixelSize(vec3 p) {
+    if (frame.viewDir.w > 0.5) return frame.viewport.z;
+    return max(dot(p - frame.eye.xyz, frame.viewDir.xyz), 1e-3) * frame.viewport.z;
+}
+
+// Pulls p toward the eye along its view ray (no shift on screen) so the
+// stroke wins the depth test against the faces it lies on: a constant part
+// (fraction of the distance) plus a slope part covering the half width of
+// the stroke over the steepest adjacent face. Documented in edge_pass.cpp.
+vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
+    float px = pixelSize(p);
+    if (frame.viewDir.w > 0.5) {
+        float bias = style.depth.x * frame.viewport.z * frame.viewport.y + (halfWidthPx + 1.0) * px * slope * style.depth.y;
+        return p - frame.viewDir.xyz * bias;
+    }
+    vec3 d = p - frame.eye.xyz;
+    float dist = length(d);
+    float bias = dist * style.depth.x + (halfWidthPx + 1.0) * px * slope * style.depth.y;
+    return frame.eye.xyz + d * max(1.0 - bias / max(dist, 1e-3), 0.05);
+}
+
+// Expands corner `corner` (0..5) of the stroke quad of edge `e`.
+void expandEdge(GpuEdge e, uint corner) {
+    uint cls = e.info.z & EDGE_CLASS_MASK;
+    vec4 color = style.classColor[min(cls, uint(EDGE_CLASS_COUNT - 1))];
+    if (color.a <= 0.0) { cull(); return; }
+    uint flags = style.flags.x;
+
+    vec3 p0 = e.p0.xyz, p1 = e.p1.xyz;
+    vec3 n0 = unpackSnorm4x8(e.info.x).xyz, n1 = unpackSnorm4x8(e.info.y).xyz;
+    bool boundary = dot(n1, n1) < 0.25;
+    vec3 mid = 0.5 * (p0 + p1);
+    vec3 toEye = frame.viewDir.w > 0.5 ? -frame.viewDir.xyz : normalize(frame.eye.xyz - mid);
+    float f0 = dot(n0, toEye), f1 = boundary ? f0 : dot(n1, toEye);
+    bool front0 = f0 > -1e-3, front1 = f1 > -1e-3;  // edge-on faces count as facing the eye
+    if ((flags & EDGE_FLAG_KEEP_BACKFACING) == 0u && !boundary && !front0 && !front1) { cull(); return; }
+    bool silhouette = !boundary && front0 != front1;
+    if ((flags & EDGE_FLAG_FEATURES) != 0u) {
+        bool crease = !boundary && dot(n0, n1) < style.depth.w;
+        if (!(boundary || silhouette || crease)) { cull(); return; }
+    } else if (cls == EDGE_SMOOTH && !silhouette) {
+        cull();  // smooth edges only ever show as silhouettes
+        return;
+    }
+
+    // Per-edge jitter from the edge's own seed and the style's seed.
+    uint seed = e.info.w ^ hash(uint(style.jitter.w) + 0x51ed27u);
+    float width = style.classWidth[cls].x * max(1.0 + style.jitter.x * rnd(seed, 1u), 0.05);
+    float bright = max(1.0 + style.jitter.y * rnd(seed, 2u), 0.0);
+    float alpha = color.a * clamp(1.0 + style.jitter.z * rnd(seed, 3u), 0.0, 1.0);
+    float over0 = style.overshoot.x + style.overshoot.y * rnd(seed, 4u);
+    float over1 = style.overshoot.x + style.overshoot.y * rnd(seed, 5u);
+    float tilt = style.overshoot.z + style.overshoot.w * rnd(seed, 6u);
+
+    bool worldWidth = (flags & EDGE_FLAG_WORLD_WIDTH) != 0u;
+    float w0 = worldWidth ? width / pixelSize(p0) : width;
+    float w1 = worldWidth ? width / pixelSize(p1) : width;
+
+    // Steepest front-facing adjacent face, for the slope-scaled depth bias.
+    float slope = 0.0;
+    for (int i = 0; i < 2; ++i) {
+        float f = i == 0 ? f0 : f1;
+        if (f > 0.0) {
+            float c = max(f, 0.05);
+            slope = max(slope, sqrt(1.0 - c * c) / c);
+        }
+    }
+    slope = min(slope, style.depth.z);
+    vec4 c0 = frame.viewProj * vec4(pullTowardEye(p0, 0.5 * w0, slope), 1.0);
+    vec4 c1 = frame.viewProj * vec4(pullTowardEye(p1, 0.5 * w1, slope), 1.0);
+
+    // Clip the segment to the near plane (reversed Z: visible where z <= w).
+    float d0 = c0.w - c0.z, d1 = c1.w - c1.z;
+    if (d0 < 0.0 && d1 < 0.0) { cull(); return; }
+    if (d0 < 0.0) c0 = mix(c0, c1, d0 / (d0 - d1));
+    if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));
+    if (c0.w <= 1e-6 || c1.w <= 1e-6) { cull(); return; }
+
+    vec2 vp = frame.viewport.xy;
+    vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * vp, s1 = (c1.xy / c1.w * 0.5 + 0.5) * vp;
+    float z0 = c0.z / c0.w, z1 = c1.z / c1.w;
+    vec2 d = s1 - s0;
+    float len = length(d);
+    vec2 u = len > 1e-4 ? d / len : vec2(1.0, 0.0);  // seen end-on: a dot, not a sliver
+    if ((flags & EDGE_FLAG_RELATIVE_LENGTH) != 0u) { over0 *= len; over1 *= len; }
+    // A stroke is never shorter than it is wide (end-on edges stay visible).
+    float total = len + over0 + over1;
+    float wMax = max(w0, w1);
+    if (total < wMax) { float grow = 0.5 * (wMax - total); over0 += grow; over1 += grow; total = wMax; }
+    float t0 = len > 1e-4 ? -over0 / len : 0.0, t1 = len > 1e-4 ? 1.0 + over1 / len : 0.0;
+    vec2 a0 = s0 - u * over0, a1 = s1 + u * over1;
+    float za = mix(z0, z1, t0), zb = mix(z0, z1, t1);  // NDC depth is linear on screen
+    // Tilt: rotate the stroke about its midpoint.
+    vec2 m = 0.5 * (a0 + a1);
+    float ct = cos(tilt), st = sin(tilt);
+    mat2 rot = mat2(ct, st, -st, ct);
+    a0 = m + rot * (a0 - m);
+    a1 = m + rot * (a1 - m);
+    vec2 dir = rot * u;
+    vec2 perp = vec2(-dir.y, dir.x);
+
+    // Corners: triangles (0,1,2) and (2,1,3) of the quad start-/end- x side-/side+.
+    const uint along[6] = uint[6](0u, 1u, 0u, 0u, 1u, 1u);
+    const float side[6] = float[6](-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
+    uint a = along[corner];
+    vec2 s = (a == 0u ? a0 : a1) + perp * side[corner] * 0.5 * (a == 0u ? w0 : w1);
+    float z = a == 0u ? za : zb;
+    gl_Position = vec4(s / vp * 2.0 - 1.0, clamp(z, 0.0, 1.0), 1.0);
+    outAlong = a == 0u ? 0.0 : total;
+    outAcross = side[corner] * 0.5 + 0.5;
+    outLength = total;
+
+    vec3 rgb = color.rgb * bright;
+    if (frame.fogRange.z > 0.0) {
+        float dist = length(mid - frame.eye.xyz);
+        float f = clamp((dist - frame.fogRange.x) / max(frame.fogRange.y - frame.fogRange.x, 1e-3), 0.0, 1.0);
+        rgb = mix(rgb, frame.fogColor.rgb, f * frame.fogRange.z);
+    }
+    outColor = vec4(rgb, alpha);
+}

@@ -1,0 +1,21 @@
+#version 460
+// Benchmark baseline for the edge pass: the same stroke quads, but every
+// edge's data stored six times in a vertex buffer (one copy per quad
+// corner) instead of pulled from the edge buffer. Reported next to the
+// vertex-pulled pass in BENCHMARKS.md.
+#extension GL_GOOGLE_include_directive : require
+#include "edge_common.glsl"
+
+layout(location = 0) in vec4 inP0;
+layout(location = 1) in vec4 inP1;
+layout(location = 2) in uvec4 inInfo;
+
+#include "edge_expand.glsl"
+
+void main() {
+    GpuEdge e;
+    e.p0 = inP0;
+    e.p1 = inP1;
+    e.info = inInfo;
+    expandEdge(e, uint(gl_VertexIndex) % 6u);
+}
