@@ -5,6 +5,7 @@
 #include "render/style.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 #include "vk/pipeline.hpp"
 
 #include <cstddef>
@@ -21,48 +22,20 @@ struct PushConstants {
 }  // namespace
 
 EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats) : ctx_(ctx) {
-    VkDevice dev = ctx.device();
-    VkDescriptorSetLayoutBinding bindings[2] = {
-        {0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-        {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-    };
-    VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    lci.bindingCount = 2;
-    lci.pBindings = bindings;
-    VkDescriptorSetLayout layout;
-    vk::check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &layout), "vkCreateDescriptorSetLayout");
-    layout_ = vk::DescriptorSetLayout(dev, layout);
-
-    VkDescriptorPoolSize sizes[2] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots},
-                                     {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}};
-    VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pci.maxSets = kSlots;
-    pci.poolSizeCount = 2;
-    pci.pPoolSizes = sizes;
-    VkDescriptorPool pool;
-    vk::check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = vk::DescriptorPool(dev, pool);
-
+    layout_ = vk::createSetLayout(
+        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+              {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+    pool_ = vk::createPool(ctx, kSlots,
+                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     for (Slot& s : slots_) {
         s.uniforms = vk::Buffer(ctx, sizeof(gpu::EdgeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "edge uniforms");
-        VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        ai.descriptorPool = pool_.get();
-        ai.descriptorSetCount = 1;
-        ai.pSetLayouts = &layout;
-        vk::check(vkAllocateDescriptorSets(dev, &ai, &s.set), "vkAllocateDescriptorSets");
-        VkDescriptorBufferInfo bi{s.uniforms.get(), 0, sizeof(gpu::EdgeUniforms)};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = s.set;
-        w.dstBinding = 0;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &bi;
-        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+        s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
+        vk::writeUniformBuffer(ctx, s.set, 0, s.uniforms.get(), sizeof(gpu::EdgeUniforms));
     }
 
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(PushConstants)};
-    pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout}, {push});
+    pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout_.get()}, {push});
     vk::GraphicsPipelineDesc d;
     d.layout = pipelineLayout_.get();
     d.vertexShader = "edge.vert";
@@ -105,14 +78,7 @@ void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     if (s.atlasVersion != atlasVersion_) {
-        VkDescriptorImageInfo ii{atlas_->sampler(), atlas_->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = s.set;
-        w.dstBinding = 1;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
-        w.pImageInfo = &ii;
-        vkUpdateDescriptorSets(ctx_.device(), 1, &w, 0, nullptr);
+        vk::writeSampledImage(ctx_, s.set, 1, atlas_->sampler(), atlas_->view());
         s.atlasVersion = atlasVersion_;
     }
 }

@@ -5,6 +5,7 @@
 #include "render/scene_buffers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/descriptors.hpp"
 
 #include <chrono>
 #include <cstring>
@@ -19,23 +20,9 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 
 Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), formats_(formats) {
     VkDevice dev = ctx.device();
-    VkDescriptorSetLayoutBinding b{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
-                                   VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-    VkDescriptorSetLayoutCreateInfo lci{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO};
-    lci.bindingCount = 1;
-    lci.pBindings = &b;
-    VkDescriptorSetLayout layout;
-    vk::check(vkCreateDescriptorSetLayout(dev, &lci, nullptr, &layout), "vkCreateDescriptorSetLayout");
-    frameLayout_ = vk::DescriptorSetLayout(dev, layout);
-
-    VkDescriptorPoolSize ps{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight};
-    VkDescriptorPoolCreateInfo pci{VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO};
-    pci.maxSets = kFramesInFlight;
-    pci.poolSizeCount = 1;
-    pci.pPoolSizes = &ps;
-    VkDescriptorPool pool;
-    vk::check(vkCreateDescriptorPool(dev, &pci, nullptr, &pool), "vkCreateDescriptorPool");
-    pool_ = vk::DescriptorPool(dev, pool);
+    frameLayout_ = vk::createSetLayout(
+        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+    pool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight}});
 
     VkCommandPoolCreateInfo cci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     cci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -47,18 +34,8 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     for (Frame& f : frames_) {
         f.uniforms = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "frame uniforms");
-        VkDescriptorSetAllocateInfo ai{VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO};
-        ai.descriptorPool = pool_.get();
-        ai.descriptorSetCount = 1;
-        ai.pSetLayouts = &layout;
-        vk::check(vkAllocateDescriptorSets(dev, &ai, &f.set), "vkAllocateDescriptorSets");
-        VkDescriptorBufferInfo bi{f.uniforms.get(), 0, sizeof(gpu::FrameUniforms)};
-        VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-        w.dstSet = f.set;
-        w.descriptorCount = 1;
-        w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-        w.pBufferInfo = &bi;
-        vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
+        f.set = vk::allocateSet(ctx, pool_.get(), frameLayout_.get());
+        vk::writeUniformBuffer(ctx, f.set, 0, f.uniforms.get(), sizeof(gpu::FrameUniforms));
 
         VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         cai.commandPool = cmdPool_.get();
@@ -73,8 +50,8 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
         f.fence = vk::Fence(dev, fence);
         f.timer = vk::GpuTimer(ctx, 8);
     }
-    tonePass_ = std::make_unique<TonePass>(ctx, layout, formats);
-    edgePass_ = std::make_unique<EdgePass>(ctx, layout, formats);
+    tonePass_ = std::make_unique<TonePass>(ctx, frameLayout_.get(), formats);
+    edgePass_ = std::make_unique<EdgePass>(ctx, frameLayout_.get(), formats);
 }
 
 Renderer::~Renderer() {

@@ -23,15 +23,8 @@ namespace {
 constexpr uint32_t W = 320, H = 240;
 
 city::CityMesh boxMesh() {
-    city::Building b;
-    b.footprint.count = 4;
-    b.footprint.pts[0] = {-10, -10};
-    b.footprint.pts[1] = {10, -10};
-    b.footprint.pts[2] = {10, 10};
-    b.footprint.pts[3] = {-10, 10};
-    b.height = 16.0f;
     city::CityMesh m;
-    city::meshBuilding(b, 0, m);
+    city::meshBuilding(test::boxBuilding({0, 0}, {20, 20}, 16.0f), 0, m);
     return m;
 }
 
@@ -104,14 +97,8 @@ bool occludedBy(glm::vec3 eye, glm::vec3 p, glm::vec3 lo, glm::vec3 hi) {
 TEST_F(Edges, EdgesBehindOtherBuildingsAreHiddenByTheDepthTest) {
     city::CityMesh mesh = boxMesh();
     // A tall, thin tower between the camera and the box.
-    city::Building tower;
-    tower.footprint.count = 4;
     const glm::vec2 c(32.0f, -18.0f);
-    tower.footprint.pts[0] = c + glm::vec2(-4, -4);
-    tower.footprint.pts[1] = c + glm::vec2(4, -4);
-    tower.footprint.pts[2] = c + glm::vec2(4, 4);
-    tower.footprint.pts[3] = c + glm::vec2(-4, 4);
-    tower.height = 45.0f;
+    city::Building tower = test::boxBuilding(c, {8, 8}, 45.0f);
     const size_t boxEdges = mesh.edges.size();
     city::meshBuilding(tower, 1, mesh);
     const glm::vec3 lo(c - glm::vec2(4.0f), 0.0f), hi(c + glm::vec2(4.0f), 45.0f);
@@ -315,14 +302,7 @@ TEST_F(Edges, SameSeedSameImageOtherSeedOtherImage) {
 TEST(EdgeBuffer, SeedsDependOnlyOnBuildingAndIndex) {
     city::CityMesh one = boxMesh();
     city::CityMesh two;
-    city::Building b;
-    b.footprint.count = 4;
-    b.footprint.pts[0] = {50, 50};
-    b.footprint.pts[1] = {60, 50};
-    b.footprint.pts[2] = {60, 60};
-    b.footprint.pts[3] = {50, 60};
-    b.height = 5;
-    city::meshBuilding(b, 0, two);  // another building first ...
+    city::meshBuilding(test::boxBuilding({55, 55}, {10, 10}, 5.0f), 0, two);  // another building first ...
     auto box = boxMesh();
     for (auto e : box.edges) { e.building = 1; two.edges.push_back(e); }
     auto p1 = render::packEdges(one), p2 = render::packEdges(two);

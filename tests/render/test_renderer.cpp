@@ -29,15 +29,8 @@ TEST(DeletionQueue, RunsDeletersOnceTheirFrameCompleted) {
 }
 
 city::CityMesh box() {
-    city::Building b;
-    b.footprint.count = 4;
-    b.footprint.pts[0] = {-5, -5};
-    b.footprint.pts[1] = {5, -5};
-    b.footprint.pts[2] = {5, 5};
-    b.footprint.pts[3] = {-5, 5};
-    b.height = 10.0f;
     city::CityMesh m;
-    city::meshBuilding(b, 0, m);
+    city::meshBuilding(test::boxBuilding({0, 0}, {10, 10}, 10.0f), 0, m);
     return m;
 }
 

@@ -17,22 +17,9 @@ using namespace vedute;
 
 namespace {
 
-city::Building boxBuilding(float w, float d, float h) {
-    city::Building b;
-    b.footprint.count = 4;
-    b.footprint.pts[0] = {-w / 2, -d / 2};
-    b.footprint.pts[1] = {w / 2, -d / 2};
-    b.footprint.pts[2] = {w / 2, d / 2};
-    b.footprint.pts[3] = {-w / 2, d / 2};
-    b.axis = {1.0f, 0.0f};
-    b.height = h;
-    b.roof = city::RoofStyle::Flat;
-    return b;
-}
-
 city::CityMesh singleBox(float w, float d, float h) {
     city::CityMesh m;
-    city::meshBuilding(boxBuilding(w, d, h), 0, m);
+    city::meshBuilding(test::boxBuilding({0, 0}, {w, d}, h), 0, m);
     return m;
 }
 
@@ -137,7 +124,7 @@ TEST_F(ToneShading, LandmarksUseTheirOwnPaletteRows) {
     render::Style style = test::testStyle();
     style.light = {250.0f, 35.0f, render::LightSpace::World};
     render::Camera cam = boxCamera();
-    city::Building b = boxBuilding(20.0f, 20.0f, 16.0f);
+    city::Building b = test::boxBuilding({0, 0}, {20, 20}, 16.0f);
     b.landmark = true;
     city::CityMesh m;
     city::meshBuilding(b, 0, m);

@@ -24,6 +24,21 @@ void GpuTest::TearDown() {
     EXPECT_EQ(gpu().validationErrors(), errorsBefore_) << "Vulkan validation reported errors during this test";
 }
 
+city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height, city::RoofStyle roof) {
+    city::Building b;
+    b.footprint.count = 4;
+    glm::vec2 h = size * 0.5f;
+    b.footprint.pts[0] = centre + glm::vec2(-h.x, -h.y);
+    b.footprint.pts[1] = centre + glm::vec2(h.x, -h.y);
+    b.footprint.pts[2] = centre + glm::vec2(h.x, h.y);
+    b.footprint.pts[3] = centre + glm::vec2(-h.x, h.y);
+    b.axis = size.x >= size.y ? glm::vec2(1.0f, 0.0f) : glm::vec2(0.0f, 1.0f);
+    b.height = height;
+    b.roof = roof;
+    b.roofPitchDeg = roof == city::RoofStyle::Flat ? 0.0f : 35.0f;
+    return b;
+}
+
 render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa) {
     vk::Context& ctx = gpu();

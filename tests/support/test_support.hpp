@@ -30,6 +30,10 @@ protected:
     uint32_t errorsBefore_ = 0;
 };
 
+// A rectangular building centred at `centre` (flat roof unless asked).
+city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height,
+                           city::RoofStyle roof = city::RoofStyle::Flat);
+
 // Renders a mesh headless and returns the resolved linear pixels.
 render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa = 1);
