@@ -21,6 +21,8 @@ endif()
 find_package(Vulkan 1.3 REQUIRED)
 find_package(glm REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(pugixml REQUIRED)
 find_package(OpenImageIO REQUIRED)
 # Debian 12's OpenImageIO config lists /usr/include/opencv4 (OpenCV is an
 # optional plugin there); drop include folders that don't exist so CMake

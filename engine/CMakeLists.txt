@@ -11,7 +11,7 @@ target_include_directories(vedute_engine PUBLIC
 target_compile_definitions(vedute_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(vedute_engine
   PUBLIC Vulkan::Vulkan glm::glm
-  PRIVATE vedute_shaders nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO vedute_warnings)
+  PRIVATE vedute_shaders nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF pugixml::pugixml vedute_warnings)
 
 # Built-in styles: every styles/*.json embedded, so `--style panorama` works
 # from any directory and the default style is the file styles/panorama.json.

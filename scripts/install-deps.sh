@@ -8,7 +8,7 @@ packages=(
   build-essential cmake ninja-build pkg-config ccache
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
-  libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev
+  libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libpugixml-dev
   libopenimageio-dev openimageio-tools
   libgtest-dev libgmock-dev
   libimgui-dev

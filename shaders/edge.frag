@@ -11,6 +11,7 @@ layout(location = 0) noperspective in float inAlong;
 layout(location = 1) noperspective in float inAcross;
 layout(location = 2) flat in float inLength;
 layout(location = 3) flat in vec4 inColor;
+layout(location = 4) flat in uint inMiddleOnly;
 
 layout(location = 0) out vec4 outColor;
 
@@ -18,7 +19,7 @@ void main() {
     float L = inLength;
     float s = clamp(inAlong, 0.0, L);
     float texel = 1.0 / float(textureSize(strokes, 0).x);
-    bool middleOnly = (style.flags.x & EDGE_FLAG_MIDDLE_ONLY) != 0u;
+    bool middleOnly = inMiddleOnly != 0u;
     float cap = middleOnly ? 0.0 : min(style.stroke.x, 0.5 * L);
     float base = style.stroke.z;
     vec3 tc;

@@ -6,6 +6,8 @@ layout(set = 1, binding = 0, std140) uniform Edges { EdgeUniforms style; };
 
 layout(push_constant) uniform Push {
     uvec2 edgeAddress;  // device address of the GpuEdge array
+    uvec2 lodAddress;   // device address of the cull pass's per-object LOD words
     uint firstEdge;
     uint hiddenPass;    // 1: drawing the hidden parts (depth test inverted)
+    uint useLod;        // 1: drawn from the cull pass's commands (gl_InstanceIndex = object)
 } pc;

@@ -6,6 +6,7 @@ layout(location = 0) noperspective out float outAlong;   // pixels from the stro
 layout(location = 1) noperspective out float outAcross;  // 0..1 across the stroke
 layout(location = 2) flat out float outLength;           // stroke length in pixels
 layout(location = 3) flat out vec4 outColor;             // linear rgb, alpha
+layout(location = 4) flat out uint outMiddleOnly;        // LOD tier "middle only": no caps
 
 uint hash(uint x) {
     x ^= x >> 16; x *= 0x7feb352du;
@@ -21,7 +22,7 @@ float rnd(uint seed, uint k) {
 
 void cull() {
     gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
-    outAlong = 0.0; outAcross = 0.0; outLength = 0.0; outColor = vec4(0.0);
+    outAlong = 0.0; outAcross = 0.0; outLength = 0.0; outColor = vec4(0.0); outMiddleOnly = 0u;
 }
 
 // World size of one pixel at point p.
@@ -46,11 +47,21 @@ vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
     return frame.eye.xyz + d * max(1.0 - bias / max(dist, 1e-3), 0.05);
 }
 
+layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ObjectLodList { uint lod[]; };
+
 // Expands corner `corner` (0..5) of the stroke quad of edge `e`.
 void expandEdge(GpuEdge e, uint corner) {
     uint cls = e.info.z & EDGE_CLASS_MASK;
     vec4 color = style.classColor[min(cls, uint(EDGE_CLASS_COUNT - 1))];
     if (color.a <= 0.0) { cull(); return; }
+    uint middleOnly = (style.flags.x & EDGE_FLAG_MIDDLE_ONLY) != 0u ? 1u : 0u;
+    if (pc.useLod != 0u) {
+        // The cull pass's tier and fade for this object (edge LOD, paper section 5).
+        uint lod = ObjectLodList(pc.lodAddress).lod[gl_InstanceIndex];
+        if ((lod & 3u) == TIER_MIDDLE) middleOnly = 1u;
+        color.a *= float(lod >> 16) / 65535.0;
+        if (color.a <= 0.0) { cull(); return; }
+    }
     uint flags = style.flags.x;
 
     vec3 p0 = e.p0.xyz, p1 = e.p1.xyz;
@@ -144,4 +155,5 @@ void expandEdge(GpuEdge e, uint corner) {
         rgb = mix(rgb, frame.fogColor.rgb, f * frame.fogRange.z);
     }
     outColor = vec4(rgb, alpha);
+    outMiddleOnly = middleOnly;
 }

@@ -4,6 +4,8 @@
 // corner) instead of pulled from the edge buffer. Reported next to the
 // vertex-pulled pass in BENCHMARKS.md.
 #extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
 #include "edge_common.glsl"
 
 layout(location = 0) in vec4 inP0;

@@ -97,6 +97,50 @@ VEDUTE_STRUCT(EdgeUniforms) {
     uvec4 flags;      // x: EDGE_FLAG_*, yzw unused
 };
 
+// One drawable object (a building, or an object of a loaded model): its
+// bounds for culling and its ranges in the index and edge buffers.
+VEDUTE_STRUCT(GpuObject) {
+    vec4 sphere;   // xyz centre, w radius
+    vec4 boxMin;   // xyz; w unused
+    vec4 boxMax;   // xyz; w unused
+    uvec4 ranges;  // x: firstIndex, y: indexCount, z: firstEdge, w: edgeCount
+    uvec4 info;    // x: OBJECT_FLAG_*, y: patch, zw unused
+};
+#define OBJECT_FLAG_LANDMARK 1u
+
+// Cull pass flags (CullUniforms.counts.y).
+#define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)
+#define CULL_FLAG_EDGE_LOD 2u  // choose edge tiers by projected size (else all full)
+#define CULL_FLAG_ORTHO 4u
+#define CULL_FLAG_DETERMINISTIC 8u  // ordered compaction (prefix sums): bit-identical frames
+
+// Edge LOD tiers (paper section 5).
+#define TIER_FULL 0u     // start + middle + end textures
+#define TIER_MIDDLE 1u   // middle texture only
+#define TIER_CULLED 2u   // not drawn
+
+VEDUTE_STRUCT(CullUniforms) {
+    vec4 planes[6];  // frustum planes: inside where dot(xyz, p) + w >= 0
+    vec4 eye;        // xyz eye; w: pixels per metre at unit distance (perspective) or per metre (ortho)
+    vec4 lod;        // x: full tier from this projected size (px), y: middle tier from, z: fade band (px), w: max edge distance (0: none)
+    vec4 landmark;   // x: frustum margin for landmarks (metres); y: stroke reach beyond an object (px); z: sin(max stroke tilt); w: stroke reach (m)
+    uvec4 counts;    // x: object count, y: CULL_FLAG_*, z: workgroups (deterministic mode), w unused
+};
+#define CULL_GROUP_SIZE 64
+// objectLod word: bits 0-1 tier, bit 2 faces visible, bits 16-31 fade (unorm16).
+#define OBJECT_LOD_FACES 4u
+
+// What the cull pass leaves for the passes and the stats (one per frame slot).
+// counters: [0] face draws, [1] edge draws, [2] full-tier draws, [3] middle-tier
+// draws, [4] edges drawn (sum), [5] objects culled by the frustum.
+#define CULL_COUNTER_FACE_DRAWS 0
+#define CULL_COUNTER_EDGE_DRAWS 1
+#define CULL_COUNTER_FULL 2
+#define CULL_COUNTER_MIDDLE 3
+#define CULL_COUNTER_EDGES 4
+#define CULL_COUNTER_FRUSTUM_CULLED 5
+#define CULL_COUNTERS 8
+
 #ifdef __cplusplus
 }  // namespace vedute::gpu
 #undef VEDUTE_STRUCT

@@ -53,6 +53,9 @@ cli::Parser makeParser() {
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
              "                            frame (shader compilation, first-touch costs) is rendered first (1..1000)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
+    p.flag("no-cull", "draw every object directly (no GPU culling, no edge LOD); a baseline");
+    p.flag("fast-cull", "compact draw commands with atomics: faster, but draw order (and so blended\n"
+           "                            strokes) may differ run to run; default: ordered, bit-identical frames");
     p.option("edge-source", "pulled|expanded", "pulled",
              "benchmark baseline: edges pulled from the edge buffer, or from a pre-expanded vertex buffer");
     p.section("Device");
@@ -147,6 +150,8 @@ int capture(int argc, char** argv) {
     render::OffscreenTarget target(ctx, width, height, samples);
     render::Renderer renderer(ctx, target.formats());
     if (edgeSource == "expanded") renderer.setEdgeSource(render::EdgeSource::Expanded);
+    renderer.setCulling(!args.isSet("no-cull"));
+    renderer.setDeterministicCulling(!args.isSet("fast-cull"));
     std::vector<render::FrameStats> stats;
     if (frames > 1) renderer.renderOffscreen(target, scene, cam, style);  // warm-up, not counted
     for (int i = 0; i < frames; ++i) stats.push_back(renderer.renderOffscreen(target, scene, cam, style));
@@ -175,7 +180,10 @@ int capture(int argc, char** argv) {
             for (const auto& p : s.passes) passes[p.name] = p.ms;
             fr.push_back({{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs},
                           {"passes_ms", passes}, {"triangles_submitted", s.trianglesSubmitted},
-                          {"edges_submitted", s.edgesSubmitted}});
+                          {"edges_submitted", s.edgesSubmitted}, {"gpu_driven", s.gpuDriven},
+                          {"objects_drawn", s.cull.faceDraws}, {"objects_frustum_culled", s.cull.frustumCulled},
+                          {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
+                          {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted}});
         }
         j["frames"] = fr;
         nlohmann::json medianPasses = nlohmann::json::object();
@@ -198,6 +206,10 @@ int capture(int argc, char** argv) {
         std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles, %llu edges\n", median.gpuMs,
                     passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", mesh.indices.size() / 3,
                     (unsigned long long)median.edgesSubmitted);
+        if (median.gpuDriven)
+            std::printf("drawn: %u of %zu buildings; edges: %u drawn (%u buildings full strokes, %u middle only)\n",
+                        median.cull.faceDraws, c.buildings.size(), median.cull.edgesDrawn, median.cull.fullTier,
+                        median.cull.middleTier);
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
     }
     return 0;

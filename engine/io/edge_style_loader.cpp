@@ -82,7 +82,7 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     allowKeys(c, j, "/edges",
               {"enabled", "stroke", "units", "width", "color", "brightness", "alpha", "cap_length", "period",
                "overshoot", "tilt", "jitter", "seed", "select", "crease_angle", "depth_bias", "slope_bias", "hidden",
-               "classes"});
+               "lod", "classes"});
     e.enabled = j.contains("enabled") ? boolean(c, j["enabled"], "/edges/enabled") : true;
     if (j.contains("stroke")) parseStroke(c, j["stroke"], e);
     if (j.contains("units")) {
@@ -127,6 +127,19 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
         e.hiddenEnabled = h.contains("enabled") ? boolean(c, h["enabled"], "/edges/hidden/enabled") : true;
         if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", 0.0f, 1.0f);
         if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", 0.0f, 1024.0f);
+    }
+    if (j.contains("lod")) {
+        const json& l = j["lod"];
+        allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin"});
+        render::EdgeLodStyle& d = e.lod;
+        if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
+        if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
+        if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", 0.0f, 100000.0f);
+        if (l.contains("fade_px")) d.fadePx = number(c, l["fade_px"], "/edges/lod/fade_px", 0.0f, 100000.0f);
+        if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", 0.0f, 1e7f);
+        if (l.contains("landmark_margin"))
+            d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
+        if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
     }
     if (j.contains("classes")) {
         const json& cl = j["classes"];

@@ -1,6 +1,7 @@
 #include "render/edge_pass.hpp"
 
 #include "core/error.hpp"
+#include "render/cull_pass.hpp"
 #include "render/edge_buffer.hpp"
 #include "render/style.hpp"
 #include "vk/check.hpp"
@@ -16,8 +17,10 @@ namespace vedute::render {
 namespace {
 struct PushConstants {
     uint32_t addressLo, addressHi;
+    uint32_t lodLo, lodHi;
     uint32_t firstEdge;
     uint32_t hiddenPass;
+    uint32_t useLod;
 };
 }  // namespace
 
@@ -84,7 +87,7 @@ void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
 }
 
 void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                      bool drawHidden, EdgeSource source) const {
+                      bool drawHidden, EdgeSource source, const CullOutput* cull) const {
     if (edges.count() == 0) return;
     const bool expanded = source == EdgeSource::Expanded;
     if (expanded && !edges.expandedVertices())
@@ -96,19 +99,28 @@ void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameS
     }
     const Slot& s = slots_[slot % kSlots];
     VkDescriptorSet sets[2] = {frameSet, s.set};
-    PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), 0, 0};
+    const VkDeviceAddress lod = cull ? cull->objectLod : 0;
+    PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), uint32_t(lod), uint32_t(lod >> 32),
+                     0, 0, cull ? 1u : 0u};
+    auto draw = [&] {
+        if (cull)
+            vkCmdDrawIndirectCount(cmd, cull->edgeCommands, 0, cull->counters, CULL_COUNTER_EDGE_DRAWS * 4,
+                                   cull->maxDraws, sizeof(VkDrawIndirectCommand));
+        else
+            vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
+    };
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     if (drawHidden) {
         pc.hiddenPass = 1;
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, expanded ? hiddenExpanded_.get() : hidden_.get());
         vkCmdPushConstants(cmd, pipelineLayout_.get(), stages, 0, sizeof pc, &pc);
-        vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
+        draw();
         pc.hiddenPass = 0;
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, expanded ? visibleExpanded_.get() : visible_.get());
     vkCmdPushConstants(cmd, pipelineLayout_.get(), stages, 0, sizeof pc, &pc);
-    vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
+    draw();
 }
 
 }  // namespace vedute::render

@@ -33,6 +33,7 @@ namespace vedute::render {
 
 class EdgeBuffer;
 struct EdgeStyle;
+struct CullOutput;
 
 // Where the vertex stage gets edges from: pulled from the edge buffer (the
 // engine's way), or a pre-expanded vertex buffer (a benchmark baseline).
@@ -53,8 +54,9 @@ public:
     // style's uniforms and points the slot's descriptors at the current strokes.
     void prepare(uint32_t slot, const EdgeStyle& style);
     // Inside dynamic rendering, after the tone pass.
+    // cull: draw from the cull pass's commands (nullptr: every edge, one draw).
     void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                bool drawHidden, EdgeSource source = EdgeSource::Pulled) const;
+                bool drawHidden, EdgeSource source = EdgeSource::Pulled, const CullOutput* cull = nullptr) const;
 
 private:
     vk::Context& ctx_;

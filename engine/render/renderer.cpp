@@ -85,8 +85,17 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
             strokeKey_ = key;
         }
     }
+    const bool gpuDriven = culling_ && scene.objects().count() > 0;
+    if (gpuDriven && (!cullPass_ || cullPass_->scene() != &scene)) {
+        if (cullPass_) {
+            std::shared_ptr<CullPass> old(cullPass_.release());
+            deletions_.push(frameNumber_, [old]() mutable { old.reset(); });
+        }
+        cullPass_ = std::make_unique<CullPass>(ctx_, scene);
+    }
     Frame& f = beginFrame();
     const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
+    lastSlot_ = slot;
     if (edges) edgePass_->prepare(slot, style.edges);
     gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
     std::memcpy(f.uniforms.mapped(), &u, sizeof(u));
@@ -97,15 +106,27 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     vk::check(vkBeginCommandBuffer(f.cmd, &bi), "vkBeginCommandBuffer");
     f.timer.reset(f.cmd);
     const float clear[4] = {style.sky.r, style.sky.g, style.sky.b, 1.0f};
+    CullOutput cullOut;
+    if (gpuDriven) {
+        f.timer.begin(f.cmd, "cull");
+        cullPass_->record(f.cmd, slot,
+                          cullUniforms(cam, target.width(), target.height(), style.edges.lod, scene.objects().count(), true,
+                                       deterministic_, strokeReachPx(style.edges), maxTiltDeg(style.edges),
+                                       strokeReachM(style.edges)));
+        f.timer.end(f.cmd);
+        cullOut = cullPass_->output(slot);
+    }
     f.timer.begin(f.cmd, "tone");
     target.beginPass(f.cmd, true, !edges, clear);
-    tonePass_->record(f.cmd, f.set, scene);
+    if (gpuDriven) tonePass_->recordIndirect(f.cmd, f.set, scene, cullOut);
+    else tonePass_->record(f.cmd, f.set, scene);
     target.endPass(f.cmd);
     f.timer.end(f.cmd);
     if (edges) {
         f.timer.begin(f.cmd, "edges");
         target.beginPass(f.cmd, false, true, clear);
-        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled, edgeSource_);
+        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled, edgeSource_,
+                          gpuDriven ? &cullOut : nullptr);
         target.endPass(f.cmd);
         f.timer.end(f.cmd);
     }
@@ -132,6 +153,8 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     for (const auto& p : stats.passes) stats.gpuMs += p.ms;
     stats.trianglesSubmitted = scene.indexCount() / 3;
     stats.edgesSubmitted = edges ? scene.edges().count() : 0;
+    stats.gpuDriven = gpuDriven;
+    if (gpuDriven) stats.cull = cullPass_->counts(slot);
     return stats;
 }
 

@@ -3,6 +3,7 @@
 // deferred deletion. Passes are owned here and never reach into each other.
 #pragma once
 
+#include "render/cull_pass.hpp"
 #include "render/edge_pass.hpp"
 #include "render/style.hpp"
 #include "render/tone_pass.hpp"
@@ -28,6 +29,8 @@ struct FrameStats {
     double wallMs = 0.0;                // submit to completion, host clock
     uint64_t trianglesSubmitted = 0;
     uint64_t edgesSubmitted = 0;
+    bool gpuDriven = false;  // drawn from the cull pass's indirect commands
+    CullCounts cull;         // what the cull pass kept (when gpuDriven)
 };
 
 class Renderer {
@@ -46,6 +49,15 @@ public:
 
     // Benchmark baselines (see BENCHMARKS.md); the default is the engine's way.
     void setEdgeSource(EdgeSource s) { edgeSource_ = s; }
+    // GPU-driven frames (compute culling + indirect draws), on by default;
+    // off draws everything with one direct draw per pass.
+    void setCulling(bool on) { culling_ = on; }
+    // Deterministic (ordered) compaction, on by default: bit-identical
+    // frames. Off: atomics, faster, draw order varies.
+    void setDeterministicCulling(bool on) { deterministic_ = on; }
+    // The cull pass of the last frame (tests read its buffers back).
+    const CullPass* cullPass() const { return cullPass_.get(); }
+    uint32_t lastSlot() const { return lastSlot_; }
 
     vk::DeletionQueue& deletionQueue() { return deletions_; }
     uint64_t frameNumber() const { return frameNumber_; }
@@ -71,6 +83,10 @@ private:
     std::unique_ptr<EdgePass> edgePass_;
     std::string strokeKey_;  // which stroke textures the edge pass holds
     EdgeSource edgeSource_ = EdgeSource::Pulled;
+    bool culling_ = true;
+    bool deterministic_ = true;
+    std::unique_ptr<CullPass> cullPass_;  // for the scene last drawn
+    uint32_t lastSlot_ = 0;
     vk::DeletionQueue deletions_;
     uint64_t frameNumber_ = 0;
     uint64_t completedFrame_ = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "render/edge_buffer.hpp"
+#include "render/object_buffer.hpp"
 #include "vk/buffer.hpp"
 
 #include <cstdint>
@@ -32,10 +33,16 @@ public:
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
     const EdgeBuffer& edges() const { return edges_; }
-    uint64_t bytes() const { return vertices_.size() + indices_.size() + edges_.bytes(); }
+    const ObjectBuffer& objects() const { return objects_; }
+    // The street and patch surfaces: drawn directly, never culled.
+    uint32_t groundFirstIndex() const { return groundFirst_; }
+    uint32_t groundIndexCount() const { return groundCount_; }
+    uint64_t bytes() const { return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes(); }
 
 private:
     EdgeBuffer edges_;
+    ObjectBuffer objects_;
+    uint32_t groundFirst_ = 0, groundCount_ = 0;
     vk::Buffer vertices_;
     vk::Buffer indices_;
     uint32_t indexCount_ = 0;

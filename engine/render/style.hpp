@@ -61,6 +61,16 @@ struct Jitter {
     float mean = 0.0f, spread = 0.0f;  // value = mean + spread * r, r uniform in [-1, 1] per edge
 };
 
+// Edge LOD (paper section 5), applied by the cull pass per object.
+struct EdgeLodStyle {
+    bool enabled = true;
+    float fullPx = 60.0f;    // projected object diameter from which edges get start/middle/end
+    float middlePx = 14.0f;  // from which they get the middle texture only; below: not drawn
+    float fadePx = 10.0f;    // band above middlePx over which strokes fade in
+    float maxDistance = 0.0f;  // metres; beyond it no edges (0: no limit)
+    float landmarkMargin = 50.0f;  // landmarks stay while within this many metres of the frustum
+};
+
 struct EdgeStyle {
     bool enabled = false;
     // Stroke textures: a procedural set ("ink", "pencil", "brush", "dashed",
@@ -83,6 +93,7 @@ struct EdgeStyle {
     float hiddenAlpha = 0.25f;
     float hiddenDashPx = 6.0f;    // 0: solid
     std::array<EdgeClassStyle, 10> classes{};  // by city::EdgeClass
+    EdgeLodStyle lod;
 };
 
 struct Style {

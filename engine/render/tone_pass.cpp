@@ -1,5 +1,6 @@
 #include "render/tone_pass.hpp"
 
+#include "render/cull_pass.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/pipeline.hpp"
 
@@ -26,15 +27,29 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     pipeline_ = vk::createGraphicsPipeline(ctx, d);
 }
 
-void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
-    if (scene.indexCount() == 0) return;
+void TonePass::bind(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &frameSet, 0, nullptr);
     VkBuffer vb = scene.vertexBuffer();
     VkDeviceSize off = 0;
     vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &off);
     vkCmdBindIndexBuffer(cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+}
+
+void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
+    if (scene.indexCount() == 0) return;
+    bind(cmd, frameSet, scene);
     vkCmdDrawIndexed(cmd, scene.indexCount(), 1, 0, 0, 0);
+}
+
+void TonePass::recordIndirect(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
+                              const CullOutput& cull) const {
+    if (scene.indexCount() == 0) return;
+    bind(cmd, frameSet, scene);
+    if (scene.groundIndexCount() > 0) vkCmdDrawIndexed(cmd, scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0);
+    if (cull.maxDraws > 0)
+        vkCmdDrawIndexedIndirectCount(cmd, cull.faceCommands, 0, cull.counters, CULL_COUNTER_FACE_DRAWS * 4,
+                                      cull.maxDraws, sizeof(VkDrawIndexedIndirectCommand));
 }
 
 }  // namespace vedute::render

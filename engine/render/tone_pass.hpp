@@ -9,6 +9,7 @@ namespace vedute::vk { class Context; }
 namespace vedute::render {
 
 class SceneBuffers;
+struct CullOutput;
 
 struct TargetFormats {
     VkFormat color = VK_FORMAT_R16G16B16A16_SFLOAT;
@@ -21,8 +22,12 @@ public:
     TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
     // Inside dynamic rendering, with viewport and scissor set.
     void record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const;
+    // The ground directly, the objects from the cull pass's commands and count.
+    void recordIndirect(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
+                        const CullOutput& cull) const;
 
 private:
+    void bind(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const;
     vk::PipelineLayout layout_;
     vk::Pipeline pipeline_;
 };

@@ -124,4 +124,17 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     return Pipeline(ctx.device(), p);
 }
 
+Pipeline createComputePipeline(Context& ctx, VkPipelineLayout layout, const char* shader) {
+    ShaderModule m = loadShader(ctx, shader);
+    VkComputePipelineCreateInfo ci{VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO};
+    ci.stage = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+    ci.stage.stage = VK_SHADER_STAGE_COMPUTE_BIT;
+    ci.stage.module = m.get();
+    ci.stage.pName = "main";
+    ci.layout = layout;
+    VkPipeline p;
+    check(vkCreateComputePipelines(ctx.device(), VK_NULL_HANDLE, 1, &ci, nullptr, &p), "vkCreateComputePipelines");
+    return Pipeline(ctx.device(), p);
+}
+
 }  // namespace vedute::vk

@@ -32,6 +32,7 @@ struct GraphicsPipelineDesc {
 };
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& desc);
+Pipeline createComputePipeline(Context& ctx, VkPipelineLayout layout, const char* shader);
 
 PipelineLayout createPipelineLayout(Context& ctx, const std::vector<VkDescriptorSetLayout>& sets,
                                     const std::vector<VkPushConstantRange>& push = {});

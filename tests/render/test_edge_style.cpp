@@ -65,6 +65,22 @@ TEST(EdgeStyle, EveryParameterIsRead) {
     EXPECT_FLOAT_EQ(e.hiddenDashPx, 5.0f);
 }
 
+TEST(EdgeStyle, LodParametersAreRead) {
+    render::Style s = io::parseStyle(
+        R"({"edges": {"lod": {"full_px": 80, "middle_px": 20, "fade_px": 5, "max_distance": 3000, "landmark_margin": 12}}})",
+        "t.json");
+    EXPECT_TRUE(s.edges.lod.enabled);
+    EXPECT_FLOAT_EQ(s.edges.lod.fullPx, 80.0f);
+    EXPECT_FLOAT_EQ(s.edges.lod.middlePx, 20.0f);
+    EXPECT_FLOAT_EQ(s.edges.lod.fadePx, 5.0f);
+    EXPECT_FLOAT_EQ(s.edges.lod.maxDistance, 3000.0f);
+    EXPECT_FLOAT_EQ(s.edges.lod.landmarkMargin, 12.0f);
+    EXPECT_FALSE(io::parseStyle(R"({"edges": {"lod": {"enabled": false}}})", "t.json").edges.lod.enabled);
+    EXPECT_NE(errorOf(R"({"edges": {"lod": {"full_px": 10, "middle_px": 20}}})").find("/edges/lod/middle_px"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"edges": {"lod": {"near": 1}}})").find("/edges/lod/near: unknown key"), std::string::npos);
+}
+
 TEST(EdgeStyle, BadValuesAreNamed) {
     EXPECT_NE(errorOf(R"({"edges": {"widht": 2}})").find("e.json: /edges/widht: unknown key"), std::string::npos);
     EXPECT_NE(errorOf(R"({"edges": {"width": -1}})").find("/edges/width: must be between 0 and 256"), std::string::npos);

@@ -48,11 +48,16 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
     std::vector<float> first;
     for (int i = 0; i < 3; ++i) {  // more frames than frames in flight: slots are reused
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
-        ASSERT_EQ(s.passes.size(), 2u);
-        EXPECT_EQ(s.passes[0].name, "tone");
-        EXPECT_EQ(s.passes[1].name, "readback");
-        EXPECT_GT(s.passes[0].ms, 0.0);
-        EXPECT_LE(s.passes[0].ms + s.passes[1].ms, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
+        ASSERT_EQ(s.passes.size(), 3u);
+        EXPECT_EQ(s.passes[0].name, "cull");
+        EXPECT_EQ(s.passes[1].name, "tone");
+        EXPECT_EQ(s.passes[2].name, "readback");
+        EXPECT_GT(s.passes[1].ms, 0.0);
+        double sum = 0;
+        for (const auto& p : s.passes) sum += p.ms;
+        EXPECT_LE(sum, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
+        EXPECT_TRUE(s.gpuDriven);
+        EXPECT_EQ(s.cull.faceDraws, 1u);  // the one box is in view
         EXPECT_EQ(s.trianglesSubmitted, scene.indexCount() / 3);
         auto img = target.read();
         if (i == 0) first = img.pixels;

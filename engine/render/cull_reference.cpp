@@ -1,0 +1,109 @@
+#include "render/cull_reference.hpp"
+
+#include "render/camera.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/trigonometric.hpp>
+
+#include <cmath>
+
+namespace vedute::render {
+
+std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& m) {
+    auto row = [&](int r) { return glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]); };
+    std::array<glm::vec4, 6> p = {row(3) + row(0), row(3) - row(0), row(3) + row(1),
+                                  row(3) - row(1), row(2),          row(3) - row(2)};
+    for (auto& q : p) q /= glm::length(glm::vec3(q));
+    return p;
+}
+
+gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t height, const EdgeLodStyle& lod,
+                               uint32_t objectCount, bool frustum, bool deterministic, float strokeReach,
+                               float maxTilt, float strokeReachMetres) {
+    gpu::CullUniforms u{};
+    auto planes = frustumPlanes(cam.viewProjection(float(width) / float(height)));
+    for (int i = 0; i < 6; ++i) u.planes[i] = planes[i];
+    float scale = cam.orthographic ? float(height) / cam.orthoHeight
+                                   : 0.5f * float(height) / std::tan(0.5f * glm::radians(cam.fovYDeg));
+    u.eye = glm::vec4(cam.eye, scale);
+    u.lod = glm::vec4(lod.fullPx, lod.middlePx, lod.fadePx, lod.maxDistance);
+    u.landmark = glm::vec4(lod.landmarkMargin, strokeReach, std::sin(glm::radians(std::min(maxTilt, 89.0f))),
+                           strokeReachMetres);
+    uint32_t flags = 0;
+    if (frustum) flags |= CULL_FLAG_FRUSTUM;
+    if (lod.enabled) flags |= CULL_FLAG_EDGE_LOD;
+    if (cam.orthographic) flags |= CULL_FLAG_ORTHO;
+    if (deterministic) flags |= CULL_FLAG_DETERMINISTIC;
+    u.counts = glm::uvec4(objectCount, flags, 0u, 0u);
+    return u;
+}
+
+float strokeReachPx(const EdgeStyle& e) {
+    if (!e.enabled) return 0.0f;
+    float width = 0.0f;
+    for (const auto& k : e.classes) width = std::max(width, k.width * (1.0f + e.widthSpread));
+    if (e.worldUnits) width = 0.0f;  // in metres: strokeReachM
+    float over = e.relativeLength ? 0.0f : std::max(0.0f, e.overshoot.mean + e.overshoot.spread);
+    return 0.5f * width + over + 2.0f;
+}
+
+float strokeReachM(const EdgeStyle& e) {
+    if (!e.enabled || !e.worldUnits) return 0.0f;
+    float width = 0.0f;
+    for (const auto& k : e.classes) width = std::max(width, k.width * (1.0f + e.widthSpread));
+    return 0.5f * width;
+}
+
+float maxTiltDeg(const EdgeStyle& e) {
+    float tilt = std::abs(e.tiltDeg.mean) + e.tiltDeg.spread;
+    // Relative overshoot scales with the edge: bound it like a tilt of the same size.
+    if (e.relativeLength) tilt = std::max(tilt, glm::degrees(std::asin(std::min(0.99f, std::max(0.0f, e.overshoot.mean + e.overshoot.spread)))));
+    return e.enabled ? tilt : 0.0f;
+}
+
+CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+    CullResult r;
+    const uint32_t flags = u.counts.y;
+    const bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
+    const glm::vec3 c(o.sphere);
+    const float eps = 1e-3f * std::max(1.0f, o.sphere.w);
+    if (flags & CULL_FLAG_FRUSTUM) {
+        const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - glm::vec3(u.eye)), 1e-3f);
+        const float reach = u.landmark.y * dist0 / u.eye.w + o.sphere.w * u.landmark.z + u.landmark.w;
+        const glm::vec3 lo = glm::vec3(o.boxMin) - glm::vec3(reach), hi = glm::vec3(o.boxMax) + glm::vec3(reach);
+        const float radius = o.sphere.w + reach + (landmark ? u.landmark.x : 0.0f);
+        bool inside = true;
+        for (int i = 0; i < 6; ++i) {
+            float d = glm::dot(glm::vec3(u.planes[i]), c) + u.planes[i].w + radius;
+            if (std::abs(d) < eps) r.borderline = true;
+            if (d < 0.0f) inside = false;
+        }
+        if (!landmark) {
+            for (int i = 0; i < 6; ++i) {
+                glm::vec3 n(u.planes[i]);
+                glm::vec3 p(n.x >= 0 ? hi.x : lo.x, n.y >= 0 ? hi.y : lo.y, n.z >= 0 ? hi.z : lo.z);
+                float d = glm::dot(n, p) + u.planes[i].w;
+                if (std::abs(d) < eps) r.borderline = true;
+                if (d < 0.0f) inside = false;
+            }
+        }
+        if (!inside) return r;
+    }
+    r.visible = true;
+    r.tier = TIER_FULL;
+    if ((flags & CULL_FLAG_EDGE_LOD) && !landmark) {
+        const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
+        float dist = ortho ? 1.0f : std::max(glm::length(c - glm::vec3(u.eye)), 1e-3f);
+        float px = 2.0f * o.sphere.w * u.eye.w / dist;
+        auto near = [&](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
+        if (near(px, u.lod.x) || near(px, u.lod.y) || (u.lod.w > 0 && near(dist, u.lod.w))) r.borderline = true;
+        if (u.lod.w > 0.0f && !ortho && dist > u.lod.w) r.tier = TIER_CULLED;
+        else if (px >= u.lod.x) r.tier = TIER_FULL;
+        else if (px >= u.lod.y) r.tier = TIER_MIDDLE;
+        else r.tier = TIER_CULLED;
+    }
+    return r;
+}
+
+}  // namespace vedute::render

@@ -1,0 +1,40 @@
+// The cull pass's math on the CPU: frustum planes from a view-projection
+// matrix, the per-object test and the edge LOD tier. The GPU pass gets its
+// uniforms from here, and tests compare its read-backs against it.
+#pragma once
+
+#include "render/style.hpp"
+#include "shared_types.h"
+
+#include <array>
+#include <vector>
+
+namespace vedute::render {
+
+struct Camera;
+
+// Planes (xyz normal pointing inside, w offset) of a Vulkan clip volume
+// (0 <= z <= w), normalized.
+std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& viewProj);
+
+// strokeReachPx / maxTiltDeg: how far the style's strokes reach past an
+// object's bounds on screen (see strokeReachPx()).
+gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t height, const EdgeLodStyle& lod,
+                               uint32_t objectCount, bool frustum, bool deterministic = true,
+                               float strokeReachPx = 0.0f, float maxTiltDeg = 0.0f, float strokeReachM = 0.0f);
+// Pixels a stroke of this style can extend beyond its edge's endpoints and
+// line: half its width plus the largest overshoot, plus one for rounding.
+float strokeReachPx(const EdgeStyle& e);
+float strokeReachM(const EdgeStyle& e);  // half the widest world-unit stroke
+float maxTiltDeg(const EdgeStyle& e);
+
+struct CullResult {
+    bool visible = false;
+    uint32_t tier = TIER_CULLED;  // edge tier when visible
+    // True when a bound lies within `eps` of a plane or a tier threshold:
+    // float rounding may put the GPU on the other side.
+    bool borderline = false;
+};
+CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+
+}  // namespace vedute::render

@@ -1,0 +1,50 @@
+#include "render/object_buffer.hpp"
+
+#include "city/mesh.hpp"
+#include "vk/context.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <limits>
+
+namespace vedute::render {
+
+std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
+    std::vector<gpu::GpuObject> out(mesh.buildings.size());
+    for (size_t b = 0; b < mesh.buildings.size(); ++b) {
+        const city::BuildingRange& r = mesh.buildings[b];
+        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
+        bool landmark = false;
+        for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
+            const city::MeshVertex& v = mesh.vertices[mesh.indices[k]];
+            lo = glm::min(lo, v.pos);
+            hi = glm::max(hi, v.pos);
+            landmark |= v.landmark;
+        }
+        for (uint32_t e = r.firstEdge; e < r.firstEdge + r.edgeCount; ++e) {  // strokes may lie outside the faces
+            lo = glm::min(lo, glm::min(mesh.edges[e].p0, mesh.edges[e].p1));
+            hi = glm::max(hi, glm::max(mesh.edges[e].p0, mesh.edges[e].p1));
+        }
+        if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+        gpu::GpuObject& o = out[b];
+        glm::vec3 c = 0.5f * (lo + hi);
+        o.sphere = glm::vec4(c, glm::length(hi - c));
+        o.boxMin = glm::vec4(lo, 0.0f);
+        o.boxMax = glm::vec4(hi, 0.0f);
+        o.ranges = glm::uvec4(r.firstIndex, r.indexCount, r.firstEdge, r.edgeCount);
+        o.info = glm::uvec4(landmark ? OBJECT_FLAG_LANDMARK : 0u, 0u, 0u, 0u);
+    }
+    return out;
+}
+
+ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) : records_(objectRecords(mesh)) {
+    count_ = uint32_t(records_.size());
+    VkDeviceSize bytes = std::max<size_t>(records_.size(), 1) * sizeof(gpu::GpuObject);
+    buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, "object buffer");
+    vk::uploadBuffer(ctx, buffer_, records_.data(), records_.size() * sizeof(gpu::GpuObject));
+}
+
+}  // namespace vedute::render
