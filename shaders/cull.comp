@@ -47,7 +47,17 @@ void main() {
         o = objects[i];
         bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0u;
         bool inside = true;
-        if ((flags & CULL_FLAG_FRUSTUM) != 0u) {
+        // Generalization (paper sections 2 and 3): beyond a distance a patch's
+        // buildings give way to its prism; landmarks are never generalized.
+        if (cull.general.x > 0.0 && (o.info.x & OBJECT_FLAG_IN_PATCH) != 0u) {
+            bool far = length(o.patchCentre.xyz - cull.eye.xyz) > cull.general.x;
+            bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u;
+            if (prism ? !far : (far && !landmark)) inside = false;
+        } else if ((o.info.x & OBJECT_FLAG_GENERALIZED) != 0u) {
+            inside = false;  // generalization off: prisms are never drawn
+        }
+        if (!inside) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
+        if (inside && (flags & CULL_FLAG_FRUSTUM) != 0u) {
             // Strokes reach past an object's bounds on screen (width, overshoot,
             // tilt): grow the bounds by that reach so culling never cuts a stroke.
             float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : max(length(o.sphere.xyz - cull.eye.xyz), 1e-3);
@@ -58,6 +68,7 @@ void main() {
                                     boxInside(o.boxMin.xyz - vec3(reach), o.boxMax.xyz + vec3(reach));
             if (!inside) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
         }
+        if (inside && (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
         if (inside) {
             faces = o.ranges.y > 0u;
             if (o.ranges.w > 0u) {

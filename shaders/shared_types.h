@@ -105,8 +105,11 @@ VEDUTE_STRUCT(GpuObject) {
     vec4 boxMax;   // xyz; w unused
     uvec4 ranges;  // x: firstIndex, y: indexCount, z: firstEdge, w: edgeCount
     uvec4 info;    // x: OBJECT_FLAG_*, y: patch, zw unused
+    vec4 patchCentre;  // xyz: centre of its patch (generalization distance), w unused
 };
 #define OBJECT_FLAG_LANDMARK 1u
+#define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized
+#define OBJECT_FLAG_GENERALIZED 4u  // a patch's stand-in prism
 
 // Cull pass flags (CullUniforms.counts.y).
 #define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)
@@ -124,6 +127,7 @@ VEDUTE_STRUCT(CullUniforms) {
     vec4 eye;        // xyz eye; w: pixels per metre at unit distance (perspective) or per metre (ortho)
     vec4 lod;        // x: full tier from this projected size (px), y: middle tier from, z: fade band (px), w: max edge distance (0: none)
     vec4 landmark;   // x: frustum margin for landmarks (metres); y: stroke reach beyond an object (px); z: sin(max stroke tilt); w: stroke reach (m)
+    vec4 general;    // x: generalization distance (m; 0: off), yzw unused
     uvec4 counts;    // x: object count, y: CULL_FLAG_*, z: workgroups (deterministic mode), w unused
 };
 #define CULL_GROUP_SIZE 64
@@ -132,13 +136,15 @@ VEDUTE_STRUCT(CullUniforms) {
 
 // What the cull pass leaves for the passes and the stats (one per frame slot).
 // counters: [0] face draws, [1] edge draws, [2] full-tier draws, [3] middle-tier
-// draws, [4] edges drawn (sum), [5] objects culled by the frustum.
+// draws, [4] edges drawn (sum), [5] objects culled by the frustum, [6]-[7] generalization.
 #define CULL_COUNTER_FACE_DRAWS 0
 #define CULL_COUNTER_EDGE_DRAWS 1
 #define CULL_COUNTER_FULL 2
 #define CULL_COUNTER_MIDDLE 3
 #define CULL_COUNTER_EDGES 4
 #define CULL_COUNTER_FRUSTUM_CULLED 5
+#define CULL_COUNTER_PRISMS 6        // generalized patches drawn
+#define CULL_COUNTER_GENERALIZED 7   // objects left out by generalization (replaced buildings, unused prisms)
 #define CULL_COUNTERS 8
 
 #ifdef __cplusplus

@@ -204,7 +204,7 @@ int capture(int argc, char** argv) {
             passes += buf;
         }
         std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles, %llu edges\n", median.gpuMs,
-                    passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", mesh.indices.size() / 3,
+                    passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", (size_t)median.trianglesSubmitted,
                     (unsigned long long)median.edgesSubmitted);
         if (median.gpuDriven)
             std::printf("drawn: %u of %zu buildings; edges: %u drawn (%u buildings full strokes, %u middle only)\n",

@@ -61,16 +61,22 @@ struct MeshEdge {
 };
 
 // Ranges of one building inside a CityMesh.
+inline constexpr uint32_t kNoPatch = 0xffffffffu;
 struct BuildingRange {
     uint32_t firstIndex = 0, indexCount = 0;
     uint32_t firstEdge = 0, edgeCount = 0;
+    uint32_t patch = kNoPatch;  // the patch the object stands in (generalization)
+    bool generalized = false;   // a patch's stand-in prism, not a building
 };
 
 struct CityMesh {
     std::vector<MeshVertex> vertices;
     std::vector<uint32_t> indices;     // triangle list, counter-clockwise seen from outside
     std::vector<MeshEdge> edges;
-    std::vector<BuildingRange> buildings;  // one per City::buildings entry
+    // One per City::buildings entry, then one generalized prism per built
+    // patch (meshCity), then nothing else.
+    std::vector<BuildingRange> buildings;
+    std::vector<glm::vec3> patchCentres;   // by patch index: where generalization distances are measured
     uint32_t groundFirstIndex = 0, groundIndexCount = 0;  // street + patch surfaces
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
 };
@@ -81,7 +87,13 @@ struct CityMesh {
 // pentagon), so no edges are emitted between coplanar triangles.
 void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out);
 
-// Meshes the whole city: ground (street plane + patch surfaces) and every building.
+// Meshes the whole city: ground (street plane + patch surfaces), every
+// building, and per built patch its generalized stand-in (paper sections 2
+// and 3: a prism over the patch's block with its buildings' mean height,
+// drawn instead of them beyond a distance; flagged `generalized`).
 CityMesh meshCity(const City& c);
+// The generalized prism of one patch (a convex counter-clockwise block ring).
+void meshPatchPrism(const std::vector<glm::vec2>& block, float height, uint32_t objectIndex, uint32_t patch,
+                    CityMesh& out);
 
 }  // namespace vedute::city

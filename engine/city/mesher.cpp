@@ -333,8 +333,66 @@ CityMesh meshCity(const City& c) {
     m.edges.reserve(total.edges);
     m.buildings.reserve(c.buildings.size());
     meshGround(c, m);
-    for (size_t i = 0; i < c.buildings.size(); ++i) meshBuilding(c.buildings[i], static_cast<uint32_t>(i), m);
+    for (size_t i = 0; i < c.buildings.size(); ++i) {
+        meshBuilding(c.buildings[i], static_cast<uint32_t>(i), m);
+        m.buildings.back().patch = c.buildings[i].patch;
+    }
+    m.patchCentres.resize(c.patches.size(), glm::vec3(0.0f));
+    for (size_t p = 0; p < c.patches.size(); ++p) {
+        const Patch& patch = c.patches[p];
+        glm::vec2 centre(0.0f);
+        for (glm::vec2 v : patch.block) centre += v;
+        if (!patch.block.empty()) centre /= float(patch.block.size());
+        m.patchCentres[p] = glm::vec3(centre, 0.0f);
+        if (patch.buildingCount == 0 || patch.block.size() < 3) continue;
+        double sum = 0.0;
+        for (uint32_t b = patch.firstBuilding; b < patch.firstBuilding + patch.buildingCount; ++b)
+            sum += c.buildings[b].height + 0.5 * roofRise(c.buildings[b]);
+        meshPatchPrism(patch.block, float(sum / patch.buildingCount), static_cast<uint32_t>(m.buildings.size()),
+                       static_cast<uint32_t>(p), m);
+    }
     return m;
+}
+
+void meshPatchPrism(const std::vector<glm::vec2>& block, float height, uint32_t objectIndex, uint32_t patch,
+                    CityMesh& out) {
+    BuildingRange range;
+    range.firstIndex = static_cast<uint32_t>(out.indices.size());
+    range.firstEdge = static_cast<uint32_t>(out.edges.size());
+    range.patch = patch;
+    range.generalized = true;
+    Emitter e{out, objectIndex, false};
+    const size_t n = block.size();
+    std::vector<glm::vec3> top(n), bottom(n);
+    for (size_t i = 0; i < n; ++i) {
+        top[i] = glm::vec3(block[i], height);
+        bottom[n - 1 - i] = glm::vec3(block[i], 0.0f);  // reversed: faces down
+    }
+    std::vector<glm::vec3> wallNormal(n);
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = (i + 1) % n;
+        const glm::vec2 d = block[j] - block[i];
+        const float len = glm::length(d);
+        wallNormal[i] = len > 0.0f ? glm::vec3(d.y / len, -d.x / len, 0.0f) : kUp;
+        e.fan(e.vertices({glm::vec3(block[i], 0.0f), glm::vec3(block[j], 0.0f), top[j], top[i]}, wallNormal[i],
+                         SurfaceClass::Wall),
+              4);
+    }
+    e.fan(e.vertices(std::span<const glm::vec3>(top), kUp, SurfaceClass::Roof), n);
+    e.fan(e.vertices(std::span<const glm::vec3>(bottom), kDown, SurfaceClass::Ground), n);
+    for (size_t i = 0; i < n; ++i) {
+        const size_t j = (i + 1) % n, h = (i + n - 1) % n;
+        e.edge(glm::vec3(block[i], 0.0f), glm::vec3(block[j], 0.0f), wallNormal[i], kDown, EdgeClass::GroundOutline);
+        e.edge(top[i], top[j], wallNormal[i], kUp, EdgeClass::RoofOutline);
+        e.edge(glm::vec3(block[i], 0.0f), top[i], wallNormal[h], wallNormal[i], EdgeClass::VerticalCorner);
+    }
+    range.indexCount = static_cast<uint32_t>(out.indices.size()) - range.firstIndex;
+    range.edgeCount = static_cast<uint32_t>(out.edges.size()) - range.firstEdge;
+    for (uint32_t k = range.firstIndex; k < range.firstIndex + range.indexCount; ++k) {
+        out.boundsMin = glm::min(out.boundsMin, out.vertices[out.indices[k]].pos);
+        out.boundsMax = glm::max(out.boundsMax, out.vertices[out.indices[k]].pos);
+    }
+    out.buildings.push_back(range);
 }
 
 }  // namespace vedute::city

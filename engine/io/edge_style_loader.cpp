@@ -130,7 +130,8 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     }
     if (j.contains("lod")) {
         const json& l = j["lod"];
-        allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin"});
+        allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
+                                            "generalize_distance"});
         render::EdgeLodStyle& d = e.lod;
         if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
         if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
@@ -139,6 +140,8 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
         if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", 0.0f, 1e7f);
         if (l.contains("landmark_margin"))
             d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
+        if (l.contains("generalize_distance"))
+            d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", 0.0f, 1e7f);
         if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
     }
     if (j.contains("classes")) {

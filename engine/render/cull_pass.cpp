@@ -150,7 +150,8 @@ CullCounts CullPass::counts(uint32_t slot) const {
     s.counters.invalidate();
     const auto* c = static_cast<const uint32_t*>(s.counters.mapped());
     return {c[CULL_COUNTER_FACE_DRAWS], c[CULL_COUNTER_EDGE_DRAWS], c[CULL_COUNTER_FULL],
-            c[CULL_COUNTER_MIDDLE],     c[CULL_COUNTER_EDGES],      c[CULL_COUNTER_FRUSTUM_CULLED]};
+            c[CULL_COUNTER_MIDDLE],     c[CULL_COUNTER_EDGES],      c[CULL_COUNTER_FRUSTUM_CULLED],
+            c[CULL_COUNTER_PRISMS],     c[CULL_COUNTER_GENERALIZED]};
 }
 
 std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {

@@ -18,6 +18,8 @@ class SceneBuffers;
 
 struct CullCounts {
     uint32_t faceDraws = 0, edgeDraws = 0, fullTier = 0, middleTier = 0, edgesDrawn = 0, frustumCulled = 0;
+    uint32_t prismsDrawn = 0;    // generalized patches
+    uint32_t generalizedAway = 0;  // objects left out by generalization
 };
 
 // Where the passes find the cull pass's output for one frame slot.

@@ -28,6 +28,7 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
                                    : 0.5f * float(height) / std::tan(0.5f * glm::radians(cam.fovYDeg));
     u.eye = glm::vec4(cam.eye, scale);
     u.lod = glm::vec4(lod.fullPx, lod.middlePx, lod.fadePx, lod.maxDistance);
+    u.general = glm::vec4(lod.generalizeDistance, 0.0f, 0.0f, 0.0f);
     u.landmark = glm::vec4(lod.landmarkMargin, strokeReach, std::sin(glm::radians(std::min(maxTilt, 89.0f))),
                            strokeReachMetres);
     uint32_t flags = 0;
@@ -68,6 +69,15 @@ CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     const bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
     const glm::vec3 c(o.sphere);
     const float eps = 1e-3f * std::max(1.0f, o.sphere.w);
+    const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
+    if (u.general.x > 0.0f && (o.info.x & OBJECT_FLAG_IN_PATCH)) {
+        float d = glm::length(glm::vec3(o.patchCentre) - glm::vec3(u.eye));
+        if (std::abs(d - u.general.x) < 1e-3f * u.general.x) r.borderline = true;
+        bool far = d > u.general.x;
+        if (prism ? !far : (far && !landmark)) return r;
+    } else if (prism) {
+        return r;
+    }
     if (flags & CULL_FLAG_FRUSTUM) {
         const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - glm::vec3(u.eye)), 1e-3f);
         const float reach = u.landmark.y * dist0 / u.eye.w + o.sphere.w * u.landmark.z + u.landmark.w;

@@ -9,6 +9,7 @@
 #include "vk/descriptors.hpp"
 #include "vk/pipeline.hpp"
 
+#include <algorithm>
 #include <cstddef>
 #include <cstring>
 
@@ -87,7 +88,7 @@ void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
 }
 
 void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                      bool drawHidden, EdgeSource source, const CullOutput* cull) const {
+                      uint32_t directEdges, bool drawHidden, EdgeSource source, const CullOutput* cull) const {
     if (edges.count() == 0) return;
     const bool expanded = source == EdgeSource::Expanded;
     if (expanded && !edges.expandedVertices())
@@ -107,7 +108,7 @@ void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameS
             vkCmdDrawIndirectCount(cmd, cull->edgeCommands, 0, cull->counters, CULL_COUNTER_EDGE_DRAWS * 4,
                                    cull->maxDraws, sizeof(VkDrawIndirectCommand));
         else
-            vkCmdDraw(cmd, edges.count() * 6, 1, 0, 0);
+            vkCmdDraw(cmd, std::min(directEdges, edges.count()) * 6, 1, 0, 0);
     };
     const VkShaderStageFlags stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);

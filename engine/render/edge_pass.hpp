@@ -54,9 +54,11 @@ public:
     // style's uniforms and points the slot's descriptors at the current strokes.
     void prepare(uint32_t slot, const EdgeStyle& style);
     // Inside dynamic rendering, after the tone pass.
-    // cull: draw from the cull pass's commands (nullptr: every edge, one draw).
+    // cull: draw from the cull pass's commands; nullptr: the first
+    // `directEdges` edges in one draw.
     void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                bool drawHidden, EdgeSource source = EdgeSource::Pulled, const CullOutput* cull = nullptr) const;
+                uint32_t directEdges, bool drawHidden, EdgeSource source = EdgeSource::Pulled,
+                const CullOutput* cull = nullptr) const;
 
 private:
     vk::Context& ctx_;

@@ -34,7 +34,15 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
         o.boxMin = glm::vec4(lo, 0.0f);
         o.boxMax = glm::vec4(hi, 0.0f);
         o.ranges = glm::uvec4(r.firstIndex, r.indexCount, r.firstEdge, r.edgeCount);
-        o.info = glm::uvec4(landmark ? OBJECT_FLAG_LANDMARK : 0u, 0u, 0u, 0u);
+        uint32_t flags = landmark ? OBJECT_FLAG_LANDMARK : 0u;
+        glm::vec3 patchCentre(0.0f);
+        if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
+            flags |= OBJECT_FLAG_IN_PATCH;
+            patchCentre = mesh.patchCentres[r.patch];
+        }
+        if (r.generalized) flags |= OBJECT_FLAG_GENERALIZED;
+        o.info = glm::uvec4(flags, r.patch, 0u, 0u);
+        o.patchCentre = glm::vec4(patchCentre, 0.0f);
     }
     return out;
 }

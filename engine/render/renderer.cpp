@@ -125,8 +125,8 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     if (edges) {
         f.timer.begin(f.cmd, "edges");
         target.beginPass(f.cmd, false, true, clear);
-        edgePass_->record(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled, edgeSource_,
-                          gpuDriven ? &cullOut : nullptr);
+        edgePass_->record(f.cmd, slot, f.set, scene.edges(), scene.directEdgeCount(), style.edges.hiddenEnabled,
+                          edgeSource_, gpuDriven ? &cullOut : nullptr);
         target.endPass(f.cmd);
         f.timer.end(f.cmd);
     }
@@ -151,8 +151,8 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     stats.wallMs = msSince(t0);
     stats.passes = f.timer.results();
     for (const auto& p : stats.passes) stats.gpuMs += p.ms;
-    stats.trianglesSubmitted = scene.indexCount() / 3;
-    stats.edgesSubmitted = edges ? scene.edges().count() : 0;
+    stats.trianglesSubmitted = scene.directIndexCount() / 3;
+    stats.edgesSubmitted = edges ? scene.directEdgeCount() : 0;
     stats.gpuDriven = gpuDriven;
     if (gpuDriven) stats.cull = cullPass_->counts(slot);
     return stats;

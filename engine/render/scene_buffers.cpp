@@ -47,6 +47,13 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool ex
     vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
     vk::uploadBuffer(ctx, indices_, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     indexCount_ = uint32_t(mesh.indices.size());
+    directIndices_ = indexCount_;
+    directEdges_ = uint32_t(mesh.edges.size());
+    for (const auto& r : mesh.buildings)
+        if (r.generalized) {
+            directIndices_ = std::min(directIndices_, r.firstIndex);
+            directEdges_ = std::min(directEdges_, r.firstEdge);
+        }
     vertexCount_ = uint32_t(mesh.vertices.size());
 }
 

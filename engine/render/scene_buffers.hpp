@@ -37,12 +37,17 @@ public:
     // The street and patch surfaces: drawn directly, never culled.
     uint32_t groundFirstIndex() const { return groundFirst_; }
     uint32_t groundIndexCount() const { return groundCount_; }
+    // Without culling everything is drawn directly except the generalized
+    // prisms, which come last: indices and edges before the first of them.
+    uint32_t directIndexCount() const { return directIndices_; }
+    uint32_t directEdgeCount() const { return directEdges_; }
     uint64_t bytes() const { return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes(); }
 
 private:
     EdgeBuffer edges_;
     ObjectBuffer objects_;
     uint32_t groundFirst_ = 0, groundCount_ = 0;
+    uint32_t directIndices_ = 0, directEdges_ = 0;
     vk::Buffer vertices_;
     vk::Buffer indices_;
     uint32_t indexCount_ = 0;

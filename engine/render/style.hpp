@@ -69,6 +69,7 @@ struct EdgeLodStyle {
     float fadePx = 10.0f;    // band above middlePx over which strokes fade in
     float maxDistance = 0.0f;  // metres; beyond it no edges (0: no limit)
     float landmarkMargin = 50.0f;  // landmarks stay while within this many metres of the frustum
+    float generalizeDistance = 0.0f;  // metres; patches farther away are drawn as one prism (0: off)
 };
 
 struct EdgeStyle {

@@ -39,7 +39,7 @@ void TonePass::bind(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBu
 void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
     if (scene.indexCount() == 0) return;
     bind(cmd, frameSet, scene);
-    vkCmdDrawIndexed(cmd, scene.indexCount(), 1, 0, 0, 0);
+    vkCmdDrawIndexed(cmd, scene.directIndexCount(), 1, 0, 0, 0);
 }
 
 void TonePass::recordIndirect(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,

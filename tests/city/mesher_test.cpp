@@ -311,7 +311,9 @@ CityMesh* CityMeshOfGeneratedCity::mesh_ = nullptr;
 
 TEST_F(CityMeshOfGeneratedCity, RangesCoverEveryIndexAndEdgeOnce) {
     const CityMesh& m = *mesh_;
-    ASSERT_EQ(m.buildings.size(), city_->buildings.size());
+    size_t builtPatches = 0;
+    for (const Patch& p : city_->patches) builtPatches += p.buildingCount > 0;
+    ASSERT_EQ(m.buildings.size(), city_->buildings.size() + builtPatches);  // buildings, then generalized prisms
     EXPECT_EQ(m.groundFirstIndex, 0u);
     std::vector<int> indexUse(m.indices.size(), 0), edgeUse(m.edges.size(), 0);
     for (uint32_t i = m.groundFirstIndex; i < m.groundFirstIndex + m.groundIndexCount; ++i) ++indexUse[i];
@@ -330,9 +332,11 @@ TEST_F(CityMeshOfGeneratedCity, EveryBuildingIsWatertight) {
     for (size_t b = 0; b < m.buildings.size(); ++b) {
         const BuildingRange& r = m.buildings[b];
         expectWatertight(m, r.firstIndex, r.indexCount);
+        const bool isBuilding = b < city_->buildings.size();
+        EXPECT_EQ(r.generalized, !isBuilding);
         for (uint32_t i = r.firstIndex; i < r.firstIndex + r.indexCount; ++i) {
             ASSERT_EQ(m.vertices[m.indices[i]].building, b);
-            ASSERT_EQ(m.vertices[m.indices[i]].landmark, city_->buildings[b].landmark);
+            ASSERT_EQ(m.vertices[m.indices[i]].landmark, isBuilding && city_->buildings[b].landmark);
         }
         if (HasFailure()) return;
     }
@@ -368,7 +372,7 @@ TEST_F(CityMeshOfGeneratedCity, GroundIsStreetPlaneThenPatchSurfaces) {
 
 TEST_F(CityMeshOfGeneratedCity, EdgeCountsFollowRoofStyles) {
     const CityMesh& m = *mesh_;
-    for (size_t i = 0; i < m.buildings.size(); ++i) {
+    for (size_t i = 0; i < city_->buildings.size(); ++i) {
         const Building& b = city_->buildings[i];
         const uint32_t n = b.footprint.count;
         uint32_t expected = 3 * n;
@@ -377,6 +381,33 @@ TEST_F(CityMeshOfGeneratedCity, EdgeCountsFollowRoofStyles) {
         if (b.roof == RoofStyle::Pyramid) expected = 16;
         EXPECT_EQ(m.buildings[i].edgeCount, expected) << roofStyleName(b.roof);
     }
+}
+
+TEST_F(CityMeshOfGeneratedCity, EachBuiltPatchHasOneGeneralizedPrismAtItsMeanHeight) {
+    const CityMesh& m = *mesh_;
+    const City& c = *city_;
+    std::vector<int> prisms(c.patches.size(), 0);
+    for (size_t i = 0; i < m.buildings.size(); ++i) {
+        const BuildingRange& r = m.buildings[i];
+        ASSERT_LT(r.patch, c.patches.size());
+        if (!r.generalized) {
+            EXPECT_EQ(r.patch, c.buildings[i].patch);
+            continue;
+        }
+        ++prisms[r.patch];
+        const Patch& p = c.patches[r.patch];
+        EXPECT_EQ(r.edgeCount, 3 * p.block.size());
+        double mean = 0;
+        for (uint32_t b = p.firstBuilding; b < p.firstBuilding + p.buildingCount; ++b)
+            mean += c.buildings[b].height + 0.5 * roofRise(c.buildings[b]);
+        mean /= p.buildingCount;
+        float top = -1e30f;
+        for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k)
+            top = std::max(top, m.vertices[m.indices[k]].pos.z);
+        EXPECT_NEAR(top, mean, 1e-3);
+    }
+    for (size_t p = 0; p < c.patches.size(); ++p) EXPECT_EQ(prisms[p], c.patches[p].buildingCount > 0 ? 1 : 0);
+    ASSERT_EQ(m.patchCentres.size(), c.patches.size());
 }
 
 TEST_F(CityMeshOfGeneratedCity, BoundsEncloseEverything) {

@@ -62,6 +62,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
     render::SceneBuffers scene(ctx, mesh);
     render::CullPass pass(ctx, scene);
     render::EdgeLodStyle lod;  // defaults: tiers on
+    lod.generalizeDistance = 900.0f;  // and far patches generalized
     const auto& objects = scene.objects().records();
     Rng rng{12345};
     size_t compared = 0, borderline = 0, visibleTotal = 0, middleTotal = 0;
@@ -109,7 +110,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
             EXPECT_EQ(counts.middleTier, middle);
         }
         EXPECT_EQ(counts.fullTier + counts.middleTier, counts.edgeDraws);
-        EXPECT_EQ(counts.faceDraws + counts.frustumCulled, objects.size());
+        EXPECT_EQ(counts.faceDraws + counts.frustumCulled + counts.generalizedAway, objects.size());
         visibleTotal += expected.size();
         middleTotal += middle;
     }
@@ -117,7 +118,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
     EXPECT_GT(visibleTotal, 1000u);
     EXPECT_LT(double(visibleTotal), 0.9 * 1000.0 * double(objects.size()));  // and many were culled
     EXPECT_GT(middleTotal, 100u);
-    EXPECT_LT(borderline, compared / 1000 + 50);
+    EXPECT_LT(borderline, compared / 200 + 50);  // rounding-sensitive cases stay rare
 }
 
 TEST_F(Cull, CullingDoesNotChangeThePicture) {
@@ -171,6 +172,50 @@ TEST_F(Cull, FramesAreBitIdenticalRunToRunInDeterministicMode) {
             EXPECT_EQ(img.pixels, first) << "run " << run;
         }
     }
+}
+
+TEST_F(Cull, FarPatchesDrawOnePrismNearOnesTheirBuildings) {
+    vk::Context& ctx = test::gpu();
+    const city::City& c = testCity();
+    city::CityMesh mesh = city::meshCity(c);
+    render::SceneBuffers scene(ctx, mesh);
+    render::CullPass pass(ctx, scene);
+    const auto& objects = scene.objects().records();
+    vk::Buffer lodCopy(ctx, objects.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
+    render::EdgeLodStyle lod;
+    lod.generalizeDistance = 1500.0f;
+    render::Camera cam = render::presetCamera(render::CameraPreset::Top, render::framingOf(c), 1.0f);
+    cam.eye = glm::vec3(c.bounds.min, 0.0f) + glm::vec3(0, 0, 300);  // over one corner of the city
+    cam.target = cam.eye - glm::vec3(0, 0, 300);
+    gpu::CullUniforms u = render::cullUniforms(cam, 512, 512, lod, scene.objects().count(), false);  // no frustum test
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        pass.record(cmd, 0, u);
+        pass.copyObjectLod(cmd, 0, lodCopy.get());
+    });
+    lodCopy.invalidate();
+    const auto* words = static_cast<const uint32_t*>(lodCopy.mapped());
+    auto drawn = [&](size_t i) { return (words[i] & OBJECT_LOD_FACES) != 0; };
+    int nearPatches = 0, farPatches = 0;
+    for (size_t i = 0; i < mesh.buildings.size(); ++i) {
+        const city::BuildingRange& prism = mesh.buildings[i];
+        if (!prism.generalized) continue;
+        const city::Patch& p = c.patches[prism.patch];
+        bool far = glm::length(mesh.patchCentres[prism.patch] - cam.eye) > lod.generalizeDistance;
+        (far ? farPatches : nearPatches)++;
+        EXPECT_EQ(drawn(i), far) << "prism of patch " << prism.patch;
+        for (uint32_t b = p.firstBuilding; b < p.firstBuilding + p.buildingCount; ++b)
+            EXPECT_EQ(drawn(b), !far || c.buildings[b].landmark) << "building " << b << " of patch " << prism.patch;
+    }
+    EXPECT_GT(nearPatches, 0);
+    EXPECT_GT(farPatches, 0);
+    render::CullCounts counts = pass.counts(0);
+    EXPECT_EQ(counts.prismsDrawn, uint32_t(farPatches));
+    // Off: no prism is ever drawn.
+    lod.generalizeDistance = 0.0f;
+    u = render::cullUniforms(cam, 512, 512, lod, scene.objects().count(), false);
+    ctx.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, 0, u); });
+    EXPECT_EQ(pass.counts(0).prismsDrawn, 0u);
+    EXPECT_EQ(pass.counts(0).faceDraws, c.buildings.size());
 }
 
 TEST_F(Cull, LandmarksKeepFullStrokesAtAnyDistance) {

@@ -337,7 +337,8 @@ TEST_F(Edges, PreExpandedBaselineDrawsTheSameImage) {
     renderer.setEdgeSource(render::EdgeSource::Expanded);
     render::FrameStats st = renderer.renderOffscreen(target, scene, cam, s);
     auto expanded = target.read();
-    EXPECT_EQ(st.edgesSubmitted, mesh.edges.size());
+    EXPECT_EQ(st.edgesSubmitted, scene.directEdgeCount());
+    EXPECT_LT(scene.directEdgeCount(), mesh.edges.size());  // the generalized prisms come last
     EXPECT_EQ(pulled.pixels, expanded.pixels);
 }
 
