@@ -5,7 +5,9 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "core/error.hpp"
+#include "io/gltf_export.hpp"
 #include "io/image_io.hpp"
+#include "io/model.hpp"
 #include "io/style_loader.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
@@ -37,6 +39,10 @@ cli::Parser makeParser() {
     p.section("City");
     p.option("buildings", "N", "5000", "number of buildings of the synthetic city (1..16000000)");
     p.option("seed", "S", "1", "seed of the synthetic city (same seed, same city)");
+    p.option("model", "FILE", "", "render a real model instead: .gltf/.glb, CityJSON (.json, .jsonl) or OpenStreetMap (.osm)");
+    p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
+    p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
+    p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building");
     p.section("Camera");
     p.option("camera", "PRESET", "birdseye", std::string("camera preset: ") + render::kCameraPresetNames);
     p.option("eye", "X,Y,Z", "", "explicit eye position in metres (overrides the preset)");
@@ -105,6 +111,19 @@ int capture(int argc, char** argv) {
     if (eye && lookAt && glm::length(*lookAt - *eye) < 1e-3f) throw Error("--eye/--target: must be different points");
     const std::string out = args.str("out");
     io::checkImageOutput(out);
+    const std::string modelPath = args.str("model");
+    io::LoadOptions loadOpts;
+    if (args.given("lod")) loadOpts.lod = int(args.integer("lod", 0, 4));
+    if (args.given("up")) {
+        std::string up = args.str("up");
+        if (up != "y" && up != "z") throw Error("--up: must be y or z (got " + up + ")");
+        loadOpts.zUp = up == "z";
+    }
+    const std::string exportPath = args.str("export");
+    if (!exportPath.empty()) {
+        std::string ext = exportPath.size() > 4 ? exportPath.substr(exportPath.size() - 4) : "";
+        if (ext != ".glb" && ext != "gltf") throw Error(exportPath + ": --export writes .glb or .gltf", kExitOutput);
+    }
     const std::string statsPath = args.str("stats");
     const std::string edgeSource = args.str("edge-source");
     if (edgeSource != "pulled" && edgeSource != "expanded")
@@ -114,11 +133,26 @@ int capture(int argc, char** argv) {
 
     auto t0 = std::chrono::steady_clock::now();
     cli::ProgressLine progress("generating " + std::to_string(cityCfg.buildings) + " buildings", !quiet);
-    city::City c = city::generateCity(cityCfg, progress);
-    double genS = secondsSince(t0);
-    t0 = std::chrono::steady_clock::now();
-    city::CityMesh mesh = city::meshCity(c);
-    double meshS = secondsSince(t0);
+    // The scene: a synthetic city, or a model loaded from a file.
+    city::City c;
+    city::CityMesh mesh;
+    io::LoadedModel model;
+    double genS = 0.0, meshS = 0.0;
+    if (modelPath.empty()) {
+        c = city::generateCity(cityCfg, progress);
+        genS = secondsSince(t0);
+        t0 = std::chrono::steady_clock::now();
+        mesh = city::meshCity(c);
+        meshS = secondsSince(t0);
+    } else {
+        model = io::loadModel(modelPath, loadOpts);
+        mesh = std::move(model.mesh);
+        genS = secondsSince(t0);
+        if (!quiet)
+            for (const auto& w : model.warnings) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", modelPath.c_str(), w.c_str());
+    }
+    const size_t objectCount = modelPath.empty() ? c.buildings.size() : model.objectNames.size();
+    if (!exportPath.empty()) io::writeGltf(exportPath, mesh, model.origin, model.objectNames);
 
     vk::ContextOptions co;
     co.validate = args.isSet("validate");
@@ -131,7 +165,8 @@ int capture(int argc, char** argv) {
     double uploadS = secondsSince(t0);
 
     const float aspect = float(width) / float(height);
-    render::Framing framing = render::framingOf(c);
+    render::Framing framing =
+        modelPath.empty() ? render::framingOf(c) : render::framingOfBox(mesh.boundsMin, mesh.boundsMax);
     render::Camera cam = render::presetCamera(*preset, framing, aspect);
     if (eye) {
         cam = render::Camera{};
@@ -168,7 +203,8 @@ int capture(int argc, char** argv) {
         j["image"] = {{"path", out}, {"width", width}, {"height", height}, {"samples", int(samples)}};
         j["device"] = {{"name", ctx.deviceName()}, {"type", vk::deviceTypeName(ctx.properties().deviceType)},
                        {"driver", ctx.driverInfo()}};
-        j["city"] = {{"buildings", c.buildings.size()}, {"patches", c.patches.size()}, {"seed", cityCfg.seed},
+        j["city"] = {{"buildings", objectCount}, {"patches", c.patches.size()}, {"seed", cityCfg.seed},
+                     {"model", modelPath},
                      {"triangles", mesh.indices.size() / 3}, {"edges", mesh.edges.size()}};
         j["edge_source"] = edgeSource;
         j["times_s"] = {{"generate", genS}, {"mesh", meshS}, {"upload", uploadS}};
@@ -194,8 +230,10 @@ int capture(int argc, char** argv) {
         if (!f) throw Error(statsPath + ": cannot write statistics", kExitOutput);
     }
     if (!quiet) {
-        std::printf("wrote %s (%ux%u, %zu buildings, style %s, %s camera)\n", out.c_str(), width, height,
-                    c.buildings.size(), style.name.c_str(), args.given("eye") ? "explicit" : render::cameraPresetName(*preset));
+        std::printf("wrote %s (%ux%u, %zu %s, style %s, %s camera)\n", out.c_str(), width, height, objectCount,
+                    modelPath.empty() ? "buildings" : "objects", style.name.c_str(),
+                    args.given("eye") ? "explicit" : render::cameraPresetName(*preset));
+        if (!exportPath.empty()) std::printf("exported %s\n", exportPath.c_str());
         std::printf("device: %s\n", ctx.describe().c_str());
         std::string passes;
         for (const auto& pt : median.passes) {
@@ -207,10 +245,14 @@ int capture(int argc, char** argv) {
                     passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", (size_t)median.trianglesSubmitted,
                     (unsigned long long)median.edgesSubmitted);
         if (median.gpuDriven)
-            std::printf("drawn: %u of %zu buildings; edges: %u drawn (%u buildings full strokes, %u middle only)\n",
-                        median.cull.faceDraws, c.buildings.size(), median.cull.edgesDrawn, median.cull.fullTier,
+            std::printf("drawn: %u of %zu objects; edges: %u drawn (%u objects full strokes, %u middle only)\n",
+                        median.cull.faceDraws, objectCount, median.cull.edgesDrawn, median.cull.fullTier,
                         median.cull.middleTier);
-        std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
+        if (modelPath.empty())
+            std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
+        else
+            std::printf("model: %s (%s) loaded in %.3f s, uploaded in %.3f s\n", modelPath.c_str(), model.format.c_str(),
+                        genS, uploadS);
     }
     return 0;
 }

@@ -181,7 +181,9 @@ Camera presetCamera(CameraPreset p, const Framing& f, float aspect) {
             cam.fovYDeg = 35.0f;
             cam.target = groundCentre;
             glm::vec3 dir = directionFrom(225.0f, 20.0f);  // eye to the south-west
-            cam.eye = cam.target - dir * 0.45f * fitDistance(cam, dir, f, aspect, 0.96f);
+            // A city is framed by its outline: come closer, into it. A lone model stays whole.
+            const float closer = f.keepInView.empty() ? 0.9f : 0.45f;
+            cam.eye = cam.target - dir * closer * fitDistance(cam, dir, f, aspect, 0.96f);
             break;
         }
         case CameraPreset::Street: {

@@ -149,3 +149,31 @@ TEST(CaptureCli, StylePresetFilesRenderAndMissingStrokeTexturesAreNamed) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(CaptureCli, RendersRealModelsAndExportsGltf) {
+    auto data = vedute::test::testDataDir();
+    if (!data) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";
+    fs::path out = tempDir() / "model.png", glb = tempDir() / "model.glb";
+    for (const std::string& model : {*data + "/khronos-gltf-samples/Box/glTF/Box.gltf",
+                                    *data + "/cityjson-cjio-testdata/cube.json",
+                                    *data + "/osm-buildings/singapore_sample-buildings.osm"}) {
+        if (!fs::exists(model)) continue;
+        CliResult r = capture("--model " + model + " --width 96 --height 64 --validate --out " + out.string() +
+                              " --export " + glb.string());
+        ASSERT_EQ(r.exitCode, 0) << model << "\n" << r.output;
+        EXPECT_NE(r.output.find("exported " + glb.string()), std::string::npos) << r.output;
+        EXPECT_TRUE(fs::exists(out));
+        EXPECT_GT(fs::file_size(glb), 100u);
+        // The export loads back as a model.
+        CliResult back = capture("--model " + glb.string() + " --width 64 --height 48 --out " + out.string());
+        EXPECT_EQ(back.exitCode, 0) << back.output;
+    }
+    CliResult bad = capture("--model " + tempDir().string() + "/missing.glb");
+    EXPECT_EQ(bad.exitCode, 1);
+    EXPECT_NE(bad.output.find("missing.glb: no such file"), std::string::npos) << bad.output;
+    EXPECT_EQ(lines(bad.output), 1u);
+}
+
+}  // namespace

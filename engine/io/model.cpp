@@ -1,0 +1,30 @@
+#include "io/model.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <filesystem>
+
+namespace vedute::io {
+
+city::SurfaceClass guessSurface(glm::vec3 n) {
+    if (n.z > 0.5f) return city::SurfaceClass::Roof;
+    if (n.z < -0.5f) return city::SurfaceClass::Ground;
+    return city::SurfaceClass::Wall;
+}
+
+LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
+    std::string name = std::filesystem::path(path).filename().string();
+    std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return char(std::tolower(c)); });
+    auto ends = [&](const char* suffix) {
+        std::string s(suffix);
+        return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
+    };
+    if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+    if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
+    if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
+    if (ends(".osm")) return loadOsm(path, opts);
+    throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
+}
+
+}  // namespace vedute::io

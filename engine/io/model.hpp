@@ -1,0 +1,45 @@
+// Real models loaded from files: glTF 2.0 (.gltf/.glb), CityJSON
+// (.json/.city.json/.jsonl CityJSONSeq) and OpenStreetMap (.osm), all turned
+// into the same CityMesh the synthetic city produces, so every pass works on
+// them unchanged.
+#pragma once
+
+#include "city/mesh.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vedute::io {
+
+struct LoadOptions {
+    std::optional<bool> zUp;      // nullopt: guess (glTF is Y-up by spec; CityJSON/OSM are Z-up)
+    float creaseAngleDeg = 30.0f; // feature edges: dihedral angle above which an edge is a crease
+    int lod = -1;                 // CityJSON level of detail; -1: the highest present
+};
+
+struct LoadedModel {
+    // Faces and feature edges in metres, Z up, around a local origin; one
+    // BuildingRange per object (a glTF mesh instance, a CityObject, an OSM building).
+    city::CityMesh mesh;
+    glm::dvec3 origin{0.0};              // where the local origin lies in the file's coordinates (double)
+    std::vector<std::string> objectNames;  // per BuildingRange
+    std::vector<std::string> warnings;     // loaded anyway ("3 point primitives skipped")
+    std::string format;                    // "glTF", "CityJSON", "OSM"
+};
+
+// By extension. Throws vedute::Error (one line: "<file>: <what> (<where>)")
+// for unreadable, malformed or empty models.
+LoadedModel loadModel(const std::string& path, const LoadOptions& opts = {});
+
+LoadedModel loadGltf(const std::string& path, const LoadOptions& opts);
+LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts);
+LoadedModel loadOsm(const std::string& path, const LoadOptions& opts);
+
+// Semantic class of a face from its normal when a format gives none:
+// up-facing is roof, down-facing ground, the rest walls.
+city::SurfaceClass guessSurface(glm::vec3 normal);
+
+}  // namespace vedute::io
