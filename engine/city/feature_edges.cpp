@@ -19,18 +19,24 @@ std::vector<uint32_t> weld(const std::vector<glm::vec3>& pos, float tol) {
         bool operator==(const Key& o) const { return x == o.x && y == o.y && z == o.z; }
     };
     struct KeyHash {
-        size_t operator()(const Key& k) const {
-            return size_t(k.x * 73856093 ^ k.y * 19349663 ^ k.z * 83492791);
+        size_t operator()(const Key& k) const {  // unsigned arithmetic: wraps, never overflows
+            return size_t(uint64_t(k.x) * 73856093u ^ uint64_t(k.y) * 19349663u ^ uint64_t(k.z) * 83492791u);
         }
     };
     std::unordered_map<Key, std::vector<uint32_t>, KeyHash> grid;
     grid.reserve(pos.size());
     std::vector<uint32_t> id(pos.size());
     std::vector<uint32_t> reps;  // representative vertex per welded id
-    auto cell = [&](float v) { return int64_t(std::floor(v / tol)); };
+    // Cells relative to the first point, clamped: far-off coordinates never
+    // overflow the integer conversion.
+    const glm::vec3 o = pos.empty() ? glm::vec3(0.0f) : pos[0];
+    auto cell = [&](float v, float base) {
+        double c = std::floor((double(v) - double(base)) / double(tol));
+        return int64_t(std::clamp(c, -4.0e18, 4.0e18));
+    };
     for (uint32_t i = 0; i < pos.size(); ++i) {
         const glm::vec3 p = pos[i];
-        Key k{cell(p.x), cell(p.y), cell(p.z)};
+        Key k{cell(p.x, o.x), cell(p.y, o.y), cell(p.z, o.z)};
         int64_t found = -1;
         for (int dx = -1; dx <= 1 && found < 0; ++dx)
             for (int dy = -1; dy <= 1 && found < 0; ++dy)

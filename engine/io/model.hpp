@@ -24,7 +24,9 @@ struct LoadedModel {
     // Faces and feature edges in metres, Z up, around a local origin; one
     // BuildingRange per object (a glTF mesh instance, a CityObject, an OSM building).
     city::CityMesh mesh;
-    glm::dvec3 origin{0.0};              // where the local origin lies in the file's coordinates (double)
+    // Where the local origin lies (double), in the Z-up frame of the output
+    // (glTF's Y-up coordinates already converted); OSM: (lon, lat, 0) degrees.
+    glm::dvec3 origin{0.0};
     std::vector<std::string> objectNames;  // per BuildingRange
     std::vector<std::string> warnings;     // loaded anyway ("3 point primitives skipped")
     std::string format;                    // "glTF", "CityJSON", "OSM"

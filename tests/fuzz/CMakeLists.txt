@@ -1,0 +1,70 @@
+# libFuzzer targets for the model loaders (glTF, CityJSON, OSM).
+#
+# A standalone project, not part of the main build: it needs clang (libFuzzer)
+# and compiles only the engine sources the loaders use, so neither Vulkan
+# libraries nor OpenImageIO are linked. Run through scripts/fuzz.sh:
+#   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
+cmake_minimum_required(VERSION 3.25)
+project(VeduteFuzz LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  # Flags below set the optimisation level; no build type adds its own.
+  set(CMAKE_BUILD_TYPE "" CACHE STRING "Build type (flags are set by this project)" FORCE)
+endif()
+
+if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+endif()
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE_PROGRAM})
+endif()
+
+get_filename_component(VEDUTE_ROOT "${CMAKE_CURRENT_SOURCE_DIR}/../.." ABSOLUTE)
+set(ENGINE "${VEDUTE_ROOT}/engine")
+
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(pugixml REQUIRED)
+
+# Every sanitizer finding aborts (UBSan would otherwise report and go on,
+# which libFuzzer does not count as a crash).
+set(VEDUTE_FUZZ_COMMON -g -O1 -fno-omit-frame-pointer -fno-sanitize-recover=all)
+
+# Only what loadGltf / loadCityJson / loadOsm reach.
+add_library(vedute_fuzz_loaders STATIC
+  ${ENGINE}/io/gltf_loader.cpp
+  ${ENGINE}/io/cityjson_loader.cpp
+  ${ENGINE}/io/osm_loader.cpp
+  ${ENGINE}/io/model.cpp
+  ${ENGINE}/city/feature_edges.cpp
+  ${ENGINE}/city/polygon_triangulate.cpp
+  ${ENGINE}/city/extrude.cpp
+  ${ENGINE}/city/mesher.cpp
+  ${ENGINE}/city/geometry.cpp
+  ${ENGINE}/city/city.cpp)
+target_include_directories(vedute_fuzz_loaders PUBLIC ${ENGINE})
+# The same definitions as vedute_engine, so glm behaves as in the real build.
+target_compile_definitions(vedute_fuzz_loaders PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
+target_compile_options(vedute_fuzz_loaders PUBLIC ${VEDUTE_FUZZ_COMMON}
+  PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(vedute_fuzz_loaders
+  PUBLIC glm::glm
+  PRIVATE nlohmann_json::nlohmann_json TinyGLTF::TinyGLTF pugixml::pugixml)
+
+# The harness shared by the targets (temp file, catching vedute::Error).
+add_library(vedute_fuzz_common STATIC fuzz_common.cpp)
+target_compile_options(vedute_fuzz_common PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(vedute_fuzz_common PUBLIC vedute_fuzz_loaders)
+
+foreach(name gltf cityjson osm)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE vedute_fuzz_common)
+endforeach()
