@@ -9,3 +9,14 @@ install(TARGETS vedute-capture)
 add_executable(vedute-citygen citygen/main.cpp)
 target_link_libraries(vedute-citygen PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-citygen)
+
+# The git revision the benchmark reports (configure time; "unknown" outside git).
+execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+                OUTPUT_VARIABLE VEDUTE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT VEDUTE_GIT_REVISION)
+  set(VEDUTE_GIT_REVISION unknown)
+endif()
+add_executable(vedute-bench bench/main.cpp)
+target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
+target_compile_definitions(vedute-bench PRIVATE VEDUTE_GIT_REVISION="${VEDUTE_GIT_REVISION}")
+install(TARGETS vedute-bench)

@@ -1,0 +1,110 @@
+#!/usr/bin/env bash
+# Fuzzes the model loaders (glTF, CityJSON, OSM) with libFuzzer, ASan and
+# UBSan for a short time each:  scripts/fuzz.sh [SECONDS_PER_TARGET]  (20)
+#
+# Builds tests/fuzz (a standalone clang project) in build-fuzz/, seeds one
+# corpus per target (build-fuzz/corpus-<name>) from the real test data
+# ($VEDUTE_TEST_DATA, default ../shared/data next to the checkout) plus the
+# tiny hand-written seeds in tests/fuzz/seeds/<name>/, runs each target and
+# exits 1 naming the target and its reproducer (build-fuzz/artifacts/) when
+# one crashed, hung (-timeout=10 per input) or ran out of memory
+# (-rss_limit_mb=2048, also the limit for a single allocation). Replay one:
+#   build-fuzz/fuzz_<name> build-fuzz/artifacts/<file>
+# Skips (exit 0) when clang++ or the libFuzzer runtime is missing.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+seconds="${1:-20}"
+if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
+  echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]" >&2
+  exit 2
+fi
+build="$root/build-fuzz"
+data="${VEDUTE_TEST_DATA:-$root/../shared/data}"
+targets=(gltf cityjson osm)
+max_seed=$((1024 * 1024))  # the targets ignore larger inputs
+
+# clang++ and a libFuzzer runtime that links (Debian: libclang-rt-14-dev).
+probe="$(mktemp -d)"
+trap 'rm -rf "$probe"' EXIT
+have_fuzzer() {
+  command -v clang++ >/dev/null 2>&1 || return 1
+  printf '#include <cstddef>\n#include <cstdint>\nextern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' \
+    >"$probe/probe.cpp"
+  clang++ -fsanitize=fuzzer,address,undefined "$probe/probe.cpp" -o "$probe/probe" >/dev/null 2>&1
+}
+if ! have_fuzzer; then
+  echo "fuzz: clang++/libFuzzer not found, skipping"
+  exit 0
+fi
+
+# Build (an existing build-fuzz keeps its generator).
+cmake_args=(-S "$root/tests/fuzz" -B "$build" -DCMAKE_CXX_COMPILER=clang++)
+if [ ! -f "$build/CMakeCache.txt" ] && command -v ninja >/dev/null 2>&1; then
+  cmake_args+=(-G Ninja)
+fi
+cmake "${cmake_args[@]}" >/dev/null
+cmake --build "$build" --parallel "${VEDUTE_FUZZ_BUILD_JOBS:-2}"
+
+# Seed corpora: files named by content hash (duplicates collapse, reruns add
+# nothing twice); what the fuzzer found in earlier runs stays.
+seed() {  # seed <name> <file>...
+  local dir="$build/corpus-$1" f size
+  shift
+  mkdir -p "$dir"
+  for f in "$@"; do
+    size=$(stat -c %s "$f")
+    if [ "$size" -eq 0 ] || [ "$size" -gt "$max_seed" ]; then continue; fi
+    cp "$f" "$dir/$(sha1sum "$f" | cut -c1-40)"
+  done
+}
+from_data() {  # from_data <find arguments>...: NUL-separated matches under $data
+  if [ -d "$data" ]; then find -L "$data" "$@" -type f -print0; fi
+}
+for t in "${targets[@]}"; do
+  mapfile -d '' -t files < <(find "$root/tests/fuzz/seeds/$t" -type f -print0)
+  case "$t" in
+    gltf) mapfile -d '' -t -O "${#files[@]}" files < <(from_data \( -name '*.gltf' -o -name '*.glb' \)) ;;
+    cityjson)
+      mapfile -d '' -t -O "${#files[@]}" files < <(from_data -path "$data/cityjson-*" \( -name '*.json' -o -name '*.jsonl' \)) ;;
+    osm) mapfile -d '' -t -O "${#files[@]}" files < <(from_data -name '*.osm') ;;
+  esac
+  seed "$t" "${files[@]}"
+done
+if [ ! -d "$data" ]; then
+  echo "fuzz: no test data at $data; seeding from tests/fuzz/seeds only"
+fi
+
+# Run each target; report all of them, then fail if any found something.
+mkdir -p "$build/artifacts"
+export VEDUTE_FUZZ_TMP="$build/tmp"  # the targets' per-process input files
+rm -rf "$VEDUTE_FUZZ_TMP"
+mkdir -p "$VEDUTE_FUZZ_TMP"
+export UBSAN_OPTIONS="${UBSAN_OPTIONS:-print_stacktrace=1:halt_on_error=1}"
+failed=()
+for t in "${targets[@]}"; do
+  exe="$build/fuzz_$t"
+  log="$build/fuzz_$t.log"
+  start=$SECONDS
+  rc=0
+  "$exe" "$build/corpus-$t" \
+    -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+    -artifact_prefix="$build/artifacts/$t-" >"$log" 2>&1 || rc=$?
+  elapsed=$((SECONDS - start))
+  runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
+  if [ "$rc" -eq 0 ]; then
+    echo "fuzz_$t: ${runs:-?} runs in ${elapsed} s, no crash"
+    continue
+  fi
+  artifact=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
+  what=$(grep -m1 -oE 'ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer): [^ ]+|runtime error: .*|(deadly signal|timeout|out-of-memory)' "$log" || true)
+  echo "fuzz_$t: FAILED after ${runs:-?} runs in ${elapsed} s (exit $rc): ${what:-see log}" >&2
+  echo "fuzz_$t: reproducer ${artifact:-none written}; log $log" >&2
+  grep -m1 -B2 -A25 -E '^==[0-9]+==ERROR|runtime error:|ALARM|out-of-memory' "$log" >&2 || tail -n 40 "$log" >&2
+  failed+=("fuzz_$t (${artifact:-see $log})")
+done
+rm -rf "$VEDUTE_FUZZ_TMP"
+
+if [ ${#failed[@]} -gt 0 ]; then
+  echo "fuzz: FAILED: ${failed[*]}" >&2
+  exit 1
+fi
