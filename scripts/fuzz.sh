@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes the model loaders (glTF, CityJSON, OSM) with libFuzzer, ASan and
-# UBSan for a short time each:  scripts/fuzz.sh [SECONDS_PER_TARGET]  (20)
+# UBSan for a short time each:  scripts/fuzz.sh [SECONDS_PER_TARGET]  (20;
+# 0 skips, as scripts/test.sh does with VEDUTE_FUZZ_SECONDS=0)
 #
 # Builds tests/fuzz (a standalone clang project) in build-fuzz/, seeds one
 # corpus per target (build-fuzz/corpus-<name>) from the real test data
@@ -14,23 +15,29 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 seconds="${1:-20}"
-if ! [[ "$seconds" =~ ^[0-9]+$ ]] || [ "$seconds" -lt 1 ]; then
-  echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]" >&2
+if ! [[ "$seconds" =~ ^[0-9]+$ ]]; then
+  echo "usage: scripts/fuzz.sh [SECONDS_PER_TARGET]  (0: skip)" >&2
   exit 2
 fi
-build="$root/build-fuzz"
+if [ "$seconds" -eq 0 ]; then
+  echo "fuzz: 0 seconds per target, skipping"
+  exit 0
+fi
+build="${VEDUTE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 data="${VEDUTE_TEST_DATA:-$root/../shared/data}"
 targets=(gltf cityjson osm)
 max_seed=$((1024 * 1024))  # the targets ignore larger inputs
 
 # clang++ and a libFuzzer runtime that links (Debian: libclang-rt-14-dev).
-probe="$(mktemp -d)"
-trap 'rm -rf "$probe"' EXIT
 have_fuzzer() {
   command -v clang++ >/dev/null 2>&1 || return 1
+  local probe ok=0
+  probe="$(mktemp -d)" || return 1
   printf '#include <cstddef>\n#include <cstdint>\nextern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t) { return 0; }\n' \
     >"$probe/probe.cpp"
-  clang++ -fsanitize=fuzzer,address,undefined "$probe/probe.cpp" -o "$probe/probe" >/dev/null 2>&1
+  clang++ -fsanitize=fuzzer,address,undefined "$probe/probe.cpp" -o "$probe/probe" >/dev/null 2>&1 || ok=1
+  rm -rf "$probe"
+  return "$ok"
 }
 if ! have_fuzzer; then
   echo "fuzz: clang++/libFuzzer not found, skipping"
@@ -96,10 +103,10 @@ for t in "${targets[@]}"; do
     continue
   fi
   artifact=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
-  what=$(grep -m1 -oE 'ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer|UndefinedBehaviorSanitizer): [^ ]+|runtime error: .*|(deadly signal|timeout|out-of-memory)' "$log" || true)
+  what=$(grep -m1 -oE "terminate called after throwing an instance of '[^']*'|runtime error: .*|ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer): [a-zA-Z-]+( signal| after [0-9]+ seconds| \\(.*)?" "$log" || true)
   echo "fuzz_$t: FAILED after ${runs:-?} runs in ${elapsed} s (exit $rc): ${what:-see log}" >&2
   echo "fuzz_$t: reproducer ${artifact:-none written}; log $log" >&2
-  grep -m1 -B2 -A25 -E '^==[0-9]+==ERROR|runtime error:|ALARM|out-of-memory' "$log" >&2 || tail -n 40 "$log" >&2
+  grep -m1 -B2 -A25 -E "^terminate called|runtime error:|^==[0-9]+== ?ERROR" "$log" >&2 || tail -n 40 "$log" >&2
   failed+=("fuzz_$t (${artifact:-see $log})")
 done
 rm -rf "$VEDUTE_FUZZ_TMP"

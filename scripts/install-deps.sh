@@ -11,6 +11,7 @@ packages=(
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libpugixml-dev
   libopenimageio-dev openimageio-tools
   libgtest-dev libgmock-dev
+  clang libclang-rt-14-dev
   libimgui-dev
   xvfb xauth
 )

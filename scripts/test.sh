@@ -8,3 +8,6 @@ build="${VEDUTE_BUILD_DIR:-$root/build}"
 "$root/scripts/build.sh" "$build" Release
 cd "$build"
 ctest --output-on-failure --parallel "${VEDUTE_TEST_JOBS:-2}" "$@"
+# Then each loader fuzzer for a short time (skipped without clang/libFuzzer
+# or with VEDUTE_FUZZ_SECONDS=0).
+"$root/scripts/fuzz.sh" "${VEDUTE_FUZZ_SECONDS:-20}"

@@ -83,6 +83,7 @@ void expandEdge(GpuEdge e, uint corner) {
 
     // Per-edge jitter from the edge's own seed and the style's seed.
     uint seed = e.info.w ^ hash(uint(style.jitter.w) + 0x51ed27u);
+    cls = min(cls, uint(EDGE_CLASS_COUNT - 1));
     float width = style.classWidth[cls].x * max(1.0 + style.jitter.x * rnd(seed, 1u), 0.05);
     float bright = max(1.0 + style.jitter.y * rnd(seed, 2u), 0.0);
     float alpha = color.a * clamp(1.0 + style.jitter.z * rnd(seed, 3u), 0.0, 1.0);
@@ -99,8 +100,8 @@ void expandEdge(GpuEdge e, uint corner) {
     for (int i = 0; i < 2; ++i) {
         float f = i == 0 ? f0 : f1;
         if (f > 0.0) {
-            float c = max(f, 0.05);
-            slope = max(slope, sqrt(1.0 - c * c) / c);
+            float c = clamp(f, 0.05, 1.0);  // snorm8 normals can be a hair longer than 1
+            slope = max(slope, sqrt(max(1.0 - c * c, 0.0)) / c);
         }
     }
     slope = min(slope, style.depth.z);
@@ -127,7 +128,9 @@ void expandEdge(GpuEdge e, uint corner) {
     if (total < wMax) { float grow = 0.5 * (wMax - total); over0 += grow; over1 += grow; total = wMax; }
     float t0 = len > 1e-4 ? -over0 / len : 0.0, t1 = len > 1e-4 ? 1.0 + over1 / len : 0.0;
     vec2 a0 = s0 - u * over0, a1 = s1 + u * over1;
-    float za = mix(z0, z1, t0), zb = mix(z0, z1, t1);  // NDC depth is linear on screen
+    // Overshoot keeps the endpoints' depth: extrapolating it along a nearly
+    // end-on edge would throw the stroke in front of or behind everything.
+    float za = mix(z0, z1, clamp(t0, 0.0, 1.0)), zb = mix(z0, z1, clamp(t1, 0.0, 1.0));
     // Tilt: rotate the stroke about its midpoint.
     vec2 m = 0.5 * (a0 + a1);
     float ct = cos(tilt), st = sin(tilt);

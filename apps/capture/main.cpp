@@ -121,8 +121,11 @@ int capture(int argc, char** argv) {
     }
     const std::string exportPath = args.str("export");
     if (!exportPath.empty()) {
-        std::string ext = exportPath.size() > 4 ? exportPath.substr(exportPath.size() - 4) : "";
-        if (ext != ".glb" && ext != "gltf") throw Error(exportPath + ": --export writes .glb or .gltf", kExitOutput);
+        auto endsWith = [&](const char* e) {
+            std::string x(e);
+            return exportPath.size() > x.size() && exportPath.compare(exportPath.size() - x.size(), x.size(), x) == 0;
+        };
+        if (!endsWith(".glb") && !endsWith(".gltf")) throw Error(exportPath + ": --export writes .glb or .gltf", kExitOutput);
     }
     const std::string statsPath = args.str("stats");
     const std::string edgeSource = args.str("edge-source");

@@ -44,6 +44,8 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, src, rb.get(), 1, &region);
+        computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                       VK_ACCESS_2_HOST_READ_BIT);
     });
     rb.invalidate();
     const auto* p = static_cast<const uint32_t*>(rb.mapped());
@@ -53,7 +55,7 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 }  // namespace
 
 CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
-    : ctx_(ctx), scene_(&scene), objects_(scene.objects().count()) {
+    : ctx_(ctx), scene_(&scene), sceneId_(scene.id()), objects_(scene.objects().count()) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
     layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
@@ -125,9 +127,13 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
         vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
     }
+    // Indirect draws and vertex shaders read the results; the host reads the
+    // counters after the frame's fence (stats).
     computeBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
-                   VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+                   VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                       VK_PIPELINE_STAGE_2_HOST_BIT,
+                   VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                       VK_ACCESS_2_HOST_READ_BIT);
 }
 
 void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const {

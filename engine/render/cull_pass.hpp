@@ -51,11 +51,12 @@ public:
     std::vector<uint32_t> objectLod(uint32_t slot) const;
     // After the slot's frame completed: the objects whose faces were drawn (tests).
     std::vector<uint32_t> drawnObjects(uint32_t slot) const;
-    const SceneBuffers* scene() const { return scene_; }
+    uint64_t sceneId() const { return sceneId_; }
 
 private:
     vk::Context& ctx_;
     const SceneBuffers* scene_;
+    uint64_t sceneId_;
     uint32_t objects_;
     vk::DescriptorSetLayout layout_;
     vk::DescriptorPool pool_;

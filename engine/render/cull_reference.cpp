@@ -57,10 +57,12 @@ float strokeReachM(const EdgeStyle& e) {
 }
 
 float maxTiltDeg(const EdgeStyle& e) {
-    float tilt = std::abs(e.tiltDeg.mean) + e.tiltDeg.spread;
-    // Relative overshoot scales with the edge: bound it like a tilt of the same size.
-    if (e.relativeLength) tilt = std::max(tilt, glm::degrees(std::asin(std::min(0.99f, std::max(0.0f, e.overshoot.mean + e.overshoot.spread)))));
-    return e.enabled ? tilt : 0.0f;
+    if (!e.enabled) return 0.0f;
+    // The reach is radius x sin(tilt). A relative overshoot o reaches o x the
+    // edge length <= o x 2 radius: fold it in as the tilt with sin = 2o.
+    float s = std::sin(glm::radians(std::min(std::abs(e.tiltDeg.mean) + e.tiltDeg.spread, 89.0f)));
+    if (e.relativeLength) s += 2.0f * std::max(0.0f, e.overshoot.mean + e.overshoot.spread);
+    return glm::degrees(std::asin(std::min(s, 0.999f)));
 }
 
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {

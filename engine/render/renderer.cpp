@@ -3,6 +3,7 @@
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
+#include "core/error.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/descriptors.hpp"
@@ -61,14 +62,19 @@ Renderer::~Renderer() {
 
 Renderer::Frame& Renderer::beginFrame() {
     Frame& f = frames_[frameNumber_ % kFramesInFlight];
-    VkFence fence = f.fence.get();
-    vk::check(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    waitFence(f.fence.get());
     completedFrame_ = std::max(completedFrame_, f.number);
     deletions_.collect(completedFrame_);
-    vk::check(vkResetFences(ctx_.device(), 1, &fence), "vkResetFences");
     vk::check(vkResetCommandBuffer(f.cmd, 0), "vkResetCommandBuffer");
     f.number = ++frameNumber_;
     return f;
+}
+
+void Renderer::waitFence(VkFence fence) const {
+    // A finite wait: a lost or hung device becomes a one-line error, not a hang.
+    VkResult r = vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, 60ull * 1000 * 1000 * 1000);
+    if (r == VK_TIMEOUT) throw Error("the Vulkan device did not finish a frame within 60 s", kExitNoDevice);
+    vk::check(r, "vkWaitForFences");
 }
 
 FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
@@ -85,8 +91,9 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
             strokeKey_ = key;
         }
     }
-    const bool gpuDriven = culling_ && scene.objects().count() > 0;
-    if (gpuDriven && (!cullPass_ || cullPass_->scene() != &scene)) {
+    const bool gpuDriven = culling_ && scene.objects().count() > 0 && ctx_.features().drawIndirectCount &&
+                           ctx_.features().drawIndirectFirstInstance;
+    if (gpuDriven && (!cullPass_ || cullPass_->sceneId() != scene.id())) {
         if (cullPass_) {
             std::shared_ptr<CullPass> old(cullPass_.release());
             deletions_.push(frameNumber_, [old]() mutable { old.reset(); });
@@ -135,6 +142,10 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     f.timer.end(f.cmd);
     vk::check(vkEndCommandBuffer(f.cmd), "vkEndCommandBuffer");
 
+    // Reset only now: if recording threw, the fence stays signalled and the
+    // next use of this slot does not wait forever.
+    VkFence fence = f.fence.get();
+    vk::check(vkResetFences(ctx_.device(), 1, &fence), "vkResetFences");
     VkCommandBufferSubmitInfo cbi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO};
     cbi.commandBuffer = f.cmd;
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
@@ -144,8 +155,7 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     FrameStats stats;
     stats.cpuRecordMs = msSince(t0);
 
-    VkFence fence = f.fence.get();
-    vk::check(vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    waitFence(fence);
     completedFrame_ = f.number;
     deletions_.collect(completedFrame_);
     stats.wallMs = msSince(t0);

@@ -72,6 +72,7 @@ private:
         uint64_t number = 0;  // frame number last submitted in this slot
     };
     Frame& beginFrame();  // waits for the slot's previous use, collects deletions
+    void waitFence(VkFence fence) const;
 
     vk::Context& ctx_;
     TargetFormats formats_;

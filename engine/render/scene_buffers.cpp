@@ -6,6 +6,7 @@
 #include "vk/context.hpp"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <vector>
 
@@ -24,6 +25,8 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
 SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges)
     : edges_(ctx, mesh, expandedEdges), objects_(ctx, mesh),
       groundFirst_(mesh.groundFirstIndex), groundCount_(mesh.groundIndexCount) {
+    static std::atomic<uint64_t> nextId{1};
+    id_ = nextId.fetch_add(1);
     if (mesh.indices.empty() && mesh.edges.empty()) throw Error("scene: the mesh has no faces and no edges");
     if (mesh.indices.size() % 3 != 0) throw Error("scene: index count is not a multiple of 3");
     std::vector<FaceVertex> verts(mesh.vertices.size());

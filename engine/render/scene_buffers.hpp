@@ -33,6 +33,9 @@ public:
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
     const EdgeBuffer& edges() const { return edges_; }
+    // Unique per SceneBuffers ever made (passes key their per-scene state on
+    // it; an address can be reused by a later scene).
+    uint64_t id() const { return id_; }
     const ObjectBuffer& objects() const { return objects_; }
     // The street and patch surfaces: drawn directly, never culled.
     uint32_t groundFirstIndex() const { return groundFirst_; }
@@ -48,6 +51,7 @@ private:
     ObjectBuffer objects_;
     uint32_t groundFirst_ = 0, groundCount_ = 0;
     uint32_t directIndices_ = 0, directEdges_ = 0;
+    uint64_t id_;
     vk::Buffer vertices_;
     vk::Buffer indices_;
     uint32_t indexCount_ = 0;

@@ -305,6 +305,7 @@ void Context::createDevice(const ContextOptions& opts) {
     features_.pipelineStatistics = af.pipelineStatisticsQuery;
     features_.drawIndirectCount = a12.drawIndirectCount;
     features_.multiDrawIndirect = af.multiDrawIndirect;
+    features_.drawIndirectFirstInstance = af.drawIndirectFirstInstance;
     features_.fillModeNonSolid = af.fillModeNonSolid;
     features_.wideLines = af.wideLines;
     features_.samplerAnisotropy = af.samplerAnisotropy;

@@ -42,6 +42,7 @@ struct EnabledFeatures {
     bool pipelineStatistics = false;
     bool drawIndirectCount = false;
     bool multiDrawIndirect = false;
+    bool drawIndirectFirstInstance = false;
     bool fillModeNonSolid = false;
     bool wideLines = false;
     bool samplerAnisotropy = false;

@@ -2,6 +2,7 @@
 // report the passes, repeated frames are identical.
 #include "test_support.hpp"
 
+#include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/deletion_queue.hpp"
@@ -77,6 +78,26 @@ TEST_F(Renderer, MultisampledTargetsResolve) {
     EXPECT_NEAR(img.at(0, 0)[0], style.sky.r, 2e-3f);
     EXPECT_GT(std::abs(img.at(32, 24)[0] - style.sky.r), 0.01f);
     (void)ctx;
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Renderer, AFrameThatFailsToRecordDoesNotHangTheNext) {
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, box());  // no pre-expanded edge buffer
+    render::OffscreenTarget target(ctx, 32, 32, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Camera cam;
+    cam.eye = {30, -30, 30};
+    cam.target = {0, 0, 5};
+    render::Style style = test::testStyle();
+    style.edges.enabled = true;
+    renderer.setEdgeSource(render::EdgeSource::Expanded);
+    for (int i = 0; i < 3; ++i) EXPECT_THROW(renderer.renderOffscreen(target, scene, cam, style), Error);
+    renderer.setEdgeSource(render::EdgeSource::Pulled);
+    for (int i = 0; i < 3; ++i) EXPECT_NO_THROW(renderer.renderOffscreen(target, scene, cam, style));
 }
 
 }  // namespace
