@@ -215,7 +215,11 @@ void refineEdges(const std::vector<glm::vec3>& pos, const std::vector<uint32_t>&
 
 class Reader {
 public:
-    Reader(const std::string& path, const LoadOptions& opts) : path_(path), opts_(opts) {}
+    Reader(const std::string& path, const LoadOptions& opts, size_t fileBytes)
+        : path_(path), opts_(opts),
+          // Output budget: templates and instances can make a small file
+          // expand without bound; real models stay far below 8 triangles a byte.
+          maxTriangles_(std::max<size_t>(1'000'000, 8 * fileBytes)) {}
 
     [[noreturn]] void fail(const std::string& what, const std::string& where = {}) const {
         throw Error(path_ + ": " + what + (where.empty() ? std::string() : " (" + where + ")"));
@@ -347,6 +351,8 @@ public:
 private:
     std::string path_;
     LoadOptions opts_;
+    size_t maxTriangles_;
+    size_t triangles_ = 0;
     glm::dvec3 scale_{1.0}, translate_{0.0};
     Json templates_ = Json::array();
     std::vector<glm::dvec3> templateVertices_;
@@ -456,6 +462,10 @@ private:
             if (tgt.land && cls == SurfaceClass::Roof) cls = *tgt.land;
         }
         ObjectMesh& om = tgt.om;
+        triangles_ += tri.triangles.size() / 3;
+        if (triangles_ > maxTriangles_)
+            fail("more than " + std::to_string(maxTriangles_) + " triangles for a file of this size (templates or "
+                 "instances repeated too often)", where);
         remap_.assign(pts_.size(), -1);
         for (uint32_t k : tri.triangles) {
             if (remap_[k] < 0) {
@@ -676,7 +686,7 @@ std::string jsonReason(const std::string& what) {
 LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts) {
     const std::string text = readFile(path);
     std::istringstream in(text);
-    Reader reader(path, opts);
+    Reader reader(path, opts, text.size());
     size_t values = 0;
     size_t scanned = 0, line = 1;  // newlines counted up to `scanned`
     while (true) {

@@ -1084,13 +1084,18 @@ void Loader::run() {
     collectInstances(inst);
     if (inst.empty()) c_.fail("no node of the scene has a mesh, nothing to draw", "nodes");
 
-    // Decode every used mesh once; count the output.
+    // Decode every used mesh once; count the output. Instancing can make a
+    // small file expand without bound: besides the absolute cap, allow at
+    // most 4 triangles per byte of buffer data (real models: far fewer).
+    uint64_t dataBytes = 0;
+    for (const auto& b : m_.buffers) dataBytes += b.data.size();
+    const uint64_t limit = std::min<uint64_t>(kMaxTriangles, std::max<uint64_t>(2'000'000, 4 * (dataBytes + 4096)));
     uint64_t total = 0;
     for (const auto& in : inst) {
         total += meshData(in.mesh).triangles;
-        if (total > kMaxTriangles)
-            c_.fail("more than " + std::to_string(kMaxTriangles) + " triangles (" + std::to_string(inst.size()) +
-                        " mesh instances), too large to load",
+        if (total > limit)
+            c_.fail("more than " + std::to_string(limit) + " triangles (" + std::to_string(inst.size()) +
+                        " mesh instances), too large to load for a file of this size",
                     "node " + std::to_string(in.node));
     }
     if (pointLinePrims_) out_.warnings.push_back(std::to_string(pointLinePrims_) + " point/line primitives skipped");

@@ -42,12 +42,15 @@
 #include <optional>
 #include <sstream>
 #include <unordered_map>
+#include <unordered_set>
 #include <vector>
 #include <string_view>
 #include <string>
 
 namespace vedute::io {
 namespace {
+
+constexpr size_t kMaxRingPoints = 100'000;  // corners of one building's rings, all members together
 
 constexpr double kLevelHeight = 3.0;     // metres per building level
 constexpr double kDefaultWalls = 9.0;    // wall height without height or levels
@@ -281,15 +284,23 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
         c.tags = tags;
         std::vector<std::vector<int64_t>> outerWays, innerWays;
         bool complete = true;
+        std::unordered_set<long long> seenMembers;  // a way listed twice is one ring, not two
+        size_t ringPoints = 0;
         for (const pugi::xml_node& m : r.children("member")) {
             if (std::string_view(m.attribute("type").as_string()) != "way") continue;
+            if (!seenMembers.insert(m.attribute("ref").as_llong()).second) continue;
             auto it = ways.find(m.attribute("ref").as_llong());
             if (it == ways.end()) {
                 complete = false;
                 continue;
             }
             const std::string_view role = m.attribute("role").as_string();
+            ringPoints += it->second.refs.size();
             (role == "inner" ? innerWays : outerWays).push_back(it->second.refs);
+        }
+        if (ringPoints > kMaxRingPoints) {  // no building has this many corners: don't triangulate it
+            c.skip = true;
+            unclosed.add(c.name);
         }
         if (!complete) {
             c.skip = true;
