@@ -40,15 +40,8 @@ using nlohmann::json;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peakRssMiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;
-}
+using cli::peakRssMiB;
+using cli::secondsSince;
 
 std::vector<uint64_t> parseSizes(const std::string& s) {
     std::vector<uint64_t> out;

@@ -28,9 +28,8 @@ using namespace vedute;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
+using cli::peakRssMiB;
+using cli::secondsSince;
 
 cli::Parser makeParser() {
     cli::Parser p("vedute-capture", "[options]",

@@ -18,15 +18,8 @@ using namespace vedute;
 
 namespace {
 
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
-
-double peakRssMiB() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return double(u.ru_maxrss) / 1024.0;  // Linux: KiB
-}
+using cli::peakRssMiB;
+using cli::secondsSince;
 
 int citygen(int argc, char** argv) {
     cli::Parser p("vedute-citygen", "[options]",

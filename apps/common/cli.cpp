@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <sys/resource.h>
 #include <unistd.h>
 #include <cstdio>
 #include <cstdlib>
@@ -169,6 +170,16 @@ void ProgressLine::operator()(float fraction) {
     lastShown_ = pct;
     if (tty_) std::fprintf(stderr, "\r%s: %3d%%%s", label_.c_str(), pct, pct == 100 ? "\n" : "");
     else std::fprintf(stderr, "%s: %d%%\n", label_.c_str(), pct);
+}
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+double peakRssMiB() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return double(u.ru_maxrss) / 1024.0;  // Linux reports KiB
 }
 
 int run(const char* program, const std::function<int()>& body) {

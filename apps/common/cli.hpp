@@ -5,6 +5,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <chrono>
+
 #include <cstdint>
 #include <functional>
 #include <map>
@@ -65,6 +67,10 @@ private:
     double start_;
     int lastShown_ = -1;
 };
+
+// Seconds since t0 (steady clock), and this process's peak resident memory.
+double secondsSince(std::chrono::steady_clock::time_point t0);
+double peakRssMiB();
 
 // Runs an app body: prints "program: message" for vedute::Error and returns
 // its exit code; catches everything else as an internal error (exit 70).

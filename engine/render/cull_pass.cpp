@@ -28,17 +28,6 @@ void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAcces
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-void storageWrite(vk::Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer) {
-    VkDescriptorBufferInfo bi{buffer, 0, VK_WHOLE_SIZE};
-    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
-    w.dstSet = set;
-    w.dstBinding = binding;
-    w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER;
-    w.pBufferInfo = &bi;
-    vkUpdateDescriptorSets(ctx.device(), 1, &w, 0, nullptr);
-}
-
 std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize bytes) {
     vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "cull read-back");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -94,12 +83,12 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
                               vk::MemoryUse::DeviceLocal, "cull group sums");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         vk::writeUniformBuffer(ctx, s.set, 0, s.uniforms.get(), sizeof(gpu::CullUniforms));
-        storageWrite(ctx, s.set, 1, scene.objects().get());
-        storageWrite(ctx, s.set, 2, s.faceCommands.get());
-        storageWrite(ctx, s.set, 3, s.edgeCommands.get());
-        storageWrite(ctx, s.set, 4, s.counters.get());
-        storageWrite(ctx, s.set, 5, s.objectLod.get());
-        storageWrite(ctx, s.set, 6, s.groups.get());
+        vk::writeStorageBuffer(ctx, s.set, 1, scene.objects().get());
+        vk::writeStorageBuffer(ctx, s.set, 2, s.faceCommands.get());
+        vk::writeStorageBuffer(ctx, s.set, 3, s.edgeCommands.get());
+        vk::writeStorageBuffer(ctx, s.set, 4, s.counters.get());
+        vk::writeStorageBuffer(ctx, s.set, 5, s.objectLod.get());
+        vk::writeStorageBuffer(ctx, s.set, 6, s.groups.get());
     }
 }
 

@@ -34,15 +34,26 @@ VkDescriptorSet allocateSet(Context& ctx, VkDescriptorPool pool, VkDescriptorSet
     return set;
 }
 
-void writeUniformBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize size) {
+namespace {
+void writeBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
+                 VkDeviceSize size) {
     VkDescriptorBufferInfo bi{buffer, 0, size};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = binding;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
+    w.descriptorType = type;
     w.pBufferInfo = &bi;
     vkUpdateDescriptorSets(ctx.device(), 1, &w, 0, nullptr);
+}
+}  // namespace
+
+void writeUniformBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize size) {
+    writeBuffer(ctx, set, binding, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, buffer, size);
+}
+
+void writeStorageBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer) {
+    writeBuffer(ctx, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer, VK_WHOLE_SIZE);
 }
 
 void writeSampledImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view) {

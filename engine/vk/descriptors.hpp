@@ -14,6 +14,7 @@ DescriptorPool createPool(Context& ctx, uint32_t maxSets, const std::vector<VkDe
 // Sets live as long as their pool.
 VkDescriptorSet allocateSet(Context& ctx, VkDescriptorPool pool, VkDescriptorSetLayout layout);
 void writeUniformBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize size);
+void writeStorageBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer);  // whole buffer
 void writeSampledImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view);
 
 }  // namespace vedute::vk
