@@ -6,10 +6,11 @@
 # Builds tests/fuzz (a standalone clang project) in build-fuzz/, seeds one
 # corpus per target (build-fuzz/corpus-<name>) from the real test data
 # ($VEDUTE_TEST_DATA, default ../shared/data next to the checkout) plus the
-# tiny hand-written seeds in tests/fuzz/seeds/<name>/, runs each target and
-# exits 1 naming the target and its reproducer (build-fuzz/artifacts/) when
-# one crashed, hung (-timeout=10 per input) or ran out of memory
-# (-rss_limit_mb=2048, also the limit for a single allocation). Replay one:
+# tiny hand-written seeds in tests/fuzz/seeds/<name>/, runs each target with
+# its dictionary (tests/fuzz/dicts/<name>.dict) and exits 1 naming the target
+# and its reproducer (build-fuzz/artifacts/) when one crashed, hung
+# (-timeout=10 per input) or ran out of memory (-rss_limit_mb=2048, also the
+# limit for a single allocation). Replay one:
 #   build-fuzz/fuzz_<name> build-fuzz/artifacts/<file>
 # Skips (exit 0) when clang++ or the libFuzzer runtime is missing.
 set -euo pipefail
@@ -52,16 +53,18 @@ fi
 cmake "${cmake_args[@]}" >/dev/null
 cmake --build "$build" --parallel "${VEDUTE_FUZZ_BUILD_JOBS:-2}"
 
-# Seed corpora: files named by content hash (duplicates collapse, reruns add
-# nothing twice); what the fuzzer found in earlier runs stays.
+# Seed corpora: files named by their SHA-1 as libFuzzer names its own
+# (duplicates collapse, reruns add nothing twice); what the fuzzer found in
+# earlier runs stays.
 seed() {  # seed <name> <file>...
-  local dir="$build/corpus-$1" f size
+  local dir="$build/corpus-$1" f size dest
   shift
   mkdir -p "$dir"
   for f in "$@"; do
-    size=$(stat -c %s "$f")
+    size=$(stat -L -c %s "$f")
     if [ "$size" -eq 0 ] || [ "$size" -gt "$max_seed" ]; then continue; fi
-    cp "$f" "$dir/$(sha1sum "$f" | cut -c1-40)"
+    dest="$dir/$(sha1sum "$f" | cut -c1-40)"
+    [ -e "$dest" ] || cat "$f" >"$dest"  # a writable copy (the data is read-only)
   done
 }
 from_data() {  # from_data <find arguments>...: NUL-separated matches under $data
@@ -91,22 +94,30 @@ failed=()
 for t in "${targets[@]}"; do
   exe="$build/fuzz_$t"
   log="$build/fuzz_$t.log"
+  dict=()
+  if [ -f "$root/tests/fuzz/dicts/$t.dict" ]; then dict=(-dict="$root/tests/fuzz/dicts/$t.dict"); fi
   start=$SECONDS
   rc=0
-  "$exe" "$build/corpus-$t" \
+  "$exe" "$build/corpus-$t" "${dict[@]}" \
     -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$build/artifacts/$t-" >"$log" 2>&1 || rc=$?
   elapsed=$((SECONDS - start))
   runs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -n 1)
   if [ "$rc" -eq 0 ]; then
-    echo "fuzz_$t: ${runs:-?} runs in ${elapsed} s, no crash"
+    # libFuzzer keeps inputs slower than 10 s that stayed under -timeout.
+    slow=$(sed -n 's/.*Test unit written to \(.*slow-unit-.*\)$/\1/p' "$log" | tail -n 1)
+    echo "fuzz_$t: ${runs:-?} runs in ${elapsed} s, no crash${slow:+ (slow input kept: $slow)}"
     continue
   fi
   artifact=$(sed -n 's/.*Test unit written to \(.*\)$/\1/p' "$log" | tail -n 1)
   what=$(grep -m1 -oE "terminate called after throwing an instance of '[^']*'|runtime error: .*|ERROR: (libFuzzer|AddressSanitizer|LeakSanitizer): [a-zA-Z-]+( signal| after [0-9]+ seconds| \\(.*)?" "$log" || true)
   echo "fuzz_$t: FAILED after ${runs:-?} runs in ${elapsed} s (exit $rc): ${what:-see log}" >&2
   echo "fuzz_$t: reproducer ${artifact:-none written}; log $log" >&2
-  grep -m1 -B2 -A25 -E "^terminate called|runtime error:|^==[0-9]+== ?ERROR" "$log" >&2 || tail -n 40 "$log" >&2
+  {  # the report's first line, its frames in our code, the summary
+    grep -m1 -E "^terminate called|runtime error:|^==[0-9]+== ?ERROR" "$log" || tail -n 20 "$log"
+    grep -E '^ +#[0-9]+ .* in (vedute::|LLVMFuzzerTestOneInput)' "$log" | head -n 12 | cut -c1-240 || true
+    grep -m1 '^SUMMARY' "$log" || true
+  } >&2
   failed+=("fuzz_$t (${artifact:-see $log})")
 done
 rm -rf "$VEDUTE_FUZZ_TMP"

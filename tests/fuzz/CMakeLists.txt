@@ -10,10 +10,7 @@ project(VeduteFuzz LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
-if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  # Flags below set the optimisation level; no build type adds its own.
-  set(CMAKE_BUILD_TYPE "" CACHE STRING "Build type (flags are set by this project)" FORCE)
-endif()
+# No CMAKE_BUILD_TYPE: the flags below (-g -O1) are the whole story.
 
 if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
   message(FATAL_ERROR "the fuzz targets need clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
