@@ -4,6 +4,7 @@
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/descriptors.hpp"
+#include "vk/image.hpp"
 #include "vk/pipeline.hpp"
 
 #include <algorithm>
@@ -15,25 +16,12 @@ namespace {
 
 constexpr uint32_t kGroupSize = CULL_GROUP_SIZE;
 
-void computeBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
-                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess) {
-    VkMemoryBarrier2 b{VK_STRUCTURE_TYPE_MEMORY_BARRIER_2};
-    b.srcStageMask = srcStage;
-    b.srcAccessMask = srcAccess;
-    b.dstStageMask = dstStage;
-    b.dstAccessMask = dstAccess;
-    VkDependencyInfo dep{VK_STRUCTURE_TYPE_DEPENDENCY_INFO};
-    dep.memoryBarrierCount = 1;
-    dep.pMemoryBarriers = &b;
-    vkCmdPipelineBarrier2(cmd, &dep);
-}
-
 std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize bytes) {
     vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "cull read-back");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         VkBufferCopy region{0, 0, bytes};
         vkCmdCopyBuffer(cmd, src, rb.get(), 1, &region);
-        computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                        VK_ACCESS_2_HOST_READ_BIT);
     });
     rb.invalidate();
@@ -99,7 +87,7 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     vkCmdFillBuffer(cmd, s.counters.get(), 0, VK_WHOLE_SIZE, 0);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                    VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     if (groupsX_ == 0) return;
@@ -109,16 +97,16 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
     if (u.counts.y & CULL_FLAG_DETERMINISTIC) {
-        computeBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
         vkCmdDispatch(cmd, 1, 1, 1);
-        computeBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
         vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
     }
     // Indirect draws and vertex shaders read the results; the host reads the
     // counters after the frame's fence (stats).
-    computeBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
                        VK_PIPELINE_STAGE_2_HOST_BIT,
                    VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
@@ -127,11 +115,11 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
 
 void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const {
     const Slot& s = slots_[slot % kSlots];
-    computeBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                    VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferCopy region{0, 0, VkDeviceSize(std::max<uint32_t>(objects_, 1)) * 4};
     vkCmdCopyBuffer(cmd, s.objectLod.get(), dst, 1, &region);
-    computeBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                    VK_ACCESS_2_HOST_READ_BIT);
 }
 

@@ -37,6 +37,10 @@ private:
 
 bool isDepthFormat(VkFormat f);
 
+// One synchronization2 global memory barrier (buffers, compute results).
+void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
+                   VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
+
 // One synchronization2 image layout transition.
 void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
                   VkImageLayout from, VkImageLayout to,
