@@ -28,7 +28,6 @@ using namespace vedute;
 
 namespace {
 
-using cli::peakRssMiB;
 using cli::secondsSince;
 
 cli::Parser makeParser() {

@@ -55,6 +55,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstring>
+#include <type_traits>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -413,39 +414,25 @@ const char* typeName(int t) {
     }
 }
 
+// One component of type T; normalized integers map to [0, 1] or [-1, 1]
+// (the most negative value clamps to -1, as the spec says).
+template <class T>
+double component(const uint8_t* p, bool normalized) {
+    T v;
+    std::memcpy(&v, p, sizeof v);
+    if (!normalized || std::is_floating_point_v<T>) return double(v);
+    return std::max(double(v) / double(std::numeric_limits<T>::max()), -1.0);
+}
+
 double readComponent(const uint8_t* p, int ct, bool normalized) {
     switch (ct) {
-        case TINYGLTF_COMPONENT_TYPE_BYTE: {
-            int8_t v;
-            std::memcpy(&v, p, 1);
-            return normalized ? std::max(double(v) / 127.0, -1.0) : double(v);
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return normalized ? double(p[0]) / 255.0 : double(p[0]);
-        case TINYGLTF_COMPONENT_TYPE_SHORT: {
-            int16_t v;
-            std::memcpy(&v, p, 2);
-            return normalized ? std::max(double(v) / 32767.0, -1.0) : double(v);
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: {
-            uint16_t v;
-            std::memcpy(&v, p, 2);
-            return normalized ? double(v) / 65535.0 : double(v);
-        }
-        case TINYGLTF_COMPONENT_TYPE_INT: {
-            int32_t v;
-            std::memcpy(&v, p, 4);
-            return normalized ? std::max(double(v) / 2147483647.0, -1.0) : double(v);
-        }
-        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: {
-            uint32_t v;
-            std::memcpy(&v, p, 4);
-            return normalized ? double(v) / 4294967295.0 : double(v);
-        }
-        case TINYGLTF_COMPONENT_TYPE_FLOAT: {
-            float v;
-            std::memcpy(&v, p, 4);
-            return double(v);
-        }
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return component<int8_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return component<uint8_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: return component<int16_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return component<uint16_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_INT: return component<int32_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return component<uint32_t>(p, normalized);
+        case TINYGLTF_COMPONENT_TYPE_FLOAT: return component<float>(p, false);
         default: return 0.0;
     }
 }

@@ -32,7 +32,7 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 }  // namespace
 
 CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
-    : ctx_(ctx), scene_(&scene), sceneId_(scene.id()), objects_(scene.objects().count()) {
+    : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
     layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},

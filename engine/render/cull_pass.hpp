@@ -55,7 +55,6 @@ public:
 
 private:
     vk::Context& ctx_;
-    const SceneBuffers* scene_;
     uint64_t sceneId_;
     uint32_t objects_;
     vk::DescriptorSetLayout layout_;

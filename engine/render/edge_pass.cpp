@@ -78,7 +78,7 @@ void EdgePass::setStrokes(const StrokeSet& set, vk::DeletionQueue& deletions, ui
 void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
     if (!atlas_) throw Error("edge pass: no stroke textures set");
     Slot& s = slots_[slot % kSlots];
-    gpu::EdgeUniforms u = edgeUniforms(style, 0);
+    gpu::EdgeUniforms u = edgeUniforms(style);
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     if (s.atlasVersion != atlasVersion_) {

@@ -48,7 +48,6 @@ public:
     // New stroke textures; the old ones are destroyed once frame `lastUse`
     // (the last frame that may sample them) has completed.
     void setStrokes(const StrokeSet& set, vk::DeletionQueue& deletions, uint64_t lastUse);
-    bool hasStrokes() const { return bool(atlas_); }
 
     // For frame slot `slot` (whose previous use has completed): writes the
     // style's uniforms and points the slot's descriptors at the current strokes.

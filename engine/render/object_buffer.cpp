@@ -47,12 +47,13 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
     return out;
 }
 
-ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) : records_(objectRecords(mesh)) {
-    count_ = uint32_t(records_.size());
-    VkDeviceSize bytes = std::max<size_t>(records_.size(), 1) * sizeof(gpu::GpuObject);
+ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
+    const std::vector<gpu::GpuObject> records = objectRecords(mesh);
+    count_ = uint32_t(records.size());
+    VkDeviceSize bytes = std::max<size_t>(records.size(), 1) * sizeof(gpu::GpuObject);
     buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, "object buffer");
-    vk::uploadBuffer(ctx, buffer_, records_.data(), records_.size() * sizeof(gpu::GpuObject));
+    vk::uploadBuffer(ctx, buffer_, records.data(), records.size() * sizeof(gpu::GpuObject));
 }
 
 }  // namespace vedute::render

@@ -21,12 +21,10 @@ public:
     VkBuffer get() const { return buffer_.get(); }
     uint32_t count() const { return count_; }
     VkDeviceSize bytes() const { return buffer_.size(); }
-    const std::vector<gpu::GpuObject>& records() const { return records_; }  // CPU copy (tests, stats)
 
 private:
     vk::Buffer buffer_;
     uint32_t count_ = 0;
-    std::vector<gpu::GpuObject> records_;
 };
 
 }  // namespace vedute::render

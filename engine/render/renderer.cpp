@@ -102,7 +102,6 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     }
     Frame& f = beginFrame();
     const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
-    lastSlot_ = slot;
     if (edges) edgePass_->prepare(slot, style.edges);
     gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
     std::memcpy(f.uniforms.mapped(), &u, sizeof(u));

@@ -55,9 +55,7 @@ public:
     // Deterministic (ordered) compaction, on by default: bit-identical
     // frames. Off: atomics, faster, draw order varies.
     void setDeterministicCulling(bool on) { deterministic_ = on; }
-    // The cull pass of the last frame (tests read its buffers back).
-    const CullPass* cullPass() const { return cullPass_.get(); }
-    uint32_t lastSlot() const { return lastSlot_; }
+
 
     vk::DeletionQueue& deletionQueue() { return deletions_; }
     uint64_t frameNumber() const { return frameNumber_; }
@@ -87,7 +85,7 @@ private:
     bool culling_ = true;
     bool deterministic_ = true;
     std::unique_ptr<CullPass> cullPass_;  // for the scene last drawn
-    uint32_t lastSlot_ = 0;
+
     vk::DeletionQueue deletions_;
     uint64_t frameNumber_ = 0;
     uint64_t completedFrame_ = 0;

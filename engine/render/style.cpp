@@ -44,7 +44,7 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
     return u;
 }
 
-gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e, uint32_t firstLayer) {
+gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e) {
     gpu::EdgeUniforms u{};
     for (size_t c = 0; c < e.classes.size(); ++c) {
         const EdgeClassStyle& k = e.classes[c];
@@ -55,7 +55,7 @@ gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e, uint32_t firstLayer) {
     u.overshoot = glm::vec4(e.overshoot.mean, e.overshoot.spread, glm::radians(e.tiltDeg.mean),
                             glm::radians(e.tiltDeg.spread));
     u.jitter = glm::vec4(e.widthSpread, e.brightnessSpread, e.alphaSpread, float(e.seed % 16777216u));
-    u.stroke = glm::vec4(e.capLengthPx, e.periodPx, float(firstLayer), 0.0f);
+    u.stroke = glm::vec4(e.capLengthPx, e.periodPx, 0.0f, 0.0f);
     u.depth = glm::vec4(e.depthBias, e.slopeBias, 4.0f, std::cos(glm::radians(e.creaseAngleDeg)));
     u.hidden = glm::vec4(e.hiddenAlpha, e.hiddenDashPx, 0.0f, 0.0f);
     uint32_t flags = 0;

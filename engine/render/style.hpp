@@ -113,8 +113,7 @@ glm::vec3 lightDirection(const LightStyle& l, const Camera& cam);
 
 // Fills the per-frame uniforms from a style and camera for a target size.
 gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t width, uint32_t height);
-// Fills the edge pass's uniforms; firstLayer is where the style's stroke set
-// starts in the stroke texture array.
-gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e, uint32_t firstLayer);
+// Fills the edge pass's uniforms (the stroke atlas holds one set: layers 0-2).
+gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e);
 
 }  // namespace vedute::render

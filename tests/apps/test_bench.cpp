@@ -44,9 +44,8 @@ TEST(Bench, TinySweepWritesAConsistentReport) {
         for (const auto& f : run["frames"]) {
             EXPECT_LE(f["objects_drawn"].get<uint64_t>(), run["buildings"].get<uint64_t>());
             EXPECT_LE(f["edges_drawn"].get<uint64_t>(), f["edges_submitted"].get<uint64_t>());
-            EXPECT_EQ(f["edge_draws_full"].get<uint64_t>() + f["edge_draws_middle"].get<uint64_t>() <=
-                          f["objects_drawn"].get<uint64_t>() + f["prisms_drawn"].get<uint64_t>(),
-                      true);
+            EXPECT_LE(f["edge_draws_full"].get<uint64_t>() + f["edge_draws_middle"].get<uint64_t>(),
+                      f["objects_drawn"].get<uint64_t>() + f["prisms_drawn"].get<uint64_t>());
             double sum = 0;
             for (auto& [name, ms] : f["passes_ms"].items()) {
                 EXPECT_GE(ms.get<double>(), 0.0) << name;

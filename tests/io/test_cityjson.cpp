@@ -73,16 +73,7 @@ bool closedMesh(const vedute::city::CityMesh& mesh, uint32_t first, uint32_t cou
     return !uses.empty();
 }
 
-// The message of the vedute::Error f throws ("" when none).
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const vedute::Error& e) {
-        return e.what();
-    }
-    return {};
-}
+using vedute::test::errorOf;
 
 // A CityJSON 2.0 document around CityObjects and vertices (JSON text).
 std::string doc(const std::string& objects, const std::string& vertices, const std::string& extra = {}) {

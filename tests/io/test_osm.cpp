@@ -31,15 +31,7 @@ std::string writeTemp(const std::string& name, const std::string& text) {
     return p.string();
 }
 
-template <class F>
-std::string errorOf(F&& f) {
-    try {
-        f();
-    } catch (const vedute::Error& e) {
-        return e.what();
-    }
-    return {};
-}
+using vedute::test::errorOf;
 
 // Sum of N over warnings "N building(s) skipped: ...".
 int skippedInWarnings(const LoadedModel& m) {

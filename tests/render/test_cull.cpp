@@ -8,6 +8,7 @@
 #include "io/style_loader.hpp"
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
+#include "render/object_buffer.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/buffer.hpp"
@@ -63,7 +64,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
     render::CullPass pass(ctx, scene);
     render::EdgeLodStyle lod;  // defaults: tiers on
     lod.generalizeDistance = 900.0f;  // and far patches generalized
-    const auto& objects = scene.objects().records();
+    const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
     Rng rng{12345};
     size_t compared = 0, borderline = 0, visibleTotal = 0, middleTotal = 0;
     vk::Buffer lodCopy(ctx, objects.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
@@ -180,7 +181,7 @@ TEST_F(Cull, FarPatchesDrawOnePrismNearOnesTheirBuildings) {
     city::CityMesh mesh = city::meshCity(c);
     render::SceneBuffers scene(ctx, mesh);
     render::CullPass pass(ctx, scene);
-    const auto& objects = scene.objects().records();
+    const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
     vk::Buffer lodCopy(ctx, objects.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
     render::EdgeLodStyle lod;
     lod.generalizeDistance = 1500.0f;
@@ -246,7 +247,7 @@ TEST_F(Cull, LandmarksKeepFullStrokesAtAnyDistance) {
     }
     // Just outside the frustum, within the landmark margin: still drawn.
     // Turn the view away from the landmark until it leaves the frustum proper.
-    const gpu::GpuObject& landmark = scene.objects().records()[1];
+    const gpu::GpuObject landmark = render::objectRecords(mesh)[1];
     render::EdgeLodStyle noMargin = lod;
     noMargin.landmarkMargin = 0.0f;
     bool found = false;

@@ -4,6 +4,7 @@
 #pragma once
 
 #include "city/city.hpp"
+#include "core/error.hpp"
 #include "city/mesh.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
@@ -40,6 +41,17 @@ render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& c
 
 // The default style without fog and without edges, for face pixel tests.
 render::Style testStyle();
+
+// The message of the vedute::Error f throws ("" when none).
+template <class F>
+std::string errorOf(F&& f) {
+    try {
+        f();
+    } catch (const Error& e) {
+        return e.what();
+    }
+    return {};
+}
 
 // Folder of real test models ($VEDUTE_TEST_DATA, default ../shared/data);
 // nullopt (and the caller skips) when it does not exist.
