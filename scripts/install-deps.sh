@@ -14,6 +14,7 @@ packages=(
   clang libclang-rt-14-dev
   libimgui-dev
   xvfb xauth
+  python3
 )
 
 missing=()

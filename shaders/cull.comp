@@ -9,33 +9,62 @@
 // deterministic mode only classifies here and sums per workgroup;
 // cull_scan.comp and cull_scatter.comp then place the commands in object
 // order, so frames are bit-identical (blending is order-dependent).
+//
+// With occlusion culling the shader runs twice a frame (CULL_PHASE_EARLY,
+// then CULL_PHASE_LATE after the depth pyramid of the early faces is
+// built; see shared_types.h). Edge commands are written only by the late
+// (or single) dispatch, for every object drawn in either phase, so strokes
+// stay in object order whatever the phases.
 #extension GL_GOOGLE_include_directive : require
 #include "cull_common.glsl"
 
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
-shared uint groupFaces, groupEdges;
-
-bool sphereInside(vec3 c, float r) {
-    for (int i = 0; i < 6; ++i)
-        if (dot(cull.planes[i].xyz, c) + cull.planes[i].w < -r) return false;
-    return true;
-}
-
-bool boxInside(vec3 lo, vec3 hi) {
-    for (int i = 0; i < 6; ++i) {
-        vec3 n = cull.planes[i].xyz;
-        vec3 p = vec3(n.x >= 0.0 ? hi.x : lo.x, n.y >= 0.0 ? hi.y : lo.y, n.z >= 0.0 ? hi.z : lo.z);
-        if (dot(n, p) + cull.planes[i].w < 0.0) return false;
+// Hi-Z test: true when the box is certainly behind what the pyramid holds.
+// The box is first pulled toward the eye by the strokes' depth bias (their
+// endpoints move that far), so an occluded object never has visible strokes.
+bool occluded(vec3 lo, vec3 hi) {
+    bool ortho = (cull.counts.y & CULL_FLAG_ORTHO) != 0u;
+    vec2 uvMin = vec2(1.0), uvMax = vec2(0.0);
+    float nearest = 0.0;  // reversed Z: the largest depth is the nearest
+    for (int k = 0; k < 8; ++k) {
+        vec3 c = vec3((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y, (k & 4) != 0 ? hi.z : lo.z);
+        if (ortho) {
+            c -= cull.viewDir.xyz * cull.occlusion.y;
+        } else {
+            float d = max(length(c - cull.eye.xyz), 1e-3);
+            c = cull.eye.xyz + (c - cull.eye.xyz) * max(1.0 - cull.occlusion.x - cull.occlusion.y / d, 0.0);
+        }
+        vec4 clip = cull.viewProj * vec4(c, 1.0);
+        if (clip.w <= 1e-6) return false;  // crosses the eye plane: never occluded
+        vec3 ndc = clip.xyz / clip.w;
+        if (ndc.z >= 1.0) return false;    // reaches the near plane
+        uvMin = min(uvMin, ndc.xy * 0.5 + 0.5);
+        uvMax = max(uvMax, ndc.xy * 0.5 + 0.5);
+        nearest = max(nearest, ndc.z);
     }
-    return true;
+    uvMin = clamp(uvMin, 0.0, 1.0);
+    uvMax = clamp(uvMax, 0.0, 1.0);
+    vec2 base = cull.occlusion.zw;
+    vec2 size = (uvMax - uvMin) * base;
+    // The level where the footprint spans at most 2x2 texels.
+    int level = int(ceil(log2(max(max(size.x, size.y), 1.0))));
+    level = clamp(level, 0, int(cull.viewDir.w) - 1);
+    // Level size from the base, not textureSize(): llvmpipe (Mesa 22.3)
+    // answers textureSize(sampler, lod) with the base size for every lod.
+    ivec2 dim = max(ivec2(base) >> level, ivec2(1));
+    ivec2 a = clamp(ivec2(floor(uvMin * vec2(dim))), ivec2(0), dim - 1);
+    ivec2 b = clamp(ivec2(floor(uvMax * vec2(dim))), ivec2(0), dim - 1);
+    float farthest = 1.0;
+    for (int y = a.y; y <= b.y; ++y)
+        for (int x = a.x; x <= b.x; ++x) farthest = min(farthest, texelFetch(depthPyramid, ivec2(x, y), level).r);
+    return nearest < farthest;
 }
 
 void main() {
     const uint flags = cull.counts.y;
+    const uint phase = cullPush.phase;
     const bool deterministic = (flags & CULL_FLAG_DETERMINISTIC) != 0u;
-    if (deterministic && gl_LocalInvocationIndex == 0u) { groupFaces = 0u; groupEdges = 0u; }
-    if (deterministic) barrier();
 
     uint i = objectIndex();
     bool exists = i < cull.counts.x;
@@ -43,35 +72,50 @@ void main() {
     uint tier = TIER_CULLED;
     float fade = 0.0;
     GpuObject o;
+    // The early phase counts nothing: the late one sees every object.
+    const bool count = phase != CULL_PHASE_EARLY;
     if (exists) {
         o = objects[i];
         bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0u;
-        bool inside = true;
+        bool inside = phase != CULL_PHASE_EARLY || visibleLastFrame[i] != 0u;
         // Generalization (paper sections 2 and 3): beyond a distance a patch's
         // buildings give way to its prism; landmarks are never generalized.
+        bool kept = true;
         if (cull.general.x > 0.0 && (o.info.x & OBJECT_FLAG_IN_PATCH) != 0u) {
             bool far = length(o.patchCentre.xyz - cull.eye.xyz) > cull.general.x;
             bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u;
-            if (prism ? !far : (far && !landmark)) inside = false;
+            if (prism ? !far : (far && !landmark)) kept = false;
         } else if ((o.info.x & OBJECT_FLAG_GENERALIZED) != 0u) {
-            inside = false;  // generalization off: prisms are never drawn
+            kept = false;  // generalization off: prisms are never drawn
         }
-        if (!inside) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
+        if (!kept && count) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
+        inside = inside && kept;
+        float reach = 0.0;
         if (inside && (flags & CULL_FLAG_FRUSTUM) != 0u) {
             // Strokes reach past an object's bounds on screen (width, overshoot,
             // tilt): grow the bounds by that reach so culling never cuts a stroke.
             float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : max(length(o.sphere.xyz - cull.eye.xyz), 1e-3);
-            float reach = cull.landmark.y * dist / cull.eye.w + o.sphere.w * cull.landmark.z + cull.landmark.w;
+            reach = cull.landmark.y * dist / cull.eye.w + o.sphere.w * cull.landmark.z + cull.landmark.w;
             // Landmarks stay while within a margin of the frustum: no popping at the border.
             inside = landmark ? sphereInside(o.sphere.xyz, o.sphere.w + reach + cull.landmark.x)
                               : sphereInside(o.sphere.xyz, o.sphere.w + reach) &&
                                     boxInside(o.boxMin.xyz - vec3(reach), o.boxMax.xyz + vec3(reach));
-            if (!inside) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
+            if (!inside && count) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
         }
-        if (inside && (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
+        bool drawnEarly = false;
+        if (phase == CULL_PHASE_LATE) {
+            drawnEarly = (objectLod[i] & OBJECT_LOD_EARLY) != 0u;
+            bool visible = inside && !occluded(o.boxMin.xyz - vec3(reach), o.boxMax.xyz + vec3(reach));
+            if (inside && !visible && !drawnEarly) atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
+            visibleLastFrame[i] = visible ? 1u : 0u;
+            // Drawn early but now hidden: its faces were drawn, its strokes
+            // still come (they are depth-tested); next frame it waits for the late test.
+            inside = visible || drawnEarly;
+        }
+        if (inside && (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u && count) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
         if (inside) {
-            faces = o.ranges.y > 0u;
-            if (o.ranges.w > 0u) {
+            faces = o.ranges.y > 0u && !drawnEarly;
+            if (o.ranges.w > 0u && phase != CULL_PHASE_EARLY) {
                 tier = TIER_FULL;
                 fade = 1.0;
                 if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark) {
@@ -87,7 +131,9 @@ void main() {
                 edges = tier != TIER_CULLED;
             }
         }
-        objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint(fade * 65535.0) << 16);
+        bool early = phase == CULL_PHASE_EARLY && faces;
+        objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
+                       (uint(fade * 65535.0) << 16);
         if (edges) {
             atomicAdd(counters[tier == TIER_FULL ? CULL_COUNTER_FULL : CULL_COUNTER_MIDDLE], 1u);
             atomicAdd(counters[CULL_COUNTER_EDGES], o.ranges.w);
@@ -95,17 +141,14 @@ void main() {
     }
 
     if (deterministic) {
+        // Per-workgroup sums (zeroed before the dispatch) with global atomics,
+        // not shared memory: no barrier, which llvmpipe runs far slower.
         // Sums are order-independent; the placement happens in cull_scatter.comp.
-        if (faces) atomicAdd(groupFaces, 1u);
-        if (edges) atomicAdd(groupEdges, 1u);
-        barrier();
-        if (gl_LocalInvocationIndex == 0u) {
-            uint g = groupIndex();
-            groups[2u * g] = groupFaces;
-            groups[2u * g + 1u] = groupEdges;
-        }
+        uint g = groupIndex();
+        if (faces) atomicAdd(groups[2u * g], 1u);
+        if (edges) atomicAdd(groups[2u * g + 1u], 1u);
         return;
     }
-    if (faces) writeFaceCommand(atomicAdd(counters[CULL_COUNTER_FACE_DRAWS], 1u), o, i);
+    if (faces) writeFaceCommand(faceCommandBase() + atomicAdd(counters[faceCounter()], 1u), o, i);
     if (edges) writeEdgeCommand(atomicAdd(counters[CULL_COUNTER_EDGE_DRAWS], 1u), o, i);
 }

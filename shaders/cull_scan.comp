@@ -11,7 +11,7 @@ shared uvec2 partial[256];
 
 void main() {
     uint t = gl_LocalInvocationIndex;
-    uint G = cull.counts.z;
+    uint G = objectGroups();
     uint per = (G + 255u) / 256u;
     uint begin = min(t * per, G), end = min(begin + per, G);
     uvec2 sum = uvec2(0u);
@@ -25,8 +25,8 @@ void main() {
             partial[k] = run;
             run += v;
         }
-        counters[CULL_COUNTER_FACE_DRAWS] = run.x;
-        counters[CULL_COUNTER_EDGE_DRAWS] = run.y;
+        counters[faceCounter()] = run.x;
+        if (cullPush.phase != CULL_PHASE_EARLY) counters[CULL_COUNTER_EDGE_DRAWS] = run.y;
     }
     barrier();
     uvec2 run = partial[t];

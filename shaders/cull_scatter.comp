@@ -21,8 +21,8 @@ void main() {
     if (!faces && !edges) return;
     uint rankF = 0u, rankE = 0u;
     for (uint k = 0u; k < t; ++k) { rankF += faceFlag[k]; rankE += edgeFlag[k]; }
-    uint g = groupIndex(), G = cull.counts.z;
+    uint g = groupIndex(), G = objectGroups();
     GpuObject o = objects[i];
-    if (faces) writeFaceCommand(groups[2u * G + 2u * g] + rankF, o, i);
+    if (faces) writeFaceCommand(faceCommandBase() + groups[2u * G + 2u * g] + rankF, o, i);
     if (edges) writeEdgeCommand(groups[2u * G + 2u * g + 1u] + rankE, o, i);
 }

@@ -16,5 +16,5 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Ed
 
 void main() {
     uint edgeIndex = pc.firstEdge + uint(gl_VertexIndex) / 6u;
-    expandEdge(EdgeList(pc.edgeAddress).edges[edgeIndex], uint(gl_VertexIndex) % 6u);
+    expandEdge(EdgeList(pc.edgeAddress).edges[edgeIndex], uint(gl_InstanceIndex), uint(gl_VertexIndex) % 6u);
 }

@@ -1,4 +1,4 @@
-// Shared by edge.vert and edge.frag: the edge pass's bindings.
+// Shared by the edge pass's shaders (edge.vert, edge_expanded.vert, edge.geom, edge.frag): its bindings.
 #include "shared_types.h"
 
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };

@@ -1,6 +1,8 @@
-// The body of the edge pass's vertex stage, shared by the vertex-pulled
-// shader (edge.vert) and the pre-expanded baseline (edge_expanded.vert).
-// Included after edge_common.glsl.
+// The body of the edge pass's expansion, shared by the vertex-pulled
+// shader (edge.vert), the pre-expanded baseline (edge_expanded.vert) and
+// the geometry-shader baseline (edge.geom), so all three draw the same
+// quads: strokeQuad() does the per-edge work, emitCorner() writes one
+// corner. Included after edge_common.glsl.
 
 layout(location = 0) noperspective out float outAlong;   // pixels from the stroke's start
 layout(location = 1) noperspective out float outAcross;  // 0..1 across the stroke
@@ -49,18 +51,30 @@ vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ObjectLodList { uint lod[]; };
 
-// Expands corner `corner` (0..5) of the stroke quad of edge `e`.
-void expandEdge(GpuEdge e, uint corner) {
+// One edge's stroke quad in screen space (pixels), before corner emission.
+struct StrokeQuad {
+    vec2 a0, a1;     // start and end of the stroke's centre line
+    vec2 perp;       // unit, across the stroke
+    float w0, w1;    // widths at start and end (px)
+    float za, zb;    // depths at start and end
+    float total;     // stroke length (px)
+    vec4 color;      // linear rgb (fogged), alpha
+    uint middleOnly;
+};
+
+// The stroke quad of edge `e` of object `object` (gl_InstanceIndex of the
+// cull pass's commands); false when the edge draws nothing this frame.
+bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     uint cls = e.info.z & EDGE_CLASS_MASK;
     vec4 color = style.classColor[min(cls, uint(EDGE_CLASS_COUNT - 1))];
-    if (color.a <= 0.0) { cull(); return; }
+    if (color.a <= 0.0) return false;
     uint middleOnly = (style.flags.x & EDGE_FLAG_MIDDLE_ONLY) != 0u ? 1u : 0u;
     if (pc.useLod != 0u) {
         // The cull pass's tier and fade for this object (edge LOD, paper section 5).
-        uint lod = ObjectLodList(pc.lodAddress).lod[gl_InstanceIndex];
+        uint lod = ObjectLodList(pc.lodAddress).lod[object];
         if ((lod & 3u) == TIER_MIDDLE) middleOnly = 1u;
         color.a *= float(lod >> 16) / 65535.0;
-        if (color.a <= 0.0) { cull(); return; }
+        if (color.a <= 0.0) return false;
     }
     uint flags = style.flags.x;
 
@@ -71,14 +85,13 @@ void expandEdge(GpuEdge e, uint corner) {
     vec3 toEye = frame.viewDir.w > 0.5 ? -frame.viewDir.xyz : normalize(frame.eye.xyz - mid);
     float f0 = dot(n0, toEye), f1 = boundary ? f0 : dot(n1, toEye);
     bool front0 = f0 > -1e-3, front1 = f1 > -1e-3;  // edge-on faces count as facing the eye
-    if ((flags & EDGE_FLAG_KEEP_BACKFACING) == 0u && !boundary && !front0 && !front1) { cull(); return; }
+    if ((flags & EDGE_FLAG_KEEP_BACKFACING) == 0u && !boundary && !front0 && !front1) return false;
     bool silhouette = !boundary && front0 != front1;
     if ((flags & EDGE_FLAG_FEATURES) != 0u) {
         bool crease = !boundary && dot(n0, n1) < style.depth.w;
-        if (!(boundary || silhouette || crease)) { cull(); return; }
+        if (!(boundary || silhouette || crease)) return false;
     } else if (cls == EDGE_SMOOTH && !silhouette) {
-        cull();  // smooth edges only ever show as silhouettes
-        return;
+        return false;  // smooth edges only ever show as silhouettes
     }
 
     // Per-edge jitter from the edge's own seed and the style's seed.
@@ -110,10 +123,10 @@ void expandEdge(GpuEdge e, uint corner) {
 
     // Clip the segment to the near plane (reversed Z: visible where z <= w).
     float d0 = c0.w - c0.z, d1 = c1.w - c1.z;
-    if (d0 < 0.0 && d1 < 0.0) { cull(); return; }
+    if (d0 < 0.0 && d1 < 0.0) return false;
     if (d0 < 0.0) c0 = mix(c0, c1, d0 / (d0 - d1));
     if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));
-    if (c0.w <= 1e-6 || c1.w <= 1e-6) { cull(); return; }
+    if (c0.w <= 1e-6 || c1.w <= 1e-6) return false;
 
     vec2 vp = frame.viewport.xy;
     vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * vp, s1 = (c1.xy / c1.w * 0.5 + 0.5) * vp;
@@ -140,23 +153,39 @@ void expandEdge(GpuEdge e, uint corner) {
     vec2 dir = rot * u;
     vec2 perp = vec2(-dir.y, dir.x);
 
-    // Corners: triangles (0,1,2) and (2,1,3) of the quad start-/end- x side-/side+.
-    const uint along[6] = uint[6](0u, 1u, 0u, 0u, 1u, 1u);
-    const float side[6] = float[6](-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
-    uint a = along[corner];
-    vec2 s = (a == 0u ? a0 : a1) + perp * side[corner] * 0.5 * (a == 0u ? w0 : w1);
-    float z = a == 0u ? za : zb;
-    gl_Position = vec4(s / vp * 2.0 - 1.0, clamp(z, 0.0, 1.0), 1.0);
-    outAlong = a == 0u ? 0.0 : total;
-    outAcross = side[corner] * 0.5 + 0.5;
-    outLength = total;
-
     vec3 rgb = color.rgb * bright;
     if (frame.fogRange.z > 0.0) {
         float dist = length(mid - frame.eye.xyz);
         float f = clamp((dist - frame.fogRange.x) / max(frame.fogRange.y - frame.fogRange.x, 1e-3), 0.0, 1.0);
         rgb = mix(rgb, frame.fogColor.rgb, f * frame.fogRange.z);
     }
-    outColor = vec4(rgb, alpha);
-    outMiddleOnly = middleOnly;
+    q.a0 = a0; q.a1 = a1; q.perp = perp;
+    q.w0 = w0; q.w1 = w1; q.za = za; q.zb = zb; q.total = total;
+    q.color = vec4(rgb, alpha);
+    q.middleOnly = middleOnly;
+    return true;
+}
+
+// Writes corner `corner` (0..5) of the quad: triangles (0,1,2) and (3,4,5)
+// of start-/end- x side-/side+ (corners 0, 1, 2, 5 as a strip: the same two).
+void emitCorner(StrokeQuad q, uint corner) {
+    const uint along[6] = uint[6](0u, 1u, 0u, 0u, 1u, 1u);
+    const float side[6] = float[6](-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
+    vec2 vp = frame.viewport.xy;
+    uint a = along[corner];
+    vec2 s = (a == 0u ? q.a0 : q.a1) + q.perp * side[corner] * 0.5 * (a == 0u ? q.w0 : q.w1);
+    float z = a == 0u ? q.za : q.zb;
+    gl_Position = vec4(s / vp * 2.0 - 1.0, clamp(z, 0.0, 1.0), 1.0);
+    outAlong = a == 0u ? 0.0 : q.total;
+    outAcross = side[corner] * 0.5 + 0.5;
+    outLength = q.total;
+    outColor = q.color;
+    outMiddleOnly = q.middleOnly;
+}
+
+// Vertex stages: corner `corner` of edge `e`'s quad, or a clipped vertex.
+void expandEdge(GpuEdge e, uint object, uint corner) {
+    StrokeQuad q;
+    if (strokeQuad(e, object, q)) emitCorner(q, corner);
+    else cull();
 }

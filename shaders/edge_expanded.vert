@@ -19,5 +19,5 @@ void main() {
     e.p0 = inP0;
     e.p1 = inP1;
     e.info = inInfo;
-    expandEdge(e, uint(gl_VertexIndex) % 6u);
+    expandEdge(e, uint(gl_InstanceIndex), uint(gl_VertexIndex) % 6u);
 }

@@ -38,12 +38,18 @@ using uvec4 = glm::uvec4;
 #define MATERIAL_LANDMARK_BIT 0x10u
 #define MATERIAL_BUILDING_SHIFT 8
 
+// Colour hints of a scene (CityMesh::hintColors): HINT_TABLE_SIZE vec4
+// entries (rgb linear, a unused) read by the tone pass through a buffer
+// device address; entry 0 is "no hint", entries past the mesh's table are 0.
+#define HINT_TABLE_SIZE 256
+
 // Per-frame constants, one uniform buffer per frame in flight.
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec4 eye;          // xyz camera position, w unused
     vec4 lightDir;     // xyz unit vector toward the light, w unused
-    vec4 toneThresholds;  // x: dark/mid threshold, y: mid/light threshold, z: tone levels (2 or 3)
+    vec4 toneThresholds;  // x: dark/mid threshold, y: mid/light threshold, z: tone levels (2 or 3),
+                          // w: model colour hint strength 0..1 (Style::modelColors)
     vec4 sky;          // background colour (linear RGB), w unused
     vec4 fogColor;     // rgb fog colour (linear)
     vec4 fogRange;     // x: start distance, y: end distance (metres), z: strength 0..1 (0 = off)
@@ -107,6 +113,15 @@ VEDUTE_STRUCT(GpuObject) {
     uvec4 info;    // x: OBJECT_FLAG_*, y: patch, zw unused
     vec4 patchCentre;  // xyz: centre of its patch (generalization distance), w unused
 };
+// A cluster: a run of consecutive objects of one patch (at most
+// CULL_GROUP_SIZE), culled as a whole before its objects are (hierarchical
+// culling: patches first, then the buildings of the visible ones).
+VEDUTE_STRUCT(GpuCluster) {
+    vec4 boxMin;   // xyz: union of its objects' boxes and sphere boxes; w: largest object radius
+    vec4 boxMax;   // xyz; w: 1 when it holds a landmark
+    vec4 sphere;   // xyz centre, w radius (of the box)
+    uvec4 range;   // x: first object, y: object count (<= CULL_GROUP_SIZE), zw unused
+};
 #define OBJECT_FLAG_LANDMARK 1u
 #define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized
 #define OBJECT_FLAG_GENERALIZED 4u  // a patch's stand-in prism
@@ -116,6 +131,17 @@ VEDUTE_STRUCT(GpuObject) {
 #define CULL_FLAG_EDGE_LOD 2u  // choose edge tiers by projected size (else all full)
 #define CULL_FLAG_ORTHO 4u
 #define CULL_FLAG_DETERMINISTIC 8u  // ordered compaction (prefix sums): bit-identical frames
+#define CULL_FLAG_OCCLUSION 16u     // two-phase Hi-Z occlusion culling (CULL_PHASE_EARLY, then _LATE)
+#define CULL_FLAG_HIERARCHICAL 32u  // clusters first; objects only of the visible clusters
+
+// Which dispatch of a frame (push constant of the cull shaders). SINGLE:
+// frustum/LOD only. With occlusion: EARLY draws the faces of the objects
+// visible last frame (frustum-tested); the depth pyramid is built from them;
+// LATE tests every object against it, draws the faces of those newly
+// visible, writes every edge command, and records visibility for next frame.
+#define CULL_PHASE_SINGLE 0u
+#define CULL_PHASE_EARLY 1u
+#define CULL_PHASE_LATE 2u
 
 // Edge LOD tiers (paper section 5).
 #define TIER_FULL 0u     // start + middle + end textures
@@ -128,15 +154,21 @@ VEDUTE_STRUCT(CullUniforms) {
     vec4 lod;        // x: full tier from this projected size (px), y: middle tier from, z: fade band (px), w: max edge distance (0: none)
     vec4 landmark;   // x: frustum margin for landmarks (metres); y: stroke reach beyond an object (px); z: sin(max stroke tilt); w: stroke reach (m)
     vec4 general;    // x: generalization distance (m; 0: off), yzw unused
-    uvec4 counts;    // x: object count, y: CULL_FLAG_*, z: workgroups (deterministic mode), w unused
+    uvec4 counts;    // x: object count, y: CULL_FLAG_*, z: workgroups (deterministic mode), w: cluster count
+    mat4 viewProj;   // occlusion: bounds to the depth pyramid
+    vec4 viewDir;    // xyz: unit view direction (orthographic depth slack); w: pyramid levels
+    vec4 occlusion;  // x: depth slack (fraction of distance), y: depth slack (m), zw: pyramid base size (texels)
 };
 #define CULL_GROUP_SIZE 64
-// objectLod word: bits 0-1 tier, bit 2 faces visible, bits 16-31 fade (unorm16).
+// objectLod word: bits 0-1 tier, bit 2 faces drawn in this dispatch's list,
+// bit 3 faces drawn in the early phase, bits 16-31 fade (unorm16).
 #define OBJECT_LOD_FACES 4u
+#define OBJECT_LOD_EARLY 8u
 
 // What the cull pass leaves for the passes and the stats (one per frame slot).
 // counters: [0] face draws, [1] edge draws, [2] full-tier draws, [3] middle-tier
-// draws, [4] edges drawn (sum), [5] objects culled by the frustum, [6]-[7] generalization.
+// draws, [4] edges drawn (sum), [5] objects culled by the frustum, [6]-[7] generalization,
+// [8] face draws of the late phase (their commands start at object count), [9] occluded.
 #define CULL_COUNTER_FACE_DRAWS 0
 #define CULL_COUNTER_EDGE_DRAWS 1
 #define CULL_COUNTER_FULL 2
@@ -145,7 +177,12 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_FRUSTUM_CULLED 5
 #define CULL_COUNTER_PRISMS 6        // generalized patches drawn
 #define CULL_COUNTER_GENERALIZED 7   // objects left out by generalization (replaced buildings, unused prisms)
-#define CULL_COUNTERS 8
+#define CULL_COUNTER_FACE_DRAWS_LATE 8
+#define CULL_COUNTER_OCCLUDED 9      // in the frustum, hidden by the depth pyramid, not drawn
+#define CULL_COUNTER_CLUSTERS 10     // visible clusters (hierarchical)
+#define CULL_COUNTER_LISTED 11       // objects of the visible clusters, tested one by one
+#define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters
+#define CULL_COUNTERS 16
 
 #ifdef __cplusplus
 }  // namespace vedute::gpu

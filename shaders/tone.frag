@@ -1,17 +1,37 @@
 #version 460
 // Tone-shading pass, fragment stage: two- or three-tone shading by
 // dot(N, L), the tone colours picked from a palette by semantic class
-// (paper section 4: a few flat tones read better than smooth Lambert).
+// (paper section 4: a few flat tones read better than smooth Lambert),
+// tinted toward a loaded model's own colour where the face has one.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 
 layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
+layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
 
 layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
 
 layout(location = 0) out vec4 outColor;
+
+float luminance(vec3 c) { return dot(c, vec3(0.2126, 0.7152, 0.0722)); }  // Rec. 709, linear
+
+// Model colour hint: the tone colour c keeps its luminance L and takes the
+// hint's chroma, h * L / luminance(h) (neutral grey for a black hint);
+// where that leaves [0, 1] it is desaturated toward grey L just enough to
+// fit (luminance still L). The result is mixed with c by the strength s:
+//   c' = mix(c, fit(h * L / max(luminance(h), eps)), s).
+// Dark, mid and light tones keep their distinct luminances (at s = 1 the
+// tones differ in L exactly as the palette's do), and fog applies after.
+vec3 applyHint(vec3 c, vec3 h, float s) {
+    float L = luminance(c);
+    float lh = luminance(h);
+    vec3 t = lh > 1e-4 ? h * (L / lh) : vec3(L);
+    float m = max(t.r, max(t.g, t.b));
+    if (m > 1.0) t = vec3(L) + (t - vec3(L)) * ((1.0 - L) / max(m - L, 1e-6));
+    return mix(c, clamp(t, 0.0, 1.0), s);
+}
 
 void main() {
     vec3 n = normalize(inNormal);
@@ -29,6 +49,8 @@ void main() {
         else if (cls == SURFACE_ROOF) row = PALETTE_LANDMARK_ROOF;
     }
     vec3 c = frame.palette[row * 3u + tone].rgb;
+    // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
+    if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.toneThresholds.w);
     if (frame.fogRange.z > 0.0) {
         // Linear aerial perspective: far things fade toward the fog colour.
         float dist = length(inWorld - frame.eye.xyz);

@@ -60,8 +60,14 @@ cli::Parser makeParser() {
     p.flag("no-cull", "draw every object directly (no GPU culling, no edge LOD); a baseline");
     p.flag("fast-cull", "compact draw commands with atomics: faster, but draw order (and so blended\n"
            "                            strokes) may differ run to run; default: ordered, bit-identical frames");
-    p.option("edge-source", "pulled|expanded", "pulled",
-             "benchmark baseline: edges pulled from the edge buffer, or from a pre-expanded vertex buffer");
+    p.flag("cpu-cull", "baseline: cull on the host, one draw call per visible object");
+    p.flag("no-occlusion", "no two-phase Hi-Z occlusion culling (also: style edges.lod.occlusion_culling)");
+    p.flag("no-hierarchy", "test every object, not patches (clusters) first");
+    p.option("edge-source", "pulled|expanded|geometry", "pulled",
+             "benchmark baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
+             "                            buffer, or expanded by a geometry shader");
+    p.option("edge-method", "strokes|screen", "strokes",
+             "edges as object-space strokes, or a screen-space edge-detection post-process (a baseline)");
     p.section("Device");
     p.option("device", "INDEX|NAME", "", "Vulkan device by index or name substring (default: $VEDUTE_DEVICE, else the best)");
     p.flag("validate", "enable the Khronos validation layer; validation errors fail the run");
@@ -127,8 +133,12 @@ int capture(int argc, char** argv) {
     }
     const std::string statsPath = args.str("stats");
     const std::string edgeSource = args.str("edge-source");
-    if (edgeSource != "pulled" && edgeSource != "expanded")
-        throw Error("--edge-source: must be pulled or expanded (got " + edgeSource + ")");
+    if (edgeSource != "pulled" && edgeSource != "expanded" && edgeSource != "geometry")
+        throw Error("--edge-source: must be pulled, expanded or geometry (got " + edgeSource + ")");
+    const std::string edgeMethod = args.str("edge-method");
+    if (edgeMethod != "strokes" && edgeMethod != "screen")
+        throw Error("--edge-method: must be strokes or screen (got " + edgeMethod + ")");
+    if (args.isSet("no-cull") && args.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
     render::Style style = io::loadStyle(args.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
 
@@ -186,7 +196,12 @@ int capture(int argc, char** argv) {
     render::OffscreenTarget target(ctx, width, height, samples);
     render::Renderer renderer(ctx, target.formats());
     if (edgeSource == "expanded") renderer.setEdgeSource(render::EdgeSource::Expanded);
+    if (edgeSource == "geometry") renderer.setEdgeSource(render::EdgeSource::Geometry);
+    if (edgeMethod == "screen") renderer.setEdgeMethod(render::EdgeMethod::ScreenSpace);
     renderer.setCulling(!args.isSet("no-cull"));
+    if (args.isSet("cpu-cull")) renderer.setCullMode(render::CullMode::CpuPerObject);
+    renderer.setOcclusionCulling(!args.isSet("no-occlusion"));
+    renderer.setHierarchicalCulling(!args.isSet("no-hierarchy"));
     renderer.setDeterministicCulling(!args.isSet("fast-cull"));
     std::vector<render::FrameStats> stats;
     if (frames > 1) renderer.renderOffscreen(target, scene, cam, style);  // warm-up, not counted
@@ -219,6 +234,7 @@ int capture(int argc, char** argv) {
                           {"passes_ms", passes}, {"triangles_submitted", s.trianglesSubmitted},
                           {"edges_submitted", s.edgesSubmitted}, {"gpu_driven", s.gpuDriven},
                           {"objects_drawn", s.cull.faceDraws}, {"objects_frustum_culled", s.cull.frustumCulled},
+                          {"objects_occluded", s.cull.occluded}, {"clusters_visible", s.cull.clustersVisible},
                           {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
                           {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted}});
         }
@@ -246,9 +262,10 @@ int capture(int argc, char** argv) {
                     passes.c_str(), median.wallMs, frames > 1 ? " (median)" : "", (size_t)median.trianglesSubmitted,
                     (unsigned long long)median.edgesSubmitted);
         if (median.gpuDriven)
-            std::printf("drawn: %u of %zu objects; edges: %u drawn (%u objects full strokes, %u middle only)\n",
-                        median.cull.faceDraws, objectCount, median.cull.edgesDrawn, median.cull.fullTier,
-                        median.cull.middleTier);
+            std::printf("drawn: %u of %zu objects (%u outside the view, %u occluded); edges: %u drawn (%u objects full "
+                        "strokes, %u middle only)\n",
+                        median.cull.faceDraws, objectCount, median.cull.frustumCulled, median.cull.occluded,
+                        median.cull.edgesDrawn, median.cull.fullTier, median.cull.middleTier);
         if (modelPath.empty())
             std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", genS, meshS, uploadS);
         else

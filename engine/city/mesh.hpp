@@ -6,6 +6,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -49,8 +50,14 @@ struct MeshVertex {
     SurfaceClass surface;
     bool landmark;
     uint32_t building;  // building index, or kNoBuilding for ground surfaces
+    // Colour hint of the face: 0 none, k >= 1 is CityMesh::hintColors[k - 1]
+    // (a loaded model's own colour, blended into the palette tones by the
+    // style's model_colors strength). Last, with a default, so aggregate
+    // initialisation without it keeps working.
+    uint8_t hint = 0;
 };
 inline constexpr uint32_t kNoBuilding = 0xffffffffu;
+inline constexpr size_t kMaxHintColors = 255;  // MeshVertex::hint 1..255
 
 struct MeshEdge {
     glm::vec3 p0, p1;
@@ -79,6 +86,10 @@ struct CityMesh {
     std::vector<glm::vec3> patchCentres;   // by patch index: where generalization distances are measured
     uint32_t groundFirstIndex = 0, groundIndexCount = 0;  // street + patch surfaces
     glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+    // Linear RGB colour hints referred to by MeshVertex::hint (hint k is
+    // entry k - 1; at most kMaxHintColors). Only the glTF loader sets them
+    // (material baseColorFactor); the synthetic city, CityJSON and OSM have none.
+    std::vector<glm::vec3> hintColors;
 };
 
 // Appends one building's faces (walls, roof, bottom) and feature edges, and

@@ -2,6 +2,7 @@
 // shading) and is triangulated counter-clockwise seen from outside; corner
 // positions are computed once per building and shared by all faces, so after
 // welding by position the solid is closed with no T-junctions.
+// The synthetic city sets no colour hints (MeshVertex::hint 0: palette only).
 #include "city/mesh.hpp"
 
 #include "city/geometry.hpp"

@@ -33,6 +33,8 @@
 //   refined: wall/ground -> ground outline, wall/wall (steep) -> vertical
 //   corner, wall/flat roof -> roof outline, wall/sloped roof -> eave
 //   (horizontal) or rake, roof/roof -> ridge (horizontal) or hip.
+// - No colour hints (MeshVertex::hint stays 0): CityJSON "appearance"
+//   materials and textures are not read (out of scope for now).
 // - Errors (vedute::Error, one line): malformed JSON, not CityJSON, an
 //   unsupported version, a vertex index out of range, a non-finite or
 //   malformed vertex, malformed boundaries, nothing to draw.

@@ -131,7 +131,7 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("lod")) {
         const json& l = j["lod"];
         allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
-                                            "generalize_distance"});
+                                            "generalize_distance", "occlusion_culling"});
         render::EdgeLodStyle& d = e.lod;
         if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
         if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
@@ -142,6 +142,8 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
             d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
         if (l.contains("generalize_distance"))
             d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", 0.0f, 1e7f);
+        if (l.contains("occlusion_culling"))
+            d.occlusionCulling = boolean(c, l["occlusion_culling"], "/edges/lod/occlusion_culling");
         if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
     }
     if (j.contains("classes")) {

@@ -26,6 +26,10 @@
 // negative-determinant transform reverses the winding (as the spec says).
 // Each POSITION accessor is decoded once however many primitives share it.
 //
+// Colours: each primitive's material baseColorFactor becomes a colour hint
+// of its faces (MeshVertex::hint, CityMesh::hintColors; see materialHint),
+// which the tone pass blends into the style's tones. Textures are never read.
+//
 // Coordinates: node transforms are accumulated in double; glTF is Y-up, so
 // (x, y, z) becomes (x, -z, y) unless LoadOptions::zUp says the file is
 // Z-up already. With zUp unset the file is taken as Y-up (the spec) unless
@@ -458,6 +462,7 @@ struct PrimData {
     std::vector<uint32_t> tris;      // 3 position indices per triangle
     std::vector<uint32_t> features;  // per triangle (empty: no feature IDs)
     int propertyTable = -1;          // EXT_structural_metadata table of the feature IDs
+    uint8_t hint = 0;                // colour hint (CityMesh::hintColors), 0: none
 };
 
 struct MeshData {
@@ -507,6 +512,7 @@ private:
         }
     };
     std::map<int, StringTable> tableNames_;
+    std::map<int, uint8_t> materialHints_;  // material index -> MeshVertex::hint
     uint64_t pointLinePrims_ = 0, noPositionPrims_ = 0, unknownModePrims_ = 0, degenerate_ = 0;
 
     std::string accWhere(int acc) const { return "accessor " + std::to_string(acc); }
@@ -660,6 +666,7 @@ private:
     }
 
     const StringTable& propertyTableNames(int table);
+    uint8_t materialHint(int material);
     const MeshData& meshData(int mi);
     void checkNodeGraph();
     void collectInstances(std::vector<Instance>& inst);
@@ -721,6 +728,50 @@ const Loader::StringTable& Loader::propertyTableNames(int table) {
     return names;
 }
 
+// The colour hint of a material: its pbrMetallicRoughness.baseColorFactor
+// (linear RGB; alpha ignored), an index into the mesh's hintColors. A
+// baseColorTexture is not decoded: the factor alone is the hint (the
+// texture's colours do not show through). KHR_materials_* are ignored.
+// White, the factor's default (and what a primitive without material
+// means), gives no hint: it says nothing about the colour, and hinting it
+// would wash the style's tones grey. A missing or unreadable material (one
+// dropped because it did not parse) gives no hint either. Distinct colours
+// get entries in order of first use; beyond kMaxHintColors, a new colour
+// maps to the nearest existing entry (Euclidean distance in linear RGB).
+uint8_t Loader::materialHint(int material) {
+    if (material < 0 || size_t(material) >= m_.materials.size()) return 0;
+    auto it = materialHints_.find(material);
+    if (it != materialHints_.end()) return it->second;
+    uint8_t& hint = materialHints_[material];
+    const std::vector<double>& f = m_.materials[size_t(material)].pbrMetallicRoughness.baseColorFactor;
+    if (f.size() < 3) return hint = 0;
+    glm::vec3 c;
+    for (int k = 0; k < 3; ++k) {
+        double v = f[size_t(k)];
+        if (!std::isfinite(v)) return hint = 0;
+        c[k] = float(std::clamp(v, 0.0, 1.0));
+    }
+    if (c == glm::vec3(1.0f)) return hint = 0;
+    std::vector<glm::vec3>& table = out_.mesh.hintColors;
+    for (size_t i = 0; i < table.size(); ++i)
+        if (table[i] == c) return hint = uint8_t(i + 1);
+    if (table.size() < city::kMaxHintColors) {
+        table.push_back(c);
+        return hint = uint8_t(table.size());
+    }
+    size_t best = 0;
+    float bestD = std::numeric_limits<float>::infinity();
+    for (size_t i = 0; i < table.size(); ++i) {
+        glm::vec3 d = table[i] - c;
+        float d2 = glm::dot(d, d);
+        if (d2 < bestD) {
+            bestD = d2;
+            best = i;
+        }
+    }
+    return hint = uint8_t(best + 1);
+}
+
 const MeshData& Loader::meshData(int mi) {
     if (meshCache_[size_t(mi)]) return *meshCache_[size_t(mi)];
     auto md = std::make_unique<MeshData>();
@@ -751,6 +802,7 @@ const MeshData& Loader::meshData(int mi) {
                     where);
         PrimData pd;
         pd.pos = &positions(pa, where + ", POSITION");
+        pd.hint = materialHint(prim.material);
         size_t nv = pd.pos->size();
         std::vector<uint32_t> idx;
         if (prim.indices >= 0) {
@@ -1177,7 +1229,7 @@ void Loader::run() {
                 uint32_t base = uint32_t(mesh.vertices.size());
                 uint32_t local = uint32_t(objPos.size());
                 for (const glm::vec3& p : {fa, fb, fc}) {
-                    mesh.vertices.push_back({p, fn, sc, false, object});
+                    mesh.vertices.push_back({p, fn, sc, false, object, pd.hint});
                     objPos.push_back(p);
                     if (!haveBounds) {
                         mesh.boundsMin = mesh.boundsMax = p;

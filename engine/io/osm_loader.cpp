@@ -25,6 +25,7 @@
 //   north metres from the WGS84 ellipsoid's radii of curvature at the centre
 //   latitude (equirectangular; good to well under 0.1% over a city).
 //   LoadedModel::origin = (centre lon, centre lat, 0) in degrees.
+// - No colour hints (MeshVertex::hint stays 0; building:colour is not read).
 #include "io/model.hpp"
 
 #include "city/extrude.hpp"

@@ -89,6 +89,11 @@ void parsePalette(const Ctx& c, const json& j, render::Style& s) {
     }
 }
 
+void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
+    allowKeys(c, j, "/model_colors", {"strength"});
+    if (j.contains("strength")) m.strength = number(c, j["strength"], "/model_colors/strength", 0.0f, 1.0f);
+}
+
 }  // namespace
 
 render::Style parseStyle(const std::string& text, const std::string& origin) {
@@ -102,7 +107,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
         auto pos = what.find("parse error");
         throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
     }
-    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "edges"});
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
@@ -113,6 +118,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("light")) parseLight(c, j["light"], s.light);
     if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
     if (j.contains("palette")) parsePalette(c, j["palette"], s);
+    if (j.contains("model_colors")) parseModelColors(c, j["model_colors"], s.modelColors);
     s.edges = defaultEdgeStyle();
     if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);
     return s;

@@ -40,35 +40,77 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
                                         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                        {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
+                                        {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
-                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots}, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * kSlots}});
-    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()});
+                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots},
+                            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * kSlots},
+                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
+    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
     classify_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull.comp");
     scan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scan.comp");
     scatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scatter.comp");
-    const uint32_t groups = (objects_ + kGroupSize - 1) / kGroupSize;
+    clusters_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_clusters.comp");
+    clusterScan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scan.comp");
+    clusterScatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scatter.comp");
     // At most 65,535 workgroups per dimension (lavapipe): spread over y.
-    groupsX_ = std::min<uint32_t>(groups, 65535);
-    groupsY_ = groupsX_ ? (groups + groupsX_ - 1) / groupsX_ : 0;
+    auto spread = [](uint32_t groups, uint32_t& x, uint32_t& y) {
+        x = std::min<uint32_t>(groups, 65535);
+        y = x ? (groups + x - 1) / x : 0;
+    };
+    spread((objects_ + kGroupSize - 1) / kGroupSize, groupsX_, groupsY_);
+    clusterCount_ = scene.objects().clusterCount();
+    const uint32_t clusterGroups = (clusterCount_ + kGroupSize - 1) / kGroupSize;
+    spread(clusterGroups, clusterGroupsX_, clusterGroupsY_);
 
     const VkDeviceSize n = std::max<uint32_t>(objects_, 1);
+    visibility_ = vk::Buffer(ctx, n * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                             vk::MemoryUse::DeviceLocal, "object visibility");
+    // A 1x1 pyramid at the far plane (reversed Z: 0): nothing occludes.
+    emptyPyramid_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
+                              "empty depth pyramid");
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        vkCmdFillBuffer(cmd, visibility_.get(), 0, VK_WHOLE_SIZE, 0);
+        vk::imageBarrier(cmd, emptyPyramid_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        VkClearColorValue far{};
+        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, emptyPyramid_.get(), VK_IMAGE_LAYOUT_GENERAL, &far, 1, &range);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    });
+    VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
+    sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler smp;
+    vk::check(vkCreateSampler(ctx.device(), &sci, nullptr, &smp), "vkCreateSampler");
+    emptySampler_ = vk::Sampler(ctx.device(), smp);
     const VkBufferUsageFlags indirect =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     for (Slot& s : slots_) {
         s.uniforms = vk::Buffer(ctx, sizeof(gpu::CullUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "cull uniforms");
-        s.faceCommands = vk::Buffer(ctx, n * 20, indirect, vk::MemoryUse::DeviceLocal, "face draw commands");
+        // Two lists: early (or single) phase, then late phase, n commands each.
+        s.faceCommands = vk::Buffer(ctx, 2 * n * 20, indirect, vk::MemoryUse::DeviceLocal, "face draw commands");
         s.edgeCommands = vk::Buffer(ctx, n * 16, indirect, vk::MemoryUse::DeviceLocal, "edge draw commands");
-        // Counters are read on the host a frame later (stats): host-visible.
+        // Counters are read on the host after the frame (stats): host-visible.
         s.counters = vk::Buffer(ctx, CULL_COUNTERS * 4, indirect | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                 vk::MemoryUse::Readback, "cull counters");
         s.objectLod = vk::Buffer(ctx, n * 4,
                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
-                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                     VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  vk::MemoryUse::DeviceLocal, "object LOD");
-        s.groups = vk::Buffer(ctx, std::max<VkDeviceSize>(groupsX_ * groupsY_, 1) * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+        s.groups = vk::Buffer(ctx, std::max<VkDeviceSize>(groupsX_ * groupsY_, 1) * 16,
+                              VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               vk::MemoryUse::DeviceLocal, "cull group sums");
+        s.clusterWork = vk::Buffer(ctx, (VkDeviceSize(clusterCount_) + 2 * clusterGroups + n) * 4,
+                                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                   vk::MemoryUse::DeviceLocal, "cluster work");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         vk::writeUniformBuffer(ctx, s.set, 0, s.uniforms.get(), sizeof(gpu::CullUniforms));
         vk::writeStorageBuffer(ctx, s.set, 1, scene.objects().get());
@@ -77,32 +119,89 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
         vk::writeStorageBuffer(ctx, s.set, 4, s.counters.get());
         vk::writeStorageBuffer(ctx, s.set, 5, s.objectLod.get());
         vk::writeStorageBuffer(ctx, s.set, 6, s.groups.get());
+        vk::writeSampledImage(ctx, s.set, 7, emptySampler_.get(), emptyPyramid_.view(), VK_IMAGE_LAYOUT_GENERAL);
+        vk::writeStorageBuffer(ctx, s.set, 8, visibility_.get());
+        vk::writeStorageBuffer(ctx, s.set, 9, scene.objects().clusters());
+        vk::writeStorageBuffer(ctx, s.set, 10, s.clusterWork.get());
     }
 }
 
-void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& uniforms) {
+void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
+    // Written every time, not only on change: a new view may reuse a
+    // destroyed one's handle, and the set is idle (its slot's frame completed).
+    if (view == VK_NULL_HANDLE) {
+        view = emptyPyramid_.view();
+        sampler = emptySampler_.get();
+    }
+    vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, 7, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
+}
+
+void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& uniforms, uint32_t phase) {
     Slot& s = slots_[slot % kSlots];
     gpu::CullUniforms u = uniforms;
     u.counts.z = groupsX_ * groupsY_;
-    std::memcpy(s.uniforms.mapped(), &u, sizeof u);
-    s.uniforms.flush();
-    vkCmdFillBuffer(cmd, s.counters.get(), 0, VK_WHOLE_SIZE, 0);
-    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
-                   VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    if (groupsX_ == 0) return;
+    const bool hierarchical = hierarchical_ && clusterCount_ > 0;
+    if (hierarchical) {
+        u.counts.y |= CULL_FLAG_HIERARCHICAL;
+        u.counts.w = clusterCount_;
+    }
     const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+    auto computeToCompute = [&] { vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw); };
+    if (phase != CULL_PHASE_LATE) {
+        std::memcpy(s.uniforms.mapped(), &u, sizeof u);
+        s.uniforms.flush();
+        vkCmdFillBuffer(cmd, s.counters.get(), 0, VK_WHOLE_SIZE, 0);
+        // Objects of culled clusters are not visited: their LOD words read "culled".
+        if (hierarchical) vkCmdFillBuffer(cmd, s.objectLod.get(), 0, VK_WHOLE_SIZE, TIER_CULLED);
+        // Also orders last frame's visibility writes (an earlier submission) before this frame reads them.
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | compute,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+    } else {
+        // The early phase's results (object LOD words, counters) and the
+        // pyramid; its indirect draws have read the early commands already.
+        vk::memoryBarrier(cmd, compute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+    }
+    if (groupsX_ == 0) return;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
-    vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
+    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
+    if (hierarchical && phase != CULL_PHASE_LATE) {
+        // Clusters first (once a frame; the late phase reuses the list). Its
+        // per-group sums are added up with atomics: zero them.
+        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * VkDeviceSize(clusterCount_),
+                        4 * VkDeviceSize((clusterCount_ + kGroupSize - 1) / kGroupSize), 0);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
+        vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
+        computeToCompute();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScan_.get());
+        vkCmdDispatch(cmd, 1, 1, 1);
+        computeToCompute();
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScatter_.get());
+        vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
+        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          compute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, rw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+    }
+    // One thread per object, or per object of the visible clusters (hierarchical).
+    auto dispatchObjects = [&] {
+        if (hierarchical) vkCmdDispatchIndirect(cmd, s.counters.get(), CULL_COUNTER_DISPATCH * 4);
+        else vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
+    };
     if (u.counts.y & CULL_FLAG_DETERMINISTIC) {
-        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+        // The classify step adds up its workgroups' commands here.
+        vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
+    dispatchObjects();
+    if (u.counts.y & CULL_FLAG_DETERMINISTIC) {
+        computeToCompute();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
         vkCmdDispatch(cmd, 1, 1, 1);
-        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+        computeToCompute();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
-        vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
+        dispatchObjects();
     }
     // Indirect draws and vertex shaders read the results; the host reads the
     // counters after the frame's fence (stats).
@@ -123,18 +222,32 @@ void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) c
                    VK_ACCESS_2_HOST_READ_BIT);
 }
 
-CullOutput CullPass::output(uint32_t slot) const {
+CullOutput CullPass::output(uint32_t slot, uint32_t phase) const {
     const Slot& s = slots_[slot % kSlots];
-    return {s.faceCommands.get(), s.edgeCommands.get(), s.counters.get(), s.objectLod.address(), objects_};
+    CullOutput o{s.faceCommands.get(), s.edgeCommands.get(), s.counters.get(), s.objectLod.address(), objects_};
+    const bool late = phase == CULL_PHASE_LATE;
+    o.faceOffset = late ? VkDeviceSize(std::max<uint32_t>(objects_, 1)) * 20 : 0;
+    o.faceCountOffset = 4 * (late ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS);
+    return o;
 }
 
 CullCounts CullPass::counts(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
     s.counters.invalidate();
     const auto* c = static_cast<const uint32_t*>(s.counters.mapped());
-    return {c[CULL_COUNTER_FACE_DRAWS], c[CULL_COUNTER_EDGE_DRAWS], c[CULL_COUNTER_FULL],
-            c[CULL_COUNTER_MIDDLE],     c[CULL_COUNTER_EDGES],      c[CULL_COUNTER_FRUSTUM_CULLED],
-            c[CULL_COUNTER_PRISMS],     c[CULL_COUNTER_GENERALIZED]};
+    CullCounts k;
+    k.faceDraws = c[CULL_COUNTER_FACE_DRAWS] + c[CULL_COUNTER_FACE_DRAWS_LATE];
+    k.edgeDraws = c[CULL_COUNTER_EDGE_DRAWS];
+    k.fullTier = c[CULL_COUNTER_FULL];
+    k.middleTier = c[CULL_COUNTER_MIDDLE];
+    k.edgesDrawn = c[CULL_COUNTER_EDGES];
+    k.frustumCulled = c[CULL_COUNTER_FRUSTUM_CULLED];
+    k.prismsDrawn = c[CULL_COUNTER_PRISMS];
+    k.generalizedAway = c[CULL_COUNTER_GENERALIZED];
+    k.lateFaceDraws = c[CULL_COUNTER_FACE_DRAWS_LATE];
+    k.occluded = c[CULL_COUNTER_OCCLUDED];
+    k.clustersVisible = c[CULL_COUNTER_CLUSTERS];
+    return k;
 }
 
 std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {
@@ -144,10 +257,12 @@ std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {
 
 std::vector<uint32_t> CullPass::drawnObjects(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
-    uint32_t n = counts(slot).faceDraws;
+    CullCounts c = counts(slot);
     std::vector<uint32_t> words = readWords(ctx_, s.faceCommands.get(), s.faceCommands.size());
     std::vector<uint32_t> ids;
-    for (uint32_t k = 0; k < n; ++k) ids.push_back(words[k * 5 + 4]);
+    const uint32_t lateBase = std::max<uint32_t>(objects_, 1);
+    for (uint32_t k = 0; k < c.faceDraws - c.lateFaceDraws; ++k) ids.push_back(words[k * 5 + 4]);
+    for (uint32_t k = 0; k < c.lateFaceDraws; ++k) ids.push_back(words[(lateBase + k) * 5 + 4]);
     std::sort(ids.begin(), ids.end());
     return ids;
 }

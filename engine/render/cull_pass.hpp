@@ -7,6 +7,7 @@
 #include "render/cull_reference.hpp"
 #include "vk/buffer.hpp"
 #include "vk/handle.hpp"
+#include "vk/image.hpp"
 
 #include <array>
 
@@ -17,9 +18,13 @@ namespace vedute::render {
 class SceneBuffers;
 
 struct CullCounts {
-    uint32_t faceDraws = 0, edgeDraws = 0, fullTier = 0, middleTier = 0, edgesDrawn = 0, frustumCulled = 0;
+    uint32_t faceDraws = 0;  // objects whose faces were drawn (both phases with occlusion)
+    uint32_t edgeDraws = 0, fullTier = 0, middleTier = 0, edgesDrawn = 0, frustumCulled = 0;
     uint32_t prismsDrawn = 0;    // generalized patches
     uint32_t generalizedAway = 0;  // objects left out by generalization
+    uint32_t lateFaceDraws = 0;    // of faceDraws, drawn in the late (occlusion) phase
+    uint32_t occluded = 0;         // in the frustum but hidden by the depth pyramid
+    uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
 };
 
 // Where the passes find the cull pass's output for one frame slot.
@@ -29,6 +34,8 @@ struct CullOutput {
     VkBuffer counters = VK_NULL_HANDLE;     // uint[CULL_COUNTERS], see shared_types.h
     VkDeviceAddress objectLod = 0;          // uint per object: tier | fade << 16
     uint32_t maxDraws = 0;
+    VkDeviceSize faceOffset = 0;             // where this phase's face commands start (bytes)
+    VkDeviceSize faceCountOffset = 0;        // where its count is in `counters` (bytes)
 };
 
 class CullPass {
@@ -41,8 +48,21 @@ public:
     // indirect draws and vertex shaders. No waits. With
     // CULL_FLAG_DETERMINISTIC in u, commands are placed in object order by
     // two more dispatches (prefix sums) instead of atomics.
-    void record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& u);
-    CullOutput output(uint32_t slot) const;
+    // phase: CULL_PHASE_SINGLE, or EARLY then (after the depth pyramid is
+    // built from the early faces) LATE, with CULL_FLAG_OCCLUSION in u. The
+    // early call clears the counters and writes the uniforms; the late one
+    // uses them.
+    void record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& u, uint32_t phase = CULL_PHASE_SINGLE);
+    // The depth pyramid the late phase tests against (a view of all levels in
+    // GENERAL layout); VK_NULL_HANDLE (and the default): a 1x1 "nothing
+    // drawn" pyramid. Call before each record() of the slot.
+    void setPyramid(uint32_t slot, VkImageView view, VkSampler sampler);
+    // Face commands and count of one phase (SINGLE and EARLY share the first list).
+    CullOutput output(uint32_t slot, uint32_t phase = CULL_PHASE_SINGLE) const;
+    // Hierarchical culling (on by default): clusters (patches) first, then
+    // only the objects of the visible ones; off: every object is tested.
+    void setHierarchical(bool on) { hierarchical_ = on; }
+    uint32_t clusterCount() const { return clusterCount_; }
     // After the slot's frame completed.
     CullCounts counts(uint32_t slot) const;
     // Records a copy of the slot's per-object LOD words into dst (after record()).
@@ -61,9 +81,15 @@ private:
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_;
     vk::Pipeline classify_, scan_, scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
+    vk::Pipeline clusters_, clusterScan_, clusterScatter_;  // cull_cluster*.comp
     uint32_t groupsX_ = 0, groupsY_ = 0;
+    uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
+    bool hierarchical_ = true;
+    vk::Buffer visibility_;  // per object: visible at the end of the last frame (occlusion)
+    vk::Image emptyPyramid_;
+    vk::Sampler emptySampler_;
     struct Slot {
-        vk::Buffer uniforms, faceCommands, edgeCommands, counters, objectLod, groups;
+        vk::Buffer uniforms, faceCommands, edgeCommands, counters, objectLod, groups, clusterWork;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     std::array<Slot, kSlots> slots_;

@@ -37,7 +37,33 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
     if (cam.orthographic) flags |= CULL_FLAG_ORTHO;
     if (deterministic) flags |= CULL_FLAG_DETERMINISTIC;
     u.counts = glm::uvec4(objectCount, flags, 0u, 0u);
+    u.viewProj = cam.viewProjection(float(width) / float(height));
     return u;
+}
+
+void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, const EdgeStyle& e, uint32_t pyramidWidth,
+                  uint32_t pyramidHeight, uint32_t pyramidLevels) {
+    u.counts.y |= CULL_FLAG_OCCLUSION;
+    u.viewDir = glm::vec4(glm::normalize(cam.target - cam.eye), float(pyramidLevels));
+    float fraction = 0.0f, metres = 0.0f;
+    if (e.enabled) {
+        // bias = depth_bias x distance + (half width px + 1) x pixel size x slope x slope_bias,
+        // slope clamped to 4 (edge_expand.glsl); half width in metres for world-unit strokes.
+        const float slope = 4.0f * e.slopeBias;
+        float halfPx = 0.0f;
+        for (const auto& k : e.classes) halfPx = std::max(halfPx, 0.5f * k.width * (1.0f + e.widthSpread));
+        if (e.worldUnits) halfPx = 0.0f;
+        const float halfM = strokeReachM(e);
+        if (cam.orthographic) {
+            const float pixel = cam.orthoHeight / float(height);
+            metres = e.depthBias * cam.orthoHeight + ((halfPx + 1.0f) * pixel + halfM) * slope;
+        } else {
+            fraction = e.depthBias + (halfPx + 1.0f) * slope / u.eye.w;
+            metres = halfM * slope;
+        }
+    }
+    // 1% more than the largest pull, for the float rounding of both sides.
+    u.occlusion = glm::vec4(fraction * 1.01f + 1e-5f, metres * 1.01f, float(pyramidWidth), float(pyramidHeight));
 }
 
 float strokeReachPx(const EdgeStyle& e) {

@@ -28,6 +28,14 @@ float strokeReachPx(const EdgeStyle& e);
 float strokeReachM(const EdgeStyle& e);  // half the widest world-unit stroke
 float maxTiltDeg(const EdgeStyle& e);
 
+// Fills the occlusion fields of u (CULL_FLAG_OCCLUSION, view-projection
+// slack, pyramid size). The slack is how far the edge pass pulls stroke
+// endpoints toward the eye (see edge_pass.hpp), at its largest, so an
+// object judged hidden never has a stroke that wins the depth test; the
+// bounds it pulls are already grown by the strokes' reach (overshoot).
+void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, const EdgeStyle& e, uint32_t pyramidWidth,
+                  uint32_t pyramidHeight, uint32_t pyramidLevels);
+
 struct CullResult {
     bool visible = false;
     uint32_t tier = TIER_CULLED;  // edge tier when visible

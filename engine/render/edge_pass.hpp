@@ -35,9 +35,15 @@ class EdgeBuffer;
 struct EdgeStyle;
 struct CullOutput;
 
-// Where the vertex stage gets edges from: pulled from the edge buffer (the
-// engine's way), or a pre-expanded vertex buffer (a benchmark baseline).
-enum class EdgeSource { Pulled, Expanded };
+struct CpuDrawList;
+
+// Where the quads come from: expanded in the vertex shader from edges pulled
+// from the edge buffer (the engine's way), or two benchmark baselines: a
+// pre-expanded vertex buffer (each edge stored six times), or a geometry
+// shader (edge.geom, one invocation per edge emitting a 4-vertex strip; it
+// needs the geometryShader device feature, else record() throws). All three
+// draw the same quads from the same draw commands (6 vertices per edge).
+enum class EdgeSource { Pulled, Expanded, Geometry };
 
 class EdgePass {
 public:
@@ -58,14 +64,26 @@ public:
     void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
                 uint32_t directEdges, bool drawHidden, EdgeSource source = EdgeSource::Pulled,
                 const CullOutput* cull = nullptr) const;
+    // Host-culled baseline: one vkCmdDraw per entry of draws.edges (per
+    // object, firstInstance = object), LOD words from draws.objectLod.
+    void recordPerObject(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
+                         bool drawHidden, EdgeSource source, const CpuDrawList& draws) const;
+    // Whether EdgeSource::Geometry can be drawn on this device.
+    bool geometrySupported() const { return bool(visibleGeometry_); }
 
 private:
+    template <class Draw>
+    void recordWith(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
+                    bool drawHidden, EdgeSource source, VkDeviceAddress lod, const Draw& draw) const;
+
     vk::Context& ctx_;
     vk::DescriptorSetLayout layout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_;
     vk::Pipeline visible_, hidden_;                  // vertex-pulled
     vk::Pipeline visibleExpanded_, hiddenExpanded_;  // pre-expanded baseline
+    vk::Pipeline visibleGeometry_, hiddenGeometry_;  // geometry-shader baseline (when supported)
+    VkShaderStageFlags pushStages_ = 0;
     std::unique_ptr<StrokeAtlas> atlas_;
     uint64_t atlasVersion_ = 0;
     struct Slot {

@@ -47,13 +47,54 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
     return out;
 }
 
+std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& objects) {
+    std::vector<gpu::GpuCluster> out;
+    gpu::GpuCluster c{};
+    auto close = [&] {
+        glm::vec3 lo(c.boxMin), hi(c.boxMax);
+        glm::vec3 centre = 0.5f * (lo + hi);
+        c.sphere = glm::vec4(centre, glm::length(hi - centre));
+        out.push_back(c);
+    };
+    for (uint32_t i = 0; i < objects.size(); ++i) {
+        const gpu::GpuObject& o = objects[i];
+        // Prisms (one per patch, stored after all buildings) group by position in the list.
+        const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u;
+        const bool samePatch = i > 0 && (prism || objects[i - 1].info.y == o.info.y) &&
+                               ((objects[i - 1].info.x & OBJECT_FLAG_GENERALIZED) != 0u) == prism;
+        if (i == 0 || c.range.y == CULL_GROUP_SIZE || !samePatch) {
+            if (i > 0) close();
+            c = gpu::GpuCluster{};
+            c.boxMin = glm::vec4(std::numeric_limits<float>::max());
+            c.boxMax = glm::vec4(-std::numeric_limits<float>::max());
+            c.boxMin.w = c.boxMax.w = 0.0f;
+            c.range = glm::uvec4(i, 0u, 0u, 0u);
+        }
+        // The box of the object's sphere too: landmarks are tested by their sphere.
+        glm::vec3 sc(o.sphere), r(o.sphere.w);
+        glm::vec3 lo = glm::min(glm::vec3(o.boxMin), sc - r), hi = glm::max(glm::vec3(o.boxMax), sc + r);
+        c.boxMin = glm::vec4(glm::min(glm::vec3(c.boxMin), lo), std::max(c.boxMin.w, o.sphere.w));
+        c.boxMax = glm::vec4(glm::max(glm::vec3(c.boxMax), hi), (o.info.x & OBJECT_FLAG_LANDMARK) ? 1.0f : c.boxMax.w);
+        ++c.range.y;
+    }
+    if (!objects.empty()) close();
+    return out;
+}
+
 ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
     const std::vector<gpu::GpuObject> records = objectRecords(mesh);
     count_ = uint32_t(records.size());
     VkDeviceSize bytes = std::max<size_t>(records.size(), 1) * sizeof(gpu::GpuObject);
-    buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                        VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // read back by CpuCuller
                          vk::MemoryUse::DeviceLocal, "object buffer");
     vk::uploadBuffer(ctx, buffer_, records.data(), records.size() * sizeof(gpu::GpuObject));
+    const std::vector<gpu::GpuCluster> clusters = clusterRecords(records);
+    clusterCount_ = uint32_t(clusters.size());
+    clusters_ = vk::Buffer(ctx, std::max<size_t>(clusters.size(), 1) * sizeof(gpu::GpuCluster),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::DeviceLocal, "cluster buffer");
+    vk::uploadBuffer(ctx, clusters_, clusters.data(), clusters.size() * sizeof(gpu::GpuCluster));
 }
 
 }  // namespace vedute::render

@@ -14,17 +14,24 @@ namespace vedute::vk { class Context; }
 namespace vedute::render {
 
 std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh);
+// Runs of consecutive objects, cut where the patch changes and at
+// CULL_GROUP_SIZE objects: the synthetic city's patches (buildings are
+// stored patch by patch), and blocks of neighbouring objects elsewhere.
+std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& objects);
 
+// The object records and their clusters.
 class ObjectBuffer {
 public:
     ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh);
     VkBuffer get() const { return buffer_.get(); }
     uint32_t count() const { return count_; }
-    VkDeviceSize bytes() const { return buffer_.size(); }
+    VkBuffer clusters() const { return clusters_.get(); }
+    uint32_t clusterCount() const { return clusterCount_; }
+    VkDeviceSize bytes() const { return buffer_.size() + clusters_.size(); }
 
 private:
-    vk::Buffer buffer_;
-    uint32_t count_ = 0;
+    vk::Buffer buffer_, clusters_;
+    uint32_t count_ = 0, clusterCount_ = 0;
 };
 
 }  // namespace vedute::render

@@ -4,6 +4,8 @@
 
 #include <glm/gtc/packing.hpp>
 
+#include <atomic>
+
 namespace vedute::render {
 
 VkSampleCountFlagBits supportedSamples(const vk::Context& ctx, uint32_t want) {
@@ -16,6 +18,8 @@ VkSampleCountFlagBits supportedSamples(const vk::Context& ctx, uint32_t want) {
 
 OffscreenTarget::OffscreenTarget(vk::Context& ctx, uint32_t width, uint32_t height, VkSampleCountFlagBits samples)
     : width_(width), height_(height) {
+    static std::atomic<uint64_t> next{1};
+    id_ = next++;
     formats_.samples = samples;
     vk::ImageDesc c{width, height, formats_.color,
                     VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
@@ -24,7 +28,9 @@ OffscreenTarget::OffscreenTarget(vk::Context& ctx, uint32_t width, uint32_t heig
         vk::ImageDesc m{width, height, formats_.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples};
         msaaColor_ = vk::Image(ctx, m, "multisampled colour target");
     }
-    vk::ImageDesc d{width, height, formats_.depth, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT, samples};
+    // Sampled: the depth pyramid (occlusion culling) and post-processes read it.
+    vk::ImageDesc d{width, height, formats_.depth,
+                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, samples};
     depth_ = vk::Image(ctx, d, "depth target");
     readback_ = vk::Buffer(ctx, VkDeviceSize(width) * height * 8, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                            vk::MemoryUse::Readback, "read-back buffer");

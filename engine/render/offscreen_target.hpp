@@ -23,6 +23,10 @@ public:
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
     const TargetFormats& formats() const { return formats_; }
+    // Depth (reversed Z, possibly multisampled; sampled usage). Between
+    // passes it is in DEPTH_ATTACHMENT_OPTIMAL; a reader transitions it and back.
+    const vk::Image& depth() const { return depth_; }
+    uint64_t id() const { return id_; }  // unique per target: what per-target state was built for
 
     // Records the start of one render pass into the target. The first pass
     // of a frame clears colour and depth; later ones load what the earlier
@@ -42,6 +46,7 @@ private:
     vk::Image color_;      // single-sample (resolve target)
     vk::Image depth_;
     vk::Buffer readback_;
+    uint64_t id_;
 };
 
 // Largest supported sample count not above `want` for colour and depth.

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "render/camera.hpp"
+#include "render/depth_pyramid.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
 #include "core/error.hpp"
@@ -22,7 +23,10 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), formats_(formats) {
     VkDevice dev = ctx.device();
     frameLayout_ = vk::createSetLayout(
-        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
+        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+                   (ctx.features().geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u),  // the edge GS baseline
+               nullptr}});
     pool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight}});
 
     VkCommandPoolCreateInfo cci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
@@ -49,7 +53,8 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
         VkFence fence;
         vk::check(vkCreateFence(dev, &fci, nullptr, &fence), "vkCreateFence");
         f.fence = vk::Fence(dev, fence);
-        f.timer = vk::GpuTimer(ctx, 8);
+        f.timer = vk::GpuTimer(ctx, 12);
+        f.pipeline = vk::PipelineStats(ctx, 12);
     }
     tonePass_ = std::make_unique<TonePass>(ctx, frameLayout_.get(), formats);
     edgePass_ = std::make_unique<EdgePass>(ctx, frameLayout_.get(), formats);
@@ -63,6 +68,10 @@ Renderer::~Renderer() {
 Renderer::Frame& Renderer::beginFrame() {
     Frame& f = frames_[frameNumber_ % kFramesInFlight];
     waitFence(f.fence.get());
+    if (f.pendingValid) {  // a pipelined frame nobody has asked about yet
+        FrameStats s = collect(f);
+        if (!latest_ || s.frame > latest_->frame) latest_ = std::move(s);
+    }
     completedFrame_ = std::max(completedFrame_, f.number);
     deletions_.collect(completedFrame_);
     vk::check(vkResetCommandBuffer(f.cmd, 0), "vkResetCommandBuffer");
@@ -79,9 +88,60 @@ void Renderer::waitFence(VkFence fence) const {
 
 FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
                                      const Style& style) {
+    Frame& f = recordFrame(target, scene, cam, style);
+    waitFence(f.fence.get());
+    FrameStats stats = collect(f);  // before deletions: it reads the frame's cull pass
+    completedFrame_ = std::max(completedFrame_, f.number);
+    deletions_.collect(completedFrame_);
+    return stats;
+}
+
+std::optional<FrameStats> Renderer::submitOffscreen(OffscreenTarget& target, const SceneBuffers& scene,
+                                                    const Camera& cam, const Style& style) {
+    recordFrame(target, scene, cam, style);
+    // Whatever has completed by now, without waiting; the newest wins.
+    for (Frame& g : frames_)
+        if (g.pendingValid && vkGetFenceStatus(ctx_.device(), g.fence.get()) == VK_SUCCESS) {
+            FrameStats s = collect(g);
+            if (!latest_ || s.frame > latest_->frame) latest_ = std::move(s);
+        }
+    std::optional<FrameStats> out = std::move(latest_);
+    latest_.reset();
+    return out;
+}
+
+std::optional<FrameStats> Renderer::finish() {
+    for (Frame& g : frames_) {
+        if (!g.pendingValid) continue;
+        waitFence(g.fence.get());
+        FrameStats s = collect(g);
+        if (!latest_ || s.frame > latest_->frame) latest_ = std::move(s);
+        completedFrame_ = std::max(completedFrame_, g.number);
+    }
+    deletions_.collect(completedFrame_);
+    std::optional<FrameStats> out = std::move(latest_);
+    latest_.reset();
+    return out;
+}
+
+FrameStats Renderer::collect(Frame& f) {
+    FrameStats s = std::move(f.pending);
+    f.pendingValid = false;
+    s.wallMs = msSince(f.started);
+    s.passes = f.timer.results();
+    s.pipeline = f.pipeline.results();
+    for (const auto& p : s.passes) s.gpuMs += p.ms;
+    if (s.gpuDriven && f.cull) s.cull = f.cull->counts(uint32_t(&f - frames_.data()));
+    return s;
+}
+
+Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
+                                       const Style& style) {
     auto t0 = std::chrono::steady_clock::now();
-    const bool edges = style.edges.enabled && scene.edges().count() > 0;
-    if (edges) {
+    const bool screenEdges = style.edges.enabled && edgeMethod_ == EdgeMethod::ScreenSpace;
+    const bool strokes = !screenEdges && style.edges.enabled && scene.edges().count() > 0;
+    const bool edges = strokes || screenEdges;  // an edge pass follows the faces
+    if (strokes) {
         const EdgeStyle& e = style.edges;
         std::string key = e.startImage.empty() ? "procedural:" + e.procedural
                                                : e.startImage + "|" + e.middleImage + "|" + e.endImage;
@@ -100,9 +160,29 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
         }
         cullPass_ = std::make_unique<CullPass>(ctx_, scene);
     }
+    // Occlusion culling needs the GPU-driven path; hidden edges need the
+    // occluded objects, so a style that draws them turns it off.
+    const bool occlusion = gpuDriven && occlusion_ && style.edges.lod.occlusionCulling &&
+                           !(strokes && style.edges.hiddenEnabled);
+    if (occlusion && (!pyramid_ || pyramidTarget_ != target.id())) {
+        if (pyramid_) {
+            std::shared_ptr<DepthPyramid> old(pyramid_.release());
+            deletions_.push(frameNumber_, [old]() mutable { old.reset(); });
+        }
+        pyramid_ = std::make_unique<DepthPyramid>(ctx_, target.depth());
+        pyramidTarget_ = target.id();
+    }
+    const bool cpuCulled = cpuCulling_ && scene.objects().count() > 0;
+    if (cpuCulled && (!cpuCuller_ || cpuCuller_->sceneId() != scene.id())) {
+        if (cpuCuller_) {
+            std::shared_ptr<CpuCuller> old(cpuCuller_.release());
+            deletions_.push(frameNumber_, [old]() mutable { old.reset(); });
+        }
+        cpuCuller_ = std::make_unique<CpuCuller>(ctx_, scene);  // reads the bounds back once
+    }
     Frame& f = beginFrame();
     const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
-    if (edges) edgePass_->prepare(slot, style.edges);
+    if (strokes) edgePass_->prepare(slot, style.edges);
     gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
     std::memcpy(f.uniforms.mapped(), &u, sizeof(u));
     f.uniforms.flush();
@@ -111,30 +191,79 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
     vk::check(vkBeginCommandBuffer(f.cmd, &bi), "vkBeginCommandBuffer");
     f.timer.reset(f.cmd);
+    f.pipeline.reset(f.cmd);
+    // Frames in flight share the target (and the depth pyramid): order this
+    // frame after the previous one's use of them.
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, VK_ACCESS_2_MEMORY_READ_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT);
     const float clear[4] = {style.sky.r, style.sky.g, style.sky.b, 1.0f};
-    CullOutput cullOut;
-    if (gpuDriven) {
-        f.timer.begin(f.cmd, "cull");
-        cullPass_->record(f.cmd, slot,
-                          cullUniforms(cam, target.width(), target.height(), style.edges.lod, scene.objects().count(), true,
-                                       deterministic_, strokeReachPx(style.edges), maxTiltDeg(style.edges),
-                                       strokeReachM(style.edges)));
+    // One timestamp pair and one pipeline-statistics query around each pass.
+    auto pass = [&](const char* name, auto&& body) {
+        f.timer.begin(f.cmd, name);
+        f.pipeline.begin(f.cmd, name);
+        body();
+        f.pipeline.end(f.cmd);
         f.timer.end(f.cmd);
+    };
+    CullOutput cullOut;
+    gpu::CullUniforms cu{};
+    if (gpuDriven) {
+        cu = cullUniforms(cam, target.width(), target.height(), style.edges.lod, scene.objects().count(), true,
+                          deterministic_, strokeReachPx(style.edges), maxTiltDeg(style.edges), strokeReachM(style.edges));
+        cullPass_->setHierarchical(hierarchical_);
+        if (occlusion) {
+            setOcclusion(cu, cam, target.height(), style.edges, pyramid_->width(), pyramid_->height(),
+                         pyramid_->levels());
+            cullPass_->setPyramid(slot, pyramid_->view(), pyramid_->sampler());
+        } else {
+            cullPass_->setPyramid(slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+        }
+        pass("cull", [&] { cullPass_->record(f.cmd, slot, cu, occlusion ? CULL_PHASE_EARLY : CULL_PHASE_SINGLE); });
         cullOut = cullPass_->output(slot);
     }
-    f.timer.begin(f.cmd, "tone");
-    target.beginPass(f.cmd, true, !edges, clear);
-    if (gpuDriven) tonePass_->recordIndirect(f.cmd, f.set, scene, cullOut);
-    else tonePass_->record(f.cmd, f.set, scene);
-    target.endPass(f.cmd);
-    f.timer.end(f.cmd);
-    if (edges) {
-        f.timer.begin(f.cmd, "edges");
-        target.beginPass(f.cmd, false, true, clear);
-        edgePass_->record(f.cmd, slot, f.set, scene.edges(), scene.directEdgeCount(), style.edges.hiddenEnabled,
-                          edgeSource_, gpuDriven ? &cullOut : nullptr);
+    const CpuDrawList* cpuDraws = nullptr;
+    if (cpuCulled)  // host culling and recording: inside cpuRecordMs
+        cpuDraws = &cpuCuller_->cull(slot, cullUniforms(cam, target.width(), target.height(), style.edges.lod,
+                                                        scene.objects().count(), true, true, strokeReachPx(style.edges),
+                                                        maxTiltDeg(style.edges), strokeReachM(style.edges)));
+    pass("tone", [&] {
+        target.beginPass(f.cmd, true, !edges && !occlusion, clear);
+        if (gpuDriven) tonePass_->recordIndirect(f.cmd, f.set, scene, cullOut);
+        else if (cpuDraws) tonePass_->recordPerObject(f.cmd, f.set, scene, *cpuDraws);
+        else tonePass_->record(f.cmd, f.set, scene);
         target.endPass(f.cmd);
-        f.timer.end(f.cmd);
+    });
+    if (occlusion) {
+        // Two-phase occlusion: the pyramid of what the early phase drew
+        // (last frame's visible objects), then every object tested against
+        // it; the newly visible are drawn now, in the same frame.
+        pass("hiz", [&] { pyramid_->build(f.cmd); });
+        pass("cull_late", [&] { cullPass_->record(f.cmd, slot, cu, CULL_PHASE_LATE); });
+        pass("tone_late", [&] {
+            target.beginPass(f.cmd, false, !edges, clear);
+            tonePass_->recordIndirect(f.cmd, f.set, scene, cullPass_->output(slot, CULL_PHASE_LATE), false);
+            target.endPass(f.cmd);
+        });
+    }
+    if (strokes) {
+        pass("edges", [&] {
+            target.beginPass(f.cmd, false, true, clear);
+            if (cpuDraws)
+                edgePass_->recordPerObject(f.cmd, slot, f.set, scene.edges(), style.edges.hiddenEnabled, edgeSource_,
+                                           *cpuDraws);
+            else
+                edgePass_->record(f.cmd, slot, f.set, scene.edges(), scene.directEdgeCount(),
+                                  style.edges.hiddenEnabled, edgeSource_, gpuDriven ? &cullOut : nullptr);
+            target.endPass(f.cmd);
+        });
+    } else if (screenEdges) {
+        pass("screen_edges", [&] {
+            if (!screenEdges_) screenEdges_ = std::make_unique<ScreenEdgePass>(ctx_, formats_);
+            screenEdges_->detect(f.cmd, target, cam, screenEdgeParams(style.edges), deletions_, frameNumber_);
+            target.beginPass(f.cmd, false, true, clear);
+            screenEdges_->composite(f.cmd);
+            target.endPass(f.cmd);
+        });
     }
     f.timer.begin(f.cmd, "readback");
     target.copyToReadback(f.cmd);
@@ -151,20 +280,22 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
     vk::check(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence.get()), "vkQueueSubmit2");
-    FrameStats stats;
+    f.started = t0;  // wall time counts recording too (as it always has)
+    FrameStats& stats = f.pending;
+    stats = FrameStats{};
+    stats.frame = f.number;
     stats.cpuRecordMs = msSince(t0);
-
-    waitFence(fence);
-    completedFrame_ = f.number;
-    deletions_.collect(completedFrame_);
-    stats.wallMs = msSince(t0);
-    stats.passes = f.timer.results();
-    for (const auto& p : stats.passes) stats.gpuMs += p.ms;
     stats.trianglesSubmitted = scene.directIndexCount() / 3;
-    stats.edgesSubmitted = edges ? scene.directEdgeCount() : 0;
+    stats.edgesSubmitted = strokes ? scene.directEdgeCount() : 0;
     stats.gpuDriven = gpuDriven;
-    if (gpuDriven) stats.cull = cullPass_->counts(slot);
-    return stats;
+    f.cull = gpuDriven ? cullPass_.get() : nullptr;
+    stats.cpuCulled = cpuDraws != nullptr;
+    if (cpuDraws) {
+        stats.cull = cpuDraws->counts;
+        stats.edgesSubmitted = strokes ? cpuDraws->counts.edgesDrawn : 0;
+    }
+    f.pendingValid = true;
+    return f;
 }
 
 }  // namespace vedute::render

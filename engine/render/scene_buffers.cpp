@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <string>
 #include <vector>
 
 namespace vedute::render {
@@ -29,13 +30,28 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool ex
     id_ = nextId.fetch_add(1);
     if (mesh.indices.empty() && mesh.edges.empty()) throw Error("scene: the mesh has no faces and no edges");
     if (mesh.indices.size() % 3 != 0) throw Error("scene: index count is not a multiple of 3");
+    if (mesh.hintColors.size() > city::kMaxHintColors)
+        throw Error("scene: more than " + std::to_string(city::kMaxHintColors) + " colour hints");
+    const size_t hints = mesh.hintColors.size();
     std::vector<FaceVertex> verts(mesh.vertices.size());
     for (size_t i = 0; i < verts.size(); ++i) {
         const auto& v = mesh.vertices[i];
+        if (v.hint > hints) throw Error("scene: vertex " + std::to_string(i) + " has colour hint " +
+                                        std::to_string(v.hint) + " but the mesh has " + std::to_string(hints));
         verts[i] = {{v.pos.x, v.pos.y, v.pos.z},
-                    {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), 0},
+                    {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), int8_t(v.hint)},
                     packMaterial(uint8_t(v.surface), v.landmark, v.building)};
     }
+    // Colour hints: a full table (any 8-bit index reads inside it), entry 0 "none".
+    static_assert(city::kMaxHintColors < HINT_TABLE_SIZE);
+    std::vector<gpu::vec4> table(HINT_TABLE_SIZE, gpu::vec4(0.0f));
+    for (size_t k = 0; k < hints; ++k) table[k + 1] = gpu::vec4(mesh.hintColors[k], 1.0f);
+    hintCount_ = uint32_t(hints);
+    hints_ = vk::Buffer(ctx, table.size() * sizeof(gpu::vec4),
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                            VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        vk::MemoryUse::DeviceLocal, "colour hints");
+    vk::uploadBuffer(ctx, hints_, table.data(), table.size() * sizeof(gpu::vec4));
     // Edge-only scenes keep tiny face buffers so bindings stay valid.
     VkDeviceSize vbytes = std::max<size_t>(verts.size(), 1) * sizeof(FaceVertex);
     VkDeviceSize ibytes = std::max<size_t>(mesh.indices.size(), 3) * sizeof(uint32_t);

@@ -14,6 +14,9 @@ namespace vedute::vk { class Context; }
 namespace vedute::render {
 
 // 20 bytes: position, snorm8 normal, packed material (see shared_types.h).
+// normal[3] is not a normal component: it holds the colour hint index
+// (MeshVertex::hint, 0 none), read by tone.vert as the w of a second,
+// R8G8B8A8_UINT attribute over the same four bytes.
 struct FaceVertex {
     float pos[3];
     int8_t normal[4];
@@ -33,6 +36,10 @@ public:
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
     const EdgeBuffer& edges() const { return edges_; }
+    // The colour hint table (HINT_TABLE_SIZE vec4, entry k = hintColors[k - 1],
+    // entry 0 and unused entries zero), always present; read by the tone pass.
+    VkDeviceAddress hintAddress() const { return hints_.address(); }
+    uint32_t hintCount() const { return hintCount_; }
     // Unique per SceneBuffers ever made (passes key their per-scene state on
     // it; an address can be reused by a later scene).
     uint64_t id() const { return id_; }
@@ -44,7 +51,9 @@ public:
     // prisms, which come last: indices and edges before the first of them.
     uint32_t directIndexCount() const { return directIndices_; }
     uint32_t directEdgeCount() const { return directEdges_; }
-    uint64_t bytes() const { return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes(); }
+    uint64_t bytes() const {
+        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size();
+    }
 
 private:
     EdgeBuffer edges_;
@@ -54,6 +63,8 @@ private:
     uint64_t id_;
     vk::Buffer vertices_;
     vk::Buffer indices_;
+    vk::Buffer hints_;
+    uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;
 };

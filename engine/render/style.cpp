@@ -29,7 +29,7 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
     u.viewProj = cam.viewProjection(aspect);
     u.eye = glm::vec4(cam.eye, 1.0f);
     u.lightDir = glm::vec4(lightDirection(s.light, cam), 0.0f);
-    u.toneThresholds = glm::vec4(s.tone.darkBelow, s.tone.lightAbove, float(s.tone.levels), 0.0f);
+    u.toneThresholds = glm::vec4(s.tone.darkBelow, s.tone.lightAbove, float(s.tone.levels), s.modelColors.strength);
     u.sky = glm::vec4(s.sky, 1.0f);
     float d = glm::length(cam.target - cam.eye);
     u.fogColor = glm::vec4(s.fog.color, 1.0f);

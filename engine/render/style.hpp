@@ -38,6 +38,15 @@ struct FogStyle {
     float strength = 0.6f;
 };
 
+// A loaded model's own colours (glTF baseColorFactor, CityMesh::hintColors)
+// as a hint inside the style's tones: tone.frag moves each palette tone
+// toward the hint's chroma at the tone's own luminance (see tone.frag),
+// by `strength` (0: palette only, 1: the hint's hue fully). Faces without a
+// hint (the synthetic city, CityJSON, OSM) are unaffected.
+struct ModelColorStyle {
+    float strength = 0.5f;  // 0..1
+};
+
 // Palette rows (see shared_types.h): surface classes, then landmarks.
 enum class PaletteRow : int {
     Wall = SURFACE_WALL, Roof = SURFACE_ROOF, Ground = SURFACE_GROUND, Street = SURFACE_STREET,
@@ -70,6 +79,9 @@ struct EdgeLodStyle {
     float maxDistance = 0.0f;  // metres; beyond it no edges (0: no limit)
     float landmarkMargin = 50.0f;  // landmarks stay while within this many metres of the frustum
     float generalizeDistance = 0.0f;  // metres; patches farther away are drawn as one prism (0: off)
+    // Two-phase Hi-Z occlusion culling (GPU-driven frames). Never used while
+    // hidden edges are drawn: those need the occluded objects.
+    bool occlusionCulling = true;
 };
 
 struct EdgeStyle {
@@ -105,6 +117,7 @@ struct Style {
     FogStyle fog;
     // [row][tone]: dark, mid, light, linear RGB.
     std::array<std::array<glm::vec3, 3>, kPaletteRows> palette{};
+    ModelColorStyle modelColors;
     EdgeStyle edges;
 };
 

@@ -67,6 +67,7 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
         throw Error(std::string(what) + ": cannot allocate " + std::to_string(req.size >> 20) + " MiB (" +
                     resultName(r) + ")");
     memory_ = Memory(device_, m);
+    tally_ = TalliedAllocation(ctx.memoryTally(), req.size);
     check(vkBindBufferMemory(device_, b, m, 0), "vkBindBufferMemory");
     if (wantAddress) {
         VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};

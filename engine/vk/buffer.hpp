@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vk/handle.hpp"
+#include "vk/memory_tally.hpp"
 
 #include <cstddef>
 #include <string>
@@ -42,6 +43,7 @@ private:
     VkDeviceAddress address_ = 0;
     void* mapped_ = nullptr;
     bool coherent_ = true;
+    TalliedAllocation tally_;  // counted in the Context's allocatedBytes()
 };
 
 // Copies `size` bytes into dst at `offset`: directly when dst is mapped,

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "vk/handle.hpp"
+#include "vk/memory_tally.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -89,6 +90,13 @@ public:
 
     void waitIdle() const;
 
+    // Device memory allocated through vk::Buffer and vk::Image, in bytes:
+    // now, and the most at any time since resetPeakAllocated().
+    uint64_t allocatedBytes() const { return memoryTally_.current(); }
+    uint64_t peakAllocatedBytes() const { return memoryTally_.peak(); }
+    void resetPeakAllocated() { memoryTally_.resetPeak(); }
+    MemoryTally& memoryTally() { return memoryTally_; }
+
 private:
     static VKAPI_ATTR VkBool32 VKAPI_CALL debugCallback(
         VkDebugUtilsMessageSeverityFlagBitsEXT severity, VkDebugUtilsMessageTypeFlagsEXT types,
@@ -114,6 +122,7 @@ private:
     std::atomic<uint32_t> validationErrors_{0};
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
+    MemoryTally memoryTally_;
 };
 
 }  // namespace vedute::vk

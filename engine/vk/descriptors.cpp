@@ -56,15 +56,27 @@ void writeStorageBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkB
     writeBuffer(ctx, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer, VK_WHOLE_SIZE);
 }
 
-void writeSampledImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view) {
-    VkDescriptorImageInfo ii{sampler, view, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
+namespace {
+void writeImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkSampler sampler,
+                VkImageView view, VkImageLayout layout) {
+    VkDescriptorImageInfo ii{sampler, view, layout};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = binding;
     w.descriptorCount = 1;
-    w.descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+    w.descriptorType = type;
     w.pImageInfo = &ii;
     vkUpdateDescriptorSets(ctx.device(), 1, &w, 0, nullptr);
+}
+}  // namespace
+
+void writeSampledImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkSampler sampler, VkImageView view,
+                       VkImageLayout layout) {
+    writeImage(ctx, set, binding, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, sampler, view, layout);
+}
+
+void writeStorageImage(Context& ctx, VkDescriptorSet set, uint32_t binding, VkImageView view) {
+    writeImage(ctx, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, VK_NULL_HANDLE, view, VK_IMAGE_LAYOUT_GENERAL);
 }
 
 }  // namespace vedute::vk

@@ -47,6 +47,7 @@ Image::Image(Context& ctx, const ImageDesc& desc, const char* what) : desc_(desc
         throw Error(std::string(what) + ": cannot allocate " + std::to_string(req.size >> 20) + " MiB (" +
                     resultName(r) + ")");
     memory_ = Memory(dev, m);
+    tally_ = TalliedAllocation(ctx.memoryTally(), req.size);
     check(vkBindImageMemory(dev, img, m, 0), "vkBindImageMemory");
 
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};

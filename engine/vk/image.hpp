@@ -2,6 +2,7 @@
 #pragma once
 
 #include "vk/handle.hpp"
+#include "vk/memory_tally.hpp"
 
 namespace vedute::vk {
 
@@ -33,6 +34,7 @@ private:
     ImageView view_;
     ImageDesc desc_;
     VkImageAspectFlags aspect_ = VK_IMAGE_ASPECT_COLOR_BIT;
+    TalliedAllocation tally_;  // counted in the Context's allocatedBytes()
 };
 
 bool isDepthFormat(VkFormat f);

@@ -38,8 +38,8 @@ PipelineLayout createPipelineLayout(Context& ctx, const std::vector<VkDescriptor
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     ShaderModule vs = loadShader(ctx, d.vertexShader);
-    ShaderModule fs;
-    VkPipelineShaderStageCreateInfo stages[2]{};
+    ShaderModule fs, gs;
+    VkPipelineShaderStageCreateInfo stages[3]{};
     stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
     stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
     stages[0].module = vs.get();
@@ -52,6 +52,14 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
         stages[1].module = fs.get();
         stages[1].pName = "main";
         stageCount = 2;
+    }
+    if (d.geometryShader) {
+        gs = loadShader(ctx, d.geometryShader);
+        VkPipelineShaderStageCreateInfo& g = stages[stageCount++];
+        g = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        g.stage = VK_SHADER_STAGE_GEOMETRY_BIT;
+        g.module = gs.get();
+        g.pName = "main";
     }
 
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};

@@ -17,6 +17,7 @@ struct GraphicsPipelineDesc {
     VkPipelineLayout layout = VK_NULL_HANDLE;
     const char* vertexShader = nullptr;
     const char* fragmentShader = nullptr;
+    const char* geometryShader = nullptr;  // optional (needs the geometryShader device feature)
     std::vector<VkVertexInputBindingDescription> bindings;
     std::vector<VkVertexInputAttributeDescription> attributes;
     VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;

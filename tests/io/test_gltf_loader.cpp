@@ -602,6 +602,112 @@ TEST(GltfLoader, SharedPositionAccessorAndFeatureSplitCityTiles) {
     EXPECT_NEAR(s.mesh.boundsMax.z - s.mesh.boundsMin.z, 43.126 + 945.120, 0.01);
 }
 
+// ---- colour hints (material baseColorFactor) ------------------------------
+
+namespace {
+
+// A material with a baseColorFactor.
+json colorMaterial(float r, float g, float b) {
+    return {{"pbrMetallicRoughness", {{"baseColorFactor", {r, g, b, 1.0f}}}}};
+}
+
+// The hint of every triangle, in output order (checking its three vertices agree).
+std::vector<uint8_t> triangleHints(const LoadedModel& m) {
+    std::vector<uint8_t> out;
+    for (size_t t = 0; t < m.mesh.indices.size(); t += 3) {
+        uint8_t h = m.mesh.vertices[m.mesh.indices[t]].hint;
+        EXPECT_EQ(m.mesh.vertices[m.mesh.indices[t + 1]].hint, h);
+        EXPECT_EQ(m.mesh.vertices[m.mesh.indices[t + 2]].hint, h);
+        out.push_back(h);
+    }
+    return out;
+}
+
+}  // namespace
+
+TEST(GltfColorHints, BaseColorFactorsBecomeAHintTable) {
+    TempDir tmp;
+    json doc = meshDoc(boxPositions({0, 0, 0}, {1, 1, 1}), kBoxIndices);
+    json prim = doc["meshes"][0]["primitives"][0];
+    // Primitives (each the 12 box triangles): red, blue, no material, white,
+    // another material of the same red, a textured material (factor only).
+    doc["materials"] = json::array({colorMaterial(1, 0, 0), colorMaterial(0, 0, 1), colorMaterial(1, 1, 1),
+                                    colorMaterial(1, 0, 0), colorMaterial(0.25f, 0.5f, 0.75f)});
+    doc["materials"][4]["pbrMetallicRoughness"]["baseColorTexture"] = {{"index", 0}};
+    doc["textures"] = json::array({{{"source", 0}}});
+    doc["images"] = json::array({{{"uri", "not-there.png"}}});
+    json prims = json::array();
+    for (int material : {0, 1, -1, 2, 3, 4}) {
+        json p = prim;
+        if (material >= 0) p["material"] = material;
+        prims.push_back(p);
+    }
+    doc["meshes"][0]["primitives"] = prims;
+    LoadedModel m = loadGltf(tmp.file("colours.gltf", doc.dump()).string(), {});
+    checkInvariants(m);
+    ASSERT_EQ(m.mesh.hintColors.size(), 3u);
+    EXPECT_EQ(m.mesh.hintColors[0], glm::vec3(1, 0, 0));
+    EXPECT_EQ(m.mesh.hintColors[1], glm::vec3(0, 0, 1));
+    EXPECT_EQ(m.mesh.hintColors[2], glm::vec3(0.25f, 0.5f, 0.75f));
+    std::vector<uint8_t> hints = triangleHints(m);
+    ASSERT_EQ(hints.size(), 6u * 12u);
+    const uint8_t want[6] = {1, 2, 0, 0, 1, 3};  // red, blue, none, white = none, same red, texture's factor
+    for (size_t t = 0; t < hints.size(); ++t) EXPECT_EQ(hints[t], want[t / 12]) << "triangle " << t;
+
+    // Without any material: no table, no hints.
+    LoadedModel plain = loadGltf(tmp.file("plain.gltf", meshDoc(boxPositions({0, 0, 0}, {1, 1, 1}), kBoxIndices).dump()).string(), {});
+    EXPECT_TRUE(plain.mesh.hintColors.empty());
+    for (uint8_t h : triangleHints(plain)) EXPECT_EQ(h, 0);
+}
+
+TEST(GltfColorHints, BeyondTheTableColoursMapToTheNearestEntry) {
+    TempDir tmp;
+    json doc = meshDoc(boxPositions({0, 0, 0}, {1, 1, 1}), kBoxIndices);
+    json prim = doc["meshes"][0]["primitives"][0];
+    // 255 distinct reds fill the table (material i: (i / 254, 0, 0), entry i + 1);
+    // 45 more colours each lie nearest to entry 2j + 1 (colour 2j / 254).
+    const int kFirst = 255, kMore = 45;
+    doc["materials"] = json::array();
+    json prims = json::array();
+    for (int i = 0; i < kFirst + kMore; ++i) {
+        float r = i < kFirst ? float(i) / 254.0f : float(2 * (i - kFirst)) / 254.0f + 0.001f;
+        float b = i < kFirst ? 0.0f : 0.01f;
+        doc["materials"].push_back(colorMaterial(r, 0.0f, b));
+        json p = prim;
+        p["material"] = i;
+        prims.push_back(p);
+    }
+    doc["meshes"][0]["primitives"] = prims;
+    LoadedModel m = loadGltf(tmp.file("many.gltf", doc.dump()).string(), {});
+    checkInvariants(m);
+    ASSERT_EQ(m.mesh.hintColors.size(), vedute::city::kMaxHintColors);
+    for (int i = 0; i < kFirst; ++i) EXPECT_NEAR(m.mesh.hintColors[size_t(i)].r, float(i) / 254.0f, 1e-6f);
+    std::vector<uint8_t> hints = triangleHints(m);
+    ASSERT_EQ(hints.size(), size_t(kFirst + kMore) * 12u);
+    for (int i = 0; i < kFirst + kMore; ++i) {
+        int want = i < kFirst ? i + 1 : 2 * (i - kFirst) + 1;
+        EXPECT_EQ(int(hints[size_t(i) * 12]), want) << "primitive " << i;
+    }
+}
+
+TEST(GltfColorHints, KhronosSamplesCarryTheirFactors) {
+    NEED_SAMPLES(dir);
+    // Box: one material "Red", baseColorFactor (0.8, 0, 0).
+    LoadedModel box = loadGltf((dir / "Box/glTF/Box.gltf").string(), {});
+    ASSERT_EQ(box.mesh.hintColors.size(), 1u);
+    EXPECT_NEAR(box.mesh.hintColors[0].r, 0.8f, 1e-6f);
+    EXPECT_EQ(box.mesh.hintColors[0].g, 0.0f);
+    EXPECT_EQ(box.mesh.hintColors[0].b, 0.0f);
+    for (uint8_t h : triangleHints(box)) EXPECT_EQ(h, 1);
+    // CesiumMilkTruck: wheels and body are textured with the default (white)
+    // factor (no hint); glass and window trim have factors.
+    LoadedModel truck = loadGltf((dir / "CesiumMilkTruck/glTF-Binary/CesiumMilkTruck.glb").string(), {});
+    ASSERT_EQ(truck.mesh.hintColors.size(), 2u);
+    std::set<uint8_t> used;
+    for (uint8_t h : triangleHints(truck)) used.insert(h);
+    EXPECT_EQ(used, (std::set<uint8_t>{0, 1, 2}));
+}
+
 // ---- bad input -----------------------------------------------------------
 
 namespace {

@@ -49,11 +49,12 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
     std::vector<float> first;
     for (int i = 0; i < 3; ++i) {  // more frames than frames in flight: slots are reused
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
-        ASSERT_EQ(s.passes.size(), 3u);
-        EXPECT_EQ(s.passes[0].name, "cull");
-        EXPECT_EQ(s.passes[1].name, "tone");
-        EXPECT_EQ(s.passes[2].name, "readback");
-        EXPECT_GT(s.passes[1].ms, 0.0);
+        // Two-phase occlusion culling: early cull and faces, depth pyramid,
+        // late cull and faces, then the read-back (no edges in this style).
+        const std::vector<std::string> names = {"cull", "tone", "hiz", "cull_late", "tone_late", "readback"};
+        ASSERT_EQ(s.passes.size(), names.size());
+        for (size_t k = 0; k < names.size(); ++k) EXPECT_EQ(s.passes[k].name, names[k]);
+        EXPECT_GT(s.passes[1].ms + s.passes[4].ms, 0.0);
         double sum = 0;
         for (const auto& p : s.passes) sum += p.ms;
         EXPECT_LE(sum, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
@@ -98,6 +99,46 @@ TEST_F(Renderer, AFrameThatFailsToRecordDoesNotHangTheNext) {
     for (int i = 0; i < 3; ++i) EXPECT_THROW(renderer.renderOffscreen(target, scene, cam, style), Error);
     renderer.setEdgeSource(render::EdgeSource::Pulled);
     for (int i = 0; i < 3; ++i) EXPECT_NO_THROW(renderer.renderOffscreen(target, scene, cam, style));
+}
+
+}  // namespace
+
+namespace {
+
+TEST_F(Renderer, PipelinedFramesReportStatisticsAFrameLate) {
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, box());
+    render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
+    render::Camera cam;
+    cam.eye = {30, -30, 30};
+    cam.target = {0, 0, 5};
+    render::Style style = test::testStyle();
+    // The reference: one waited frame.
+    render::Renderer reference(ctx, target.formats());
+    const render::FrameStats want = reference.renderOffscreen(target, scene, cam, style);
+    const auto wantPixels = target.read().pixels;
+
+    render::Renderer renderer(ctx, target.formats());
+    uint64_t lastSeen = 0;
+    int reports = 0;
+    for (int i = 1; i <= 6; ++i) {
+        std::optional<render::FrameStats> s = renderer.submitOffscreen(target, scene, cam, style);
+        EXPECT_EQ(renderer.frameNumber(), uint64_t(i));
+        if (!s) continue;
+        ++reports;
+        EXPECT_LE(s->frame, uint64_t(i)) << "only frames already submitted (the newest only if already done)";
+        EXPECT_GT(s->frame, lastSeen) << "newer every time";
+        lastSeen = s->frame;
+        EXPECT_EQ(s->cull.faceDraws, want.cull.faceDraws);
+        EXPECT_EQ(s->passes.size(), want.passes.size());
+        EXPECT_GT(s->gpuMs, 0.0);
+    }
+    EXPECT_GE(reports, 2);  // the slot reused two frames later was waited for, at the latest
+    std::optional<render::FrameStats> last = renderer.finish();
+    ASSERT_TRUE(last);
+    EXPECT_EQ(last->frame, 6u);
+    EXPECT_FALSE(renderer.finish()) << "nothing new";
+    EXPECT_EQ(target.read().pixels, wantPixels);
 }
 
 }  // namespace

@@ -69,6 +69,17 @@ TEST(Style, WrongTypesAndRangesAreNamed) {
     EXPECT_NE(errorOf(R"([1, 2])").find("bad.json: /: expected an object"), std::string::npos);
 }
 
+TEST(Style, ModelColorsStrengthDefaultsToHalfAndIsChecked) {
+    EXPECT_FLOAT_EQ(io::parseStyle("{}", "t.json").modelColors.strength, 0.5f);
+    EXPECT_FLOAT_EQ(io::loadStyle(io::kDefaultStyle).modelColors.strength, 0.5f);
+    EXPECT_FLOAT_EQ(io::parseStyle(R"({"model_colors": {"strength": 1}})", "t.json").modelColors.strength, 1.0f);
+    EXPECT_FLOAT_EQ(io::parseStyle(R"({"model_colors": {"strength": 0}})", "t.json").modelColors.strength, 0.0f);
+    EXPECT_NE(errorOf(R"({"model_colors": {"strenght": 1}})").find("/model_colors/strenght: unknown key"), std::string::npos);
+    EXPECT_NE(errorOf(R"({"model_colors": {"strength": 1.5}})").find("/model_colors/strength: must be between 0 and 1"),
+              std::string::npos);
+    EXPECT_NE(errorOf(R"({"model_colors": 0.5})").find("/model_colors: expected an object"), std::string::npos);
+}
+
 TEST(Style, FilesAreLoadedAndMissingFilesNamed) {
     auto path = std::filesystem::temp_directory_path() / "vedute_test_style.json";
     {

@@ -1,0 +1,113 @@
+#include "render/cpu_cull.hpp"
+
+#include "render/scene_buffers.hpp"
+#include "vk/context.hpp"
+#include "vk/image.hpp"
+
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cstring>
+
+namespace vedute::render {
+
+namespace {
+
+std::vector<gpu::GpuObject> readObjects(vk::Context& ctx, const ObjectBuffer& objects) {
+    std::vector<gpu::GpuObject> out(objects.count());
+    if (out.empty()) return out;
+    const VkDeviceSize bytes = out.size() * sizeof(gpu::GpuObject);
+    vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "object read-back");
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(cmd, objects.get(), rb.get(), 1, &region);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    });
+    rb.invalidate();
+    std::memcpy(out.data(), rb.mapped(), bytes);
+    return out;
+}
+
+// cull.comp's generalization rule: the object gives way to (or is) a prism.
+bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+    const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
+    if (u.general.x > 0.0f && (o.info.x & OBJECT_FLAG_IN_PATCH)) {
+        const bool far = glm::length(glm::vec3(o.patchCentre) - glm::vec3(u.eye)) > u.general.x;
+        return prism ? !far : (far && !(o.info.x & OBJECT_FLAG_LANDMARK));
+    }
+    return prism;
+}
+
+}  // namespace
+
+uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const CullResult& r) {
+    if (!r.visible) return TIER_CULLED;
+    const bool faces = o.ranges.y > 0;
+    uint32_t tier = TIER_CULLED;
+    float fade = 0.0f;
+    if (o.ranges.w > 0) {
+        tier = r.tier;
+        fade = 1.0f;
+        const uint32_t flags = u.counts.y;
+        if ((flags & CULL_FLAG_EDGE_LOD) && !(o.info.x & OBJECT_FLAG_LANDMARK)) {
+            const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
+            const float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(o.sphere) - glm::vec3(u.eye)), 1e-3f);
+            const float px = 2.0f * o.sphere.w * u.eye.w / dist;
+            fade = glm::clamp((px - u.lod.y) / std::max(u.lod.z, 1e-3f), 0.0f, 1.0f);
+        }
+    }
+    return tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint32_t(fade * 65535.0f) << 16);
+}
+
+CpuCuller::CpuCuller(vk::Context& ctx, const SceneBuffers& scene)
+    : sceneId_(scene.id()), objects_(readObjects(ctx, scene.objects())) {
+    allocate(ctx);
+}
+
+CpuCuller::CpuCuller(vk::Context& ctx, uint64_t sceneId, std::vector<gpu::GpuObject> objects)
+    : sceneId_(sceneId), objects_(std::move(objects)) {
+    allocate(ctx);
+}
+
+void CpuCuller::allocate(vk::Context& ctx) {
+    const VkDeviceSize bytes = VkDeviceSize(std::max<size_t>(objects_.size(), 1)) * 4;
+    for (Slot& s : slots_) {
+        s.lod = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
+                           vk::MemoryUse::Upload, "host-culled object LOD");
+        s.list.objectLod = s.lod.address();
+    }
+}
+
+const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
+    Slot& s = slots_[slot % kSlots];
+    CpuDrawList& list = s.list;
+    list.faces.clear();  // keeps the capacity: no allocation per frame
+    list.edges.clear();
+    list.counts = {};
+    auto* lod = static_cast<uint32_t*>(s.lod.mapped());
+    for (uint32_t i = 0; i < objects_.size(); ++i) {
+        const gpu::GpuObject& o = objects_[i];
+        const CullResult r = cullObject(o, u);
+        if (!r.visible) {
+            (generalizedAway(o, u) ? list.counts.generalizedAway : list.counts.frustumCulled)++;
+            continue;
+        }
+        if (o.info.x & OBJECT_FLAG_GENERALIZED) ++list.counts.prismsDrawn;
+        const uint32_t word = cpuObjectLod(o, u, r);
+        lod[i] = word;  // only drawn objects' words are ever read
+        if (o.ranges.y > 0) list.faces.push_back({o.ranges.y, 1, o.ranges.x, 0, i});
+        if ((word & 3u) != TIER_CULLED) {
+            list.edges.push_back({o.ranges.w * 6, 1, o.ranges.z * 6, i});
+            ((word & 3u) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
+            list.counts.edgesDrawn += o.ranges.w;
+        }
+    }
+    s.lod.flush();
+    list.counts.faceDraws = uint32_t(list.faces.size());
+    list.counts.edgeDraws = uint32_t(list.edges.size());
+    return list;
+}
+
+}  // namespace vedute::render

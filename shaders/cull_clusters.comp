@@ -1,0 +1,34 @@
+#version 460
+// Hierarchical culling, step 1: one thread per cluster (a patch's run of
+// buildings) tests its bounds against the frustum, grown by the largest
+// stroke reach of any of its objects (and the landmark margin when it holds
+// a landmark), so it never rejects a cluster with a visible object. The
+// object dispatches then run over the objects of visible clusters only.
+#extension GL_GOOGLE_include_directive : require
+#include "cull_common.glsl"
+
+layout(local_size_x = CULL_GROUP_SIZE) in;
+
+void main() {
+    const uint C = cull.counts.w;
+    const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
+    if (c >= C) return;
+    const uint flags = cull.counts.y;
+    GpuCluster k = clusters[c];
+    bool visible = true;
+    if ((flags & CULL_FLAG_FRUSTUM) != 0u) {
+        // The farthest object centre bounds each object's pixel-based reach.
+        float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye.xyz) + k.sphere.w;
+        float reach = cull.landmark.y * dist / cull.eye.w + k.boxMin.w * cull.landmark.z + cull.landmark.w;
+        if (k.boxMax.w > 0.5) reach += cull.landmark.x;
+        reach = reach * 1.001 + 0.01;  // float rounding must not make it stricter than the object test
+        visible = boxInside(k.boxMin.xyz - vec3(reach), k.boxMax.xyz + vec3(reach));
+    }
+    clusterWork[c] = visible ? k.range.y : 0u;
+    if (visible) {
+        atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
+        atomicAdd(clusterWork[C + c / CULL_GROUP_SIZE], k.range.y);  // zeroed before the dispatch
+    } else {
+        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.range.y);
+    }
+}

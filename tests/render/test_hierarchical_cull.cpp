@@ -1,0 +1,110 @@
+// Hierarchical culling: clusters (a patch's run of buildings) are culled
+// first and only the objects of visible clusters are tested. The clusters
+// partition the objects, their bounds hold their objects, and the visible
+// set, edge tiers and command order equal those of the flat per-object test.
+#include "test_support.hpp"
+
+#include "city/generator.hpp"
+#include "city/mesh.hpp"
+#include "render/cull_pass.hpp"
+#include "render/cull_reference.hpp"
+#include "render/object_buffer.hpp"
+#include "render/scene_buffers.hpp"
+#include "vk/buffer.hpp"
+
+#include <algorithm>
+
+using namespace vedute;
+
+namespace {
+
+const city::City& testCity() {
+    static city::City c = [] {
+        city::GeneratorConfig cfg;
+        cfg.buildings = 3000;
+        cfg.seed = 8;
+        return city::generateCity(cfg);
+    }();
+    return c;
+}
+
+TEST(Clusters, PartitionTheObjectsByPatchAndHoldTheirBounds) {
+    city::CityMesh mesh = city::meshCity(testCity());
+    const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
+    const std::vector<gpu::GpuCluster> clusters = render::clusterRecords(objects);
+    ASSERT_FALSE(clusters.empty());
+    uint32_t next = 0;
+    for (const gpu::GpuCluster& c : clusters) {
+        ASSERT_EQ(c.range.x, next) << "clusters are consecutive runs";
+        ASSERT_GE(c.range.y, 1u);
+        ASSERT_LE(c.range.y, uint32_t(CULL_GROUP_SIZE));
+        const gpu::GpuObject& first = objects[c.range.x];
+        bool landmark = false;
+        for (uint32_t i = c.range.x; i < c.range.x + c.range.y; ++i) {
+            const gpu::GpuObject& o = objects[i];
+            bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
+            EXPECT_EQ(prism, (first.info.x & OBJECT_FLAG_GENERALIZED) != 0) << "object " << i;
+            if (!prism) {
+                EXPECT_EQ(o.info.y, first.info.y) << "object " << i << ": one patch per cluster";
+            }
+            for (int a = 0; a < 3; ++a) {
+                EXPECT_LE(c.boxMin[a], std::min(o.boxMin[a], o.sphere[a] - o.sphere.w)) << "object " << i;
+                EXPECT_GE(c.boxMax[a], std::max(o.boxMax[a], o.sphere[a] + o.sphere.w)) << "object " << i;
+            }
+            EXPECT_GE(c.boxMin.w, o.sphere.w);
+            landmark |= (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
+        }
+        EXPECT_EQ(c.boxMax.w > 0.5f, landmark);
+        next += c.range.y;
+    }
+    EXPECT_EQ(next, objects.size());
+    // The synthetic city's patches hold a few to a few dozen buildings: far
+    // fewer clusters than objects.
+    EXPECT_LT(clusters.size(), objects.size() / 3);
+}
+
+class HierarchicalCull : public test::GpuTest {};
+
+TEST_F(HierarchicalCull, SameVisibleSetTiersAndCommandsAsTheFlatTest) {
+    vk::Context& ctx = test::gpu();
+    city::CityMesh mesh = city::meshCity(testCity());
+    render::SceneBuffers scene(ctx, mesh);
+    render::CullPass flat(ctx, scene), tree(ctx, scene);
+    flat.setHierarchical(false);
+    const uint32_t n = scene.objects().count();
+    render::EdgeLodStyle lod;
+    lod.generalizeDistance = 800.0f;
+    render::Framing fr = render::framingOf(testCity());
+    uint32_t streetClusters = 0;
+    for (auto preset : {render::CameraPreset::Birdseye, render::CameraPreset::Oblique, render::CameraPreset::Street,
+                        render::CameraPreset::Top}) {
+        render::Camera cam = render::presetCamera(preset, fr, 16.0f / 9.0f);
+        for (bool deterministic : {true, false}) {
+            gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, n, true, deterministic, 6.0f, 3.0f);
+            ctx.submitAndWait([&](VkCommandBuffer cmd) {
+                flat.record(cmd, 0, u);
+                tree.record(cmd, 0, u);
+            });
+            const char* name = render::cameraPresetName(preset);
+            EXPECT_EQ(tree.drawnObjects(0), flat.drawnObjects(0)) << name;
+            // LOD words of every object: visited ones equal, skipped ones "culled".
+            EXPECT_EQ(tree.objectLod(0), flat.objectLod(0)) << name;
+            render::CullCounts a = flat.counts(0), b = tree.counts(0);
+            EXPECT_EQ(a.faceDraws, b.faceDraws) << name;
+            EXPECT_EQ(a.edgeDraws, b.edgeDraws) << name;
+            EXPECT_EQ(a.fullTier, b.fullTier) << name;
+            EXPECT_EQ(a.middleTier, b.middleTier) << name;
+            EXPECT_EQ(a.edgesDrawn, b.edgesDrawn) << name;
+            EXPECT_EQ(a.prismsDrawn, b.prismsDrawn) << name;
+            EXPECT_EQ(b.faceDraws + b.frustumCulled + b.generalizedAway, n) << name;
+            EXPECT_EQ(a.clustersVisible, 0u);
+            EXPECT_GT(b.clustersVisible, 0u) << name;
+            EXPECT_LE(b.clustersVisible, tree.clusterCount());
+            if (preset == render::CameraPreset::Street) streetClusters = b.clustersVisible;
+        }
+    }
+    // At street level most patches are behind or beside the camera.
+    EXPECT_LT(streetClusters, tree.clusterCount() / 2);
+}
+
+}  // namespace

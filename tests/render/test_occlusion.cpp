@@ -1,0 +1,166 @@
+// Two-phase Hi-Z occlusion culling: a building behind a tall wall is culled,
+// a building that comes into view is drawn in that same frame, and over a
+// moving camera the pictures equal those without occlusion culling.
+#include "test_support.hpp"
+
+#include "city/generator.hpp"
+#include "city/mesh.hpp"
+#include "io/style_loader.hpp"
+#include "render/cull_pass.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+
+#include <algorithm>
+
+using namespace vedute;
+
+namespace {
+
+class Occlusion : public test::GpuTest {};
+
+// Object 0: a wall 120 m wide, 4 m deep, 60 m tall at y = 0; object 1: a
+// 10 m box at y = 40, right behind it; object 2: a box well to the side; a
+// street plane under them (the ground hides what is below it).
+city::CityMesh wallScene() {
+    city::CityMesh mesh;
+    city::meshBuilding(test::boxBuilding({0, 0}, {120, 4}, 60.0f), 0, mesh);
+    city::meshBuilding(test::boxBuilding({0, 40}, {10, 10}, 10.0f), 1, mesh);
+    city::meshBuilding(test::boxBuilding({150, 40}, {10, 10}, 10.0f), 2, mesh);
+    const uint32_t v = uint32_t(mesh.vertices.size());
+    for (glm::vec2 c : {glm::vec2(-2000, -2000), glm::vec2(2000, -2000), glm::vec2(2000, 2000), glm::vec2(-2000, 2000)})
+        mesh.vertices.push_back({glm::vec3(c, 0.0f), {0, 0, 1}, city::SurfaceClass::Street, false, city::kNoBuilding});
+    mesh.groundFirstIndex = uint32_t(mesh.indices.size());
+    for (uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) mesh.indices.push_back(v + i);
+    mesh.groundIndexCount = 6;
+    return mesh;
+}
+
+render::Camera streetCamera() {
+    render::Camera cam;
+    cam.eye = {0, -100, 5};
+    cam.target = {0, 40, 5};
+    cam.fovYDeg = 50.0f;
+    cam.nearPlane = 0.5f;
+    cam.farPlane = 2000.0f;
+    return cam;
+}
+
+bool drawn(const render::Renderer& r, uint32_t object) {
+    auto ids = r.cullPass()->drawnObjects(r.lastSlot());
+    return std::binary_search(ids.begin(), ids.end(), object);
+}
+
+size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+    size_t n = 0;
+    for (size_t i = 0; i < a.pixels.size(); i += 4)
+        n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
+    return n;
+}
+
+render::Style edgeStyle() {
+    render::Style style = io::loadStyle("panorama");
+    style.edges.lod.enabled = false;  // every stroke drawn: nothing hides behind LOD
+    style.fog.enabled = false;
+    return style;
+}
+
+TEST_F(Occlusion, ABuildingBehindATallWallIsCulled) {
+    vk::Context& ctx = test::gpu();
+    city::CityMesh mesh = wallScene();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, 320, 200, VK_SAMPLE_COUNT_4_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Style style = edgeStyle();
+    render::Camera cam = streetCamera();
+    render::FrameStats s;
+    // Frame 1: nothing was visible before, so the early phase draws only the
+    // ground and the late phase everything in view. Frame 2: both drawn
+    // early (visible last frame); the late test finds the box hidden. From
+    // frame 3 on the box is not drawn at all.
+    for (int frame = 0; frame < 4; ++frame) {
+        s = renderer.renderOffscreen(target, scene, cam, style);
+    }
+    ASSERT_TRUE(s.gpuDriven);
+    EXPECT_EQ(s.cull.occluded, 1u);
+    EXPECT_TRUE(drawn(renderer, 0)) << "the wall";
+    EXPECT_FALSE(drawn(renderer, 1)) << "the box behind the wall";
+    EXPECT_EQ(s.cull.faceDraws + s.cull.frustumCulled + s.cull.occluded + s.cull.generalizedAway, 3u);
+    EXPECT_EQ(s.cull.edgeDraws, s.cull.faceDraws);  // no strokes for the hidden box either
+    auto occluded = target.read();
+
+    // The same frame without occlusion culling draws the box (behind the
+    // wall), and not a pixel changes.
+    renderer.setOcclusionCulling(false);
+    s = renderer.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(s.cull.occluded, 0u);
+    EXPECT_TRUE(drawn(renderer, 1));
+    EXPECT_EQ(differingPixels(occluded, target.read()), 0u);
+
+    // The style flag turns it off too.
+    renderer.setOcclusionCulling(true);
+    style.edges.lod.occlusionCulling = false;
+    s = renderer.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(s.cull.occluded, 0u);
+    EXPECT_TRUE(drawn(renderer, 1));
+}
+
+TEST_F(Occlusion, ABuildingThatComesIntoViewIsDrawnInThatFrame) {
+    vk::Context& ctx = test::gpu();
+    city::CityMesh mesh = wallScene();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, 320, 200, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Style style = edgeStyle();
+    render::Camera cam = streetCamera();
+    for (int frame = 0; frame < 3; ++frame) renderer.renderOffscreen(target, scene, cam, style);
+    ASSERT_FALSE(drawn(renderer, 1));
+    // Rise above the wall in one step: the box was hidden last frame, so
+    // only the late phase (tested against this frame's early depth) can draw it.
+    cam.eye = {0, -100, 140};
+    cam.target = {0, 40, 0};
+    render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
+    EXPECT_TRUE(drawn(renderer, 1)) << "the box, in the frame it appears";
+    EXPECT_GE(s.cull.lateFaceDraws, 1u);
+    EXPECT_EQ(s.cull.occluded, 0u);
+    auto withOcclusion = target.read();
+    renderer.setOcclusionCulling(false);
+    renderer.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(differingPixels(withOcclusion, target.read()), 0u) << "nothing pops in";
+}
+
+TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
+    vk::Context& ctx = test::gpu();
+    city::GeneratorConfig cfg;
+    cfg.buildings = 1500;
+    cfg.seed = 5;
+    const city::City c = city::generateCity(cfg);
+    city::CityMesh mesh = city::meshCity(c);
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
+    without.setOcclusionCulling(false);
+    render::Style style = edgeStyle();
+    render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
+    const glm::vec3 step = (cam.target - cam.eye) * 0.04f;
+    uint32_t occludedTotal = 0;
+    for (int frame = 0; frame < 8; ++frame) {
+        render::FrameStats s = with.renderOffscreen(target, scene, cam, style);
+        auto a = target.read();
+        without.renderOffscreen(target, scene, cam, style);
+        auto b = target.read();
+        // Equal depths drawn in a different order could in principle differ
+        // (opaque faces, phase order): allow one pixel in a thousand (0 seen
+        // on llvmpipe).
+        size_t diff = differingPixels(a, b);
+        EXPECT_LE(diff, a.pixels.size() / 4 / 1000) << "frame " << frame;
+        EXPECT_EQ(s.cull.faceDraws + s.cull.frustumCulled + s.cull.occluded + s.cull.generalizedAway,
+                  scene.objects().count());
+        if (frame > 0) occludedTotal += s.cull.occluded;
+        cam.eye += step;
+        cam.target += step;
+    }
+    EXPECT_GT(occludedTotal, 0u) << "street level hides buildings behind others";
+}
+
+}  // namespace
+
