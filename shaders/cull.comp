@@ -137,6 +137,7 @@ void main() {
         if (edges) {
             atomicAdd(counters[tier == TIER_FULL ? CULL_COUNTER_FULL : CULL_COUNTER_MIDDLE], 1u);
             atomicAdd(counters[CULL_COUNTER_EDGES], o.ranges.w);
+            if (tier == TIER_FULL) atomicAdd(counters[CULL_COUNTER_EDGES_FULL], o.ranges.w);
         }
     }
 

@@ -134,11 +134,10 @@ std::vector<std::string> parseBaselines(const std::string& s) {
 struct Scene {
     std::unique_ptr<render::SceneBuffers> buffers;
     render::Framing framing;
-    std::vector<uint32_t> objectEdges;  // edges per object, for edges per LOD tier
     uint64_t directObjects = 0;         // objects drawn without culling (generalized prisms are not)
 };
 
-bench::FrameRecord frameRecord(const render::FrameStats& s, const Scene& scene, const render::Renderer& renderer,
+bench::FrameRecord frameRecord(const render::FrameStats& s, const Scene& scene,
                                const Options& o) {
     bench::FrameRecord f;
     f.stats = s;
@@ -152,14 +151,10 @@ bench::FrameRecord frameRecord(const render::FrameStats& s, const Scene& scene, 
     if (!strokes || !culled) {
         f.edgesFull = f.edgesDrawn;  // no LOD: every drawn edge is full
         f.edgesMiddle = 0;
-    } else if (s.gpuDriven && renderer.cullPass()) {
-        // Tiers per object from the cull pass, times the objects' edge counts.
-        const std::vector<uint32_t> lod = renderer.cullPass()->objectLod(renderer.lastSlot());
-        f.edgesFull = f.edgesMiddle = 0;
-        for (size_t i = 0; i < std::min(lod.size(), scene.objectEdges.size()); ++i) {
-            if ((lod[i] & 3u) == TIER_FULL) *f.edgesFull += scene.objectEdges[i];
-            else if ((lod[i] & 3u) == TIER_MIDDLE) *f.edgesMiddle += scene.objectEdges[i];
-        }
+    } else {
+        // Counted by the cull pass (or the host culling) as it chose the tiers.
+        f.edgesFull = s.cull.edgesFull;
+        f.edgesMiddle = s.cull.edgesDrawn - s.cull.edgesFull;
     }
     f.quadsDrawn = f.edgesDrawn * (o.style.edges.hiddenEnabled ? 2 : 1);
     if (!s.pipeline.empty()) {
@@ -206,7 +201,7 @@ void runFrames(vk::Context& ctx, const Scene& scene, VkSampleCountFlagBits sampl
                          o.warmup + o.frames, timed ? "" : " (warm-up)", eta);
         }
         if (!timed) continue;
-        frames.push_back(frameRecord(s, scene, renderer, o));
+        frames.push_back(frameRecord(s, scene, o));
         ctx.resetPeakAllocated();  // the statistics read-back is not the frame's memory
     }
     if (&frames == &run.frames) {  // the engine's own run, not a baseline
@@ -425,7 +420,6 @@ int benchMain(int argc, char** argv) {
         run.triangles = mesh.indices.size() / 3;
         run.edges = mesh.edges.size();
         for (const auto& b : mesh.buildings) {
-            scene.objectEdges.push_back(b.edgeCount);
             scene.directObjects += b.generalized ? 0 : 1;
         }
         mesh = city::CityMesh{};  // the GPU has it now

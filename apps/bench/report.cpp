@@ -20,8 +20,8 @@
 //          GPU-driven, generalized prisms included; the direct draw's
 //          otherwise), triangles_drawn (tone pass input-assembly primitives;
 //          null without pipeline statistics), edges_drawn, edges_full /
-//          edges_middle (drawn edges by LOD tier; they sum to edges_drawn;
-//          null when the host culled),
+//          edges_middle (drawn edges by LOD tier, counted where the tiers
+//          are chosen; they sum to edges_drawn),
 //          objects_drawn, objects_frustum_culled, edge_draws_full /
 //          edge_draws_middle (objects per tier), prisms_drawn, quads_drawn
 //          (stroke quads rasterized: edges_drawn, twice with hidden edges on),

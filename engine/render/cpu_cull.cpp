@@ -102,6 +102,7 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
             list.edges.push_back({o.ranges.w * 6, 1, o.ranges.z * 6, i});
             ((word & 3u) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
             list.counts.edgesDrawn += o.ranges.w;
+            if ((word & 3u) == TIER_FULL) list.counts.edgesFull += o.ranges.w;
         }
     }
     s.lod.flush();

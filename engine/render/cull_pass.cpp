@@ -247,6 +247,7 @@ CullCounts CullPass::counts(uint32_t slot) const {
     k.lateFaceDraws = c[CULL_COUNTER_FACE_DRAWS_LATE];
     k.occluded = c[CULL_COUNTER_OCCLUDED];
     k.clustersVisible = c[CULL_COUNTER_CLUSTERS];
+    k.edgesFull = c[CULL_COUNTER_EDGES_FULL];
     return k;
 }
 

@@ -25,6 +25,7 @@ struct CullCounts {
     uint32_t lateFaceDraws = 0;    // of faceDraws, drawn in the late (occlusion) phase
     uint32_t occluded = 0;         // in the frustum but hidden by the depth pyramid
     uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
+    uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
 };
 
 // Where the passes find the cull pass's output for one frame slot.

@@ -85,7 +85,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
         const bool checkCommands = k % 25 == 0;
         if (checkCommands) drawn = pass.drawnObjects(0);
         std::vector<uint32_t> expected;
-        uint32_t full = 0, middle = 0;
+        uint32_t full = 0, middle = 0, fullEdges = 0;
         for (uint32_t i = 0; i < objects.size(); ++i) {
             render::CullResult r = render::cullObject(objects[i], u);
             bool gpuVisible = (lodWords[i] & OBJECT_LOD_FACES) != 0;
@@ -103,13 +103,16 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
                 ASSERT_EQ(lodWords[i] & 3u, r.tier) << "camera " << k << " object " << i << " edge tier";
                 full += r.tier == TIER_FULL;
                 middle += r.tier == TIER_MIDDLE;
+                if (r.tier == TIER_FULL) fullEdges += objects[i].ranges.w;
             }
         }
         if (borderline == 0) {
             EXPECT_EQ(counts.faceDraws, expected.size());
             EXPECT_EQ(counts.fullTier, full);
             EXPECT_EQ(counts.middleTier, middle);
+            EXPECT_EQ(counts.edgesFull, fullEdges);
         }
+        EXPECT_LE(counts.edgesFull, counts.edgesDrawn);
         EXPECT_EQ(counts.fullTier + counts.middleTier, counts.edgeDraws);
         EXPECT_EQ(counts.faceDraws + counts.frustumCulled + counts.generalizedAway, objects.size());
         visibleTotal += expected.size();
