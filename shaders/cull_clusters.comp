@@ -1,6 +1,7 @@
 #version 460
 // Hierarchical culling, step 1: one thread per cluster (a patch's run of
-// buildings) tests its bounds against the frustum, grown by the largest
+// buildings) drops it when generalization replaces all of it, else tests
+// its bounds against the frustum, grown by the largest
 // stroke reach of any of its objects (and the landmark margin when it holds
 // a landmark), so it never rejects a cluster with a visible object. The
 // object dispatches then run over the objects of visible clusters only.
@@ -15,6 +16,15 @@ void main() {
     if (c >= C) return;
     const uint flags = cull.counts.y;
     GpuCluster k = clusters[c];
+    // A far patch's buildings all give way to its prism (the same test as
+    // cull.comp's, on the same patch centre): skip them wholesale. Not with
+    // a landmark among them: landmarks are never generalized.
+    if (cull.general.x > 0.0 && k.patchCentre.w > 0.5 && k.boxMax.w < 0.5 &&
+        length(k.patchCentre.xyz - cull.eye.xyz) > cull.general.x) {
+        clusterWork[c] = 0u;
+        atomicAdd(counters[CULL_COUNTER_GENERALIZED], k.range.y);
+        return;
+    }
     bool visible = true;
     if ((flags & CULL_FLAG_FRUSTUM) != 0u) {
         // The farthest object centre bounds each object's pixel-based reach.

@@ -121,6 +121,8 @@ VEDUTE_STRUCT(GpuCluster) {
     vec4 boxMax;   // xyz; w: 1 when it holds a landmark
     vec4 sphere;   // xyz centre, w radius (of the box)
     uvec4 range;   // x: first object, y: object count (<= CULL_GROUP_SIZE), zw unused
+    vec4 patchCentre;  // xyz: its patch's centre; w: 1 when all its objects are buildings of that
+                       // patch (generalization can replace the whole cluster), else 0
 };
 #define OBJECT_FLAG_LANDMARK 1u
 #define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized

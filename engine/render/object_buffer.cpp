@@ -75,6 +75,10 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
         glm::vec3 lo = glm::min(glm::vec3(o.boxMin), sc - r), hi = glm::max(glm::vec3(o.boxMax), sc + r);
         c.boxMin = glm::vec4(glm::min(glm::vec3(c.boxMin), lo), std::max(c.boxMin.w, o.sphere.w));
         c.boxMax = glm::vec4(glm::max(glm::vec3(c.boxMax), hi), (o.info.x & OBJECT_FLAG_LANDMARK) ? 1.0f : c.boxMax.w);
+        // Generalizable as a whole only if every object is a building of one patch.
+        const bool building = (o.info.x & OBJECT_FLAG_IN_PATCH) != 0u && !prism;
+        c.patchCentre = c.range.y == 0 ? glm::vec4(glm::vec3(o.patchCentre), building ? 1.0f : 0.0f)
+                                       : glm::vec4(glm::vec3(c.patchCentre), building ? c.patchCentre.w : 0.0f);
         ++c.range.y;
     }
     if (!objects.empty()) close();

@@ -55,6 +55,13 @@ TEST(Clusters, PartitionTheObjectsByPatchAndHoldTheirBounds) {
             landmark |= (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
         }
         EXPECT_EQ(c.boxMax.w > 0.5f, landmark);
+        // Generalizable as a whole: buildings of one patch, whose centre it carries.
+        bool buildingsOfOnePatch = true;
+        for (uint32_t i = c.range.x; i < c.range.x + c.range.y; ++i)
+            buildingsOfOnePatch &= (objects[i].info.x & OBJECT_FLAG_IN_PATCH) != 0 &&
+                                   (objects[i].info.x & OBJECT_FLAG_GENERALIZED) == 0 &&
+                                   glm::vec3(objects[i].patchCentre) == glm::vec3(c.patchCentre);
+        EXPECT_EQ(c.patchCentre.w > 0.5f, buildingsOfOnePatch) << "cluster at " << c.range.x;
         next += c.range.y;
     }
     EXPECT_EQ(next, objects.size());
@@ -101,6 +108,9 @@ TEST_F(HierarchicalCull, SameVisibleSetTiersAndCommandsAsTheFlatTest) {
             EXPECT_GT(b.clustersVisible, 0u) << name;
             EXPECT_LE(b.clustersVisible, tree.clusterCount());
             if (preset == render::CameraPreset::Street) streetClusters = b.clustersVisible;
+            if (preset == render::CameraPreset::Birdseye) {
+                EXPECT_GT(b.generalizedAway, 0u) << "far patches generalized (whole clusters skipped)";
+            }
         }
     }
     // At street level most patches are behind or beside the camera.
