@@ -49,8 +49,9 @@ def header(report):
 def sweep(report):
     header(report)
     print("| buildings | frame median / p95 | GPU | CPU record | cull (early + late) | Hi-Z | tone | edges "
-          "| objects drawn | triangles drawn | edges drawn (full / middle) | floor ratio | GPU memory | host peak | upload |")
-    print("|" + "---|" * 15)
+          "| objects drawn | triangles drawn | edges drawn (full / middle) | floor ratio | GPU memory | host peak "
+          "| generate + mesh | upload |")
+    print("|" + "---|" * 16)
     for run in report["runs"]:
         s = run["summary"]
         frames = run["frames"]
@@ -62,7 +63,8 @@ def sweep(report):
               f"| {fmt(med(s['cpu_record_ms']), 2)} ms | {fmt(passes(s, 'cull'))} ms | {fmt(passes(s, 'hiz'))} ms "
               f"| {fmt(passes(s, 'tone'))} ms | {fmt(passes(s, 'edges'))} ms | {objects:,} | {fmt(tri, 0)} "
               f"| {fmt(med(s['edges_drawn']), 0)} ({full:,} / {middle:,}) | {fmt(med(s['floor_ratio']), 2)} "
-              f"| {run['gpu_memory_bytes'] / 2**20:,.0f} MiB | {run['peak_host_mib']:,.0f} MiB | {run['upload_s']:.1f} s |")
+              f"| {run['gpu_memory_bytes'] / 2**20:,.0f} MiB | {run['peak_host_mib']:,.0f} MiB "
+              f"| {run['generate_s'] + run['mesh_s']:.1f} s | {run['upload_s']:.1f} s |")
     sc = report.get("scaling")
     if sc:
         parts = []

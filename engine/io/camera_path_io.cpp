@@ -78,14 +78,7 @@ render::CameraKeyframe parseKeyframe(const Ctx& c, const json& j, const std::str
 
 render::CameraPath parseCameraPath(const std::string& text, const std::string& origin) {
     Ctx c{origin};
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        std::string what = e.what();
-        auto pos = what.find("parse error");
-        throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
-    }
+    const json j = json_checks::parse(text, origin);
     allowKeys(c, j, "", {"vedute_camera_path", "interpolation", "description", "keyframes"});
     if (!j.contains("vedute_camera_path"))
         c.fail("/vedute_camera_path", "missing: not a camera path file (expected \"vedute_camera_path\": 1)");

@@ -10,6 +10,17 @@ namespace vedute::io::json_checks {
 
 void Ctx::fail(const std::string& path, const std::string& why) const { throw Error(origin + ": " + path + ": " + why); }
 
+json parse(const std::string& text, const std::string& origin) {
+    try {
+        return json::parse(text);
+    } catch (const json::parse_error& e) {
+        // nlohmann's message carries the byte position: keep just that part.
+        std::string what = e.what();
+        auto pos = what.find("parse error");
+        throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
+    }
+}
+
 const char* typeName(const json& j) { return j.type_name(); }
 
 void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::initializer_list<const char*> keys) {

@@ -18,6 +18,8 @@ struct Ctx {
     [[noreturn]] void fail(const std::string& path, const std::string& why) const;
 };
 
+// Parses text or throws "origin: malformed JSON: parse error at ..." (one line).
+json parse(const std::string& text, const std::string& origin);
 const char* typeName(const json& j);
 // Fails on any key of obj not in keys (and when obj is not an object).
 void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::initializer_list<const char*> keys);

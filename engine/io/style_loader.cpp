@@ -98,15 +98,7 @@ void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
 
 render::Style parseStyle(const std::string& text, const std::string& origin) {
     Ctx c{origin};
-    json j;
-    try {
-        j = json::parse(text);
-    } catch (const json::parse_error& e) {
-        // nlohmann's message carries the byte position: keep just that part.
-        std::string what = e.what();
-        auto pos = what.find("parse error");
-        throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
-    }
+    const json j = json_checks::parse(text, origin);
     allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
