@@ -20,47 +20,6 @@
 
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
-// Hi-Z test: true when the box is certainly behind what the pyramid holds.
-// The box is first pulled toward the eye by the strokes' depth bias (their
-// endpoints move that far), so an occluded object never has visible strokes.
-bool occluded(vec3 lo, vec3 hi) {
-    bool ortho = (cull.counts.y & CULL_FLAG_ORTHO) != 0u;
-    vec2 uvMin = vec2(1.0), uvMax = vec2(0.0);
-    float nearest = 0.0;  // reversed Z: the largest depth is the nearest
-    for (int k = 0; k < 8; ++k) {
-        vec3 c = vec3((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y, (k & 4) != 0 ? hi.z : lo.z);
-        if (ortho) {
-            c -= cull.viewDir.xyz * cull.occlusion.y;
-        } else {
-            float d = max(length(c - cull.eye.xyz), 1e-3);
-            c = cull.eye.xyz + (c - cull.eye.xyz) * max(1.0 - cull.occlusion.x - cull.occlusion.y / d, 0.0);
-        }
-        vec4 clip = cull.viewProj * vec4(c, 1.0);
-        if (clip.w <= 1e-6) return false;  // crosses the eye plane: never occluded
-        vec3 ndc = clip.xyz / clip.w;
-        if (ndc.z >= 1.0) return false;    // reaches the near plane
-        uvMin = min(uvMin, ndc.xy * 0.5 + 0.5);
-        uvMax = max(uvMax, ndc.xy * 0.5 + 0.5);
-        nearest = max(nearest, ndc.z);
-    }
-    uvMin = clamp(uvMin, 0.0, 1.0);
-    uvMax = clamp(uvMax, 0.0, 1.0);
-    vec2 base = cull.occlusion.zw;
-    vec2 size = (uvMax - uvMin) * base;
-    // The level where the footprint spans at most 2x2 texels.
-    int level = int(ceil(log2(max(max(size.x, size.y), 1.0))));
-    level = clamp(level, 0, int(cull.viewDir.w) - 1);
-    // Level size from the base, not textureSize(): llvmpipe (Mesa 22.3)
-    // answers textureSize(sampler, lod) with the base size for every lod.
-    ivec2 dim = max(ivec2(base) >> level, ivec2(1));
-    ivec2 a = clamp(ivec2(floor(uvMin * vec2(dim))), ivec2(0), dim - 1);
-    ivec2 b = clamp(ivec2(floor(uvMax * vec2(dim))), ivec2(0), dim - 1);
-    float farthest = 1.0;
-    for (int y = a.y; y <= b.y; ++y)
-        for (int x = a.x; x <= b.x; ++x) farthest = min(farthest, texelFetch(depthPyramid, ivec2(x, y), level).r);
-    return nearest < farthest;
-}
-
 void main() {
     const uint flags = cull.counts.y;
     const uint phase = cullPush.phase;
@@ -132,6 +91,7 @@ void main() {
             }
         }
         bool early = phase == CULL_PHASE_EARLY && faces;
+        if (early && hierarchical()) clusterWork[clusterEarlyBase() + o.info.z] = 1u;  // keep its cluster in the late phase
         objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
                        (uint(fade * 65535.0) << 16);
         if (edges) {

@@ -5,6 +5,8 @@
 // stroke reach of any of its objects (and the landmark margin when it holds
 // a landmark), so it never rejects a cluster with a visible object. The
 // object dispatches then run over the objects of visible clusters only.
+// With occlusion culling it runs again before the late phase and drops the
+// clusters hidden behind the depth pyramid.
 #extension GL_GOOGLE_include_directive : require
 #include "cull_common.glsl"
 
@@ -16,6 +18,24 @@ void main() {
     if (c >= C) return;
     const uint flags = cull.counts.y;
     GpuCluster k = clusters[c];
+    if (cullPush.phase == CULL_PHASE_LATE) {
+        // Late phase (occlusion): of the clusters the early pass kept, drop
+        // those hidden behind the depth pyramid whole, unless one of their
+        // objects was drawn early (its strokes still come from the late pass).
+        uint n = clusterWork[c];
+        if (n == 0u) return;
+        if (clusterWork[clusterEarlyBase() + c] == 0u) {
+            float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye.xyz) + k.sphere.w;
+            float reach = (cull.landmark.y * dist / cull.eye.w + k.boxMin.w * cull.landmark.z + cull.landmark.w) * 1.001 + 0.01;
+            if (occluded(k.boxMin.xyz - vec3(reach), k.boxMax.xyz + vec3(reach))) {
+                clusterWork[c] = 0u;
+                atomicAdd(counters[CULL_COUNTER_OCCLUDED], n);
+                return;
+            }
+        }
+        atomicAdd(clusterWork[C + c / CULL_GROUP_SIZE], n);  // zeroed before the dispatch
+        return;
+    }
     // A far patch's buildings all give way to its prism (the same test as
     // cull.comp's, on the same patch centre): skip them wholesale. Not with
     // a landmark among them: landmarks are never generalized.

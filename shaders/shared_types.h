@@ -110,7 +110,7 @@ VEDUTE_STRUCT(GpuObject) {
     vec4 boxMin;   // xyz; w unused
     vec4 boxMax;   // xyz; w unused
     uvec4 ranges;  // x: firstIndex, y: indexCount, z: firstEdge, w: edgeCount
-    uvec4 info;    // x: OBJECT_FLAG_*, y: patch, zw unused
+    uvec4 info;    // x: OBJECT_FLAG_*, y: patch, z: cluster, w unused
     vec4 patchCentre;  // xyz: centre of its patch (generalization distance), w unused
 };
 // A cluster: a run of consecutive objects of one patch (at most

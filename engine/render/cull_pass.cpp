@@ -108,7 +108,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
         s.groups = vk::Buffer(ctx, std::max<VkDeviceSize>(groupsX_ * groupsY_, 1) * 16,
                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               vk::MemoryUse::DeviceLocal, "cull group sums");
-        s.clusterWork = vk::Buffer(ctx, (VkDeviceSize(clusterCount_) + 2 * clusterGroups + n) * 4,
+        s.clusterWork = vk::Buffer(ctx, (2 * VkDeviceSize(clusterCount_) + 2 * clusterGroups + n) * 4,
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
@@ -166,11 +166,17 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     if (groupsX_ == 0) return;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
-    if (hierarchical && phase != CULL_PHASE_LATE) {
-        // Clusters first (once a frame; the late phase reuses the list). Its
-        // per-group sums are added up with atomics: zero them.
-        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * VkDeviceSize(clusterCount_),
-                        4 * VkDeviceSize((clusterCount_ + kGroupSize - 1) / kGroupSize), 0);
+    const VkDeviceSize clusterGroups = (clusterCount_ + kGroupSize - 1) / kGroupSize;
+    const bool relist = hierarchical && phase == CULL_PHASE_LATE && (u.counts.y & CULL_FLAG_OCCLUSION);
+    if (hierarchical && (phase != CULL_PHASE_LATE || relist)) {
+        // Clusters first: frustum and generalization once a frame, and with
+        // occlusion culling once more before the late phase (hidden clusters
+        // dropped). The per-group sums are added up with atomics: zero them.
+        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * VkDeviceSize(clusterCount_), 4 * clusterGroups, 0);
+        if (phase == CULL_PHASE_EARLY)  // which clusters have an object drawn early
+            vkCmdFillBuffer(cmd, s.clusterWork.get(),
+                            4 * (VkDeviceSize(clusterCount_) + 2 * clusterGroups + std::max<uint32_t>(objects_, 1)),
+                            4 * VkDeviceSize(clusterCount_), 0);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
         vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);

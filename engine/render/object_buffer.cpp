@@ -44,6 +44,10 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
         o.info = glm::uvec4(flags, r.patch, 0u, 0u);
         o.patchCentre = glm::vec4(patchCentre, 0.0f);
     }
+    // Each object knows its cluster (the cull pass marks clusters with objects drawn early).
+    const std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
+    for (uint32_t c = 0; c < clusters.size(); ++c)
+        for (uint32_t i = clusters[c].range.x; i < clusters[c].range.x + clusters[c].range.y; ++i) out[i].info.z = c;
     return out;
 }
 
