@@ -5,7 +5,7 @@
 # side. Writes JSON, CSV, SVG and PNG files to OUT (default bench-results/)
 # and prints the tables of BENCHMARKS.md from them.
 #   scripts/bench-all.sh [OUT]     environment: BUILD_DIR (build), LP_NUM_THREADS (2)
-# About 20 minutes on a 2-core machine with llvmpipe; run it on a quiet machine.
+# About 4 minutes on a 2-core machine with llvmpipe; run it on a quiet machine.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 bench="${BUILD_DIR:-$root/build}/apps/vedute-bench"
@@ -13,6 +13,16 @@ out="${1:-bench-results}"
 export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 [ -x "$bench" ] || { echo "bench-all.sh: $bench: not built (scripts/build.sh)" >&2; exit 1; }
 mkdir -p "$out"
+
+# With Mesa's on-disk shader cache (~/.cache/mesa_shader_cache) cold, as
+# after a shader change, llvmpipe frames ran ~100 ms slower in their first
+# pass for the whole process (measured by emptying the cache). Fill it first,
+# untimed, with every mode; if the tables still show a ~100 ms "cull" at 1k
+# buildings, run the script again.
+all=direct,cpu-cull,no-occlusion,no-hierarchy,expanded,geometry,screen-edges
+for w in orbit street; do
+  "$bench" --sizes 1000 --frames 3 --warmup 3 --quiet --workload $w --compare $all --json "$out/warm-up.json"
+done
 
 # The sweeps: 1k, 10k, 100k, 1M buildings, 1280x720, panorama, 2 warm-up + 10 timed frames.
 "$bench" --calibrate --json "$out/orbit.json" --csv "$out/orbit.csv" --plot "$out/orbit.svg"
