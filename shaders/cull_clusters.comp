@@ -30,6 +30,7 @@ void main() {
             if (occluded(k.boxMin.xyz - vec3(reach), k.boxMax.xyz + vec3(reach))) {
                 clusterWork[c] = 0u;
                 atomicAdd(counters[CULL_COUNTER_OCCLUDED], n);
+                atomicAdd(counters[CULL_COUNTER_CLUSTERS_OCCLUDED], 1u);
                 return;
             }
         }

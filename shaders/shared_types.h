@@ -185,7 +185,8 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_LISTED 11       // objects of the visible clusters, tested one by one
 #define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters
 #define CULL_COUNTER_EDGES_FULL 15   // of CULL_COUNTER_EDGES, those of full-tier objects
-#define CULL_COUNTERS 16
+#define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
+#define CULL_COUNTERS 20
 
 #ifdef __cplusplus
 }  // namespace vedute::gpu

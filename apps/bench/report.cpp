@@ -22,7 +22,9 @@
 //          null without pipeline statistics), edges_drawn, edges_full /
 //          edges_middle (drawn edges by LOD tier, counted where the tiers
 //          are chosen; they sum to edges_drawn),
-//          objects_drawn, objects_frustum_culled, edge_draws_full /
+//          objects_drawn, objects_frustum_culled, objects_occluded,
+//          objects_generalized_away, clusters_visible, clusters_occluded
+//          (hierarchical culling; 0 when off), edge_draws_full /
 //          edge_draws_middle (objects per tier), prisms_drawn, quads_drawn
 //          (stroke quads rasterized: edges_drawn, twice with hidden edges on),
 //          shaded_pixels (fragment invocations of all passes; width x height
@@ -136,6 +138,10 @@ json frameJson(const FrameRecord& f) {
               {"edges_middle", f.edgesMiddle ? json(*f.edgesMiddle) : json(nullptr)},
               {"objects_drawn", f.objectsDrawn},
               {"objects_frustum_culled", s.cull.frustumCulled},
+              {"objects_occluded", s.cull.occluded},
+              {"objects_generalized_away", s.cull.generalizedAway},
+              {"clusters_visible", s.cull.clustersVisible},
+              {"clusters_occluded", s.cull.clustersOccluded},
               {"edge_draws_full", s.cull.fullTier},
               {"edge_draws_middle", s.cull.middleTier},
               {"prisms_drawn", s.cull.prismsDrawn},

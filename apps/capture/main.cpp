@@ -235,6 +235,7 @@ int capture(int argc, char** argv) {
                           {"edges_submitted", s.edgesSubmitted}, {"gpu_driven", s.gpuDriven},
                           {"objects_drawn", s.cull.faceDraws}, {"objects_frustum_culled", s.cull.frustumCulled},
                           {"objects_occluded", s.cull.occluded}, {"clusters_visible", s.cull.clustersVisible},
+                          {"clusters_occluded", s.cull.clustersOccluded},
                           {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
                           {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted}});
         }

@@ -254,6 +254,7 @@ CullCounts CullPass::counts(uint32_t slot) const {
     k.occluded = c[CULL_COUNTER_OCCLUDED];
     k.clustersVisible = c[CULL_COUNTER_CLUSTERS];
     k.edgesFull = c[CULL_COUNTER_EDGES_FULL];
+    k.clustersOccluded = c[CULL_COUNTER_CLUSTERS_OCCLUDED];
     return k;
 }
 

@@ -26,6 +26,7 @@ struct CullCounts {
     uint32_t occluded = 0;         // in the frustum but hidden by the depth pyramid
     uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
     uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
+    uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
 };
 
 // Where the passes find the cull pass's output for one frame slot.

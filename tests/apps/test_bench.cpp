@@ -84,12 +84,14 @@ void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool p
     for (const auto& f : run["frames"]) {
         for (const char* k : {"wall_ms", "gpu_ms", "cpu_record_ms", "passes_ms", "triangles_submitted", "triangles_drawn",
                               "edges_submitted", "edges_drawn", "edges_full", "edges_middle", "objects_drawn",
-                              "objects_frustum_culled", "edge_draws_full", "edge_draws_middle", "prisms_drawn",
+                              "objects_frustum_culled", "objects_occluded", "objects_generalized_away",
+                              "clusters_visible", "clusters_occluded", "edge_draws_full", "edge_draws_middle", "prisms_drawn",
                               "quads_drawn", "shaded_pixels", "pipeline", "floor_ms", "floor_ratio"})
             ASSERT_TRUE(f.contains(k)) << k;
         // Drawn never exceeds submitted.
         EXPECT_LE(u64(f["edges_drawn"]), u64(f["edges_submitted"]));
         EXPECT_LE(u64(f["objects_drawn"]), u64(run["size"]) + u64(f["prisms_drawn"]));
+        EXPECT_LE(u64(f["clusters_occluded"]), u64(f["clusters_visible"]));
         EXPECT_LE(u64(f["triangles_submitted"]), u64(run["triangles"]));
         EXPECT_LE(u64(f["edges_submitted"]), u64(run["edges"]));
         EXPECT_EQ(u64(f["edges_full"]) + u64(f["edges_middle"]), u64(f["edges_drawn"]));

@@ -142,7 +142,7 @@ TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
     render::Style style = edgeStyle();
     render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
     const glm::vec3 step = (cam.target - cam.eye) * 0.04f;
-    uint32_t occludedTotal = 0;
+    uint32_t occludedTotal = 0, clustersDropped = 0;
     for (int frame = 0; frame < 8; ++frame) {
         render::FrameStats s = with.renderOffscreen(target, scene, cam, style);
         auto a = target.read();
@@ -156,10 +156,13 @@ TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
         EXPECT_EQ(s.cull.faceDraws + s.cull.frustumCulled + s.cull.occluded + s.cull.generalizedAway,
                   scene.objects().count());
         if (frame > 0) occludedTotal += s.cull.occluded;
+        clustersDropped += s.cull.clustersOccluded;
+        EXPECT_LE(s.cull.clustersOccluded, s.cull.clustersVisible);
         cam.eye += step;
         cam.target += step;
     }
     EXPECT_GT(occludedTotal, 0u) << "street level hides buildings behind others";
+    EXPECT_GT(clustersDropped, 0u) << "and whole patches, dropped before the late phase";
 }
 
 }  // namespace
