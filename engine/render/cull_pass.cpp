@@ -31,7 +31,7 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 
 }  // namespace
 
-CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
+CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter)
     : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
     layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
@@ -52,7 +52,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene)
     pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
     classify_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull.comp");
     scan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scan.comp");
-    scatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scatter.comp");
+    scatter_ = vk::createComputePipeline(
+        ctx, pipelineLayout_.get(),
+        subgroupScatter && ctx.features().subgroupArithmetic ? "cull_scatter_subgroup.comp" : "cull_scatter.comp");
     clusters_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_clusters.comp");
     clusterScan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scan.comp");
     clusterScatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scatter.comp");
@@ -264,6 +266,12 @@ std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {
 }
 
 std::vector<uint32_t> CullPass::drawnObjects(uint32_t slot) const {
+    std::vector<uint32_t> ids = faceCommandOrder(slot);
+    std::sort(ids.begin(), ids.end());
+    return ids;
+}
+
+std::vector<uint32_t> CullPass::faceCommandOrder(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
     CullCounts c = counts(slot);
     std::vector<uint32_t> words = readWords(ctx_, s.faceCommands.get(), s.faceCommands.size());
@@ -271,7 +279,6 @@ std::vector<uint32_t> CullPass::drawnObjects(uint32_t slot) const {
     const uint32_t lateBase = std::max<uint32_t>(objects_, 1);
     for (uint32_t k = 0; k < c.faceDraws - c.lateFaceDraws; ++k) ids.push_back(words[k * 5 + 4]);
     for (uint32_t k = 0; k < c.lateFaceDraws; ++k) ids.push_back(words[(lateBase + k) * 5 + 4]);
-    std::sort(ids.begin(), ids.end());
     return ids;
 }
 

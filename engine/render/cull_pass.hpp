@@ -44,7 +44,9 @@ class CullPass {
 public:
     static constexpr uint32_t kSlots = 2;
 
-    CullPass(vk::Context& ctx, const SceneBuffers& scene);
+    // subgroupScatter: rank commands with subgroup arithmetic where the
+    // device has it (false: the shared-memory fallback, for tests).
+    CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter = true);
 
     // Records: clear the counters, dispatch, and make the results visible to
     // indirect draws and vertex shaders. No waits. With
@@ -73,6 +75,9 @@ public:
     std::vector<uint32_t> objectLod(uint32_t slot) const;
     // After the slot's frame completed: the objects whose faces were drawn (tests).
     std::vector<uint32_t> drawnObjects(uint32_t slot) const;
+    // After the slot's frame completed: the objects of the face commands in
+    // command order (early list, then late).
+    std::vector<uint32_t> faceCommandOrder(uint32_t slot) const;
     uint64_t sceneId() const { return sceneId_; }
 
 private:

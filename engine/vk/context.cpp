@@ -259,10 +259,13 @@ void Context::pickDevice(const std::string& want) {
     vkGetPhysicalDeviceProperties(physical_, &props_);
     vkGetPhysicalDeviceMemoryProperties(physical_, &memProps_);
     VkPhysicalDeviceDriverProperties driver{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_DRIVER_PROPERTIES};
-    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &driver};
+    VkPhysicalDeviceSubgroupProperties subgroup{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_SUBGROUP_PROPERTIES, &driver};
+    VkPhysicalDeviceProperties2 p2{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &subgroup};
     vkGetPhysicalDeviceProperties2(physical_, &p2);
     driverName_ = driver.driverName;
     driverInfo_ = driver.driverInfo;
+    subgroupArithmetic_ = (subgroup.supportedStages & VK_SHADER_STAGE_COMPUTE_BIT) &&
+                          (subgroup.supportedOperations & VK_SUBGROUP_FEATURE_ARITHMETIC_BIT);
 }
 
 void Context::createDevice(const ContextOptions& opts) {
@@ -309,6 +312,7 @@ void Context::createDevice(const ContextOptions& opts) {
     features_.fillModeNonSolid = af.fillModeNonSolid;
     features_.wideLines = af.wideLines;
     features_.samplerAnisotropy = af.samplerAnisotropy;
+    features_.subgroupArithmetic = subgroupArithmetic_;
 
     float priority = 1.0f;
     VkDeviceQueueCreateInfo qci{VK_STRUCTURE_TYPE_DEVICE_QUEUE_CREATE_INFO};

@@ -47,6 +47,7 @@ struct EnabledFeatures {
     bool fillModeNonSolid = false;
     bool wideLines = false;
     bool samplerAnisotropy = false;
+    bool subgroupArithmetic = false;  // in compute shaders (a property, nothing to enable)
 };
 
 class Context {
@@ -114,6 +115,7 @@ private:
     VkPhysicalDeviceProperties props_{};
     VkPhysicalDeviceMemoryProperties memProps_{};
     EnabledFeatures features_;
+    bool subgroupArithmetic_ = false;
     std::string driverName_, driverInfo_;
     bool validate_ = false;
     bool quiet_ = false;

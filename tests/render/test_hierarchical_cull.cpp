@@ -118,3 +118,36 @@ TEST_F(HierarchicalCull, SameVisibleSetTiersAndCommandsAsTheFlatTest) {
 }
 
 }  // namespace
+
+namespace {
+
+// Deterministic compaction: commands in strictly increasing object order,
+// the same with subgroup ranks and the shared-memory fallback, flat or not.
+TEST_F(HierarchicalCull, DeterministicCommandsAreInObjectOrderWithEitherRanking) {
+    vk::Context& ctx = test::gpu();
+    city::CityMesh mesh = city::meshCity(testCity());
+    render::SceneBuffers scene(ctx, mesh);
+    render::CullPass subgroup(ctx, scene, true), fallback(ctx, scene, false);
+    render::EdgeLodStyle lod;
+    lod.generalizeDistance = 800.0f;
+    render::Framing fr = render::framingOf(testCity());
+    for (auto preset : {render::CameraPreset::Birdseye, render::CameraPreset::Street}) {
+        render::Camera cam = render::presetCamera(preset, fr, 16.0f / 9.0f);
+        gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, scene.objects().count(), true, true, 6.0f, 3.0f);
+        for (bool hierarchical : {true, false}) {
+            subgroup.setHierarchical(hierarchical);
+            fallback.setHierarchical(hierarchical);
+            ctx.submitAndWait([&](VkCommandBuffer cmd) {
+                subgroup.record(cmd, 0, u);
+                fallback.record(cmd, 0, u);
+            });
+            const std::vector<uint32_t> a = subgroup.faceCommandOrder(0), b = fallback.faceCommandOrder(0);
+            ASSERT_GT(a.size(), 10u);
+            EXPECT_EQ(a, b) << render::cameraPresetName(preset);
+            EXPECT_TRUE(std::is_sorted(a.begin(), a.end()) && std::adjacent_find(a.begin(), a.end()) == a.end())
+                << render::cameraPresetName(preset) << (hierarchical ? " hierarchical" : " flat");
+        }
+    }
+}
+
+}  // namespace
