@@ -180,7 +180,9 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_PRISMS 6        // generalized patches drawn
 #define CULL_COUNTER_GENERALIZED 7   // objects left out by generalization (replaced buildings, unused prisms)
 #define CULL_COUNTER_FACE_DRAWS_LATE 8
-#define CULL_COUNTER_OCCLUDED 9      // in the frustum, hidden by the depth pyramid, not drawn
+#define CULL_COUNTER_OCCLUDED 9      // hidden by the depth pyramid, not drawn: objects in the frustum,
+                                     // and every object of a cluster dropped whole (some of them may
+                                     // lie outside the frustum or be generalized away)
 #define CULL_COUNTER_CLUSTERS 10     // visible clusters (hierarchical)
 #define CULL_COUNTER_LISTED 11       // objects of the visible clusters, tested one by one
 #define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters

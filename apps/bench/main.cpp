@@ -327,6 +327,11 @@ int benchMain(int argc, char** argv) {
     co.quiet = o.quiet;
     vk::Context ctx(co);
     const VkSampleCountFlagBits samples = render::supportedSamples(ctx, uint32_t(msaa));
+    const bool wantsGeometry = o.edgeSource == render::EdgeSource::Geometry ||
+                               std::find(baselines.begin(), baselines.end(), "geometry") != baselines.end();
+    if (wantsGeometry && !ctx.features().geometryShader)  // before hours of sweeping, not after
+        throw Error("--edge-source geometry / --compare geometry: " + ctx.deviceName() +
+                    " has no geometry shaders (the geometryShader feature)");
 
     json report;
     const char* lp = std::getenv("LP_NUM_THREADS");

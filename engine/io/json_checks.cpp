@@ -13,7 +13,7 @@ void Ctx::fail(const std::string& path, const std::string& why) const { throw Er
 json parse(const std::string& text, const std::string& origin) {
     try {
         return json::parse(text);
-    } catch (const json::parse_error& e) {
+    } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
         // nlohmann's message carries the byte position: keep just that part.
         std::string what = e.what();
         auto pos = what.find("parse error");

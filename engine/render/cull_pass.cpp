@@ -102,7 +102,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         s.edgeCommands = vk::Buffer(ctx, n * 16, indirect, vk::MemoryUse::DeviceLocal, "edge draw commands");
         // Counters are read on the host after the frame (stats): host-visible.
         s.counters = vk::Buffer(ctx, CULL_COUNTERS * 4, indirect | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                vk::MemoryUse::Readback, "cull counters");
+                                vk::MemoryUse::DeviceLocal, "cull counters");
+        s.countersHost = vk::Buffer(ctx, CULL_COUNTERS * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                    vk::MemoryUse::Readback, "cull counters read-back");
         s.objectLod = vk::Buffer(ctx, n * 4,
                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -160,10 +162,12 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | compute,
                           VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
     } else {
-        // The early phase's results (object LOD words, counters) and the
-        // pyramid; its indirect draws have read the early commands already.
+        // The early phase's results (object LOD words, counters) before the
+        // late dispatches and fills: they reuse its group sums and dispatch
+        // arguments, which the early dispatches and indirect reads must be done with.
         vk::memoryBarrier(cmd, compute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
-                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
+                          compute | VK_PIPELINE_STAGE_2_CLEAR_BIT, rw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     }
     if (groupsX_ == 0) return;
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
@@ -211,13 +215,22 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
         dispatchObjects();
     }
-    // Indirect draws and vertex shaders read the results; the host reads the
-    // counters after the frame's fence (stats).
-    vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                   VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-                       VK_PIPELINE_STAGE_2_HOST_BIT,
-                   VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                       VK_ACCESS_2_HOST_READ_BIT);
+    // Indirect draws and the edge pass's vertex (or geometry) shaders read
+    // the results; the counters are copied for the host (stats).
+    VkPipelineStageFlags2 readers = VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
+                                    VK_PIPELINE_STAGE_2_COPY_BIT;
+    if (ctx_.features().geometryShader) readers |= VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT;
+    vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, readers,
+                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
+                          VK_ACCESS_2_TRANSFER_READ_BIT);
+    if (phase != CULL_PHASE_EARLY) {
+        // Final counts: to host-visible memory (the counters themselves stay
+        // device-local: every object thread adds to them).
+        VkBufferCopy region{0, 0, CULL_COUNTERS * 4};
+        vkCmdCopyBuffer(cmd, s.counters.get(), s.countersHost.get(), 1, &region);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
+    }
 }
 
 void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const {
@@ -241,8 +254,8 @@ CullOutput CullPass::output(uint32_t slot, uint32_t phase) const {
 
 CullCounts CullPass::counts(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
-    s.counters.invalidate();
-    const auto* c = static_cast<const uint32_t*>(s.counters.mapped());
+    s.countersHost.invalidate();
+    const auto* c = static_cast<const uint32_t*>(s.countersHost.mapped());
     CullCounts k;
     k.faceDraws = c[CULL_COUNTER_FACE_DRAWS] + c[CULL_COUNTER_FACE_DRAWS_LATE];
     k.edgeDraws = c[CULL_COUNTER_EDGE_DRAWS];

@@ -23,7 +23,7 @@ struct CullCounts {
     uint32_t prismsDrawn = 0;    // generalized patches
     uint32_t generalizedAway = 0;  // objects left out by generalization
     uint32_t lateFaceDraws = 0;    // of faceDraws, drawn in the late (occlusion) phase
-    uint32_t occluded = 0;         // in the frustum but hidden by the depth pyramid
+    uint32_t occluded = 0;         // hidden by the depth pyramid (all objects of hidden clusters, see shared_types.h)
     uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
     uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
     uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
@@ -67,7 +67,7 @@ public:
     // only the objects of the visible ones; off: every object is tested.
     void setHierarchical(bool on) { hierarchical_ = on; }
     uint32_t clusterCount() const { return clusterCount_; }
-    // After the slot's frame completed.
+    // After the slot's frame completed (the copy is recorded by the SINGLE or LATE record()).
     CullCounts counts(uint32_t slot) const;
     // Records a copy of the slot's per-object LOD words into dst (after record()).
     void copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const;
@@ -96,7 +96,7 @@ private:
     vk::Image emptyPyramid_;
     vk::Sampler emptySampler_;
     struct Slot {
-        vk::Buffer uniforms, faceCommands, edgeCommands, counters, objectLod, groups, clusterWork;
+        vk::Buffer uniforms, faceCommands, edgeCommands, counters, countersHost, objectLod, groups, clusterWork;
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     std::array<Slot, kSlots> slots_;

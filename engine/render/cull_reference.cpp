@@ -44,7 +44,7 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
 void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, const EdgeStyle& e, uint32_t pyramidWidth,
                   uint32_t pyramidHeight, uint32_t pyramidLevels) {
     u.counts.y |= CULL_FLAG_OCCLUSION;
-    u.viewDir = glm::vec4(glm::normalize(cam.target - cam.eye), float(pyramidLevels));
+    u.viewDir = glm::vec4(cam.forward(), float(pyramidLevels));
     float fraction = 0.0f, metres = 0.0f;
     if (e.enabled) {
         // bias = depth_bias x distance + (half width px + 1) x pixel size x slope x slope_bias,

@@ -91,6 +91,11 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
     Frame& f = recordFrame(target, scene, cam, style);
     waitFence(f.fence.get());
     FrameStats stats = collect(f);  // before deletions: it reads the frame's cull pass
+    for (Frame& g : frames_)         // older pipelined frames are done too: read them before their passes go
+        if (g.pendingValid && g.number < f.number) {
+            FrameStats s = collect(g);
+            if (!latest_ || s.frame > latest_->frame) latest_ = std::move(s);
+        }
     completedFrame_ = std::max(completedFrame_, f.number);
     deletions_.collect(completedFrame_);
     return stats;

@@ -142,3 +142,33 @@ TEST_F(Renderer, PipelinedFramesReportStatisticsAFrameLate) {
 }
 
 }  // namespace
+
+namespace {
+
+// A pipelined frame still pending when a waited frame of another scene
+// replaces the cull pass: its statistics are read before that pass goes.
+TEST_F(Renderer, PendingPipelinedStatisticsSurviveASceneChange) {
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers one(ctx, box());
+    city::CityMesh twoBoxes = box();
+    city::meshBuilding(test::boxBuilding({20, 0}, {10, 10}, 10.0f), 1, twoBoxes);
+    render::SceneBuffers two(ctx, twoBoxes);
+    render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Camera cam;
+    cam.eye = {30, -60, 40};
+    cam.target = {10, 0, 5};
+    render::Style style = test::testStyle();
+    // Frame 1 may already be done when its own submit polls.
+    std::optional<render::FrameStats> first = renderer.submitOffscreen(target, one, cam, style);
+    const render::FrameStats waited = renderer.renderOffscreen(target, two, cam, style);
+    EXPECT_EQ(waited.frame, 2u);
+    EXPECT_EQ(waited.cull.faceDraws, 2u);
+    if (!first) first = renderer.finish();  // else finish() has nothing new
+    ASSERT_TRUE(first.has_value()) << "frame 1's statistics were lost";
+    EXPECT_EQ(first->frame, 1u);
+    EXPECT_EQ(first->cull.faceDraws, 1u) << "frame 1's own cull pass, read before it was replaced";
+    EXPECT_FALSE(renderer.finish().has_value());
+}
+
+}  // namespace
