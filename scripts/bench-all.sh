@@ -17,8 +17,9 @@ mkdir -p "$out"
 # With Mesa's on-disk shader cache (~/.cache/mesa_shader_cache) cold, as
 # after a shader change, llvmpipe frames ran ~100 ms slower in their first
 # pass for the whole process (measured by emptying the cache). Fill it first,
-# untimed, with every mode; if the tables still show a ~100 ms "cull" at 1k
-# buildings, run the script again.
+# untimed, with every mode. Right after a rebuild that was not always
+# enough: if the tables show a ~100 ms "cull" at 1k buildings, run the
+# script again (BENCHMARKS.md keeps the second of two runs).
 all=direct,cpu-cull,no-occlusion,no-hierarchy,expanded,geometry,screen-edges
 for w in orbit street; do
   "$bench" --sizes 1000 --frames 3 --warmup 3 --quiet --workload $w --compare $all --json "$out/warm-up.json"
