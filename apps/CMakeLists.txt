@@ -1,4 +1,4 @@
-add_library(vedute_cli STATIC common/cli.cpp)
+add_library(vedute_cli STATIC common/cli.cpp common/render_options.cpp)
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_engine PRIVATE vedute_warnings)
 

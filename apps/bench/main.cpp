@@ -10,6 +10,7 @@
 #include "workload.hpp"
 
 #include "common/cli.hpp"
+#include "common/render_options.hpp"
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
@@ -220,8 +221,7 @@ cli::Parser makeParser() {
     p.option("sizes", "N,N,...", "1000,10000,100000,1000000", "city sizes in buildings");
     p.option("seed", "S", "1", "city seed");
     p.option("model", "FILE", "", "one model instead of the sweep: .gltf/.glb, CityJSON (.json, .jsonl) or .osm");
-    p.option("lod", "N", "", "CityJSON level of detail (default: the highest present)");
-    p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
+    cli::addModelLoadOptions(p);
     p.section("Frames");
     p.option("workload", "orbit|street|path", "orbit", "bird's-eye orbit, street-level fly-through, or --camera-path");
     p.option("camera-path", "FILE", "", "camera path JSON for --workload path (format: README)");
@@ -236,9 +236,7 @@ cli::Parser makeParser() {
     p.flag("fast-cull", "atomic instead of ordered command compaction");
     p.flag("no-occlusion", "no Hi-Z occlusion culling (frustum and LOD only)");
     p.flag("no-hierarchy", "no hierarchical culling (every object tested, not patches first)");
-    p.option("edge-method", "strokes|screen", "strokes", "edges as strokes, or detected in screen space (baseline)");
-    p.option("edge-source", "pulled|expanded|geometry", "pulled",
-             "stroke quads pulled from the edge buffer, pre-expanded in a vertex buffer, or a geometry shader");
+    cli::addEdgeBaselineOptions(p);
     p.option("compare", "LIST", "",
              "baselines run after each size on the same scene and cameras, reported side by side with their\n"
              "                            frame-time ratio: direct, cpu-cull, no-occlusion, no-hierarchy, expanded,\n"
@@ -269,13 +267,7 @@ int benchMain(int argc, char** argv) {
         throw Error(modelPath + ": cannot read model: no such file");
     const std::vector<uint64_t> sizes = modelPath.empty() ? parseSizes(p.str("sizes")) : std::vector<uint64_t>{};
     const uint64_t seed = uint64_t(p.integer("seed", 0, INT64_MAX));
-    io::LoadOptions loadOpts;
-    if (p.given("lod")) loadOpts.lod = int(p.integer("lod", 0, 4));
-    if (p.given("up")) {
-        const std::string up = p.str("up");
-        if (up != "y" && up != "z") throw Error("--up: must be y or z (got " + up + ")");
-        loadOpts.zUp = up == "z";
-    }
+    const io::LoadOptions loadOpts = cli::modelLoadOptions(p);
     o.workload = bench::parseWorkload(p.str("workload"));
     const std::string pathFile = p.str("camera-path");
     if (o.workload == bench::Workload::Path && pathFile.empty()) throw Error("--workload path: needs --camera-path FILE");
@@ -296,17 +288,9 @@ int benchMain(int argc, char** argv) {
                                    : render::CullMode::GpuDriven;
     o.deterministic = !p.isSet("fast-cull");
     o.occlusion = !p.isSet("no-occlusion");
-    const std::string edgeMethod = p.str("edge-method");
-    if (edgeMethod != "strokes" && edgeMethod != "screen")
-        throw Error("--edge-method: must be strokes or screen (got " + edgeMethod + ")");
-    o.edgeMethod = edgeMethod == "screen" ? render::EdgeMethod::ScreenSpace : render::EdgeMethod::Strokes;
+    o.edgeMethod = cli::edgeMethod(p);
     o.hierarchical = !p.isSet("no-hierarchy");
-    const std::string edgeSource = p.str("edge-source");
-    if (edgeSource != "pulled" && edgeSource != "expanded" && edgeSource != "geometry")
-        throw Error("--edge-source: must be pulled, expanded or geometry (got " + edgeSource + ")");
-    o.edgeSource = edgeSource == "expanded"   ? render::EdgeSource::Expanded
-                   : edgeSource == "geometry" ? render::EdgeSource::Geometry
-                                              : render::EdgeSource::Pulled;
+    o.edgeSource = cli::edgeSource(p);
     const std::vector<std::string> baselines = parseBaselines(p.str("compare"));
     const bool needExpanded = o.edgeSource == render::EdgeSource::Expanded ||
                               std::find(baselines.begin(), baselines.end(), "expanded") != baselines.end();
@@ -358,7 +342,7 @@ int benchMain(int argc, char** argv) {
                                                                             : "cpu"},
                         {"gpu_driven", o.cull == render::CullMode::GpuDriven}, {"deterministic_cull", o.deterministic},
                         {"occlusion_culling", o.occlusion}, {"hierarchical_culling", o.hierarchical},
-                        {"edge_method", edgeMethod}, {"edge_source", edgeSource}, {"compare", baselines}};
+                        {"edge_method", p.str("edge-method")}, {"edge_source", p.str("edge-source")}, {"compare", baselines}};
 
     report["calibration"] = nullptr;
     if (p.isSet("calibrate")) {

@@ -1,6 +1,7 @@
 // vedute-capture: renders a city offscreen and writes the frame to an image
 // file (PNG, JPEG, TIFF or EXR, by extension).
 #include "common/cli.hpp"
+#include "common/render_options.hpp"
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
@@ -38,8 +39,7 @@ cli::Parser makeParser() {
     p.option("buildings", "N", "5000", "number of buildings of the synthetic city (1..16000000)");
     p.option("seed", "S", "1", "seed of the synthetic city (same seed, same city)");
     p.option("model", "FILE", "", "render a real model instead: .gltf/.glb, CityJSON (.json, .jsonl) or OpenStreetMap (.osm)");
-    p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
-    p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
+    cli::addModelLoadOptions(p);
     p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building");
     p.section("Camera");
     p.option("camera", "PRESET", "birdseye", std::string("camera preset: ") + render::kCameraPresetNames);
@@ -63,11 +63,7 @@ cli::Parser makeParser() {
     p.flag("cpu-cull", "baseline: cull on the host, one draw call per visible object");
     p.flag("no-occlusion", "no two-phase Hi-Z occlusion culling (also: style edges.lod.occlusion_culling)");
     p.flag("no-hierarchy", "test every object, not patches (clusters) first");
-    p.option("edge-source", "pulled|expanded|geometry", "pulled",
-             "benchmark baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
-             "                            buffer, or expanded by a geometry shader");
-    p.option("edge-method", "strokes|screen", "strokes",
-             "edges as object-space strokes, or a screen-space edge-detection post-process (a baseline)");
+    cli::addEdgeBaselineOptions(p);
     p.section("Device");
     p.option("device", "INDEX|NAME", "", "Vulkan device by index or name substring (default: $VEDUTE_DEVICE, else the best)");
     p.flag("validate", "enable the Khronos validation layer; validation errors fail the run");
@@ -116,13 +112,7 @@ int capture(int argc, char** argv) {
     const std::string out = args.str("out");
     io::checkImageOutput(out);
     const std::string modelPath = args.str("model");
-    io::LoadOptions loadOpts;
-    if (args.given("lod")) loadOpts.lod = int(args.integer("lod", 0, 4));
-    if (args.given("up")) {
-        std::string up = args.str("up");
-        if (up != "y" && up != "z") throw Error("--up: must be y or z (got " + up + ")");
-        loadOpts.zUp = up == "z";
-    }
+    const io::LoadOptions loadOpts = cli::modelLoadOptions(args);
     const std::string exportPath = args.str("export");
     if (!exportPath.empty()) {
         auto endsWith = [&](const char* e) {
@@ -132,12 +122,8 @@ int capture(int argc, char** argv) {
         if (!endsWith(".glb") && !endsWith(".gltf")) throw Error(exportPath + ": --export writes .glb or .gltf", kExitOutput);
     }
     const std::string statsPath = args.str("stats");
-    const std::string edgeSource = args.str("edge-source");
-    if (edgeSource != "pulled" && edgeSource != "expanded" && edgeSource != "geometry")
-        throw Error("--edge-source: must be pulled, expanded or geometry (got " + edgeSource + ")");
-    const std::string edgeMethod = args.str("edge-method");
-    if (edgeMethod != "strokes" && edgeMethod != "screen")
-        throw Error("--edge-method: must be strokes or screen (got " + edgeMethod + ")");
+    const render::EdgeSource edgeSource = cli::edgeSource(args);
+    const render::EdgeMethod edgeMethod = cli::edgeMethod(args);
     if (args.isSet("no-cull") && args.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
     render::Style style = io::loadStyle(args.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
@@ -172,7 +158,7 @@ int capture(int argc, char** argv) {
     vk::Context ctx(co);
 
     t0 = std::chrono::steady_clock::now();
-    render::SceneBuffers scene(ctx, mesh, edgeSource == "expanded");
+    render::SceneBuffers scene(ctx, mesh, edgeSource == render::EdgeSource::Expanded);
     double uploadS = secondsSince(t0);
 
     const float aspect = float(width) / float(height);
@@ -195,9 +181,8 @@ int capture(int argc, char** argv) {
     VkSampleCountFlagBits samples = render::supportedSamples(ctx, uint32_t(msaa));
     render::OffscreenTarget target(ctx, width, height, samples);
     render::Renderer renderer(ctx, target.formats());
-    if (edgeSource == "expanded") renderer.setEdgeSource(render::EdgeSource::Expanded);
-    if (edgeSource == "geometry") renderer.setEdgeSource(render::EdgeSource::Geometry);
-    if (edgeMethod == "screen") renderer.setEdgeMethod(render::EdgeMethod::ScreenSpace);
+    renderer.setEdgeSource(edgeSource);
+    renderer.setEdgeMethod(edgeMethod);
     renderer.setCulling(!args.isSet("no-cull"));
     if (args.isSet("cpu-cull")) renderer.setCullMode(render::CullMode::CpuPerObject);
     renderer.setOcclusionCulling(!args.isSet("no-occlusion"));
@@ -222,7 +207,7 @@ int capture(int argc, char** argv) {
         j["city"] = {{"buildings", objectCount}, {"patches", c.patches.size()}, {"seed", cityCfg.seed},
                      {"model", modelPath},
                      {"triangles", mesh.indices.size() / 3}, {"edges", mesh.edges.size()}};
-        j["edge_source"] = edgeSource;
+        j["edge_source"] = args.str("edge-source");
         j["times_s"] = {{"generate", genS}, {"mesh", meshS}, {"upload", uploadS}};
         j["style"] = style.name;
         j["camera"] = render::cameraPresetName(*preset);
