@@ -32,8 +32,8 @@ DepthPyramid::DepthPyramid(vk::Context& ctx, const vk::Image& depth)
       srcWidth_(depth.desc().width),
       srcHeight_(depth.desc().height),
       // Half the largest power of two: a base texel covers 2-4 pixels a
-      // side. Objects are tested at coarser levels anyway, and llvmpipe pays
-      // per invocation more than per fetch (about 4x faster than full size).
+      // side. Objects are tested at coarser levels anyway, and a quarter of
+      // the invocations read the same pixels (llvmpipe pays per invocation).
       width_(std::max(floorPow2(srcWidth_) / 2, 1u)),
       height_(std::max(floorPow2(srcHeight_) / 2, 1u)),
       multisampled_(depth.desc().samples != VK_SAMPLE_COUNT_1_BIT) {

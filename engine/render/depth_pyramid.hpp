@@ -31,7 +31,6 @@ public:
     uint32_t width() const { return width_; }
     uint32_t height() const { return height_; }
     uint32_t levels() const { return levels_; }
-    VkImage depthImage() const { return depth_; }  // what it was built for
 
 private:
     vk::Context& ctx_;

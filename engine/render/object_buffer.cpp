@@ -11,7 +11,7 @@
 
 namespace vedute::render {
 
-std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
+std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vector<gpu::GpuCluster>* clustersOut) {
     std::vector<gpu::GpuObject> out(mesh.buildings.size());
     for (size_t b = 0; b < mesh.buildings.size(); ++b) {
         const city::BuildingRange& r = mesh.buildings[b];
@@ -45,9 +45,10 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh) {
         o.patchCentre = glm::vec4(patchCentre, 0.0f);
     }
     // Each object knows its cluster (the cull pass marks clusters with objects drawn early).
-    const std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
+    std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
     for (uint32_t c = 0; c < clusters.size(); ++c)
         for (uint32_t i = clusters[c].range.x; i < clusters[c].range.x + clusters[c].range.y; ++i) out[i].info.z = c;
+    if (clustersOut) *clustersOut = std::move(clusters);
     return out;
 }
 
@@ -90,14 +91,14 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
 }
 
 ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
-    const std::vector<gpu::GpuObject> records = objectRecords(mesh);
+    std::vector<gpu::GpuCluster> clusters;
+    const std::vector<gpu::GpuObject> records = objectRecords(mesh, &clusters);
     count_ = uint32_t(records.size());
     VkDeviceSize bytes = std::max<size_t>(records.size(), 1) * sizeof(gpu::GpuObject);
     buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // read back by CpuCuller
                          vk::MemoryUse::DeviceLocal, "object buffer");
     vk::uploadBuffer(ctx, buffer_, records.data(), records.size() * sizeof(gpu::GpuObject));
-    const std::vector<gpu::GpuCluster> clusters = clusterRecords(records);
     clusterCount_ = uint32_t(clusters.size());
     clusters_ = vk::Buffer(ctx, std::max<size_t>(clusters.size(), 1) * sizeof(gpu::GpuCluster),
                            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,

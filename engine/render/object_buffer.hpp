@@ -13,7 +13,10 @@ namespace vedute::vk { class Context; }
 
 namespace vedute::render {
 
-std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh);
+// clusters: when given, also receives the objects' clusters (clusterRecords
+// of the result), which set each object's info.z.
+std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh,
+                                          std::vector<gpu::GpuCluster>* clusters = nullptr);
 // Runs of consecutive objects, cut where the patch changes and at
 // CULL_GROUP_SIZE objects: the synthetic city's patches (buildings are
 // stored patch by patch), and blocks of neighbouring objects elsewhere.

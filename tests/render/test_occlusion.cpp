@@ -64,14 +64,23 @@ render::Style edgeStyle() {
     return style;
 }
 
+// The wall scene on the GPU with a renderer, the street camera and a style
+// that draws every stroke.
+struct WallSetup {
+    explicit WallSetup(VkSampleCountFlagBits samples)
+        : mesh(wallScene()), scene(test::gpu(), mesh), target(test::gpu(), 320, 200, samples),
+          renderer(test::gpu(), target.formats()), style(edgeStyle()), cam(streetCamera()) {}
+    city::CityMesh mesh;
+    render::SceneBuffers scene;
+    render::OffscreenTarget target;
+    render::Renderer renderer;
+    render::Style style;
+    render::Camera cam;
+};
+
 TEST_F(Occlusion, ABuildingBehindATallWallIsCulled) {
-    vk::Context& ctx = test::gpu();
-    city::CityMesh mesh = wallScene();
-    render::SceneBuffers scene(ctx, mesh);
-    render::OffscreenTarget target(ctx, 320, 200, VK_SAMPLE_COUNT_4_BIT);
-    render::Renderer renderer(ctx, target.formats());
-    render::Style style = edgeStyle();
-    render::Camera cam = streetCamera();
+    WallSetup w(VK_SAMPLE_COUNT_4_BIT);
+    auto& [mesh, scene, target, renderer, style, cam] = w;
     render::FrameStats s;
     // Frame 1: nothing was visible before, so the early phase draws only the
     // ground and the late phase everything in view. Frame 2: both drawn
@@ -105,13 +114,8 @@ TEST_F(Occlusion, ABuildingBehindATallWallIsCulled) {
 }
 
 TEST_F(Occlusion, ABuildingThatComesIntoViewIsDrawnInThatFrame) {
-    vk::Context& ctx = test::gpu();
-    city::CityMesh mesh = wallScene();
-    render::SceneBuffers scene(ctx, mesh);
-    render::OffscreenTarget target(ctx, 320, 200, VK_SAMPLE_COUNT_1_BIT);
-    render::Renderer renderer(ctx, target.formats());
-    render::Style style = edgeStyle();
-    render::Camera cam = streetCamera();
+    WallSetup w(VK_SAMPLE_COUNT_1_BIT);
+    auto& [mesh, scene, target, renderer, style, cam] = w;
     for (int frame = 0; frame < 3; ++frame) renderer.renderOffscreen(target, scene, cam, style);
     ASSERT_FALSE(drawn(renderer, 1));
     // Rise above the wall in one step: the box was hidden last frame, so
