@@ -1,0 +1,110 @@
+// Golden images: every built-in style preset from three cameras, and one real
+// model, rendered through the default frame (GPU-driven, occlusion on, one
+// frame without history) and compared bit for bit with PNGs stored in
+// tests/reference/styles/. lavapipe renders deterministically, so any
+// differing 8-bit channel fails: a refactor must not move a pixel.
+//
+// To regenerate on purpose (after an intended look change), run
+//   VEDUTE_UPDATE_REFERENCES=1 build/tests/vedute_render_tests --gtest_filter='StyleReference*'
+// look at the new PNGs, and say why in the commit that changes them.
+#include "test_support.hpp"
+
+#include "city/generator.hpp"
+#include "city/mesh.hpp"
+#include "io/image_io.hpp"
+#include "io/model.hpp"
+#include "io/style_loader.hpp"
+#include "render/camera.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+
+using namespace vedute;
+
+namespace {
+
+constexpr uint32_t kWidth = 256, kHeight = 160;
+
+// Exact comparison; on a difference the frame is left in the temp folder.
+void expectBitIdentical(const io::Image8& got, const std::string& name) {
+    const std::string path = test::sourceDir() + "/tests/reference/styles/" + name;
+    const char* update = std::getenv("VEDUTE_UPDATE_REFERENCES");
+    if (update && std::string(update) == "1") {
+        std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+        io::writeImage8(path, got);
+        GTEST_SKIP() << "wrote reference " << path;
+    }
+    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing: run with VEDUTE_UPDATE_REFERENCES=1";
+    const io::Image8 ref = io::readImage8(path);
+    ASSERT_EQ(ref.width, got.width);
+    ASSERT_EQ(ref.height, got.height);
+    size_t differing = 0;
+    int worst = 0;
+    for (size_t i = 0; i < size_t(got.width) * got.height; ++i) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(got.rgb[i * 3 + c]) - int(ref.rgb[i * 3 + c])));
+        if (d > 0) ++differing;
+        worst = std::max(worst, d);
+    }
+    if (differing > 0) io::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
+    EXPECT_EQ(differing, 0u) << name << ": " << differing << " pixels differ (largest channel difference " << worst
+                             << "/255); the frame is in " << std::filesystem::temp_directory_path().string();
+}
+
+const city::City& referenceCity() {
+    static const city::City c = [] {
+        city::GeneratorConfig cfg;
+        cfg.buildings = 600;
+        cfg.seed = 7;
+        return city::generateCity(cfg);
+    }();
+    return c;
+}
+
+const city::CityMesh& referenceMesh() {
+    static const city::CityMesh m = city::meshCity(referenceCity());
+    return m;
+}
+
+struct StyleCase {
+    const char* style;
+    render::CameraPreset camera;
+};
+
+class StyleReference : public test::GpuTest, public ::testing::WithParamInterface<StyleCase> {};
+
+TEST_P(StyleReference, BitIdentical) {
+    const StyleCase& p = GetParam();
+    render::Camera cam = render::presetCamera(p.camera, render::framingOf(referenceCity()), float(kWidth) / kHeight);
+    render::Style style = io::loadStyle(p.style);
+    auto img = test::renderMesh(referenceMesh(), cam, style, kWidth, kHeight, 4);
+    expectBitIdentical(io::toSrgb8(img), std::string(p.style) + "_" + render::cameraPresetName(p.camera) + ".png");
+}
+
+std::vector<StyleCase> allCases() {
+    std::vector<StyleCase> out;
+    for (const char* s : {"panorama", "plan", "ink", "pencil", "charcoal", "blueprint"})
+        for (render::CameraPreset c : {render::CameraPreset::Birdseye, render::CameraPreset::Street,
+                                       render::CameraPreset::Top})
+            out.push_back({s, c});
+    return out;
+}
+
+INSTANTIATE_TEST_SUITE_P(Presets, StyleReference, ::testing::ValuesIn(allCases()),
+                         [](const ::testing::TestParamInfo<StyleCase>& i) {
+                             return std::string(i.param.style) + "_" + render::cameraPresetName(i.param.camera);
+                         });
+
+class StyleReferenceModel : public test::GpuTest {};
+
+TEST_F(StyleReferenceModel, DelftGltfBitIdentical) {
+    auto data = test::testDataDir();
+    if (!data) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";
+    io::LoadedModel m = io::loadModel(*data + "/city-gltf-cityjson2gltf/delft/delft.gltf");
+    render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
+    render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(kWidth) / kHeight);
+    auto img = test::renderMesh(m.mesh, cam, io::loadStyle("pencil"), kWidth, kHeight, 4);
+    expectBitIdentical(io::toSrgb8(img), "model_delft_pencil_birdseye.png");
+}
+
+}  // namespace
