@@ -1,4 +1,5 @@
-# Compiles every shaders/*.{vert,frag,comp} to SPIR-V with glslangValidator
+# Compiles every shaders/*.{vert,frag,comp,geom} (and those of the benchmark
+# baselines, shaders/baselines/) to SPIR-V with glslangValidator
 # (Vulkan 1.3, with depfiles so #include'd headers trigger rebuilds) and
 # embeds the words in a static library. The engine looks them up by file
 # name through vedute::shaders::get("tone.vert").
@@ -7,7 +8,9 @@ set(VEDUTE_EMBED_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/EmbedSpirv.cmake)
 
 function(vedute_embed_shaders target shader_dir)
   file(GLOB shader_sources CONFIGURE_DEPENDS
-    ${shader_dir}/*.vert ${shader_dir}/*.frag ${shader_dir}/*.comp ${shader_dir}/*.geom)
+    ${shader_dir}/*.vert ${shader_dir}/*.frag ${shader_dir}/*.comp ${shader_dir}/*.geom
+    ${shader_dir}/baselines/*.vert ${shader_dir}/baselines/*.frag ${shader_dir}/baselines/*.comp
+    ${shader_dir}/baselines/*.geom)
   set(out_dir ${CMAKE_CURRENT_BINARY_DIR}/shaders)
   file(MAKE_DIRECTORY ${out_dir})
   set(generated)

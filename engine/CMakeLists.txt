@@ -1,6 +1,8 @@
 # The engine: one static library, one folder per layer.
 file(GLOB_RECURSE VEDUTE_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# The benchmark baselines are a library of their own, above the engine.
+list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/baselines/")
 
 vedute_embed_shaders(vedute_shaders ${PROJECT_SOURCE_DIR}/shaders)
 
@@ -35,3 +37,9 @@ extern const size_t kBuiltinCount = sizeof(kBuiltins) / sizeof(kBuiltins[0]);
 }
 " @ONLY)
 target_sources(vedute_engine PRIVATE ${builtin_styles})
+
+# Benchmark baselines (engine/baselines/): other ways to do a step of the
+# frame, swapped in by name; the engine's passes do not depend on them.
+file(GLOB VEDUTE_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp)
+add_library(vedute_baselines STATIC ${VEDUTE_BASELINE_SOURCES})
+target_link_libraries(vedute_baselines PUBLIC vedute_engine PRIVATE vedute_warnings)

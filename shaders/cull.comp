@@ -70,6 +70,10 @@ void main() {
             // Drawn early but now hidden: its faces were drawn, its strokes
             // still come (they are depth-tested); next frame it waits for the late test.
             inside = visible || drawnEarly;
+        } else if (phase == CULL_PHASE_SINGLE) {
+            // The next frame's early phase starts from what this one drew: a
+            // frame without that history needs no early phase (one face pass).
+            visibleLastFrame[i] = inside ? 1u : 0u;
         }
         if (inside && (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u && count) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
         if (inside) {

@@ -137,7 +137,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_FLAG_HIERARCHICAL 32u  // clusters first; objects only of the visible clusters
 
 // Which dispatch of a frame (push constant of the cull shaders). SINGLE:
-// frustum/LOD only. With occlusion: EARLY draws the faces of the objects
+// frustum/LOD only (and records visibility for the next frame's early phase). With occlusion: EARLY draws the faces of the objects
 // visible last frame (frustum-tested); the depth pyramid is built from them;
 // LATE tests every object against it, draws the faces of those newly
 // visible, writes every edge command, and records visibility for next frame.

@@ -7,7 +7,7 @@ set(VEDUTE_TEST_DATA "${PROJECT_SOURCE_DIR}/../shared/data" CACHE PATH "Folder w
 
 add_library(vedute_test_support STATIC support/test_support.cpp)
 target_include_directories(vedute_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
-target_link_libraries(vedute_test_support PUBLIC vedute_engine GTest::gtest PRIVATE vedute_warnings)
+target_link_libraries(vedute_test_support PUBLIC vedute_baselines vedute_engine GTest::gtest PRIVATE vedute_warnings)
 target_compile_definitions(vedute_test_support PUBLIC
   VEDUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   VEDUTE_DEFAULT_TEST_DATA="${VEDUTE_TEST_DATA}")

@@ -96,7 +96,7 @@ Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o) {
     const float aspect = float(o.width) / float(o.height);
     render::OffscreenTarget target(ctx, o.width, o.height, o.samples);
     render::Renderer renderer(ctx, target.formats());
-    renderer.setOcclusionCulling(false);  // one tone pass: pure rates
+    renderer.settings().occlusion = false;  // one tone pass: pure rates
     const int total = 2 * (opt.warmup + opt.frames);
     int done = 0;
 

@@ -94,9 +94,9 @@ struct Options {
     uint32_t width = 1280, height = 720;
     int warmup = 2, frames = 10;
     bool quiet = false, deterministic = true, occlusion = true, hierarchical = true, tty = false;
-    render::CullMode cull = render::CullMode::GpuDriven;
-    render::EdgeSource edgeSource = render::EdgeSource::Pulled;
-    render::EdgeMethod edgeMethod = render::EdgeMethod::Strokes;
+    cli::CullMode cull = cli::CullMode::GpuDriven;
+    cli::EdgeSource edgeSource = cli::EdgeSource::Pulled;
+    cli::EdgeMethod edgeMethod = cli::EdgeMethod::Strokes;
     render::Style style;
     std::optional<bench::Calibration> calibration;
 };
@@ -106,13 +106,13 @@ const std::vector<std::string> kBaselines = {"direct",   "cpu-cull", "no-occlusi
                                              "expanded", "geometry", "screen-edges"};
 
 Options baselineOptions(Options o, const std::string& name) {
-    if (name == "direct") o.cull = render::CullMode::Direct;
-    else if (name == "cpu-cull") o.cull = render::CullMode::CpuPerObject;
+    if (name == "direct") o.cull = cli::CullMode::Direct;
+    else if (name == "cpu-cull") o.cull = cli::CullMode::CpuPerObject;
     else if (name == "no-occlusion") o.occlusion = false;
     else if (name == "no-hierarchy") o.hierarchical = false;
-    else if (name == "expanded") o.edgeSource = render::EdgeSource::Expanded;
-    else if (name == "geometry") o.edgeSource = render::EdgeSource::Geometry;
-    else if (name == "screen-edges") o.edgeMethod = render::EdgeMethod::ScreenSpace;
+    else if (name == "expanded") o.edgeSource = cli::EdgeSource::Expanded;
+    else if (name == "geometry") o.edgeSource = cli::EdgeSource::Geometry;
+    else if (name == "screen-edges") o.edgeMethod = cli::EdgeMethod::ScreenSpace;
     return o;
 }
 
@@ -180,12 +180,7 @@ void runFrames(vk::Context& ctx, const Scene& scene, VkSampleCountFlagBits sampl
                double sweepStart, size_t* framesDone, size_t framesTotal, const std::string& image) {
     render::OffscreenTarget target(ctx, o.width, o.height, samples);
     render::Renderer renderer(ctx, target.formats());
-    renderer.setCullMode(o.cull);
-    renderer.setDeterministicCulling(o.deterministic);
-    renderer.setOcclusionCulling(o.occlusion);
-    renderer.setHierarchicalCulling(o.hierarchical);
-    renderer.setEdgeSource(o.edgeSource);
-    renderer.setEdgeMethod(o.edgeMethod);
+    cli::configure(renderer, {o.cull, o.edgeSource, o.edgeMethod, o.deterministic, o.occlusion, o.hierarchical});
     const float aspect = float(o.width) / float(o.height);
     uint64_t gpuPeak = 0;
     for (int k = 0; k < o.warmup + o.frames; ++k) {
@@ -283,16 +278,16 @@ int benchMain(int argc, char** argv) {
     o.quiet = p.isSet("quiet");
     o.tty = ::isatty(2) != 0;
     if (p.isSet("no-cull") && p.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
-    o.cull = p.isSet("no-cull")    ? render::CullMode::Direct
-             : p.isSet("cpu-cull") ? render::CullMode::CpuPerObject
-                                   : render::CullMode::GpuDriven;
+    o.cull = p.isSet("no-cull")    ? cli::CullMode::Direct
+             : p.isSet("cpu-cull") ? cli::CullMode::CpuPerObject
+                                   : cli::CullMode::GpuDriven;
     o.deterministic = !p.isSet("fast-cull");
     o.occlusion = !p.isSet("no-occlusion");
     o.edgeMethod = cli::edgeMethod(p);
     o.hierarchical = !p.isSet("no-hierarchy");
     o.edgeSource = cli::edgeSource(p);
     const std::vector<std::string> baselines = parseBaselines(p.str("compare"));
-    const bool needExpanded = o.edgeSource == render::EdgeSource::Expanded ||
+    const bool needExpanded = o.edgeSource == cli::EdgeSource::Expanded ||
                               std::find(baselines.begin(), baselines.end(), "expanded") != baselines.end();
     const std::string imageDir = p.str("images");
     if (!imageDir.empty()) {
@@ -311,7 +306,7 @@ int benchMain(int argc, char** argv) {
     co.quiet = o.quiet;
     vk::Context ctx(co);
     const VkSampleCountFlagBits samples = render::supportedSamples(ctx, uint32_t(msaa));
-    const bool wantsGeometry = o.edgeSource == render::EdgeSource::Geometry ||
+    const bool wantsGeometry = o.edgeSource == cli::EdgeSource::Geometry ||
                                std::find(baselines.begin(), baselines.end(), "geometry") != baselines.end();
     if (wantsGeometry && !ctx.features().geometryShader)  // before hours of sweeping, not after
         throw Error("--edge-source geometry / --compare geometry: " + ctx.deviceName() +
@@ -337,10 +332,10 @@ int benchMain(int argc, char** argv) {
                         {"sizes", sizes}, {"width", o.width}, {"height", o.height}, {"msaa", msaa},
                         {"samples", int(samples)}, {"style", o.style.name}, {"warmup", o.warmup}, {"frames", o.frames},
                         {"seed", seed},
-                        {"cull_mode", o.cull == render::CullMode::GpuDriven ? "gpu"
-                                      : o.cull == render::CullMode::Direct  ? "direct"
+                        {"cull_mode", o.cull == cli::CullMode::GpuDriven ? "gpu"
+                                      : o.cull == cli::CullMode::Direct  ? "direct"
                                                                             : "cpu"},
-                        {"gpu_driven", o.cull == render::CullMode::GpuDriven}, {"deterministic_cull", o.deterministic},
+                        {"gpu_driven", o.cull == cli::CullMode::GpuDriven}, {"deterministic_cull", o.deterministic},
                         {"occlusion_culling", o.occlusion}, {"hierarchical_culling", o.hierarchical},
                         {"edge_method", p.str("edge-method")}, {"edge_source", p.str("edge-source")}, {"compare", baselines}};
 

@@ -122,8 +122,8 @@ int capture(int argc, char** argv) {
         if (!endsWith(".glb") && !endsWith(".gltf")) throw Error(exportPath + ": --export writes .glb or .gltf", kExitOutput);
     }
     const std::string statsPath = args.str("stats");
-    const render::EdgeSource edgeSource = cli::edgeSource(args);
-    const render::EdgeMethod edgeMethod = cli::edgeMethod(args);
+    const cli::EdgeSource edgeSource = cli::edgeSource(args);
+    const cli::EdgeMethod edgeMethod = cli::edgeMethod(args);
     if (args.isSet("no-cull") && args.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
     render::Style style = io::loadStyle(args.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
@@ -158,7 +158,7 @@ int capture(int argc, char** argv) {
     vk::Context ctx(co);
 
     t0 = std::chrono::steady_clock::now();
-    render::SceneBuffers scene(ctx, mesh, edgeSource == render::EdgeSource::Expanded);
+    render::SceneBuffers scene(ctx, mesh, edgeSource == cli::EdgeSource::Expanded);
     double uploadS = secondsSince(t0);
 
     const float aspect = float(width) / float(height);
@@ -181,13 +181,14 @@ int capture(int argc, char** argv) {
     VkSampleCountFlagBits samples = render::supportedSamples(ctx, uint32_t(msaa));
     render::OffscreenTarget target(ctx, width, height, samples);
     render::Renderer renderer(ctx, target.formats());
-    renderer.setEdgeSource(edgeSource);
-    renderer.setEdgeMethod(edgeMethod);
-    renderer.setCulling(!args.isSet("no-cull"));
-    if (args.isSet("cpu-cull")) renderer.setCullMode(render::CullMode::CpuPerObject);
-    renderer.setOcclusionCulling(!args.isSet("no-occlusion"));
-    renderer.setHierarchicalCulling(!args.isSet("no-hierarchy"));
-    renderer.setDeterministicCulling(!args.isSet("fast-cull"));
+    cli::RenderSwitches sw;
+    sw.cull = args.isSet("no-cull") ? cli::CullMode::Direct : args.isSet("cpu-cull") ? cli::CullMode::CpuPerObject : cli::CullMode::GpuDriven;
+    sw.edgeSource = edgeSource;
+    sw.edgeMethod = edgeMethod;
+    sw.occlusion = !args.isSet("no-occlusion");
+    sw.hierarchical = !args.isSet("no-hierarchy");
+    sw.deterministic = !args.isSet("fast-cull");
+    cli::configure(renderer, sw);
     std::vector<render::FrameStats> stats;
     if (frames > 1) renderer.renderOffscreen(target, scene, cam, style);  // warm-up, not counted
     for (int i = 0; i < frames; ++i) stats.push_back(renderer.renderOffscreen(target, scene, cam, style));

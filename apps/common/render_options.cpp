@@ -1,5 +1,6 @@
 #include "common/render_options.hpp"
 
+#include "baselines/baseline.hpp"
 #include "core/error.hpp"
 
 namespace vedute::cli {
@@ -28,19 +29,31 @@ void addEdgeBaselineOptions(Parser& p) {
              "edges as object-space strokes, or a screen-space edge-detection post-process (a baseline)");
 }
 
-render::EdgeSource edgeSource(const Parser& p) {
+EdgeSource edgeSource(const Parser& p) {
     const std::string s = p.str("edge-source");
-    if (s == "pulled") return render::EdgeSource::Pulled;
-    if (s == "expanded") return render::EdgeSource::Expanded;
-    if (s == "geometry") return render::EdgeSource::Geometry;
+    if (s == "pulled") return EdgeSource::Pulled;
+    if (s == "expanded") return EdgeSource::Expanded;
+    if (s == "geometry") return EdgeSource::Geometry;
     throw Error("--edge-source: must be pulled, expanded or geometry (got " + s + ")");
 }
 
-render::EdgeMethod edgeMethod(const Parser& p) {
+EdgeMethod edgeMethod(const Parser& p) {
     const std::string s = p.str("edge-method");
-    if (s == "strokes") return render::EdgeMethod::Strokes;
-    if (s == "screen") return render::EdgeMethod::ScreenSpace;
+    if (s == "strokes") return EdgeMethod::Strokes;
+    if (s == "screen") return EdgeMethod::ScreenSpace;
     throw Error("--edge-method: must be strokes or screen (got " + s + ")");
+}
+
+void configure(render::Renderer& r, const RenderSwitches& s) {
+    render::FrameSettings& f = r.settings();
+    f.deterministic = s.deterministic;
+    f.occlusion = s.occlusion;
+    f.hierarchical = s.hierarchical;
+    if (s.cull == CullMode::Direct) baselines::install("direct", r);
+    if (s.cull == CullMode::CpuPerObject) baselines::install("cpu-cull", r);
+    if (s.edgeSource == EdgeSource::Expanded) baselines::install("expanded", r);
+    if (s.edgeSource == EdgeSource::Geometry) baselines::install("geometry", r);
+    if (s.edgeMethod == EdgeMethod::ScreenSpace) baselines::install("screen-edges", r);
 }
 
 }  // namespace vedute::cli

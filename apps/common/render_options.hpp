@@ -5,7 +5,6 @@
 #include "common/cli.hpp"
 
 #include "io/model.hpp"
-#include "render/edge_pass.hpp"
 #include "render/renderer.hpp"
 
 namespace vedute::cli {
@@ -14,9 +13,23 @@ namespace vedute::cli {
 void addModelLoadOptions(Parser& p);
 io::LoadOptions modelLoadOptions(const Parser& p);
 
+// How a run draws: the engine's way, or a benchmark baseline (see
+// engine/baselines/) for culling or edges.
+enum class CullMode { GpuDriven, Direct, CpuPerObject };
+enum class EdgeSource { Pulled, Expanded, Geometry };
+enum class EdgeMethod { Strokes, ScreenSpace };
+struct RenderSwitches {
+    CullMode cull = CullMode::GpuDriven;
+    EdgeSource edgeSource = EdgeSource::Pulled;
+    EdgeMethod edgeMethod = EdgeMethod::Strokes;
+    bool deterministic = true, occlusion = true, hierarchical = true;
+};
+// Sets a new renderer up for the switches (the one place the apps do).
+void configure(render::Renderer& r, const RenderSwitches& s);
+
 // --edge-source pulled|expanded|geometry, --edge-method strokes|screen.
 void addEdgeBaselineOptions(Parser& p);
-render::EdgeSource edgeSource(const Parser& p);
-render::EdgeMethod edgeMethod(const Parser& p);
+EdgeSource edgeSource(const Parser& p);
+EdgeMethod edgeMethod(const Parser& p);
 
 }  // namespace vedute::cli

@@ -170,6 +170,7 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
                           compute | VK_PIPELINE_STAGE_2_CLEAR_BIT, rw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     }
     if (groupsX_ == 0) return;
+    if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
     const VkDeviceSize clusterGroups = (clusterCount_ + kGroupSize - 1) / kGroupSize;
@@ -215,17 +216,11 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
         dispatchObjects();
     }
-    // Indirect draws and the edge pass's vertex (or geometry) shaders read
-    // the results; the counters are copied for the host (stats).
-    VkPipelineStageFlags2 readers = VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT |
-                                    VK_PIPELINE_STAGE_2_COPY_BIT;
-    if (ctx_.features().geometryShader) readers |= VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT;
-    vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, readers,
-                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT |
-                          VK_ACCESS_2_TRANSFER_READ_BIT);
     if (phase != CULL_PHASE_EARLY) {
         // Final counts: to host-visible memory (the counters themselves stay
         // device-local: every object thread adds to them).
+        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                          VK_ACCESS_2_TRANSFER_READ_BIT);
         VkBufferCopy region{0, 0, CULL_COUNTERS * 4};
         vkCmdCopyBuffer(cmd, s.counters.get(), s.countersHost.get(), 1, &region);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -243,14 +238,19 @@ void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) c
                    VK_ACCESS_2_HOST_READ_BIT);
 }
 
-CullOutput CullPass::output(uint32_t slot, uint32_t phase) const {
+IndirectDraws CullPass::faceDraws(uint32_t slot, uint32_t phase) const {
     const Slot& s = slots_[slot % kSlots];
-    CullOutput o{s.faceCommands.get(), s.edgeCommands.get(), s.counters.get(), s.objectLod.address(), objects_};
     const bool late = phase == CULL_PHASE_LATE;
-    o.faceOffset = late ? VkDeviceSize(std::max<uint32_t>(objects_, 1)) * 20 : 0;
-    o.faceCountOffset = 4 * (late ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS);
-    return o;
+    return {s.faceCommands.get(), late ? VkDeviceSize(std::max<uint32_t>(objects_, 1)) * 20 : 0, s.counters.get(),
+            4 * VkDeviceSize(late ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS), objects_};
 }
+
+IndirectDraws CullPass::edgeDraws(uint32_t slot) const {
+    const Slot& s = slots_[slot % kSlots];
+    return {s.edgeCommands.get(), 0, s.counters.get(), 4 * VkDeviceSize(CULL_COUNTER_EDGE_DRAWS), objects_};
+}
+
+VkDeviceAddress CullPass::objectLodAddress(uint32_t slot) const { return slots_[slot % kSlots].objectLod.address(); }
 
 CullCounts CullPass::counts(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];

@@ -1,10 +1,12 @@
 // The cull pass: one compute dispatch per frame over every object (frustum
 // test, edge LOD tier) writing compacted indirect draw commands and their
 // counts; the tone and edge passes then draw with vkCmdDraw*IndirectCount,
-// two draw calls whatever the city size.
+// two draw calls whatever the city size. Barriers toward the passes that
+// read the commands come from the frame's pass list (pass_list.hpp).
 #pragma once
 
 #include "render/cull_reference.hpp"
+#include "render/frame_pass.hpp"
 #include "vk/buffer.hpp"
 #include "vk/handle.hpp"
 #include "vk/image.hpp"
@@ -17,32 +19,9 @@ namespace vedute::render {
 
 class SceneBuffers;
 
-struct CullCounts {
-    uint32_t faceDraws = 0;  // objects whose faces were drawn (both phases with occlusion)
-    uint32_t edgeDraws = 0, fullTier = 0, middleTier = 0, edgesDrawn = 0, frustumCulled = 0;
-    uint32_t prismsDrawn = 0;    // generalized patches
-    uint32_t generalizedAway = 0;  // objects left out by generalization
-    uint32_t lateFaceDraws = 0;    // of faceDraws, drawn in the late (occlusion) phase
-    uint32_t occluded = 0;         // hidden by the depth pyramid (all objects of hidden clusters, see shared_types.h)
-    uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
-    uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
-    uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
-};
-
-// Where the passes find the cull pass's output for one frame slot.
-struct CullOutput {
-    VkBuffer faceCommands = VK_NULL_HANDLE;
-    VkBuffer edgeCommands = VK_NULL_HANDLE;
-    VkBuffer counters = VK_NULL_HANDLE;     // uint[CULL_COUNTERS], see shared_types.h
-    VkDeviceAddress objectLod = 0;          // uint per object: tier | fade << 16
-    uint32_t maxDraws = 0;
-    VkDeviceSize faceOffset = 0;             // where this phase's face commands start (bytes)
-    VkDeviceSize faceCountOffset = 0;        // where its count is in `counters` (bytes)
-};
-
 class CullPass {
 public:
-    static constexpr uint32_t kSlots = 2;
+    static constexpr uint32_t kSlots = kFramesInFlight;
 
     // subgroupScatter: rank commands with subgroup arithmetic where the
     // device has it (false: the shared-memory fallback, for tests).
@@ -61,8 +40,15 @@ public:
     // GENERAL layout); VK_NULL_HANDLE (and the default): a 1x1 "nothing
     // drawn" pyramid. Call before each record() of the slot.
     void setPyramid(uint32_t slot, VkImageView view, VkSampler sampler);
-    // Face commands and count of one phase (SINGLE and EARLY share the first list).
-    CullOutput output(uint32_t slot, uint32_t phase = CULL_PHASE_SINGLE) const;
+    // Face commands and count of one phase (SINGLE and EARLY share the first
+    // list), the edge commands (written by SINGLE or LATE), and the
+    // per-object LOD words the edge shader reads.
+    IndirectDraws faceDraws(uint32_t slot, uint32_t phase) const;
+    IndirectDraws edgeDraws(uint32_t slot) const;
+    VkDeviceAddress objectLodAddress(uint32_t slot) const;
+    // Whether a SINGLE or LATE dispatch has recorded which objects are
+    // visible (the early phase's guess); without it a frame needs no early phase.
+    bool hasHistory() const { return hasHistory_; }
     // Hierarchical culling (on by default): clusters (patches) first, then
     // only the objects of the visible ones; off: every object is tested.
     void setHierarchical(bool on) { hierarchical_ = on; }
@@ -92,6 +78,7 @@ private:
     uint32_t groupsX_ = 0, groupsY_ = 0;
     uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
     bool hierarchical_ = true;
+    bool hasHistory_ = false;
     vk::Buffer visibility_;  // per object: visible at the end of the last frame (occlusion)
     vk::Image emptyPyramid_;
     vk::Sampler emptySampler_;

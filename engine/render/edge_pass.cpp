@@ -1,17 +1,15 @@
 #include "render/edge_pass.hpp"
 
 #include "core/error.hpp"
-#include "render/cpu_cull.hpp"
-#include "render/cull_pass.hpp"
 #include "render/edge_buffer.hpp"
+#include "render/scene_buffers.hpp"
 #include "render/style.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
+#include "vk/deletion_queue.hpp"
 #include "vk/descriptors.hpp"
 #include "vk/pipeline.hpp"
 
-#include <algorithm>
-#include <cstddef>
 #include <cstring>
 
 namespace vedute::render {
@@ -24,13 +22,17 @@ struct PushConstants {
     uint32_t hiddenPass;
     uint32_t useLod;
 };
+
+std::string strokeKey(const EdgeStyle& e) {
+    return e.startImage.empty() ? "procedural:" + e.procedural : e.startImage + "|" + e.middleImage + "|" + e.endImage;
+}
 }  // namespace
 
-EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats) : ctx_(ctx) {
-    // The geometry-shader baseline's stage sees the uniforms and push
-    // constants too (the renderer's frame layout includes it likewise).
-    const bool gs = ctx.features().geometryShader;
-    pushStages_ = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | (gs ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u);
+EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats,
+                   const EdgeShaders& shaders)
+    : ctx_(ctx) {
+    pushStages_ = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+                  (shaders.geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u);
     layout_ = vk::createSetLayout(
         ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, pushStages_, nullptr},
               {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
@@ -47,8 +49,12 @@ EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout_.get()}, {push});
     vk::GraphicsPipelineDesc d;
     d.layout = pipelineLayout_.get();
-    d.vertexShader = "edge.vert";
+    d.vertexShader = shaders.vertexShader;
+    d.geometryShader = shaders.geometryShader;
     d.fragmentShader = "edge.frag";
+    d.bindings = shaders.bindings;
+    d.attributes = shaders.attributes;
+    d.topology = shaders.topology;
     d.cullMode = VK_CULL_MODE_NONE;  // screen-space quads: either winding
     d.depthWrite = false;
     d.blend = true;
@@ -58,45 +64,24 @@ EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     visible_ = vk::createGraphicsPipeline(ctx, d);
     d.depthCompare = VK_COMPARE_OP_LESS;  // reversed Z: behind the faces
     hidden_ = vk::createGraphicsPipeline(ctx, d);
-
-    d.vertexShader = "edge_expanded.vert";
-    d.bindings = {{0, sizeof(gpu::GpuEdge), VK_VERTEX_INPUT_RATE_VERTEX}};
-    d.attributes = {{0, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::GpuEdge, p0)},
-                    {1, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(gpu::GpuEdge, p1)},
-                    {2, 0, VK_FORMAT_R32G32B32A32_UINT, offsetof(gpu::GpuEdge, info)}};
-    hiddenExpanded_ = vk::createGraphicsPipeline(ctx, d);
-    d.depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;
-    visibleExpanded_ = vk::createGraphicsPipeline(ctx, d);
-
-    if (gs) {
-        // Same commands as the pulled path: 6 vertices per edge make one
-        // 6-vertex primitive (see edge_gs.vert), one GS invocation per edge.
-        d.vertexShader = "edge_gs.vert";
-        d.geometryShader = "edge.geom";
-        d.bindings.clear();
-        d.attributes.clear();
-        d.topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST_WITH_ADJACENCY;
-        visibleGeometry_ = vk::createGraphicsPipeline(ctx, d);
-        d.depthCompare = VK_COMPARE_OP_LESS;
-        hiddenGeometry_ = vk::createGraphicsPipeline(ctx, d);
-    }
 }
 
-void EdgePass::setStrokes(const StrokeSet& set, vk::DeletionQueue& deletions, uint64_t lastUse) {
-    auto next = std::make_unique<StrokeAtlas>(ctx_, set);
-    if (atlas_) {
-        // Frames in flight may still sample the old textures.
-        std::shared_ptr<StrokeAtlas> old(atlas_.release());
-        deletions.push(lastUse, [old]() mutable { old.reset(); });
-    }
+void EdgePass::setStrokes(const EdgeStyle& style, FrameContext& f) {
+    std::string key = strokeKey(style);
+    if (atlas_ && key == strokeKey_) return;
+    auto next = std::make_unique<StrokeAtlas>(ctx_, strokeSetFor(style));
+    // Frames up to the last submitted one may still sample the old textures.
+    if (atlas_) f.deletions.retire(f.number - 1, std::move(atlas_));
     atlas_ = std::move(next);
+    strokeKey_ = std::move(key);
     ++atlasVersion_;
 }
 
-void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
-    if (!atlas_) throw Error("edge pass: no stroke textures set");
-    Slot& s = slots_[slot % kSlots];
-    gpu::EdgeUniforms u = edgeUniforms(style);
+void EdgePass::prepare(FrameContext& f) {
+    if (!f.strokes) return;
+    setStrokes(f.style.edges, f);
+    Slot& s = slots_[f.slot % kSlots];
+    gpu::EdgeUniforms u = edgeUniforms(f.style.edges);
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     if (s.atlasVersion != atlasVersion_) {
@@ -105,64 +90,40 @@ void EdgePass::prepare(uint32_t slot, const EdgeStyle& style) {
     }
 }
 
-void EdgePass::record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                      uint32_t directEdges, bool drawHidden, EdgeSource source, const CullOutput* cull) const {
-    recordWith(cmd, slot, frameSet, edges, drawHidden, source, cull ? cull->objectLod : 0, [&] {
-        if (cull)
-            vkCmdDrawIndirectCount(cmd, cull->edgeCommands, 0, cull->counters, CULL_COUNTER_EDGE_DRAWS * 4,
-                                   cull->maxDraws, sizeof(VkDrawIndirectCommand));
-        else
-            vkCmdDraw(cmd, std::min(directEdges, edges.count()) * 6, 1, 0, 0);
-    });
+std::vector<ResourceUse> EdgePass::uses(const FrameContext&) const {
+    VkPipelineStageFlags2 pulling = VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT;
+    if (pushStages_ & VK_SHADER_STAGE_GEOMETRY_BIT) pulling |= VK_PIPELINE_STAGE_2_GEOMETRY_SHADER_BIT;
+    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | pulling,
+             VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT},
+            {FrameResource::Color, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+             VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+            {FrameResource::Depth,
+             VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT}};
 }
 
-void EdgePass::recordPerObject(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                               bool drawHidden, EdgeSource source, const CpuDrawList& draws) const {
-    if (draws.edges.empty()) return;
-    recordWith(cmd, slot, frameSet, edges, drawHidden, source, draws.objectLod, [&] {
-        for (const VkDrawIndirectCommand& c : draws.edges)
-            vkCmdDraw(cmd, c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);
-    });
-}
-
-template <class Draw>
-void EdgePass::recordWith(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                          bool drawHidden, EdgeSource source, VkDeviceAddress lod, const Draw& draw) const {
-    if (edges.count() == 0) return;
-    const bool expanded = source == EdgeSource::Expanded;
-    if (expanded && !edges.expandedVertices())
-        throw Error("edge pass: the pre-expanded edge buffer was not built for this scene");
-    if (source == EdgeSource::Geometry && !geometrySupported())
-        throw Error("edge pass: the geometry-shader edge baseline needs the geometryShader feature, which " +
-                    ctx_.deviceName() + " does not support");
-    if (expanded) {
-        VkBuffer vb = edges.expandedVertices();
-        VkDeviceSize off = 0;
-        vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &off);
+void EdgePass::record(FrameContext& f) {
+    f.beginRendering();
+    const EdgeBuffer& edges = f.scene.edges();
+    const DrawList& draws = f.edges;
+    if (edges.count() > 0 && draws.hasEdges()) {
+        bindSource(f.cmd, edges);
+        const Slot& s = slots_[f.slot % kSlots];
+        VkDescriptorSet sets[2] = {f.frameSet, s.set};
+        const VkDeviceAddress lod = draws.objectLod;
+        PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), uint32_t(lod),
+                         uint32_t(lod >> 32), 0, 0, lod ? 1u : 0u};
+        vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
+        auto draw = [&](bool hidden) {
+            pc.hiddenPass = hidden ? 1u : 0u;
+            vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, hidden ? hidden_.get() : visible_.get());
+            vkCmdPushConstants(f.cmd, pipelineLayout_.get(), pushStages_, 0, sizeof pc, &pc);
+            draws.recordEdges(f.cmd);
+        };
+        if (f.style.edges.hiddenEnabled) draw(true);
+        draw(false);
     }
-    const Slot& s = slots_[slot % kSlots];
-    VkDescriptorSet sets[2] = {frameSet, s.set};
-    PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), uint32_t(lod), uint32_t(lod >> 32),
-                     0, 0, lod ? 1u : 0u};
-    auto pipeline = [&](bool hidden) {
-        switch (source) {
-            case EdgeSource::Expanded: return hidden ? hiddenExpanded_.get() : visibleExpanded_.get();
-            case EdgeSource::Geometry: return hidden ? hiddenGeometry_.get() : visibleGeometry_.get();
-            case EdgeSource::Pulled: break;
-        }
-        return hidden ? hidden_.get() : visible_.get();
-    };
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
-    if (drawHidden) {
-        pc.hiddenPass = 1;
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(true));
-        vkCmdPushConstants(cmd, pipelineLayout_.get(), pushStages_, 0, sizeof pc, &pc);
-        draw();
-        pc.hiddenPass = 0;
-    }
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline(false));
-    vkCmdPushConstants(cmd, pipelineLayout_.get(), pushStages_, 0, sizeof pc, &pc);
-    draw();
+    f.endRendering();
 }
 
 }  // namespace vedute::render

@@ -14,77 +14,71 @@
 // faces both face away are dropped before rasterization (closed meshes)
 // unless the style draws hidden edges, which a second draw with the depth
 // test inverted renders faint and dashed.
+//
+// The quads are expanded in the vertex shader from edges pulled from the
+// edge buffer. Benchmark baselines (engine/baselines/) derive from this
+// pass to feed the same quads another way (pre-expanded vertices, a
+// geometry shader): EdgeShaders says which shaders, bindSource() binds
+// what they read.
 #pragma once
 
+#include "render/frame_pass.hpp"
 #include "render/stroke_atlas.hpp"
-#include "render/tone_pass.hpp"
+#include "render/target_formats.hpp"
 #include "vk/buffer.hpp"
-#include "vk/deletion_queue.hpp"
 #include "vk/handle.hpp"
-
-#include "shared_types.h"
 
 #include <array>
 #include <memory>
-
-namespace vedute::vk { class Context; }
+#include <string>
 
 namespace vedute::render {
 
 class EdgeBuffer;
 struct EdgeStyle;
-struct CullOutput;
 
-struct CpuDrawList;
+// The shaders and vertex input of the edge pipelines.
+struct EdgeShaders {
+    const char* vertexShader = "edge.vert";
+    const char* geometryShader = nullptr;
+    std::vector<VkVertexInputBindingDescription> bindings;
+    std::vector<VkVertexInputAttributeDescription> attributes;
+    VkPrimitiveTopology topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST;
+};
 
-// Where the quads come from: expanded in the vertex shader from edges pulled
-// from the edge buffer (the engine's way), or two benchmark baselines: a
-// pre-expanded vertex buffer (each edge stored six times), or a geometry
-// shader (edge.geom, one invocation per edge emitting a 4-vertex strip; it
-// needs the geometryShader device feature, else record() throws). All three
-// draw the same quads from the same draw commands (6 vertices per edge).
-enum class EdgeSource { Pulled, Expanded, Geometry };
-
-class EdgePass {
+class EdgePass : public FramePass {
 public:
-    static constexpr uint32_t kSlots = 2;  // frames in flight
+    static constexpr uint32_t kSlots = kFramesInFlight;
 
-    EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
+    EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats,
+             const EdgeShaders& shaders = {});
 
-    // New stroke textures; the old ones are destroyed once frame `lastUse`
-    // (the last frame that may sample them) has completed.
-    void setStrokes(const StrokeSet& set, vk::DeletionQueue& deletions, uint64_t lastUse);
+    const char* name() const override { return "edges"; }
+    // Stroke textures for the style (replaced ones retired until the frames
+    // that sample them completed) and the slot's uniforms and descriptors.
+    void prepare(FrameContext& f) override;
+    bool active(const FrameContext& f) const override { return f.strokes; }
+    bool rendersToTarget() const override { return true; }
+    bool drawsStrokes() const override { return true; }
+    std::vector<ResourceUse> uses(const FrameContext& f) const override;
+    // Inside a rendering after the faces: the frame's edge list, twice when
+    // the style draws hidden edges (behind the faces first).
+    void record(FrameContext& f) override;
 
-    // For frame slot `slot` (whose previous use has completed): writes the
-    // style's uniforms and points the slot's descriptors at the current strokes.
-    void prepare(uint32_t slot, const EdgeStyle& style);
-    // Inside dynamic rendering, after the tone pass.
-    // cull: draw from the cull pass's commands; nullptr: the first
-    // `directEdges` edges in one draw.
-    void record(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                uint32_t directEdges, bool drawHidden, EdgeSource source = EdgeSource::Pulled,
-                const CullOutput* cull = nullptr) const;
-    // Host-culled baseline: one vkCmdDraw per entry of draws.edges (per
-    // object, firstInstance = object), LOD words from draws.objectLod.
-    void recordPerObject(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                         bool drawHidden, EdgeSource source, const CpuDrawList& draws) const;
-    // Whether EdgeSource::Geometry can be drawn on this device.
-    bool geometrySupported() const { return bool(visibleGeometry_); }
+protected:
+    // Binds what the vertex stage reads besides the edge buffer's address.
+    virtual void bindSource(VkCommandBuffer, const EdgeBuffer&) const {}
+    vk::Context& ctx_;
 
 private:
-    template <class Draw>
-    void recordWith(VkCommandBuffer cmd, uint32_t slot, VkDescriptorSet frameSet, const EdgeBuffer& edges,
-                    bool drawHidden, EdgeSource source, VkDeviceAddress lod, const Draw& draw) const;
-
-    vk::Context& ctx_;
+    void setStrokes(const EdgeStyle& style, FrameContext& f);
+    VkShaderStageFlags pushStages_ = 0;
     vk::DescriptorSetLayout layout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_;
-    vk::Pipeline visible_, hidden_;                  // vertex-pulled
-    vk::Pipeline visibleExpanded_, hiddenExpanded_;  // pre-expanded baseline
-    vk::Pipeline visibleGeometry_, hiddenGeometry_;  // geometry-shader baseline (when supported)
-    VkShaderStageFlags pushStages_ = 0;
+    vk::Pipeline visible_, hidden_;
     std::unique_ptr<StrokeAtlas> atlas_;
+    std::string strokeKey_;  // which stroke textures atlas_ holds
     uint64_t atlasVersion_ = 0;
     struct Slot {
         vk::Buffer uniforms;

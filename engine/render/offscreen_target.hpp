@@ -2,7 +2,7 @@
 // single-sample image, a depth buffer, and a host-visible read-back buffer.
 #pragma once
 
-#include "render/tone_pass.hpp"
+#include "render/target_formats.hpp"
 #include "vk/buffer.hpp"
 #include "vk/image.hpp"
 

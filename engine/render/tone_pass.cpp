@@ -1,7 +1,5 @@
 #include "render/tone_pass.hpp"
 
-#include "render/cpu_cull.hpp"
-#include "render/cull_pass.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/pipeline.hpp"
 
@@ -17,7 +15,8 @@ struct PushConstants {
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT;
 }  // namespace
 
-TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats) {
+TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats, Phase phase)
+    : phase_(phase) {
     VkPushConstantRange push{kPushStages, 0, sizeof(PushConstants)};
     layout_ = vk::createPipelineLayout(ctx, {frameLayout}, {push});
     vk::GraphicsPipelineDesc d;
@@ -39,43 +38,33 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     pipeline_ = vk::createGraphicsPipeline(ctx, d);
 }
 
-void TonePass::bind(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &frameSet, 0, nullptr);
-    VkBuffer vb = scene.vertexBuffer();
-    VkDeviceSize off = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vb, &off);
-    vkCmdBindIndexBuffer(cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
-    // Every draw path (record, recordIndirect, recordPerObject) binds here.
-    const VkDeviceAddress hints = scene.hintAddress();
-    PushConstants pc{uint32_t(hints), uint32_t(hints >> 32)};
-    vkCmdPushConstants(cmd, layout_.get(), kPushStages, 0, sizeof pc, &pc);
+std::vector<ResourceUse> TonePass::uses(const FrameContext&) const {
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT},
+            {FrameResource::Color, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+             VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+            {FrameResource::Depth, tests,
+             VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT}};
 }
 
-void TonePass::record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const {
-    if (scene.indexCount() == 0) return;
-    bind(cmd, frameSet, scene);
-    vkCmdDrawIndexed(cmd, scene.directIndexCount(), 1, 0, 0, 0);
-}
-
-void TonePass::recordIndirect(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
-                              const CullOutput& cull, bool ground) const {
-    if (scene.indexCount() == 0) return;
-    bind(cmd, frameSet, scene);
-    if (ground && scene.groundIndexCount() > 0)
-        vkCmdDrawIndexed(cmd, scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0);
-    if (cull.maxDraws > 0)
-        vkCmdDrawIndexedIndirectCount(cmd, cull.faceCommands, cull.faceOffset, cull.counters, cull.faceCountOffset,
-                                      cull.maxDraws, sizeof(VkDrawIndexedIndirectCommand));
-}
-
-void TonePass::recordPerObject(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
-                               const CpuDrawList& draws) const {
-    if (scene.indexCount() == 0) return;
-    bind(cmd, frameSet, scene);
-    if (scene.groundIndexCount() > 0) vkCmdDrawIndexed(cmd, scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0);
-    for (const VkDrawIndexedIndirectCommand& c : draws.faces)
-        vkCmdDrawIndexed(cmd, c.indexCount, c.instanceCount, c.firstIndex, c.vertexOffset, c.firstInstance);
+void TonePass::record(FrameContext& f) {
+    f.beginRendering();
+    const SceneBuffers& scene = f.scene;
+    const DrawList& draws = phase_ == Phase::Late ? f.lateFaces : f.faces;
+    if (scene.indexCount() > 0 && draws.hasFaces()) {
+        vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+        vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &f.frameSet, 0, nullptr);
+        VkBuffer vb = scene.vertexBuffer();
+        VkDeviceSize off = 0;
+        vkCmdBindVertexBuffers(f.cmd, 0, 1, &vb, &off);
+        vkCmdBindIndexBuffer(f.cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
+        const VkDeviceAddress hints = scene.hintAddress();
+        PushConstants pc{uint32_t(hints), uint32_t(hints >> 32)};
+        vkCmdPushConstants(f.cmd, layout_.get(), kPushStages, 0, sizeof pc, &pc);
+        draws.recordFaces(f.cmd);
+    }
+    f.endRendering();
 }
 
 }  // namespace vedute::render

@@ -1,43 +1,29 @@
 // The tone-shading pass: every face, two- or three-tone by dot(N, L),
 // coloured from the style's palette by semantic class, tinted toward a
-// loaded model's own colour where the face has a hint; depth-tested.
+// loaded model's own colour where the face has a hint; depth-tested. It
+// draws the frame's face list: "tone" the single (or early) phase's,
+// "tone_late" the late occlusion phase's.
 #pragma once
 
+#include "render/frame_pass.hpp"
+#include "render/target_formats.hpp"
 #include "vk/handle.hpp"
-
-namespace vedute::vk { class Context; }
 
 namespace vedute::render {
 
-class SceneBuffers;
-struct CullOutput;
-struct CpuDrawList;
-
-struct TargetFormats {
-    VkFormat color = VK_FORMAT_R16G16B16A16_SFLOAT;
-    VkFormat depth = VK_FORMAT_D32_SFLOAT;
-    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
-};
-
-class TonePass {
+class TonePass final : public FramePass {
 public:
-    TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
-    // Inside dynamic rendering, with viewport and scissor set.
-    void record(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const;
-    // The ground directly, the objects from the cull pass's commands and count.
-    // ground: also draw the ground (once a frame: not in the late occlusion phase).
-    void recordIndirect(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
-                        const CullOutput& cull, bool ground = true) const;
+    enum class Phase { Main, Late };
+    TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats, Phase phase);
 
-    // Host-culled baseline: the ground directly, then one vkCmdDrawIndexed
-    // per entry of draws.faces (one per visible object).
-    void recordPerObject(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene,
-                         const CpuDrawList& draws) const;
+    const char* name() const override { return phase_ == Phase::Late ? "tone_late" : "tone"; }
+    bool active(const FrameContext& f) const override { return phase_ == Phase::Main || f.occlusion; }
+    bool rendersToTarget() const override { return true; }
+    std::vector<ResourceUse> uses(const FrameContext& f) const override;
+    void record(FrameContext& f) override;
 
 private:
-    // Pipeline, frame set, vertex and index buffers, and the push constants
-    // (the scene's colour hint table address) for every draw path.
-    void bind(VkCommandBuffer cmd, VkDescriptorSet frameSet, const SceneBuffers& scene) const;
+    Phase phase_;
     vk::PipelineLayout layout_;
     vk::Pipeline pipeline_;
 };

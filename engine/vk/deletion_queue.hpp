@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <deque>
 #include <functional>
+#include <memory>
 
 namespace vedute::vk {
 
@@ -18,6 +19,14 @@ public:
 
     // Destroy `fn` once frame `lastUse` is complete.
     void push(uint64_t lastUse, std::function<void()> fn) { items_.push_back({lastUse, std::move(fn)}); }
+    // Takes ownership of an object the GPU may still use until frame
+    // `lastUse`, and destroys it then.
+    template <class T>
+    void retire(uint64_t lastUse, std::unique_ptr<T> object) {
+        if (!object) return;
+        std::shared_ptr<T> owned = std::move(object);  // std::function needs a copyable closure
+        push(lastUse, [owned]() mutable { owned.reset(); });
+    }
     // Runs every deleter whose frame is <= completedFrame, oldest first.
     void collect(uint64_t completedFrame) {
         while (!items_.empty() && items_.front().frame <= completedFrame) {

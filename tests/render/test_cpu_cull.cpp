@@ -6,7 +6,9 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "io/style_loader.hpp"
-#include "render/cpu_cull.hpp"
+#include "baselines/baseline.hpp"
+#include "baselines/cpu_cull.hpp"
+#include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
 #include "render/object_buffer.hpp"
 #include "render/renderer.hpp"
@@ -49,8 +51,9 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
     render::SceneBuffers scene(ctx, mesh);
     const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
     render::OffscreenTarget target(ctx, 240, 180, VK_SAMPLE_COUNT_1_BIT);
-    render::Renderer renderer(ctx, target.formats());
-    renderer.setOcclusionCulling(false);  // the baseline culls by the frustum only: compare like with like
+    render::Renderer renderer(ctx, target.formats()), hostCulled(ctx, target.formats());
+    baselines::install("cpu-cull", hostCulled);
+    renderer.settings().occlusion = false;  // the baseline culls by the frustum only: compare like with like
     render::Style style = io::loadStyle("panorama");  // edge LOD on, generalization at 10 km
     style.edges.lod.generalizeDistance = 700.0f;      // and in reach of these cameras
     const render::Framing fr = render::framingOf(c);
@@ -59,11 +62,9 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
                         render::CameraPreset::Top}) {
         const render::Camera cam = render::presetCamera(preset, fr, 4.0f / 3.0f);
         const char* name = render::cameraPresetName(preset);
-        renderer.setCullMode(render::CullMode::GpuDriven);
         render::FrameStats g = renderer.renderOffscreen(target, scene, cam, style);
         auto gpuImage = target.read();
-        renderer.setCullMode(render::CullMode::CpuPerObject);
-        render::FrameStats h = renderer.renderOffscreen(target, scene, cam, style);
+        render::FrameStats h = hostCulled.renderOffscreen(target, scene, cam, style);
         auto cpuImage = target.read();
         ASSERT_TRUE(g.gpuDriven) << name;
         ASSERT_FALSE(h.gpuDriven) << name;
@@ -77,7 +78,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
         for (const auto& o : objects) {
             render::CullResult r = render::cullObject(o, u);
             borderline += r.borderline;
-            uint32_t word = render::cpuObjectLod(o, u, r);
+            uint32_t word = baselines::cpuObjectLod(o, u, r);
             faces += r.visible && o.ranges.y > 0;
             if (r.visible && (word & 3u) != TIER_CULLED) {
                 ++edgeDraws;
@@ -113,7 +114,7 @@ TEST_F(CpuCull, LodWordsMatchTheCullPass) {
     city::CityMesh mesh = city::meshCity(cpuCullCity());
     render::SceneBuffers scene(ctx, mesh);
     render::CullPass pass(ctx, scene);
-    render::CpuCuller culler(ctx, scene);  // its bounds read back from the GPU
+    baselines::CpuCuller culler(ctx, scene);  // its bounds read back from the GPU
     const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
     ASSERT_EQ(culler.objects().size(), objects.size());
     EXPECT_EQ(std::memcmp(culler.objects().data(), objects.data(), objects.size() * sizeof(gpu::GpuObject)), 0);
@@ -128,7 +129,7 @@ TEST_F(CpuCull, LodWordsMatchTheCullPass) {
         render::CullResult r = render::cullObject(objects[i], u);
         if (r.borderline || !r.visible) continue;
         ++compared;
-        uint32_t cpu = render::cpuObjectLod(objects[i], u, r);
+        uint32_t cpu = baselines::cpuObjectLod(objects[i], u, r);
         fading += (cpu >> 16) != 0 && (cpu >> 16) != 0xffff;
         EXPECT_EQ(cpu, gpuWords[i]) << "object " << i;
     }

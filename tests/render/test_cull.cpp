@@ -138,10 +138,10 @@ TEST_F(Cull, CullingDoesNotChangeThePicture) {
     for (auto preset : {render::CameraPreset::Birdseye, render::CameraPreset::Oblique, render::CameraPreset::Street,
                         render::CameraPreset::Top}) {
         render::Camera cam = render::presetCamera(preset, fr, 4.0f / 3.0f);
-        renderer.setCulling(true);
+        renderer.settings().culling = true;
         render::FrameStats on = renderer.renderOffscreen(target, scene, cam, style);
         auto a = target.read();
-        renderer.setCulling(false);
+        renderer.settings().culling = false;
         render::FrameStats off = renderer.renderOffscreen(target, scene, cam, style);
         auto b = target.read();
         EXPECT_TRUE(on.gpuDriven);

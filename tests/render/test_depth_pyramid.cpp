@@ -25,7 +25,7 @@ TEST_F(DepthPyramid, EachTexelIsTheFarthestDepthBelowIt) {
     for (VkSampleCountFlagBits samples : {VK_SAMPLE_COUNT_1_BIT, VK_SAMPLE_COUNT_4_BIT}) {
         render::OffscreenTarget target(ctx, 200, 120, samples);
         render::Renderer renderer(ctx, target.formats());
-        renderer.setOcclusionCulling(false);
+        renderer.settings().occlusion = false;
         render::Camera cam;
         cam.eye = {25, -60, 10};
         cam.target = {-5, 0, 10};

@@ -4,6 +4,8 @@
 // same pixels covered, colours equal to within 0.005 (linear) per channel.
 #include "test_support.hpp"
 
+#include "baselines/baseline.hpp"
+
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "io/style_loader.hpp"
@@ -46,19 +48,19 @@ TEST_F(EdgeGeometryShader, DrawsTheSamePixelsAsVertexPulling) {
     const render::Framing fr = render::framingOf(c);
     for (uint32_t msaa : {1u, 4u}) {
         render::OffscreenTarget target(ctx, 200, 150, render::supportedSamples(ctx, msaa));
-        render::Renderer renderer(ctx, target.formats());
-        renderer.setOcclusionCulling(false);  // occlusion depends on the previous frame: compare frame by frame
+        render::Renderer renderer(ctx, target.formats()), geometryRenderer(ctx, target.formats());
+        baselines::install("geometry", geometryRenderer);
+        // Occlusion depends on the previous frame: compare frame by frame.
+        renderer.settings().occlusion = geometryRenderer.settings().occlusion = false;
         for (const char* styleName : {"panorama", "blueprint"}) {  // blueprint: hidden edges, dashed
             render::Style style = io::loadStyle(styleName);
             for (bool culling : {false, true}) {
                 for (auto preset : {render::CameraPreset::Oblique, render::CameraPreset::Street}) {
                     render::Camera cam = render::presetCamera(preset, fr, 4.0f / 3.0f);
-                    renderer.setCulling(culling);
-                    renderer.setEdgeSource(render::EdgeSource::Pulled);
+                    renderer.settings().culling = geometryRenderer.settings().culling = culling;
                     render::FrameStats sp = renderer.renderOffscreen(target, scene, cam, style);
                     auto pulled = target.read();
-                    renderer.setEdgeSource(render::EdgeSource::Geometry);
-                    render::FrameStats sg = renderer.renderOffscreen(target, scene, cam, style);
+                    render::FrameStats sg = geometryRenderer.renderOffscreen(target, scene, cam, style);
                     auto geometry = target.read();
                     const std::string what = std::string(styleName) + (culling ? " GPU-driven " : " direct ") +
                                              render::cameraPresetName(preset) + " msaa " + std::to_string(msaa);
@@ -92,7 +94,7 @@ TEST_F(EdgeGeometryShader, StrokesReallyComeFromTheEdgePass) {
     render::Renderer renderer(ctx, target.formats());
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
     render::Style style = io::loadStyle("ink");
-    renderer.setEdgeSource(render::EdgeSource::Geometry);
+    baselines::install("geometry", renderer);
     renderer.renderOffscreen(target, scene, cam, style);
     auto withStrokes = target.read();
     style.edges.enabled = false;

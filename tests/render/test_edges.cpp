@@ -7,6 +7,7 @@
 #include "city/mesh.hpp"
 #include "io/style_loader.hpp"
 #include "render/edge_buffer.hpp"
+#include "baselines/baseline.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 
@@ -334,7 +335,7 @@ TEST_F(Edges, PreExpandedBaselineDrawsTheSameImage) {
     render::Style s = io::loadStyle("pencil");
     renderer.renderOffscreen(target, scene, cam, s);
     auto pulled = target.read();
-    renderer.setEdgeSource(render::EdgeSource::Expanded);
+    baselines::install("expanded", renderer);
     render::FrameStats st = renderer.renderOffscreen(target, scene, cam, s);
     auto expanded = target.read();
     EXPECT_EQ(st.edgesSubmitted, scene.directEdgeCount());

@@ -55,12 +55,12 @@ TEST_F(GpuCounters, RendererReportsPipelineStatisticsPerPass) {
     render::SceneBuffers scene(ctx, mesh);
     render::OffscreenTarget target(ctx, 96, 64, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
-    renderer.setOcclusionCulling(false);  // one tone pass
+    renderer.settings().occlusion = false;  // one tone pass
     render::Style style = test::testStyle();
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye,
                                               render::framingOfBox(mesh.boundsMin, mesh.boundsMax), 1.5f);
     for (bool gpuDriven : {false, true}) {
-        renderer.setCulling(gpuDriven);
+        renderer.settings().culling = gpuDriven;
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
         ASSERT_FALSE(s.pipeline.empty());
         const vk::PipelineCounts tone = vk::passCounts(s.pipeline, "tone");

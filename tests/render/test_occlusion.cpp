@@ -99,14 +99,14 @@ TEST_F(Occlusion, ABuildingBehindATallWallIsCulled) {
 
     // The same frame without occlusion culling draws the box (behind the
     // wall), and not a pixel changes.
-    renderer.setOcclusionCulling(false);
+    renderer.settings().occlusion = false;
     s = renderer.renderOffscreen(target, scene, cam, style);
     EXPECT_EQ(s.cull.occluded, 0u);
     EXPECT_TRUE(drawn(renderer, 1));
     EXPECT_EQ(differingPixels(occluded, target.read()), 0u);
 
     // The style flag turns it off too.
-    renderer.setOcclusionCulling(true);
+    renderer.settings().occlusion = true;
     style.edges.lod.occlusionCulling = false;
     s = renderer.renderOffscreen(target, scene, cam, style);
     EXPECT_EQ(s.cull.occluded, 0u);
@@ -127,7 +127,7 @@ TEST_F(Occlusion, ABuildingThatComesIntoViewIsDrawnInThatFrame) {
     EXPECT_GE(s.cull.lateFaceDraws, 1u);
     EXPECT_EQ(s.cull.occluded, 0u);
     auto withOcclusion = target.read();
-    renderer.setOcclusionCulling(false);
+    renderer.settings().occlusion = false;
     renderer.renderOffscreen(target, scene, cam, style);
     EXPECT_EQ(differingPixels(withOcclusion, target.read()), 0u) << "nothing pops in";
 }
@@ -142,7 +142,7 @@ TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
     render::SceneBuffers scene(ctx, mesh);
     render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
-    without.setOcclusionCulling(false);
+    without.settings().occlusion = false;
     render::Style style = edgeStyle();
     render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
     const glm::vec3 step = (cam.target - cam.eye) * 0.04f;
@@ -169,5 +169,54 @@ TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
     EXPECT_GT(clustersDropped, 0u) << "and whole patches, dropped before the late phase";
 }
 
-}  // namespace
+// A frame without history (a one-frame capture) knows nothing visible yet:
+// it must draw the faces once, not ground early and everything late.
+TEST_F(Occlusion, AFrameWithoutHistoryDrawsTheFacesOnce) {
+    vk::Context& ctx = test::gpu();
+    city::GeneratorConfig cfg;
+    cfg.buildings = 800;
+    cfg.seed = 11;
+    const city::City c = city::generateCity(cfg);
+    city::CityMesh mesh = city::meshCity(c);
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_4_BIT);
+    render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
+    without.settings().occlusion = false;
+    const render::Style style = io::loadStyle("panorama");
+    const render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
+    auto passNames = [](const render::FrameStats& s) {
+        std::vector<std::string> n;
+        for (const auto& p : s.passes) n.push_back(p.name);
+        return n;
+    };
+    auto toneCounts = [](const render::FrameStats& s) {
+        vk::PipelineCounts t;
+        for (const auto& p : s.pipeline)
+            if (p.name.rfind("tone", 0) == 0) t += p.counts;
+        return t;
+    };
+    const render::FrameStats first = with.renderOffscreen(target, scene, cam, style);
+    const auto occlusionImage = target.read();
+    const render::FrameStats plain = without.renderOffscreen(target, scene, cam, style);
+    ASSERT_FALSE(first.pipeline.empty()) << "the test needs pipeline-statistics queries";
+    EXPECT_EQ(passNames(first), passNames(plain)) << "one cull, one face pass, the edges, the read-back";
+    const vk::PipelineCounts a = toneCounts(first), b = toneCounts(plain);
+    EXPECT_EQ(a.inputAssemblyPrimitives, b.inputAssemblyPrimitives);
+    EXPECT_EQ(a.vertexInvocations, b.vertexInvocations);
+    EXPECT_EQ(a.fragmentInvocations, b.fragmentInvocations);
+    EXPECT_EQ(first.cull.faceDraws, plain.cull.faceDraws);
+    EXPECT_EQ(first.cull.lateFaceDraws, 0u);
+    EXPECT_EQ(differingPixels(occlusionImage, target.read()), 0u);
 
+    // With history the next frames run both phases: the second draws early
+    // what the first drew and finds what is hidden; the third leaves it out.
+    const render::FrameStats second = with.renderOffscreen(target, scene, cam, style);
+    const auto names = passNames(second);
+    EXPECT_NE(std::find(names.begin(), names.end(), "tone_late"), names.end());
+    const render::FrameStats third = with.renderOffscreen(target, scene, cam, style);
+    EXPECT_GT(third.cull.occluded, 0u) << "street level hides buildings behind others";
+    EXPECT_LT(toneCounts(third).inputAssemblyPrimitives, a.inputAssemblyPrimitives);
+    EXPECT_EQ(differingPixels(occlusionImage, target.read()), 0u);
+}
+
+}  // namespace

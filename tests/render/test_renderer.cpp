@@ -2,6 +2,9 @@
 // report the passes, repeated frames are identical.
 #include "test_support.hpp"
 
+#include "baselines/baseline.hpp"
+#include "render/edge_pass.hpp"
+
 #include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -49,12 +52,16 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
     std::vector<float> first;
     for (int i = 0; i < 3; ++i) {  // more frames than frames in flight: slots are reused
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
-        // Two-phase occlusion culling: early cull and faces, depth pyramid,
-        // late cull and faces, then the read-back (no edges in this style).
-        const std::vector<std::string> names = {"cull", "tone", "hiz", "cull_late", "tone_late", "readback"};
+        // The first frame has no history of what was visible: one cull and
+        // one face pass. Then two-phase occlusion culling: early cull and
+        // faces, depth pyramid, late cull and faces. Then the read-back (no
+        // edges in this style).
+        const std::vector<std::string> names =
+            i == 0 ? std::vector<std::string>{"cull", "tone", "readback"}
+                   : std::vector<std::string>{"cull", "tone", "hiz", "cull_late", "tone_late", "readback"};
         ASSERT_EQ(s.passes.size(), names.size());
         for (size_t k = 0; k < names.size(); ++k) EXPECT_EQ(s.passes[k].name, names[k]);
-        EXPECT_GT(s.passes[1].ms + s.passes[4].ms, 0.0);
+        EXPECT_GT(s.passes[1].ms + (i == 0 ? 0.0 : s.passes[4].ms), 0.0);
         double sum = 0;
         for (const auto& p : s.passes) sum += p.ms;
         EXPECT_LE(sum, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
@@ -95,9 +102,9 @@ TEST_F(Renderer, AFrameThatFailsToRecordDoesNotHangTheNext) {
     cam.target = {0, 0, 5};
     render::Style style = test::testStyle();
     style.edges.enabled = true;
-    renderer.setEdgeSource(render::EdgeSource::Expanded);
+    baselines::install("expanded", renderer);
     for (int i = 0; i < 3; ++i) EXPECT_THROW(renderer.renderOffscreen(target, scene, cam, style), Error);
-    renderer.setEdgeSource(render::EdgeSource::Pulled);
+    renderer.replacePass("edges", std::make_unique<render::EdgePass>(ctx, renderer.frameLayout(), renderer.formats()));
     for (int i = 0; i < 3; ++i) EXPECT_NO_THROW(renderer.renderOffscreen(target, scene, cam, style));
 }
 
@@ -130,13 +137,22 @@ TEST_F(Renderer, PipelinedFramesReportStatisticsAFrameLate) {
         EXPECT_GT(s->frame, lastSeen) << "newer every time";
         lastSeen = s->frame;
         EXPECT_EQ(s->cull.faceDraws, want.cull.faceDraws);
-        EXPECT_EQ(s->passes.size(), want.passes.size());
+        // The reference is a first frame (one face pass); later frames have
+        // history and two phases.
+        if (s->frame == 1) EXPECT_EQ(s->passes.size(), want.passes.size());
+        else EXPECT_EQ(s->passes.size(), want.passes.size() + 3);
         EXPECT_GT(s->gpuMs, 0.0);
     }
     EXPECT_GE(reports, 2);  // the slot reused two frames later was waited for, at the latest
+    // The last frame's statistics: from finish(), unless the frame was
+    // already done when the loop's last submit looked (tiny frames on a fast device).
     std::optional<render::FrameStats> last = renderer.finish();
-    ASSERT_TRUE(last);
-    EXPECT_EQ(last->frame, 6u);
+    if (lastSeen < 6) {
+        ASSERT_TRUE(last);
+        EXPECT_EQ(last->frame, 6u);
+    } else {
+        EXPECT_FALSE(last) << "frame 6 was returned already";
+    }
     EXPECT_FALSE(renderer.finish()) << "nothing new";
     EXPECT_EQ(target.read().pixels, wantPixels);
 }

@@ -5,6 +5,7 @@
 #include "edge_test_util.hpp"
 
 #include "city/mesh.hpp"
+#include "baselines/baseline.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 
@@ -72,7 +73,7 @@ TEST_F(ScreenEdges, OutlinesTheBoxAndNothingElse) {
         render::Renderer renderer(ctx, target.formats());
         renderer.renderOffscreen(target, scene, cam, plain);
         auto faces = target.read();
-        renderer.setEdgeMethod(render::EdgeMethod::ScreenSpace);
+        baselines::install("screen-edges", renderer);
         render::FrameStats st = renderer.renderOffscreen(target, scene, cam, style);
         auto edges = target.read();
         const std::string what = "msaa " + std::to_string(msaa);
@@ -148,7 +149,7 @@ TEST_F(ScreenEdges, OrthographicPlanOutlinesTheRoof) {
     render::Renderer renderer(ctx, target.formats());
     renderer.renderOffscreen(target, scene, cam, plain);
     auto faces = target.read();
-    renderer.setEdgeMethod(render::EdgeMethod::ScreenSpace);
+    baselines::install("screen-edges", renderer);
     renderer.renderOffscreen(target, scene, cam, style);
     auto edges = target.read();
     // The roof square spans +-10 m: 40 px at 4 px per metre around the centre.

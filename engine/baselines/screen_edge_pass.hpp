@@ -10,7 +10,8 @@
 // and hidden lines do not apply. See shaders/screen_edges.glsl.
 #pragma once
 
-#include "render/tone_pass.hpp"
+#include "render/frame_pass.hpp"
+#include "render/target_formats.hpp"
 #include "vk/deletion_queue.hpp"
 #include "vk/handle.hpp"
 #include "vk/image.hpp"
@@ -22,10 +23,17 @@
 namespace vedute::vk { class Context; }
 
 namespace vedute::render {
-
 struct Camera;
 struct EdgeStyle;
 class OffscreenTarget;
+}  // namespace vedute::baselines
+
+namespace vedute::baselines {
+
+using render::Camera;
+using render::EdgeStyle;
+using render::OffscreenTarget;
+using render::TargetFormats;
 
 struct ScreenEdgeParams {
     glm::vec4 silhouette{0.0f};  // linear rgb, alpha (0: off)
@@ -35,10 +43,19 @@ struct ScreenEdgeParams {
 };
 ScreenEdgeParams screenEdgeParams(const EdgeStyle& e);
 
-class ScreenEdgePass {
+// Takes the place of the frame's "edges" pass.
+class ScreenEdgePass final : public render::FramePass {
 public:
     ScreenEdgePass(vk::Context& ctx, const TargetFormats& formats);
-    ~ScreenEdgePass();
+    ~ScreenEdgePass() override;
+
+    const char* name() const override { return "screen_edges"; }
+    bool active(const render::FrameContext& f) const override;
+    bool rendersToTarget() const override { return true; }
+    std::vector<render::ResourceUse> uses(const render::FrameContext& f) const override;
+    void record(render::FrameContext& f) override;
+
+private:
 
     // Outside rendering, after the tone pass (depth in DEPTH_ATTACHMENT_OPTIMAL,
     // returned to it): detects edges into the pass's edge image. Per-target
@@ -48,7 +65,6 @@ public:
     // Inside a later rendering of the same target: blends the edges over it.
     void composite(VkCommandBuffer cmd) const;
 
-private:
     struct PerTarget;
     vk::Context& ctx_;
     TargetFormats formats_;
@@ -59,4 +75,4 @@ private:
     std::shared_ptr<PerTarget> target_;
 };
 
-}  // namespace vedute::render
+}  // namespace vedute::baselines

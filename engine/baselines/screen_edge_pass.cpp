@@ -1,4 +1,4 @@
-#include "render/screen_edge_pass.hpp"
+#include "baselines/screen_edge_pass.hpp"
 
 #include "city/mesh.hpp"
 #include "core/error.hpp"
@@ -14,7 +14,9 @@
 
 #include <cmath>
 
-namespace vedute::render {
+namespace vedute::baselines {
+
+using namespace render;
 
 namespace {
 
@@ -168,4 +170,19 @@ void ScreenEdgePass::composite(VkCommandBuffer cmd) const {
     vkCmdDraw(cmd, 3, 1, 0, 0);
 }
 
-}  // namespace vedute::render
+bool ScreenEdgePass::active(const FrameContext& f) const { return f.style.edges.enabled; }
+
+std::vector<ResourceUse> ScreenEdgePass::uses(const FrameContext&) const {
+    return {{FrameResource::Depth, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+            {FrameResource::Color, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+             VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT}};
+}
+
+void ScreenEdgePass::record(FrameContext& f) {
+    detect(f.cmd, f.target, f.cam, screenEdgeParams(f.style.edges), f.deletions, f.number);
+    f.beginRendering();
+    composite(f.cmd);
+    f.endRendering();
+}
+
+}  // namespace vedute::baselines

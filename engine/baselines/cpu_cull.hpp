@@ -4,23 +4,30 @@
 // frustum with stroke reach, landmark margin, generalization, edge LOD tier
 // and fade), writes the per-object LOD words the edge shader reads, and lists
 // one vkCmdDrawIndexed (faces) and one vkCmdDraw (edges) per visible object,
-// in object order like the deterministic GPU cull. The renderer records
-// them; the host time lands in FrameStats::cpuRecordMs.
+// in object order like the deterministic GPU cull. HostCullPass takes the
+// place of the frame's "cull" pass with them; the host time lands in
+// FrameStats::cpuRecordMs.
 #pragma once
 
-#include "render/cull_pass.hpp"
+#include "render/cull_reference.hpp"
+#include "render/frame_pass.hpp"
 #include "vk/buffer.hpp"
 
 #include "shared_types.h"
 
 #include <array>
+#include <memory>
 #include <vector>
 
 namespace vedute::vk { class Context; }
 
-namespace vedute::render {
+namespace vedute::render { class SceneBuffers; }
 
-class SceneBuffers;
+namespace vedute::baselines {
+
+using render::CullCounts;
+using render::CullResult;
+using render::SceneBuffers;
 
 struct CpuDrawList {
     std::vector<VkDrawIndexedIndirectCommand> faces;  // firstInstance = object
@@ -31,7 +38,7 @@ struct CpuDrawList {
 
 class CpuCuller {
 public:
-    static constexpr uint32_t kSlots = 2;  // frames in flight
+    static constexpr uint32_t kSlots = render::kFramesInFlight;
 
     // The host copy of the bounds this mode needs is read back from the
     // scene's object buffer once, here (no mesh needed, nothing kept otherwise).
@@ -60,4 +67,18 @@ private:
 // fade << 16) for a visible object; TIER_CULLED and no faces otherwise.
 uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const CullResult& r);
 
-}  // namespace vedute::render
+// The frame's "cull" pass, on the host: no occlusion, no GPU work.
+class HostCullPass final : public render::FramePass {
+public:
+    const char* name() const override { return "cull"; }
+    bool timed(const render::FrameContext&) const override { return false; }  // host time: in cpuRecordMs
+    void prepare(render::FrameContext& f) override;
+    std::vector<render::ResourceUse> uses(const render::FrameContext&) const override { return {}; }
+    void record(render::FrameContext& f) override;
+
+private:
+    std::unique_ptr<CpuCuller> culler_;  // for the scene last drawn
+    std::array<std::vector<VkDrawIndexedIndirectCommand>, CpuCuller::kSlots> faces_;  // the ground, then the objects
+};
+
+}  // namespace vedute::baselines

@@ -1,6 +1,10 @@
-#include "render/cpu_cull.hpp"
+#include "baselines/cpu_cull.hpp"
 
+#include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/style.hpp"
+#include "vk/deletion_queue.hpp"
 #include "vk/context.hpp"
 #include "vk/image.hpp"
 
@@ -10,7 +14,10 @@
 #include <algorithm>
 #include <cstring>
 
-namespace vedute::render {
+namespace vedute::baselines {
+
+using render::ObjectBuffer;
+using render::cullObject;
 
 namespace {
 
@@ -111,4 +118,38 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
     return list;
 }
 
-}  // namespace vedute::render
+void HostCullPass::prepare(render::FrameContext& f) {
+    f.gpuDriven = false;
+    f.occlusion = false;
+    if (f.scene.objects().count() == 0) return;
+    if (!culler_ || culler_->sceneId() != f.scene.id()) {
+        f.deletions.retire(f.number - 1, std::move(culler_));
+        culler_ = std::make_unique<CpuCuller>(f.ctx, f.scene);  // reads the bounds back once
+    }
+}
+
+void HostCullPass::record(render::FrameContext& f) {
+    const SceneBuffers& scene = f.scene;
+    if (scene.objects().count() == 0) {  // nothing to cull: everything, directly
+        faces_[f.slot % CpuCuller::kSlots] = {{scene.directIndexCount(), 1, 0, 0, 0}};
+        f.faces.faces = faces_[f.slot % CpuCuller::kSlots];
+        return;
+    }
+    const render::EdgeStyle& e = f.style.edges;
+    const CpuDrawList& list =
+        culler_->cull(f.slot, render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
+                                                   scene.objects().count(), true, true, render::strokeReachPx(e),
+                                                   render::maxTiltDeg(e), render::strokeReachM(e)));
+    std::vector<VkDrawIndexedIndirectCommand>& faces = faces_[f.slot % CpuCuller::kSlots];
+    faces.clear();
+    if (scene.groundIndexCount() > 0) faces.push_back({scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0});
+    faces.insert(faces.end(), list.faces.begin(), list.faces.end());
+    f.faces.faces = faces;
+    f.edges.edges = list.edges;
+    f.edges.objectLod = list.objectLod;
+    f.stats.cpuCulled = true;
+    f.stats.cull = list.counts;
+    f.stats.edgesSubmitted = f.strokes ? list.counts.edgesDrawn : 0;
+}
+
+}  // namespace vedute::baselines

@@ -1,0 +1,99 @@
+#include "render/cull_frame_pass.hpp"
+
+#include "render/camera.hpp"
+#include "render/cull_pass.hpp"
+#include "render/depth_pyramid.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/scene_buffers.hpp"
+#include "render/style.hpp"
+#include "vk/context.hpp"
+#include "vk/deletion_queue.hpp"
+
+#include <algorithm>
+
+namespace vedute::render {
+
+namespace {
+
+// Compute reads and writes of the cull output, the fills and copies around the dispatches.
+std::vector<ResourceUse> cullUses() {
+    return {{FrameResource::Draws,
+             VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT | VK_PIPELINE_STAGE_2_COPY_BIT,
+             VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT |
+                 VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_TRANSFER_READ_BIT}};
+}
+
+// The cull pass's edge list and LOD words, and its counts once the frame completed.
+void listEdges(FrameContext& f, const std::shared_ptr<CullPass>& cull) {
+    f.edges.indirectEdges = cull->edgeDraws(f.slot);
+    f.edges.objectLod = cull->objectLodAddress(f.slot);
+    f.onComplete.push_back([cull, slot = f.slot](FrameStats& s) { s.cull = cull->counts(slot); });
+}
+
+}  // namespace
+
+void CullFramePass::prepare(FrameContext& f) {
+    const vk::EnabledFeatures& dev = f.ctx.features();
+    f.gpuDriven = f.settings.culling && f.scene.objects().count() > 0 && dev.drawIndirectCount &&
+                  dev.drawIndirectFirstInstance;
+    if (!f.gpuDriven) return;
+    if (!cull_ || cull_->sceneId() != f.scene.id()) {
+        if (cull_) f.deletions.push(f.number - 1, [old = std::move(cull_)]() mutable { old.reset(); });
+        cull_ = std::make_shared<CullPass>(f.ctx, f.scene);
+    }
+    // Hidden edges need the occluded objects, so a style that draws them
+    // turns occlusion culling off.
+    const bool wanted = f.settings.occlusion && f.style.edges.lod.occlusionCulling &&
+                        !(f.strokes && f.style.edges.hiddenEnabled);
+    f.occlusion = wanted && cull_->hasHistory();
+    f.gpuCull = cull_;
+}
+
+std::vector<ResourceUse> CullFramePass::uses(const FrameContext&) const { return cullUses(); }
+
+void CullFramePass::listEverything(FrameContext& f) {
+    const SceneBuffers& scene = f.scene;
+    hostFaces_[f.slot % kFramesInFlight][0] = {scene.directIndexCount(), 1, 0, 0, 0};
+    f.faces.faces = hostFaces_[f.slot % kFramesInFlight];
+    const uint32_t edges = std::min(scene.directEdgeCount(), scene.edges().count());
+    hostEdges_[f.slot % kFramesInFlight][0] = {edges * 6, 1, 0, 0};
+    if (edges > 0) f.edges.edges = hostEdges_[f.slot % kFramesInFlight];
+}
+
+void CullFramePass::record(FrameContext& f) {
+    if (!f.gpuDriven) return listEverything(f);
+    const Style& style = f.style;
+    const OffscreenTarget& target = f.target;
+    f.cull = cullUniforms(f.cam, target.width(), target.height(), style.edges.lod, f.scene.objects().count(), true,
+                          f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
+                          strokeReachM(style.edges));
+    cull_->setHierarchical(f.settings.hierarchical);
+    if (f.occlusion) {
+        const DepthPyramid& p = *f.pyramid;
+        setOcclusion(f.cull, f.cam, target.height(), style.edges, p.width(), p.height(), p.levels());
+        cull_->setPyramid(f.slot, p.view(), p.sampler());
+    } else {
+        cull_->setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    }
+    const uint32_t phase = f.occlusion ? CULL_PHASE_EARLY : CULL_PHASE_SINGLE;
+    cull_->record(f.cmd, f.slot, f.cull, phase);
+    // The ground is drawn directly, once a frame, before the objects.
+    const SceneBuffers& scene = f.scene;
+    if (scene.groundIndexCount() > 0) {
+        hostFaces_[f.slot % kFramesInFlight][0] = {scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0};
+        f.faces.faces = hostFaces_[f.slot % kFramesInFlight];
+    }
+    f.faces.indirectFaces = cull_->faceDraws(f.slot, phase);
+    if (!f.occlusion) listEdges(f, cull_);
+    f.stats.gpuDriven = true;
+}
+
+std::vector<ResourceUse> LateCullFramePass::uses(const FrameContext&) const { return cullUses(); }
+
+void LateCullFramePass::record(FrameContext& f) {
+    f.gpuCull->record(f.cmd, f.slot, f.cull, CULL_PHASE_LATE);
+    f.lateFaces.indirectFaces = f.gpuCull->faceDraws(f.slot, CULL_PHASE_LATE);
+    listEdges(f, f.gpuCull);
+}
+
+}  // namespace vedute::render

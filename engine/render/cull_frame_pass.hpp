@@ -1,0 +1,48 @@
+// The cull steps of the frame, over the scene's CullPass (compute culling
+// into indirect commands). "cull" runs first: with culling off (or on a
+// device without indirect counts) it lists everything for direct drawing;
+// otherwise the single phase, or with occlusion culling the early phase
+// (last frame's visible objects). "cull_late" tests every object against
+// the depth pyramid of the early faces and lists the newly visible.
+//
+// A frame without history (a new scene, the first frame) runs the single
+// phase even with occlusion on: nothing is known to be visible, so an early
+// phase would draw only the ground and the late phase every face, at the
+// cost of two face passes. The single phase records what it drew for the
+// next frame.
+#pragma once
+
+#include "render/frame_pass.hpp"
+
+#include <array>
+#include <memory>
+
+namespace vedute::render {
+
+class CullPass;
+
+class CullFramePass final : public FramePass {
+public:
+    const char* name() const override { return "cull"; }
+    void prepare(FrameContext& f) override;
+    bool timed(const FrameContext& f) const override { return f.gpuDriven; }  // else a host list
+    std::vector<ResourceUse> uses(const FrameContext& f) const override;
+    void record(FrameContext& f) override;
+
+private:
+    void listEverything(FrameContext& f);
+    std::shared_ptr<CullPass> cull_;  // for the scene last drawn GPU-driven
+    // Per slot, what the host lists: the ground, or everything (culling off).
+    std::array<std::array<VkDrawIndexedIndirectCommand, 1>, kFramesInFlight> hostFaces_{};
+    std::array<std::array<VkDrawIndirectCommand, 1>, kFramesInFlight> hostEdges_{};
+};
+
+class LateCullFramePass final : public FramePass {
+public:
+    const char* name() const override { return "cull_late"; }
+    bool active(const FrameContext& f) const override { return f.occlusion; }
+    std::vector<ResourceUse> uses(const FrameContext& f) const override;
+    void record(FrameContext& f) override;
+};
+
+}  // namespace vedute::render

@@ -1,0 +1,41 @@
+// What a frame reports: per-pass GPU times and pipeline counts, host times,
+// and what culling kept.
+#pragma once
+
+#include "vk/gpu_timer.hpp"
+#include "vk/pipeline_stats.hpp"
+
+#include <cstdint>
+#include <vector>
+
+namespace vedute::render {
+
+struct CullCounts {
+    uint32_t faceDraws = 0;  // objects whose faces were drawn (both phases with occlusion)
+    uint32_t edgeDraws = 0, fullTier = 0, middleTier = 0, edgesDrawn = 0, frustumCulled = 0;
+    uint32_t prismsDrawn = 0;      // generalized patches
+    uint32_t generalizedAway = 0;  // objects left out by generalization
+    uint32_t lateFaceDraws = 0;    // of faceDraws, drawn in the late (occlusion) phase
+    uint32_t occluded = 0;         // hidden by the depth pyramid (all objects of hidden clusters, see shared_types.h)
+    uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
+    uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
+    uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
+};
+
+struct FrameStats {
+    uint64_t frame = 0;                 // the frame's number (1, 2, ...)
+    double gpuMs = 0.0;                 // sum of the passes' GPU times (read-back included)
+    std::vector<vk::PassTime> passes;   // per pass, from timestamps
+    double cpuRecordMs = 0.0;           // recording + submit on the host
+    double wallMs = 0.0;                // start of recording to completion (pipelined: to when seen complete), host clock
+    uint64_t trianglesSubmitted = 0;
+    uint64_t edgesSubmitted = 0;
+    bool gpuDriven = false;  // drawn from the cull pass's indirect commands
+    CullCounts cull;         // what the cull pass kept (when gpuDriven or cpuCulled)
+    bool cpuCulled = false;  // host culling baseline: cull counted on the host, faceDraws/edgeDraws = draw calls
+    // Pipeline-statistics counts per pass (cull, tone, edges); empty when the
+    // device has no pipeline-statistics queries.
+    std::vector<vk::PassPipelineCounts> pipeline;
+};
+
+}  // namespace vedute::render
