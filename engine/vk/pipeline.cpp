@@ -36,31 +36,47 @@ PipelineLayout createPipelineLayout(Context& ctx, const std::vector<VkDescriptor
     return PipelineLayout(ctx.device(), l);
 }
 
+namespace {
+
+// The modules and stage infos of a graphics pipeline (the modules live until it is created).
+struct GraphicsStages {
+    ShaderModule modules[3];
+    VkPipelineShaderStageCreateInfo infos[3]{};
+    uint32_t count = 0;
+    void add(Context& ctx, const char* name, VkShaderStageFlagBits stage) {
+        modules[count] = loadShader(ctx, name);
+        infos[count] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
+        infos[count].stage = stage;
+        infos[count].module = modules[count].get();
+        infos[count].pName = "main";
+        ++count;
+    }
+};
+
+// Straight alpha over the target, or none.
+VkPipelineColorBlendAttachmentState blendState(bool blend) {
+    VkPipelineColorBlendAttachmentState att{};
+    att.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
+                         VK_COLOR_COMPONENT_A_BIT;
+    if (blend) {
+        att.blendEnable = VK_TRUE;
+        att.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
+        att.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        att.colorBlendOp = VK_BLEND_OP_ADD;
+        att.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        att.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
+        att.alphaBlendOp = VK_BLEND_OP_ADD;
+    }
+    return att;
+}
+
+}  // namespace
+
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
-    ShaderModule vs = loadShader(ctx, d.vertexShader);
-    ShaderModule fs, gs;
-    VkPipelineShaderStageCreateInfo stages[3]{};
-    stages[0] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-    stages[0].stage = VK_SHADER_STAGE_VERTEX_BIT;
-    stages[0].module = vs.get();
-    stages[0].pName = "main";
-    uint32_t stageCount = 1;
-    if (d.fragmentShader) {
-        fs = loadShader(ctx, d.fragmentShader);
-        stages[1] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        stages[1].stage = VK_SHADER_STAGE_FRAGMENT_BIT;
-        stages[1].module = fs.get();
-        stages[1].pName = "main";
-        stageCount = 2;
-    }
-    if (d.geometryShader) {
-        gs = loadShader(ctx, d.geometryShader);
-        VkPipelineShaderStageCreateInfo& g = stages[stageCount++];
-        g = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
-        g.stage = VK_SHADER_STAGE_GEOMETRY_BIT;
-        g.module = gs.get();
-        g.pName = "main";
-    }
+    GraphicsStages stages;
+    stages.add(ctx, d.vertexShader, VK_SHADER_STAGE_VERTEX_BIT);
+    if (d.fragmentShader) stages.add(ctx, d.fragmentShader, VK_SHADER_STAGE_FRAGMENT_BIT);
+    if (d.geometryShader) stages.add(ctx, d.geometryShader, VK_SHADER_STAGE_GEOMETRY_BIT);
 
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vi.vertexBindingDescriptionCount = uint32_t(d.bindings.size());
@@ -89,18 +105,7 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     ds.depthWriteEnable = d.depthWrite;
     ds.depthCompareOp = d.depthCompare;
 
-    VkPipelineColorBlendAttachmentState att{};
-    att.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
-                         VK_COLOR_COMPONENT_A_BIT;
-    if (d.blend) {
-        att.blendEnable = VK_TRUE;
-        att.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
-        att.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-        att.colorBlendOp = VK_BLEND_OP_ADD;
-        att.srcAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
-        att.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
-        att.alphaBlendOp = VK_BLEND_OP_ADD;
-    }
+    const VkPipelineColorBlendAttachmentState att = blendState(d.blend);
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     cb.attachmentCount = 1;
     cb.pAttachments = &att;
@@ -116,8 +121,8 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     ri.depthAttachmentFormat = d.depthFormat;
 
     VkGraphicsPipelineCreateInfo ci{VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO, &ri};
-    ci.stageCount = stageCount;
-    ci.pStages = stages;
+    ci.stageCount = stages.count;
+    ci.pStages = stages.infos;
     ci.pVertexInputState = &vi;
     ci.pInputAssemblyState = &ia;
     ci.pViewportState = &vp;
