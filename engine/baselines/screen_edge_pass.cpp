@@ -94,10 +94,7 @@ void ScreenEdgePass::detect(VkCommandBuffer cmd, const OffscreenTarget& target, 
     if (target.formats().samples != formats_.samples)
         throw Error("screen-space edges: the target's sample count differs from the pass's");
     if (!target_ || target_->targetId != target.id()) {
-        if (target_) {
-            std::shared_ptr<PerTarget> old = std::move(target_);
-            deletions.push(lastUse, [old]() mutable { old.reset(); });
-        }
+        deletions.retire(lastUse, std::move(target_));
         auto t = std::make_shared<PerTarget>();
         t->targetId = target.id();
         t->width = target.width();

@@ -38,7 +38,7 @@ void CullFramePass::prepare(FrameContext& f) {
                   dev.drawIndirectFirstInstance;
     if (!f.gpuDriven) return;
     if (!cull_ || cull_->sceneId() != f.scene.id()) {
-        if (cull_) f.deletions.push(f.number - 1, [old = std::move(cull_)]() mutable { old.reset(); });
+        f.deletions.retire(f.number - 1, std::move(cull_));
         cull_ = std::make_shared<CullPass>(f.ctx, f.scene);
     }
     // Hidden edges need the occluded objects, so a style that draws them

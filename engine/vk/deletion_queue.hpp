@@ -21,11 +21,14 @@ public:
     void push(uint64_t lastUse, std::function<void()> fn) { items_.push_back({lastUse, std::move(fn)}); }
     // Takes ownership of an object the GPU may still use until frame
     // `lastUse`, and destroys it then.
+    // A shared object: this queue's reference goes then (others may keep it longer).
+    template <class T>
+    void retire(uint64_t lastUse, std::shared_ptr<T> object) {
+        if (object) push(lastUse, [owned = std::move(object)]() mutable { owned.reset(); });
+    }
     template <class T>
     void retire(uint64_t lastUse, std::unique_ptr<T> object) {
-        if (!object) return;
-        std::shared_ptr<T> owned = std::move(object);  // std::function needs a copyable closure
-        push(lastUse, [owned]() mutable { owned.reset(); });
+        retire(lastUse, std::shared_ptr<T>(std::move(object)));  // std::function needs a copyable closure
     }
     // Runs every deleter whose frame is <= completedFrame, oldest first.
     void collect(uint64_t completedFrame) {
