@@ -1,8 +1,9 @@
-add_library(vedute_cli STATIC common/cli.cpp common/render_options.cpp)
+add_library(vedute_cli STATIC common/cli.cpp common/app_options.cpp common/camera_options.cpp
+                              common/render_switches.cpp common/scene_source.cpp)
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_engine PRIVATE vedute_warnings)
 
-add_executable(vedute-capture capture/main.cpp)
+add_executable(vedute-capture capture/main.cpp capture/report.cpp)
 target_link_libraries(vedute-capture PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-capture)
 
@@ -16,7 +17,8 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_S
 if(NOT VEDUTE_GIT_REVISION)
   set(VEDUTE_GIT_REVISION unknown)
 endif()
-add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/plot_svg.cpp bench/report.cpp bench/workload.cpp)
+add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/options.cpp bench/plot_svg.cpp bench/report.cpp
+                            bench/sweep.cpp bench/workload.cpp)
 target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 target_compile_definitions(vedute-bench PRIVATE VEDUTE_GIT_REVISION="${VEDUTE_GIT_REVISION}")
 install(TARGETS vedute-bench)

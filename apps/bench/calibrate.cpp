@@ -2,6 +2,8 @@
 
 #include "report.hpp"
 
+#include "common/render_switches.hpp"
+
 #include "city/mesh.hpp"
 #include "io/style_loader.hpp"
 #include "render/camera.hpp"
@@ -16,6 +18,13 @@
 namespace vedute::bench {
 
 namespace {
+
+// The engine's way with one tone pass (no occlusion culling's late phase): pure rates.
+cli::RenderSwitches rateSwitches() {
+    cli::RenderSwitches s;
+    s.occlusion = false;
+    return s;
+}
 
 // n boxes 6 x 6 x 6 m on a 10 m grid.
 city::CityMesh boxGrid(uint32_t n) {
@@ -69,11 +78,11 @@ struct Measured {
 Measured measure(vk::Context& ctx, render::Renderer& renderer, render::OffscreenTarget& target,
                  const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                  const CalibrationOptions& o, int* done, int total) {
-    render::SceneBuffers scene(ctx, mesh);
+    const auto scene = cli::makeSceneBuffers(ctx, mesh, {rateSwitches()});
     std::vector<double> tone, edges;
     Measured m;
     for (int k = 0; k < o.warmup + o.frames; ++k) {
-        m.last = renderer.renderOffscreen(target, scene, cam, style);
+        m.last = renderer.renderOffscreen(target, *scene, cam, style);
         if (o.progress) o.progress(++*done, total);
         if (k < o.warmup) continue;
         tone.push_back(passMs(m.last, "tone"));
@@ -96,7 +105,7 @@ Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o) {
     const float aspect = float(o.width) / float(o.height);
     render::OffscreenTarget target(ctx, o.width, o.height, o.samples);
     render::Renderer renderer(ctx, target.formats());
-    renderer.setOcclusionCulling(false);  // one tone pass: pure rates
+    cli::configure(renderer, rateSwitches());
     const int total = 2 * (opt.warmup + opt.frames);
     int done = 0;
 

@@ -70,6 +70,12 @@ bool Parser::parse(int argc, const char* const* argv) {
     return true;
 }
 
+bool Parser::declares(const std::string& name) const {
+    for (const auto& o : opts_)
+        if (o.name == name) return true;
+    return false;
+}
+
 bool Parser::given(const std::string& name) const { return values_.count(name) != 0 || flags_.count(name) != 0; }
 
 bool Parser::isSet(const std::string& name) const {

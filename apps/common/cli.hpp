@@ -32,6 +32,7 @@ public:
     // Throws vedute::Error for unknown options or missing values.
     bool parse(int argc, const char* const* argv);
 
+    bool declares(const std::string& name) const;  // declared by option() or flag()
     bool given(const std::string& name) const;  // on the command line
     bool isSet(const std::string& flagName) const;
     std::string str(const std::string& name) const;

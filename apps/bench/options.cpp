@@ -1,0 +1,174 @@
+#include "options.hpp"
+
+#include "city/generator.hpp"
+#include "core/error.hpp"
+#include "io/camera_path_io.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <unistd.h>
+
+namespace vedute::bench {
+
+namespace {
+
+// --compare: baselines run on the same scene and cameras as the engine's way.
+const std::vector<std::string> kBaselines = {"direct",   "cpu-cull", "no-occlusion", "no-hierarchy",
+                                             "expanded", "geometry", "screen-edges"};
+
+std::vector<uint64_t> parseSizes(const std::string& s) {
+    std::vector<uint64_t> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        char* end = nullptr;
+        unsigned long long v = std::strtoull(item.c_str(), &end, 10);
+        if (item.empty() || *end != '\0' || v == 0 || v > city::kMaxBuildings)
+            throw Error("--sizes: expected comma-separated building counts between 1 and " +
+                        std::to_string(city::kMaxBuildings) + " (got '" + item + "')");
+        out.push_back(v);
+    }
+    if (out.empty()) throw Error("--sizes: no sizes given");
+    return out;
+}
+
+std::vector<std::string> parseBaselines(const std::string& s) {
+    std::vector<std::string> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (std::find(kBaselines.begin(), kBaselines.end(), item) == kBaselines.end()) {
+            std::string known;
+            for (const auto& k : kBaselines) known += (known.empty() ? "" : ", ") + k;
+            throw Error("--compare: unknown baseline '" + item + "' (known: " + known + ")");
+        }
+        if (std::find(out.begin(), out.end(), item) == out.end()) out.push_back(item);
+    }
+    return out;
+}
+
+// Fails now, not after an hour of sweeping, when an output cannot be written.
+void checkWritable(const std::string& path) {
+    if (path.empty()) return;
+    const std::string probe = path + ".tmp";
+    std::ofstream f(probe);
+    if (!f) throw Error(path + ": cannot write", kExitOutput);
+    f.close();
+    std::remove(probe.c_str());
+}
+
+void declareSweepOptions(cli::Parser& p) {
+    p.option("workload", "orbit|street|path", "orbit", "bird's-eye orbit, street-level fly-through, or --camera-path");
+    p.option("camera-path", "FILE", "", "camera path JSON for --workload path (format: README)");
+    p.option("warmup", "N", "2", "untimed warm-up frames per size");
+    p.option("frames", "N", "10", "timed frames per size");
+    p.option("compare", "LIST", "",
+             "baselines run after each size on the same scene and cameras, reported side by side with their\n"
+             "                            frame-time ratio: direct, cpu-cull, no-occlusion, no-hierarchy, expanded,\n"
+             "                            geometry, screen-edges (comma-separated)");
+    p.option("images", "DIR", "", "write the last timed frame of each size and baseline as DIR/<size>-<mode>.png");
+    p.flag("calibrate", "first measure this device's triangle, stroke-quad and fill rates; report each frame's floor");
+    p.option("calibrate-boxes", "N", "10000", "boxes in the calibration scene (fewer: quicker, noisier)");
+}
+
+}  // namespace
+
+cli::Parser makeParser() {
+    cli::Parser p("vedute-bench", "[options]",
+                  "Measures real-time throughput on synthetic cities of several sizes, or on one model (headless).\n"
+                  "Writes per-frame and summary statistics as JSON (--json) and CSV (--csv), a chart of frame time\n"
+                  "against size (--plot); a progress line goes to stderr.");
+    p.section("Scenes");
+    p.option("sizes", "N,N,...", "1000,10000,100000,1000000", "city sizes in buildings (a run each)");
+    cli::addCityOptions(p);
+    p.section("Frames");
+    cli::addImageOptions(p, Options{}.image);
+    cli::addStyleOption(p);
+    declareSweepOptions(p);
+    p.section("Culling and edges (the engine's run; --compare adds baselines)");
+    cli::addRenderSwitches(p);
+    p.section("Output");
+    p.option("json", "FILE", "", "write the report as JSON (default without --json/--csv: to stdout)");
+    p.option("csv", "FILE", "", "write one row per timed frame as CSV");
+    p.option("plot", "FILE", "", "write an SVG of median frame time against size, stacked by pass");
+    p.section("Device");
+    cli::addDeviceOptions(p);
+    return p;
+}
+
+namespace {
+
+void readScenes(const cli::Parser& p, Options& o) {
+    const std::string model = p.str("model");
+    if (!model.empty() && p.given("sizes")) throw Error("--model: cannot be combined with --sizes");
+    if (!model.empty() && !std::filesystem::is_regular_file(model))
+        throw Error(model + ": cannot read model: no such file");
+    if (model.empty()) o.sizes = parseSizes(p.str("sizes"));
+    o.city = cli::readCityOptions(p);
+}
+
+void readWorkload(const cli::Parser& p, Options& o) {
+    o.workload = parseWorkload(p.str("workload"));
+    o.pathFile = p.str("camera-path");
+    if (o.workload == Workload::Path && o.pathFile.empty()) throw Error("--workload path: needs --camera-path FILE");
+    if (o.workload != Workload::Path && !o.pathFile.empty()) throw Error("--camera-path: needs --workload path");
+    if (!o.pathFile.empty()) o.path = io::loadCameraPath(o.pathFile);
+}
+
+void readImageDir(const cli::Parser& p, Options& o) {
+    o.imageDir = p.str("images");
+    if (o.imageDir.empty()) return;
+    std::error_code ec;
+    std::filesystem::create_directories(o.imageDir, ec);
+    checkWritable((std::filesystem::path(o.imageDir) / "probe").string());
+}
+
+void readOutputs(const cli::Parser& p, Options& o) {
+    o.jsonPath = p.str("json");
+    o.csvPath = p.str("csv");
+    o.plotPath = p.str("plot");
+    for (const auto& out : {o.jsonPath, o.csvPath, o.plotPath}) checkWritable(out);
+}
+
+}  // namespace
+
+Options readOptions(const cli::Parser& p) {
+    Options o;
+    o.device = cli::readDeviceOptions(p);
+    readScenes(p, o);
+    readWorkload(p, o);
+    o.image = cli::readImageOptions(p);
+    o.warmup = int(p.integer("warmup", 0, 1000));
+    o.frames = int(p.integer("frames", 1, 100000));
+    o.calibrate = p.isSet("calibrate");
+    o.calibrateBoxes = uint32_t(p.integer("calibrate-boxes", 1, 4000000));
+    o.tty = ::isatty(2) != 0;
+    o.switches = cli::readRenderSwitches(p);
+    o.baselines = parseBaselines(p.str("compare"));
+    readImageDir(p, o);
+    o.style = cli::readStyle(p);
+    readOutputs(p, o);
+    return o;
+}
+
+cli::RenderSwitches baselineSwitches(cli::RenderSwitches s, const std::string& name) {
+    if (name == "direct") s.cull = render::CullMode::Direct;
+    else if (name == "cpu-cull") s.cull = render::CullMode::CpuPerObject;
+    else if (name == "no-occlusion") s.occlusion = false;
+    else if (name == "no-hierarchy") s.hierarchical = false;
+    else if (name == "expanded") s.edgeSource = render::EdgeSource::Expanded;
+    else if (name == "geometry") s.edgeSource = render::EdgeSource::Geometry;
+    else if (name == "screen-edges") s.edgeMethod = render::EdgeMethod::ScreenSpace;
+    return s;
+}
+
+std::vector<cli::RenderSwitches> everyRunsSwitches(const Options& o) {
+    std::vector<cli::RenderSwitches> all = {o.switches};
+    for (const auto& name : o.baselines) all.push_back(baselineSwitches(o.switches, name));
+    return all;
+}
+
+}  // namespace vedute::bench

@@ -1,0 +1,105 @@
+#include "report.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+
+namespace vedute::capture {
+
+using nlohmann::json;
+
+render::FrameStats medianFrame(const std::vector<render::FrameStats>& frames) {
+    std::vector<render::FrameStats> sorted = frames;
+    std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.wallMs < b.wallMs; });
+    return sorted[sorted.size() / 2];
+}
+
+namespace {
+
+json passesJson(const render::FrameStats& s) {
+    json passes = json::object();
+    for (const auto& p : s.passes) passes[p.name] = p.ms;
+    return passes;
+}
+
+json frameJson(const render::FrameStats& s) {
+    return {{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs},
+            {"passes_ms", passesJson(s)}, {"triangles_submitted", s.trianglesSubmitted},
+            {"edges_submitted", s.edgesSubmitted}, {"gpu_driven", s.gpuDriven},
+            {"objects_drawn", s.cull.faceDraws}, {"objects_frustum_culled", s.cull.frustumCulled},
+            {"objects_occluded", s.cull.occluded}, {"clusters_visible", s.cull.clustersVisible},
+            {"clusters_occluded", s.cull.clustersOccluded},
+            {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
+            {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted}};
+}
+
+}  // namespace
+
+json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
+    json j;
+    j["image"] = {{"path", r.out}, {"width", r.width}, {"height", r.height}, {"samples", r.samples}};
+    j["device"] = {{"name", ctx.deviceName()}, {"type", vk::deviceTypeName(ctx.properties().deviceType)},
+                   {"driver", ctx.driverInfo()}};
+    j["city"] = {{"buildings", scene.objects}, {"patches", scene.patches}, {"seed", r.seed},
+                 {"model", r.modelPath},
+                 {"triangles", scene.mesh.indices.size() / 3}, {"edges", scene.mesh.edges.size()}};
+    j["edge_source"] = r.edgeSource;
+    j["times_s"] = {{"generate", scene.generateS}, {"mesh", scene.meshS}, {"upload", r.uploadS}};
+    j["style"] = r.style;
+    j["camera"] = r.camera;
+    json frames = json::array();
+    for (const auto& s : r.frames) frames.push_back(frameJson(s));
+    j["frames"] = frames;
+    j["median"] = {{"gpu_ms", r.median.gpuMs}, {"wall_ms", r.median.wallMs}, {"passes_ms", passesJson(r.median)}};
+    return j;
+}
+
+void writeStats(const std::string& path, const json& stats) {
+    std::ofstream f(path);
+    f << stats.dump(2) << "\n";
+    if (!f) throw Error(path + ": cannot write statistics", kExitOutput);
+}
+
+namespace {
+
+std::string passList(const render::FrameStats& s) {
+    std::string passes;
+    for (const auto& pt : s.passes) {
+        char buf[64];
+        std::snprintf(buf, sizeof buf, "%s%s %.2f", passes.empty() ? "" : ", ", pt.name.c_str(), pt.ms);
+        passes += buf;
+    }
+    return passes;
+}
+
+void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
+    const render::FrameStats& m = r.median;
+    std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles, %llu edges\n", m.gpuMs,
+                passList(m).c_str(), m.wallMs, r.frames.size() > 1 ? " (median)" : "", (size_t)m.trianglesSubmitted,
+                (unsigned long long)m.edgesSubmitted);
+    if (m.gpuDriven)
+        std::printf("drawn: %u of %zu objects (%u outside the view, %u occluded); edges: %u drawn (%u objects full "
+                    "strokes, %u middle only)\n",
+                    m.cull.faceDraws, size_t(scene.objects), m.cull.frustumCulled, m.cull.occluded,
+                    m.cull.edgesDrawn, m.cull.fullTier, m.cull.middleTier);
+}
+
+}  // namespace
+
+void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
+    std::printf("wrote %s (%ux%u, %zu %s, style %s, %s camera)\n", r.out.c_str(), r.width, r.height,
+                size_t(scene.objects), scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
+    if (!r.exportPath.empty()) std::printf("exported %s\n", r.exportPath.c_str());
+    std::printf("device: %s\n", ctx.describe().c_str());
+    printFrameLines(r, scene);
+    if (!scene.isModel)
+        std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", scene.generateS, scene.meshS,
+                    r.uploadS);
+    else
+        std::printf("model: %s (%s) loaded in %.3f s, uploaded in %.3f s\n", r.modelPath.c_str(), scene.format.c_str(),
+                    scene.generateS, r.uploadS);
+}
+
+}  // namespace vedute::capture

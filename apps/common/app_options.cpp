@@ -1,0 +1,108 @@
+#include "common/app_options.hpp"
+
+#include "city/generator.hpp"
+#include "core/error.hpp"
+#include "io/style_loader.hpp"
+#include "render/stroke_atlas.hpp"
+
+#include <cstdio>
+
+namespace vedute::cli {
+
+void addBuildingsOption(Parser& p) {
+    p.option("buildings", "N", "5000", "number of buildings of the synthetic city (1..16000000)");
+}
+
+void addCityOptions(Parser& p) {
+    p.option("seed", "S", "1", "seed of the synthetic city (same seed, same city)");
+    p.option("model", "FILE", "",
+             "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
+    p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
+    p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
+}
+
+namespace {
+io::LoadOptions readLoadOptions(const Parser& p) {
+    io::LoadOptions o;
+    if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
+    if (p.given("up")) {
+        const std::string up = p.str("up");
+        if (up != "y" && up != "z") throw Error("--up: must be y or z (got " + up + ")");
+        o.zUp = up == "z";
+    }
+    return o;
+}
+}  // namespace
+
+CityOptions readCityOptions(const Parser& p) {
+    CityOptions o;
+    if (p.declares("buildings")) o.buildings = uint64_t(p.integer("buildings", 1, int64_t(city::kMaxBuildings)));
+    o.seed = uint64_t(p.integer("seed", 0, INT64_MAX));
+    o.model = p.str("model");
+    o.load = readLoadOptions(p);
+    return o;
+}
+
+void addImageOptions(Parser& p, const ImageOptions& d) {
+    p.option("width", "PX", std::to_string(d.width), "image width in pixels (1..16384)");
+    p.option("height", "PX", std::to_string(d.height), "image height in pixels (1..16384)");
+    p.option("msaa", "N", std::to_string(d.msaa), "multisample anti-aliasing samples: 1, 2, 4 or 8");
+}
+
+ImageOptions readImageOptions(const Parser& p) {
+    ImageOptions o;
+    o.width = uint32_t(p.integer("width", 1, 16384));
+    o.height = uint32_t(p.integer("height", 1, 16384));
+    const int64_t msaa = p.integer("msaa", 1, 8);
+    if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8)
+        throw Error("--msaa: must be 1, 2, 4 or 8 (got " + std::to_string(msaa) + ")");
+    o.msaa = uint32_t(msaa);
+    return o;
+}
+
+void addStyleOption(Parser& p) {
+    p.option("style", "NAME|FILE", io::kDefaultStyle, "built-in style name or a style JSON file (see styles/)");
+}
+
+render::Style readStyle(const Parser& p) {
+    render::Style style = io::loadStyle(p.str("style"));
+    if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
+    return style;
+}
+
+void addDeviceOptions(Parser& p) {
+    p.option("device", "INDEX|NAME", "",
+             "Vulkan device by index or name substring (default: $VEDUTE_DEVICE, else the best)");
+    p.flag("validate", "enable the Khronos validation layer; validation errors fail the run");
+    p.flag("list-devices", "list Vulkan devices and exit");
+    p.flag("quiet", "print nothing but errors and the output asked for");
+}
+
+DeviceOptions readDeviceOptions(const Parser& p) {
+    DeviceOptions d;
+    d.device = p.str("device");
+    d.validate = p.isSet("validate");
+    d.listDevices = p.isSet("list-devices");
+    d.quiet = p.isSet("quiet");
+    return d;
+}
+
+vk::ContextOptions contextOptions(const DeviceOptions& d) {
+    vk::ContextOptions co;
+    co.validate = d.validate;
+    co.device = d.device;
+    co.quiet = d.quiet;
+    return co;
+}
+
+int listDevices() {
+    auto devs = vk::Context::listDevices();
+    if (devs.empty()) throw Error("no Vulkan device: install mesa-vulkan-drivers for CPU rendering", kExitNoDevice);
+    for (const auto& d : devs)
+        std::printf("%u: %s (%s, Vulkan %u.%u)%s%s\n", d.index, d.name.c_str(), vk::deviceTypeName(d.type),
+                    VK_API_VERSION_MAJOR(d.apiVersion), VK_API_VERSION_MINOR(d.apiVersion),
+                    d.usable ? "" : " — not usable: ", d.whyNot.c_str());
+    return 0;
+}
+
+}  // namespace vedute::cli

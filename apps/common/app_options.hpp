@@ -1,0 +1,60 @@
+// The option groups the apps share (vedute-capture, vedute-bench, the viewer
+// to come): each declared once, with one help text, and read into a plain
+// struct with the same one-line errors in every app. An app declares the
+// groups it uses under its own --help sections, then reads them. The camera
+// group is in camera_options.hpp, the culling and edge switches in
+// render_switches.hpp.
+#pragma once
+
+#include "common/cli.hpp"
+
+#include "io/model.hpp"
+#include "render/style.hpp"
+#include "vk/context.hpp"
+
+#include <cstdint>
+#include <string>
+
+namespace vedute::cli {
+
+// What to draw: a synthetic city (--buildings, --seed) or a model file
+// (--model, read with --lod and --up).
+struct CityOptions {
+    uint64_t buildings = 5000;  // read only where the app declares --buildings
+    uint64_t seed = 1;
+    std::string model;          // empty: the synthetic city
+    io::LoadOptions load;
+};
+// --buildings N: the one synthetic city's size (vedute-bench sweeps --sizes instead).
+void addBuildingsOption(Parser& p);
+// --seed S, --model FILE, --lod N, --up y|z.
+void addCityOptions(Parser& p);
+CityOptions readCityOptions(const Parser& p);
+
+// --width PX, --height PX, --msaa N: the defaults are the app's.
+struct ImageOptions {
+    uint32_t width = 1920, height = 1080;
+    uint32_t msaa = 4;
+    float aspect() const { return float(width) / float(height); }
+};
+void addImageOptions(Parser& p, const ImageOptions& defaults);
+ImageOptions readImageOptions(const Parser& p);
+
+// --style NAME|FILE.
+void addStyleOption(Parser& p);
+// The style, with its stroke textures checked readable: a missing texture
+// fails now, before the city is generated, not after.
+render::Style readStyle(const Parser& p);
+
+// --device, --validate, --list-devices, --quiet.
+struct DeviceOptions {
+    std::string device;  // empty: $VEDUTE_DEVICE, else the best
+    bool validate = false, listDevices = false, quiet = false;
+};
+void addDeviceOptions(Parser& p);
+DeviceOptions readDeviceOptions(const Parser& p);
+vk::ContextOptions contextOptions(const DeviceOptions& d);
+// Prints one line per Vulkan device (exit code 0); throws kExitNoDevice when there is none.
+int listDevices();
+
+}  // namespace vedute::cli

@@ -1,0 +1,98 @@
+#include "common/render_switches.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <string>
+
+namespace vedute::cli {
+
+void addRenderSwitches(Parser& p) {
+    p.flag("no-cull", "draw every object directly (no GPU culling, no edge LOD); a baseline");
+    p.flag("fast-cull", "compact draw commands with atomics: faster, but draw order (and so blended\n"
+                        "                            strokes) may differ run to run; default: ordered, bit-identical frames");
+    p.flag("cpu-cull", "baseline: cull on the host, one draw call per visible object");
+    p.flag("no-occlusion", "no two-phase Hi-Z occlusion culling (also: style edges.lod.occlusion_culling)");
+    p.flag("no-hierarchy", "test every object, not patches (clusters) first");
+    p.option("edge-source", "pulled|expanded|geometry", "pulled",
+             "baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
+             "                            buffer, or expanded by a geometry shader");
+    p.option("edge-method", "strokes|screen", "strokes",
+             "edges as object-space strokes, or detected in screen space by a post-process (a baseline)");
+}
+
+namespace {
+render::EdgeSource readEdgeSource(const Parser& p) {
+    const std::string s = p.str("edge-source");
+    if (s == "pulled") return render::EdgeSource::Pulled;
+    if (s == "expanded") return render::EdgeSource::Expanded;
+    if (s == "geometry") return render::EdgeSource::Geometry;
+    throw Error("--edge-source: must be pulled, expanded or geometry (got " + s + ")");
+}
+
+render::EdgeMethod readEdgeMethod(const Parser& p) {
+    const std::string s = p.str("edge-method");
+    if (s == "strokes") return render::EdgeMethod::Strokes;
+    if (s == "screen") return render::EdgeMethod::ScreenSpace;
+    throw Error("--edge-method: must be strokes or screen (got " + s + ")");
+}
+}  // namespace
+
+RenderSwitches readRenderSwitches(const Parser& p) {
+    RenderSwitches s;
+    s.edgeSource = readEdgeSource(p);
+    s.edgeMethod = readEdgeMethod(p);
+    if (p.isSet("no-cull") && p.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
+    s.cull = p.isSet("no-cull")    ? render::CullMode::Direct
+             : p.isSet("cpu-cull") ? render::CullMode::CpuPerObject
+                                   : render::CullMode::GpuDriven;
+    s.deterministic = !p.isSet("fast-cull");
+    s.occlusion = !p.isSet("no-occlusion");
+    s.hierarchical = !p.isSet("no-hierarchy");
+    return s;
+}
+
+const char* cullModeName(render::CullMode m) {
+    switch (m) {
+        case render::CullMode::GpuDriven: return "gpu";
+        case render::CullMode::Direct: return "direct";
+        case render::CullMode::CpuPerObject: return "cpu";
+    }
+    return "?";
+}
+
+const char* edgeSourceName(render::EdgeSource s) {
+    switch (s) {
+        case render::EdgeSource::Pulled: return "pulled";
+        case render::EdgeSource::Expanded: return "expanded";
+        case render::EdgeSource::Geometry: return "geometry";
+    }
+    return "?";
+}
+
+const char* edgeMethodName(render::EdgeMethod m) {
+    switch (m) {
+        case render::EdgeMethod::Strokes: return "strokes";
+        case render::EdgeMethod::ScreenSpace: return "screen";
+    }
+    return "?";
+}
+
+void configure(render::Renderer& r, const RenderSwitches& s) {
+    r.setCullMode(s.cull);
+    r.setDeterministicCulling(s.deterministic);
+    r.setOcclusionCulling(s.occlusion);
+    r.setHierarchicalCulling(s.hierarchical);
+    r.setEdgeSource(s.edgeSource);
+    r.setEdgeMethod(s.edgeMethod);
+}
+
+std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const city::CityMesh& mesh,
+                                                       const std::vector<RenderSwitches>& drawnWith) {
+    const bool expanded = std::any_of(drawnWith.begin(), drawnWith.end(), [](const RenderSwitches& s) {
+        return s.edgeSource == render::EdgeSource::Expanded;
+    });
+    return std::make_unique<render::SceneBuffers>(ctx, mesh, expanded);
+}
+
+}  // namespace vedute::cli

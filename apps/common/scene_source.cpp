@@ -1,0 +1,56 @@
+#include "common/scene_source.hpp"
+
+#include "city/generator.hpp"
+#include "io/model.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace vedute::cli {
+
+namespace {
+
+LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet) {
+    city::GeneratorConfig cfg;
+    cfg.buildings = o.buildings;
+    cfg.seed = o.seed;
+    LoadedScene s;
+    auto t0 = std::chrono::steady_clock::now();
+    ProgressLine progress(std::string(program) + ": generating " + std::to_string(cfg.buildings) + " buildings",
+                          !quiet);
+    const city::City c = city::generateCity(cfg, progress);
+    s.generateS = secondsSince(t0);
+    t0 = std::chrono::steady_clock::now();
+    s.mesh = city::meshCity(c);
+    s.meshS = secondsSince(t0);
+    s.framing = render::framingOf(c);
+    s.objects = c.buildings.size();
+    s.patches = c.patches.size();
+    return s;
+}
+
+LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet) {
+    const auto t0 = std::chrono::steady_clock::now();
+    io::LoadedModel model = io::loadModel(o.model, o.load);
+    LoadedScene s;
+    s.generateS = secondsSince(t0);
+    if (!quiet)
+        for (const auto& w : model.warnings)
+            std::fprintf(stderr, "%s: %s: warning: %s\n", program, o.model.c_str(), w.c_str());
+    s.mesh = std::move(model.mesh);
+    s.framing = render::framingOfBox(s.mesh.boundsMin, s.mesh.boundsMax);
+    s.objects = model.objectNames.size();
+    s.isModel = true;
+    s.format = std::move(model.format);
+    s.origin = model.origin;
+    s.objectNames = std::move(model.objectNames);
+    return s;
+}
+
+}  // namespace
+
+LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet) {
+    return o.model.empty() ? generateScene(o, program, quiet) : loadModelScene(o, program, quiet);
+}
+
+}  // namespace vedute::cli

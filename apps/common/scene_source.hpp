@@ -1,0 +1,36 @@
+// The scene the apps draw, from the city options: a synthetic city generated
+// and meshed, or a model file loaded (its warnings printed once, here).
+#pragma once
+
+#include "common/app_options.hpp"
+
+#include "city/mesh.hpp"
+#include "render/camera.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vedute::cli {
+
+struct LoadedScene {
+    city::CityMesh mesh;
+    render::Framing framing;
+    uint64_t objects = 0;  // the city's buildings, or the model's objects
+    uint64_t patches = 0;  // the city's patches (0 for a model)
+    // A model's (defaults for the synthetic city): what io::loadModel gave.
+    bool isModel = false;
+    std::string format;  // "glTF", "CityJSON", "OSM"
+    glm::dvec3 origin{0.0};
+    std::vector<std::string> objectNames;
+    double generateS = 0, meshS = 0;  // generating (or loading) and meshing, seconds
+};
+
+// Generates o.buildings buildings (with a progress line unless quiet), or
+// loads o.model; warnings go to stderr as "program: file: warning: ..."
+// unless quiet. Throws vedute::Error for an unreadable model.
+LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet);
+
+}  // namespace vedute::cli
