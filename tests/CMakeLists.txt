@@ -28,5 +28,5 @@ if(TARGET vedute_apps_tests)
   add_dependencies(vedute_apps_tests vedute-capture vedute-bench)
   target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_CAPTURE_EXE="$<TARGET_FILE:vedute-capture>"
                                                        VEDUTE_BENCH_EXE="$<TARGET_FILE:vedute-bench>")
-  target_link_libraries(vedute_apps_tests PRIVATE nlohmann_json::nlohmann_json)
+  target_link_libraries(vedute_apps_tests PRIVATE vedute_cli nlohmann_json::nlohmann_json)
 endif()
