@@ -75,22 +75,94 @@ struct Measured {
     render::FrameStats last;
 };
 
-Measured measure(vk::Context& ctx, render::Renderer& renderer, render::OffscreenTarget& target,
-                 const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
-                 const CalibrationOptions& o, int* done, int total) {
-    const auto scene = cli::makeSceneBuffers(ctx, mesh, {rateSwitches()});
-    std::vector<double> tone, edges;
-    Measured m;
-    for (int k = 0; k < o.warmup + o.frames; ++k) {
-        m.last = renderer.renderOffscreen(target, *scene, cam, style);
-        if (o.progress) o.progress(++*done, total);
-        if (k < o.warmup) continue;
-        tone.push_back(passMs(m.last, "tone"));
-        edges.push_back(passMs(m.last, "edges"));
+// One renderer and target for both calibration scenes, and the progress over both.
+struct Rig {
+    vk::Context& ctx;
+    const CalibrationOptions& o;  // frames at least 1
+    render::OffscreenTarget target;
+    render::Renderer renderer;
+    int done = 0, total = 0;
+
+    Rig(vk::Context& c, const CalibrationOptions& opt)
+        : ctx(c), o(opt), target(c, opt.width, opt.height, opt.samples), renderer(c, target.formats()),
+          total(2 * (opt.warmup + opt.frames)) {
+        cli::configure(renderer, rateSwitches());
     }
-    m.toneMs = summarize(tone).median;
-    m.edgesMs = summarize(edges).median;
-    return m;
+    float aspect() const { return float(o.width) / float(o.height); }
+
+    Measured measure(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style) {
+        const auto scene = cli::makeSceneBuffers(ctx, mesh, {rateSwitches()});
+        std::vector<double> tone, edges;
+        Measured m;
+        for (int k = 0; k < o.warmup + o.frames; ++k) {
+            m.last = renderer.renderOffscreen(target, *scene, cam, style);
+            if (o.progress) o.progress(++done, total);
+            if (k < o.warmup) continue;
+            tone.push_back(passMs(m.last, "tone"));
+            edges.push_back(passMs(m.last, "edges"));
+        }
+        m.toneMs = summarize(tone).median;
+        m.edgesMs = summarize(edges).median;
+        return m;
+    }
+};
+
+// Fill: the squares cover the view many times over.
+void measureFill(Rig& rig, Calibration& c) {
+    render::Style fillStyle = rig.o.style;
+    fillStyle.edges.enabled = false;
+    const float side = 1000.0f;
+    city::CityMesh fill = fillLayers(c.fillLayers, side);
+    render::Camera top;
+    top.orthographic = true;
+    top.up = glm::vec3(0, 1, 0);
+    top.target = glm::vec3(0.0f);
+    top.eye = glm::vec3(0.0f, 0.0f, float(c.fillLayers) + 100.0f);
+    top.orthoHeight = side / (2.0f * std::max(rig.aspect(), 1.0f));
+    render::fitClipPlanes(top, render::framingOfBox(fill.boundsMin, fill.boundsMax));
+    Measured f = rig.measure(fill, top, fillStyle);
+    const bool stats = !f.last.pipeline.empty();
+    c.netOfFill = stats;
+    c.pixels = stats ? vk::passCounts(f.last.pipeline, "tone").fragmentInvocations
+                     : uint64_t(c.fillLayers) * rig.o.width * rig.o.height;
+    c.fillMs = f.toneMs;
+}
+
+// Triangles and quads: the box grid with strokes on every edge.
+void measureGrid(Rig& rig, Calibration& c) {
+    render::Style gridStyle = rig.o.style;
+    if (!gridStyle.edges.enabled) gridStyle.edges = io::loadStyle("panorama").edges;
+    render::EdgeLodStyle& lod = gridStyle.edges.lod;
+    lod.enabled = false;
+    lod.fullPx = lod.middlePx = lod.fadePx = lod.maxDistance = lod.generalizeDistance = 0.0f;
+    gridStyle.edges.hiddenEnabled = false;
+    city::CityMesh grid = boxGrid(c.boxes);
+    const uint64_t gridTriangles = grid.indices.size() / 3, gridEdges = grid.edges.size();
+    render::Framing framing = render::framingOfBox(grid.boundsMin, grid.boundsMax);
+    render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, framing, rig.aspect());
+    Measured g = rig.measure(grid, cam, gridStyle);
+    c.toneMs = g.toneMs;
+    c.edgesMs = g.edgesMs;
+    if (c.netOfFill) {  // pipeline statistics
+        c.triangles = vk::passCounts(g.last.pipeline, "tone").inputAssemblyPrimitives;
+        c.toneFragments = vk::passCounts(g.last.pipeline, "tone").fragmentInvocations;
+        c.edgeFragments = vk::passCounts(g.last.pipeline, "edges").fragmentInvocations;
+    } else {
+        c.triangles = gridTriangles;
+    }
+    c.quads = g.last.gpuDriven ? g.last.cull.edgesDrawn : gridEdges;
+}
+
+// The rates from the measured times, net of the fill where it is known.
+void computeRates(Calibration& c) {
+    c.pixelsPerS = c.fillMs > 0 ? double(c.pixels) / (c.fillMs * 1e-3) : 0.0;
+    auto net = [&](double ms, uint64_t fragments) {
+        if (!c.netOfFill || c.pixelsPerS <= 0) return ms;
+        return std::max(ms - double(fragments) / c.pixelsPerS * 1e3, 0.1 * ms);
+    };
+    const double triMs = net(c.toneMs, c.toneFragments), quadMs = net(c.edgesMs, c.edgeFragments);
+    c.trianglesPerS = triMs > 0 ? double(c.triangles) / (triMs * 1e-3) : 0.0;
+    c.quadsPerS = quadMs > 0 ? double(c.quads) / (quadMs * 1e-3) : 0.0;
 }
 
 }  // namespace
@@ -102,63 +174,10 @@ Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o) {
     c.frames = std::max(1, o.frames);
     CalibrationOptions opt = o;
     opt.frames = c.frames;
-    const float aspect = float(o.width) / float(o.height);
-    render::OffscreenTarget target(ctx, o.width, o.height, o.samples);
-    render::Renderer renderer(ctx, target.formats());
-    cli::configure(renderer, rateSwitches());
-    const int total = 2 * (opt.warmup + opt.frames);
-    int done = 0;
-
-    // Fill: the squares cover the view many times over.
-    render::Style fillStyle = o.style;
-    fillStyle.edges.enabled = false;
-    const float side = 1000.0f;
-    city::CityMesh fill = fillLayers(c.fillLayers, side);
-    render::Camera top;
-    top.orthographic = true;
-    top.up = glm::vec3(0, 1, 0);
-    top.target = glm::vec3(0.0f);
-    top.eye = glm::vec3(0.0f, 0.0f, float(c.fillLayers) + 100.0f);
-    top.orthoHeight = side / (2.0f * std::max(aspect, 1.0f));
-    render::fitClipPlanes(top, render::framingOfBox(fill.boundsMin, fill.boundsMax));
-    Measured f = measure(ctx, renderer, target, fill, top, fillStyle, opt, &done, total);
-    const bool stats = !f.last.pipeline.empty();
-    c.netOfFill = stats;
-    c.pixels = stats ? vk::passCounts(f.last.pipeline, "tone").fragmentInvocations
-                     : uint64_t(c.fillLayers) * o.width * o.height;
-    c.fillMs = f.toneMs;
-
-    // Triangles and quads: the box grid with strokes on every edge.
-    render::Style gridStyle = o.style;
-    if (!gridStyle.edges.enabled) gridStyle.edges = io::loadStyle("panorama").edges;
-    render::EdgeLodStyle& lod = gridStyle.edges.lod;
-    lod.enabled = false;
-    lod.fullPx = lod.middlePx = lod.fadePx = lod.maxDistance = lod.generalizeDistance = 0.0f;
-    gridStyle.edges.hiddenEnabled = false;
-    city::CityMesh grid = boxGrid(c.boxes);
-    const uint64_t gridTriangles = grid.indices.size() / 3, gridEdges = grid.edges.size();
-    render::Framing framing = render::framingOfBox(grid.boundsMin, grid.boundsMax);
-    render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, framing, aspect);
-    Measured g = measure(ctx, renderer, target, grid, cam, gridStyle, opt, &done, total);
-    c.toneMs = g.toneMs;
-    c.edgesMs = g.edgesMs;
-    if (stats) {
-        c.triangles = vk::passCounts(g.last.pipeline, "tone").inputAssemblyPrimitives;
-        c.toneFragments = vk::passCounts(g.last.pipeline, "tone").fragmentInvocations;
-        c.edgeFragments = vk::passCounts(g.last.pipeline, "edges").fragmentInvocations;
-    } else {
-        c.triangles = gridTriangles;
-    }
-    c.quads = g.last.gpuDriven ? g.last.cull.edgesDrawn : gridEdges;
-
-    c.pixelsPerS = c.fillMs > 0 ? double(c.pixels) / (c.fillMs * 1e-3) : 0.0;
-    auto net = [&](double ms, uint64_t fragments) {
-        if (!c.netOfFill || c.pixelsPerS <= 0) return ms;
-        return std::max(ms - double(fragments) / c.pixelsPerS * 1e3, 0.1 * ms);
-    };
-    const double triMs = net(c.toneMs, c.toneFragments), quadMs = net(c.edgesMs, c.edgeFragments);
-    c.trianglesPerS = triMs > 0 ? double(c.triangles) / (triMs * 1e-3) : 0.0;
-    c.quadsPerS = quadMs > 0 ? double(c.quads) / (quadMs * 1e-3) : 0.0;
+    Rig rig(ctx, opt);
+    measureFill(rig, c);
+    measureGrid(rig, c);
+    computeRates(c);
     return c;
 }
 

@@ -153,57 +153,64 @@ json frameJson(const FrameRecord& f) {
     return j;
 }
 
-json runJson(const RunRecord& r) {
-    json frames = json::array();
-    for (const auto& f : r.frames) frames.push_back(frameJson(f));
-    const auto& fr = r.frames;
+namespace {
+
+// Per pass named in any frame: the summary of its time (0 in frames without it).
+json passesSummaryJson(const std::vector<FrameRecord>& fr) {
+    std::set<std::string> names;
+    for (const auto& f : fr)
+        for (const auto& p : f.stats.passes) names.insert(p.name);
+    json passes = json::object();
+    for (const auto& name : names)
+        passes[name] = summaryOf(fr, [&](const FrameRecord& f) {
+            for (const auto& p : f.stats.passes)
+                if (p.name == name) return p.ms;
+            return 0.0;
+        });
+    return passes;
+}
+
+json summaryJson(const std::vector<FrameRecord>& fr) {
     json summary = {{"wall_ms", summaryOf(fr, [](const FrameRecord& f) { return f.stats.wallMs; })},
                     {"gpu_ms", summaryOf(fr, [](const FrameRecord& f) { return f.stats.gpuMs; })},
                     {"cpu_record_ms", summaryOf(fr, [](const FrameRecord& f) { return f.stats.cpuRecordMs; })},
                     {"edges_drawn", summaryOf(fr, [](const FrameRecord& f) { return double(f.edgesDrawn); })},
                     {"quads_drawn", summaryOf(fr, [](const FrameRecord& f) { return double(f.quadsDrawn); })},
                     {"shaded_pixels", summaryOf(fr, [](const FrameRecord& f) { return double(f.shadedPixels); })}};
-    std::set<std::string> names;
-    for (const auto& f : fr)
-        for (const auto& p : f.stats.passes) names.insert(p.name);
-    summary["passes_ms"] = json::object();
-    for (const auto& name : names)
-        summary["passes_ms"][name] = summaryOf(fr, [&](const FrameRecord& f) {
-            for (const auto& p : f.stats.passes)
-                if (p.name == name) return p.ms;
-            return 0.0;
-        });
+    summary["passes_ms"] = passesSummaryJson(fr);
     const bool drawn = !fr.empty() && std::all_of(fr.begin(), fr.end(), [](const FrameRecord& f) { return f.trianglesDrawn.has_value(); });
     summary["triangles_drawn"] = drawn ? summaryOf(fr, [](const FrameRecord& f) { return double(*f.trianglesDrawn); }) : json(nullptr);
     const bool floors = !fr.empty() && std::all_of(fr.begin(), fr.end(), [](const FrameRecord& f) { return f.floorMs && *f.floorMs > 0; });
     summary["floor_ms"] = floors ? summaryOf(fr, [](const FrameRecord& f) { return *f.floorMs; }) : json(nullptr);
     summary["floor_ratio"] = floors ? summaryOf(fr, [](const FrameRecord& f) { return f.stats.wallMs / *f.floorMs; }) : json(nullptr);
-    // Baselines side by side: the same summary fields and the ratio of their
-    // median frame time to the engine's (> 1: the engine is that much faster).
+    return summary;
+}
+
+// A baseline beside the engine's run: the same summary fields and the ratio
+// of its median frame time to the engine's (> 1: the engine is that much faster).
+json baselineJson(const BaselineRecord& b, double ownMedian) {
+    const auto& bf = b.frames;
+    json wall = summaryOf(bf, [](const FrameRecord& f) { return f.stats.wallMs; });
+    const double median = wall["median"].get<double>();
+    return {{"name", b.name},
+            {"wall_ms", wall},
+            {"gpu_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.gpuMs; })},
+            {"cpu_record_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.cpuRecordMs; })},
+            {"objects_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.objectsDrawn); })},
+            {"edges_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.edgesDrawn); })},
+            {"passes_ms", passesSummaryJson(bf)},
+            {"ratio_to_default", ownMedian > 0 ? median / ownMedian : 0.0}};
+}
+
+}  // namespace
+
+json runJson(const RunRecord& r) {
+    json frames = json::array();
+    for (const auto& f : r.frames) frames.push_back(frameJson(f));
+    json summary = summaryJson(r.frames);
     json baselines = json::array();
     const double ownMedian = summary["wall_ms"]["median"].get<double>();
-    for (const auto& b : r.baselines) {
-        const auto& bf = b.frames;
-        json passes = json::object();
-        for (const auto& f : bf)
-            for (const auto& p : f.stats.passes)
-                if (!passes.contains(p.name))
-                    passes[p.name] = summaryOf(bf, [&](const FrameRecord& g) {
-                        for (const auto& q : g.stats.passes)
-                            if (q.name == p.name) return q.ms;
-                        return 0.0;
-                    });
-        json wall = summaryOf(bf, [](const FrameRecord& f) { return f.stats.wallMs; });
-        const double median = wall["median"].get<double>();
-        baselines.push_back({{"name", b.name},
-                             {"wall_ms", wall},
-                             {"gpu_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.gpuMs; })},
-                             {"cpu_record_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.cpuRecordMs; })},
-                             {"objects_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.objectsDrawn); })},
-                             {"edges_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.edgesDrawn); })},
-                             {"passes_ms", passes},
-                             {"ratio_to_default", ownMedian > 0 ? median / ownMedian : 0.0}});
-    }
+    for (const auto& b : r.baselines) baselines.push_back(baselineJson(b, ownMedian));
     return {{"size", r.size},
             {"source", r.source},
             {"model", r.model},
