@@ -122,7 +122,7 @@ void writeOutputs(const json& report, const std::vector<bench::RunRecord>& runs,
 int benchMain(int argc, char** argv) {
     cli::Parser p = bench::makeParser();
     if (!p.parse(argc, argv)) return 0;
-    if (p.isSet("list-devices")) return cli::listDevices();
+    if (cli::readDeviceOptions(p).listDevices) return cli::listDevices();
     const Options o = bench::readOptions(p);
 
     vk::Context ctx(cli::contextOptions(o.device));

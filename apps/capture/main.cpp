@@ -117,7 +117,7 @@ capture::CaptureRecord recordOf(const Options& o) {
 int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
-    if (args.isSet("list-devices")) return cli::listDevices();
+    if (cli::readDeviceOptions(args).listDevices) return cli::listDevices();
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);

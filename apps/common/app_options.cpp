@@ -10,7 +10,7 @@
 namespace vedute::cli {
 
 void addBuildingsOption(Parser& p) {
-    p.option("buildings", "N", "5000", "number of buildings of the synthetic city (1..16000000)");
+    p.option("buildings", "N", std::to_string(CityOptions{}.buildings), "number of buildings of the synthetic city (1..16000000)");
 }
 
 void addCityOptions(Parser& p) {
