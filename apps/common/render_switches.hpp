@@ -1,0 +1,54 @@
+// The culling and edge switches (--no-cull, --fast-cull, --cpu-cull,
+// --no-occlusion, --no-hierarchy, --edge-source, --edge-method): the engine's
+// way by default, a benchmark baseline each otherwise. configure() is the
+// only place the apps set the renderer's modes, and makeSceneBuffers() the
+// only place they build scene buffers, so a change of the renderer's
+// configuration API touches this file pair alone.
+#pragma once
+
+#include "common/cli.hpp"
+
+#include "city/mesh.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+
+#include <memory>
+#include <vector>
+
+namespace vedute::cli {
+
+// The engine's way, or a benchmark baseline (engine/baselines/) for culling,
+// where the stroke quads come from, or how edges are found.
+enum class CullMode { GpuDriven, Direct, CpuPerObject };
+enum class EdgeSource { Pulled, Expanded, Geometry };
+enum class EdgeMethod { Strokes, ScreenSpace };
+
+struct RenderSwitches {
+    CullMode cull = CullMode::GpuDriven;
+    bool deterministic = true;  // ordered command compaction (off: --fast-cull)
+    bool occlusion = true;      // two-phase Hi-Z occlusion culling
+    bool hierarchical = true;   // clusters (a patch's buildings) tested first
+    EdgeSource edgeSource = EdgeSource::Pulled;
+    EdgeMethod edgeMethod = EdgeMethod::Strokes;
+};
+void addRenderSwitches(Parser& p);
+// Throws vedute::Error for an unknown edge source or method, or --no-cull
+// with --cpu-cull.
+RenderSwitches readRenderSwitches(const Parser& p);
+
+// Names as the reports write them: "gpu", "direct", "cpu"; the edge source
+// and method as spelled on the command line.
+const char* cullModeName(CullMode m);
+const char* edgeSourceName(EdgeSource s);
+const char* edgeMethodName(EdgeMethod m);
+
+// Sets a new renderer's modes from the switches: FrameSettings, and the
+// baselines they name installed (engine/baselines/baseline.hpp).
+void configure(render::Renderer& r, const RenderSwitches& s);
+
+// The scene on the GPU, with what each of the configurations it will be
+// drawn with needs (the pre-expanded edge buffer for EdgeSource::Expanded).
+std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const city::CityMesh& mesh,
+                                                       const std::vector<RenderSwitches>& drawnWith);
+
+}  // namespace vedute::cli
