@@ -16,7 +16,7 @@
 #include "city/mesh.hpp"
 #include "core/error.hpp"
 #include "io/camera_path_io.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "io/image_io.hpp"
 #include "io/style_loader.hpp"
 #include "render/offscreen_target.hpp"
@@ -267,7 +267,7 @@ int benchMain(int argc, char** argv) {
         throw Error(modelPath + ": cannot read model: no such file");
     const std::vector<uint64_t> sizes = modelPath.empty() ? parseSizes(p.str("sizes")) : std::vector<uint64_t>{};
     const uint64_t seed = uint64_t(p.integer("seed", 0, INT64_MAX));
-    const io::LoadOptions loadOpts = cli::modelLoadOptions(p);
+    const models::LoadOptions loadOpts = cli::modelLoadOptions(p);
     o.workload = bench::parseWorkload(p.str("workload"));
     const std::string pathFile = p.str("camera-path");
     if (o.workload == bench::Workload::Path && pathFile.empty()) throw Error("--workload path: needs --camera-path FILE");
@@ -391,7 +391,7 @@ int benchMain(int argc, char** argv) {
             scene.framing = render::framingOf(c);
             label = std::to_string(run.size) + " buildings";
         } else {
-            io::LoadedModel model = io::loadModel(modelPath, loadOpts);
+            models::LoadedModel model = models::loadModel(modelPath, loadOpts);
             run.generateS = secondsSince(t0);
             if (!o.quiet)
                 for (const auto& w : model.warnings) std::fprintf(stderr, "vedute-bench: %s: warning: %s\n", modelPath.c_str(), w.c_str());

@@ -6,9 +6,9 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "core/error.hpp"
-#include "io/gltf_export.hpp"
+#include "models/gltf_export.hpp"
 #include "io/image_io.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "io/style_loader.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
@@ -112,7 +112,7 @@ int capture(int argc, char** argv) {
     const std::string out = args.str("out");
     io::checkImageOutput(out);
     const std::string modelPath = args.str("model");
-    const io::LoadOptions loadOpts = cli::modelLoadOptions(args);
+    const models::LoadOptions loadOpts = cli::modelLoadOptions(args);
     const std::string exportPath = args.str("export");
     if (!exportPath.empty()) {
         auto endsWith = [&](const char* e) {
@@ -133,7 +133,7 @@ int capture(int argc, char** argv) {
     // The scene: a synthetic city, or a model loaded from a file.
     city::City c;
     city::CityMesh mesh;
-    io::LoadedModel model;
+    models::LoadedModel model;
     double genS = 0.0, meshS = 0.0;
     if (modelPath.empty()) {
         c = city::generateCity(cityCfg, progress);
@@ -142,14 +142,14 @@ int capture(int argc, char** argv) {
         mesh = city::meshCity(c);
         meshS = secondsSince(t0);
     } else {
-        model = io::loadModel(modelPath, loadOpts);
+        model = models::loadModel(modelPath, loadOpts);
         mesh = std::move(model.mesh);
         genS = secondsSince(t0);
         if (!quiet)
             for (const auto& w : model.warnings) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", modelPath.c_str(), w.c_str());
     }
     const size_t objectCount = modelPath.empty() ? c.buildings.size() : model.objectNames.size();
-    if (!exportPath.empty()) io::writeGltf(exportPath, mesh, model.origin, model.objectNames);
+    if (!exportPath.empty()) models::writeGltf(exportPath, mesh, model.origin, model.objectNames);
 
     vk::ContextOptions co;
     co.validate = args.isSet("validate");

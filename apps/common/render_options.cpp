@@ -9,8 +9,8 @@ void addModelLoadOptions(Parser& p) {
     p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
 }
 
-io::LoadOptions modelLoadOptions(const Parser& p) {
-    io::LoadOptions o;
+models::LoadOptions modelLoadOptions(const Parser& p) {
+    models::LoadOptions o;
     if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
     if (p.given("up")) {
         const std::string up = p.str("up");

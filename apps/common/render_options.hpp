@@ -4,7 +4,7 @@
 
 #include "common/cli.hpp"
 
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "render/edge_pass.hpp"
 #include "render/renderer.hpp"
 
@@ -12,7 +12,7 @@ namespace vedute::cli {
 
 // --lod N, --up y|z.
 void addModelLoadOptions(Parser& p);
-io::LoadOptions modelLoadOptions(const Parser& p);
+models::LoadOptions modelLoadOptions(const Parser& p);
 
 // --edge-source pulled|expanded|geometry, --edge-method strokes|screen.
 void addEdgeBaselineOptions(Parser& p);

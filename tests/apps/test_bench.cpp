@@ -5,8 +5,8 @@
 #include "test_support.hpp"
 
 #include "city/generator.hpp"
-#include "io/gltf_export.hpp"
-#include "io/model.hpp"
+#include "models/gltf_export.hpp"
+#include "models/model.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -255,8 +255,8 @@ TEST(Bench, ModelFileIsBenchmarkedByItsObjects) {
     vedute::city::GeneratorConfig cfg;
     cfg.buildings = 30;
     cfg.seed = 5;
-    vedute::io::writeGltf(dir / "tiny.glb", vedute::city::meshCity(vedute::city::generateCity(cfg)), glm::dvec3(0.0));
-    const size_t objects = vedute::io::loadModel(dir / "tiny.glb").mesh.buildings.size();
+    vedute::models::writeGltf(dir / "tiny.glb", vedute::city::meshCity(vedute::city::generateCity(cfg)), glm::dvec3(0.0));
+    const size_t objects = vedute::models::loadModel(dir / "tiny.glb").mesh.buildings.size();
     std::string out;
     int rc = runBench("--model " + dir / "tiny.glb" + " --frames 2 --warmup 1 --width 160 --height 90 --validate --quiet "
                       "--workload street --json " + dir / "r.json" + " --plot " + dir / "r.svg",

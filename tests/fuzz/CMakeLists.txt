@@ -33,12 +33,12 @@ find_package(pugixml REQUIRED)
 # which libFuzzer does not count as a crash).
 set(VEDUTE_FUZZ_COMMON -g -O1 -fno-omit-frame-pointer -fno-sanitize-recover=all)
 
-# Only what loadGltf / loadCityJson / loadOsm reach.
+# Only what loadGltf / loadCityJson / loadOsm reach: the model layer (less
+# the glTF writer) and the city sources it uses.
+file(GLOB VEDUTE_FUZZ_MODEL_SOURCES CONFIGURE_DEPENDS ${ENGINE}/models/*.cpp)
+list(REMOVE_ITEM VEDUTE_FUZZ_MODEL_SOURCES ${ENGINE}/models/gltf_export.cpp)
 add_library(vedute_fuzz_loaders STATIC
-  ${ENGINE}/io/gltf_loader.cpp
-  ${ENGINE}/io/cityjson_loader.cpp
-  ${ENGINE}/io/osm_loader.cpp
-  ${ENGINE}/io/model.cpp
+  ${VEDUTE_FUZZ_MODEL_SOURCES}
   ${ENGINE}/city/feature_edges.cpp
   ${ENGINE}/city/polygon_triangulate.cpp
   ${ENGINE}/city/extrude.cpp

@@ -3,5 +3,5 @@
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    return vedute::fuzz::loadBytes(data, size, ".json", vedute::io::loadCityJson);
+    return vedute::fuzz::loadBytes(data, size, ".json", vedute::models::loadCityJson);
 }

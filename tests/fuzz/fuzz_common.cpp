@@ -60,7 +60,7 @@ int loadBytes(const uint8_t* data, size_t size, const char* ext, LoadFn load) {
         }
     }
     try {
-        io::LoadOptions opts;
+        models::LoadOptions opts;
         (void)load(file.string(), opts);
     } catch (const Error&) {
         // bad input, reported as documented

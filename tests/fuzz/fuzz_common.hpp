@@ -5,7 +5,7 @@
 // sanitizer report, a crash, a hang, an unbounded allocation) is a bug.
 #pragma once
 
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include <cstddef>
 #include <cstdint>
@@ -17,7 +17,7 @@ namespace vedute::fuzz {
 // and big inputs only slow the fuzzer down.
 inline constexpr size_t kMaxInputBytes = size_t(1) << 20;
 
-using LoadFn = io::LoadedModel (*)(const std::string&, const io::LoadOptions&);
+using LoadFn = models::LoadedModel (*)(const std::string&, const models::LoadOptions&);
 
 // Writes the input to this process's temp file "input<ext>" (ext with its
 // dot) and calls load on it, swallowing vedute::Error. Always returns 0.

@@ -2,5 +2,5 @@
 #include "fuzz_common.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-    return vedute::fuzz::loadBytes(data, size, ".osm", vedute::io::loadOsm);
+    return vedute::fuzz::loadBytes(data, size, ".osm", vedute::models::loadOsm);
 }

@@ -12,7 +12,7 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "io/image_io.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "io/style_loader.hpp"
 #include "render/camera.hpp"
 
@@ -100,7 +100,7 @@ class StyleReferenceModel : public test::GpuTest {};
 TEST_F(StyleReferenceModel, DelftGltfBitIdentical) {
     auto data = test::testDataDir();
     if (!data) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";
-    io::LoadedModel m = io::loadModel(*data + "/city-gltf-cityjson2gltf/delft/delft.gltf");
+    models::LoadedModel m = models::loadModel(*data + "/city-gltf-cityjson2gltf/delft/delft.gltf");
     render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(kWidth) / kHeight);
     auto img = test::renderMesh(m.mesh, cam, io::loadStyle("pencil"), kWidth, kHeight, 4);

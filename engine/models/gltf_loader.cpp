@@ -40,7 +40,7 @@
 // 3D Tiles frame). LoadedModel::origin is the centre of the bounding box in
 // x and y and its bottom in z, in that Z-up frame; positions are stored as
 // floats relative to it.
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include "city/feature_edges.hpp"
 #include "core/error.hpp"
@@ -69,7 +69,7 @@
 #include <set>
 #include <unordered_map>
 
-namespace vedute::io {
+namespace vedute::models {
 
 namespace {
 
@@ -1335,4 +1335,4 @@ LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
     return out;
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::models

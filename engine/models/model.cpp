@@ -1,11 +1,11 @@
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include "core/error.hpp"
 
 #include <algorithm>
 #include <filesystem>
 
-namespace vedute::io {
+namespace vedute::models {
 
 city::SurfaceClass guessSurface(glm::vec3 n) {
     if (n.z > 0.5f) return city::SurfaceClass::Roof;
@@ -27,4 +27,4 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
     throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::models

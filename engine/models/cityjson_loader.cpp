@@ -38,7 +38,7 @@
 // - Errors (vedute::Error, one line): malformed JSON, not CityJSON, an
 //   unsupported version, a vertex index out of range, a non-finite or
 //   malformed vertex, malformed boundaries, nothing to draw.
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include "city/feature_edges.hpp"
 #include "core/error.hpp"
@@ -59,7 +59,7 @@
 #include <sstream>
 #include <unordered_map>
 
-namespace vedute::io {
+namespace vedute::models {
 namespace {
 
 using city::Triangulation;
@@ -721,4 +721,4 @@ LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts) {
     return reader.finish();
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::models

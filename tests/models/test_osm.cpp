@@ -1,5 +1,5 @@
 #include "core/error.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "test_support.hpp"
 
 #include <glm/geometric.hpp>
@@ -17,8 +17,8 @@
 namespace fs = std::filesystem;
 using vedute::city::EdgeClass;
 using vedute::city::SurfaceClass;
-using vedute::io::LoadedModel;
-using vedute::io::loadOsm;
+using vedute::models::LoadedModel;
+using vedute::models::loadOsm;
 
 namespace {
 

@@ -1,5 +1,5 @@
 #include "core/error.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "test_support.hpp"
 
 #include <glm/geometric.hpp>
@@ -13,9 +13,9 @@
 #include <set>
 
 namespace fs = std::filesystem;
-using vedute::io::LoadedModel;
-using vedute::io::LoadOptions;
-using vedute::io::loadCityJson;
+using vedute::models::LoadedModel;
+using vedute::models::LoadOptions;
+using vedute::models::loadCityJson;
 using vedute::city::EdgeClass;
 using vedute::city::SurfaceClass;
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-namespace vedute::io {
+namespace vedute::models {
 
 // Writes `mesh` (Z up, positions relative to `origin`) as glTF 2.0, by the
 // extension of `path`: ".glb" a binary glTF, ".gltf" JSON with the binary
@@ -26,4 +26,4 @@ namespace vedute::io {
 void writeGltf(const std::string& path, const city::CityMesh& mesh, glm::dvec3 origin,
                const std::vector<std::string>& names = {});
 
-}  // namespace vedute::io
+}  // namespace vedute::models

@@ -1,6 +1,6 @@
 // glTF loader: Khronos samples (counts computed independently from the
 // JSON), variants, primitive modes, axes, large coordinates, city tiles.
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include "core/error.hpp"
 #include "test_support.hpp"
@@ -25,9 +25,9 @@
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using vedute::io::LoadedModel;
-using vedute::io::LoadOptions;
-using vedute::io::loadGltf;
+using vedute::models::LoadedModel;
+using vedute::models::LoadOptions;
+using vedute::models::loadGltf;
 
 namespace {
 
@@ -135,7 +135,7 @@ void checkInvariants(const LoadedModel& m) {
         const auto& b = mesh.vertices[mesh.indices[t + 1]];
         const auto& c = mesh.vertices[mesh.indices[t + 2]];
         ASSERT_NEAR(glm::length(a.normal), 1.0f, 1e-4f);
-        ASSERT_EQ(a.surface, vedute::io::guessSurface(a.normal));
+        ASSERT_EQ(a.surface, vedute::models::guessSurface(a.normal));
         // The stored normal is the face normal of the CCW triangle.
         glm::dvec3 n = glm::cross(glm::dvec3(b.pos) - glm::dvec3(a.pos), glm::dvec3(c.pos) - glm::dvec3(a.pos));
         ASSERT_GT(glm::length(n), 0.0) << "degenerate triangle " << t / 3;

@@ -3,7 +3,7 @@
 #include "test_support.hpp"
 
 #include "core/error.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include <filesystem>
 
@@ -26,7 +26,7 @@ TEST(FuzzRegressions, AmplifyingInputsAreBounded) {
         SCOPED_TRACE(k.name);
         fs::path f = copyAs(k.name, k.ext);
         try {
-            io::LoadedModel m = io::loadModel(f.string());
+            models::LoadedModel m = models::loadModel(f.string());
             EXPECT_TRUE(k.mayLoad) << "expected an error";
             EXPECT_LT(m.mesh.indices.size() / 3, 100000u);  // small, not millions of triangles
         } catch (const Error& e) {

@@ -26,7 +26,7 @@
 //   latitude (equirectangular; good to well under 0.1% over a city).
 //   LoadedModel::origin = (centre lon, centre lat, 0) in degrees.
 // - No colour hints (MeshVertex::hint stays 0; building:colour is not read).
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include "city/extrude.hpp"
 #include "city/geometry.hpp"
@@ -48,7 +48,7 @@
 #include <string_view>
 #include <string>
 
-namespace vedute::io {
+namespace vedute::models {
 namespace {
 
 constexpr size_t kMaxRingPoints = 100'000;  // corners of one building's rings, all members together
@@ -590,4 +590,4 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
     return model;
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::models

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace vedute::io {
+namespace vedute::models {
 
 struct LoadOptions {
     std::optional<bool> zUp;      // nullopt: guess (glTF is Y-up by spec; CityJSON/OSM are Z-up)
@@ -44,4 +44,4 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts);
 // up-facing is roof, down-facing ground, the rest walls.
 city::SurfaceClass guessSurface(glm::vec3 normal);
 
-}  // namespace vedute::io
+}  // namespace vedute::models

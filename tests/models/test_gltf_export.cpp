@@ -1,6 +1,6 @@
 // glTF export: a synthetic city written as .glb and .gltf loads back equal.
-#include "io/gltf_export.hpp"
-#include "io/model.hpp"
+#include "models/gltf_export.hpp"
+#include "models/model.hpp"
 
 #include "city/generator.hpp"
 #include "core/error.hpp"
@@ -102,7 +102,7 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
     for (const char* file : {"city.glb", "city.gltf"}) {
         SCOPED_TRACE(file);
         fs::path p = tmp.path() / file;
-        vedute::io::writeGltf(p.string(), mesh, origin, names);
+        vedute::models::writeGltf(p.string(), mesh, origin, names);
         ASSERT_TRUE(fs::exists(p));
 
         // Valid JSON; POSITION accessors carry min/max; the origin sits in the root node.
@@ -123,7 +123,7 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
             EXPECT_EQ(fs::file_size(tmp.path() / "city.bin"), j["buffers"][0]["byteLength"].get<uint64_t>());
         }
 
-        vedute::io::LoadedModel m = vedute::io::loadGltf(p.string(), {});
+        vedute::models::LoadedModel m = vedute::models::loadGltf(p.string(), {});
         EXPECT_EQ(m.mesh.indices.size(), exportedIndices);  // same triangles, none degenerate
         ASSERT_EQ(m.mesh.buildings.size(), buildings + 1);
         for (size_t i = 0; i < buildings; ++i) {
@@ -152,11 +152,11 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
 TEST(GltfExport, DefaultNamesAndZeroOrigin) {
     TempDir tmp;
     fs::path p = tmp.path() / "plain.glb";
-    vedute::io::writeGltf(p.string(), smallCity(), glm::dvec3(0.0));
+    vedute::models::writeGltf(p.string(), smallCity(), glm::dvec3(0.0));
     json j = jsonOf(p);
     EXPECT_FALSE(j["nodes"][0].contains("translation"));
     EXPECT_EQ(j["nodes"][1]["name"], "building 0");
-    vedute::io::LoadedModel m = vedute::io::loadGltf(p.string(), {});
+    vedute::models::LoadedModel m = vedute::models::loadGltf(p.string(), {});
     EXPECT_EQ(m.objectNames[3], "building 3");
 }
 
@@ -166,7 +166,7 @@ TEST(GltfExport, UnwritablePathIsAnOutputError) {
                                  tmp.path().string() + "/"}) {
         SCOPED_TRACE(p);
         try {
-            vedute::io::writeGltf(p, smallCity(), glm::dvec3(0.0));
+            vedute::models::writeGltf(p, smallCity(), glm::dvec3(0.0));
             ADD_FAILURE() << "no error";
         } catch (const vedute::Error& e) {
             EXPECT_EQ(e.exitCode(), vedute::kExitOutput);
@@ -174,7 +174,7 @@ TEST(GltfExport, UnwritablePathIsAnOutputError) {
         }
     }
     try {
-        vedute::io::writeGltf((tmp.path() / "city.obj").string(), smallCity(), glm::dvec3(0.0));
+        vedute::models::writeGltf((tmp.path() / "city.obj").string(), smallCity(), glm::dvec3(0.0));
         ADD_FAILURE() << "no error";
     } catch (const vedute::Error& e) {
         EXPECT_EQ(e.exitCode(), vedute::kExitOutput);

@@ -3,7 +3,7 @@
 // edges differs clearly from the same frame without them.
 #include "test_support.hpp"
 
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "io/style_loader.hpp"
 #include "render/camera.hpp"
 
@@ -34,7 +34,7 @@ TEST_F(RealCities, LoadAndRenderWithEdges) {
         const std::string path = *data + rel;
         if (!std::filesystem::exists(path)) continue;
         SCOPED_TRACE(rel);
-        io::LoadedModel m = io::loadModel(path);
+        models::LoadedModel m = models::loadModel(path);
         ASSERT_FALSE(m.mesh.indices.empty());
         ASSERT_FALSE(m.mesh.edges.empty());
         render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);

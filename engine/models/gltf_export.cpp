@@ -1,4 +1,4 @@
-#include "io/gltf_export.hpp"
+#include "models/gltf_export.hpp"
 
 #include "core/error.hpp"
 
@@ -15,7 +15,7 @@
 #include <limits>
 #include <random>
 
-namespace vedute::io {
+namespace vedute::models {
 
 namespace {
 
@@ -243,4 +243,4 @@ void writeGltf(const std::string& path, const city::CityMesh& mesh, glm::dvec3 o
     }
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::models
