@@ -1,7 +1,7 @@
 #include "io/camera_path_io.hpp"
 
 #include "core/error.hpp"
-#include "io/json_checks.hpp"
+#include "core/json_checks.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -3,7 +3,7 @@
 // with per-edge jitter; which edge classes are drawn).
 #pragma once
 
-#include "io/json_checks.hpp"
+#include "core/json_checks.hpp"
 #include "render/style.hpp"
 
 namespace vedute::io {

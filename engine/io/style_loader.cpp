@@ -2,7 +2,7 @@
 
 #include "core/error.hpp"
 #include "io/edge_style_loader.hpp"
-#include "io/json_checks.hpp"
+#include "core/json_checks.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,6 @@
-// Strict JSON reading for style files: every error names the file and the
-// JSON pointer of the offending key ("pencil.json: /tone/levels: ...").
+// Strict JSON reading for style and camera path files: every error names the
+// file and the JSON pointer of the offending key ("pencil.json: /tone/levels:
+// ...").
 #pragma once
 
 #include <nlohmann/json.hpp>
@@ -9,7 +10,7 @@
 #include <initializer_list>
 #include <string>
 
-namespace vedute::io::json_checks {
+namespace vedute::json_checks {
 
 using nlohmann::json;
 
@@ -30,4 +31,4 @@ std::string string(const Ctx& c, const json& j, const std::string& path);
 glm::vec3 color(const Ctx& c, const json& j, const std::string& path);
 float srgbToLinear(float c);
 
-}  // namespace vedute::io::json_checks
+}  // namespace vedute::json_checks

@@ -1,4 +1,4 @@
-#include "io/json_checks.hpp"
+#include "core/json_checks.hpp"
 
 #include "core/error.hpp"
 
@@ -6,7 +6,7 @@
 #include <cmath>
 #include <sstream>
 
-namespace vedute::io::json_checks {
+namespace vedute::json_checks {
 
 void Ctx::fail(const std::string& path, const std::string& why) const { throw Error(origin + ": " + path + ": " + why); }
 
@@ -77,4 +77,4 @@ glm::vec3 color(const Ctx& c, const json& j, const std::string& path) {
     c.fail(path, std::string("expected a colour \"#rrggbb\" or [r, g, b] in 0..1, got ") + typeName(j));
 }
 
-}  // namespace vedute::io::json_checks
+}  // namespace vedute::json_checks
