@@ -13,7 +13,7 @@ target_compile_definitions(vedute_test_support PUBLIC
   VEDUTE_DEFAULT_TEST_DATA="${VEDUTE_TEST_DATA}")
 
 # One test executable per folder: tests/<area>/*.cpp -> vedute_<area>_tests.
-foreach(area city render io models apps)
+foreach(area city render models apps)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(vedute_${area}_tests ${area_sources})

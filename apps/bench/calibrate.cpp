@@ -3,7 +3,7 @@
 #include "report.hpp"
 
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -121,7 +121,7 @@ Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o) {
 
     // Triangles and quads: the box grid with strokes on every edge.
     render::Style gridStyle = o.style;
-    if (!gridStyle.edges.enabled) gridStyle.edges = io::loadStyle("panorama").edges;
+    if (!gridStyle.edges.enabled) gridStyle.edges = render::loadStyle("panorama").edges;
     render::EdgeLodStyle& lod = gridStyle.edges.lod;
     lod.enabled = false;
     lod.fullPx = lod.middlePx = lod.fadePx = lod.maxDistance = lod.generalizeDistance = 0.0f;

@@ -15,10 +15,10 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "core/error.hpp"
-#include "io/camera_path_io.hpp"
+#include "render/camera_path_file.hpp"
 #include "models/model.hpp"
 #include "io/image_io.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -228,7 +228,7 @@ cli::Parser makeParser() {
     p.option("width", "PX", "1280", "frame width");
     p.option("height", "PX", "720", "frame height");
     p.option("msaa", "N", "1", "multisample anti-aliasing samples: 1, 2, 4 or 8");
-    p.option("style", "NAME|FILE", io::kDefaultStyle, "style (edges and tone shading)");
+    p.option("style", "NAME|FILE", render::kDefaultStyle, "style (edges and tone shading)");
     p.option("warmup", "N", "2", "untimed warm-up frames per size");
     p.option("frames", "N", "10", "timed frames per size");
     p.flag("no-cull", "baseline: no culling or edge LOD (everything drawn directly)");
@@ -272,7 +272,7 @@ int benchMain(int argc, char** argv) {
     const std::string pathFile = p.str("camera-path");
     if (o.workload == bench::Workload::Path && pathFile.empty()) throw Error("--workload path: needs --camera-path FILE");
     if (o.workload != bench::Workload::Path && !pathFile.empty()) throw Error("--camera-path: needs --workload path");
-    if (!pathFile.empty()) o.path = io::loadCameraPath(pathFile);
+    if (!pathFile.empty()) o.path = render::loadCameraPath(pathFile);
     o.width = uint32_t(p.integer("width", 1, 16384));
     o.height = uint32_t(p.integer("height", 1, 16384));
     const int64_t msaa = p.integer("msaa", 1, 8);
@@ -300,7 +300,7 @@ int benchMain(int argc, char** argv) {
         std::filesystem::create_directories(imageDir, ec);
         checkWritable((std::filesystem::path(imageDir) / "probe").string());
     }
-    o.style = io::loadStyle(p.str("style"));
+    o.style = render::loadStyle(p.str("style"));
     if (o.style.edges.enabled) (void)render::strokeSetFor(o.style.edges);
     const std::string jsonPath = p.str("json"), csvPath = p.str("csv"), plotPath = p.str("plot");
     for (const auto& out : {jsonPath, csvPath, plotPath}) checkWritable(out);

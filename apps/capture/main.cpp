@@ -9,7 +9,7 @@
 #include "models/gltf_export.hpp"
 #include "io/image_io.hpp"
 #include "models/model.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -53,7 +53,7 @@ cli::Parser makeParser() {
     p.option("width", "PX", "1920", "image width in pixels (1..16384)");
     p.option("height", "PX", "1080", "image height in pixels (1..16384)");
     p.option("msaa", "N", "4", "multisample anti-aliasing samples: 1, 2, 4 or 8");
-    p.option("style", "NAME|FILE", io::kDefaultStyle, "built-in style name or a style JSON file (see styles/)");
+    p.option("style", "NAME|FILE", render::kDefaultStyle, "built-in style name or a style JSON file (see styles/)");
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
              "                            frame (shader compilation, first-touch costs) is rendered first (1..1000)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
@@ -125,7 +125,7 @@ int capture(int argc, char** argv) {
     const render::EdgeSource edgeSource = cli::edgeSource(args);
     const render::EdgeMethod edgeMethod = cli::edgeMethod(args);
     if (args.isSet("no-cull") && args.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
-    render::Style style = io::loadStyle(args.str("style"));
+    render::Style style = render::loadStyle(args.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
 
     auto t0 = std::chrono::steady_clock::now();

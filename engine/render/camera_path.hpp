@@ -1,6 +1,6 @@
 // Camera paths: keyframes (time, eye position, target, field of view or
 // orthographic height) and the camera between them. The file format
-// (io/camera_path_io.hpp, README "Camera path files") is what the viewer
+// (render/camera_path_file.hpp, README "Camera path files") is what the viewer
 // will record and vedute-bench --workload path plays back.
 #pragma once
 

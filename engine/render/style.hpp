@@ -1,5 +1,5 @@
 // A rendering style: palette, tones, light, fog. Styles are data: JSON files
-// in styles/ (loaded by io/style_loader), never code.
+// in styles/ (loaded by render/style_file), never code.
 #pragma once
 
 #include "shared_types.h"

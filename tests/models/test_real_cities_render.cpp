@@ -4,7 +4,7 @@
 #include "test_support.hpp"
 
 #include "models/model.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 
 #include <filesystem>
@@ -39,7 +39,7 @@ TEST_F(RealCities, LoadAndRenderWithEdges) {
         ASSERT_FALSE(m.mesh.edges.empty());
         render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
         render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, 4.0f / 3.0f);
-        render::Style s = io::loadStyle("pencil");
+        render::Style s = render::loadStyle("pencil");
         s.fog.enabled = false;
         auto withEdges = test::renderMesh(m.mesh, cam, s, 160, 120);
         s.edges.enabled = false;

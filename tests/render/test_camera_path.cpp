@@ -2,7 +2,7 @@
 // the key, writing and reading back, and the camera between keyframes.
 #include "render/camera_path.hpp"
 
-#include "io/camera_path_io.hpp"
+#include "render/camera_path_file.hpp"
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -21,7 +21,7 @@ const char* kValid = R"({"vedute_camera_path": 1, "keyframes": [
   {"time": 4, "position": [200, -100, 50], "target": [20, 0, 0], "fov": 60}]})";
 
 std::string errorOf(const std::string& json) {
-    return test::errorOf([&] { io::parseCameraPath(json, "fly.json"); });
+    return test::errorOf([&] { render::parseCameraPath(json, "fly.json"); });
 }
 
 // A path of one or two keyframes around a varying keyframe 1.
@@ -37,7 +37,7 @@ void expectNear(glm::vec3 a, glm::vec3 b) {
 }
 
 TEST(CameraPath, ValidFileParses) {
-    render::CameraPath p = io::parseCameraPath(kValid, "fly.json");
+    render::CameraPath p = render::parseCameraPath(kValid, "fly.json");
     ASSERT_EQ(p.keyframes.size(), 3u);
     EXPECT_EQ(p.interpolation, render::PathInterpolation::Linear);
     EXPECT_DOUBLE_EQ(p.start(), 0.0);
@@ -45,7 +45,7 @@ TEST(CameraPath, ValidFileParses) {
     EXPECT_FLOAT_EQ(p.keyframes[1].fovYDeg, 60.0f);
     expectNear(p.keyframes[1].position, {100, -100, 50});
     EXPECT_FALSE(p.keyframes[0].orthoHeight.has_value());
-    render::CameraPath o = io::parseCameraPath(
+    render::CameraPath o = render::parseCameraPath(
         R"({"vedute_camera_path": 1, "interpolation": "catmull_rom", "description": "plan",
             "keyframes": [{"time": 1.5, "position": [0, 0, 500], "target": [0, 1, 0], "ortho_height": 300}]})",
         "plan.json");
@@ -105,7 +105,7 @@ TEST(CameraPath, EachInvalidCaseNamesTheFileAndKey) {
 }
 
 TEST(CameraPath, LinearInterpolationHitsKeyframesAndMidpoints) {
-    render::CameraPath p = io::parseCameraPath(kValid, "fly.json");
+    render::CameraPath p = render::parseCameraPath(kValid, "fly.json");
     for (const auto& k : p.keyframes) {
         render::Camera c = render::cameraAt(p, k.time);
         expectNear(c.eye, k.position);
@@ -123,7 +123,7 @@ TEST(CameraPath, LinearInterpolationHitsKeyframesAndMidpoints) {
 }
 
 TEST(CameraPath, CatmullRomPassesThroughKeyframesAndIsLinearOnEvenLines) {
-    render::CameraPath p = io::parseCameraPath(kValid, "fly.json");
+    render::CameraPath p = render::parseCameraPath(kValid, "fly.json");
     p.interpolation = render::PathInterpolation::CatmullRom;
     for (const auto& k : p.keyframes) expectNear(render::cameraAt(p, k.time).eye, k.position);
     // Evenly timed collinear keyframes: the cubic is the line.
@@ -136,7 +136,7 @@ TEST(CameraPath, CatmullRomPassesThroughKeyframesAndIsLinearOnEvenLines) {
 }
 
 TEST(CameraPath, OrthographicHeightIsInterpolated) {
-    render::CameraPath p = io::parseCameraPath(
+    render::CameraPath p = render::parseCameraPath(
         R"({"vedute_camera_path": 1, "keyframes": [
             {"time": 0, "position": [0, 0, 500], "target": [0, 1, 0], "ortho_height": 100},
             {"time": 1, "position": [0, 0, 500], "target": [0, 1, 0], "ortho_height": 300}]})",
@@ -147,7 +147,7 @@ TEST(CameraPath, OrthographicHeightIsInterpolated) {
 }
 
 TEST(CameraPath, EvenSamplesCoverTheWholePath) {
-    render::CameraPath p = io::parseCameraPath(kValid, "fly.json");
+    render::CameraPath p = render::parseCameraPath(kValid, "fly.json");
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 0, 5), 0.0);
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 2, 5), 2.0);
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 4, 5), 4.0);
@@ -157,10 +157,10 @@ TEST(CameraPath, EvenSamplesCoverTheWholePath) {
 TEST(CameraPath, WrittenFilesReadBackEqual) {
     namespace fs = std::filesystem;
     fs::path f = fs::temp_directory_path() / ("vedute_camera_path_" + std::to_string(::getpid()) + ".json");
-    render::CameraPath p = io::parseCameraPath(kValid, "fly.json");
+    render::CameraPath p = render::parseCameraPath(kValid, "fly.json");
     p.interpolation = render::PathInterpolation::CatmullRom;
-    io::writeCameraPath(f.string(), p);
-    render::CameraPath q = io::loadCameraPath(f.string());
+    render::writeCameraPath(f.string(), p);
+    render::CameraPath q = render::loadCameraPath(f.string());
     fs::remove(f);
     ASSERT_EQ(q.keyframes.size(), p.keyframes.size());
     EXPECT_EQ(q.interpolation, p.interpolation);
@@ -170,7 +170,7 @@ TEST(CameraPath, WrittenFilesReadBackEqual) {
         expectNear(q.keyframes[i].target, p.keyframes[i].target);
         EXPECT_FLOAT_EQ(q.keyframes[i].fovYDeg, p.keyframes[i].fovYDeg);
     }
-    std::string e = test::errorOf([&] { io::loadCameraPath(f.string()); });
+    std::string e = test::errorOf([&] { render::loadCameraPath(f.string()); });
     EXPECT_EQ(e.rfind(f.string() + ": cannot read camera path", 0), 0u) << e;
 }
 

@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/cpu_cull.hpp"
 #include "render/cull_reference.hpp"
 #include "render/object_buffer.hpp"
@@ -51,7 +51,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
     render::OffscreenTarget target(ctx, 240, 180, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     renderer.setOcclusionCulling(false);  // the baseline culls by the frustum only: compare like with like
-    render::Style style = io::loadStyle("panorama");  // edge LOD on, generalization at 10 km
+    render::Style style = render::loadStyle("panorama");  // edge LOD on, generalization at 10 km
     style.edges.lod.generalizeDistance = 700.0f;      // and in reach of these cameras
     const render::Framing fr = render::framingOf(c);
     size_t culledSomewhere = 0, middleSomewhere = 0;

@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
 #include "render/object_buffer.hpp"
@@ -132,7 +132,7 @@ TEST_F(Cull, CullingDoesNotChangeThePicture) {
     render::SceneBuffers scene(ctx, mesh);
     render::OffscreenTarget target(ctx, 200, 150, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
-    render::Style style = io::loadStyle("panorama");
+    render::Style style = render::loadStyle("panorama");
     style.edges.lod.enabled = false;  // LOD changes strokes on purpose; culling must not
     render::Framing fr = render::framingOf(c);
     for (auto preset : {render::CameraPreset::Birdseye, render::CameraPreset::Oblique, render::CameraPreset::Street,
@@ -164,7 +164,7 @@ TEST_F(Cull, FramesAreBitIdenticalRunToRunInDeterministicMode) {
     render::SceneBuffers scene(ctx, mesh);
     render::OffscreenTarget target(ctx, 200, 150, VK_SAMPLE_COUNT_4_BIT);
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(testCity()), 4.0f / 3.0f);
-    render::Style style = io::loadStyle("pencil");
+    render::Style style = render::loadStyle("pencil");
     std::vector<float> first;
     for (int run = 0; run < 3; ++run) {
         render::Renderer renderer(ctx, target.formats());

@@ -6,7 +6,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 
@@ -49,7 +49,7 @@ TEST_F(EdgeGeometryShader, DrawsTheSamePixelsAsVertexPulling) {
         render::Renderer renderer(ctx, target.formats());
         renderer.setOcclusionCulling(false);  // occlusion depends on the previous frame: compare frame by frame
         for (const char* styleName : {"panorama", "blueprint"}) {  // blueprint: hidden edges, dashed
-            render::Style style = io::loadStyle(styleName);
+            render::Style style = render::loadStyle(styleName);
             for (bool culling : {false, true}) {
                 for (auto preset : {render::CameraPreset::Oblique, render::CameraPreset::Street}) {
                     render::Camera cam = render::presetCamera(preset, fr, 4.0f / 3.0f);
@@ -91,7 +91,7 @@ TEST_F(EdgeGeometryShader, StrokesReallyComeFromTheEdgePass) {
     render::OffscreenTarget target(ctx, 160, 120, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
-    render::Style style = io::loadStyle("ink");
+    render::Style style = render::loadStyle("ink");
     renderer.setEdgeSource(render::EdgeSource::Geometry);
     renderer.renderOffscreen(target, scene, cam, style);
     auto withStrokes = target.read();

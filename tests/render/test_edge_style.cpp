@@ -1,7 +1,7 @@
 // The "edges" section of style files: every parameter parsed, bad input
 // named by file and key, shipped presets load and differ.
 #include "core/error.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -15,7 +15,7 @@ namespace {
 
 std::string errorOf(const std::string& json) {
     try {
-        io::parseStyle(json, "e.json");
+        render::parseStyle(json, "e.json");
     } catch (const Error& e) {
         return e.what();
     }
@@ -23,12 +23,12 @@ std::string errorOf(const std::string& json) {
 }
 
 TEST(EdgeStyle, NoEdgesSectionMeansNoEdges) {
-    EXPECT_FALSE(io::parseStyle("{}", "t.json").edges.enabled);
-    EXPECT_TRUE(io::parseStyle(R"({"edges": {}})", "t.json").edges.enabled);
+    EXPECT_FALSE(render::parseStyle("{}", "t.json").edges.enabled);
+    EXPECT_TRUE(render::parseStyle(R"({"edges": {}})", "t.json").edges.enabled);
 }
 
 TEST(EdgeStyle, EveryParameterIsRead) {
-    render::Style s = io::parseStyle(R"({"edges": {
+    render::Style s = render::parseStyle(R"({"edges": {
         "stroke": "brush", "units": "m", "width": 0.8, "color": "#ff0000", "brightness": 0.5, "alpha": 0.4,
         "cap_length": 14, "period": 30, "overshoot": {"mean": 0.1, "spread": 0.05, "relative": true},
         "tilt": {"mean": 1, "spread": 3}, "jitter": {"width": 0.2, "brightness": 0.3, "alpha": 0.4},
@@ -66,7 +66,7 @@ TEST(EdgeStyle, EveryParameterIsRead) {
 }
 
 TEST(EdgeStyle, LodParametersAreRead) {
-    render::Style s = io::parseStyle(
+    render::Style s = render::parseStyle(
         R"({"edges": {"lod": {"full_px": 80, "middle_px": 20, "fade_px": 5, "max_distance": 3000, "landmark_margin": 12}}})",
         "t.json");
     EXPECT_TRUE(s.edges.lod.enabled);
@@ -75,7 +75,7 @@ TEST(EdgeStyle, LodParametersAreRead) {
     EXPECT_FLOAT_EQ(s.edges.lod.fadePx, 5.0f);
     EXPECT_FLOAT_EQ(s.edges.lod.maxDistance, 3000.0f);
     EXPECT_FLOAT_EQ(s.edges.lod.landmarkMargin, 12.0f);
-    EXPECT_FALSE(io::parseStyle(R"({"edges": {"lod": {"enabled": false}}})", "t.json").edges.lod.enabled);
+    EXPECT_FALSE(render::parseStyle(R"({"edges": {"lod": {"enabled": false}}})", "t.json").edges.lod.enabled);
     EXPECT_NE(errorOf(R"({"edges": {"lod": {"full_px": 10, "middle_px": 20}}})").find("/edges/lod/middle_px"),
               std::string::npos);
     EXPECT_NE(errorOf(R"({"edges": {"lod": {"near": 1}}})").find("/edges/lod/near: unknown key"), std::string::npos);
@@ -104,7 +104,7 @@ TEST(EdgeStyle, StrokeImagePathsResolveAgainstTheStyleFolder) {
     std::filesystem::create_directories(dir);
     auto path = dir / "mine.json";
     std::ofstream(path) << R"({"edges": {"stroke": {"start": "s.png", "middle": "/abs/m.png", "end": "sub/e.png"}}})";
-    render::Style s = io::loadStyle(path.string());
+    render::Style s = render::loadStyle(path.string());
     EXPECT_EQ(s.edges.startImage, (dir / "s.png").string());
     EXPECT_EQ(s.edges.middleImage, "/abs/m.png");
     EXPECT_EQ(s.edges.endImage, (dir / "sub/e.png").string());
@@ -113,16 +113,16 @@ TEST(EdgeStyle, StrokeImagePathsResolveAgainstTheStyleFolder) {
 TEST(EdgeStyle, ShippedPresetsHaveEdgesAndDiffer) {
     std::set<std::string> strokes;
     int withEdges = 0;
-    for (const auto& name : io::builtinStyleNames()) {
-        render::Style s = io::loadStyle(name);
+    for (const auto& name : render::builtinStyleNames()) {
+        render::Style s = render::loadStyle(name);
         if (!s.edges.enabled) continue;
         ++withEdges;
         strokes.insert(s.edges.procedural);
     }
     EXPECT_GE(withEdges, 4);
     EXPECT_GE(strokes.size(), 3u);  // ink, pencil, charcoal, ...
-    for (const char* preset : {"ink", "pencil", "panorama", "blueprint"}) EXPECT_NO_THROW(io::loadStyle(preset)) << preset;
-    EXPECT_TRUE(io::loadStyle("blueprint").edges.hiddenEnabled);
+    for (const char* preset : {"ink", "pencil", "panorama", "blueprint"}) EXPECT_NO_THROW(render::loadStyle(preset)) << preset;
+    EXPECT_TRUE(render::loadStyle("blueprint").edges.hiddenEnabled);
 }
 
 }  // namespace

@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/edge_buffer.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -287,7 +287,7 @@ TEST_F(Edges, SameSeedSameImageOtherSeedOtherImage) {
     city::CityMesh mesh = city::meshCity(c);
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
     render::Style s = test::testStyle();
-    s.edges = io::loadStyle("panorama").edges;  // the shipped jittered ink strokes
+    s.edges = render::loadStyle("panorama").edges;  // the shipped jittered ink strokes
     ASSERT_TRUE(s.edges.enabled);
     auto a = test::renderMesh(mesh, cam, s, 200, 150);
     auto b = test::renderMesh(mesh, cam, s, 200, 150);
@@ -331,7 +331,7 @@ TEST_F(Edges, PreExpandedBaselineDrawsTheSameImage) {
     render::OffscreenTarget target(ctx, 160, 120, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
-    render::Style s = io::loadStyle("pencil");
+    render::Style s = render::loadStyle("pencil");
     renderer.renderOffscreen(target, scene, cam, s);
     auto pulled = target.read();
     renderer.setEdgeSource(render::EdgeSource::Expanded);

@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/cull_pass.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -58,7 +58,7 @@ size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
 }
 
 render::Style edgeStyle() {
-    render::Style style = io::loadStyle("panorama");
+    render::Style style = render::loadStyle("panorama");
     style.edges.lod.enabled = false;  // every stroke drawn: nothing hides behind LOD
     style.fog.enabled = false;
     return style;

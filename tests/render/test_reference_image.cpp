@@ -13,7 +13,7 @@
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
 #include "io/image_io.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 
 #include <cmath>
@@ -67,7 +67,7 @@ TEST_F(ReferenceImage, SmallDefaultCityBirdseye) {
     city::CityMesh mesh = city::meshCity(c);
     const uint32_t W = 320, H = 200;
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(c), float(W) / H);
-    render::Style style = io::loadStyle(io::kDefaultStyle);
+    render::Style style = render::loadStyle(render::kDefaultStyle);
     auto img = test::renderMesh(mesh, cam, style, W, H, 4);
     compareWithReference(io::toSrgb8(img), "city_400_seed3_birdseye.png");
 }
@@ -80,7 +80,7 @@ TEST_F(ReferenceImage, SmallDefaultCityTopOrthographic) {
     city::CityMesh mesh = city::meshCity(c);
     const uint32_t W = 240, H = 240;
     render::Camera cam = render::presetCamera(render::CameraPreset::Top, render::framingOf(c), float(W) / H);
-    render::Style style = io::loadStyle("plan");
+    render::Style style = render::loadStyle("plan");
     auto img = test::renderMesh(mesh, cam, style, W, H, 1);
     compareWithReference(io::toSrgb8(img), "city_400_seed3_top_plan.png");
 }

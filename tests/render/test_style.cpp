@@ -1,6 +1,6 @@
 // Style JSON: every built-in style parses; bad input names the file and key.
 #include "core/error.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,7 +14,7 @@ namespace {
 
 std::string errorOf(const std::string& json) {
     try {
-        io::parseStyle(json, "bad.json");
+        render::parseStyle(json, "bad.json");
     } catch (const Error& e) {
         return e.what();
     }
@@ -22,17 +22,17 @@ std::string errorOf(const std::string& json) {
 }
 
 TEST(Style, BuiltinStylesParse) {
-    auto names = io::builtinStyleNames();
+    auto names = render::builtinStyleNames();
     ASSERT_GE(names.size(), 2u);
     for (const auto& n : names) {
-        render::Style s = io::loadStyle(n);
+        render::Style s = render::loadStyle(n);
         EXPECT_EQ(s.name, n);
         EXPECT_TRUE(s.tone.levels == 2 || s.tone.levels == 3);
     }
 }
 
 TEST(Style, DefaultIsPanoramaWithThreeTones) {
-    render::Style s = io::loadStyle(io::kDefaultStyle);
+    render::Style s = render::loadStyle(render::kDefaultStyle);
     EXPECT_EQ(s.name, "panorama");
     EXPECT_EQ(s.tone.levels, 3);
     // Three distinct wall tones, dark < mid < light in luminance.
@@ -43,7 +43,7 @@ TEST(Style, DefaultIsPanoramaWithThreeTones) {
 }
 
 TEST(Style, HexColoursAreConvertedToLinear) {
-    render::Style s = io::parseStyle(R"({"sky": "#808080", "palette": {"wall": "#ffffff"}})", "t.json");
+    render::Style s = render::parseStyle(R"({"sky": "#808080", "palette": {"wall": "#ffffff"}})", "t.json");
     EXPECT_NEAR(s.sky.r, 0.2158f, 1e-3f);  // sRGB 128 -> linear 0.2158
     EXPECT_FLOAT_EQ(s.palette[0][1].g, 1.0f);
 }
@@ -70,10 +70,10 @@ TEST(Style, WrongTypesAndRangesAreNamed) {
 }
 
 TEST(Style, ModelColorsStrengthDefaultsToHalfAndIsChecked) {
-    EXPECT_FLOAT_EQ(io::parseStyle("{}", "t.json").modelColors.strength, 0.5f);
-    EXPECT_FLOAT_EQ(io::loadStyle(io::kDefaultStyle).modelColors.strength, 0.5f);
-    EXPECT_FLOAT_EQ(io::parseStyle(R"({"model_colors": {"strength": 1}})", "t.json").modelColors.strength, 1.0f);
-    EXPECT_FLOAT_EQ(io::parseStyle(R"({"model_colors": {"strength": 0}})", "t.json").modelColors.strength, 0.0f);
+    EXPECT_FLOAT_EQ(render::parseStyle("{}", "t.json").modelColors.strength, 0.5f);
+    EXPECT_FLOAT_EQ(render::loadStyle(render::kDefaultStyle).modelColors.strength, 0.5f);
+    EXPECT_FLOAT_EQ(render::parseStyle(R"({"model_colors": {"strength": 1}})", "t.json").modelColors.strength, 1.0f);
+    EXPECT_FLOAT_EQ(render::parseStyle(R"({"model_colors": {"strength": 0}})", "t.json").modelColors.strength, 0.0f);
     EXPECT_NE(errorOf(R"({"model_colors": {"strenght": 1}})").find("/model_colors/strenght: unknown key"), std::string::npos);
     EXPECT_NE(errorOf(R"({"model_colors": {"strength": 1.5}})").find("/model_colors/strength: must be between 0 and 1"),
               std::string::npos);
@@ -86,18 +86,18 @@ TEST(Style, FilesAreLoadedAndMissingFilesNamed) {
         std::ofstream f(path);
         f << R"({"name": "mine", "tone": {"levels": 2, "thresholds": [0.2, 0.2]}})";
     }
-    render::Style s = io::loadStyle(path.string());
+    render::Style s = render::loadStyle(path.string());
     EXPECT_EQ(s.name, "mine");
     EXPECT_EQ(s.tone.levels, 2);
     std::filesystem::remove(path);
     try {
-        io::loadStyle("/nonexistent/dir/x.json");
+        render::loadStyle("/nonexistent/dir/x.json");
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("/nonexistent/dir/x.json: cannot read style"), std::string::npos);
     }
     try {
-        io::loadStyle("nosuchstyle");
+        render::loadStyle("nosuchstyle");
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("no such built-in style"), std::string::npos);

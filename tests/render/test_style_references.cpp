@@ -13,7 +13,7 @@
 #include "city/mesh.hpp"
 #include "io/image_io.hpp"
 #include "models/model.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 
 #include <cstdlib>
@@ -76,7 +76,7 @@ class StyleReference : public test::GpuTest, public ::testing::WithParamInterfac
 TEST_P(StyleReference, BitIdentical) {
     const StyleCase& p = GetParam();
     render::Camera cam = render::presetCamera(p.camera, render::framingOf(referenceCity()), float(kWidth) / kHeight);
-    render::Style style = io::loadStyle(p.style);
+    render::Style style = render::loadStyle(p.style);
     auto img = test::renderMesh(referenceMesh(), cam, style, kWidth, kHeight, 4);
     expectBitIdentical(io::toSrgb8(img), std::string(p.style) + "_" + render::cameraPresetName(p.camera) + ".png");
 }
@@ -103,7 +103,7 @@ TEST_F(StyleReferenceModel, DelftGltfBitIdentical) {
     models::LoadedModel m = models::loadModel(*data + "/city-gltf-cityjson2gltf/delft/delft.gltf");
     render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(kWidth) / kHeight);
-    auto img = test::renderMesh(m.mesh, cam, io::loadStyle("pencil"), kWidth, kHeight, 4);
+    auto img = test::renderMesh(m.mesh, cam, render::loadStyle("pencil"), kWidth, kHeight, 4);
     expectBitIdentical(io::toSrgb8(img), "model_delft_pencil_birdseye.png");
 }
 

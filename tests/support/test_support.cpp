@@ -1,6 +1,6 @@
 #include "test_support.hpp"
 
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 
@@ -50,7 +50,7 @@ render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& c
 }
 
 render::Style testStyle() {
-    render::Style s = io::loadStyle(io::kDefaultStyle);
+    render::Style s = render::loadStyle(render::kDefaultStyle);
     s.fog.enabled = false;
     s.edges.enabled = false;  // faces only; edge tests switch strokes on explicitly
     return s;

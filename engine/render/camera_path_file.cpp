@@ -1,4 +1,4 @@
-#include "io/camera_path_io.hpp"
+#include "render/camera_path_file.hpp"
 
 #include "core/error.hpp"
 #include "core/json_checks.hpp"
@@ -14,7 +14,7 @@
 #include <fstream>
 #include <sstream>
 
-namespace vedute::io {
+namespace vedute::render {
 
 namespace {
 
@@ -155,4 +155,4 @@ void writeCameraPath(const std::string& file, const render::CameraPath& p) {
     }
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::render

@@ -6,7 +6,7 @@
 #include "core/json_checks.hpp"
 #include "render/style.hpp"
 
-namespace vedute::io {
+namespace vedute::render {
 
 // Edges off; the values a style's "edges" section starts from.
 render::EdgeStyle defaultEdgeStyle();
@@ -15,4 +15,4 @@ extern const std::array<const char*, 10> kEdgeClassKeys;
 // Relative stroke image paths resolve against the style file's folder.
 void parseEdgeStyle(const json_checks::Ctx& c, const nlohmann::json& j, render::EdgeStyle& e);
 
-}  // namespace vedute::io
+}  // namespace vedute::render

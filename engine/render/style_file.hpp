@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-namespace vedute::io {
+namespace vedute::render {
 
 // `spec` is a file path, or the name of a style built into the binary
 // (the files of styles/, embedded at build time), e.g. "panorama".
@@ -17,4 +17,4 @@ render::Style parseStyle(const std::string& json, const std::string& origin);
 std::vector<std::string> builtinStyleNames();
 inline constexpr const char* kDefaultStyle = "panorama";
 
-}  // namespace vedute::io
+}  // namespace vedute::render

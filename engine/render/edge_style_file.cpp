@@ -1,11 +1,11 @@
-#include "io/edge_style_loader.hpp"
+#include "render/edge_style_file.hpp"
 
 #include "render/stroke_textures.hpp"
 
 #include <algorithm>
 #include <filesystem>
 
-namespace vedute::io {
+namespace vedute::render {
 
 using namespace json_checks;
 using nlohmann::json;
@@ -171,4 +171,4 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     }
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::render

@@ -1,8 +1,8 @@
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 
 #include "core/error.hpp"
-#include "io/edge_style_loader.hpp"
 #include "core/json_checks.hpp"
+#include "render/edge_style_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -12,7 +12,7 @@
 #include <initializer_list>
 #include <sstream>
 
-namespace vedute::io {
+namespace vedute::render {
 
 namespace styles {  // generated from styles/*.json by engine/CMakeLists.txt
 struct Builtin { const char* name; const char* json; };
@@ -139,4 +139,4 @@ render::Style loadStyle(const std::string& spec) {
     return parseStyle(ss.str(), spec);
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::render

@@ -22,7 +22,7 @@
 
 #include <string>
 
-namespace vedute::io {
+namespace vedute::render {
 
 render::CameraPath parseCameraPath(const std::string& json, const std::string& origin);
 render::CameraPath loadCameraPath(const std::string& path);
@@ -30,4 +30,4 @@ std::string cameraPathJson(const render::CameraPath& path);
 // Written to a temporary file and renamed; throws vedute::Error (kExitOutput).
 void writeCameraPath(const std::string& file, const render::CameraPath& path);
 
-}  // namespace vedute::io
+}  // namespace vedute::render
