@@ -17,7 +17,7 @@
 #include "core/error.hpp"
 #include "render/camera_path_file.hpp"
 #include "models/model.hpp"
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 #include "render/style_file.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -209,7 +209,7 @@ void runFrames(vk::Context& ctx, const Scene& scene, VkSampleCountFlagBits sampl
         run.gpuMemoryBytes = ctx.allocatedBytes();
         run.gpuMemoryPeakBytes = std::max(gpuPeak, ctx.peakAllocatedBytes());
     }
-    if (!image.empty()) io::writeImage(image, target.read());
+    if (!image.empty()) image::writeImage(image, target.read());
 }
 
 cli::Parser makeParser() {

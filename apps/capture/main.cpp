@@ -7,7 +7,7 @@
 #include "city/mesh.hpp"
 #include "core/error.hpp"
 #include "models/gltf_export.hpp"
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 #include "models/model.hpp"
 #include "render/style_file.hpp"
 #include "render/camera.hpp"
@@ -110,7 +110,7 @@ int capture(int argc, char** argv) {
     if (args.given("ortho-height")) orthoHeight = float(args.real("ortho-height", 1e-3, 1e7));
     if (eye && lookAt && glm::length(*lookAt - *eye) < 1e-3f) throw Error("--eye/--target: must be different points");
     const std::string out = args.str("out");
-    io::checkImageOutput(out);
+    image::checkImageOutput(out);
     const std::string modelPath = args.str("model");
     const models::LoadOptions loadOpts = cli::modelLoadOptions(args);
     const std::string exportPath = args.str("export");
@@ -195,7 +195,7 @@ int capture(int argc, char** argv) {
     std::sort(sorted.begin(), sorted.end(), [](const auto& a, const auto& b) { return a.wallMs < b.wallMs; });
     const render::FrameStats& median = sorted[sorted.size() / 2];
 
-    io::writeImage(out, target.read());
+    image::writeImage(out, target.read());
     if (ctx.validationErrors() > 0)
         throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
 

@@ -121,9 +121,9 @@ void OffscreenTarget::copyToReadback(VkCommandBuffer cmd) const {
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
-ImageRGBA OffscreenTarget::read() const {
+image::ImageRGBA OffscreenTarget::read() const {
     readback_.invalidate();
-    ImageRGBA img;
+    image::ImageRGBA img;
     img.width = width_;
     img.height = height_;
     img.pixels.resize(size_t(width_) * height_ * 4);

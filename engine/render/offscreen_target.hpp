@@ -2,19 +2,13 @@
 // single-sample image, a depth buffer, and a host-visible read-back buffer.
 #pragma once
 
+#include "image/image.hpp"
 #include "render/tone_pass.hpp"
 #include "vk/buffer.hpp"
 #include "vk/image.hpp"
 
-#include <vector>
 
 namespace vedute::render {
-
-struct ImageRGBA {
-    uint32_t width = 0, height = 0;
-    std::vector<float> pixels;  // linear RGBA, row-major, top row first
-    const float* at(uint32_t x, uint32_t y) const { return &pixels[(size_t(y) * width + x) * 4]; }
-};
 
 class OffscreenTarget {
 public:
@@ -37,7 +31,7 @@ public:
     // Records: copy the colour to the read-back buffer (after the last pass).
     void copyToReadback(VkCommandBuffer cmd) const;
     // After the frame completed: the pixels as linear float RGBA.
-    ImageRGBA read() const;
+    image::ImageRGBA read() const;
 
 private:
     uint32_t width_, height_;

@@ -1,8 +1,7 @@
 #include "render/stroke_textures.hpp"
 
 #include "core/error.hpp"
-
-#include <OpenImageIO/imageio.h>
+#include "image/image_reader.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -330,29 +329,20 @@ StrokeImage loadStrokeImage(const std::string& path) {
     if (!fs::exists(path, ec)) throw cannotRead("no such file");
     if (fs::is_directory(path, ec)) throw cannotRead("is a folder");
 
-    // Ask for straight alpha as stored; formats that only store associated
-    // alpha (EXR) say so by not setting the attribute.
-    OIIO::ImageSpec config;
-    config.attribute("oiio:UnassociatedAlpha", 1);
-    auto in = OIIO::ImageInput::open(path, &config);
-    if (!in) throw cannotRead(OIIO::geterror());
-    const OIIO::ImageSpec spec = in->spec();
-    const int sw = spec.width, sh = spec.height, nch = spec.nchannels;
-    if (sw <= 0 || sh <= 0 || nch <= 0) {
-        in->close();
-        throw Error(path + ": stroke texture has zero size");
-    }
-    if (sw > 8192 || sh > 8192) {
-        in->close();
+    // Straight alpha as stored, where the format has it (image::ImageReader
+    // asks for it); the reader closes the file on every way out.
+    image::ImageReader in(path);
+    if (!in.ok()) throw cannotRead(in.error());
+    const image::ImageLayout& spec = in.layout();
+    const int sw = spec.width, sh = spec.height, nch = spec.channels;
+    if (sw <= 0 || sh <= 0 || nch <= 0) throw Error(path + ": stroke texture has zero size");
+    if (sw > 8192 || sh > 8192)
         throw Error(path + ": stroke texture is too large (" + std::to_string(sw) + "x" + std::to_string(sh) +
                     ", at most 8192 px a side)");
-    }
-    const int ach = spec.alpha_channel;
-    if (ach < 0 || ach >= nch) {
-        in->close();
+    const int ach = spec.alphaChannel;
+    if (ach < 0 || ach >= nch)
         throw Error(path + ": stroke texture has no alpha channel (RGBA or grey+alpha PNG needed)");
-    }
-    const bool straight = spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0;
+    const bool straight = spec.straightAlpha;
     // Colour channels: the first three that aren't alpha; one (grey) is
     // repeated; none means white.
     int colour[3] = {-1, -1, -1};
@@ -367,19 +357,11 @@ StrokeImage loadStrokeImage(const std::string& path) {
     const auto wx = resampleWeights(sw, kW), wy = resampleWeights(sh, kH);
     std::vector<float> rows(size_t(sh) * kW * 4, 0.0f);
     std::vector<float> pre(size_t(sw) * 4);
-    const int chunk = spec.tile_width > 0 ? sh : std::max(1, (1 << 20) / std::max(1, sw * nch));
+    const int chunk = spec.tiled ? sh : std::max(1, (1 << 20) / std::max(1, sw * nch));
     std::vector<float> src(size_t(sw) * size_t(std::min(chunk, sh)) * size_t(nch));
     for (int y0 = 0; y0 < sh; y0 += chunk) {
         const int y1 = std::min(sh, y0 + chunk);
-        const bool ok = spec.tile_width > 0
-                            ? in->read_image(0, 0, 0, nch, OIIO::TypeDesc::FLOAT, src.data())
-                            : in->read_scanlines(0, 0, spec.y + y0, spec.y + y1, spec.z, 0, nch,
-                                                 OIIO::TypeDesc::FLOAT, src.data());
-        if (!ok) {
-            const std::string why = in->geterror();
-            in->close();
-            throw cannotRead(why);
-        }
+        if (!in.readRows(y0, y1, src.data())) throw cannotRead(in.error());
         for (int y = y0; y < y1; ++y) {
             const float* s = &src[size_t(y - y0) * size_t(sw) * size_t(nch)];
             for (int x = 0; x < sw; ++x) {
@@ -397,7 +379,7 @@ StrokeImage loadStrokeImage(const std::string& path) {
                     for (int c = 0; c < 4; ++c) out[x * 4 + c] += w * pre[size_t(j) * 4 + size_t(c)];
         }
     }
-    in->close();
+    in.close();
     StrokeImage img = blankImage();
     for (int y = 0; y < kH; ++y)
         for (int x = 0; x < kW; ++x) {

@@ -2,7 +2,7 @@
 // input, --help, and a real small capture (with validation on).
 #include "test_support.hpp"
 
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 
 #include <algorithm>
 #include <array>
@@ -119,7 +119,7 @@ TEST(CaptureCli, SmallCaptureWritesTheImageWithValidationOn) {
     EXPECT_NE(r.output.find("wrote " + out.string()), std::string::npos) << r.output;
     EXPECT_NE(r.output.find("device: "), std::string::npos);
     EXPECT_NE(r.output.find("frame time: "), std::string::npos);
-    vedute::io::Image8 img = vedute::io::readImage8(out.string());
+    vedute::image::Image8 img = vedute::image::readImage8(out.string());
     EXPECT_EQ(img.width, 96u);
     EXPECT_EQ(img.height, 64u);
     // Not a blank frame: the centre (the city) differs from the corner (the sky).

@@ -58,7 +58,7 @@ inline glm::vec2 projectPx(const render::Camera& cam, glm::vec3 p, uint32_t w, u
     return {(c.x / c.w * 0.5f + 0.5f) * float(w), (c.y / c.w * 0.5f + 0.5f) * float(h)};
 }
 
-inline bool isMagenta(const render::ImageRGBA& img, glm::vec2 p) {
+inline bool isMagenta(const image::ImageRGBA& img, glm::vec2 p) {
     int x = int(std::floor(p.x)), y = int(std::floor(p.y));
     if (x < 0 || y < 0 || x >= int(img.width) || y >= int(img.height)) return false;
     const float* px = img.at(uint32_t(x), uint32_t(y));
@@ -67,7 +67,7 @@ inline bool isMagenta(const render::ImageRGBA& img, glm::vec2 p) {
 
 // Length (px) of the run of stroke pixels along a line through `centre` in
 // direction `dir`, sampled every 1/8 px.
-inline float runLength(const render::ImageRGBA& img, glm::vec2 centre, glm::vec2 dir, float maxHalf = 40.0f) {
+inline float runLength(const image::ImageRGBA& img, glm::vec2 centre, glm::vec2 dir, float maxHalf = 40.0f) {
     dir = glm::normalize(dir);
     float lo = 0.0f, hi = 0.0f;
     while (lo < maxHalf && isMagenta(img, centre - dir * (lo + 0.125f))) lo += 0.125f;

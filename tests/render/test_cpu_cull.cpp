@@ -31,7 +31,7 @@ const city::City& cpuCullCity() {
 }
 
 // Pixels whose colour differs by more than `tol` in any channel.
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b, float tol) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b, float tol) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         for (int k = 0; k < 3; ++k)

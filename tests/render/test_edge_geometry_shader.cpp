@@ -21,13 +21,13 @@ class EdgeGeometryShader : public test::GpuTest {};
 
 constexpr float kTolerance = 0.005f;  // linear colour, per channel
 
-float maxChannelDifference(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+float maxChannelDifference(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     float m = 0.0f;
     for (size_t i = 0; i < a.pixels.size(); ++i) m = std::max(m, std::abs(a.pixels[i] - b.pixels[i]));
     return m;
 }
 
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];

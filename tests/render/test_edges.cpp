@@ -233,7 +233,7 @@ TEST_F(Edges, StartMiddleAndEndTexturesLandInPlaceAndTheMiddleRepeats) {
 }
 
 // Fitted screen angle (degrees) of the stroke nearest row `y0`.
-float strokeAngle(const render::ImageRGBA& img, float y0, float halfBand) {
+float strokeAngle(const image::ImageRGBA& img, float y0, float halfBand) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
     for (uint32_t x = 0; x < img.width; ++x) {
         double sum = 0, cnt = 0;

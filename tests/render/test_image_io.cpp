@@ -1,7 +1,7 @@
 // Image output through OpenImageIO: formats by extension, clear errors, and
 // nothing half-written left behind.
 #include "core/error.hpp"
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -14,8 +14,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-render::ImageRGBA gradient(uint32_t w, uint32_t h) {
-    render::ImageRGBA img{w, h, std::vector<float>(size_t(w) * h * 4)};
+image::ImageRGBA gradient(uint32_t w, uint32_t h) {
+    image::ImageRGBA img{w, h, std::vector<float>(size_t(w) * h * 4)};
     for (uint32_t y = 0; y < h; ++y)
         for (uint32_t x = 0; x < w; ++x) {
             float* p = &img.pixels[(size_t(y) * w + x) * 4];
@@ -46,11 +46,11 @@ int exitCodeOf(const std::function<void()>& f, std::string* msg = nullptr) {
 TEST(ImageIo, PngRoundTripIsSrgb8) {
     fs::path p = tempDir() / "g.png";
     auto img = gradient(17, 9);
-    io::writeImage(p.string(), img);
-    io::Image8 back = io::readImage8(p.string());
+    image::writeImage(p.string(), img);
+    image::Image8 back = image::readImage8(p.string());
     ASSERT_EQ(back.width, 17u);
     ASSERT_EQ(back.height, 9u);
-    io::Image8 want = io::toSrgb8(img);
+    image::Image8 want = image::toSrgb8(img);
     EXPECT_EQ(back.rgb, want.rgb);
     // Linear 0.25 encodes to sRGB ~137.
     EXPECT_EQ(back.at(0, 0)[2], 137);
@@ -59,7 +59,7 @@ TEST(ImageIo, PngRoundTripIsSrgb8) {
 TEST(ImageIo, ExrIsHalfFloatLinear) {
     fs::path p = tempDir() / "g.exr";
     auto img = gradient(8, 8);
-    io::writeImage(p.string(), img);
+    image::writeImage(p.string(), img);
     auto in = OIIO::ImageInput::open(p.string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().format, OIIO::TypeDesc::HALF);
@@ -73,8 +73,8 @@ TEST(ImageIo, JpegAndTiffAreWritten) {
     auto img = gradient(16, 16);
     for (const char* name : {"g.jpg", "g.jpeg", "g.tif"}) {
         fs::path p = tempDir() / name;
-        io::writeImage(p.string(), img);
-        io::Image8 back = io::readImage8(p.string());
+        image::writeImage(p.string(), img);
+        image::Image8 back = image::readImage8(p.string());
         EXPECT_EQ(back.width, 16u) << name;
     }
     auto in = OIIO::ImageInput::open((tempDir() / "g.tif").string());
@@ -84,19 +84,19 @@ TEST(ImageIo, JpegAndTiffAreWritten) {
 
 TEST(ImageIo, UnknownExtensionIsAnOutputError) {
     std::string msg;
-    EXPECT_EQ(exitCodeOf([&] { io::writeImage((tempDir() / "x.bmpx").string(), gradient(2, 2)); }, &msg), kExitOutput);
+    EXPECT_EQ(exitCodeOf([&] { image::writeImage((tempDir() / "x.bmpx").string(), gradient(2, 2)); }, &msg), kExitOutput);
     EXPECT_NE(msg.find("unknown image format '.bmpx'"), std::string::npos) << msg;
-    EXPECT_EQ(exitCodeOf([&] { io::checkImageOutput("noextension"); }, &msg), kExitOutput);
+    EXPECT_EQ(exitCodeOf([&] { image::checkImageOutput("noextension"); }, &msg), kExitOutput);
 }
 
 TEST(ImageIo, UnwritablePathsAreOutputErrorsAndLeaveNothing) {
     std::string msg;
-    EXPECT_EQ(exitCodeOf([&] { io::writeImage("/nonexistent/folder/a.png", gradient(2, 2)); }, &msg), kExitOutput);
+    EXPECT_EQ(exitCodeOf([&] { image::writeImage("/nonexistent/folder/a.png", gradient(2, 2)); }, &msg), kExitOutput);
     EXPECT_NE(msg.find("/nonexistent/folder/a.png: cannot write"), std::string::npos) << msg;
     fs::path dir = tempDir();
-    EXPECT_EQ(exitCodeOf([&] { io::writeImage(dir.string(), gradient(2, 2)); }), kExitOutput);
+    EXPECT_EQ(exitCodeOf([&] { image::writeImage(dir.string(), gradient(2, 2)); }), kExitOutput);
     // No temporary files remain in the folder after successful or failed writes.
-    io::writeImage((dir / "ok.png").string(), gradient(2, 2));
+    image::writeImage((dir / "ok.png").string(), gradient(2, 2));
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
 }

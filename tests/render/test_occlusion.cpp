@@ -50,7 +50,7 @@ bool drawn(const render::Renderer& r, uint32_t object) {
     return std::binary_search(ids.begin(), ids.end(), object);
 }
 
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];

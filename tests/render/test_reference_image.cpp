@@ -12,7 +12,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 #include "render/style_file.hpp"
 #include "render/camera.hpp"
 
@@ -26,16 +26,16 @@ namespace {
 
 class ReferenceImage : public test::GpuTest {};
 
-void compareWithReference(const io::Image8& got, const std::string& name) {
+void compareWithReference(const image::Image8& got, const std::string& name) {
     std::string path = test::sourceDir() + "/tests/reference/" + name;
     const char* update = std::getenv("VEDUTE_UPDATE_REFERENCES");
     if (update && std::string(update) == "1") {
-        io::writeImage8(path, got);
+        image::writeImage8(path, got);
         GTEST_SKIP() << "wrote reference " << path;
     }
     ASSERT_TRUE(std::filesystem::exists(path))
         << path << " is missing: run with VEDUTE_UPDATE_REFERENCES=1 to create it";
-    io::Image8 ref = io::readImage8(path);
+    image::Image8 ref = image::readImage8(path);
     ASSERT_EQ(ref.width, got.width);
     ASSERT_EQ(ref.height, got.height);
     size_t differing = 0;
@@ -53,7 +53,7 @@ void compareWithReference(const io::Image8& got, const std::string& name) {
     double mean = sumAbs / double(n * 3);
     if (differing > 0 || mean > 0.0) {
         // Leave the frame beside the build for a look.
-        io::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
+        image::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
     }
     EXPECT_LE(double(differing), 0.005 * double(n)) << differing << " of " << n << " pixels differ by more than 8/255";
     EXPECT_LT(mean, 1.0) << "mean absolute difference " << mean << "/255";
@@ -69,7 +69,7 @@ TEST_F(ReferenceImage, SmallDefaultCityBirdseye) {
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(c), float(W) / H);
     render::Style style = render::loadStyle(render::kDefaultStyle);
     auto img = test::renderMesh(mesh, cam, style, W, H, 4);
-    compareWithReference(io::toSrgb8(img), "city_400_seed3_birdseye.png");
+    compareWithReference(image::toSrgb8(img), "city_400_seed3_birdseye.png");
 }
 
 TEST_F(ReferenceImage, SmallDefaultCityTopOrthographic) {
@@ -82,7 +82,7 @@ TEST_F(ReferenceImage, SmallDefaultCityTopOrthographic) {
     render::Camera cam = render::presetCamera(render::CameraPreset::Top, render::framingOf(c), float(W) / H);
     render::Style style = render::loadStyle("plan");
     auto img = test::renderMesh(mesh, cam, style, W, H, 1);
-    compareWithReference(io::toSrgb8(img), "city_400_seed3_top_plan.png");
+    compareWithReference(image::toSrgb8(img), "city_400_seed3_top_plan.png");
 }
 
 }  // namespace

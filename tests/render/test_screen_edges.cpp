@@ -46,7 +46,7 @@ bool visibleEdge(const city::MeshEdge& e, glm::vec3 eye) {
     return glm::dot(e.n0, eye - mid) > 0.0f || glm::dot(e.n1, eye - mid) > 0.0f;
 }
 
-bool differs(const render::ImageRGBA& a, const render::ImageRGBA& b, uint32_t x, uint32_t y) {
+bool differs(const image::ImageRGBA& a, const image::ImageRGBA& b, uint32_t x, uint32_t y) {
     const float *p = a.at(x, y), *q = b.at(x, y);
     return p[0] != q[0] || p[1] != q[1] || p[2] != q[2];
 }

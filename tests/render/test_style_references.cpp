@@ -11,7 +11,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 #include "models/model.hpp"
 #include "render/style_file.hpp"
 #include "render/camera.hpp"
@@ -26,16 +26,16 @@ namespace {
 constexpr uint32_t kWidth = 256, kHeight = 160;
 
 // Exact comparison; on a difference the frame is left in the temp folder.
-void expectBitIdentical(const io::Image8& got, const std::string& name) {
+void expectBitIdentical(const image::Image8& got, const std::string& name) {
     const std::string path = test::sourceDir() + "/tests/reference/styles/" + name;
     const char* update = std::getenv("VEDUTE_UPDATE_REFERENCES");
     if (update && std::string(update) == "1") {
         std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-        io::writeImage8(path, got);
+        image::writeImage8(path, got);
         GTEST_SKIP() << "wrote reference " << path;
     }
     ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing: run with VEDUTE_UPDATE_REFERENCES=1";
-    const io::Image8 ref = io::readImage8(path);
+    const image::Image8 ref = image::readImage8(path);
     ASSERT_EQ(ref.width, got.width);
     ASSERT_EQ(ref.height, got.height);
     size_t differing = 0;
@@ -46,7 +46,7 @@ void expectBitIdentical(const io::Image8& got, const std::string& name) {
         if (d > 0) ++differing;
         worst = std::max(worst, d);
     }
-    if (differing > 0) io::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
+    if (differing > 0) image::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
     EXPECT_EQ(differing, 0u) << name << ": " << differing << " pixels differ (largest channel difference " << worst
                              << "/255); the frame is in " << std::filesystem::temp_directory_path().string();
 }
@@ -78,7 +78,7 @@ TEST_P(StyleReference, BitIdentical) {
     render::Camera cam = render::presetCamera(p.camera, render::framingOf(referenceCity()), float(kWidth) / kHeight);
     render::Style style = render::loadStyle(p.style);
     auto img = test::renderMesh(referenceMesh(), cam, style, kWidth, kHeight, 4);
-    expectBitIdentical(io::toSrgb8(img), std::string(p.style) + "_" + render::cameraPresetName(p.camera) + ".png");
+    expectBitIdentical(image::toSrgb8(img), std::string(p.style) + "_" + render::cameraPresetName(p.camera) + ".png");
 }
 
 std::vector<StyleCase> allCases() {
@@ -104,7 +104,7 @@ TEST_F(StyleReferenceModel, DelftGltfBitIdentical) {
     render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(kWidth) / kHeight);
     auto img = test::renderMesh(m.mesh, cam, render::loadStyle("pencil"), kWidth, kHeight, 4);
-    expectBitIdentical(io::toSrgb8(img), "model_delft_pencil_birdseye.png");
+    expectBitIdentical(image::toSrgb8(img), "model_delft_pencil_birdseye.png");
 }
 
 }  // namespace

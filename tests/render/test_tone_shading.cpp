@@ -207,7 +207,7 @@ TEST_F(ToneShading, ModelColourHintsTintTheTonesAndKeepThemApart) {
     style.modelColors.strength = 0.0f;
     auto none = test::renderMesh(twoBoxes(true), cam, style, W, H);
     glm::ivec2 q = project(cam, glm::vec3(-12, -12, 0) + probes[1].offset, W, H);
-    auto redness = [&](const render::ImageRGBA& i) { return i.at(q.x, q.y)[0] - i.at(q.x, q.y)[2]; };
+    auto redness = [&](const image::ImageRGBA& i) { return i.at(q.x, q.y)[0] - i.at(q.x, q.y)[2]; };
     EXPECT_GT(redness(half), redness(none) + 0.02f);
     EXPECT_LT(redness(half), redness(img) - 0.02f);
 }

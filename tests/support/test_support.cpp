@@ -39,7 +39,7 @@ city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height, city:
     return b;
 }
 
-render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+image::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa) {
     vk::Context& ctx = gpu();
     render::SceneBuffers scene(ctx, mesh);

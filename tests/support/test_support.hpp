@@ -36,7 +36,7 @@ city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height,
                            city::RoofStyle roof = city::RoofStyle::Flat);
 
 // Renders a mesh headless and returns the resolved linear pixels.
-render::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+image::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa = 1);
 
 // The default style without fog and without edges, for face pixel tests.

@@ -1,4 +1,4 @@
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 
 #include "core/error.hpp"
 
@@ -14,7 +14,7 @@
 
 namespace fs = std::filesystem;
 
-namespace vedute::io {
+namespace vedute::image {
 
 namespace {
 
@@ -55,7 +55,7 @@ void checkImageOutput(const std::string& path) {
         throw Error(path + ": cannot write: " + std::strerror(errno), kExitOutput);
 }
 
-Image8 toSrgb8(const render::ImageRGBA& img) {
+Image8 toSrgb8(const ImageRGBA& img) {
     Image8 out{img.width, img.height, std::vector<uint8_t>(size_t(img.width) * img.height * 3)};
     for (size_t i = 0, n = size_t(img.width) * img.height; i < n; ++i)
         for (int c = 0; c < 3; ++c)
@@ -97,7 +97,7 @@ void writeImage8(const std::string& path, const Image8& img) {
     writeAtomically(path, spec, OIIO::TypeDesc::UINT8, img.rgb.data());
 }
 
-void writeImage(const std::string& path, const render::ImageRGBA& img) {
+void writeImage(const std::string& path, const ImageRGBA& img) {
     Kind kind = kindOf(path);
     if (kind == Kind::Png || kind == Kind::Jpeg) {
         writeImage8(path, toSrgb8(img));
@@ -130,4 +130,4 @@ Image8 readImage8(const std::string& path) {
     return img;
 }
 
-}  // namespace vedute::io
+}  // namespace vedute::image
