@@ -1,0 +1,134 @@
+#include "models/gltf_objects.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace vedute::models::gltf {
+
+namespace {
+
+// The unit normal of the triangle as stored (float positions relative to
+// the origin), so faces, feature edges and shading agree; false when it is
+// degenerate. Not inlined: GCC 12 at -O3 (SLP vectorizer) otherwise computed
+// it from the unrounded double positions, off by degrees on slivers.
+[[gnu::noinline]] bool faceNormal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, glm::vec3& out) {
+    glm::dvec3 e1 = glm::dvec3(b) - glm::dvec3(a), e2 = glm::dvec3(c) - glm::dvec3(a), e3 = glm::dvec3(c) - glm::dvec3(b);
+    glm::dvec3 n = glm::cross(e1, e2);
+    double len = glm::length(n);
+    double maxEdge2 = std::max({glm::dot(e1, e1), glm::dot(e2, e2), glm::dot(e3, e3)});
+    if (!(len > 1e-10 * maxEdge2)) return false;
+    out = glm::vec3(n / len);
+    return true;
+}
+
+}  // namespace
+
+glm::dvec3 modelOrigin(const Ctx& c, Meshes& meshes, const std::vector<Instance>& inst) {
+    glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+    for (const auto& in : inst) {
+        const MeshData& md = meshes.get(in.mesh);
+        for (const auto& pd : md.prims)
+            for (uint32_t v : pd.tris) {
+                glm::dvec3 w = toOutput(in, (*pd.pos)[v]);
+                lo = glm::min(lo, w);
+                hi = glm::max(hi, w);
+            }
+    }
+    if (!std::isfinite(lo.x + lo.y + lo.z + hi.x + hi.y + hi.z))
+        c.fail("node transforms make the positions infinite", "nodes");
+    double reach = std::max(glm::length(lo), glm::length(hi));
+    if (reach > kMaxCoordinate)
+        c.fail("positions reach " + std::to_string(reach) + ", beyond " + std::to_string(kMaxCoordinate) +
+                   " (absurd POSITION values or node transforms)",
+               "nodes");
+    return glm::dvec3((lo.x + hi.x) * 0.5, (lo.y + hi.y) * 0.5, lo.z);
+}
+
+ObjectWriter::ObjectWriter(const LoadOptions& opts, PropertyTables& tables, LoadedModel& out, glm::dvec3 origin)
+    : tables_(tables), out_(out), origin_(origin) {
+    feo_.creaseAngleDeg = opts.creaseAngleDeg;
+}
+
+void ObjectWriter::reserve(uint64_t triangles) {
+    out_.mesh.vertices.reserve(size_t(triangles * 3));
+    out_.mesh.indices.reserve(size_t(triangles * 3));
+}
+
+void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
+    city::CityMesh& mesh = out_.mesh;
+    triangleRefs(md, refs_);
+    size_t g = 0;
+    while (g < refs_.size()) {
+        size_t gEnd = g;
+        while (gEnd < refs_.size() && refs_[gEnd].feature == refs_[g].feature) ++gEnd;
+        uint32_t feature = refs_[g].feature;
+        std::string name = in.name;
+        if (md.hasFeatures && feature != kNoFeature) name = tables_.featureName(in.name, md.prims[refs_[g].prim], feature);
+        objPos_.clear();
+        objIdx_.clear();
+        const uint32_t object = uint32_t(mesh.buildings.size());
+        city::BuildingRange range;
+        range.firstIndex = uint32_t(mesh.indices.size());
+        for (size_t k = g; k < gEnd; ++k)
+            if (!addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) ++degenerate_;
+        g = gEnd;
+        if (objIdx_.empty()) continue;
+        finishObject(range, object, std::move(name));
+    }
+}
+
+bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t tri, uint32_t object) {
+    city::CityMesh& mesh = out_.mesh;
+    const uint32_t* t = &pd.tris[size_t(tri) * 3];
+    glm::dvec3 a = toOutput(in, (*pd.pos)[t[0]]) - origin_;
+    glm::dvec3 b = toOutput(in, (*pd.pos)[t[1]]) - origin_;
+    glm::dvec3 cc = toOutput(in, (*pd.pos)[t[2]]) - origin_;
+    if (in.flip) std::swap(b, cc);
+    glm::vec3 fa(a), fb(b), fc(cc), fn;
+    if (!faceNormal(fa, fb, fc, fn)) return false;
+    city::SurfaceClass sc = guessSurface(fn);
+    uint32_t base = uint32_t(mesh.vertices.size());
+    uint32_t local = uint32_t(objPos_.size());
+    for (const glm::vec3& p : {fa, fb, fc}) {
+        mesh.vertices.push_back({p, fn, sc, false, object, pd.hint});
+        objPos_.push_back(p);
+        if (!haveBounds_) {
+            mesh.boundsMin = mesh.boundsMax = p;
+            haveBounds_ = true;
+        }
+        mesh.boundsMin = glm::min(mesh.boundsMin, p);
+        mesh.boundsMax = glm::max(mesh.boundsMax, p);
+    }
+    mesh.indices.insert(mesh.indices.end(), {base, base + 1, base + 2});
+    objIdx_.insert(objIdx_.end(), {local, local + 1, local + 2});
+    return true;
+}
+
+void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std::string name) {
+    city::CityMesh& mesh = out_.mesh;
+    range.indexCount = uint32_t(mesh.indices.size()) - range.firstIndex;
+    range.firstEdge = uint32_t(mesh.edges.size());
+    // Edges are found around the object's own centre: the weld grid's
+    // cells are a fraction of the object's size, so far from the
+    // model's origin their indices would overflow.
+    glm::vec3 olo = objPos_[0], ohi = objPos_[0];
+    for (const glm::vec3& p : objPos_) {
+        olo = glm::min(olo, p);
+        ohi = glm::max(ohi, p);
+    }
+    const glm::vec3 centre = (olo + ohi) * 0.5f;
+    for (glm::vec3& p : objPos_) p -= centre;
+    city::appendFeatureEdges(objPos_, objIdx_, object, feo_, mesh.edges);
+    for (size_t e = range.firstEdge; e < mesh.edges.size(); ++e) {
+        mesh.edges[e].p0 += centre;
+        mesh.edges[e].p1 += centre;
+    }
+    range.edgeCount = uint32_t(mesh.edges.size()) - range.firstEdge;
+    mesh.buildings.push_back(range);
+    out_.objectNames.push_back(std::move(name));
+}
+
+}  // namespace vedute::models::gltf

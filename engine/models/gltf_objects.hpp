@@ -1,0 +1,56 @@
+// The output of the glTF loader: mesh instances turned into objects
+// (BuildingRange), one per instance or per feature of an instance. Each
+// triangle gets three own vertices with the flat face normal of the stored
+// (float) triangle; degenerate ones are dropped and counted; a
+// negative-determinant transform reverses the winding. Feature edges are
+// found per object. Internal to engine/models.
+#pragma once
+
+#include "city/feature_edges.hpp"
+#include "models/gltf_common.hpp"
+#include "models/gltf_features.hpp"
+#include "models/gltf_meshes.hpp"
+#include "models/gltf_scene.hpp"
+#include "models/model.hpp"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace vedute::models::gltf {
+
+// The local origin: the centre of the instances' bounding box in x and y,
+// its bottom in z; fails for infinite or absurdly distant positions.
+glm::dvec3 modelOrigin(const Ctx& c, Meshes& meshes, const std::vector<Instance>& inst);
+
+class ObjectWriter {
+public:
+    // Objects go to out.mesh and out.objectNames, positions relative to `origin`.
+    ObjectWriter(const LoadOptions& opts, PropertyTables& tables, LoadedModel& out, glm::dvec3 origin);
+
+    // Reserves room for `triangles` output triangles.
+    void reserve(uint64_t triangles);
+    // The objects of one instance: one per feature ID group of its mesh.
+    void addInstance(const Instance& in, const MeshData& md);
+    uint64_t degenerate() const { return degenerate_; }
+
+private:
+    // Triangle `tri` of `pd` for object `object`; false when degenerate.
+    bool addTriangle(const Instance& in, const PrimData& pd, uint32_t tri, uint32_t object);
+    // The object's feature edges (found around its own centre) and range.
+    void finishObject(city::BuildingRange range, uint32_t object, std::string name);
+
+    PropertyTables& tables_;
+    LoadedModel& out_;
+    glm::dvec3 origin_;
+    city::FeatureEdgeOptions feo_;
+    std::vector<glm::vec3> objPos_;  // the current object's vertices
+    std::vector<uint32_t> objIdx_;
+    std::vector<TriRef> refs_;
+    bool haveBounds_ = false;
+    uint64_t degenerate_ = 0;
+};
+
+}  // namespace vedute::models::gltf
