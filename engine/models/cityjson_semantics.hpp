@@ -1,0 +1,25 @@
+// Surface classes from CityJSON: object types, semantic surface types,
+// geometry types that carry surfaces. Internal to engine/models.
+#pragma once
+
+#include "city/mesh.hpp"
+#include "models/cityjson_common.hpp"
+
+#include <optional>
+#include <string>
+
+namespace vedute::models::cityjson {
+
+bool isBuildingType(const std::string& t);
+// The class of up-facing faces of a non-building object (nullopt: guess).
+std::optional<city::SurfaceClass> landClass(const std::string& t);
+// RoofSurface -> roof, WallSurface/Window/Door -> wall, GroundSurface -> ground.
+std::optional<city::SurfaceClass> semanticClass(const std::string& t);
+bool isSurfaceType(const std::string& t);
+
+// An element of a (possibly null or short) semantics values array.
+const Json* element(const Json* arr, size_t i);
+// The class a semantics value (an index into surfaces) gives, if any.
+std::optional<city::SurfaceClass> semantic(const Json* value, const Json* surfaces);
+
+}  // namespace vedute::models::cityjson
