@@ -76,15 +76,64 @@ void parseLook(const Ctx& c, const json& j, const std::string& path, render::Edg
     if (j.contains("alpha")) k.alpha = number(c, j["alpha"], path + "/alpha", 0.0f, 1.0f);
 }
 
-}  // namespace
+// The random spreads of width, brightness and alpha.
+void parseJitterSpreads(const Ctx& c, const json& jj, render::EdgeStyle& e) {
+    allowKeys(c, jj, "/edges/jitter", {"width", "brightness", "alpha"});
+    if (jj.contains("width")) e.widthSpread = number(c, jj["width"], "/edges/jitter/width", 0.0f, 1.0f);
+    if (jj.contains("brightness")) e.brightnessSpread = number(c, jj["brightness"], "/edges/jitter/brightness", 0.0f, 1.0f);
+    if (jj.contains("alpha")) e.alphaSpread = number(c, jj["alpha"], "/edges/jitter/alpha", 0.0f, 1.0f);
+}
 
-void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
-    allowKeys(c, j, "/edges",
-              {"enabled", "stroke", "units", "width", "color", "brightness", "alpha", "cap_length", "period",
-               "overshoot", "tilt", "jitter", "seed", "select", "crease_angle", "depth_bias", "slope_bias", "hidden",
-               "lod", "classes"});
-    e.enabled = j.contains("enabled") ? boolean(c, j["enabled"], "/edges/enabled") : true;
-    if (j.contains("stroke")) parseStroke(c, j["stroke"], e);
+void parseHidden(const Ctx& c, const json& h, render::EdgeStyle& e) {
+    allowKeys(c, h, "/edges/hidden", {"enabled", "alpha", "dash"});
+    e.hiddenEnabled = h.contains("enabled") ? boolean(c, h["enabled"], "/edges/hidden/enabled") : true;
+    if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", 0.0f, 1.0f);
+    if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", 0.0f, 1024.0f);
+}
+
+void parseLod(const Ctx& c, const json& l, render::EdgeLodStyle& d) {
+    allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
+                                        "generalize_distance", "occlusion_culling"});
+    if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
+    if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
+    if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", 0.0f, 100000.0f);
+    if (l.contains("fade_px")) d.fadePx = number(c, l["fade_px"], "/edges/lod/fade_px", 0.0f, 100000.0f);
+    if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", 0.0f, 1e7f);
+    if (l.contains("landmark_margin"))
+        d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
+    if (l.contains("generalize_distance"))
+        d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", 0.0f, 1e7f);
+    if (l.contains("occlusion_culling"))
+        d.occlusionCulling = boolean(c, l["occlusion_culling"], "/edges/lod/occlusion_culling");
+    if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
+}
+
+// Per-class overrides: true/false, or an object of look keys.
+void parseClasses(const Ctx& c, const json& cl, render::EdgeStyle& e) {
+    if (!cl.is_object()) c.fail("/edges/classes", std::string("expected an object, got ") + typeName(cl));
+    for (auto it = cl.begin(); it != cl.end(); ++it) {
+        std::string path = "/edges/classes/" + it.key();
+        int idx = -1;
+        for (int i = 0; i < int(kEdgeClassKeys.size()); ++i)
+            if (it.key() == kEdgeClassKeys[i]) idx = i;
+        if (idx < 0) {
+            std::string list;
+            for (const char* k : kEdgeClassKeys) list += (list.empty() ? "" : ", ") + std::string(k);
+            c.fail(path, "unknown edge class (expected one of: " + list + ")");
+        }
+        const json& v = it.value();
+        if (v.is_boolean()) {
+            e.classes[idx].enabled = v.get<bool>();
+            continue;
+        }
+        allowKeys(c, v, path, {"enabled", "width", "color", "brightness", "alpha"});
+        if (v.contains("enabled")) e.classes[idx].enabled = boolean(c, v["enabled"], path + "/enabled");
+        parseLook(c, v, path, e.classes[idx]);
+    }
+}
+
+// Units, and the look every class starts from.
+void parseUnitsAndLook(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("units")) {
         std::string u = string(c, j["units"], "/edges/units");
         if (u != "px" && u != "m") c.fail("/edges/units", "must be \"px\" or \"m\" (got \"" + u + "\")");
@@ -93,6 +142,10 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     render::EdgeClassStyle all = e.classes[0];
     parseLook(c, j, "/edges", all);
     for (auto& k : e.classes) k = all;
+}
+
+// Stroke length, overshoot and tilt along each edge.
+void parseStrokeShape(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("cap_length")) e.capLengthPx = number(c, j["cap_length"], "/edges/cap_length", 0.0f, 1024.0f);
     if (j.contains("period")) e.periodPx = number(c, j["period"], "/edges/period", 1.0f, 4096.0f);
     if (j.contains("overshoot")) {
@@ -101,13 +154,10 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
             c.fail("/edges/overshoot/mean", "relative overshoot must be between -0.5 and 1 (fractions of the length)");
     }
     if (j.contains("tilt")) parseJitter(c, j["tilt"], "/edges/tilt", e.tiltDeg, -45.0f, 45.0f);
-    if (j.contains("jitter")) {
-        const json& jj = j["jitter"];
-        allowKeys(c, jj, "/edges/jitter", {"width", "brightness", "alpha"});
-        if (jj.contains("width")) e.widthSpread = number(c, jj["width"], "/edges/jitter/width", 0.0f, 1.0f);
-        if (jj.contains("brightness")) e.brightnessSpread = number(c, jj["brightness"], "/edges/jitter/brightness", 0.0f, 1.0f);
-        if (jj.contains("alpha")) e.alphaSpread = number(c, jj["alpha"], "/edges/jitter/alpha", 0.0f, 1.0f);
-    }
+}
+
+// The jitter seed, which edges are selected, and the depth test's biases.
+void parseSelection(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("seed")) {
         if (!j["seed"].is_number_integer() || j["seed"].get<int64_t>() < 0 || j["seed"].get<int64_t>() > 16777215)
             c.fail("/edges/seed", "must be a whole number between 0 and 16777215 (got " + j["seed"].dump() + ")");
@@ -121,54 +171,24 @@ void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("crease_angle")) e.creaseAngleDeg = number(c, j["crease_angle"], "/edges/crease_angle", 0.0f, 180.0f);
     if (j.contains("depth_bias")) e.depthBias = number(c, j["depth_bias"], "/edges/depth_bias", 0.0f, 0.1f);
     if (j.contains("slope_bias")) e.slopeBias = number(c, j["slope_bias"], "/edges/slope_bias", 0.0f, 16.0f);
-    if (j.contains("hidden")) {
-        const json& h = j["hidden"];
-        allowKeys(c, h, "/edges/hidden", {"enabled", "alpha", "dash"});
-        e.hiddenEnabled = h.contains("enabled") ? boolean(c, h["enabled"], "/edges/hidden/enabled") : true;
-        if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", 0.0f, 1.0f);
-        if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", 0.0f, 1024.0f);
-    }
-    if (j.contains("lod")) {
-        const json& l = j["lod"];
-        allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
-                                            "generalize_distance", "occlusion_culling"});
-        render::EdgeLodStyle& d = e.lod;
-        if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
-        if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
-        if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", 0.0f, 100000.0f);
-        if (l.contains("fade_px")) d.fadePx = number(c, l["fade_px"], "/edges/lod/fade_px", 0.0f, 100000.0f);
-        if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", 0.0f, 1e7f);
-        if (l.contains("landmark_margin"))
-            d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
-        if (l.contains("generalize_distance"))
-            d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", 0.0f, 1e7f);
-        if (l.contains("occlusion_culling"))
-            d.occlusionCulling = boolean(c, l["occlusion_culling"], "/edges/lod/occlusion_culling");
-        if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
-    }
-    if (j.contains("classes")) {
-        const json& cl = j["classes"];
-        if (!cl.is_object()) c.fail("/edges/classes", std::string("expected an object, got ") + typeName(cl));
-        for (auto it = cl.begin(); it != cl.end(); ++it) {
-            std::string path = "/edges/classes/" + it.key();
-            int idx = -1;
-            for (int i = 0; i < int(kEdgeClassKeys.size()); ++i)
-                if (it.key() == kEdgeClassKeys[i]) idx = i;
-            if (idx < 0) {
-                std::string list;
-                for (const char* k : kEdgeClassKeys) list += (list.empty() ? "" : ", ") + std::string(k);
-                c.fail(path, "unknown edge class (expected one of: " + list + ")");
-            }
-            const json& v = it.value();
-            if (v.is_boolean()) {
-                e.classes[idx].enabled = v.get<bool>();
-                continue;
-            }
-            allowKeys(c, v, path, {"enabled", "width", "color", "brightness", "alpha"});
-            if (v.contains("enabled")) e.classes[idx].enabled = boolean(c, v["enabled"], path + "/enabled");
-            parseLook(c, v, path, e.classes[idx]);
-        }
-    }
+}
+
+}  // namespace
+
+void parseEdgeStyle(const Ctx& c, const json& j, render::EdgeStyle& e) {
+    allowKeys(c, j, "/edges",
+              {"enabled", "stroke", "units", "width", "color", "brightness", "alpha", "cap_length", "period",
+               "overshoot", "tilt", "jitter", "seed", "select", "crease_angle", "depth_bias", "slope_bias", "hidden",
+               "lod", "classes"});
+    e.enabled = j.contains("enabled") ? boolean(c, j["enabled"], "/edges/enabled") : true;
+    if (j.contains("stroke")) parseStroke(c, j["stroke"], e);
+    parseUnitsAndLook(c, j, e);
+    parseStrokeShape(c, j, e);
+    if (j.contains("jitter")) parseJitterSpreads(c, j["jitter"], e);
+    parseSelection(c, j, e);
+    if (j.contains("hidden")) parseHidden(c, j["hidden"], e);
+    if (j.contains("lod")) parseLod(c, j["lod"], e.lod);
+    if (j.contains("classes")) parseClasses(c, j["classes"], e);
 }
 
 }  // namespace vedute::render
