@@ -5,7 +5,7 @@
 #include "common/render_switches.hpp"
 
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -131,7 +131,7 @@ void measureFill(Rig& rig, Calibration& c) {
 // Triangles and quads: the box grid with strokes on every edge.
 void measureGrid(Rig& rig, Calibration& c) {
     render::Style gridStyle = rig.o.style;
-    if (!gridStyle.edges.enabled) gridStyle.edges = io::loadStyle("panorama").edges;
+    if (!gridStyle.edges.enabled) gridStyle.edges = render::loadStyle("panorama").edges;
     render::EdgeLodStyle& lod = gridStyle.edges.lod;
     lod.enabled = false;
     lod.fullPx = lod.middlePx = lod.fadePx = lod.maxDistance = lod.generalizeDistance = 0.0f;

@@ -3,7 +3,7 @@
 #include "baselines/baseline.hpp"
 #include "city/generator.hpp"
 #include "core/error.hpp"
-#include "io/camera_path_io.hpp"
+#include "render/camera_path_file.hpp"
 
 #include <algorithm>
 #include <cstdlib>
@@ -112,7 +112,7 @@ void readWorkload(const cli::Parser& p, Options& o) {
     o.pathFile = p.str("camera-path");
     if (o.workload == Workload::Path && o.pathFile.empty()) throw Error("--workload path: needs --camera-path FILE");
     if (o.workload != Workload::Path && !o.pathFile.empty()) throw Error("--camera-path: needs --workload path");
-    if (!o.pathFile.empty()) o.path = io::loadCameraPath(o.pathFile);
+    if (!o.pathFile.empty()) o.path = render::loadCameraPath(o.pathFile);
 }
 
 void readImageDir(const cli::Parser& p, Options& o) {

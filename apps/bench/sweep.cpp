@@ -5,7 +5,7 @@
 #include "common/cli.hpp"
 #include "common/scene_source.hpp"
 
-#include "io/image_io.hpp"
+#include "image/image_io.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "vk/context.hpp"
@@ -141,7 +141,7 @@ void Sweep::runFrames(const Scene& scene, const cli::RenderSwitches& switches, s
         engineRun->gpuMemoryBytes = ctx_.allocatedBytes();
         engineRun->gpuMemoryPeakBytes = std::max(gpuPeak, ctx_.peakAllocatedBytes());
     }
-    if (!image.empty()) io::writeImage(image, target.read());
+    if (!image.empty()) image::writeImage(image, target.read());
 }
 
 void Sweep::showProgress(const std::string& label, int k, bool timed) {

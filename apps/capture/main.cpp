@@ -9,8 +9,8 @@
 #include "common/scene_source.hpp"
 
 #include "core/error.hpp"
-#include "io/gltf_export.hpp"
-#include "io/image_io.hpp"
+#include "models/gltf_export.hpp"
+#include "image/image_io.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
@@ -75,7 +75,7 @@ Options readOptions(const cli::Parser& args) {
     o.frames = int(args.integer("frames", 1, 1000));
     o.camera = cli::readCameraOptions(args);
     o.out = args.str("out");
-    io::checkImageOutput(o.out);
+    image::checkImageOutput(o.out);
     o.exportPath = args.str("export");
     if (!o.exportPath.empty()) checkExportPath(o.exportPath);
     o.statsPath = args.str("stats");
@@ -96,7 +96,7 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
     if (o.frames > 1) renderer.renderOffscreen(target, scene, cam, o.style);  // warm-up, not counted
     for (int i = 0; i < o.frames; ++i) r.frames.push_back(renderer.renderOffscreen(target, scene, cam, o.style));
     r.median = capture::medianFrame(r.frames);
-    io::writeImage(o.out, target.read());
+    image::writeImage(o.out, target.read());
 }
 
 capture::CaptureRecord recordOf(const Options& o) {
@@ -121,7 +121,7 @@ int captureMain(int argc, char** argv) {
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
-    if (!o.exportPath.empty()) io::writeGltf(o.exportPath, scene.mesh, scene.origin, scene.objectNames);
+    if (!o.exportPath.empty()) models::writeGltf(o.exportPath, scene.mesh, scene.origin, scene.objectNames);
 
     vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);

@@ -2,7 +2,7 @@
 
 #include "city/generator.hpp"
 #include "core/error.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/stroke_atlas.hpp"
 
 #include <cstdio>
@@ -22,8 +22,8 @@ void addCityOptions(Parser& p) {
 }
 
 namespace {
-io::LoadOptions readLoadOptions(const Parser& p) {
-    io::LoadOptions o;
+models::LoadOptions readLoadOptions(const Parser& p) {
+    models::LoadOptions o;
     if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
     if (p.given("up")) {
         const std::string up = p.str("up");
@@ -61,11 +61,11 @@ ImageOptions readImageOptions(const Parser& p) {
 }
 
 void addStyleOption(Parser& p) {
-    p.option("style", "NAME|FILE", io::kDefaultStyle, "built-in style name or a style JSON file (see styles/)");
+    p.option("style", "NAME|FILE", render::kDefaultStyle, "built-in style name or a style JSON file (see styles/)");
 }
 
 render::Style readStyle(const Parser& p) {
-    render::Style style = io::loadStyle(p.str("style"));
+    render::Style style = render::loadStyle(p.str("style"));
     if (style.edges.enabled) (void)render::strokeSetFor(style.edges);  // stroke files readable, with alpha
     return style;
 }

@@ -8,7 +8,7 @@
 
 #include "common/cli.hpp"
 
-#include "io/model.hpp"
+#include "models/model.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
 
@@ -23,7 +23,7 @@ struct CityOptions {
     uint64_t buildings = 5000;  // read only where the app declares --buildings
     uint64_t seed = 1;
     std::string model;          // empty: the synthetic city
-    io::LoadOptions load;
+    models::LoadOptions load;
 };
 // --buildings N: the one synthetic city's size (vedute-bench sweeps --sizes instead).
 void addBuildingsOption(Parser& p);

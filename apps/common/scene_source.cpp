@@ -1,7 +1,7 @@
 #include "common/scene_source.hpp"
 
 #include "city/generator.hpp"
-#include "io/model.hpp"
+#include "models/model.hpp"
 
 #include <chrono>
 #include <cstdio>
@@ -31,7 +31,7 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
 
 LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet) {
     const auto t0 = std::chrono::steady_clock::now();
-    io::LoadedModel model = io::loadModel(o.model, o.load);
+    models::LoadedModel model = models::loadModel(o.model, o.load);
     LoadedScene s;
     s.generateS = secondsSince(t0);
     if (!quiet)

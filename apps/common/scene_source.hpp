@@ -20,7 +20,7 @@ struct LoadedScene {
     render::Framing framing;
     uint64_t objects = 0;  // the city's buildings, or the model's objects
     uint64_t patches = 0;  // the city's patches (0 for a model)
-    // A model's (defaults for the synthetic city): what io::loadModel gave.
+    // A model's (defaults for the synthetic city): what models::loadModel gave.
     bool isModel = false;
     std::string format;  // "glTF", "CityJSON", "OSM"
     glm::dvec3 origin{0.0};

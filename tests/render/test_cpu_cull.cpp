@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "baselines/baseline.hpp"
 #include "baselines/cpu_cull.hpp"
 #include "render/cull_pass.hpp"
@@ -33,7 +33,7 @@ const city::City& cpuCullCity() {
 }
 
 // Pixels whose colour differs by more than `tol` in any channel.
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b, float tol) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b, float tol) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         for (int k = 0; k < 3; ++k)
@@ -54,7 +54,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
     render::Renderer renderer(ctx, target.formats()), hostCulled(ctx, target.formats());
     baselines::install("cpu-cull", hostCulled);
     renderer.settings().occlusion = false;  // the baseline culls by the frustum only: compare like with like
-    render::Style style = io::loadStyle("panorama");  // edge LOD on, generalization at 10 km
+    render::Style style = render::loadStyle("panorama");  // edge LOD on, generalization at 10 km
     style.edges.lod.generalizeDistance = 700.0f;      // and in reach of these cameras
     const render::Framing fr = render::framingOf(c);
     size_t culledSomewhere = 0, middleSomewhere = 0;

@@ -8,7 +8,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 
@@ -23,13 +23,13 @@ class EdgeGeometryShader : public test::GpuTest {};
 
 constexpr float kTolerance = 0.005f;  // linear colour, per channel
 
-float maxChannelDifference(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+float maxChannelDifference(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     float m = 0.0f;
     for (size_t i = 0; i < a.pixels.size(); ++i) m = std::max(m, std::abs(a.pixels[i] - b.pixels[i]));
     return m;
 }
 
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
@@ -53,7 +53,7 @@ TEST_F(EdgeGeometryShader, DrawsTheSamePixelsAsVertexPulling) {
         // Occlusion depends on the previous frame: compare frame by frame.
         renderer.settings().occlusion = geometryRenderer.settings().occlusion = false;
         for (const char* styleName : {"panorama", "blueprint"}) {  // blueprint: hidden edges, dashed
-            render::Style style = io::loadStyle(styleName);
+            render::Style style = render::loadStyle(styleName);
             for (bool culling : {false, true}) {
                 for (auto preset : {render::CameraPreset::Oblique, render::CameraPreset::Street}) {
                     render::Camera cam = render::presetCamera(preset, fr, 4.0f / 3.0f);
@@ -93,7 +93,7 @@ TEST_F(EdgeGeometryShader, StrokesReallyComeFromTheEdgePass) {
     render::OffscreenTarget target(ctx, 160, 120, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
-    render::Style style = io::loadStyle("ink");
+    render::Style style = render::loadStyle("ink");
     baselines::install("geometry", renderer);
     renderer.renderOffscreen(target, scene, cam, style);
     auto withStrokes = target.read();

@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/edge_buffer.hpp"
 #include "baselines/baseline.hpp"
 #include "render/renderer.hpp"
@@ -234,7 +234,7 @@ TEST_F(Edges, StartMiddleAndEndTexturesLandInPlaceAndTheMiddleRepeats) {
 }
 
 // Fitted screen angle (degrees) of the stroke nearest row `y0`.
-float strokeAngle(const render::ImageRGBA& img, float y0, float halfBand) {
+float strokeAngle(const image::ImageRGBA& img, float y0, float halfBand) {
     double sx = 0, sy = 0, sxx = 0, sxy = 0, n = 0;
     for (uint32_t x = 0; x < img.width; ++x) {
         double sum = 0, cnt = 0;
@@ -288,7 +288,7 @@ TEST_F(Edges, SameSeedSameImageOtherSeedOtherImage) {
     city::CityMesh mesh = city::meshCity(c);
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
     render::Style s = test::testStyle();
-    s.edges = io::loadStyle("panorama").edges;  // the shipped jittered ink strokes
+    s.edges = render::loadStyle("panorama").edges;  // the shipped jittered ink strokes
     ASSERT_TRUE(s.edges.enabled);
     auto a = test::renderMesh(mesh, cam, s, 200, 150);
     auto b = test::renderMesh(mesh, cam, s, 200, 150);
@@ -332,7 +332,7 @@ TEST_F(Edges, PreExpandedBaselineDrawsTheSameImage) {
     render::OffscreenTarget target(ctx, 160, 120, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOf(c), 4.0f / 3.0f);
-    render::Style s = io::loadStyle("pencil");
+    render::Style s = render::loadStyle("pencil");
     renderer.renderOffscreen(target, scene, cam, s);
     auto pulled = target.read();
     baselines::install("expanded", renderer);

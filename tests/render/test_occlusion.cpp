@@ -5,7 +5,7 @@
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
-#include "io/style_loader.hpp"
+#include "render/style_file.hpp"
 #include "render/cull_pass.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -50,7 +50,7 @@ bool drawn(const render::Renderer& r, uint32_t object) {
     return std::binary_search(ids.begin(), ids.end(), object);
 }
 
-size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
+size_t differingPixels(const image::ImageRGBA& a, const image::ImageRGBA& b) {
     size_t n = 0;
     for (size_t i = 0; i < a.pixels.size(); i += 4)
         n += a.pixels[i] != b.pixels[i] || a.pixels[i + 1] != b.pixels[i + 1] || a.pixels[i + 2] != b.pixels[i + 2];
@@ -58,7 +58,7 @@ size_t differingPixels(const render::ImageRGBA& a, const render::ImageRGBA& b) {
 }
 
 render::Style edgeStyle() {
-    render::Style style = io::loadStyle("panorama");
+    render::Style style = render::loadStyle("panorama");
     style.edges.lod.enabled = false;  // every stroke drawn: nothing hides behind LOD
     style.fog.enabled = false;
     return style;
@@ -182,7 +182,7 @@ TEST_F(Occlusion, AFrameWithoutHistoryDrawsTheFacesOnce) {
     render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_4_BIT);
     render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
     without.settings().occlusion = false;
-    const render::Style style = io::loadStyle("panorama");
+    const render::Style style = render::loadStyle("panorama");
     const render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
     auto passNames = [](const render::FrameStats& s) {
         std::vector<std::string> n;

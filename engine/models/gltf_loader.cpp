@@ -1,0 +1,166 @@
+// glTF 2.0 (.gltf with external or data: URI buffers, .glb) into a CityMesh.
+//
+// Parsing is tinygltf's (Debian's shared library; images are never decoded,
+// missing or broken images never fail a model). We check the GLB container
+// ourselves first (and hand tinygltf a clean one: unknown chunks dropped,
+// padding fixed) and, when tinygltf refuses a file, name the cause where we
+// can (JSON syntax, version, required extensions, missing buffer files,
+// BIN chunk); when only sections we never use (animations, skins, cameras,
+// images, textures, samplers, materials) are broken, the file is parsed
+// again without them and loads with a warning. Everything that reads buffer
+// data is ours and checked: accessor ranges against their buffer views and
+// buffers (overflow-safe), index ranges, NaN/Inf, node cycles and
+// multi-parent nodes, absurd counts and sizes. Each error is one line
+// "<file>: <what> (<where>)".
+//
+// Geometry: every mesh instance (a node with a mesh, or one instance of
+// EXT_mesh_gpu_instancing) becomes one object (BuildingRange, named after the
+// node, else its mesh, else "node N"); a primitive with EXT_mesh_features
+// attribute feature IDs (3D Tiles: one feature per building) is split
+// further into one object per feature ID, named from its
+// EXT_structural_metadata property table's id-like string property when it
+// has one. Triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN) get three own
+// vertices each with the flat face normal of the stored (float) triangle;
+// degenerate triangles are dropped with a warning; point and line
+// primitives are skipped with a warning. File normals are ignored; a
+// negative-determinant transform reverses the winding (as the spec says).
+// Each POSITION accessor is decoded once however many primitives share it.
+//
+// Colours: each primitive's material baseColorFactor becomes a colour hint
+// of its faces (MeshVertex::hint, CityMesh::hintColors; see gltf_materials),
+// which the tone pass blends into the style's tones. Textures are never read.
+//
+// Coordinates: node transforms are accumulated in double; glTF is Y-up, so
+// (x, y, z) becomes (x, -z, y) unless LoadOptions::zUp says the file is
+// Z-up already. With zUp unset the file is taken as Y-up (the spec) unless
+// its asset says otherwise: asset.extras.upAxis (or "up_axis", "up") equal
+// to "Z", or a generator known to write Z-up coordinates (TU Delft's
+// CityJSON2glTF); that guess is reported as a warning. A root-level
+// CESIUM_RTC centre is added after the conversion (it is given in the Z-up
+// 3D Tiles frame). LoadedModel::origin is the centre of the bounding box in
+// x and y and its bottom in z, in that Z-up frame; positions are stored as
+// floats relative to it.
+//
+// The steps live in files of their own: gltf_container (the file and the
+// GLB container), gltf_parse and gltf_diagnose (tinygltf and naming why it
+// refused a file), gltf_accessors (buffer data), gltf_meshes and
+// gltf_materials (primitives, colour hints), gltf_features (feature IDs and
+// their names), gltf_scene and gltf_frame (instances, up axis, RTC) and
+// gltf_objects (the output mesh).
+#include "models/model.hpp"
+
+#include "core/error.hpp"
+#include "models/gltf_accessors.hpp"
+#include "models/gltf_common.hpp"
+#include "models/gltf_diagnose.hpp"
+#include "models/gltf_features.hpp"
+#include "models/gltf_frame.hpp"
+#include "models/gltf_materials.hpp"
+#include "models/gltf_meshes.hpp"
+#include "models/gltf_objects.hpp"
+#include "models/gltf_parse.hpp"
+#include "models/gltf_scene.hpp"
+
+#include <tiny_gltf.h>
+
+#include <algorithm>
+#include <new>
+
+namespace vedute::models {
+
+namespace gltf {
+namespace {
+
+// What the loader supports of the asset: glTF 2.x, required extensions.
+void checkAsset(const Ctx& c, const tinygltf::Model& m) {
+    if (m.asset.version.rfind("2.", 0) != 0)
+        c.fail("glTF version " + m.asset.version + " is not supported (only 2.x)", "asset.version");
+    if (!m.asset.minVersion.empty() && m.asset.minVersion.rfind("2.0", 0) != 0)
+        c.fail("needs glTF " + m.asset.minVersion + " (only 2.0 is supported)", "asset.minVersion");
+    checkRequiredExtensions(c, m.extensionsRequired);
+}
+
+// Decodes every used mesh once and counts the output. Instancing can make a
+// small file expand without bound: besides the absolute cap, allow at most 4
+// triangles per byte of buffer data (real models: far fewer).
+uint64_t countTriangles(const Ctx& c, const tinygltf::Model& m, Meshes& meshes, const std::vector<Instance>& inst) {
+    uint64_t dataBytes = 0;
+    for (const auto& b : m.buffers) dataBytes += b.data.size();
+    const uint64_t limit = std::min<uint64_t>(kMaxTriangles, std::max<uint64_t>(2'000'000, 4 * (dataBytes + 4096)));
+    uint64_t total = 0;
+    for (const auto& in : inst) {
+        total += meshes.get(in.mesh).triangles;
+        if (total > limit)
+            c.fail("more than " + std::to_string(limit) + " triangles (" + std::to_string(inst.size()) +
+                       " mesh instances), too large to load for a file of this size",
+                   "node " + std::to_string(in.node));
+    }
+    return total;
+}
+
+// Warnings for the skipped primitives; fails when nothing is left to draw.
+void reportSkipped(const Ctx& c, const SkippedPrimitives& s, uint64_t total, std::vector<std::string>& warnings) {
+    if (s.pointLine) warnings.push_back(std::to_string(s.pointLine) + " point/line primitives skipped");
+    if (s.noPosition) warnings.push_back(std::to_string(s.noPosition) + " primitives without POSITION skipped");
+    if (s.unknownMode) warnings.push_back(std::to_string(s.unknownMode) + " primitives with an unknown mode skipped");
+    if (total > 0) return;
+    std::string why;
+    if (s.pointLine) why += ", " + std::to_string(s.pointLine) + " point/line primitives";
+    if (s.noPosition) why += ", " + std::to_string(s.noPosition) + " primitives without POSITION";
+    if (s.unknownMode) why += ", " + std::to_string(s.unknownMode) + " primitives with an unknown mode";
+    c.fail("no triangles, nothing to draw" + (why.empty() ? std::string() : " (only" + why.substr(1) + ")"), "meshes");
+}
+
+// The parsed model into `out`, checked step by step.
+void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts, LoadedModel& out) {
+    checkAsset(c, m);
+    checkNodeGraph(c, m);
+    if (m.meshes.empty()) c.fail("no meshes, nothing to draw", "meshes");
+    Accessors acc(c, m);
+    MaterialHints hints(m, out.mesh.hintColors);
+    Meshes meshes(c, m, acc, hints);
+
+    std::string rootWhere;
+    const std::vector<int> roots = sceneRoots(c, m, rootWhere);
+    const glm::dmat4 frame = outputFrame(c, m, opts, out.warnings);
+    const std::vector<Instance> inst = collectInstances(c, m, acc, roots, frame);
+    if (inst.empty()) c.fail("no node of the scene has a mesh, nothing to draw", "nodes");
+
+    const uint64_t total = countTriangles(c, m, meshes, inst);
+    reportSkipped(c, meshes.skipped(), total, out.warnings);
+    out.origin = modelOrigin(c, meshes, inst);
+
+    PropertyTables tables(m, acc);
+    ObjectWriter writer(opts, tables, out, out.origin);
+    writer.reserve(total);
+    for (const auto& in : inst) writer.addInstance(in, meshes.get(in.mesh));
+    const uint64_t degenerate = writer.degenerate();
+    if (degenerate) out.warnings.push_back(std::to_string(degenerate) + " degenerate triangles skipped");
+    if (out.mesh.indices.empty())
+        c.fail("no triangles, nothing to draw (all " + std::to_string(degenerate) + " are degenerate)", "meshes");
+    out.mesh.groundFirstIndex = uint32_t(out.mesh.indices.size());
+    out.mesh.groundIndexCount = 0;
+}
+
+}  // namespace
+}  // namespace gltf
+
+LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
+    gltf::Ctx c{path};
+    LoadedModel out;
+    out.format = "glTF";
+    try {
+        tinygltf::Model model;
+        gltf::parseGltf(c, path, model, out.warnings);
+        gltf::buildModel(c, model, opts, out);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        c.fail("out of memory while loading");
+    } catch (const std::exception& e) {
+        c.fail(std::string("cannot load: ") + e.what());
+    }
+    return out;
+}
+
+}  // namespace vedute::models

@@ -1,0 +1,142 @@
+#include "render/style_file.hpp"
+
+#include "core/error.hpp"
+#include "core/json_checks.hpp"
+#include "render/edge_style_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <initializer_list>
+#include <sstream>
+
+namespace vedute::render {
+
+namespace styles {  // generated from styles/*.json by engine/CMakeLists.txt
+struct Builtin { const char* name; const char* json; };
+extern const Builtin kBuiltins[];
+extern const size_t kBuiltinCount;
+}  // namespace styles
+
+namespace {
+
+using nlohmann::json;
+using namespace json_checks;
+
+void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
+    allowKeys(c, j, "/tone", {"levels", "thresholds"});
+    if (j.contains("levels")) {
+        const json& l = j["levels"];
+        if (!l.is_number_integer() || (l.get<int>() != 2 && l.get<int>() != 3))
+            c.fail("/tone/levels", "must be 2 or 3 (got " + l.dump() + ")");
+        t.levels = l.get<int>();
+    }
+    if (j.contains("thresholds")) {
+        const json& th = j["thresholds"];
+        if (!th.is_array() || th.size() != 2)
+            c.fail("/tone/thresholds", "expected [dark_below, light_above], two numbers in -1..1");
+        t.darkBelow = number(c, th[0], "/tone/thresholds/0", -1.0f, 1.0f);
+        t.lightAbove = number(c, th[1], "/tone/thresholds/1", -1.0f, 1.0f);
+        if (t.darkBelow > t.lightAbove) c.fail("/tone/thresholds", "dark_below must not exceed light_above");
+    }
+}
+
+void parseLight(const Ctx& c, const json& j, render::LightStyle& l) {
+    allowKeys(c, j, "/light", {"azimuth", "elevation", "relative_to"});
+    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", -360.0f, 360.0f);
+    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", 0.0f, 90.0f);
+    if (j.contains("relative_to")) {
+        const json& r = j["relative_to"];
+        if (r == "world") l.space = render::LightSpace::World;
+        else if (r == "camera") l.space = render::LightSpace::Camera;
+        else c.fail("/light/relative_to", "must be \"world\" or \"camera\" (got " + r.dump() + ")");
+    }
+}
+
+void parseFog(const Ctx& c, const json& j, render::FogStyle& f) {
+    allowKeys(c, j, "/fog", {"enabled", "color", "start", "end", "strength"});
+    if (j.contains("enabled")) f.enabled = boolean(c, j["enabled"], "/fog/enabled");
+    if (j.contains("color")) f.color = color(c, j["color"], "/fog/color");
+    if (j.contains("start")) f.start = number(c, j["start"], "/fog/start", 0.0f, 100.0f);
+    if (j.contains("end")) f.end = number(c, j["end"], "/fog/end", 0.0f, 100.0f);
+    if (j.contains("strength")) f.strength = number(c, j["strength"], "/fog/strength", 0.0f, 1.0f);
+    if (f.end <= f.start) c.fail("/fog/end", "must be greater than /fog/start");
+}
+
+void parsePalette(const Ctx& c, const json& j, render::Style& s) {
+    if (!j.is_object()) c.fail("/palette", std::string("expected an object, got ") + typeName(j));
+    for (auto it = j.begin(); it != j.end(); ++it) {
+        int row = -1;
+        for (int r = 0; r < render::kPaletteRows; ++r)
+            if (it.key() == render::kPaletteRowNames[r]) row = r;
+        std::string path = "/palette/" + it.key();
+        if (row < 0) {
+            std::string list;
+            for (const char* k : render::kPaletteRowNames) list += (list.empty() ? "" : ", ") + std::string(k);
+            c.fail(path, "unknown key (expected one of: " + list + ")");
+        }
+        const json& v = it.value();
+        if (v.is_array() && v.size() == 3 && !v[0].is_number()) {
+            for (int t = 0; t < 3; ++t) s.palette[row][t] = color(c, v[t], path + "/" + std::to_string(t));
+        } else if (v.is_string()) {
+            glm::vec3 one = color(c, v, path);  // one colour for every tone
+            s.palette[row] = {one, one, one};
+        } else {
+            c.fail(path, "expected [dark, mid, light] colours or one colour");
+        }
+    }
+}
+
+void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
+    allowKeys(c, j, "/model_colors", {"strength"});
+    if (j.contains("strength")) m.strength = number(c, j["strength"], "/model_colors/strength", 0.0f, 1.0f);
+}
+
+}  // namespace
+
+render::Style parseStyle(const std::string& text, const std::string& origin) {
+    Ctx c{origin};
+    const json j = json_checks::parse(text, origin);
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges"});
+    render::Style s;
+    // Defaults for rows a style leaves out come from the built-in default look.
+    s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
+    if (j.contains("name")) s.name = string(c, j["name"], "/name");
+    if (j.contains("description")) string(c, j["description"], "/description");
+    if (j.contains("sky")) s.sky = color(c, j["sky"], "/sky");
+    if (j.contains("tone")) parseTone(c, j["tone"], s.tone);
+    if (j.contains("light")) parseLight(c, j["light"], s.light);
+    if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
+    if (j.contains("palette")) parsePalette(c, j["palette"], s);
+    if (j.contains("model_colors")) parseModelColors(c, j["model_colors"], s.modelColors);
+    s.edges = defaultEdgeStyle();
+    if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);
+    return s;
+}
+
+std::vector<std::string> builtinStyleNames() {
+    std::vector<std::string> names;
+    for (size_t i = 0; i < styles::kBuiltinCount; ++i) names.emplace_back(styles::kBuiltins[i].name);
+    return names;
+}
+
+render::Style loadStyle(const std::string& spec) {
+    bool looksLikePath = spec.find('/') != std::string::npos || spec.find('.') != std::string::npos;
+    if (!looksLikePath) {
+        for (size_t i = 0; i < styles::kBuiltinCount; ++i)
+            if (spec == styles::kBuiltins[i].name) return parseStyle(styles::kBuiltins[i].json, spec + ".json");
+        std::string list;
+        for (const auto& n : builtinStyleNames()) list += (list.empty() ? "" : ", ") + n;
+        throw Error("--style " + spec + ": no such built-in style (have " + list + "; or give a .json path)");
+    }
+    std::ifstream in(spec, std::ios::binary);
+    if (!in) throw Error(spec + ": cannot read style: " + std::strerror(errno));
+    std::ostringstream ss;
+    ss << in.rdbuf();
+    if (in.bad()) throw Error(spec + ": cannot read style: " + std::strerror(errno));
+    return parseStyle(ss.str(), spec);
+}
+
+}  // namespace vedute::render
