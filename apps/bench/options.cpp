@@ -62,10 +62,11 @@ void declareSweepOptions(cli::Parser& p) {
     p.option("camera-path", "FILE", "", "camera path JSON for --workload path (format: README)");
     p.option("warmup", "N", "2", "untimed warm-up frames per size");
     p.option("frames", "N", "10", "timed frames per size");
-    p.option("compare", "LIST", "",
-             "baselines run after each size on the same scene and cameras, reported side by side with their\n"
-             "                            frame-time ratio: direct, cpu-cull, no-occlusion, no-hierarchy, expanded,\n"
-             "                            geometry, screen-edges (comma-separated)");
+    std::string compare = "comma-separated baselines run after each size on the same scene and cameras,\n"
+                          "                            reported side by side with their frame-time ratio:";
+    for (const baselines::Baseline& b : baselines::all())
+        compare += "\n                              " + std::string(b.name) + ": " + b.summary;
+    p.option("compare", "LIST", "", compare);
     p.option("images", "DIR", "", "write the last timed frame of each size and baseline as DIR/<size>-<mode>.png");
     p.flag("calibrate", "first measure this device's triangle, stroke-quad and fill rates; report each frame's floor");
     p.option("calibrate-boxes", "N", "10000", "boxes in the calibration scene (fewer: quicker, noisier)");
@@ -159,6 +160,7 @@ cli::RenderSwitches baselineSwitches(cli::RenderSwitches s, const std::string& n
     else if (name == "expanded") s.edgeSource = cli::EdgeSource::Expanded;
     else if (name == "geometry") s.edgeSource = cli::EdgeSource::Geometry;
     else if (name == "screen-edges") s.edgeMethod = cli::EdgeMethod::ScreenSpace;
+    else throw Error("--compare: no switches for baseline '" + name + "'");  // a new baseline: say how here
     return s;
 }
 

@@ -79,23 +79,30 @@ const char* edgeMethodName(EdgeMethod m) {
     return "?";
 }
 
+std::vector<std::string> baselinesOf(const RenderSwitches& s) {
+    std::vector<std::string> names;
+    if (s.cull == CullMode::Direct) names.push_back("direct");
+    if (s.cull == CullMode::CpuPerObject) names.push_back("cpu-cull");
+    // Screen-space edges take the place of the strokes, wherever those come from.
+    if (s.edgeMethod == EdgeMethod::ScreenSpace) names.push_back("screen-edges");
+    else if (s.edgeSource == EdgeSource::Expanded) names.push_back("expanded");
+    else if (s.edgeSource == EdgeSource::Geometry) names.push_back("geometry");
+    return names;
+}
+
 void configure(render::Renderer& r, const RenderSwitches& s) {
     render::FrameSettings& f = r.settings();
     f.deterministic = s.deterministic;
     f.occlusion = s.occlusion;
     f.hierarchical = s.hierarchical;
-    if (s.cull == CullMode::Direct) baselines::install("direct", r);
-    if (s.cull == CullMode::CpuPerObject) baselines::install("cpu-cull", r);
-    if (s.edgeSource == EdgeSource::Expanded) baselines::install("expanded", r);
-    if (s.edgeSource == EdgeSource::Geometry) baselines::install("geometry", r);
-    if (s.edgeMethod == EdgeMethod::ScreenSpace) baselines::install("screen-edges", r);
+    for (const std::string& name : baselinesOf(s)) baselines::install(name, r);
 }
 
 std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const city::CityMesh& mesh,
                                                        const std::vector<RenderSwitches>& drawnWith) {
-    const bool expanded = std::any_of(drawnWith.begin(), drawnWith.end(), [](const RenderSwitches& s) {
-        return s.edgeSource == EdgeSource::Expanded;
-    });
+    bool expanded = false;
+    for (const RenderSwitches& s : drawnWith)
+        for (const std::string& name : baselinesOf(s)) expanded = expanded || baselines::find(name).expandedEdges;
     return std::make_unique<render::SceneBuffers>(ctx, mesh, expanded);
 }
 

@@ -13,6 +13,7 @@
 #include "render/scene_buffers.hpp"
 
 #include <memory>
+#include <string>
 #include <vector>
 
 namespace vedute::cli {
@@ -42,8 +43,11 @@ const char* cullModeName(CullMode m);
 const char* edgeSourceName(EdgeSource s);
 const char* edgeMethodName(EdgeMethod m);
 
-// Sets a new renderer's modes from the switches: FrameSettings, and the
-// baselines they name installed (engine/baselines/baseline.hpp).
+// The engine baselines (engine/baselines/baseline.hpp) the switches name,
+// besides the occlusion and hierarchy settings.
+std::vector<std::string> baselinesOf(const RenderSwitches& s);
+// Sets a new renderer's modes from the switches: FrameSettings, and those
+// baselines installed.
 void configure(render::Renderer& r, const RenderSwitches& s);
 
 // The scene on the GPU, with what each of the configurations it will be

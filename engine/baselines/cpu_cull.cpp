@@ -123,18 +123,14 @@ void HostCullPass::prepare(render::FrameContext& f) {
     f.occlusion = false;
     if (f.scene.objects().count() == 0) return;
     if (!culler_ || culler_->sceneId() != f.scene.id()) {
-        f.deletions.retire(f.number - 1, std::move(culler_));
+        f.retireUnused(std::move(culler_));
         culler_ = std::make_unique<CpuCuller>(f.ctx, f.scene);  // reads the bounds back once
     }
 }
 
 void HostCullPass::record(render::FrameContext& f) {
     const SceneBuffers& scene = f.scene;
-    if (scene.objects().count() == 0) {  // nothing to cull: everything, directly
-        faces_[f.slot % CpuCuller::kSlots] = {{scene.directIndexCount(), 1, 0, 0, 0}};
-        f.faces.faces = faces_[f.slot % CpuCuller::kSlots];
-        return;
-    }
+    if (scene.objects().count() == 0) return everything_.list(f);  // nothing to cull
     const render::EdgeStyle& e = f.style.edges;
     const CpuDrawList& list =
         culler_->cull(f.slot, render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,

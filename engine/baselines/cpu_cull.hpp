@@ -9,6 +9,7 @@
 // FrameStats::cpuRecordMs.
 #pragma once
 
+#include "render/cull_frame_pass.hpp"
 #include "render/cull_reference.hpp"
 #include "render/frame_pass.hpp"
 #include "vk/buffer.hpp"
@@ -78,6 +79,7 @@ public:
 
 private:
     std::unique_ptr<CpuCuller> culler_;  // for the scene last drawn
+    render::DirectDraws everything_;     // a scene without objects
     std::array<std::vector<VkDrawIndexedIndirectCommand>, CpuCuller::kSlots> faces_;  // the ground, then the objects
 };
 

@@ -32,36 +32,38 @@ void listEdges(FrameContext& f, const std::shared_ptr<CullPass>& cull) {
 
 }  // namespace
 
+void DirectDraws::list(FrameContext& f) {
+    const SceneBuffers& scene = f.scene;
+    const uint32_t k = f.slot % kFramesInFlight;
+    faces_[k] = {scene.directIndexCount(), 1, 0, 0, 0};
+    f.faces.faces = {&faces_[k], 1};
+    const uint32_t edges = std::min(scene.directEdgeCount(), scene.edges().count());
+    edges_[k] = {edges * 6, 1, 0, 0};
+    if (edges > 0) f.edges.edges = {&edges_[k], 1};
+}
+
 void CullFramePass::prepare(FrameContext& f) {
     const vk::EnabledFeatures& dev = f.ctx.features();
     f.gpuDriven = f.settings.culling && f.scene.objects().count() > 0 && dev.drawIndirectCount &&
                   dev.drawIndirectFirstInstance;
-    if (!f.gpuDriven) return;
+    if (!f.gpuDriven) {
+        f.occlusion = false;
+        return;
+    }
     if (!cull_ || cull_->sceneId() != f.scene.id()) {
-        f.deletions.retire(f.number - 1, std::move(cull_));
+        f.retireUnused(std::move(cull_));
         cull_ = std::make_shared<CullPass>(f.ctx, f.scene);
     }
-    // Hidden edges need the occluded objects, so a style that draws them
-    // turns occlusion culling off.
-    const bool wanted = f.settings.occlusion && f.style.edges.lod.occlusionCulling &&
-                        !(f.strokes && f.style.edges.hiddenEnabled);
-    f.occlusion = wanted && cull_->hasHistory();
+    f.occlusion = f.occlusion && cull_->hasHistory();
     f.gpuCull = cull_;
 }
 
-std::vector<ResourceUse> CullFramePass::uses(const FrameContext&) const { return cullUses(); }
-
-void CullFramePass::listEverything(FrameContext& f) {
-    const SceneBuffers& scene = f.scene;
-    hostFaces_[f.slot % kFramesInFlight][0] = {scene.directIndexCount(), 1, 0, 0, 0};
-    f.faces.faces = hostFaces_[f.slot % kFramesInFlight];
-    const uint32_t edges = std::min(scene.directEdgeCount(), scene.edges().count());
-    hostEdges_[f.slot % kFramesInFlight][0] = {edges * 6, 1, 0, 0};
-    if (edges > 0) f.edges.edges = hostEdges_[f.slot % kFramesInFlight];
+std::vector<ResourceUse> CullFramePass::uses(const FrameContext& f) const {
+    return f.gpuDriven ? cullUses() : std::vector<ResourceUse>{};
 }
 
 void CullFramePass::record(FrameContext& f) {
-    if (!f.gpuDriven) return listEverything(f);
+    if (!f.gpuDriven) return everything_.list(f);
     const Style& style = f.style;
     const OffscreenTarget& target = f.target;
     f.cull = cullUniforms(f.cam, target.width(), target.height(), style.edges.lod, f.scene.objects().count(), true,
@@ -80,15 +82,19 @@ void CullFramePass::record(FrameContext& f) {
     // The ground is drawn directly, once a frame, before the objects.
     const SceneBuffers& scene = f.scene;
     if (scene.groundIndexCount() > 0) {
-        hostFaces_[f.slot % kFramesInFlight][0] = {scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0};
-        f.faces.faces = hostFaces_[f.slot % kFramesInFlight];
+        VkDrawIndexedIndirectCommand& ground = ground_[f.slot % kFramesInFlight];
+        ground = {scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0};
+        f.faces.faces = {&ground, 1};
     }
     f.faces.indirectFaces = cull_->faceDraws(f.slot, phase);
     if (!f.occlusion) listEdges(f, cull_);
-    f.stats.gpuDriven = true;
 }
 
-std::vector<ResourceUse> LateCullFramePass::uses(const FrameContext&) const { return cullUses(); }
+std::vector<ResourceUse> LateCullFramePass::uses(const FrameContext&) const {
+    std::vector<ResourceUse> u = cullUses();
+    u.push_back({FrameResource::Pyramid, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT});
+    return u;
+}
 
 void LateCullFramePass::record(FrameContext& f) {
     f.gpuCull->record(f.cmd, f.slot, f.cull, CULL_PHASE_LATE);

@@ -5,8 +5,9 @@
 // (last frame's visible objects). "cull_late" tests every object against
 // the depth pyramid of the early faces and lists the newly visible.
 //
-// A frame without history (a new scene, the first frame) runs the single
-// phase even with occlusion on: nothing is known to be visible, so an early
+// The renderer decides whether occlusion culling is wanted (settings,
+// style); a frame without history (a new scene, the first frame) runs the
+// single phase even then: nothing is known to be visible, so an early
 // phase would draw only the ground and the late phase every face, at the
 // cost of two face passes. The single phase records what it drew for the
 // next frame.
@@ -21,6 +22,17 @@ namespace vedute::render {
 
 class CullPass;
 
+// Everything, for direct drawing: one draw of all faces and one of all
+// edges (no LOD), in per-slot storage the frame's DrawLists point at.
+class DirectDraws {
+public:
+    void list(FrameContext& f);
+
+private:
+    std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> faces_{};
+    std::array<VkDrawIndirectCommand, kFramesInFlight> edges_{};
+};
+
 class CullFramePass final : public FramePass {
 public:
     const char* name() const override { return "cull"; }
@@ -30,11 +42,9 @@ public:
     void record(FrameContext& f) override;
 
 private:
-    void listEverything(FrameContext& f);
     std::shared_ptr<CullPass> cull_;  // for the scene last drawn GPU-driven
-    // Per slot, what the host lists: the ground, or everything (culling off).
-    std::array<std::array<VkDrawIndexedIndirectCommand, 1>, kFramesInFlight> hostFaces_{};
-    std::array<std::array<VkDrawIndirectCommand, 1>, kFramesInFlight> hostEdges_{};
+    DirectDraws everything_;          // culling off
+    std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> ground_{};  // per slot
 };
 
 class LateCullFramePass final : public FramePass {

@@ -27,8 +27,10 @@ public:
     // device has it (false: the shared-memory fallback, for tests).
     CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter = true);
 
-    // Records: clear the counters, dispatch, and make the results visible to
-    // indirect draws and vertex shaders. No waits. With
+    // Records: clear the counters and dispatch; no waits. The barriers
+    // toward the passes that draw from the results come from the frame's
+    // pass list (their declared uses); only the copy of the counters for the
+    // host (SINGLE and LATE) is ordered here. With
     // CULL_FLAG_DETERMINISTIC in u, commands are placed in object order by
     // two more dispatches (prefix sums) instead of atomics.
     // phase: CULL_PHASE_SINGLE, or EARLY then (after the depth pyramid is

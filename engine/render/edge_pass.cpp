@@ -71,7 +71,7 @@ void EdgePass::setStrokes(const EdgeStyle& style, FrameContext& f) {
     if (atlas_ && key == strokeKey_) return;
     auto next = std::make_unique<StrokeAtlas>(ctx_, strokeSetFor(style));
     // Frames up to the last submitted one may still sample the old textures.
-    if (atlas_) f.deletions.retire(f.number - 1, std::move(atlas_));
+    f.retireUnused(std::move(atlas_));
     atlas_ = std::move(next);
     strokeKey_ = std::move(key);
     ++atlasVersion_;

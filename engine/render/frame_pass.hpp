@@ -8,6 +8,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_stats.hpp"
+#include "vk/deletion_queue.hpp"
 
 #include "shared_types.h"
 
@@ -15,10 +16,7 @@
 #include <memory>
 #include <vector>
 
-namespace vedute::vk {
-class Context;
-class DeletionQueue;
-}  // namespace vedute::vk
+namespace vedute::vk { class Context; }
 
 namespace vedute::render {
 
@@ -45,6 +43,7 @@ enum class FrameResource : uint8_t {
     Draws,  // the cull output: indirect commands, counts, per-object LOD words
     Color,  // the target's colour attachment
     Depth,  // the target's depth attachment
+    Pyramid,  // the depth pyramid of the early faces (occlusion)
     Count
 };
 struct ResourceUse {
@@ -57,7 +56,7 @@ struct FrameContext {
     vk::Context& ctx;
     VkCommandBuffer cmd;
     uint32_t slot;    // frame in flight (its previous use has completed)
-    uint64_t number;  // this frame's number; resources retired now: lastUse = number
+    uint64_t number;  // this frame's number
     const SceneBuffers& scene;
     const Camera& cam;
     const Style& style;
@@ -70,7 +69,7 @@ struct FrameContext {
     // Decided before recording (Renderer, then each pass's prepare()).
     bool strokes = false;    // the edge pass draws strokes this frame
     bool gpuDriven = false;  // the cull pass writes indirect commands
-    bool occlusion = false;  // two-phase occlusion this frame (early and late phases)
+    bool occlusion = false;  // wanted (Renderer), then: two phases this frame (the cull pass)
     const DepthPyramid* pyramid = nullptr;  // built by the "hiz" pass when occlusion is on
     std::shared_ptr<CullPass> gpuCull;      // the scene's compute culling (GPU-driven frames)
 
@@ -82,6 +81,13 @@ struct FrameContext {
     // Run after the frame's fence, before its statistics are returned; a
     // closure holds what it reads (owned, not kept alive by ordering).
     std::vector<std::function<void(FrameStats&)>> onComplete;
+
+    // Resources replaced in prepare(), before this frame records: the frames
+    // before it may still use them.
+    template <class Owner>
+    void retireUnused(Owner object) {
+        deletions.retire(number - 1, std::move(object));
+    }
 
     // For passes that render into the target (rendersToTarget()): the first
     // one clears, the last one resolves multisampling (set by the pass list).
@@ -99,6 +105,8 @@ public:
     // and the frame decisions later passes read.
     virtual void prepare(FrameContext&) {}
     virtual bool active(const FrameContext&) const { return true; }
+    // Renders into the target (between FrameContext::beginRendering and
+    // endRendering); the pass list adds the colour and depth attachment uses.
     virtual bool rendersToTarget() const { return false; }
     virtual bool drawsStrokes() const { return false; }  // the frame's edges as stroke quads
     virtual bool timed(const FrameContext&) const { return true; }  // records GPU work: a timestamp pair

@@ -31,6 +31,7 @@ struct FrameStats {
     uint64_t trianglesSubmitted = 0;
     uint64_t edgesSubmitted = 0;
     bool gpuDriven = false;  // drawn from the cull pass's indirect commands
+    bool occlusion = false;  // two-phase occlusion culling ran (not in a frame without history)
     CullCounts cull;         // what the cull pass kept (when gpuDriven or cpuCulled)
     bool cpuCulled = false;  // host culling baseline: cull counted on the host, faceDraws/edgeDraws = draw calls
     // Pipeline-statistics counts per pass (cull, tone, edges); empty when the

@@ -12,7 +12,7 @@ HiZPass::~HiZPass() = default;
 void HiZPass::prepare(FrameContext& f) {
     if (!f.occlusion) return;
     if (!pyramid_ || targetId_ != f.target.id()) {
-        f.deletions.retire(f.number - 1, std::move(pyramid_));
+        f.retireUnused(std::move(pyramid_));
         pyramid_ = std::make_unique<DepthPyramid>(f.ctx, f.target.depth());
         targetId_ = f.target.id();
     }
@@ -20,8 +20,11 @@ void HiZPass::prepare(FrameContext& f) {
 }
 
 std::vector<ResourceUse> HiZPass::uses(const FrameContext&) const {
-    // The depth attachment becomes a sampled image inside the build (its layout transitions).
-    return {{FrameResource::Depth, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT}};
+    // The depth attachment becomes a sampled image inside the build (its
+    // layout transitions there); the pyramid is written in compute.
+    return {{FrameResource::Depth, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT},
+            {FrameResource::Pyramid, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+             VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT}};
 }
 
 void HiZPass::record(FrameContext& f) { pyramid_->build(f.cmd); }

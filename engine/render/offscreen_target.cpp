@@ -44,15 +44,19 @@ void OffscreenTarget::beginPass(VkCommandBuffer cmd, bool first, bool last, cons
         VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
     const VkAccessFlags2 colorAccess = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
     if (first) {
+        // After whatever an earlier frame in flight still does with the images
+        // (its read-back, depth pyramid, strokes): ALL_COMMANDS chains with
+        // the renderer's frame-start barrier; NONE would not.
+        const VkPipelineStageFlags2 before = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT;
         vk::imageBarrier(cmd, draw.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                         VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, before, 0,
                          VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, colorAccess);
         if (msaaColor_)
             vk::imageBarrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
+                             VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, before, 0,
                              VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, colorAccess);
         vk::imageBarrier(cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, depthStages,
+                         VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, before, 0, depthStages,
                          depthAccess);
     }
     // Later passes: the frame's pass list orders them after the earlier

@@ -14,6 +14,14 @@ constexpr VkAccessFlags2 kWriteBits =
     VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_MEMORY_WRITE_BIT;
 
+// What every pass that renders into the target may do to its attachments.
+const std::array<ResourceUse, 2> kAttachmentUses = {{
+    {FrameResource::Color, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+     VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT},
+    {FrameResource::Depth, VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT,
+     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT},
+}};
+
 // The last writer of each frame resource, and who read it since.
 class HazardTracker {
 public:
@@ -70,12 +78,6 @@ std::unique_ptr<FramePass> PassList::replace(std::string_view name, std::unique_
     throw Error("renderer: no pass named '" + std::string(name) + "' to replace");
 }
 
-FramePass* PassList::find(std::string_view name) const {
-    for (const auto& p : passes_)
-        if (name == p->name()) return p.get();
-    return nullptr;
-}
-
 bool PassList::drawsStrokes() const {
     for (const auto& p : passes_)
         if (p->drawsStrokes()) return true;
@@ -96,7 +98,8 @@ void PassList::record(FrameContext& f, vk::GpuTimer& timer, vk::PipelineStats& s
     HazardTracker hazards;
     for (size_t i = 0; i < active.size(); ++i) {
         FramePass& p = *active[i];
-        const std::vector<ResourceUse> uses = p.uses(f);
+        std::vector<ResourceUse> uses = p.uses(f);
+        if (p.rendersToTarget()) uses.insert(uses.end(), kAttachmentUses.begin(), kAttachmentUses.end());
         hazards.barrierFor(f.cmd, uses);
         f.lastRendering = i == lastRendering;
         const bool timed = p.timed(f), counted = timed && p.pipelineStatistics();

@@ -22,7 +22,6 @@ public:
     // Swaps the pass of this name (a benchmark baseline); the old one is
     // handed back, for the caller to retire. Throws when there is none.
     std::unique_ptr<FramePass> replace(std::string_view name, std::unique_ptr<FramePass> pass);
-    FramePass* find(std::string_view name) const;
     bool drawsStrokes() const;  // some pass draws the edges as strokes
 
     void prepare(FrameContext& f) const;

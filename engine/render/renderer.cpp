@@ -64,11 +64,13 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     }
     // The frame, in order. A new pass: its file, and a line here.
     const VkDescriptorSetLayout frame = frameLayout_.get();
+    auto tone = std::make_unique<TonePass>(ctx, frame, formats);
+    auto toneLate = std::make_unique<TonePass>(*tone, TonePass::Phase::Late);
     passes_.add(std::make_unique<CullFramePass>());
-    passes_.add(std::make_unique<TonePass>(ctx, frame, formats, TonePass::Phase::Main));
+    passes_.add(std::move(tone));
     passes_.add(std::make_unique<HiZPass>());
     passes_.add(std::make_unique<LateCullFramePass>());
-    passes_.add(std::make_unique<TonePass>(ctx, frame, formats, TonePass::Phase::Late));
+    passes_.add(std::move(toneLate));
     passes_.add(std::make_unique<EdgePass>(ctx, frame, formats));
     passes_.add(std::make_unique<ReadbackPass>());
 }
@@ -165,9 +167,14 @@ Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffe
     f.pending.frame = f.number;
     FrameContext fc{ctx_, f.cmd, slot, f.number, scene, cam, style, target, f.set, deletions_, settings_, f.pending};
     fc.strokes = style.edges.enabled && scene.edges().count() > 0 && passes_.drawsStrokes();
+    // Occlusion culling, unless off or the style draws hidden edges (they
+    // need the occluded objects); the cull pass may still run one phase.
+    fc.occlusion = settings_.occlusion && style.edges.lod.occlusionCulling && !(fc.strokes && style.edges.hiddenEnabled);
     f.pending.trianglesSubmitted = scene.directIndexCount() / 3;
     f.pending.edgesSubmitted = fc.strokes ? scene.directEdgeCount() : 0;
     passes_.prepare(fc);
+    f.pending.gpuDriven = fc.gpuDriven;
+    f.pending.occlusion = fc.occlusion;
 
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;

@@ -15,12 +15,13 @@ struct PushConstants {
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT;
 }  // namespace
 
-TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats, Phase phase)
-    : phase_(phase) {
+TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats)
+    : phase_(Phase::Main) {
+    auto p = std::make_shared<Pipeline>();
     VkPushConstantRange push{kPushStages, 0, sizeof(PushConstants)};
-    layout_ = vk::createPipelineLayout(ctx, {frameLayout}, {push});
+    p->layout = vk::createPipelineLayout(ctx, {frameLayout}, {push});
     vk::GraphicsPipelineDesc d;
-    d.layout = layout_.get();
+    d.layout = p->layout.get();
     d.vertexShader = "tone.vert";
     d.fragmentShader = "tone.frag";
     d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
@@ -35,7 +36,8 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     d.colorFormat = formats.color;
     d.depthFormat = formats.depth;
     d.samples = formats.samples;
-    pipeline_ = vk::createGraphicsPipeline(ctx, d);
+    p->pipeline = vk::createGraphicsPipeline(ctx, d);
+    pipeline_ = std::move(p);
 }
 
 std::vector<ResourceUse> TonePass::uses(const FrameContext&) const {
@@ -53,15 +55,16 @@ void TonePass::record(FrameContext& f) {
     const SceneBuffers& scene = f.scene;
     const DrawList& draws = phase_ == Phase::Late ? f.lateFaces : f.faces;
     if (scene.indexCount() > 0 && draws.hasFaces()) {
-        vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
-        vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &f.frameSet, 0, nullptr);
+        const VkPipelineLayout layout = pipeline_->layout.get();
+        vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->pipeline.get());
+        vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &f.frameSet, 0, nullptr);
         VkBuffer vb = scene.vertexBuffer();
         VkDeviceSize off = 0;
         vkCmdBindVertexBuffers(f.cmd, 0, 1, &vb, &off);
         vkCmdBindIndexBuffer(f.cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
         const VkDeviceAddress hints = scene.hintAddress();
         PushConstants pc{uint32_t(hints), uint32_t(hints >> 32)};
-        vkCmdPushConstants(f.cmd, layout_.get(), kPushStages, 0, sizeof pc, &pc);
+        vkCmdPushConstants(f.cmd, layout, kPushStages, 0, sizeof pc, &pc);
         draws.recordFaces(f.cmd);
     }
     f.endRendering();

@@ -9,12 +9,16 @@
 #include "render/target_formats.hpp"
 #include "vk/handle.hpp"
 
+#include <memory>
+
 namespace vedute::render {
 
 class TonePass final : public FramePass {
 public:
     enum class Phase { Main, Late };
-    TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats, Phase phase);
+    TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
+    // The late phase's pass, drawing with the same pipeline.
+    TonePass(const TonePass& main, Phase phase) : phase_(phase), pipeline_(main.pipeline_) {}
 
     const char* name() const override { return phase_ == Phase::Late ? "tone_late" : "tone"; }
     bool active(const FrameContext& f) const override { return phase_ == Phase::Main || f.occlusion; }
@@ -23,9 +27,12 @@ public:
     void record(FrameContext& f) override;
 
 private:
+    struct Pipeline {
+        vk::PipelineLayout layout;
+        vk::Pipeline pipeline;
+    };
     Phase phase_;
-    vk::PipelineLayout layout_;
-    vk::Pipeline pipeline_;
+    std::shared_ptr<const Pipeline> pipeline_;
 };
 
 }  // namespace vedute::render
