@@ -21,12 +21,12 @@
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
 void main() {
-    const uint flags = cull.counts.y;
+    const uint flags = cull.flags;
     const uint phase = cullPush.phase;
     const bool deterministic = (flags & CULL_FLAG_DETERMINISTIC) != 0u;
 
     uint i = objectIndex();
-    bool exists = i < cull.counts.x;
+    bool exists = i < cull.objectCount;
     bool faces = false, edges = false;
     uint tier = TIER_CULLED;
     float fade = 0.0;
@@ -35,16 +35,16 @@ void main() {
     const bool count = phase != CULL_PHASE_EARLY;
     if (exists) {
         o = objects[i];
-        bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0u;
+        bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0u;
         bool inside = phase != CULL_PHASE_EARLY || visibleLastFrame[i] != 0u;
         // Generalization (paper sections 2 and 3): beyond a distance a patch's
         // buildings give way to its prism; landmarks are never generalized.
         bool kept = true;
-        if (cull.general.x > 0.0 && (o.info.x & OBJECT_FLAG_IN_PATCH) != 0u) {
-            bool far = length(o.patchCentre.xyz - cull.eye.xyz) > cull.general.x;
-            bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u;
+        if (cull.generalizeDistance > 0.0 && (o.flags & OBJECT_FLAG_IN_PATCH) != 0u) {
+            bool far = length(o.patchCentre - cull.eye) > cull.generalizeDistance;
+            bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0u;
             if (prism ? !far : (far && !landmark)) kept = false;
-        } else if ((o.info.x & OBJECT_FLAG_GENERALIZED) != 0u) {
+        } else if ((o.flags & OBJECT_FLAG_GENERALIZED) != 0u) {
             kept = false;  // generalization off: prisms are never drawn
         }
         if (!kept && count) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
@@ -53,18 +53,18 @@ void main() {
         if (inside && (flags & CULL_FLAG_FRUSTUM) != 0u) {
             // Strokes reach past an object's bounds on screen (width, overshoot,
             // tilt): grow the bounds by that reach so culling never cuts a stroke.
-            float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : max(length(o.sphere.xyz - cull.eye.xyz), 1e-3);
-            reach = cull.landmark.y * dist / cull.eye.w + o.sphere.w * cull.landmark.z + cull.landmark.w;
+            float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
+            reach = cull.strokeReachPx * dist / cull.pixelsPerMetre + o.sphere.w * cull.sinMaxTilt + cull.strokeReachM;
             // Landmarks stay while within a margin of the frustum: no popping at the border.
-            inside = landmark ? sphereInside(o.sphere.xyz, o.sphere.w + reach + cull.landmark.x)
+            inside = landmark ? sphereInside(o.sphere.xyz, o.sphere.w + reach + cull.landmarkMargin)
                               : sphereInside(o.sphere.xyz, o.sphere.w + reach) &&
-                                    boxInside(o.boxMin.xyz - vec3(reach), o.boxMax.xyz + vec3(reach));
+                                    boxInside(o.boxMin - vec3(reach), o.boxMax + vec3(reach));
             if (!inside && count) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
         }
         bool drawnEarly = false;
         if (phase == CULL_PHASE_LATE) {
             drawnEarly = (objectLod[i] & OBJECT_LOD_EARLY) != 0u;
-            bool visible = inside && !occluded(o.boxMin.xyz - vec3(reach), o.boxMax.xyz + vec3(reach));
+            bool visible = inside && !occluded(o.boxMin - vec3(reach), o.boxMax + vec3(reach));
             if (inside && !visible && !drawnEarly) atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
             visibleLastFrame[i] = visible ? 1u : 0u;
             // Drawn early but now hidden: its faces were drawn, its strokes
@@ -75,33 +75,33 @@ void main() {
             // frame without that history needs no early phase (one face pass).
             visibleLastFrame[i] = inside ? 1u : 0u;
         }
-        if (inside && (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u && count) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
+        if (inside && (o.flags & OBJECT_FLAG_GENERALIZED) != 0u && count) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
         if (inside) {
-            faces = o.ranges.y > 0u && !drawnEarly;
-            if (o.ranges.w > 0u && phase != CULL_PHASE_EARLY) {
+            faces = o.indexCount > 0u && !drawnEarly;
+            if (o.edgeCount > 0u && phase != CULL_PHASE_EARLY) {
                 tier = TIER_FULL;
                 fade = 1.0;
                 if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark) {
                     bool ortho = (flags & CULL_FLAG_ORTHO) != 0u;
-                    float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye.xyz), 1e-3);
-                    float px = 2.0 * o.sphere.w * cull.eye.w / dist;  // projected diameter
-                    if (cull.lod.w > 0.0 && !ortho && dist > cull.lod.w) tier = TIER_CULLED;
-                    else if (px >= cull.lod.x) tier = TIER_FULL;
-                    else if (px >= cull.lod.y) tier = TIER_MIDDLE;
+                    float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
+                    float px = 2.0 * o.sphere.w * cull.pixelsPerMetre / dist;  // projected diameter
+                    if (cull.maxEdgeDistance > 0.0 && !ortho && dist > cull.maxEdgeDistance) tier = TIER_CULLED;
+                    else if (px >= cull.lodFullPx) tier = TIER_FULL;
+                    else if (px >= cull.lodMiddlePx) tier = TIER_MIDDLE;
                     else tier = TIER_CULLED;
-                    fade = clamp((px - cull.lod.y) / max(cull.lod.z, 1e-3), 0.0, 1.0);
+                    fade = clamp((px - cull.lodMiddlePx) / max(cull.lodFadePx, 1e-3), 0.0, 1.0);
                 }
                 edges = tier != TIER_CULLED;
             }
         }
         bool early = phase == CULL_PHASE_EARLY && faces;
-        if (early && hierarchical()) clusterWork[clusterEarlyBase() + o.info.z] = 1u;  // keep its cluster in the late phase
+        if (early && hierarchical()) clusterWork[clusterEarlyBase() + o.cluster] = 1u;  // keep its cluster in the late phase
         objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
                        (uint(fade * 65535.0) << 16);
         if (edges) {
             atomicAdd(counters[tier == TIER_FULL ? CULL_COUNTER_FULL : CULL_COUNTER_MIDDLE], 1u);
-            atomicAdd(counters[CULL_COUNTER_EDGES], o.ranges.w);
-            if (tier == TIER_FULL) atomicAdd(counters[CULL_COUNTER_EDGES_FULL], o.ranges.w);
+            atomicAdd(counters[CULL_COUNTER_EDGES], o.edgeCount);
+            if (tier == TIER_FULL) atomicAdd(counters[CULL_COUNTER_EDGES_FULL], o.edgeCount);
         }
     }
 
@@ -110,8 +110,8 @@ void main() {
         // not shared memory: no barrier, which llvmpipe runs far slower.
         // Sums are order-independent; the placement happens in cull_scatter.comp.
         uint g = groupIndex();
-        if (faces) atomicAdd(groups[2u * g], 1u);
-        if (edges) atomicAdd(groups[2u * g + 1u], 1u);
+        if (faces) atomicAdd(groups[CULL_GROUP_SUMS(g)], 1u);
+        if (edges) atomicAdd(groups[CULL_GROUP_SUMS(g) + 1u], 1u);
         return;
     }
     if (faces) writeFaceCommand(faceCommandBase() + atomicAdd(counters[faceCounter()], 1u), o, i);

@@ -12,11 +12,11 @@ shared uint partial[256];
 
 void main() {
     uint t = gl_LocalInvocationIndex;
-    uint C = cull.counts.w, G = clusterGroups();
+    uint C = cull.clusterCount, G = clusterGroups();
     uint per = (G + 255u) / 256u;
     uint begin = min(t * per, G), end = min(begin + per, G);
     uint sum = 0u;
-    for (uint g = begin; g < end; ++g) sum += clusterWork[C + g];
+    for (uint g = begin; g < end; ++g) sum += clusterWork[CLUSTER_WORK_SUMS(C) + g];
     partial[t] = sum;
     barrier();
     if (t == 0u) {
@@ -27,7 +27,7 @@ void main() {
             run += v;
         }
         counters[CULL_COUNTER_LISTED] = run;
-        uint groups = (run + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE;
+        uint groups = CULL_GROUPS(run);
         uint x = min(groups, 65535u);
         counters[CULL_COUNTER_DISPATCH] = x;
         counters[CULL_COUNTER_DISPATCH + 1] = x == 0u ? 1u : (groups + x - 1u) / x;
@@ -36,8 +36,8 @@ void main() {
     barrier();
     uint run = partial[t];
     for (uint g = begin; g < end; ++g) {
-        uint v = clusterWork[C + g];
-        clusterWork[C + G + g] = run;
+        uint v = clusterWork[CLUSTER_WORK_SUMS(C) + g];
+        clusterWork[CLUSTER_WORK_BASES(C) + g] = run;
         run += v;
     }
 }

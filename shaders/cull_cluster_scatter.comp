@@ -8,11 +8,11 @@
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
 void main() {
-    uint C = cull.counts.w, G = clusterGroups();
+    uint C = cull.clusterCount;
     uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
     if (c >= C || clusterWork[c] == 0u) return;
-    uint at = clusterWork[C + G + c / CULL_GROUP_SIZE];
+    uint at = clusterWork[CLUSTER_WORK_BASES(C) + c / CULL_GROUP_SIZE];
     for (uint k = c - c % CULL_GROUP_SIZE; k < c; ++k) at += clusterWork[k];  // earlier clusters of the group
-    uvec4 range = clusters[c].range;
-    for (uint j = 0u; j < range.y; ++j) clusterWork[C + 2u * G + at + j] = range.x + j;
+    uint first = clusters[c].firstObject, count = clusters[c].objectCount;
+    for (uint j = 0u; j < count; ++j) clusterWork[CLUSTER_WORK_LISTED(C) + at + j] = first + j;
 }

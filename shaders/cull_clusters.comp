@@ -13,10 +13,10 @@
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
 void main() {
-    const uint C = cull.counts.w;
+    const uint C = cull.clusterCount;
     const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
     if (c >= C) return;
-    const uint flags = cull.counts.y;
+    const uint flags = cull.flags;
     GpuCluster k = clusters[c];
     if (cullPush.phase == CULL_PHASE_LATE) {
         // Late phase (occlusion): of the clusters the early pass kept, drop
@@ -25,41 +25,43 @@ void main() {
         uint n = clusterWork[c];
         if (n == 0u) return;
         if (clusterWork[clusterEarlyBase() + c] == 0u) {
-            float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye.xyz) + k.sphere.w;
-            float reach = (cull.landmark.y * dist / cull.eye.w + k.boxMin.w * cull.landmark.z + cull.landmark.w) * 1.001 + 0.01;
-            if (occluded(k.boxMin.xyz - vec3(reach), k.boxMax.xyz + vec3(reach))) {
+            float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye) + k.sphere.w;
+            float reach = (cull.strokeReachPx * dist / cull.pixelsPerMetre + k.maxObjectRadius * cull.sinMaxTilt +
+                           cull.strokeReachM) * 1.001 + 0.01;
+            if (occluded(k.boxMin - vec3(reach), k.boxMax + vec3(reach))) {
                 clusterWork[c] = 0u;
                 atomicAdd(counters[CULL_COUNTER_OCCLUDED], n);
                 atomicAdd(counters[CULL_COUNTER_CLUSTERS_OCCLUDED], 1u);
                 return;
             }
         }
-        atomicAdd(clusterWork[C + c / CULL_GROUP_SIZE], n);  // zeroed before the dispatch
+        atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], n);  // zeroed before the dispatch
         return;
     }
     // A far patch's buildings all give way to its prism (the same test as
     // cull.comp's, on the same patch centre): skip them wholesale. Not with
     // a landmark among them: landmarks are never generalized.
-    if (cull.general.x > 0.0 && k.patchCentre.w > 0.5 && k.boxMax.w < 0.5 &&
-        length(k.patchCentre.xyz - cull.eye.xyz) > cull.general.x) {
+    if (cull.generalizeDistance > 0.0 && k.wholePatch != 0u && k.hasLandmark == 0u &&
+        length(k.patchCentre - cull.eye) > cull.generalizeDistance) {
         clusterWork[c] = 0u;
-        atomicAdd(counters[CULL_COUNTER_GENERALIZED], k.range.y);
+        atomicAdd(counters[CULL_COUNTER_GENERALIZED], k.objectCount);
         return;
     }
     bool visible = true;
     if ((flags & CULL_FLAG_FRUSTUM) != 0u) {
         // The farthest object centre bounds each object's pixel-based reach.
-        float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye.xyz) + k.sphere.w;
-        float reach = cull.landmark.y * dist / cull.eye.w + k.boxMin.w * cull.landmark.z + cull.landmark.w;
-        if (k.boxMax.w > 0.5) reach += cull.landmark.x;
+        float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye) + k.sphere.w;
+        float reach = cull.strokeReachPx * dist / cull.pixelsPerMetre + k.maxObjectRadius * cull.sinMaxTilt +
+                      cull.strokeReachM;
+        if (k.hasLandmark != 0u) reach += cull.landmarkMargin;
         reach = reach * 1.001 + 0.01;  // float rounding must not make it stricter than the object test
-        visible = boxInside(k.boxMin.xyz - vec3(reach), k.boxMax.xyz + vec3(reach));
+        visible = boxInside(k.boxMin - vec3(reach), k.boxMax + vec3(reach));
     }
-    clusterWork[c] = visible ? k.range.y : 0u;
+    clusterWork[c] = visible ? k.objectCount : 0u;
     if (visible) {
         atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
-        atomicAdd(clusterWork[C + c / CULL_GROUP_SIZE], k.range.y);  // zeroed before the dispatch
+        atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before the dispatch
     } else {
-        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.range.y);
+        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount);
     }
 }

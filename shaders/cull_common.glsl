@@ -1,46 +1,48 @@
 // Shared by the cull pass's shaders (cull.comp, cull_scan.comp,
-// cull_scatter.comp): bindings and the per-object decision.
+// cull_scatter.comp, cull_cluster*.comp): bindings and the per-object decision.
 #include "shared_types.h"
 
-layout(set = 0, binding = 0, std140) uniform Cull { CullUniforms cull; };
-layout(set = 0, binding = 1, std430) readonly buffer Objects { GpuObject objects[]; };
-layout(set = 0, binding = 2, std430) buffer FaceCommands { uint faceCommands[]; };  // 5 words each
-layout(set = 0, binding = 3, std430) buffer EdgeCommands { uint edgeCommands[]; };  // 4 words each
-layout(set = 0, binding = 4, std430) buffer Counters { uint counters[]; };
-layout(set = 0, binding = 5, std430) buffer ObjectLod { uint objectLod[]; };  // see OBJECT_LOD_FACES
-layout(set = 0, binding = 6, std430) buffer Groups { uint groups[]; };  // [2g]: face, edge counts; [2G + 2g]: bases
-layout(set = 0, binding = 7) uniform sampler2D depthPyramid;  // farthest depth per texel (see depth_pyramid.hpp)
-layout(set = 0, binding = 8, std430) buffer Visibility { uint visibleLastFrame[]; };  // per object, kept across frames
+layout(set = 0, binding = CULL_BINDING_UNIFORMS, std140) uniform Cull { CullUniforms cull; };
+layout(set = 0, binding = CULL_BINDING_OBJECTS, std430) readonly buffer Objects { GpuObject objects[]; };
+// FACE_COMMAND_WORDS and EDGE_COMMAND_WORDS each (see CULL_LATE_FACE_FIRST).
+layout(set = 0, binding = CULL_BINDING_FACE_COMMANDS, std430) buffer FaceCommands { uint faceCommands[]; };
+layout(set = 0, binding = CULL_BINDING_EDGE_COMMANDS, std430) buffer EdgeCommands { uint edgeCommands[]; };
+layout(set = 0, binding = CULL_BINDING_COUNTERS, std430) buffer Counters { uint counters[]; };
+// See OBJECT_LOD_FACES.
+layout(set = 0, binding = CULL_BINDING_OBJECT_LOD, std430) buffer ObjectLod { uint objectLod[]; };
+// See CULL_GROUP_SUMS.
+layout(set = 0, binding = CULL_BINDING_GROUPS, std430) buffer Groups { uint groups[]; };
+// Farthest depth per texel (see depth_pyramid.hpp).
+layout(set = 0, binding = CULL_BINDING_PYRAMID) uniform sampler2D depthPyramid;
+// Per object, kept across frames.
+layout(set = 0, binding = CULL_BINDING_VISIBILITY, std430) buffer Visibility { uint visibleLastFrame[]; };
 layout(push_constant) uniform CullPush { uint phase; } cullPush;  // CULL_PHASE_*
 
 // Late-phase face commands follow the early ones in the same buffer.
-uint faceCommandBase() { return cullPush.phase == CULL_PHASE_LATE ? cull.counts.x : 0u; }
+uint faceCommandBase() { return cullPush.phase == CULL_PHASE_LATE ? CULL_LATE_FACE_FIRST(cull.objectCount) : 0u; }
 uint faceCounter() { return cullPush.phase == CULL_PHASE_LATE ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS; }
 
-layout(set = 0, binding = 9, std430) readonly buffer Clusters { GpuCluster clusters[]; };
-// Hierarchical culling's work area, C clusters in Gc = ceil(C / 64) groups:
-// [0, C) objects of each cluster when visible (else 0), [C, C + Gc) per
-// group, [C + Gc, C + 2Gc) group bases, then from C + 2Gc the objects of
-// the visible clusters in object order (counters[CULL_COUNTER_LISTED] of them).
-layout(set = 0, binding = 10, std430) buffer ClusterWork { uint clusterWork[]; };
+layout(set = 0, binding = CULL_BINDING_CLUSTERS, std430) readonly buffer Clusters { GpuCluster clusters[]; };
+// Hierarchical culling's work area: see CLUSTER_WORK_SUMS.
+layout(set = 0, binding = CULL_BINDING_CLUSTER_WORK, std430) buffer ClusterWork { uint clusterWork[]; };
 
-bool hierarchical() { return (cull.counts.y & CULL_FLAG_HIERARCHICAL) != 0u; }
-uint clusterGroups() { return (cull.counts.w + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE; }
+bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
+uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
 uint groupIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
 
-// The object of this invocation (>= cull.counts.x: none). Flat: one thread
+// The object of this invocation (>= cull.objectCount: none). Flat: one thread
 // per object. Hierarchical: one thread per listed object (those of the
 // visible clusters), densely packed.
 uint objectIndex() {
     uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x;
     if (!hierarchical()) return k;
-    return k < counters[CULL_COUNTER_LISTED] ? clusterWork[cull.counts.w + 2u * clusterGroups() + k] : 0xffffffffu;
+    return k < counters[CULL_COUNTER_LISTED] ? clusterWork[CLUSTER_WORK_LISTED(cull.clusterCount) + k] : 0xffffffffu;
 }
 // [clusterEarlyBase() + c]: 1 when an object of cluster c was drawn in the early phase.
-uint clusterEarlyBase() { return cull.counts.w + 2u * clusterGroups() + cull.counts.x; }
+uint clusterEarlyBase() { return CLUSTER_WORK_EARLY(cull.clusterCount, cull.objectCount); }
 // Workgroups of the object dispatches (the deterministic scan's G).
 uint objectGroups() {
-    return hierarchical() ? (counters[CULL_COUNTER_LISTED] + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE : cull.counts.z;
+    return hierarchical() ? CULL_GROUPS(counters[CULL_COUNTER_LISTED]) : cull.workgroups;
 }
 
 bool sphereInside(vec3 c, float r) {
@@ -59,36 +61,36 @@ bool boxInside(vec3 lo, vec3 hi) {
 }
 
 void writeFaceCommand(uint slot, GpuObject o, uint i) {
-    uint b = slot * 5u;
-    faceCommands[b + 0u] = o.ranges.y;  // indexCount
-    faceCommands[b + 1u] = 1u;          // instanceCount
-    faceCommands[b + 2u] = o.ranges.x;  // firstIndex
-    faceCommands[b + 3u] = 0u;          // vertexOffset
-    faceCommands[b + 4u] = i;           // firstInstance: the object
+    uint b = slot * FACE_COMMAND_WORDS;
+    faceCommands[b + 0u] = o.indexCount;
+    faceCommands[b + 1u] = 1u;           // instanceCount
+    faceCommands[b + 2u] = o.firstIndex;
+    faceCommands[b + 3u] = 0u;           // vertexOffset
+    faceCommands[b + FACE_COMMAND_OBJECT] = i;  // firstInstance: the object
 }
 
 void writeEdgeCommand(uint slot, GpuObject o, uint i) {
-    uint b = slot * 4u;
-    edgeCommands[b + 0u] = o.ranges.w * 6u;  // vertexCount
+    uint b = slot * EDGE_COMMAND_WORDS;
+    edgeCommands[b + 0u] = o.edgeCount * EDGE_QUAD_VERTICES;  // vertexCount
     edgeCommands[b + 1u] = 1u;
-    edgeCommands[b + 2u] = o.ranges.z * 6u;  // firstVertex: edge = gl_VertexIndex / 6
-    edgeCommands[b + 3u] = i;                // firstInstance: the object
+    edgeCommands[b + 2u] = o.firstEdge * EDGE_QUAD_VERTICES;  // firstVertex: edge = gl_VertexIndex / EDGE_QUAD_VERTICES
+    edgeCommands[b + 3u] = i;                                 // firstInstance: the object
 }
 
 // Hi-Z test: true when the box is certainly behind what the pyramid holds.
 // The box is first pulled toward the eye by the strokes' depth bias (their
 // endpoints move that far), so an occluded object never has visible strokes.
 bool occluded(vec3 lo, vec3 hi) {
-    bool ortho = (cull.counts.y & CULL_FLAG_ORTHO) != 0u;
+    bool ortho = (cull.flags & CULL_FLAG_ORTHO) != 0u;
     vec2 uvMin = vec2(1.0), uvMax = vec2(0.0);
     float nearest = 0.0;  // reversed Z: the largest depth is the nearest
     for (int k = 0; k < 8; ++k) {
         vec3 c = vec3((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y, (k & 4) != 0 ? hi.z : lo.z);
         if (ortho) {
-            c -= cull.viewDir.xyz * cull.occlusion.y;
+            c -= cull.viewDir * cull.depthSlackM;
         } else {
-            float d = max(length(c - cull.eye.xyz), 1e-3);
-            c = cull.eye.xyz + (c - cull.eye.xyz) * max(1.0 - cull.occlusion.x - cull.occlusion.y / d, 0.0);
+            float d = max(length(c - cull.eye), 1e-3);
+            c = cull.eye + (c - cull.eye) * max(1.0 - cull.depthSlack - cull.depthSlackM / d, 0.0);
         }
         vec4 clip = cull.viewProj * vec4(c, 1.0);
         if (clip.w <= 1e-6) return false;  // crosses the eye plane: never occluded
@@ -100,11 +102,11 @@ bool occluded(vec3 lo, vec3 hi) {
     }
     uvMin = clamp(uvMin, 0.0, 1.0);
     uvMax = clamp(uvMax, 0.0, 1.0);
-    vec2 base = cull.occlusion.zw;
+    vec2 base = cull.pyramidSize;
     vec2 size = (uvMax - uvMin) * base;
     // The level where the footprint spans at most 2x2 texels.
     int level = int(ceil(log2(max(max(size.x, size.y), 1.0))));
-    level = clamp(level, 0, int(cull.viewDir.w) - 1);
+    level = clamp(level, 0, int(cull.pyramidLevels) - 1);
     // Level size from the base, not textureSize(): llvmpipe (Mesa 22.3)
     // answers textureSize(sampler, lod) with the base size for every lod.
     ivec2 dim = max(ivec2(base) >> level, ivec2(1));

@@ -15,7 +15,7 @@ void main() {
     uint per = (G + 255u) / 256u;
     uint begin = min(t * per, G), end = min(begin + per, G);
     uvec2 sum = uvec2(0u);
-    for (uint g = begin; g < end; ++g) sum += uvec2(groups[2u * g], groups[2u * g + 1u]);
+    for (uint g = begin; g < end; ++g) sum += uvec2(groups[CULL_GROUP_SUMS(g)], groups[CULL_GROUP_SUMS(g) + 1u]);
     partial[t] = sum;
     barrier();
     if (t == 0u) {  // 256 entries: a serial exclusive scan is cheap and exact
@@ -31,8 +31,8 @@ void main() {
     barrier();
     uvec2 run = partial[t];
     for (uint g = begin; g < end; ++g) {
-        groups[2u * G + 2u * g] = run.x;
-        groups[2u * G + 2u * g + 1u] = run.y;
-        run += uvec2(groups[2u * g], groups[2u * g + 1u]);
+        groups[CULL_GROUP_BASES(G, g)] = run.x;
+        groups[CULL_GROUP_BASES(G, g) + 1u] = run.y;
+        run += uvec2(groups[CULL_GROUP_SUMS(g)], groups[CULL_GROUP_SUMS(g) + 1u]);
     }
 }

@@ -5,13 +5,13 @@
 // every run.
 void main() {
     uint i = objectIndex();
-    uint lod = i < cull.counts.x ? objectLod[i] : TIER_CULLED;
+    uint lod = i < cull.objectCount ? objectLod[i] : TIER_CULLED;
     bool faces = (lod & OBJECT_LOD_FACES) != 0u;
     bool edges = (lod & 3u) != TIER_CULLED;
     uvec2 rank = ranks(faces, edges);  // every invocation: it synchronizes the workgroup
     if (!faces && !edges) return;
     uint g = groupIndex(), G = objectGroups();
     GpuObject o = objects[i];
-    if (faces) writeFaceCommand(faceCommandBase() + groups[2u * G + 2u * g] + rank.x, o, i);
-    if (edges) writeEdgeCommand(groups[2u * G + 2u * g + 1u] + rank.y, o, i);
+    if (faces) writeFaceCommand(faceCommandBase() + groups[CULL_GROUP_BASES(G, g)] + rank.x, o, i);
+    if (edges) writeEdgeCommand(groups[CULL_GROUP_BASES(G, g) + 1u] + rank.y, o, i);
 }

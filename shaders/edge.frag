@@ -20,21 +20,21 @@ void main() {
     float s = clamp(inAlong, 0.0, L);
     float texel = 1.0 / float(textureSize(strokes, 0).x);
     bool middleOnly = inMiddleOnly != 0u;
-    float cap = middleOnly ? 0.0 : min(style.stroke.x, 0.5 * L);
-    float base = style.stroke.z;
+    float cap = middleOnly ? 0.0 : min(style.capLengthPx, 0.5 * L);
+    float base = style.firstLayer;
     vec3 tc;
     if (s < cap) {
         tc = vec3(clamp(s / cap, 0.5 * texel, 1.0 - 0.5 * texel), inAcross, base);
     } else if (s > L - cap) {
         tc = vec3(clamp((s - (L - cap)) / cap, 0.5 * texel, 1.0 - 0.5 * texel), inAcross, base + 2.0);
     } else {
-        tc = vec3((s - cap) / max(style.stroke.y, 1.0), inAcross, base + 1.0);  // repeats (sampler wraps u)
+        tc = vec3((s - cap) / max(style.periodPx, 1.0), inAcross, base + 1.0);  // repeats (sampler wraps u)
     }
     vec4 t = textureLod(strokes, tc, 0.0);
     float a = t.a * inColor.a;
     if (pc.hiddenPass != 0u) {
-        a *= style.hidden.x;
-        if (style.hidden.y > 0.0 && fract(inAlong / style.hidden.y) > 0.5) discard;
+        a *= style.hiddenAlpha;
+        if (style.hiddenDashPx > 0.0 && fract(inAlong / style.hiddenDashPx) > 0.5) discard;
     }
     if (a < 0.004) discard;
     outColor = vec4(inColor.rgb * t.rgb, a);

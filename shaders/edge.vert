@@ -15,6 +15,7 @@ layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer Ed
 #include "edge_expand.glsl"
 
 void main() {
-    uint edgeIndex = pc.firstEdge + uint(gl_VertexIndex) / 6u;
-    expandEdge(EdgeList(pc.edgeAddress).edges[edgeIndex], uint(gl_InstanceIndex), uint(gl_VertexIndex) % 6u);
+    uint edgeIndex = pc.firstEdge + uint(gl_VertexIndex) / EDGE_QUAD_VERTICES;
+    uint corner = uint(gl_VertexIndex) % EDGE_QUAD_VERTICES;
+    expandEdge(EdgeList(pc.edgeAddress).edges[edgeIndex], uint(gl_InstanceIndex), corner);
 }

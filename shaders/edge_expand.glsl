@@ -29,8 +29,8 @@ void cull() {
 
 // World size of one pixel at point p.
 float pixelSize(vec3 p) {
-    if (frame.viewDir.w > 0.5) return frame.viewport.z;
-    return max(dot(p - frame.eye.xyz, frame.viewDir.xyz), 1e-3) * frame.viewport.z;
+    if (frame.orthographic != 0u) return frame.unitPixelSize;
+    return max(dot(p - frame.eye, frame.viewDir), 1e-3) * frame.unitPixelSize;
 }
 
 // Pulls p toward the eye along its view ray (no shift on screen) so the
@@ -39,14 +39,15 @@ float pixelSize(vec3 p) {
 // the stroke over the steepest adjacent face. Documented in edge_pass.cpp.
 vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
     float px = pixelSize(p);
-    if (frame.viewDir.w > 0.5) {
-        float bias = style.depth.x * frame.viewport.z * frame.viewport.y + (halfWidthPx + 1.0) * px * slope * style.depth.y;
-        return p - frame.viewDir.xyz * bias;
+    if (frame.orthographic != 0u) {
+        float bias = style.depthBias * frame.unitPixelSize * frame.viewportSize.y +
+                     (halfWidthPx + 1.0) * px * slope * style.slopeBias;
+        return p - frame.viewDir * bias;
     }
-    vec3 d = p - frame.eye.xyz;
+    vec3 d = p - frame.eye;
     float dist = length(d);
-    float bias = dist * style.depth.x + (halfWidthPx + 1.0) * px * slope * style.depth.y;
-    return frame.eye.xyz + d * max(1.0 - bias / max(dist, 1e-3), 0.05);
+    float bias = dist * style.depthBias + (halfWidthPx + 1.0) * px * slope * style.slopeBias;
+    return frame.eye + d * max(1.0 - bias / max(dist, 1e-3), 0.05);
 }
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ObjectLodList { uint lod[]; };
@@ -65,10 +66,10 @@ struct StrokeQuad {
 // The stroke quad of edge `e` of object `object` (gl_InstanceIndex of the
 // cull pass's commands); false when the edge draws nothing this frame.
 bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
-    uint cls = e.info.z & EDGE_CLASS_MASK;
+    uint cls = e.classFlags & EDGE_CLASS_MASK;
     vec4 color = style.classColor[min(cls, uint(EDGE_CLASS_COUNT - 1))];
     if (color.a <= 0.0) return false;
-    uint middleOnly = (style.flags.x & EDGE_FLAG_MIDDLE_ONLY) != 0u ? 1u : 0u;
+    uint middleOnly = (style.flags & EDGE_FLAG_MIDDLE_ONLY) != 0u ? 1u : 0u;
     if (pc.useLod != 0u) {
         // The cull pass's tier and fade for this object (edge LOD, paper section 5).
         uint lod = ObjectLodList(pc.lodAddress).lod[object];
@@ -76,33 +77,33 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
         color.a *= float(lod >> 16) / 65535.0;
         if (color.a <= 0.0) return false;
     }
-    uint flags = style.flags.x;
+    uint flags = style.flags;
 
-    vec3 p0 = e.p0.xyz, p1 = e.p1.xyz;
-    vec3 n0 = unpackSnorm4x8(e.info.x).xyz, n1 = unpackSnorm4x8(e.info.y).xyz;
+    vec3 p0 = e.p0, p1 = e.p1;
+    vec3 n0 = unpackSnorm4x8(e.n0).xyz, n1 = unpackSnorm4x8(e.n1).xyz;
     bool boundary = dot(n1, n1) < 0.25;
     vec3 mid = 0.5 * (p0 + p1);
-    vec3 toEye = frame.viewDir.w > 0.5 ? -frame.viewDir.xyz : normalize(frame.eye.xyz - mid);
+    vec3 toEye = frame.orthographic != 0u ? -frame.viewDir : normalize(frame.eye - mid);
     float f0 = dot(n0, toEye), f1 = boundary ? f0 : dot(n1, toEye);
     bool front0 = f0 > -1e-3, front1 = f1 > -1e-3;  // edge-on faces count as facing the eye
     if ((flags & EDGE_FLAG_KEEP_BACKFACING) == 0u && !boundary && !front0 && !front1) return false;
     bool silhouette = !boundary && front0 != front1;
     if ((flags & EDGE_FLAG_FEATURES) != 0u) {
-        bool crease = !boundary && dot(n0, n1) < style.depth.w;
+        bool crease = !boundary && dot(n0, n1) < style.cosCrease;
         if (!(boundary || silhouette || crease)) return false;
     } else if (cls == EDGE_SMOOTH && !silhouette) {
         return false;  // smooth edges only ever show as silhouettes
     }
 
     // Per-edge jitter from the edge's own seed and the style's seed.
-    uint seed = e.info.w ^ hash(uint(style.jitter.w) + 0x51ed27u);
+    uint seed = e.seed ^ hash(style.seed + 0x51ed27u);
     cls = min(cls, uint(EDGE_CLASS_COUNT - 1));
-    float width = style.classWidth[cls].x * max(1.0 + style.jitter.x * rnd(seed, 1u), 0.05);
-    float bright = max(1.0 + style.jitter.y * rnd(seed, 2u), 0.0);
-    float alpha = color.a * clamp(1.0 + style.jitter.z * rnd(seed, 3u), 0.0, 1.0);
-    float over0 = style.overshoot.x + style.overshoot.y * rnd(seed, 4u);
-    float over1 = style.overshoot.x + style.overshoot.y * rnd(seed, 5u);
-    float tilt = style.overshoot.z + style.overshoot.w * rnd(seed, 6u);
+    float width = style.classWidth[cls].x * max(1.0 + style.widthSpread * rnd(seed, 1u), 0.05);
+    float bright = max(1.0 + style.brightnessSpread * rnd(seed, 2u), 0.0);
+    float alpha = color.a * clamp(1.0 + style.alphaSpread * rnd(seed, 3u), 0.0, 1.0);
+    float over0 = style.overshootMean + style.overshootSpread * rnd(seed, 4u);
+    float over1 = style.overshootMean + style.overshootSpread * rnd(seed, 5u);
+    float tilt = style.tiltMean + style.tiltSpread * rnd(seed, 6u);
 
     bool worldWidth = (flags & EDGE_FLAG_WORLD_WIDTH) != 0u;
     float w0 = worldWidth ? width / pixelSize(p0) : width;
@@ -117,7 +118,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
             slope = max(slope, sqrt(max(1.0 - c * c, 0.0)) / c);
         }
     }
-    slope = min(slope, style.depth.z);
+    slope = min(slope, style.maxSlope);
     vec4 c0 = frame.viewProj * vec4(pullTowardEye(p0, 0.5 * w0, slope), 1.0);
     vec4 c1 = frame.viewProj * vec4(pullTowardEye(p1, 0.5 * w1, slope), 1.0);
 
@@ -128,7 +129,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     if (d1 < 0.0) c1 = mix(c1, c0, d1 / (d1 - d0));
     if (c0.w <= 1e-6 || c1.w <= 1e-6) return false;
 
-    vec2 vp = frame.viewport.xy;
+    vec2 vp = frame.viewportSize;
     vec2 s0 = (c0.xy / c0.w * 0.5 + 0.5) * vp, s1 = (c1.xy / c1.w * 0.5 + 0.5) * vp;
     float z0 = c0.z / c0.w, z1 = c1.z / c1.w;
     vec2 d = s1 - s0;
@@ -154,10 +155,10 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     vec2 perp = vec2(-dir.y, dir.x);
 
     vec3 rgb = color.rgb * bright;
-    if (frame.fogRange.z > 0.0) {
-        float dist = length(mid - frame.eye.xyz);
-        float f = clamp((dist - frame.fogRange.x) / max(frame.fogRange.y - frame.fogRange.x, 1e-3), 0.0, 1.0);
-        rgb = mix(rgb, frame.fogColor.rgb, f * frame.fogRange.z);
+    if (frame.fogStrength > 0.0) {
+        float dist = length(mid - frame.eye);
+        float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);
+        rgb = mix(rgb, frame.fogColor.rgb, f * frame.fogStrength);
     }
     q.a0 = a0; q.a1 = a1; q.perp = perp;
     q.w0 = w0; q.w1 = w1; q.za = za; q.zb = zb; q.total = total;
@@ -171,7 +172,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
 void emitCorner(StrokeQuad q, uint corner) {
     const uint along[6] = uint[6](0u, 1u, 0u, 0u, 1u, 1u);
     const float side[6] = float[6](-1.0, -1.0, 1.0, 1.0, -1.0, 1.0);
-    vec2 vp = frame.viewport.xy;
+    vec2 vp = frame.viewportSize;
     uint a = along[corner];
     vec2 s = (a == 0u ? q.a0 : q.a1) + q.perp * side[corner] * 0.5 * (a == 0u ? q.w0 : q.w1);
     float z = a == 0u ? q.za : q.zb;

@@ -1,15 +1,34 @@
-// Structs shared by C++ and GLSL: one definition, std140/std430-compatible
-// layout (vec4-aligned members only, so both sides agree without padding rules).
+// Structs and constants shared by C++ and GLSL: one definition for both sides.
+//
+// Layout: every struct reads the same in C++, in std140 (uniform blocks) and
+// in std430 (storage buffers, buffer references), because it keeps to rules
+// under which the three agree without any implicit padding:
+//  - vec4, uvec4, vec3, mat4 and array members start at a multiple of 16 bytes;
+//  - a vec3 is always followed by a 4-byte scalar (it fills the vec3's 4th slot);
+//  - a vec2 starts at a multiple of 8 bytes;
+//  - scalars (uint, float) fill 16-byte rows; unused slots are named padN;
+//  - arrays hold only vec4 / uvec4 (std140 pads every element to 16 bytes);
+//  - the size is a multiple of 16 (alignas(16) in C++, the struct rule in GLSL).
+// engine/render/gpu_layout.cpp checks every size, the offsets of the 16-byte
+// rows and the enums copied from city/mesh.hpp with static_asserts.
+//
+// Sizes and offsets of the buffers the cull pass shares with its shaders are
+// macros taking arguments (the same text in both languages): with 64-bit
+// arguments the C++ side computes in 64 bits.
 #ifndef VEDUTE_SHARED_TYPES_H
 #define VEDUTE_SHARED_TYPES_H
 
 #ifdef __cplusplus
 #include <glm/mat4x4.hpp>
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 #include <glm/ext/vector_uint4.hpp>
 #include <cstdint>
 namespace vedute::gpu {
 using mat4 = glm::mat4;
+using vec2 = glm::vec2;
+using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uint = uint32_t;
 using uvec4 = glm::uvec4;
@@ -18,7 +37,7 @@ using uvec4 = glm::uvec4;
 #define VEDUTE_STRUCT(name) struct name
 #endif
 
-// Surface classes (must match vedute::city::SurfaceClass).
+// Surface classes (equal to vedute::city::SurfaceClass; checked in gpu_layout.cpp).
 #define SURFACE_WALL 0
 #define SURFACE_ROOF 1
 #define SURFACE_GROUND 2
@@ -44,22 +63,32 @@ using uvec4 = glm::uvec4;
 #define HINT_TABLE_SIZE 256
 
 // Per-frame constants, one uniform buffer per frame in flight.
+#define FRAME_UNIFORMS_SIZE 624
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
-    vec4 eye;          // xyz camera position, w unused
-    vec4 lightDir;     // xyz unit vector toward the light, w unused
-    vec4 toneThresholds;  // x: dark/mid threshold, y: mid/light threshold, z: tone levels (2 or 3),
-                          // w: model colour hint strength 0..1 (Style::modelColors)
-    vec4 sky;          // background colour (linear RGB), w unused
-    vec4 fogColor;     // rgb fog colour (linear)
-    vec4 fogRange;     // x: start distance, y: end distance (metres), z: strength 0..1 (0 = off)
-    vec4 viewDir;      // xyz unit view direction; w: 1 for orthographic, 0 for perspective
-    vec4 viewport;     // x, y: target size in pixels; z: world size of one pixel at unit
-                       // distance (perspective) or of one pixel (orthographic); w unused
+    vec3 eye;             // camera position
+    float pad0;
+    vec3 lightDir;        // unit vector toward the light
+    float pad1;
+    float darkBelow;      // dot(N, L) below this: the dark tone
+    float lightAbove;     // above this: the light tone (between the two: mid, with three tones)
+    uint toneLevels;      // 2 or 3
+    float hintStrength;   // model colour hint strength 0..1 (Style::modelColors)
+    vec4 sky;             // background colour (linear RGB), w unused
+    vec4 fogColor;        // rgb fog colour (linear), w unused
+    float fogStart;       // distance where fog begins (metres)
+    float fogEnd;         // where it is full
+    float fogStrength;    // 0..1 (0: off)
+    float pad2;
+    vec3 viewDir;         // unit view direction
+    uint orthographic;    // 1 for orthographic, 0 for perspective
+    vec2 viewportSize;    // target size in pixels
+    float unitPixelSize;  // world size of one pixel at unit distance (perspective) or of one pixel (orthographic)
+    float pad3;
     vec4 palette[PALETTE_ROWS * 3];  // [row * 3 + tone], tone 0 dark, 1 mid, 2 light; linear RGB
 };
 
-// Edge classes (must match vedute::city::EdgeClass).
+// Edge classes (equal to vedute::city::EdgeClass; checked in gpu_layout.cpp).
 #define EDGE_GROUND_OUTLINE 0
 #define EDGE_VERTICAL_CORNER 1
 #define EDGE_EAVE 2
@@ -72,19 +101,28 @@ VEDUTE_STRUCT(FrameUniforms) {
 #define EDGE_BOUNDARY 9
 #define EDGE_CLASS_COUNT 10
 
-// info.z of an edge: bits 0-7 class, bit 8 landmark.
+// GpuEdge::classFlags: bits 0-7 class, bit 8 landmark.
 #define EDGE_CLASS_MASK 0xffu
 #define EDGE_LANDMARK_BIT 0x100u
 
-// One feature edge, 48 bytes, read by the edge pass through a buffer
-// device address (vertex pulling; no vertex buffers, no 128 MiB range limit).
+// Vertices of one stroke quad (two triangles): edge = vertex / EDGE_QUAD_VERTICES.
+#define EDGE_QUAD_VERTICES 6
+
+// One feature edge, read by the edge pass through a buffer device address
+// (vertex pulling; no vertex buffers, no 128 MiB range limit).
+#define GPU_EDGE_SIZE 48
 VEDUTE_STRUCT(GpuEdge) {
-    vec4 p0;     // xyz start; w: importance 0..1
-    vec4 p1;     // xyz end; w: building index (as float bits)
-    uvec4 info;  // x: n0 as snorm8x4, y: n1 as snorm8x4 (zero: boundary), z: class | flags, w: per-edge seed
+    vec3 p0;           // start
+    float importance;  // 0..1 (city::edgeImportance)
+    vec3 p1;           // end
+    uint building;     // building index (city::kNoBuilding: none)
+    uint n0;           // normal of one adjacent face, snorm8x4
+    uint n1;           // of the other (zero: a boundary edge)
+    uint classFlags;   // class | EDGE_LANDMARK_BIT
+    uint seed;         // per-edge jitter seed
 };
 
-// Edge-pass flags (EdgeUniforms.flags.x).
+// Edge-pass flags (EdgeUniforms::flags).
 #define EDGE_FLAG_WORLD_WIDTH 1u      // widths in metres, not pixels
 #define EDGE_FLAG_FEATURES 2u         // select by crease angle / silhouette, not by class
 #define EDGE_FLAG_RELATIVE_LENGTH 4u  // overshoot as a fraction of the edge's screen length
@@ -92,43 +130,75 @@ VEDUTE_STRUCT(GpuEdge) {
 #define EDGE_FLAG_KEEP_BACKFACING 16u // keep edges whose faces both face away (for hidden-edge drawing)
 
 // Per-style edge constants, one uniform buffer per frame in flight.
+#define EDGE_UNIFORMS_SIZE 400
 VEDUTE_STRUCT(EdgeUniforms) {
-    vec4 classColor[EDGE_CLASS_COUNT];   // rgb: colour x brightness (linear), a: alpha (0: class not drawn)
-    vec4 classWidth[EDGE_CLASS_COUNT];   // x: width (px or m), yzw unused
-    vec4 overshoot;   // x: mean, y: spread (px, or fractions of the length), z: tilt mean, w: tilt spread (radians)
-    vec4 jitter;      // x: width spread, y: brightness spread, z: alpha spread (relative, 0..1), w: seed
-    vec4 stroke;      // x: cap length px, y: middle period px, z: first texture layer (start; +1 middle, +2 end), w: unused
-    vec4 depth;       // x: constant bias (fraction of distance), y: slope factor, z: max slope, w: cos(crease angle)
-    vec4 hidden;      // x: alpha multiplier for hidden edges, y: dash period px (0: solid), zw unused
-    uvec4 flags;      // x: EDGE_FLAG_*, yzw unused
+    vec4 classColor[EDGE_CLASS_COUNT];  // rgb: colour x brightness (linear), a: alpha (0: class not drawn)
+    vec4 classWidth[EDGE_CLASS_COUNT];  // x: width (px or m), yzw unused
+    float overshootMean;     // px, or fractions of the length (EDGE_FLAG_RELATIVE_LENGTH)
+    float overshootSpread;
+    float tiltMean;          // radians
+    float tiltSpread;
+    float widthSpread;       // relative, 0..1
+    float brightnessSpread;
+    float alphaSpread;
+    uint seed;               // the style's seed (below 2^24)
+    float capLengthPx;       // start and end caps
+    float periodPx;          // the middle texture repeats every this many pixels
+    float firstLayer;        // first texture layer (start; +1 middle, +2 end)
+    float pad0;
+    float depthBias;         // constant depth bias (fraction of distance)
+    float slopeBias;         // slope factor
+    float maxSlope;
+    float cosCrease;         // cos(crease angle)
+    float hiddenAlpha;       // alpha multiplier for hidden edges
+    float hiddenDashPx;      // dash period px (0: solid)
+    uint flags;              // EDGE_FLAG_*
+    float pad1;
 };
 
 // One drawable object (a building, or an object of a loaded model): its
 // bounds for culling and its ranges in the index and edge buffers.
+#define GPU_OBJECT_SIZE 96
 VEDUTE_STRUCT(GpuObject) {
-    vec4 sphere;   // xyz centre, w radius
-    vec4 boxMin;   // xyz; w unused
-    vec4 boxMax;   // xyz; w unused
-    uvec4 ranges;  // x: firstIndex, y: indexCount, z: firstEdge, w: edgeCount
-    uvec4 info;    // x: OBJECT_FLAG_*, y: patch, z: cluster, w unused
-    vec4 patchCentre;  // xyz: centre of its patch (generalization distance), w unused
+    vec4 sphere;        // xyz centre, w radius
+    vec3 boxMin;
+    float pad0;
+    vec3 boxMax;
+    float pad1;
+    uint firstIndex;
+    uint indexCount;
+    uint firstEdge;
+    uint edgeCount;
+    uint flags;         // OBJECT_FLAG_*
+    uint patchIndex;    // its patch (city::kNoPatch: none)
+    uint cluster;       // the GpuCluster it belongs to
+    uint pad2;
+    vec3 patchCentre;   // centre of its patch (generalization distance)
+    float pad3;
 };
 // A cluster: a run of consecutive objects of one patch (at most
 // CULL_GROUP_SIZE), culled as a whole before its objects are (hierarchical
 // culling: patches first, then the buildings of the visible ones).
+#define GPU_CLUSTER_SIZE 80
 VEDUTE_STRUCT(GpuCluster) {
-    vec4 boxMin;   // xyz: union of its objects' boxes and sphere boxes; w: largest object radius
-    vec4 boxMax;   // xyz; w: 1 when it holds a landmark
-    vec4 sphere;   // xyz centre, w radius (of the box)
-    uvec4 range;   // x: first object, y: object count (<= CULL_GROUP_SIZE), zw unused
-    vec4 patchCentre;  // xyz: its patch's centre; w: 1 when all its objects are buildings of that
-                       // patch (generalization can replace the whole cluster), else 0
+    vec3 boxMin;            // union of its objects' boxes and sphere boxes
+    float maxObjectRadius;  // the largest radius of its objects
+    vec3 boxMax;
+    uint hasLandmark;       // 1 when it holds a landmark
+    vec4 sphere;            // xyz centre, w radius (of the box)
+    uint firstObject;
+    uint objectCount;       // <= CULL_GROUP_SIZE
+    uint pad0;
+    uint pad1;
+    vec3 patchCentre;       // its patch's centre
+    uint wholePatch;        // 1 when all its objects are buildings of that patch
+                            // (generalization can replace the whole cluster), else 0
 };
 #define OBJECT_FLAG_LANDMARK 1u
 #define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized
 #define OBJECT_FLAG_GENERALIZED 4u  // a patch's stand-in prism
 
-// Cull pass flags (CullUniforms.counts.y).
+// Cull pass flags (CullUniforms::flags).
 #define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)
 #define CULL_FLAG_EDGE_LOD 2u  // choose edge tiers by projected size (else all full)
 #define CULL_FLAG_ORTHO 4u
@@ -150,27 +220,93 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TIER_MIDDLE 1u   // middle texture only
 #define TIER_CULLED 2u   // not drawn
 
+#define CULL_UNIFORMS_SIZE 272
 VEDUTE_STRUCT(CullUniforms) {
-    vec4 planes[6];  // frustum planes: inside where dot(xyz, p) + w >= 0
-    vec4 eye;        // xyz eye; w: pixels per metre at unit distance (perspective) or per metre (ortho)
-    vec4 lod;        // x: full tier from this projected size (px), y: middle tier from, z: fade band (px), w: max edge distance (0: none)
-    vec4 landmark;   // x: frustum margin for landmarks (metres); y: stroke reach beyond an object (px); z: sin(max stroke tilt); w: stroke reach (m)
-    vec4 general;    // x: generalization distance (m; 0: off), yzw unused
-    uvec4 counts;    // x: object count, y: CULL_FLAG_*, z: workgroups (deterministic mode), w: cluster count
-    mat4 viewProj;   // occlusion: bounds to the depth pyramid
-    vec4 viewDir;    // xyz: unit view direction (orthographic depth slack); w: pyramid levels
-    vec4 occlusion;  // x: depth slack (fraction of distance), y: depth slack (m), zw: pyramid base size (texels)
+    vec4 planes[6];          // frustum planes: inside where dot(xyz, p) + w >= 0
+    vec3 eye;
+    float pixelsPerMetre;    // at unit distance (perspective), or per metre (orthographic)
+    float lodFullPx;         // full tier from this projected size (px)
+    float lodMiddlePx;       // middle tier from this one
+    float lodFadePx;         // fade band (px)
+    float maxEdgeDistance;   // no strokes beyond (m; 0: no limit)
+    float landmarkMargin;    // frustum margin for landmarks (m)
+    float strokeReachPx;     // stroke reach beyond an object (px)
+    float sinMaxTilt;        // sin(max stroke tilt)
+    float strokeReachM;      // stroke reach (m)
+    float generalizeDistance;  // m (0: off)
+    float pad0;
+    float pad1;
+    float pad2;
+    uint objectCount;
+    uint flags;              // CULL_FLAG_*
+    uint workgroups;         // of the flat object dispatch (the deterministic scan's G)
+    uint clusterCount;       // with CULL_FLAG_HIERARCHICAL
+    mat4 viewProj;           // occlusion: bounds to the depth pyramid
+    vec3 viewDir;            // unit view direction (orthographic depth slack)
+    uint pyramidLevels;
+    float depthSlack;        // fraction of the distance
+    float depthSlackM;       // metres
+    vec2 pyramidSize;        // base level size (texels)
 };
 #define CULL_GROUP_SIZE 64
+// Workgroups of CULL_GROUP_SIZE over n items.
+#define CULL_GROUPS(n) (((n) + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE)
 // objectLod word: bits 0-1 tier, bit 2 faces drawn in this dispatch's list,
 // bit 3 faces drawn in the early phase, bits 16-31 fade (unorm16).
 #define OBJECT_LOD_FACES 4u
 #define OBJECT_LOD_EARLY 8u
 
+// The cull pass's descriptor set (cull_common.glsl).
+#define CULL_BINDING_UNIFORMS 0
+#define CULL_BINDING_OBJECTS 1
+#define CULL_BINDING_FACE_COMMANDS 2
+#define CULL_BINDING_EDGE_COMMANDS 3
+#define CULL_BINDING_COUNTERS 4
+#define CULL_BINDING_OBJECT_LOD 5
+#define CULL_BINDING_GROUPS 6
+#define CULL_BINDING_PYRAMID 7
+#define CULL_BINDING_VISIBILITY 8
+#define CULL_BINDING_CLUSTERS 9
+#define CULL_BINDING_CLUSTER_WORK 10
+#define CULL_STORAGE_BUFFERS 9  // every binding but the uniforms and the pyramid
+
+// The indirect commands the cull pass writes, in 4-byte words:
+// VkDrawIndexedIndirectCommand for faces, VkDrawIndirectCommand for edges.
+#define FACE_COMMAND_WORDS 5
+#define FACE_COMMAND_OBJECT 4  // firstInstance: the object
+#define EDGE_COMMAND_WORDS 4
+// Face commands: two lists of n commands (n: the object count, at least 1),
+// the early (or single) phase's from command 0, the late phase's from
+// CULL_LATE_FACE_FIRST(n). Edge commands: one list of n.
+#define CULL_FACE_LISTS 2
+#define CULL_LATE_FACE_FIRST(n) (n)
+
+// Deterministic compaction's per-workgroup words (binding "groups", G object
+// workgroups): face and edge command counts of workgroup g at
+// CULL_GROUP_SUMS(g) and + 1, then their exclusive prefix sums (the
+// workgroup's first command slots) at CULL_GROUP_BASES(G, g) and + 1.
+#define CULL_GROUP_WORDS 4  // per workgroup
+#define CULL_GROUP_SUMS(g) (2u * (g))
+#define CULL_GROUP_BASES(G, g) (2u * (G) + 2u * (g))
+
+// Hierarchical culling's work area (binding "clusterWork"; C clusters in
+// CULL_GROUPS(C) groups, n objects): [0, C) the objects of each cluster when
+// visible (else 0); from CLUSTER_WORK_SUMS(C) the listed objects per group;
+// from CLUSTER_WORK_BASES(C) their exclusive prefix sums; from
+// CLUSTER_WORK_LISTED(C) the objects of the visible clusters in object order
+// (counters[CULL_COUNTER_LISTED] of them, at most n); from
+// CLUSTER_WORK_EARLY(C, n) per cluster 1 when an object of it was drawn in
+// the early phase.
+#define CLUSTER_WORK_SUMS(C) (C)
+#define CLUSTER_WORK_BASES(C) ((C) + CULL_GROUPS(C))
+#define CLUSTER_WORK_LISTED(C) ((C) + 2u * CULL_GROUPS(C))
+#define CLUSTER_WORK_EARLY(C, n) (CLUSTER_WORK_LISTED(C) + (n))
+#define CLUSTER_WORK_WORDS(C, n) (CLUSTER_WORK_EARLY(C, n) + (C))
+
 // What the cull pass leaves for the passes and the stats (one per frame slot).
 // counters: [0] face draws, [1] edge draws, [2] full-tier draws, [3] middle-tier
 // draws, [4] edges drawn (sum), [5] objects culled by the frustum, [6]-[7] generalization,
-// [8] face draws of the late phase (their commands start at object count), [9] occluded.
+// [8] face draws of the late phase (their commands start at CULL_LATE_FACE_FIRST), [9] occluded.
 #define CULL_COUNTER_FACE_DRAWS 0
 #define CULL_COUNTER_EDGE_DRAWS 1
 #define CULL_COUNTER_FULL 2

@@ -35,12 +35,12 @@ vec3 applyHint(vec3 c, vec3 h, float s) {
 
 void main() {
     vec3 n = normalize(inNormal);
-    float d = dot(n, frame.lightDir.xyz);
+    float d = dot(n, frame.lightDir);
     uint tone;
-    if (frame.toneThresholds.z < 2.5) {
-        tone = d < frame.toneThresholds.x ? 0u : 2u;   // two tones: dark and light
+    if (frame.toneLevels < 3u) {
+        tone = d < frame.darkBelow ? 0u : 2u;   // two tones: dark and light
     } else {
-        tone = d < frame.toneThresholds.x ? 0u : (d < frame.toneThresholds.y ? 1u : 2u);
+        tone = d < frame.darkBelow ? 0u : (d < frame.lightAbove ? 1u : 2u);
     }
     uint cls = inMaterial & MATERIAL_CLASS_MASK;
     uint row = cls;
@@ -50,12 +50,12 @@ void main() {
     }
     vec3 c = frame.palette[row * 3u + tone].rgb;
     // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
-    if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.toneThresholds.w);
-    if (frame.fogRange.z > 0.0) {
+    if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
+    if (frame.fogStrength > 0.0) {
         // Linear aerial perspective: far things fade toward the fog colour.
-        float dist = length(inWorld - frame.eye.xyz);
-        float f = clamp((dist - frame.fogRange.x) / max(frame.fogRange.y - frame.fogRange.x, 1e-3), 0.0, 1.0);
-        c = mix(c, frame.fogColor.rgb, f * frame.fogRange.z);
+        float dist = length(inWorld - frame.eye);
+        float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);
+        c = mix(c, frame.fogColor.rgb, f * frame.fogStrength);
     }
     outColor = vec4(c, 1.0);
 }

@@ -33,5 +33,5 @@ void main() {
     outMaterial = inMaterial;
     uint hint = inNormalBytes.w;
     outHint = vec4(0.0);
-    if (hint != 0u && frame.toneThresholds.w > 0.0) outHint = vec4(HintTable(pc.hintAddress).colors[hint].rgb, 1.0);
+    if (hint != 0u && frame.hintStrength > 0.0) outHint = vec4(HintTable(pc.hintAddress).colors[hint].rgb, 1.0);
 }

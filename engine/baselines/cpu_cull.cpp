@@ -39,10 +39,10 @@ std::vector<gpu::GpuObject> readObjects(vk::Context& ctx, const ObjectBuffer& ob
 
 // cull.comp's generalization rule: the object gives way to (or is) a prism.
 bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
-    const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
-    if (u.general.x > 0.0f && (o.info.x & OBJECT_FLAG_IN_PATCH)) {
-        const bool far = glm::length(glm::vec3(o.patchCentre) - glm::vec3(u.eye)) > u.general.x;
-        return prism ? !far : (far && !(o.info.x & OBJECT_FLAG_LANDMARK));
+    const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
+    if (u.generalizeDistance > 0.0f && (o.flags & OBJECT_FLAG_IN_PATCH)) {
+        const bool far = glm::length(o.patchCentre - u.eye) > u.generalizeDistance;
+        return prism ? !far : (far && !(o.flags & OBJECT_FLAG_LANDMARK));
     }
     return prism;
 }
@@ -51,18 +51,18 @@ bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
 
 uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const CullResult& r) {
     if (!r.visible) return TIER_CULLED;
-    const bool faces = o.ranges.y > 0;
+    const bool faces = o.indexCount > 0;
     uint32_t tier = TIER_CULLED;
     float fade = 0.0f;
-    if (o.ranges.w > 0) {
+    if (o.edgeCount > 0) {
         tier = r.tier;
         fade = 1.0f;
-        const uint32_t flags = u.counts.y;
-        if ((flags & CULL_FLAG_EDGE_LOD) && !(o.info.x & OBJECT_FLAG_LANDMARK)) {
+        const uint32_t flags = u.flags;
+        if ((flags & CULL_FLAG_EDGE_LOD) && !(o.flags & OBJECT_FLAG_LANDMARK)) {
             const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
-            const float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(o.sphere) - glm::vec3(u.eye)), 1e-3f);
-            const float px = 2.0f * o.sphere.w * u.eye.w / dist;
-            fade = glm::clamp((px - u.lod.y) / std::max(u.lod.z, 1e-3f), 0.0f, 1.0f);
+            const float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(o.sphere) - u.eye), 1e-3f);
+            const float px = 2.0f * o.sphere.w * u.pixelsPerMetre / dist;
+            fade = glm::clamp((px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
         }
     }
     return tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint32_t(fade * 65535.0f) << 16);
@@ -101,15 +101,15 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
             (generalizedAway(o, u) ? list.counts.generalizedAway : list.counts.frustumCulled)++;
             continue;
         }
-        if (o.info.x & OBJECT_FLAG_GENERALIZED) ++list.counts.prismsDrawn;
+        if (o.flags & OBJECT_FLAG_GENERALIZED) ++list.counts.prismsDrawn;
         const uint32_t word = cpuObjectLod(o, u, r);
         lod[i] = word;  // only drawn objects' words are ever read
-        if (o.ranges.y > 0) list.faces.push_back({o.ranges.y, 1, o.ranges.x, 0, i});
+        if (o.indexCount > 0) list.faces.push_back({o.indexCount, 1, o.firstIndex, 0, i});
         if ((word & 3u) != TIER_CULLED) {
-            list.edges.push_back({o.ranges.w * 6, 1, o.ranges.z * 6, i});
+            list.edges.push_back({o.edgeCount * EDGE_QUAD_VERTICES, 1, o.firstEdge * EDGE_QUAD_VERTICES, i});
             ((word & 3u) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
-            list.counts.edgesDrawn += o.ranges.w;
-            if ((word & 3u) == TIER_FULL) list.counts.edgesFull += o.ranges.w;
+            list.counts.edgesDrawn += o.edgeCount;
+            if ((word & 3u) == TIER_FULL) list.counts.edgesFull += o.edgeCount;
         }
     }
     s.lod.flush();

@@ -14,8 +14,6 @@ namespace vedute::render {
 
 namespace {
 
-constexpr uint32_t kGroupSize = CULL_GROUP_SIZE;
-
 std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize bytes) {
     vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "cull read-back");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -47,7 +45,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                         {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots},
-                            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * kSlots},
+                            {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
     classify_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull.comp");
@@ -63,9 +61,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         x = std::min<uint32_t>(groups, 65535);
         y = x ? (groups + x - 1) / x : 0;
     };
-    spread((objects_ + kGroupSize - 1) / kGroupSize, groupsX_, groupsY_);
+    spread(CULL_GROUPS(objects_), groupsX_, groupsY_);
     clusterCount_ = scene.objects().clusterCount();
-    const uint32_t clusterGroups = (clusterCount_ + kGroupSize - 1) / kGroupSize;
+    const uint32_t clusterGroups = CULL_GROUPS(clusterCount_);
     spread(clusterGroups, clusterGroupsX_, clusterGroupsY_);
 
     const VkDeviceSize n = std::max<uint32_t>(objects_, 1);
@@ -98,8 +96,10 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         s.uniforms = vk::Buffer(ctx, sizeof(gpu::CullUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "cull uniforms");
         // Two lists: early (or single) phase, then late phase, n commands each.
-        s.faceCommands = vk::Buffer(ctx, 2 * n * 20, indirect, vk::MemoryUse::DeviceLocal, "face draw commands");
-        s.edgeCommands = vk::Buffer(ctx, n * 16, indirect, vk::MemoryUse::DeviceLocal, "edge draw commands");
+        s.faceCommands = vk::Buffer(ctx, CULL_FACE_LISTS * n * FACE_COMMAND_WORDS * 4, indirect,
+                                    vk::MemoryUse::DeviceLocal, "face draw commands");
+        s.edgeCommands = vk::Buffer(ctx, n * EDGE_COMMAND_WORDS * 4, indirect, vk::MemoryUse::DeviceLocal,
+                                    "edge draw commands");
         // Counters are read on the host after the frame (stats): host-visible.
         s.counters = vk::Buffer(ctx, CULL_COUNTERS * 4, indirect | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                 vk::MemoryUse::DeviceLocal, "cull counters");
@@ -109,10 +109,10 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                  VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                                      VK_BUFFER_USAGE_TRANSFER_SRC_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                  vk::MemoryUse::DeviceLocal, "object LOD");
-        s.groups = vk::Buffer(ctx, std::max<VkDeviceSize>(groupsX_ * groupsY_, 1) * 16,
+        s.groups = vk::Buffer(ctx, std::max<VkDeviceSize>(groupsX_ * groupsY_, 1) * CULL_GROUP_WORDS * 4,
                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                               vk::MemoryUse::DeviceLocal, "cull group sums");
-        s.clusterWork = vk::Buffer(ctx, (2 * VkDeviceSize(clusterCount_) + 2 * clusterGroups + n) * 4,
+        s.clusterWork = vk::Buffer(ctx, CLUSTER_WORK_WORDS(VkDeviceSize(clusterCount_), n) * 4,
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
@@ -143,11 +143,11 @@ void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
 void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& uniforms, uint32_t phase) {
     Slot& s = slots_[slot % kSlots];
     gpu::CullUniforms u = uniforms;
-    u.counts.z = groupsX_ * groupsY_;
+    u.workgroups = groupsX_ * groupsY_;
     const bool hierarchical = hierarchical_ && clusterCount_ > 0;
     if (hierarchical) {
-        u.counts.y |= CULL_FLAG_HIERARCHICAL;
-        u.counts.w = clusterCount_;
+        u.flags |= CULL_FLAG_HIERARCHICAL;
+        u.clusterCount = clusterCount_;
     }
     const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
     const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
@@ -173,17 +173,17 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
-    const VkDeviceSize clusterGroups = (clusterCount_ + kGroupSize - 1) / kGroupSize;
-    const bool relist = hierarchical && phase == CULL_PHASE_LATE && (u.counts.y & CULL_FLAG_OCCLUSION);
+    const VkDeviceSize clusters = clusterCount_, clusterGroups = CULL_GROUPS(clusters);
+    const bool relist = hierarchical && phase == CULL_PHASE_LATE && (u.flags & CULL_FLAG_OCCLUSION);
     if (hierarchical && (phase != CULL_PHASE_LATE || relist)) {
         // Clusters first: frustum and generalization once a frame, and with
         // occlusion culling once more before the late phase (hidden clusters
         // dropped). The per-group sums are added up with atomics: zero them.
-        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * VkDeviceSize(clusterCount_), 4 * clusterGroups, 0);
+        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * CLUSTER_WORK_SUMS(clusters), 4 * clusterGroups, 0);
         if (phase == CULL_PHASE_EARLY)  // which clusters have an object drawn early
             vkCmdFillBuffer(cmd, s.clusterWork.get(),
-                            4 * (VkDeviceSize(clusterCount_) + 2 * clusterGroups + std::max<uint32_t>(objects_, 1)),
-                            4 * VkDeviceSize(clusterCount_), 0);
+                            4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
+                            4 * clusters, 0);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
         vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
@@ -201,14 +201,14 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         if (hierarchical) vkCmdDispatchIndirect(cmd, s.counters.get(), CULL_COUNTER_DISPATCH * 4);
         else vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
     };
-    if (u.counts.y & CULL_FLAG_DETERMINISTIC) {
+    if (u.flags & CULL_FLAG_DETERMINISTIC) {
         // The classify step adds up its workgroups' commands here.
         vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     dispatchObjects();
-    if (u.counts.y & CULL_FLAG_DETERMINISTIC) {
+    if (u.flags & CULL_FLAG_DETERMINISTIC) {
         computeToCompute();
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
         vkCmdDispatch(cmd, 1, 1, 1);
@@ -241,7 +241,9 @@ void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) c
 IndirectDraws CullPass::faceDraws(uint32_t slot, uint32_t phase) const {
     const Slot& s = slots_[slot % kSlots];
     const bool late = phase == CULL_PHASE_LATE;
-    return {s.faceCommands.get(), late ? VkDeviceSize(std::max<uint32_t>(objects_, 1)) * 20 : 0, s.counters.get(),
+    const VkDeviceSize lateOffset =
+        VkDeviceSize(CULL_LATE_FACE_FIRST(std::max<uint32_t>(objects_, 1))) * FACE_COMMAND_WORDS * 4;
+    return {s.faceCommands.get(), late ? lateOffset : 0, s.counters.get(),
             4 * VkDeviceSize(late ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS), objects_};
 }
 
@@ -289,9 +291,11 @@ std::vector<uint32_t> CullPass::faceCommandOrder(uint32_t slot) const {
     CullCounts c = counts(slot);
     std::vector<uint32_t> words = readWords(ctx_, s.faceCommands.get(), s.faceCommands.size());
     std::vector<uint32_t> ids;
-    const uint32_t lateBase = std::max<uint32_t>(objects_, 1);
-    for (uint32_t k = 0; k < c.faceDraws - c.lateFaceDraws; ++k) ids.push_back(words[k * 5 + 4]);
-    for (uint32_t k = 0; k < c.lateFaceDraws; ++k) ids.push_back(words[(lateBase + k) * 5 + 4]);
+    const uint32_t lateBase = CULL_LATE_FACE_FIRST(std::max<uint32_t>(objects_, 1));
+    for (uint32_t k = 0; k < c.faceDraws - c.lateFaceDraws; ++k)
+        ids.push_back(words[k * FACE_COMMAND_WORDS + FACE_COMMAND_OBJECT]);
+    for (uint32_t k = 0; k < c.lateFaceDraws; ++k)
+        ids.push_back(words[(lateBase + k) * FACE_COMMAND_WORDS + FACE_COMMAND_OBJECT]);
     return ids;
 }
 

@@ -26,25 +26,33 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
     for (int i = 0; i < 6; ++i) u.planes[i] = planes[i];
     float scale = cam.orthographic ? float(height) / cam.orthoHeight
                                    : 0.5f * float(height) / std::tan(0.5f * glm::radians(cam.fovYDeg));
-    u.eye = glm::vec4(cam.eye, scale);
-    u.lod = glm::vec4(lod.fullPx, lod.middlePx, lod.fadePx, lod.maxDistance);
-    u.general = glm::vec4(lod.generalizeDistance, 0.0f, 0.0f, 0.0f);
-    u.landmark = glm::vec4(lod.landmarkMargin, strokeReach, std::sin(glm::radians(std::min(maxTilt, 89.0f))),
-                           strokeReachMetres);
+    u.eye = cam.eye;
+    u.pixelsPerMetre = scale;
+    u.lodFullPx = lod.fullPx;
+    u.lodMiddlePx = lod.middlePx;
+    u.lodFadePx = lod.fadePx;
+    u.maxEdgeDistance = lod.maxDistance;
+    u.generalizeDistance = lod.generalizeDistance;
+    u.landmarkMargin = lod.landmarkMargin;
+    u.strokeReachPx = strokeReach;
+    u.sinMaxTilt = std::sin(glm::radians(std::min(maxTilt, 89.0f)));
+    u.strokeReachM = strokeReachMetres;
     uint32_t flags = 0;
     if (frustum) flags |= CULL_FLAG_FRUSTUM;
     if (lod.enabled) flags |= CULL_FLAG_EDGE_LOD;
     if (cam.orthographic) flags |= CULL_FLAG_ORTHO;
     if (deterministic) flags |= CULL_FLAG_DETERMINISTIC;
-    u.counts = glm::uvec4(objectCount, flags, 0u, 0u);
+    u.objectCount = objectCount;
+    u.flags = flags;
     u.viewProj = cam.viewProjection(float(width) / float(height));
     return u;
 }
 
 void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, const EdgeStyle& e, uint32_t pyramidWidth,
                   uint32_t pyramidHeight, uint32_t pyramidLevels) {
-    u.counts.y |= CULL_FLAG_OCCLUSION;
-    u.viewDir = glm::vec4(cam.forward(), float(pyramidLevels));
+    u.flags |= CULL_FLAG_OCCLUSION;
+    u.viewDir = cam.forward();
+    u.pyramidLevels = pyramidLevels;
     float fraction = 0.0f, metres = 0.0f;
     if (e.enabled) {
         // bias = depth_bias x distance + (half width px + 1) x pixel size x slope x slope_bias,
@@ -58,12 +66,14 @@ void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, cons
             const float pixel = cam.orthoHeight / float(height);
             metres = e.depthBias * cam.orthoHeight + ((halfPx + 1.0f) * pixel + halfM) * slope;
         } else {
-            fraction = e.depthBias + (halfPx + 1.0f) * slope / u.eye.w;
+            fraction = e.depthBias + (halfPx + 1.0f) * slope / u.pixelsPerMetre;
             metres = halfM * slope;
         }
     }
     // 1% more than the largest pull, for the float rounding of both sides.
-    u.occlusion = glm::vec4(fraction * 1.01f + 1e-5f, metres * 1.01f, float(pyramidWidth), float(pyramidHeight));
+    u.depthSlack = fraction * 1.01f + 1e-5f;
+    u.depthSlackM = metres * 1.01f;
+    u.pyramidSize = glm::vec2(float(pyramidWidth), float(pyramidHeight));
 }
 
 float strokeReachPx(const EdgeStyle& e) {
@@ -93,24 +103,24 @@ float maxTiltDeg(const EdgeStyle& e) {
 
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     CullResult r;
-    const uint32_t flags = u.counts.y;
-    const bool landmark = (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
+    const uint32_t flags = u.flags;
+    const bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0;
     const glm::vec3 c(o.sphere);
     const float eps = 1e-3f * std::max(1.0f, o.sphere.w);
-    const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
-    if (u.general.x > 0.0f && (o.info.x & OBJECT_FLAG_IN_PATCH)) {
-        float d = glm::length(glm::vec3(o.patchCentre) - glm::vec3(u.eye));
-        if (std::abs(d - u.general.x) < 1e-3f * u.general.x) r.borderline = true;
-        bool far = d > u.general.x;
+    const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
+    if (u.generalizeDistance > 0.0f && (o.flags & OBJECT_FLAG_IN_PATCH)) {
+        float d = glm::length(o.patchCentre - u.eye);
+        if (std::abs(d - u.generalizeDistance) < 1e-3f * u.generalizeDistance) r.borderline = true;
+        bool far = d > u.generalizeDistance;
         if (prism ? !far : (far && !landmark)) return r;
     } else if (prism) {
         return r;
     }
     if (flags & CULL_FLAG_FRUSTUM) {
-        const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - glm::vec3(u.eye)), 1e-3f);
-        const float reach = u.landmark.y * dist0 / u.eye.w + o.sphere.w * u.landmark.z + u.landmark.w;
-        const glm::vec3 lo = glm::vec3(o.boxMin) - glm::vec3(reach), hi = glm::vec3(o.boxMax) + glm::vec3(reach);
-        const float radius = o.sphere.w + reach + (landmark ? u.landmark.x : 0.0f);
+        const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
+        const float reach = u.strokeReachPx * dist0 / u.pixelsPerMetre + o.sphere.w * u.sinMaxTilt + u.strokeReachM;
+        const glm::vec3 lo = o.boxMin - glm::vec3(reach), hi = o.boxMax + glm::vec3(reach);
+        const float radius = o.sphere.w + reach + (landmark ? u.landmarkMargin : 0.0f);
         bool inside = true;
         for (int i = 0; i < 6; ++i) {
             float d = glm::dot(glm::vec3(u.planes[i]), c) + u.planes[i].w + radius;
@@ -132,13 +142,15 @@ CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     r.tier = TIER_FULL;
     if ((flags & CULL_FLAG_EDGE_LOD) && !landmark) {
         const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
-        float dist = ortho ? 1.0f : std::max(glm::length(c - glm::vec3(u.eye)), 1e-3f);
-        float px = 2.0f * o.sphere.w * u.eye.w / dist;
+        float dist = ortho ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
+        float px = 2.0f * o.sphere.w * u.pixelsPerMetre / dist;
         auto near = [&](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
-        if (near(px, u.lod.x) || near(px, u.lod.y) || (u.lod.w > 0 && near(dist, u.lod.w))) r.borderline = true;
-        if (u.lod.w > 0.0f && !ortho && dist > u.lod.w) r.tier = TIER_CULLED;
-        else if (px >= u.lod.x) r.tier = TIER_FULL;
-        else if (px >= u.lod.y) r.tier = TIER_MIDDLE;
+        if (near(px, u.lodFullPx) || near(px, u.lodMiddlePx) ||
+            (u.maxEdgeDistance > 0 && near(dist, u.maxEdgeDistance)))
+            r.borderline = true;
+        if (u.maxEdgeDistance > 0.0f && !ortho && dist > u.maxEdgeDistance) r.tier = TIER_CULLED;
+        else if (px >= u.lodFullPx) r.tier = TIER_FULL;
+        else if (px >= u.lodMiddlePx) r.tier = TIER_MIDDLE;
         else r.tier = TIER_CULLED;
     }
     return r;

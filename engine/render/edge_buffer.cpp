@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 
 namespace vedute::render {
 
@@ -34,13 +33,15 @@ std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh) {
             const auto& r = mesh.buildings[e.building];
             if (r.indexCount > 0) landmark = mesh.vertices[mesh.indices[r.firstIndex]].landmark;
         }
-        float buildingBits;
-        std::memcpy(&buildingBits, &e.building, sizeof buildingBits);
         gpu::GpuEdge& g = out[i];
-        g.p0 = glm::vec4(e.p0, e.importance);
-        g.p1 = glm::vec4(e.p1, buildingBits);
-        g.info = glm::uvec4(packSnorm8(e.n0.x, e.n0.y, e.n0.z), packSnorm8(e.n1.x, e.n1.y, e.n1.z),
-                            uint32_t(e.cls) | (landmark ? EDGE_LANDMARK_BIT : 0u), edgeSeed(e.building, local));
+        g.p0 = e.p0;
+        g.importance = e.importance;
+        g.p1 = e.p1;
+        g.building = e.building;
+        g.n0 = packSnorm8(e.n0.x, e.n0.y, e.n0.z);
+        g.n1 = packSnorm8(e.n1.x, e.n1.y, e.n1.z);
+        g.classFlags = uint32_t(e.cls) | (landmark ? EDGE_LANDMARK_BIT : 0u);
+        g.seed = edgeSeed(e.building, local);
     }
     return out;
 }

@@ -31,9 +31,12 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
         gpu::GpuObject& o = out[b];
         glm::vec3 c = 0.5f * (lo + hi);
         o.sphere = glm::vec4(c, glm::length(hi - c));
-        o.boxMin = glm::vec4(lo, 0.0f);
-        o.boxMax = glm::vec4(hi, 0.0f);
-        o.ranges = glm::uvec4(r.firstIndex, r.indexCount, r.firstEdge, r.edgeCount);
+        o.boxMin = lo;
+        o.boxMax = hi;
+        o.firstIndex = r.firstIndex;
+        o.indexCount = r.indexCount;
+        o.firstEdge = r.firstEdge;
+        o.edgeCount = r.edgeCount;
         uint32_t flags = landmark ? OBJECT_FLAG_LANDMARK : 0u;
         glm::vec3 patchCentre(0.0f);
         if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
@@ -41,13 +44,15 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
             patchCentre = mesh.patchCentres[r.patch];
         }
         if (r.generalized) flags |= OBJECT_FLAG_GENERALIZED;
-        o.info = glm::uvec4(flags, r.patch, 0u, 0u);
-        o.patchCentre = glm::vec4(patchCentre, 0.0f);
+        o.flags = flags;
+        o.patchIndex = r.patch;
+        o.patchCentre = patchCentre;
     }
     // Each object knows its cluster (the cull pass marks clusters with objects drawn early).
     std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
     for (uint32_t c = 0; c < clusters.size(); ++c)
-        for (uint32_t i = clusters[c].range.x; i < clusters[c].range.x + clusters[c].range.y; ++i) out[i].info.z = c;
+        for (uint32_t i = clusters[c].firstObject; i < clusters[c].firstObject + clusters[c].objectCount; ++i)
+            out[i].cluster = c;
     if (clustersOut) *clustersOut = std::move(clusters);
     return out;
 }
@@ -56,35 +61,35 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
     std::vector<gpu::GpuCluster> out;
     gpu::GpuCluster c{};
     auto close = [&] {
-        glm::vec3 lo(c.boxMin), hi(c.boxMax);
-        glm::vec3 centre = 0.5f * (lo + hi);
-        c.sphere = glm::vec4(centre, glm::length(hi - centre));
+        glm::vec3 centre = 0.5f * (c.boxMin + c.boxMax);
+        c.sphere = glm::vec4(centre, glm::length(c.boxMax - centre));
         out.push_back(c);
     };
     for (uint32_t i = 0; i < objects.size(); ++i) {
         const gpu::GpuObject& o = objects[i];
         // Prisms (one per patch, stored after all buildings) group by position in the list.
-        const bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0u;
-        const bool samePatch = i > 0 && (prism || objects[i - 1].info.y == o.info.y) &&
-                               ((objects[i - 1].info.x & OBJECT_FLAG_GENERALIZED) != 0u) == prism;
-        if (i == 0 || c.range.y == CULL_GROUP_SIZE || !samePatch) {
+        const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0u;
+        const bool samePatch = i > 0 && (prism || objects[i - 1].patchIndex == o.patchIndex) &&
+                               ((objects[i - 1].flags & OBJECT_FLAG_GENERALIZED) != 0u) == prism;
+        if (i == 0 || c.objectCount == CULL_GROUP_SIZE || !samePatch) {
             if (i > 0) close();
             c = gpu::GpuCluster{};
-            c.boxMin = glm::vec4(std::numeric_limits<float>::max());
-            c.boxMax = glm::vec4(-std::numeric_limits<float>::max());
-            c.boxMin.w = c.boxMax.w = 0.0f;
-            c.range = glm::uvec4(i, 0u, 0u, 0u);
+            c.boxMin = glm::vec3(std::numeric_limits<float>::max());
+            c.boxMax = glm::vec3(-std::numeric_limits<float>::max());
+            c.firstObject = i;
         }
         // The box of the object's sphere too: landmarks are tested by their sphere.
         glm::vec3 sc(o.sphere), r(o.sphere.w);
-        glm::vec3 lo = glm::min(glm::vec3(o.boxMin), sc - r), hi = glm::max(glm::vec3(o.boxMax), sc + r);
-        c.boxMin = glm::vec4(glm::min(glm::vec3(c.boxMin), lo), std::max(c.boxMin.w, o.sphere.w));
-        c.boxMax = glm::vec4(glm::max(glm::vec3(c.boxMax), hi), (o.info.x & OBJECT_FLAG_LANDMARK) ? 1.0f : c.boxMax.w);
+        glm::vec3 lo = glm::min(o.boxMin, sc - r), hi = glm::max(o.boxMax, sc + r);
+        c.boxMin = glm::min(c.boxMin, lo);
+        c.maxObjectRadius = std::max(c.maxObjectRadius, o.sphere.w);
+        c.boxMax = glm::max(c.boxMax, hi);
+        if (o.flags & OBJECT_FLAG_LANDMARK) c.hasLandmark = 1u;
         // Generalizable as a whole only if every object is a building of one patch.
-        const bool building = (o.info.x & OBJECT_FLAG_IN_PATCH) != 0u && !prism;
-        c.patchCentre = c.range.y == 0 ? glm::vec4(glm::vec3(o.patchCentre), building ? 1.0f : 0.0f)
-                                       : glm::vec4(glm::vec3(c.patchCentre), building ? c.patchCentre.w : 0.0f);
-        ++c.range.y;
+        const bool building = (o.flags & OBJECT_FLAG_IN_PATCH) != 0u && !prism;
+        if (c.objectCount == 0) c.patchCentre = o.patchCentre;
+        c.wholePatch = ((c.objectCount == 0 || c.wholePatch) && building) ? 1u : 0u;
+        ++c.objectCount;
     }
     if (!objects.empty()) close();
     return out;

@@ -27,20 +27,28 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
     const float aspect = float(width) / float(height);
     gpu::FrameUniforms u{};
     u.viewProj = cam.viewProjection(aspect);
-    u.eye = glm::vec4(cam.eye, 1.0f);
-    u.lightDir = glm::vec4(lightDirection(s.light, cam), 0.0f);
-    u.toneThresholds = glm::vec4(s.tone.darkBelow, s.tone.lightAbove, float(s.tone.levels), s.modelColors.strength);
+    u.eye = cam.eye;
+    u.lightDir = lightDirection(s.light, cam);
+    u.darkBelow = s.tone.darkBelow;
+    u.lightAbove = s.tone.lightAbove;
+    u.toneLevels = uint32_t(s.tone.levels);
+    u.hintStrength = s.modelColors.strength;
     u.sky = glm::vec4(s.sky, 1.0f);
     float d = glm::length(cam.target - cam.eye);
     u.fogColor = glm::vec4(s.fog.color, 1.0f);
     // Fog is aerial perspective: meaningless in a plan (orthographic) view.
-    u.fogRange = s.fog.enabled && !cam.orthographic ? glm::vec4(s.fog.start * d, s.fog.end * d, s.fog.strength, 0.0f) : glm::vec4(0.0f);
+    if (s.fog.enabled && !cam.orthographic) {
+        u.fogStart = s.fog.start * d;
+        u.fogEnd = s.fog.end * d;
+        u.fogStrength = s.fog.strength;
+    }
     for (int r = 0; r < kPaletteRows; ++r)
         for (int t = 0; t < 3; ++t) u.palette[r * 3 + t] = glm::vec4(s.palette[r][t], 1.0f);
-    u.viewDir = glm::vec4(cam.forward(), cam.orthographic ? 1.0f : 0.0f);
-    float pixel = cam.orthographic ? cam.orthoHeight / float(height)
-                                   : 2.0f * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / float(height);
-    u.viewport = glm::vec4(float(width), float(height), pixel, 0.0f);
+    u.viewDir = cam.forward();
+    u.orthographic = cam.orthographic ? 1u : 0u;
+    u.unitPixelSize = cam.orthographic ? cam.orthoHeight / float(height)
+                                       : 2.0f * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / float(height);
+    u.viewportSize = glm::vec2(float(width), float(height));
     return u;
 }
 
@@ -52,18 +60,29 @@ gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e) {
         u.classColor[c] = glm::vec4(k.color * k.brightness, on ? k.alpha : 0.0f);
         u.classWidth[c] = glm::vec4(k.width, 0.0f, 0.0f, 0.0f);
     }
-    u.overshoot = glm::vec4(e.overshoot.mean, e.overshoot.spread, glm::radians(e.tiltDeg.mean),
-                            glm::radians(e.tiltDeg.spread));
-    u.jitter = glm::vec4(e.widthSpread, e.brightnessSpread, e.alphaSpread, float(e.seed % 16777216u));
-    u.stroke = glm::vec4(e.capLengthPx, e.periodPx, 0.0f, 0.0f);
-    u.depth = glm::vec4(e.depthBias, e.slopeBias, 4.0f, std::cos(glm::radians(e.creaseAngleDeg)));
-    u.hidden = glm::vec4(e.hiddenAlpha, e.hiddenDashPx, 0.0f, 0.0f);
+    u.overshootMean = e.overshoot.mean;
+    u.overshootSpread = e.overshoot.spread;
+    u.tiltMean = glm::radians(e.tiltDeg.mean);
+    u.tiltSpread = glm::radians(e.tiltDeg.spread);
+    u.widthSpread = e.widthSpread;
+    u.brightnessSpread = e.brightnessSpread;
+    u.alphaSpread = e.alphaSpread;
+    u.seed = e.seed % 16777216u;  // 24 bits: the strokes of a seed are those of its low 24 bits
+    u.capLengthPx = e.capLengthPx;
+    u.periodPx = e.periodPx;
+    u.firstLayer = 0.0f;
+    u.depthBias = e.depthBias;
+    u.slopeBias = e.slopeBias;
+    u.maxSlope = 4.0f;
+    u.cosCrease = std::cos(glm::radians(e.creaseAngleDeg));
+    u.hiddenAlpha = e.hiddenAlpha;
+    u.hiddenDashPx = e.hiddenDashPx;
     uint32_t flags = 0;
     if (e.worldUnits) flags |= EDGE_FLAG_WORLD_WIDTH;
     if (e.selectFeatures) flags |= EDGE_FLAG_FEATURES;
     if (e.relativeLength) flags |= EDGE_FLAG_RELATIVE_LENGTH;
     if (e.hiddenEnabled) flags |= EDGE_FLAG_KEEP_BACKFACING;
-    u.flags = glm::uvec4(flags, 0u, 0u, 0u);
+    u.flags = flags;
     return u;
 }
 

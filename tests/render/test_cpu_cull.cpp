@@ -79,10 +79,10 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
             render::CullResult r = render::cullObject(o, u);
             borderline += r.borderline;
             uint32_t word = baselines::cpuObjectLod(o, u, r);
-            faces += r.visible && o.ranges.y > 0;
+            faces += r.visible && o.indexCount > 0;
             if (r.visible && (word & 3u) != TIER_CULLED) {
                 ++edgeDraws;
-                edges += o.ranges.w;
+                edges += o.edgeCount;
             }
         }
         EXPECT_EQ(h.cull.faceDraws, faces) << name;

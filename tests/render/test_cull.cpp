@@ -103,7 +103,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
                 ASSERT_EQ(lodWords[i] & 3u, r.tier) << "camera " << k << " object " << i << " edge tier";
                 full += r.tier == TIER_FULL;
                 middle += r.tier == TIER_MIDDLE;
-                if (r.tier == TIER_FULL) fullEdges += objects[i].ranges.w;
+                if (r.tier == TIER_FULL) fullEdges += objects[i].edgeCount;
             }
         }
         if (borderline == 0) {

@@ -310,11 +310,11 @@ TEST(EdgeBuffer, SeedsDependOnlyOnBuildingAndIndex) {
     ASSERT_EQ(p2.size(), p1.size() + 12);
     // Building 0 of `one` and building 1 of `two` get different seeds; the
     // seeds of a building don't depend on its neighbours' edge counts.
-    EXPECT_EQ(p1[0].info.w, render::edgeSeed(0, 0));
-    EXPECT_EQ(p2[12].info.w, render::edgeSeed(1, 0));
+    EXPECT_EQ(p1[0].seed, render::edgeSeed(0, 0));
+    EXPECT_EQ(p2[12].seed, render::edgeSeed(1, 0));
     EXPECT_NE(render::edgeSeed(0, 0), render::edgeSeed(1, 0));
     EXPECT_NE(render::edgeSeed(0, 0), render::edgeSeed(0, 1));
-    EXPECT_EQ(p1[3].info.z & EDGE_CLASS_MASK, uint32_t(one.edges[3].cls));
+    EXPECT_EQ(p1[3].classFlags & EDGE_CLASS_MASK, uint32_t(one.edges[3].cls));
 }
 
 }  // namespace

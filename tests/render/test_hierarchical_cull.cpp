@@ -35,34 +35,34 @@ TEST(Clusters, PartitionTheObjectsByPatchAndHoldTheirBounds) {
     ASSERT_FALSE(clusters.empty());
     uint32_t next = 0;
     for (const gpu::GpuCluster& c : clusters) {
-        ASSERT_EQ(c.range.x, next) << "clusters are consecutive runs";
-        ASSERT_GE(c.range.y, 1u);
-        ASSERT_LE(c.range.y, uint32_t(CULL_GROUP_SIZE));
-        const gpu::GpuObject& first = objects[c.range.x];
+        ASSERT_EQ(c.firstObject, next) << "clusters are consecutive runs";
+        ASSERT_GE(c.objectCount, 1u);
+        ASSERT_LE(c.objectCount, uint32_t(CULL_GROUP_SIZE));
+        const gpu::GpuObject& first = objects[c.firstObject];
         bool landmark = false;
-        for (uint32_t i = c.range.x; i < c.range.x + c.range.y; ++i) {
+        for (uint32_t i = c.firstObject; i < c.firstObject + c.objectCount; ++i) {
             const gpu::GpuObject& o = objects[i];
-            bool prism = (o.info.x & OBJECT_FLAG_GENERALIZED) != 0;
-            EXPECT_EQ(prism, (first.info.x & OBJECT_FLAG_GENERALIZED) != 0) << "object " << i;
+            bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
+            EXPECT_EQ(prism, (first.flags & OBJECT_FLAG_GENERALIZED) != 0) << "object " << i;
             if (!prism) {
-                EXPECT_EQ(o.info.y, first.info.y) << "object " << i << ": one patch per cluster";
+                EXPECT_EQ(o.patchIndex, first.patchIndex) << "object " << i << ": one patch per cluster";
             }
             for (int a = 0; a < 3; ++a) {
                 EXPECT_LE(c.boxMin[a], std::min(o.boxMin[a], o.sphere[a] - o.sphere.w)) << "object " << i;
                 EXPECT_GE(c.boxMax[a], std::max(o.boxMax[a], o.sphere[a] + o.sphere.w)) << "object " << i;
             }
-            EXPECT_GE(c.boxMin.w, o.sphere.w);
-            landmark |= (o.info.x & OBJECT_FLAG_LANDMARK) != 0;
+            EXPECT_GE(c.maxObjectRadius, o.sphere.w);
+            landmark |= (o.flags & OBJECT_FLAG_LANDMARK) != 0;
         }
-        EXPECT_EQ(c.boxMax.w > 0.5f, landmark);
+        EXPECT_EQ(c.hasLandmark, landmark ? 1u : 0u);
         // Generalizable as a whole: buildings of one patch, whose centre it carries.
         bool buildingsOfOnePatch = true;
-        for (uint32_t i = c.range.x; i < c.range.x + c.range.y; ++i)
-            buildingsOfOnePatch &= (objects[i].info.x & OBJECT_FLAG_IN_PATCH) != 0 &&
-                                   (objects[i].info.x & OBJECT_FLAG_GENERALIZED) == 0 &&
-                                   glm::vec3(objects[i].patchCentre) == glm::vec3(c.patchCentre);
-        EXPECT_EQ(c.patchCentre.w > 0.5f, buildingsOfOnePatch) << "cluster at " << c.range.x;
-        next += c.range.y;
+        for (uint32_t i = c.firstObject; i < c.firstObject + c.objectCount; ++i)
+            buildingsOfOnePatch &= (objects[i].flags & OBJECT_FLAG_IN_PATCH) != 0 &&
+                                   (objects[i].flags & OBJECT_FLAG_GENERALIZED) == 0 &&
+                                   objects[i].patchCentre == c.patchCentre;
+        EXPECT_EQ(c.wholePatch, buildingsOfOnePatch ? 1u : 0u) << "cluster at " << c.firstObject;
+        next += c.objectCount;
     }
     EXPECT_EQ(next, objects.size());
     // The synthetic city's patches hold a few to a few dozen buildings: far
