@@ -1,6 +1,7 @@
 #version 460
 // Depth pyramid level 0 from a multisampled depth buffer: the farthest sample.
 #extension GL_GOOGLE_include_directive : require
+#include "shared_types.h"
 layout(set = 0, binding = 0) uniform sampler2DMS depthImage;
 float fetchFarthest(ivec2 p) {
     float d = 1.0;

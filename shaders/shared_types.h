@@ -23,6 +23,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
+#include <glm/ext/vector_uint2.hpp>
 #include <glm/ext/vector_uint4.hpp>
 #include <cstdint>
 namespace vedute::gpu {
@@ -31,6 +32,7 @@ using vec2 = glm::vec2;
 using vec3 = glm::vec3;
 using vec4 = glm::vec4;
 using uint = uint32_t;
+using uvec2 = glm::uvec2;
 using uvec4 = glm::uvec4;
 #define VEDUTE_STRUCT(name) struct alignas(16) name
 #else
@@ -325,6 +327,15 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_EDGES_FULL 15   // of CULL_COUNTER_EDGES, those of full-tier objects
 #define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
 #define CULL_COUNTERS 20
+
+// Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
+// dispatch per level, workgroups of PYRAMID_GROUP_SIZE x PYRAMID_GROUP_SIZE texels.
+#define PYRAMID_GROUP_SIZE 8
+#define PYRAMID_PUSH_SIZE 16
+VEDUTE_STRUCT(PyramidPush) {  // push constants
+    uvec2 srcSize;  // texels of the level below (level 0: pixels of the depth buffer)
+    uvec2 dstSize;  // texels of this level
+};
 
 #ifdef __cplusplus
 }  // namespace vedute::gpu

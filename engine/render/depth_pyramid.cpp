@@ -1,5 +1,6 @@
 #include "render/depth_pyramid.hpp"
 
+#include "shared_types.h"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 #include "vk/descriptors.hpp"
@@ -17,11 +18,7 @@ uint32_t floorPow2(uint32_t v) {
     return p;
 }
 
-struct PyramidPush {
-    uint32_t srcWidth, srcHeight, dstWidth, dstHeight;
-};
-
-constexpr uint32_t kGroup = 8;  // local size of the depth_pyramid shaders
+constexpr uint32_t kGroup = PYRAMID_GROUP_SIZE;  // local size of the depth_pyramid shaders
 
 }  // namespace
 
@@ -69,7 +66,7 @@ DepthPyramid::DepthPyramid(vk::Context& ctx, const vk::Image& depth)
                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, levels_,
                            {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, levels_}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, levels_}});
-    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(PyramidPush)}});
+    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(gpu::PyramidPush)}});
     base_ = vk::createComputePipeline(ctx, pipelineLayout_.get(),
                                       multisampled_ ? "depth_pyramid_base_ms.comp" : "depth_pyramid_base.comp");
     reduce_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "depth_pyramid_reduce.comp");
@@ -101,7 +98,7 @@ void DepthPyramid::build(VkCommandBuffer cmd) const {
     uint32_t sw = srcWidth_, sh = srcHeight_;
     for (uint32_t l = 0; l < levels_; ++l) {
         uint32_t dw = std::max(width_ >> l, 1u), dh = std::max(height_ >> l, 1u);
-        PyramidPush push{sw, sh, dw, dh};
+        gpu::PyramidPush push{{sw, sh}, {dw, dh}};
         vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, l == 0 ? base_.get() : reduce_.get());
         vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &sets_[l], 0,
                                 nullptr);

@@ -70,6 +70,9 @@ AT(GpuCluster, firstObject, 48);
 AT(GpuCluster, patchCentre, 64);
 AT(GpuCluster, wholePatch, 76);
 
+static_assert(sizeof(PyramidPush) == PYRAMID_PUSH_SIZE);
+AT(PyramidPush, dstSize, 8);
+
 static_assert(sizeof(CullUniforms) == CULL_UNIFORMS_SIZE);
 AT(CullUniforms, planes, 0);
 AT(CullUniforms, eye, 96);
