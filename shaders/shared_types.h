@@ -10,7 +10,9 @@
 //  - arrays hold only vec4 / uvec4 (std140 pads every element to 16 bytes);
 //  - the size is a multiple of 16 (alignas(16) in C++, the struct rule in GLSL).
 // engine/render/gpu_layout.cpp checks every size, the offsets of the 16-byte
-// rows and the enums copied from city/mesh.hpp with static_asserts.
+// rows and the enums copied from city/mesh.hpp with static_asserts;
+// tests/render/test_gpu_layout.cpp checks on the GPU that GLSL reads every
+// member where C++ writes it (shaders/layout_probe.comp).
 //
 // Sizes and offsets of the buffers the cull pass shares with its shaders are
 // macros taking arguments (the same text in both languages): with 64-bit

@@ -2,8 +2,8 @@
 // struct sizes, the offsets of every 16-byte-aligned member (the layout
 // rules of shared_types.h: where C++ and std140/std430 could part), the
 // indirect-command sizes, and the enums copied from city/mesh.hpp. Here, not
-// in city/, because the city layer knows nothing of the GPU. No code: only
-// static_asserts.
+// in city/, because the city layer knows nothing of the GPU. The GPU side is
+// checked by tests/render/test_gpu_layout.cpp. No code: only static_asserts.
 #include "city/mesh.hpp"
 #include "render/style.hpp"
 #include "shared_types.h"
