@@ -32,17 +32,17 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter)
     : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-    layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
-                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {4, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {5, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {6, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {7, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
-                                        {8, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {9, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {10, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+    layout_ = vk::createSetLayout(ctx, {{CULL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_FACE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_EDGE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_OBJECT_LOD, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_GROUPS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
+                                        {CULL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
@@ -116,17 +116,18 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
-        vk::writeUniformBuffer(ctx, s.set, 0, s.uniforms.get(), sizeof(gpu::CullUniforms));
-        vk::writeStorageBuffer(ctx, s.set, 1, scene.objects().get());
-        vk::writeStorageBuffer(ctx, s.set, 2, s.faceCommands.get());
-        vk::writeStorageBuffer(ctx, s.set, 3, s.edgeCommands.get());
-        vk::writeStorageBuffer(ctx, s.set, 4, s.counters.get());
-        vk::writeStorageBuffer(ctx, s.set, 5, s.objectLod.get());
-        vk::writeStorageBuffer(ctx, s.set, 6, s.groups.get());
-        vk::writeSampledImage(ctx, s.set, 7, emptySampler_.get(), emptyPyramid_.view(), VK_IMAGE_LAYOUT_GENERAL);
-        vk::writeStorageBuffer(ctx, s.set, 8, visibility_.get());
-        vk::writeStorageBuffer(ctx, s.set, 9, scene.objects().clusters());
-        vk::writeStorageBuffer(ctx, s.set, 10, s.clusterWork.get());
+        vk::writeUniformBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get(), sizeof(gpu::CullUniforms));
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECTS, scene.objects().get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_FACE_COMMANDS, s.faceCommands.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_EDGE_COMMANDS, s.edgeCommands.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_COUNTERS, s.counters.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECT_LOD, s.objectLod.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_GROUPS, s.groups.get());
+        vk::writeSampledImage(ctx, s.set, CULL_BINDING_PYRAMID, emptySampler_.get(), emptyPyramid_.view(),
+                              VK_IMAGE_LAYOUT_GENERAL);
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_VISIBILITY, visibility_.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTERS, scene.objects().clusters());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTER_WORK, s.clusterWork.get());
     }
 }
 
@@ -137,7 +138,7 @@ void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
         view = emptyPyramid_.view();
         sampler = emptySampler_.get();
     }
-    vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, 7, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
+    vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, CULL_BINDING_PYRAMID, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
 }
 
 void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& uniforms, uint32_t phase) {
