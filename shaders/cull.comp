@@ -97,7 +97,7 @@ void main() {
         bool early = phase == CULL_PHASE_EARLY && faces;
         if (early && hierarchical()) clusterWork[clusterEarlyBase() + o.cluster] = 1u;  // keep its cluster in the late phase
         objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
-                       (uint(fade * 65535.0) << 16);
+                       (uint(fade * 65535.0) << OBJECT_LOD_FADE_SHIFT);
         if (edges) {
             atomicAdd(counters[tier == TIER_FULL ? CULL_COUNTER_FULL : CULL_COUNTER_MIDDLE], 1u);
             atomicAdd(counters[CULL_COUNTER_EDGES], o.edgeCount);

@@ -7,7 +7,7 @@ void main() {
     uint i = objectIndex();
     uint lod = i < cull.objectCount ? objectLod[i] : TIER_CULLED;
     bool faces = (lod & OBJECT_LOD_FACES) != 0u;
-    bool edges = (lod & 3u) != TIER_CULLED;
+    bool edges = (lod & OBJECT_LOD_TIER_MASK) != TIER_CULLED;
     uvec2 rank = ranks(faces, edges);  // every invocation: it synchronizes the workgroup
     if (!faces && !edges) return;
     uint g = groupIndex(), G = objectGroups();

@@ -73,8 +73,8 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     if (pc.useLod != 0u) {
         // The cull pass's tier and fade for this object (edge LOD, paper section 5).
         uint lod = ObjectLodList(pc.lodAddress).lod[object];
-        if ((lod & 3u) == TIER_MIDDLE) middleOnly = 1u;
-        color.a *= float(lod >> 16) / 65535.0;
+        if ((lod & OBJECT_LOD_TIER_MASK) == TIER_MIDDLE) middleOnly = 1u;
+        color.a *= float(lod >> OBJECT_LOD_FADE_SHIFT) / 65535.0;
         if (color.a <= 0.0) return false;
     }
     uint flags = style.flags;

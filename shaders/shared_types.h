@@ -257,8 +257,10 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_GROUPS(n) (((n) + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE)
 // objectLod word: bits 0-1 tier, bit 2 faces drawn in this dispatch's list,
 // bit 3 faces drawn in the early phase, bits 16-31 fade (unorm16).
+#define OBJECT_LOD_TIER_MASK 3u
 #define OBJECT_LOD_FACES 4u
 #define OBJECT_LOD_EARLY 8u
+#define OBJECT_LOD_FADE_SHIFT 16
 
 // The cull pass's descriptor set (cull_common.glsl).
 #define CULL_BINDING_UNIFORMS 0

@@ -65,7 +65,7 @@ uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const
             fade = glm::clamp((px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
         }
     }
-    return tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint32_t(fade * 65535.0f) << 16);
+    return tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint32_t(fade * 65535.0f) << OBJECT_LOD_FADE_SHIFT);
 }
 
 CpuCuller::CpuCuller(vk::Context& ctx, const SceneBuffers& scene)
@@ -105,11 +105,11 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
         const uint32_t word = cpuObjectLod(o, u, r);
         lod[i] = word;  // only drawn objects' words are ever read
         if (o.indexCount > 0) list.faces.push_back({o.indexCount, 1, o.firstIndex, 0, i});
-        if ((word & 3u) != TIER_CULLED) {
+        if ((word & OBJECT_LOD_TIER_MASK) != TIER_CULLED) {
             list.edges.push_back({o.edgeCount * EDGE_QUAD_VERTICES, 1, o.firstEdge * EDGE_QUAD_VERTICES, i});
-            ((word & 3u) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
+            ((word & OBJECT_LOD_TIER_MASK) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
             list.counts.edgesDrawn += o.edgeCount;
-            if ((word & 3u) == TIER_FULL) list.counts.edgesFull += o.edgeCount;
+            if ((word & OBJECT_LOD_TIER_MASK) == TIER_FULL) list.counts.edgesFull += o.edgeCount;
         }
     }
     s.lod.flush();

@@ -80,7 +80,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
             borderline += r.borderline;
             uint32_t word = baselines::cpuObjectLod(o, u, r);
             faces += r.visible && o.indexCount > 0;
-            if (r.visible && (word & 3u) != TIER_CULLED) {
+            if (r.visible && (word & OBJECT_LOD_TIER_MASK) != TIER_CULLED) {
                 ++edgeDraws;
                 edges += o.edgeCount;
             }

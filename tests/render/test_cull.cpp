@@ -100,7 +100,8 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
             ASSERT_EQ(gpuVisible, r.visible) << "camera " << k << " object " << i;
             if (r.visible) {
                 expected.push_back(i);
-                ASSERT_EQ(lodWords[i] & 3u, r.tier) << "camera " << k << " object " << i << " edge tier";
+                ASSERT_EQ(lodWords[i] & OBJECT_LOD_TIER_MASK, r.tier)
+                    << "camera " << k << " object " << i << " edge tier";
                 full += r.tier == TIER_FULL;
                 middle += r.tier == TIER_MIDDLE;
                 if (r.tier == TIER_FULL) fullEdges += objects[i].edgeCount;
@@ -243,9 +244,9 @@ TEST_F(Cull, LandmarksKeepFullStrokesAtAnyDistance) {
         gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, 2, true);
         ctx.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, 0, u); });
         auto words = pass.objectLod(0);
-        EXPECT_EQ(words[1] & 3u, TIER_FULL) << "landmark at " << dist << " m";
+        EXPECT_EQ(words[1] & OBJECT_LOD_TIER_MASK, TIER_FULL) << "landmark at " << dist << " m";
         if (dist > 1000.0f) {
-            EXPECT_EQ(words[0] & 3u, TIER_CULLED) << "ordinary building at " << dist << " m";
+            EXPECT_EQ(words[0] & OBJECT_LOD_TIER_MASK, TIER_CULLED) << "ordinary building at " << dist << " m";
         }
     }
     // Just outside the frustum, within the landmark margin: still drawn.
