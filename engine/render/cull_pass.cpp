@@ -141,6 +141,14 @@ void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
     vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, CULL_BINDING_PYRAMID, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
 }
 
+namespace {
+constexpr VkAccessFlags2 kRw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
+constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+void computeToCompute(VkCommandBuffer cmd) {
+    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kRw);
+}
+}  // namespace
+
 void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniforms& uniforms, uint32_t phase) {
     Slot& s = slots_[slot % kSlots];
     gpu::CullUniforms u = uniforms;
@@ -150,83 +158,91 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         u.flags |= CULL_FLAG_HIERARCHICAL;
         u.clusterCount = clusterCount_;
     }
-    const VkAccessFlags2 rw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
-    const VkPipelineStageFlags2 compute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
-    auto computeToCompute = [&] { vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw); };
+    beginPhase(cmd, s, u, phase);
+    if (groupsX_ == 0) return;
+    if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
+    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
+    const bool relist = phase == CULL_PHASE_LATE && (u.flags & CULL_FLAG_OCCLUSION);
+    if (hierarchical && (phase != CULL_PHASE_LATE || relist)) recordClusters(cmd, s, phase);
+    recordObjects(cmd, s, hierarchical, (u.flags & CULL_FLAG_DETERMINISTIC) != 0);
+    if (phase != CULL_PHASE_EARLY) copyCounts(cmd, s);
+}
+
+void CullPass::beginPhase(VkCommandBuffer cmd, Slot& s, const gpu::CullUniforms& u, uint32_t phase) const {
     if (phase != CULL_PHASE_LATE) {
         std::memcpy(s.uniforms.mapped(), &u, sizeof u);
         s.uniforms.flush();
         vkCmdFillBuffer(cmd, s.counters.get(), 0, VK_WHOLE_SIZE, 0);
         // Objects of culled clusters are not visited: their LOD words read "culled".
-        if (hierarchical) vkCmdFillBuffer(cmd, s.objectLod.get(), 0, VK_WHOLE_SIZE, TIER_CULLED);
+        if (u.flags & CULL_FLAG_HIERARCHICAL) vkCmdFillBuffer(cmd, s.objectLod.get(), 0, VK_WHOLE_SIZE, TIER_CULLED);
         // Also orders last frame's visibility writes (an earlier submission) before this frame reads them.
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | compute,
-                          VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute, rw);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | kCompute,
+                          VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kRw);
     } else {
         // The early phase's results (object LOD words, counters) before the
         // late dispatches and fills: they reuse its group sums and dispatch
         // arguments, which the early dispatches and indirect reads must be done with.
-        vk::memoryBarrier(cmd, compute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+        vk::memoryBarrier(cmd, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                          compute | VK_PIPELINE_STAGE_2_CLEAR_BIT, rw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                          kCompute | VK_PIPELINE_STAGE_2_CLEAR_BIT, kRw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     }
-    if (groupsX_ == 0) return;
-    if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
-    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
+}
+
+void CullPass::recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase) const {
+    // Clusters first: frustum and generalization once a frame, and with
+    // occlusion culling once more before the late phase (hidden clusters
+    // dropped). The per-group sums are added up with atomics: zero them.
     const VkDeviceSize clusters = clusterCount_, clusterGroups = CULL_GROUPS(clusters);
-    const bool relist = hierarchical && phase == CULL_PHASE_LATE && (u.flags & CULL_FLAG_OCCLUSION);
-    if (hierarchical && (phase != CULL_PHASE_LATE || relist)) {
-        // Clusters first: frustum and generalization once a frame, and with
-        // occlusion culling once more before the late phase (hidden clusters
-        // dropped). The per-group sums are added up with atomics: zero them.
-        vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * CLUSTER_WORK_SUMS(clusters), 4 * clusterGroups, 0);
-        if (phase == CULL_PHASE_EARLY)  // which clusters have an object drawn early
-            vkCmdFillBuffer(cmd, s.clusterWork.get(),
-                            4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
-                            4 * clusters, 0);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
-        vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
-        computeToCompute();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScan_.get());
-        vkCmdDispatch(cmd, 1, 1, 1);
-        computeToCompute();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScatter_.get());
-        vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
-        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                          compute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, rw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
-    }
+    vkCmdFillBuffer(cmd, s.clusterWork.get(), 4 * CLUSTER_WORK_SUMS(clusters), 4 * clusterGroups, 0);
+    if (phase == CULL_PHASE_EARLY)  // which clusters have an object drawn early
+        vkCmdFillBuffer(cmd, s.clusterWork.get(),
+                        4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
+                        4 * clusters, 0);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
+    vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScan_.get());
+    vkCmdDispatch(cmd, 1, 1, 1);
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScatter_.get());
+    vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
+    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                      kRw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+}
+
+void CullPass::recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchical, bool deterministic) const {
     // One thread per object, or per object of the visible clusters (hierarchical).
     auto dispatchObjects = [&] {
         if (hierarchical) vkCmdDispatchIndirect(cmd, s.counters.get(), CULL_COUNTER_DISPATCH * 4);
         else vkCmdDispatch(cmd, groupsX_, groupsY_, 1);
     };
-    if (u.flags & CULL_FLAG_DETERMINISTIC) {
+    if (deterministic) {
         // The classify step adds up its workgroups' commands here.
         vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, compute, rw);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     dispatchObjects();
-    if (u.flags & CULL_FLAG_DETERMINISTIC) {
-        computeToCompute();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
-        vkCmdDispatch(cmd, 1, 1, 1);
-        computeToCompute();
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
-        dispatchObjects();
-    }
-    if (phase != CULL_PHASE_EARLY) {
-        // Final counts: to host-visible memory (the counters themselves stay
-        // device-local: every object thread adds to them).
-        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
-                          VK_ACCESS_2_TRANSFER_READ_BIT);
-        VkBufferCopy region{0, 0, CULL_COUNTERS * 4};
-        vkCmdCopyBuffer(cmd, s.counters.get(), s.countersHost.get(), 1, &region);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_HOST_BIT, VK_ACCESS_2_HOST_READ_BIT);
-    }
+    if (!deterministic) return;
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
+    vkCmdDispatch(cmd, 1, 1, 1);
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
+    dispatchObjects();
+}
+
+void CullPass::copyCounts(VkCommandBuffer cmd, const Slot& s) const {
+    // Final counts: to host-visible memory (the counters themselves stay
+    // device-local: every object thread adds to them).
+    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
+                      VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkBufferCopy region{0, 0, CULL_COUNTERS * 4};
+    vkCmdCopyBuffer(cmd, s.counters.get(), s.countersHost.get(), 1, &region);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                      VK_ACCESS_2_HOST_READ_BIT);
 }
 
 void CullPass::copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const {

@@ -89,6 +89,14 @@ private:
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     std::array<Slot, kSlots> slots_;
+
+    // The steps of record(): uniforms, fills and the barrier into the phase;
+    // the cluster dispatches (hierarchical); the object dispatches; the
+    // counters' copy for the host.
+    void beginPhase(VkCommandBuffer cmd, Slot& s, const gpu::CullUniforms& u, uint32_t phase) const;
+    void recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase) const;
+    void recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchical, bool deterministic) const;
+    void copyCounts(VkCommandBuffer cmd, const Slot& s) const;
 };
 
 }  // namespace vedute::render
