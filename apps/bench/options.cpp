@@ -6,7 +6,9 @@
 #include "render/camera_path_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -52,7 +54,7 @@ void checkWritable(const std::string& path) {
     if (path.empty()) return;
     const std::string probe = path + ".tmp";
     std::ofstream f(probe);
-    if (!f) throw Error(path + ": cannot write", kExitOutput);
+    if (!f) throw Error(path + ": cannot write: " + std::strerror(errno), kExitOutput);
     f.close();
     std::remove(probe.c_str());
 }

@@ -36,6 +36,13 @@ const Parser::Opt& Parser::find(const std::string& name) const {
     throw Error("internal: option --" + name + " not declared");
 }
 
+bool Parser::isOption(const std::string& nameOrAssignment) const {
+    const std::string name = nameOrAssignment.substr(0, nameOrAssignment.find('='));
+    for (const auto& o : opts_)
+        if (o.name == name) return true;
+    return false;
+}
+
 bool Parser::parse(int argc, const char* const* argv) {
     for (int i = 1; i < argc; ++i) {
         std::string arg = argv[i];
@@ -59,6 +66,9 @@ bool Parser::parse(int argc, const char* const* argv) {
             if (!inlineValue) {
                 if (i + 1 >= argc) throw Error("--" + name + ": missing value " + opt->metavar);
                 value = argv[++i];
+                // "--model --width 320": the next option is not a value.
+                if (value.rfind("--", 0) == 0 && value.size() > 2 && isOption(value.substr(2)))
+                    throw Error("--" + name + ": missing value " + opt->metavar + " (got the option " + value + ")");
             }
             values_[name] = value;
         }

@@ -48,6 +48,7 @@ private:
         std::string section;
     };
     const Opt& find(const std::string& name) const;
+    bool isOption(const std::string& nameOrAssignment) const;  // "width" or "width=3": a declared option
     std::string program_, usage_, summary_, currentSection_;
     std::vector<Opt> opts_;
     std::map<std::string, std::string> values_;

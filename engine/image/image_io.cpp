@@ -49,7 +49,13 @@ void checkImageOutput(const std::string& path) {
     kindOf(path);
     fs::path dir = folderOf(path);
     std::error_code ec;
-    if (!fs::is_directory(dir, ec)) throw Error(path + ": cannot write: folder " + dir.string() + " does not exist", kExitOutput);
+    if (!fs::is_directory(dir, ec)) {
+        // The nearest existing ancestor says why: a file in the way, or nothing there.
+        for (fs::path p = dir; !p.empty() && p != p.parent_path(); p = p.parent_path())
+            if (fs::exists(p, ec) && !fs::is_directory(p, ec))
+                throw Error(path + ": cannot write: " + p.string() + " is a file, not a folder", kExitOutput);
+        throw Error(path + ": cannot write: folder " + dir.string() + " does not exist", kExitOutput);
+    }
     if (fs::is_directory(path, ec)) throw Error(path + ": cannot write: is a folder", kExitOutput);
     if (::access(dir.c_str(), W_OK) != 0)
         throw Error(path + ": cannot write: " + std::strerror(errno), kExitOutput);
@@ -78,8 +84,13 @@ void writeAtomically(const std::string& path, const OIIO::ImageSpec& spec, OIIO:
     ok = out->close() && ok;
     std::error_code ec;
     if (!ok) {
+        const int err = errno;
         std::string why = out->geterror();
         fs::remove(tmp, ec);
+        // The reason, without the temporary file's name (the user never gave it).
+        for (size_t at; (at = why.find(tmp.string())) != std::string::npos;) why.replace(at, tmp.string().size(), path);
+        if (why.empty() || why.find_first_not_of(path + ": \"'") == std::string::npos)
+            why = err ? std::strerror(err) : "the image library gave no reason";
         throw Error(path + ": cannot write: " + why, kExitOutput);
     }
     fs::rename(tmp, final, ec);

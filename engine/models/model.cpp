@@ -21,6 +21,7 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
         return name.size() >= s.size() && name.compare(name.size() - s.size(), s.size(), s) == 0;
     };
     if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
+    if (std::filesystem::is_directory(path)) throw Error(path + ": is a directory, not a model file");
     if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
     if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
     if (ends(".osm")) return loadOsm(path, opts);

@@ -67,6 +67,7 @@ std::string readText(const std::string& path) {
 
 // The <osm> root of the parsed document; fails for malformed XML or another root.
 pugi::xml_node osmRoot(const std::string& path, const std::string& text, pugi::xml_document& doc) {
+    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": empty file (no OSM XML)");
     const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
     if (!parsed)
         throw Error(path + ": malformed XML: " + parsed.description() + " (" + lineOf(text, parsed.offset) + ")");

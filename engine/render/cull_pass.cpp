@@ -75,12 +75,12 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, visibility_.get(), 0, VK_WHOLE_SIZE, 0);
         vk::imageBarrier(cmd, emptyPyramid_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_CLEAR_BIT,
+                         VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
         VkClearColorValue far{};
         VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         vkCmdClearColorImage(cmd, emptyPyramid_.get(), VK_IMAGE_LAYOUT_GENERAL, &far, 1, &range);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     });
@@ -141,11 +141,16 @@ void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
     vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, CULL_BINDING_PYRAMID, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
 }
 
+// Fills (vkCmdFillBuffer) are synchronized as transfers (TRANSFER covers
+// both the CLEAR and COPY stages validation may file them under).
 namespace {
 constexpr VkAccessFlags2 kRw = VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT;
 constexpr VkPipelineStageFlags2 kCompute = VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT;
+// Between the dispatches of one phase. The later ones may be indirect: their
+// arguments live in the counters the earlier ones add to.
 void computeToCompute(VkCommandBuffer cmd) {
-    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kRw);
+    vk::memoryBarrier(cmd, kCompute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+                      kRw | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
 }
 }  // namespace
 
@@ -177,7 +182,7 @@ void CullPass::beginPhase(VkCommandBuffer cmd, Slot& s, const gpu::CullUniforms&
         // Objects of culled clusters are not visited: their LOD words read "culled".
         if (u.flags & CULL_FLAG_HIERARCHICAL) vkCmdFillBuffer(cmd, s.objectLod.get(), 0, VK_WHOLE_SIZE, TIER_CULLED);
         // Also orders last frame's visibility writes (an earlier submission) before this frame reads them.
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT | kCompute,
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT | kCompute,
                           VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, kCompute, kRw);
     } else {
         // The early phase's results (object LOD words, counters) before the
@@ -185,7 +190,7 @@ void CullPass::beginPhase(VkCommandBuffer cmd, Slot& s, const gpu::CullUniforms&
         // arguments, which the early dispatches and indirect reads must be done with.
         vk::memoryBarrier(cmd, kCompute | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
                           VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT,
-                          kCompute | VK_PIPELINE_STAGE_2_CLEAR_BIT, kRw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
+                          kCompute | VK_PIPELINE_STAGE_2_TRANSFER_BIT, kRw | VK_ACCESS_2_TRANSFER_WRITE_BIT);
     }
 }
 
@@ -199,7 +204,7 @@ void CullPass::recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase
         vkCmdFillBuffer(cmd, s.clusterWork.get(),
                         4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
                         4 * clusters, 0);
-    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
+    vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
     vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
     computeToCompute(cmd);
@@ -221,7 +226,7 @@ void CullPass::recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchic
     if (deterministic) {
         // The classify step adds up its workgroups' commands here.
         vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
-        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
     }
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     dispatchObjects();

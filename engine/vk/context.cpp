@@ -17,13 +17,14 @@ constexpr const char* kValidationLayer = "VK_LAYER_KHRONOS_validation";
 const char* const kNoDevice = "no Vulkan device: install mesa-vulkan-drivers for CPU rendering";
 
 VkInstance createBareInstance(const std::vector<const char*>& layers,
-                              const std::vector<const char*>& extensions, VkResult* result) {
+                              const std::vector<const char*>& extensions, VkResult* result,
+                              const void* next = nullptr) {
     VkApplicationInfo app{VK_STRUCTURE_TYPE_APPLICATION_INFO};
     app.pApplicationName = "Vedute";
     app.applicationVersion = VK_MAKE_API_VERSION(0, 0, 1, 0);
     app.pEngineName = "Vedute";
     app.apiVersion = VK_API_VERSION_1_3;
-    VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO};
+    VkInstanceCreateInfo ci{VK_STRUCTURE_TYPE_INSTANCE_CREATE_INFO, next};
     ci.pApplicationInfo = &app;
     ci.enabledLayerCount = uint32_t(layers.size());
     ci.ppEnabledLayerNames = layers.data();
@@ -194,8 +195,14 @@ void Context::createInstance(const ContextOptions& opts) {
         layers.push_back(kValidationLayer);
         exts.push_back(VK_EXT_DEBUG_UTILS_EXTENSION_NAME);
     }
+    const VkValidationFeatureEnableEXT sync = VK_VALIDATION_FEATURE_ENABLE_SYNCHRONIZATION_VALIDATION_EXT;
+    VkValidationFeaturesEXT features{VK_STRUCTURE_TYPE_VALIDATION_FEATURES_EXT};
+    features.enabledValidationFeatureCount = 1;
+    features.pEnabledValidationFeatures = &sync;
+    const bool syncChecks = validate_ && opts.syncValidation;
+    if (syncChecks) exts.push_back(VK_EXT_VALIDATION_FEATURES_EXTENSION_NAME);  // provided by the layer
     VkResult r;
-    instance_ = createBareInstance(layers, exts, &r);
+    instance_ = createBareInstance(layers, exts, &r, syncChecks ? &features : nullptr);
     if (!instance_) {
         if (r == VK_ERROR_INCOMPATIBLE_DRIVER || r == VK_ERROR_INITIALIZATION_FAILED)
             throw Error(kNoDevice, kExitNoDevice);

@@ -21,6 +21,9 @@ struct ContextOptions {
     std::vector<const char*> instanceExtensions;  // e.g. WSI extensions for a viewer
     std::vector<const char*> deviceExtensions;
     bool quiet = false;              // don't echo validation messages to stderr
+    // With validate: also the layer's synchronization validation (hazards
+    // between commands are errors). Slower; for tests.
+    bool syncValidation = false;
     // Never map device-local buffers, so uploads take the staging path that
     // discrete GPUs need even on unified-memory devices (for tests).
     bool forceStaging = false;

@@ -238,4 +238,17 @@ TEST(CliOptions, CaptureAndBenchDescribeSharedOptionsAlike) {
     EXPECT_NE(captureHelp.find("(default: 1920)"), std::string::npos);
 }
 
+TEST(CliOptions, AnOptionIsNotTakenAsTheValueBeforeIt) {
+    const Declare city = [](cli::Parser& p) {
+        cli::addCityOptions(p);
+        cli::addImageOptions(p, {});
+    };
+    EXPECT_EQ(errorOf([&] { parsed({"--model", "--width", "320"}, city); }),
+              "--model: missing value FILE (got the option --width)");
+    EXPECT_EQ(errorOf([&] { parsed({"--model", "--width=320"}, city); }),
+              "--model: missing value FILE (got the option --width=320)");
+    // A value that merely starts with dashes but names no option is a value.
+    EXPECT_EQ(parsed({"--model", "--not-an-option.glb"}, city).str("model"), "--not-an-option.glb");
+}
+
 }  // namespace

@@ -442,3 +442,17 @@ TEST(Osm, GableRidgeAcrossTheLongSide) {
     EXPECT_NEAR(c.p0.z, 11.0f, 1e-3f);
     for (size_t o = 0; o < 2; ++o) EXPECT_TRUE(watertight(m, o));
 }
+
+TEST(Osm, AnEmptyFileSaysSo) {
+    for (const char* text : {"", "  \n"}) {
+        const std::string empty = writeTemp("empty.osm", text);
+        const std::string e = errorOf([&] { loadOsm(empty, {}); });
+        EXPECT_NE(e.find("empty.osm: empty file"), std::string::npos) << e;
+    }
+}
+
+TEST(Osm, AFolderGivenAsAModelIsNamedAsOne) {
+    const std::string dir = std::filesystem::path(writeTemp("x.osm", "")).parent_path().string();
+    const std::string e = errorOf([&] { vedute::models::loadModel(dir); });
+    EXPECT_NE(e.find(dir + ": is a directory"), std::string::npos) << e;
+}

@@ -8,6 +8,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include <filesystem>
+#include <fstream>
 
 using namespace vedute;
 namespace fs = std::filesystem;
@@ -99,6 +100,24 @@ TEST(ImageIo, UnwritablePathsAreOutputErrorsAndLeaveNothing) {
     image::writeImage((dir / "ok.png").string(), gradient(2, 2));
     for (const auto& e : fs::directory_iterator(dir))
         EXPECT_EQ(e.path().filename().string().find(".tmp"), std::string::npos) << e.path();
+}
+
+TEST(ImageIo, AFileInThePathIsNamed) {
+    const fs::path file = tempDir() / "plain.txt";
+    std::ofstream(file) << "x";
+    std::string msg;
+    EXPECT_EQ(exitCodeOf([&] { image::checkImageOutput((file / "sub" / "a.png").string()); }, &msg), kExitOutput);
+    EXPECT_NE(msg.find(file.string() + " is a file, not a folder"), std::string::npos) << msg;
+}
+
+TEST(ImageIo, AFailedWriteNamesTheFileAndAReasonNotItsTemporary) {
+    const std::string path = "/proc/vedute-test.png";  // a folder nobody can create files in
+    std::string msg;
+    EXPECT_EQ(exitCodeOf([&] { image::writeImage(path, gradient(2, 2)); }, &msg), kExitOutput);
+    const std::string head = path + ": cannot write: ";
+    ASSERT_EQ(msg.rfind(head, 0), 0u) << msg;
+    EXPECT_GT(msg.size(), head.size() + 3) << "a reason: " << msg;
+    EXPECT_EQ(msg.find(".tmp"), std::string::npos) << msg;
 }
 
 }  // namespace

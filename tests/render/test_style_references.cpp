@@ -25,30 +25,8 @@ namespace {
 
 constexpr uint32_t kWidth = 256, kHeight = 160;
 
-// Exact comparison; on a difference the frame is left in the temp folder.
 void expectBitIdentical(const image::Image8& got, const std::string& name) {
-    const std::string path = test::sourceDir() + "/tests/reference/styles/" + name;
-    const char* update = std::getenv("VEDUTE_UPDATE_REFERENCES");
-    if (update && std::string(update) == "1") {
-        std::filesystem::create_directories(std::filesystem::path(path).parent_path());
-        image::writeImage8(path, got);
-        GTEST_SKIP() << "wrote reference " << path;
-    }
-    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing: run with VEDUTE_UPDATE_REFERENCES=1";
-    const image::Image8 ref = image::readImage8(path);
-    ASSERT_EQ(ref.width, got.width);
-    ASSERT_EQ(ref.height, got.height);
-    size_t differing = 0;
-    int worst = 0;
-    for (size_t i = 0; i < size_t(got.width) * got.height; ++i) {
-        int d = 0;
-        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(got.rgb[i * 3 + c]) - int(ref.rgb[i * 3 + c])));
-        if (d > 0) ++differing;
-        worst = std::max(worst, d);
-    }
-    if (differing > 0) image::writeImage8(std::filesystem::temp_directory_path().string() + "/vedute-actual-" + name, got);
-    EXPECT_EQ(differing, 0u) << name << ": " << differing << " pixels differ (largest channel difference " << worst
-                             << "/255); the frame is in " << std::filesystem::temp_directory_path().string();
+    test::expectMatchesReference(got, "styles/" + name);
 }
 
 const city::City& referenceCity() {

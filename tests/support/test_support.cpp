@@ -1,5 +1,6 @@
 #include "test_support.hpp"
 
+#include "image/image_io.hpp"
 #include "render/style_file.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -59,10 +60,43 @@ render::Style testStyle() {
 std::optional<std::string> testDataDir() {
     std::string dir = VEDUTE_DEFAULT_TEST_DATA;
     if (const char* env = std::getenv("VEDUTE_TEST_DATA"); env && *env) dir = env;
-    if (!std::filesystem::is_directory(dir)) return std::nullopt;
+    if (!std::filesystem::is_directory(dir)) {
+        // A user's fresh clone skips; CI must not pass by skipping.
+        const char* ci = std::getenv("CI");
+        if (ci && std::string(ci) == "true")
+            ADD_FAILURE() << "CI=true: the test data folder " << dir << " is missing (set VEDUTE_TEST_DATA)";
+        return std::nullopt;
+    }
     return dir;
 }
 
 std::string sourceDir() { return VEDUTE_SOURCE_DIR; }
+
+void expectMatchesReference(const image::Image8& got, const std::string& name) {
+    const std::string path = sourceDir() + "/tests/reference/" + name;
+    const char* update = std::getenv("VEDUTE_UPDATE_REFERENCES");
+    if (update && std::string(update) == "1") {
+        std::filesystem::create_directories(std::filesystem::path(path).parent_path());
+        image::writeImage8(path, got);
+        GTEST_SKIP() << "wrote reference " << path;
+    }
+    ASSERT_TRUE(std::filesystem::exists(path)) << path << " is missing: run with VEDUTE_UPDATE_REFERENCES=1";
+    const image::Image8 ref = image::readImage8(path);
+    ASSERT_EQ(ref.width, got.width);
+    ASSERT_EQ(ref.height, got.height);
+    size_t differing = 0;
+    int worst = 0;
+    for (size_t i = 0; i < size_t(got.width) * got.height; ++i) {
+        int d = 0;
+        for (int c = 0; c < 3; ++c) d = std::max(d, std::abs(int(got.rgb[i * 3 + c]) - int(ref.rgb[i * 3 + c])));
+        differing += d > 0;
+        worst = std::max(worst, d);
+    }
+    const std::string flat = std::filesystem::path(name).filename().string();
+    const std::string actual = std::filesystem::temp_directory_path().string() + "/vedute-actual-" + flat;
+    if (differing > 0) image::writeImage8(actual, got);
+    EXPECT_EQ(differing, 0u) << name << ": " << differing << " pixels differ (largest channel difference " << worst
+                             << "/255); the frame is " << actual;
+}
 
 }  // namespace vedute::test

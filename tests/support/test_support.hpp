@@ -5,6 +5,7 @@
 
 #include "city/city.hpp"
 #include "core/error.hpp"
+#include "image/image.hpp"
 #include "city/mesh.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
@@ -59,5 +60,11 @@ std::optional<std::string> testDataDir();
 
 // The source tree (for reference images and styles).
 std::string sourceDir();
+
+// Compares a frame with the reference image tests/reference/<name> exactly:
+// lavapipe renders deterministically, so any differing 8-bit channel fails
+// (the frame is then left in the temp folder). With
+// VEDUTE_UPDATE_REFERENCES=1 it writes the reference instead and skips.
+void expectMatchesReference(const image::Image8& got, const std::string& name);
 
 }  // namespace vedute::test
