@@ -8,9 +8,44 @@
 
 namespace vedute::json_checks {
 
+size_t findJsonDepthExcess(std::string_view text, int maxDepth) {
+    int depth = 0;
+    bool inString = false;
+    for (size_t i = 0; i < text.size(); ++i) {
+        const char ch = text[i];
+        if (inString) {
+            if (ch == '\\') ++i;  // the escaped character (\" or \\) cannot end the string
+            else if (ch == '"') inString = false;
+        } else if (ch == '"') {
+            inString = true;
+        } else if (ch == '[' || ch == '{') {
+            if (++depth > maxDepth) return i;
+        } else if ((ch == ']' || ch == '}') && depth > 0) {
+            --depth;  // an unmatched closer is the parser's error to report, not a reason to undercount
+        }
+    }
+    return std::string_view::npos;
+}
+
+void checkJsonDepth(std::string_view text, const std::string& file, int maxDepth, const std::string& part) {
+    const size_t at = findJsonDepthExcess(text, maxDepth);
+    if (at == std::string_view::npos) return;
+    size_t line = 1, lineStart = 0;
+    for (size_t i = 0; i < at; ++i)
+        if (text[i] == '\n') {
+            ++line;
+            lineStart = i + 1;
+        }
+    throw Error(file + ": JSON nested deeper than " + std::to_string(maxDepth) + " levels (" +
+                    (part.empty() ? std::string() : part + ", ") + "line " + std::to_string(line) + ", column " +
+                    std::to_string(at - lineStart + 1) + ")",
+                kExitUsage);
+}
+
 void Ctx::fail(const std::string& path, const std::string& why) const { throw Error(origin + ": " + path + ": " + why); }
 
 json parse(const std::string& text, const std::string& origin) {
+    checkJsonDepth(text, origin);
     try {
         return json::parse(text);
     } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 1e400
