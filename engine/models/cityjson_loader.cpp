@@ -37,7 +37,8 @@
 //   materials and textures are not read (out of scope for now).
 // - Errors (vedute::Error, one line): malformed JSON, not CityJSON, an
 //   unsupported version, a vertex index out of range, a non-finite or
-//   malformed vertex, malformed boundaries, nothing to draw.
+//   malformed vertex, malformed boundaries, nothing to draw, JSON nested
+//   deeper than json_checks::kMaxJsonDepth (checked before parsing).
 //
 // The reader's concerns have files of their own: cityjson_reader (document,
 // header, CityObjects), cityjson_lod (which LoD is drawn), cityjson_geometry
@@ -46,6 +47,7 @@
 #include "models/model.hpp"
 
 #include "core/error.hpp"
+#include "core/json_checks.hpp"
 #include "models/cityjson_reader.hpp"
 
 #include <nlohmann/json.hpp>
@@ -97,6 +99,10 @@ std::string jsonReason(const std::string& what) {
 
 LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts) {
     const std::string text = readFile(path);
+    // nlohmann's parser recurses once per level: refuse deep nesting before
+    // it runs. One scan of the whole file covers every CityJSONSeq line too,
+    // as each value starts again from depth 0; the message names the line.
+    json_checks::checkJsonDepth(text, path);
     std::istringstream in(text);
     cityjson::Reader reader(path, opts, text.size());
     size_t values = 0;

@@ -1,5 +1,7 @@
 #include "models/gltf_diagnose.hpp"
 
+#include "core/json_checks.hpp"
+
 #include <algorithm>
 #include <set>
 
@@ -25,6 +27,8 @@ bool supportedRequiredExtension(const std::string& e) {
 
 // The text as JSON, or the parser's reason for refusing it.
 json parseOrFail(const Ctx& c, const std::string& jsonText, bool binary) {
+    // parseGltf checked this text already; checked again so this parse is safe wherever it is called from.
+    json_checks::checkJsonDepth(jsonText, c.file, json_checks::kMaxJsonDepth, binary ? "GLB JSON chunk" : "");
     json j = json::parse(jsonText, nullptr, false);
     if (j.is_discarded()) {
         try {

@@ -3,6 +3,8 @@
 #include "models/gltf_container.hpp"
 #include "models/gltf_diagnose.hpp"
 
+#include "core/json_checks.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <cstring>
@@ -97,6 +99,9 @@ bool runTinygltf(const Source& s, const std::string& json, tinygltf::Model& mode
 
 void parseGltf(const Ctx& c, const std::string& path, tinygltf::Model& model, std::vector<std::string>& warnings) {
     const Source s = readSource(c, path, warnings);
+    // tinygltf's JSON parser recurses once per level: a few KB of nested
+    // arrays overflow the stack, so refuse deep nesting before it runs.
+    json_checks::checkJsonDepth(s.jsonText, c.file, json_checks::kMaxJsonDepth, s.binary ? "GLB JSON chunk" : "");
     std::string err;
     if (runTinygltf(s, s.jsonText, model, err)) return;
     nlohmann::json j =

@@ -530,7 +530,7 @@ TEST(CityJson, HandMadeBrokenInputs) {
         {"boundaries.json", doc(R"({"t":{"type":"Building","geometry":[{"type":"Solid","lod":"1","boundaries":7}]}})", "[]"),
          "boundaries is not an array"},
         {"nesting.json", doc(R"({"t":{"type":"Building","geometry":[{"type":"MultiSurface","lod":"1","boundaries":[[[)" +
-                                 std::string(20000, '[') + std::string(20000, ']') + "]]]}]}}",
+                                 std::string(500, '[') + std::string(500, ']') + "]]]}]}}",
                              "[]"),
          "is not an integer"},
         {"feature.jsonl", R"({"type":"CityJSONFeature","CityObjects":{},"vertices":[]})", "without the CityJSON header"},
