@@ -1,6 +1,7 @@
 // Golden images: every built-in style preset from three cameras, and one real
-// model, rendered through the default frame (GPU-driven, occlusion on, one
-// frame without history) and compared bit for bit with PNGs stored in
+// model per format (glTF, CityJSON, OSM), rendered through the default frame
+// (GPU-driven, occlusion on, one frame without history) and compared bit for
+// bit with PNGs stored in
 // tests/reference/styles/. lavapipe renders deterministically, so any
 // differing 8-bit channel fails: a refactor must not move a pixel.
 //
@@ -73,16 +74,34 @@ INSTANTIATE_TEST_SUITE_P(Presets, StyleReference, ::testing::ValuesIn(allCases()
                              return std::string(i.param.style) + "_" + render::cameraPresetName(i.param.camera);
                          });
 
-class StyleReferenceModel : public test::GpuTest {};
+// One real model per format, each in its own style.
+struct ModelCase {
+    const char* file;  // under the test data folder
+    const char* style;
+    const char* reference;
+};
 
-TEST_F(StyleReferenceModel, DelftGltfBitIdentical) {
+class StyleReferenceModel : public test::GpuTest, public ::testing::WithParamInterface<ModelCase> {};
+
+TEST_P(StyleReferenceModel, BitIdentical) {
     auto data = test::testDataDir();
     if (!data) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";
-    models::LoadedModel m = models::loadModel(*data + "/city-gltf-cityjson2gltf/delft/delft.gltf");
+    const ModelCase& c = GetParam();
+    models::LoadedModel m = models::loadModel(*data + c.file);
     render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(kWidth) / kHeight);
-    auto img = test::renderMesh(m.mesh, cam, render::loadStyle("pencil"), kWidth, kHeight, 4);
-    expectBitIdentical(image::toSrgb8(img), "model_delft_pencil_birdseye.png");
+    auto img = test::renderMesh(m.mesh, cam, render::loadStyle(c.style), kWidth, kHeight, 4);
+    expectBitIdentical(image::toSrgb8(img), c.reference);
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    Formats, StyleReferenceModel,
+    ::testing::Values(ModelCase{"/city-gltf-cityjson2gltf/delft/delft.gltf", "pencil", "model_delft_pencil_birdseye.png"},
+                      ModelCase{"/cityjson-cjio-testdata/delft.json", "ink", "model_delft_cityjson_ink_birdseye.png"},
+                      ModelCase{"/osm-buildings/hamburg_hagenbeck.osm", "panorama",
+                                "model_hamburg_osm_panorama_birdseye.png"}),
+    [](const ::testing::TestParamInfo<ModelCase>& i) {
+        return std::string(i.index == 0 ? "gltf" : i.index == 1 ? "cityjson" : "osm");
+    });
 
 }  // namespace
