@@ -13,6 +13,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,8 @@ struct Counts {
     size_t objectCount = 0, withGeometry = 0, emptyObjects = 0;
     size_t degenerate = 0, partial = 0;
     std::map<std::string, size_t> skippedTypes;  // geometry type -> count
+    std::set<double> lods;       // every LoD of a surface geometry in the file
+    size_t otherLodObjects = 0;  // objects drawn at another LoD than --lod asked for
     // "N geometries not drawn (no surfaces): <types>".
     std::string skippedSummary() const;
 };

@@ -5,6 +5,7 @@
 
 #include <glm/common.hpp>
 
+#include <cmath>
 #include <limits>
 
 namespace vedute::models::cityjson {
@@ -69,9 +70,39 @@ void addWarnings(const Counts& counts, std::vector<std::string>& warnings) {
 
 }  // namespace
 
+namespace {
+
+std::string lodList(const std::set<double>& lods) {
+    std::string s;
+    for (double l : lods) {
+        std::string v = std::to_string(l);
+        v.erase(v.find_last_not_of('0') + 1);
+        if (v.back() == '.') v.pop_back();
+        s += (s.empty() ? "" : ", ") + v;
+    }
+    return s;
+}
+
+// --lod N where objects lack it: they are drawn at their nearest LoD, and
+// the warning says so (and which LoDs the file has).
+void warnOfOtherLods(const Counts& counts, const LoadOptions& opts, std::vector<std::string>& warnings) {
+    if (opts.lod < 0 || counts.otherLodObjects == 0) return;
+    const std::string n = std::to_string(opts.lod);
+    bool present = false;
+    for (double l : counts.lods) present = present || std::floor(l) == opts.lod;
+    warnings.push_back(present ? std::to_string(counts.otherLodObjects) + " CityObjects have no LoD " + n +
+                                     " geometry and are drawn at another LoD (the file has LoD " +
+                                     lodList(counts.lods) + ")"
+                               : "the file has no LoD " + n + " geometry (it has LoD " + lodList(counts.lods) +
+                                     "): every object is drawn at its nearest LoD");
+}
+
+}  // namespace
+
 LoadedModel buildModel(const Ctx& c, const std::vector<ObjectMesh>& meshes, const Counts& counts,
                        const LoadOptions& opts) {
     LoadedModel model;
+    warnOfOtherLods(counts, opts, model.warnings);
     model.format = "CityJSON";
     model.origin = originOf(c, meshes, counts);
     city::FeatureEdgeOptions fe;

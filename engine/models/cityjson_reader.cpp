@@ -121,6 +121,8 @@ void Reader::object(const std::string& id, const Json& obj, const Json& all, con
     const std::vector<double> lods = surfaceLods(*geo, prefix + "CityObject '" + id + "'");
     if (lods.empty()) return;
     const double lod = chooseLod(lods, opts_.lod);
+    counts_.lods.insert(lods.begin(), lods.end());
+    if (opts_.lod >= 0 && std::floor(lod) != opts_.lod) ++counts_.otherLodObjects;
     // An LoD0 footprint over children with solids (3D BAG) is drawn by them.
     if (lod >= 0.0 && lod < 1.0 && opts_.lod != 0 && childHasSolidLod(obj, all, templates_)) return;
 

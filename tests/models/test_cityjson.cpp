@@ -214,6 +214,19 @@ TEST(CityJson, LodSelectionCountsExactly) {
     EXPECT_EQ(tris(1), 2u);  // the highest within LoD 1: 1.3
     EXPECT_EQ(tris(0), 1u);  // nothing at or below 0: the lowest above
     EXPECT_EQ(tris(4), 3u);
+    // Not silently: a LoD the file lacks is named, with the ones it has.
+    auto warnings = [&](int lod) {
+        LoadOptions o;
+        o.lod = lod;
+        std::string all;
+        for (const auto& w : loadCityJson(f, o).warnings) all += w + "\n";
+        return all;
+    };
+    EXPECT_NE(warnings(4).find("the file has no LoD 4 geometry (it has LoD 1, 1.3, 2.2)"), std::string::npos)
+        << warnings(4);
+    EXPECT_NE(warnings(0).find("no LoD 0 geometry"), std::string::npos) << warnings(0);
+    EXPECT_EQ(warnings(2).find("LoD"), std::string::npos) << warnings(2);
+    EXPECT_EQ(warnings(-1).find("LoD"), std::string::npos) << warnings(-1);
 }
 
 TEST(CityJson, CityJsonSeqMatchesTheSameDataAsOneDocument) {
