@@ -25,6 +25,23 @@ bool supportedRequiredExtension(const std::string& e) {
     return false;
 }
 
+// A parser message fit for a terminal: bytes outside printable ASCII (a PNG
+// renamed .gltf has 0x89 first) as \xNN.
+std::string printable(const std::string& s) {
+    std::string out;
+    for (unsigned char ch : s) {
+        if (ch >= 0x20 && ch < 0x7f) {
+            out += char(ch);
+        } else {
+            static const char* kHex = "0123456789abcdef";
+            out += "\\x";
+            out += kHex[ch >> 4];
+            out += kHex[ch & 15];
+        }
+    }
+    return out;
+}
+
 // The text as JSON, or the parser's reason for refusing it.
 json parseOrFail(const Ctx& c, const std::string& jsonText, bool binary) {
     // parseGltf checked this text already; checked again so this parse is safe wherever it is called from.
@@ -33,10 +50,10 @@ json parseOrFail(const Ctx& c, const std::string& jsonText, bool binary) {
     if (j.is_discarded()) {
         try {
             json again = json::parse(jsonText);
-        } catch (const json::parse_error& e) {
+        } catch (const json::exception& e) {  // parse errors, and numbers out of range (1e309)
             std::string msg = e.what();
             auto pos = msg.find("] ");
-            c.fail("invalid JSON: " + (pos == std::string::npos ? msg : msg.substr(pos + 2)),
+            c.fail("invalid JSON: " + printable(pos == std::string::npos ? msg : msg.substr(pos + 2)),
                    binary ? "GLB JSON chunk" : "JSON");
         }
         c.fail("invalid JSON", binary ? "GLB JSON chunk" : "JSON");

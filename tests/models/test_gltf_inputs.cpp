@@ -303,3 +303,20 @@ TEST(GltfBadInput, HandMadeBrokenFiles) {
             << m.warnings[0];
     }
 }
+
+TEST(GltfBadInput, MessagesArePrintableAndSayWhy) {
+    TempDir tmp;
+    // A PNG renamed .gltf: its first byte is 0x89.
+    const std::string png = std::string("\x89PNG\r\n\x1a\n") + std::string(24, '\0');
+    std::string e = loadError(tmp.file("picture.gltf", png));
+    EXPECT_EQ(e.rfind(tmp.file("picture.gltf", png).string() + ": ", 0), 0u) << e;
+    for (unsigned char ch : e) EXPECT_TRUE(ch >= 0x20 && ch < 0x7f) << "byte " << int(ch) << " in: " << e;
+    // A number beyond double range: the parser's reason, not its exception's name.
+    std::string text = meshDoc({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2}).dump();
+    text.insert(1, "\"extras\":1e309,");
+    e = loadError(tmp.file("huge.gltf", text));
+    EXPECT_NE(e.find("huge.gltf"), std::string::npos) << e;
+    EXPECT_EQ(e.find("json.exception"), std::string::npos) << e;
+    EXPECT_NE(e.find("1e309"), std::string::npos) << e;
+}
+
