@@ -93,6 +93,14 @@ void checkDataUri(const Ctx& c, size_t i, const std::string& uri, uint64_t byteL
     auto comma = uri.find(',');
     if (comma == std::string::npos || uri.rfind(";base64", comma) != comma - 7)
         c.fail("buffer " + std::to_string(i) + " has a data: URI that is not base64 (not supported)", where + ".uri");
+    // The types tinygltf decodes; any other makes it look for a file of that name.
+    static const std::set<std::string> kDecoded = {"application/octet-stream", "application/gltf-buffer", "image/jpeg",
+                                                   "image/png", "image/bmp", "image/gif", "text/plain"};
+    const std::string mime = uri.substr(5, comma - 7 - 5);
+    if (!kDecoded.count(mime))
+        c.fail("buffer " + std::to_string(i) + " has a data: URI of type '" + mime +
+                   "' (a buffer is application/octet-stream or application/gltf-buffer)",
+               where + ".uri");
     uint64_t n = uri.size() - comma - 1;
     uint64_t pad = n >= 1 && uri.back() == '=' ? (n >= 2 && uri[uri.size() - 2] == '=' ? 2 : 1) : 0;
     uint64_t bytes = n / 4 * 3 - (n % 4 == 0 ? pad : 0);

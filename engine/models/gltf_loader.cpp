@@ -103,11 +103,17 @@ void reportSkipped(const Ctx& c, const SkippedPrimitives& s, uint64_t total, std
     if (s.pointLine) warnings.push_back(std::to_string(s.pointLine) + " point/line primitives skipped");
     if (s.noPosition) warnings.push_back(std::to_string(s.noPosition) + " primitives without POSITION skipped");
     if (s.unknownMode) warnings.push_back(std::to_string(s.unknownMode) + " primitives with an unknown mode skipped");
+    if (s.tooFewVertices)
+        warnings.push_back(std::to_string(s.tooFewVertices) + " primitives with fewer than 3 vertices skipped");
+    if (s.noPrimitives) warnings.push_back(std::to_string(s.noPrimitives) + " meshes without primitives");
     if (total > 0) return;
     std::string why;
     if (s.pointLine) why += ", " + std::to_string(s.pointLine) + " point/line primitives";
     if (s.noPosition) why += ", " + std::to_string(s.noPosition) + " primitives without POSITION";
     if (s.unknownMode) why += ", " + std::to_string(s.unknownMode) + " primitives with an unknown mode";
+    if (s.tooFewVertices) why += ", " + std::to_string(s.tooFewVertices) + " triangle primitives with fewer than 3 vertices";
+    if (s.noPrimitives)
+        why += ", " + std::to_string(s.noPrimitives) + " meshes without primitives (\"primitives\" must be a non-empty array)";
     c.fail("no triangles, nothing to draw" + (why.empty() ? std::string() : " (only" + why.substr(1) + ")"), "meshes");
 }
 

@@ -45,6 +45,7 @@ const MeshData& Meshes::get(int mi) {
     if (cache_[size_t(mi)]) return *cache_[size_t(mi)];
     auto md = std::make_unique<MeshData>();
     const auto& mesh = m_.meshes[size_t(mi)];
+    if (mesh.primitives.empty()) ++skipped_.noPrimitives;
     for (size_t pi = 0; pi < mesh.primitives.size(); ++pi) {
         PrimData pd;
         if (!readPrimitive(mi, pi, pd, md->hasFeatures)) continue;
@@ -86,6 +87,10 @@ bool Meshes::readPrimitive(int mi, size_t pi, PrimData& pd, bool& hasFeatures) {
     } else {
         idx.resize(nv);
         std::iota(idx.begin(), idx.end(), 0u);
+    }
+    if (idx.size() < 3) {
+        ++skipped_.tooFewVertices;
+        return false;
     }
     pd.tris = triangleList(mode, idx);
     if (readFeatureIds(acc_, m_, prim, where, nv, pd.tris, pd.features, pd.propertyTable)) hasFeatures = true;

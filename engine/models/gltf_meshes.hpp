@@ -37,6 +37,8 @@ struct MeshData {
 // Primitives skipped so far, for warnings.
 struct SkippedPrimitives {
     uint64_t pointLine = 0, noPosition = 0, unknownMode = 0;
+    uint64_t tooFewVertices = 0;  // triangle primitives with fewer than 3 vertices (indices)
+    uint64_t noPrimitives = 0;    // meshes whose "primitives" gave none (empty, or not an array)
 };
 
 class Meshes {

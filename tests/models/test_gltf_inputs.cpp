@@ -320,3 +320,21 @@ TEST(GltfBadInput, MessagesArePrintableAndSayWhy) {
     EXPECT_NE(e.find("1e309"), std::string::npos) << e;
 }
 
+TEST(GltfBadInput, EmptyMeshesAndWrongBufferTypesAreNamed) {
+    TempDir tmp;
+    json j = meshDoc({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2});
+    j["meshes"][0]["primitives"] = json::object();
+    std::string e = loadError(tmp.file("object.gltf", j.dump()));
+    EXPECT_NE(e.find("meshes without primitives"), std::string::npos) << e;
+
+    e = loadError(tmp.file("two.gltf", meshDoc({0, 0, 0, 1, 0, 0}, {0, 1}).dump()));
+    EXPECT_NE(e.find("1 triangle primitives with fewer than 3 vertices"), std::string::npos) << e;
+
+    j = meshDoc({0, 0, 0, 1, 0, 0, 0, 1, 0}, {0, 1, 2});
+    std::string uri = j["buffers"][0]["uri"].get<std::string>();
+    j["buffers"][0]["uri"] = "data:application/foo" + uri.substr(uri.find(';'));
+    e = loadError(tmp.file("mime.gltf", j.dump()));
+    EXPECT_NE(e.find("data: URI of type 'application/foo'"), std::string::npos) << "got: " << e;
+    EXPECT_EQ(e.find("File not found"), std::string::npos) << e;
+}
+
