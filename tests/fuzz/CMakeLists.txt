@@ -41,6 +41,8 @@ add_library(vedute_fuzz_loaders STATIC
   ${VEDUTE_FUZZ_MODEL_SOURCES}
   ${ENGINE}/city/feature_edges.cpp
   ${ENGINE}/city/polygon_triangulate.cpp
+  ${ENGINE}/city/earcut.cpp
+  ${ENGINE}/core/json_checks.cpp
   ${ENGINE}/city/extrude.cpp
   ${ENGINE}/city/mesher.cpp
   ${ENGINE}/city/geometry.cpp
