@@ -74,6 +74,7 @@ void addDeviceOptions(Parser& p) {
     p.option("device", "INDEX|NAME", "",
              "Vulkan device by index or name substring (default: $VEDUTE_DEVICE, else the best)");
     p.flag("validate", "enable the Khronos validation layer; validation errors fail the run");
+    p.option("device-memory", "MIB", "", "allocate at most MIB of device memory (to try what does not fit)");
     p.flag("list-devices", "list Vulkan devices and exit");
     p.flag("quiet", "print nothing but errors and the output asked for");
 }
@@ -82,6 +83,7 @@ DeviceOptions readDeviceOptions(const Parser& p) {
     DeviceOptions d;
     d.device = p.str("device");
     d.validate = p.isSet("validate");
+    if (p.given("device-memory")) d.memoryBudgetMiB = uint64_t(p.integer("device-memory", 1, int64_t(1) << 30));
     d.listDevices = p.isSet("list-devices");
     d.quiet = p.isSet("quiet");
     return d;
@@ -92,6 +94,7 @@ vk::ContextOptions contextOptions(const DeviceOptions& d) {
     co.validate = d.validate;
     co.device = d.device;
     co.quiet = d.quiet;
+    co.memoryBudget = d.memoryBudgetMiB << 20;
     return co;
 }
 

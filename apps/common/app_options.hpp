@@ -50,6 +50,7 @@ render::Style readStyle(const Parser& p);
 struct DeviceOptions {
     std::string device;  // empty: $VEDUTE_DEVICE, else the best
     bool validate = false, listDevices = false, quiet = false;
+    uint64_t memoryBudgetMiB = 0;  // --device-memory (0: no limit of ours)
 };
 void addDeviceOptions(Parser& p);
 DeviceOptions readDeviceOptions(const Parser& p);

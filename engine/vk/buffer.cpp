@@ -61,14 +61,16 @@ Buffer::Buffer(Context& ctx, VkDeviceSize size, VkBufferUsageFlags usage, Memory
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO, wantAddress ? &flagsInfo : nullptr};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = type;
-    VkDeviceMemory m;
-    VkResult r = vkAllocateMemory(device_, &ai, nullptr, &m);
-    if (r != VK_SUCCESS)
-        throw Error(std::string(what) + ": cannot allocate " + std::to_string(req.size >> 20) + " MiB (" +
-                    resultName(r) + ")");
+    VkDeviceMemory m = ctx.allocateMemory(ai, what);
     memory_ = Memory(device_, m);
     tally_ = TalliedAllocation(ctx.memoryTally(), req.size);
-    check(vkBindBufferMemory(device_, b, m, 0), "vkBindBufferMemory");
+    // lavapipe allocates lazily: a buffer too large for the device fails here.
+    const VkResult bound = vkBindBufferMemory(device_, b, m, 0);
+    if (bound == VK_ERROR_OUT_OF_DEVICE_MEMORY || bound == VK_ERROR_OUT_OF_HOST_MEMORY) {
+        tally_ = {};  // it did not fit: not counted as used
+        ctx.outOfMemory(what, req.size, type);
+    }
+    check(bound, "vkBindBufferMemory");
     if (wantAddress) {
         VkBufferDeviceAddressInfo info{VK_STRUCTURE_TYPE_BUFFER_DEVICE_ADDRESS_INFO};
         info.buffer = b;

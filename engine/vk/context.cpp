@@ -134,7 +134,7 @@ std::vector<DeviceInfo> Context::listDevices() {
 }
 
 Context::Context(const ContextOptions& opts)
-    : validate_(opts.validate), quiet_(opts.quiet), forceStaging_(opts.forceStaging) {
+    : validate_(opts.validate), quiet_(opts.quiet), forceStaging_(opts.forceStaging), memoryBudget_(opts.memoryBudget) {
     createInstance(opts);
     try {
         std::string want = opts.device;
@@ -395,6 +395,31 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
 
 void Context::waitIdle() const {
     if (device_) vkDeviceWaitIdle(device_);
+}
+
+VkDeviceMemory Context::allocateMemory(const VkMemoryAllocateInfo& info, const char* what) {
+    if (memoryBudget_ > 0 && memoryTally_.current() + info.allocationSize > memoryBudget_)
+        outOfMemory(what, info.allocationSize, info.memoryTypeIndex);
+    VkDeviceMemory m = VK_NULL_HANDLE;
+    VkResult r = vkAllocateMemory(device_, &info, nullptr, &m);
+    if (r == VK_ERROR_OUT_OF_DEVICE_MEMORY || r == VK_ERROR_OUT_OF_HOST_MEMORY)
+        outOfMemory(what, info.allocationSize, info.memoryTypeIndex);
+    if (r != VK_SUCCESS)
+        throw Error(std::string(what) + ": cannot allocate " + std::to_string(info.allocationSize >> 20) + " MiB (" +
+                    resultName(r) + ")");
+    return m;
+}
+
+void Context::outOfMemory(const char* what, uint64_t bytes, uint32_t memoryType) const {
+    const uint64_t heap = memoryProperties().memoryHeaps[memoryProperties().memoryTypes[memoryType].heapIndex].size;
+    const uint64_t limit = memoryBudget_ > 0 ? std::min(memoryBudget_, heap) : heap;
+    const uint64_t used = memoryTally_.current();
+    const uint64_t left = used < limit ? limit - used : 0;
+    auto mib = [](uint64_t b) { return std::to_string((b + (1u << 20) - 1) >> 20); };
+    throw Error(std::string(what) + ": does not fit in device memory: needs " + mib(bytes) + " MiB, " + mib(left) +
+                    " MiB left of " + mib(limit) + " MiB" + (memoryBudget_ > 0 ? " (the --device-memory budget)" : "") +
+                    "; use fewer samples (--msaa 1), a smaller image or city, or render a poster in tiles",
+                kExitDeviceMemory);
 }
 
 }  // namespace vedute::vk

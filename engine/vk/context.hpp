@@ -27,6 +27,9 @@ struct ContextOptions {
     // Never map device-local buffers, so uploads take the staging path that
     // discrete GPUs need even on unified-memory devices (for tests).
     bool forceStaging = false;
+    // Device memory the allocations may take, in bytes (0: what the heaps
+    // hold). Smaller budgets make allocations fail early (tests, --device-memory).
+    uint64_t memoryBudget = 0;
 };
 
 struct DeviceInfo {
@@ -84,6 +87,13 @@ public:
     uint32_t memoryType(uint32_t typeBits, VkMemoryPropertyFlags required,
                         VkMemoryPropertyFlags preferred = 0) const;
 
+    // vkAllocateMemory within the budget; out of memory, or over the budget,
+    // throws outOfMemory. `what` names the resource in the message.
+    VkDeviceMemory allocateMemory(const VkMemoryAllocateInfo& info, const char* what);
+    // A one-line error (kExitDeviceMemory): what did not fit, how much it
+    // needed and how much was left, and what to do about it.
+    [[noreturn]] void outOfMemory(const char* what, uint64_t bytes, uint32_t memoryType) const;
+
     // Validation messages of ERROR severity seen so far (tests assert 0).
     uint32_t validationErrors() const { return validationErrors_.load(); }
     std::vector<std::string> validationMessages() const;
@@ -128,6 +138,7 @@ private:
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;
     MemoryTally memoryTally_;
+    uint64_t memoryBudget_ = 0;
 };
 
 }  // namespace vedute::vk

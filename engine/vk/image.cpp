@@ -41,14 +41,16 @@ Image::Image(Context& ctx, const ImageDesc& desc, const char* what) : desc_(desc
     VkMemoryAllocateInfo ai{VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO};
     ai.allocationSize = req.size;
     ai.memoryTypeIndex = ctx.memoryType(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT);
-    VkDeviceMemory m;
-    VkResult r = vkAllocateMemory(dev, &ai, nullptr, &m);
-    if (r != VK_SUCCESS)
-        throw Error(std::string(what) + ": cannot allocate " + std::to_string(req.size >> 20) + " MiB (" +
-                    resultName(r) + ")");
+    VkDeviceMemory m = ctx.allocateMemory(ai, what);
     memory_ = Memory(dev, m);
     tally_ = TalliedAllocation(ctx.memoryTally(), req.size);
-    check(vkBindImageMemory(dev, img, m, 0), "vkBindImageMemory");
+    // lavapipe allocates lazily: an image too large for the device fails here.
+    const VkResult bound = vkBindImageMemory(dev, img, m, 0);
+    if (bound == VK_ERROR_OUT_OF_DEVICE_MEMORY || bound == VK_ERROR_OUT_OF_HOST_MEMORY) {
+        tally_ = {};  // it did not fit: not counted as used
+        ctx.outOfMemory(what, req.size, ai.memoryTypeIndex);
+    }
+    check(bound, "vkBindImageMemory");
 
     VkImageViewCreateInfo vci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
     vci.image = img;

@@ -176,4 +176,21 @@ TEST(CaptureCli, RendersRealModelsAndExportsGltf) {
     EXPECT_EQ(lines(bad.output), 1u);
 }
 
+TEST(CaptureCli, WhatDoesNotFitInDeviceMemoryIsOneLineAndWritesNothing) {
+    const fs::path out = tempDir() / "too-big.png";
+    CliResult r = capture("--buildings 50 --width 4096 --height 4096 --msaa 4 --device-memory 64 --quiet --out " +
+                          out.string());
+    EXPECT_EQ(r.exitCode, 4) << r.output;
+    EXPECT_EQ(lines(r.output), 1u) << r.output;
+    EXPECT_NE(r.output.find("does not fit in device memory: needs "), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("of 64 MiB (the --device-memory budget)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--msaa 1"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(out));
+    // The same frame within the budget renders.
+    r = capture("--buildings 50 --width 320 --height 200 --msaa 1 --device-memory 64 --quiet --out " + out.string());
+    EXPECT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out));
+}
+
 }  // namespace
+

@@ -187,4 +187,35 @@ TEST_F(Renderer, PendingPipelinedStatisticsSurviveASceneChange) {
     EXPECT_FALSE(renderer.finish().has_value());
 }
 
+TEST(DeviceMemory, ATargetOverTheBudgetIsAOneLineErrorAndTheDeviceGoesOn) {
+    vk::ContextOptions o;
+    o.validate = true;
+    o.memoryBudget = uint64_t(48) << 20;
+    vk::Context ctx(o);
+    std::string msg;
+    int code = 0;
+    try {
+        render::OffscreenTarget big(ctx, 4096, 4096, render::supportedSamples(ctx, 4));
+    } catch (const Error& e) {
+        msg = e.what();
+        code = e.exitCode();
+    }
+    EXPECT_EQ(code, kExitDeviceMemory) << msg;
+    EXPECT_NE(msg.find("does not fit in device memory: needs "), std::string::npos) << msg;
+    EXPECT_NE(msg.find("of 48 MiB"), std::string::npos) << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_EQ(ctx.allocatedBytes(), 0u) << "what was allocated before the failure is freed";
+    // Within the budget the same context renders.
+    render::SceneBuffers scene(ctx, box());
+    render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    render::Camera cam;
+    cam.eye = {30, -30, 30};
+    cam.target = {0, 0, 5};
+    const render::FrameStats s = renderer.renderOffscreen(target, scene, cam, test::testStyle());
+    EXPECT_EQ(s.cull.faceDraws, 1u);
+    EXPECT_EQ(ctx.validationErrors(), 0u);
+}
+
 }  // namespace
+
