@@ -64,6 +64,27 @@ render::Style edgeStyle() {
     return style;
 }
 
+// A synthetic city, and two renderers over one target: occlusion culling on
+// ("with") and off ("without").
+struct CitySetup {
+    CitySetup(uint64_t buildings, uint64_t seed, VkSampleCountFlagBits samples)
+        : city([&] {
+              city::GeneratorConfig cfg;
+              cfg.buildings = buildings;
+              cfg.seed = seed;
+              return city::generateCity(cfg);
+          }()),
+          mesh(city::meshCity(city)), scene(test::gpu(), mesh), target(test::gpu(), 256, 160, samples),
+          with(test::gpu(), target.formats()), without(test::gpu(), target.formats()) {
+        without.settings().occlusion = false;
+    }
+    city::City city;
+    city::CityMesh mesh;
+    render::SceneBuffers scene;
+    render::OffscreenTarget target;
+    render::Renderer with, without;
+};
+
 // The wall scene on the GPU with a renderer, the street camera and a style
 // that draws every stroke.
 struct WallSetup {
@@ -82,10 +103,9 @@ TEST_F(Occlusion, ABuildingBehindATallWallIsCulled) {
     WallSetup w(VK_SAMPLE_COUNT_4_BIT);
     auto& [mesh, scene, target, renderer, style, cam] = w;
     render::FrameStats s;
-    // Frame 1: nothing was visible before, so the early phase draws only the
-    // ground and the late phase everything in view. Frame 2: both drawn
-    // early (visible last frame); the late test finds the box hidden. From
-    // frame 3 on the box is not drawn at all.
+    // Frame 1 has no history: one phase draws everything in view and
+    // records it. Frame 2: both drawn early (visible last frame); the late
+    // test finds the box hidden. From frame 3 on the box is not drawn at all.
     for (int frame = 0; frame < 4; ++frame) {
         s = renderer.renderOffscreen(target, scene, cam, style);
     }
@@ -133,16 +153,8 @@ TEST_F(Occlusion, ABuildingThatComesIntoViewIsDrawnInThatFrame) {
 }
 
 TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
-    vk::Context& ctx = test::gpu();
-    city::GeneratorConfig cfg;
-    cfg.buildings = 1500;
-    cfg.seed = 5;
-    const city::City c = city::generateCity(cfg);
-    city::CityMesh mesh = city::meshCity(c);
-    render::SceneBuffers scene(ctx, mesh);
-    render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_1_BIT);
-    render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
-    without.settings().occlusion = false;
+    CitySetup w(1500, 5, VK_SAMPLE_COUNT_1_BIT);
+    auto& [c, mesh, scene, target, with, without] = w;
     render::Style style = edgeStyle();
     render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
     const glm::vec3 step = (cam.target - cam.eye) * 0.04f;
@@ -172,16 +184,8 @@ TEST_F(Occlusion, AMovingStreetCameraSeesTheSamePicturesWithAndWithout) {
 // A frame without history (a one-frame capture) knows nothing visible yet:
 // it must draw the faces once, not ground early and everything late.
 TEST_F(Occlusion, AFrameWithoutHistoryDrawsTheFacesOnce) {
-    vk::Context& ctx = test::gpu();
-    city::GeneratorConfig cfg;
-    cfg.buildings = 800;
-    cfg.seed = 11;
-    const city::City c = city::generateCity(cfg);
-    city::CityMesh mesh = city::meshCity(c);
-    render::SceneBuffers scene(ctx, mesh);
-    render::OffscreenTarget target(ctx, 256, 160, VK_SAMPLE_COUNT_4_BIT);
-    render::Renderer with(ctx, target.formats()), without(ctx, target.formats());
-    without.settings().occlusion = false;
+    CitySetup w(800, 11, VK_SAMPLE_COUNT_4_BIT);
+    auto& [c, mesh, scene, target, with, without] = w;
     const render::Style style = render::loadStyle("panorama");
     const render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
     auto passNames = [](const render::FrameStats& s) {

@@ -40,14 +40,20 @@ city::CityMesh box() {
 
 class Renderer : public test::GpuTest {};
 
+// Looking down at box() from the south-east.
+render::Camera boxCamera() {
+    render::Camera cam;
+    cam.eye = {30, -30, 30};
+    cam.target = {0, 0, 5};
+    return cam;
+}
+
 TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
     vk::Context& ctx = test::gpu();
     render::SceneBuffers scene(ctx, box());
     render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
-    render::Camera cam;
-    cam.eye = {30, -30, 30};
-    cam.target = {0, 0, 5};
+    render::Camera cam = boxCamera();
     render::Style style = test::testStyle();
     std::vector<float> first;
     for (int i = 0; i < 3; ++i) {  // more frames than frames in flight: slots are reused
@@ -77,9 +83,7 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
 
 TEST_F(Renderer, MultisampledTargetsResolve) {
     vk::Context& ctx = test::gpu();
-    render::Camera cam;
-    cam.eye = {30, -30, 30};
-    cam.target = {0, 0, 5};
+    render::Camera cam = boxCamera();
     render::Style style = test::testStyle();
     auto img = test::renderMesh(box(), cam, style, 64, 48, 4);
     // The background stays exactly the sky; the centre is a building face.
@@ -97,9 +101,7 @@ TEST_F(Renderer, AFrameThatFailsToRecordDoesNotHangTheNext) {
     render::SceneBuffers scene(ctx, box());  // no pre-expanded edge buffer
     render::OffscreenTarget target(ctx, 32, 32, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
-    render::Camera cam;
-    cam.eye = {30, -30, 30};
-    cam.target = {0, 0, 5};
+    render::Camera cam = boxCamera();
     render::Style style = test::testStyle();
     style.edges.enabled = true;
     baselines::install("expanded", renderer);
@@ -116,9 +118,7 @@ TEST_F(Renderer, PipelinedFramesReportStatisticsAFrameLate) {
     vk::Context& ctx = test::gpu();
     render::SceneBuffers scene(ctx, box());
     render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
-    render::Camera cam;
-    cam.eye = {30, -30, 30};
-    cam.target = {0, 0, 5};
+    render::Camera cam = boxCamera();
     render::Style style = test::testStyle();
     // The reference: one waited frame.
     render::Renderer reference(ctx, target.formats());
@@ -209,9 +209,7 @@ TEST(DeviceMemory, ATargetOverTheBudgetIsAOneLineErrorAndTheDeviceGoesOn) {
     render::SceneBuffers scene(ctx, box());
     render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
-    render::Camera cam;
-    cam.eye = {30, -30, 30};
-    cam.target = {0, 0, 5};
+    render::Camera cam = boxCamera();
     const render::FrameStats s = renderer.renderOffscreen(target, scene, cam, test::testStyle());
     EXPECT_EQ(s.cull.faceDraws, 1u);
     EXPECT_EQ(ctx.validationErrors(), 0u);
