@@ -2,7 +2,7 @@
 // cull_scatter.comp, cull_cluster*.comp): bindings and the per-object decision.
 #include "shared_types.h"
 
-layout(set = 0, binding = CULL_BINDING_UNIFORMS, std140) uniform Cull { CullUniforms cull; };
+layout(set = 0, binding = CULL_BINDING_UNIFORMS, std140) readonly buffer Cull { CullUniforms cull; };
 layout(set = 0, binding = CULL_BINDING_OBJECTS, std430) readonly buffer Objects { GpuObject objects[]; };
 // FACE_COMMAND_WORDS and EDGE_COMMAND_WORDS each (see CULL_LATE_FACE_FIRST).
 layout(set = 0, binding = CULL_BINDING_FACE_COMMANDS, std430) buffer FaceCommands { uint faceCommands[]; };

@@ -1,8 +1,8 @@
 // Shared by the edge pass's shaders (edge.vert, edge_expanded.vert, edge.geom, edge.frag): its bindings.
 #include "shared_types.h"
 
-layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
-layout(set = 1, binding = 0, std140) uniform Edges { EdgeUniforms style; };
+layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
+layout(set = 1, binding = 0, std140) readonly buffer Edges { EdgeUniforms style; };
 
 layout(push_constant) uniform Push {
     uvec2 edgeAddress;  // device address of the GpuEdge array

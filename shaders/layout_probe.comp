@@ -1,7 +1,7 @@
 #version 460
 // For tests/render/test_gpu_layout.cpp only: reads every struct of
-// shared_types.h the way the passes do (std140 uniforms, std430 storage
-// buffers; push constants follow std430 too) and writes each member back, in declaration order and padding
+// shared_types.h the way the passes do (std140 per-frame blocks, std430
+// storage buffers; push constants follow std430 too) and writes each member back, in declaration order and padding
 // included, as 4-byte words. When GLSL lays a struct out as C++ does, the
 // words written equal the C++ struct's words one for one.
 #extension GL_GOOGLE_include_directive : require
@@ -9,9 +9,9 @@
 
 layout(local_size_x = 1) in;
 
-layout(set = 0, binding = 0, std140) uniform Cull { CullUniforms cull; };
-layout(set = 0, binding = 1, std140) uniform Frame { FrameUniforms frame; };
-layout(set = 0, binding = 2, std140) uniform Edges { EdgeUniforms edgeStyle; };
+layout(set = 0, binding = 0, std140) readonly buffer Cull { CullUniforms cull; };
+layout(set = 0, binding = 1, std140) readonly buffer Frame { FrameUniforms frame; };
+layout(set = 0, binding = 2, std140) readonly buffer Edges { EdgeUniforms edgeStyle; };
 layout(set = 0, binding = 3, std430) readonly buffer Objects { GpuObject objects[]; };
 layout(set = 0, binding = 4, std430) readonly buffer Clusters { GpuCluster clusters[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Edges430 { GpuEdge edges[]; };

@@ -1,7 +1,7 @@
 // Structs and constants shared by C++ and GLSL: one definition for both sides.
 //
-// Layout: every struct reads the same in C++, in std140 (uniform blocks) and
-// in std430 (storage buffers, buffer references), because it keeps to rules
+// Layout: every struct reads the same in C++, in std140 (the per-frame
+// blocks) and in std430 (storage buffers, buffer references), because it keeps to rules
 // under which the three agree without any implicit padding:
 //  - vec4, uvec4, vec3, mat4 and array members start at a multiple of 16 bytes;
 //  - a vec3 is always followed by a 4-byte scalar (it fills the vec3's 4th slot);
@@ -66,7 +66,12 @@ using uvec4 = glm::uvec4;
 // device address; entry 0 is "no hint", entries past the mesh's table are 0.
 #define HINT_TABLE_SIZE 256
 
-// Per-frame constants, one uniform buffer per frame in flight.
+// Per-frame constants, one buffer per frame in flight. The per-frame blocks
+// (FrameUniforms, EdgeUniforms, CullUniforms) are read-only std140 storage
+// buffers, not uniform buffers: lavapipe folds uniform-buffer and
+// push-constant values that steer branches and loops into the shader and
+// compiles it again whenever they change, which a moving camera does every
+// frame (~0.7 s a frame at 1k buildings with an empty shader cache).
 #define FRAME_UNIFORMS_SIZE 624
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
@@ -133,7 +138,7 @@ VEDUTE_STRUCT(GpuEdge) {
 #define EDGE_FLAG_MIDDLE_ONLY 8u      // no start/end caps (the LOD tier "middle only")
 #define EDGE_FLAG_KEEP_BACKFACING 16u // keep edges whose faces both face away (for hidden-edge drawing)
 
-// Per-style edge constants, one uniform buffer per frame in flight.
+// Per-style edge constants, one buffer per frame in flight (see FrameUniforms).
 #define EDGE_UNIFORMS_SIZE 400
 VEDUTE_STRUCT(EdgeUniforms) {
     vec4 classColor[EDGE_CLASS_COUNT];  // rgb: colour x brightness (linear), a: alpha (0: class not drawn)

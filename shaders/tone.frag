@@ -11,7 +11,7 @@ layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
 
-layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
 
 layout(location = 0) out vec4 outColor;
 

@@ -13,7 +13,7 @@ layout(location = 1) in vec4 inNormal;   // snorm8x4 (w: not a normal component)
 layout(location = 2) in uint inMaterial;
 layout(location = 3) in uvec4 inNormalBytes;  // the normal's bytes; w: colour hint index (0 none)
 
-layout(set = 0, binding = 0, std140) uniform Frame { FrameUniforms frame; };
+layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer HintTable { vec4 colors[HINT_TABLE_SIZE]; };
 

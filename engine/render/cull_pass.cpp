@@ -32,7 +32,7 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter)
     : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-    layout_ = vk::createSetLayout(ctx, {{CULL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, cs, nullptr},
+    layout_ = vk::createSetLayout(ctx, {{CULL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {CULL_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {CULL_BINDING_FACE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {CULL_BINDING_EDGE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
@@ -44,7 +44,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                         {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
-                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots},
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
@@ -93,7 +93,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     const VkBufferUsageFlags indirect =
         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT;
     for (Slot& s : slots_) {
-        s.uniforms = vk::Buffer(ctx, sizeof(gpu::CullUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+        s.uniforms = vk::Buffer(ctx, sizeof(gpu::CullUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "cull uniforms");
         // Two lists: early (or single) phase, then late phase, n commands each.
         s.faceCommands = vk::Buffer(ctx, CULL_FACE_LISTS * n * FACE_COMMAND_WORDS * 4, indirect,
@@ -116,7 +116,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
-        vk::writeUniformBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get(), sizeof(gpu::CullUniforms));
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECTS, scene.objects().get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_FACE_COMMANDS, s.faceCommands.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_EDGE_COMMANDS, s.edgeCommands.get());

@@ -34,15 +34,15 @@ EdgePass::EdgePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     pushStages_ = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                   (shaders.geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u);
     layout_ = vk::createSetLayout(
-        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, pushStages_, nullptr},
+        ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, pushStages_, nullptr},
               {1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
-                           {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kSlots}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots}, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     for (Slot& s : slots_) {
-        s.uniforms = vk::Buffer(ctx, sizeof(gpu::EdgeUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+        s.uniforms = vk::Buffer(ctx, sizeof(gpu::EdgeUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "edge uniforms");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
-        vk::writeUniformBuffer(ctx, s.set, 0, s.uniforms.get(), sizeof(gpu::EdgeUniforms));
+        vk::writeStorageBuffer(ctx, s.set, 0, s.uniforms.get());
     }
 
     VkPushConstantRange push{pushStages_, 0, sizeof(PushConstants)};

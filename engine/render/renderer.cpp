@@ -29,11 +29,11 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), formats_(formats) {
     VkDevice dev = ctx.device();
     frameLayout_ = vk::createSetLayout(
-        ctx, {{0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1,
+        ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                    (ctx.features().geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u),  // the edge GS baseline
                nullptr}});
-    pool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kFramesInFlight}});
+    pool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFramesInFlight}});
 
     VkCommandPoolCreateInfo cci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     cci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -43,10 +43,10 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     cmdPool_ = vk::CommandPool(dev, cp);
 
     for (Frame& f : frames_) {
-        f.uniforms = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
+        f.uniforms = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "frame uniforms");
         f.set = vk::allocateSet(ctx, pool_.get(), frameLayout_.get());
-        vk::writeUniformBuffer(ctx, f.set, 0, f.uniforms.get(), sizeof(gpu::FrameUniforms));
+        vk::writeStorageBuffer(ctx, f.set, 0, f.uniforms.get());
 
         VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         cai.commandPool = cmdPool_.get();

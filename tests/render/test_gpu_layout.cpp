@@ -1,6 +1,6 @@
 // The structs of shared_types.h have one layout on both sides: a compute
 // shader (layout_probe.comp) reads each struct as the passes do (std140
-// uniforms; std430 storage buffers and push constants) and writes every
+// per-frame blocks; std430 storage buffers and push constants) and writes every
 // member back in declaration order; the words must equal the C++ struct's,
 // one for one. A member that C++ and GLSL place differently shows here, not
 // as silently wrong culling or shading.
@@ -36,7 +36,7 @@ struct Input {
 };
 
 // A struct whose every word (every member, every padding slot) is distinct,
-// in a uniform buffer (first kUniformBlocks inputs) or as element 1 of a
+// alone in a std140 block (first kUniformBlocks inputs) or as element 1 of a
 // zeroed storage buffer of four (so a wrong array stride shows too, inside
 // the buffer).
 template <class T>
@@ -48,7 +48,7 @@ Input input(vk::Context& ctx, const char* name, uint32_t s) {
     std::memcpy(&t, in.words.data(), sizeof(T));
     const bool uniform = s < kUniformBlocks;
     const VkDeviceSize bytes = uniform ? sizeof(T) : 4 * sizeof(T);
-    in.buffer = vk::Buffer(ctx, bytes, uniform ? VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT : VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+    in.buffer = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                            vk::MemoryUse::Upload, "layout probe input");
     std::memset(in.buffer.mapped(), 0, bytes);
     std::memcpy(static_cast<char*>(in.buffer.mapped()) + (uniform ? 0 : sizeof(T)), &t, sizeof(T));
@@ -64,17 +64,13 @@ std::vector<uint32_t> runProbe(vk::Context& ctx, const std::vector<Input>& input
     vk::Buffer out(ctx, outBytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::Readback, "layout probe output");
     std::vector<VkDescriptorSetLayoutBinding> bindings;
     for (uint32_t b = 0; b <= n; ++b)
-        bindings.push_back({b, b < kUniformBlocks ? VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER : VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
+        bindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER,
                             1, VK_SHADER_STAGE_COMPUTE_BIT, nullptr});
     vk::DescriptorSetLayout layout = vk::createSetLayout(ctx, bindings);
     vk::DescriptorPool pool = vk::createPool(ctx, 1,
-                                             {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, kUniformBlocks},
-                                              {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n + 1 - kUniformBlocks}});
+                                             {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, n + 1}});
     VkDescriptorSet set = vk::allocateSet(ctx, pool.get(), layout.get());
-    for (uint32_t b = 0; b < n; ++b) {
-        if (b < kUniformBlocks) vk::writeUniformBuffer(ctx, set, b, inputs[b].buffer.get(), inputs[b].buffer.size());
-        else vk::writeStorageBuffer(ctx, set, b, inputs[b].buffer.get());
-    }
+    for (uint32_t b = 0; b < n; ++b) vk::writeStorageBuffer(ctx, set, b, inputs[b].buffer.get());
     vk::writeStorageBuffer(ctx, set, n, out.get());
     vk::PipelineLayout pipelineLayout = vk::createPipelineLayout(ctx, {layout.get()});
     vk::Pipeline pipeline = vk::createComputePipeline(ctx, pipelineLayout.get(), "layout_probe.comp");
