@@ -6,6 +6,7 @@
 #include "render/stroke_atlas.hpp"
 
 #include <cstdio>
+#include <cstdlib>
 
 namespace vedute::cli {
 
@@ -79,6 +80,23 @@ void addDeviceOptions(Parser& p) {
     p.flag("quiet", "print nothing but errors and the output asked for");
 }
 
+namespace {
+
+// $VEDUTE_SIMULATE_DEVICE_LOST=N: the device reads as lost from the N-th
+// fence wait on. For the tests of the lost-device path; not an option,
+// since no user wants it.
+uint32_t simulatedDeviceLoss() {
+    const char* v = std::getenv("VEDUTE_SIMULATE_DEVICE_LOST");
+    if (!v || !*v) return 0;
+    char* end = nullptr;
+    unsigned long n = std::strtoul(v, &end, 10);
+    if (*end != '\0' || n == 0 || n > 1000000)
+        throw Error(std::string("VEDUTE_SIMULATE_DEVICE_LOST: '") + v + "' is not a wait number from 1 to 1000000");
+    return uint32_t(n);
+}
+
+}  // namespace
+
 DeviceOptions readDeviceOptions(const Parser& p) {
     DeviceOptions d;
     d.device = p.str("device");
@@ -86,6 +104,7 @@ DeviceOptions readDeviceOptions(const Parser& p) {
     if (p.given("device-memory")) d.memoryBudgetMiB = uint64_t(p.integer("device-memory", 1, int64_t(1) << 30));
     d.listDevices = p.isSet("list-devices");
     d.quiet = p.isSet("quiet");
+    d.loseDeviceAtWait = simulatedDeviceLoss();
     return d;
 }
 
@@ -95,6 +114,7 @@ vk::ContextOptions contextOptions(const DeviceOptions& d) {
     co.device = d.device;
     co.quiet = d.quiet;
     co.memoryBudget = d.memoryBudgetMiB << 20;
+    co.loseDeviceAtWait = d.loseDeviceAtWait;
     return co;
 }
 

@@ -51,6 +51,7 @@ struct DeviceOptions {
     std::string device;  // empty: $VEDUTE_DEVICE, else the best
     bool validate = false, listDevices = false, quiet = false;
     uint64_t memoryBudgetMiB = 0;  // --device-memory (0: no limit of ours)
+    uint32_t loseDeviceAtWait = 0;  // $VEDUTE_SIMULATE_DEVICE_LOST (tests)
 };
 void addDeviceOptions(Parser& p);
 DeviceOptions readDeviceOptions(const Parser& p);

@@ -22,5 +22,6 @@ inline constexpr int kExitUsage = 1;     // bad option or input file
 inline constexpr int kExitNoDevice = 2;  // no usable Vulkan device
 inline constexpr int kExitOutput = 3;    // output cannot be written
 inline constexpr int kExitDeviceMemory = 4;  // what was asked does not fit in device memory
+inline constexpr int kExitDeviceLost = 5;    // the device was lost or stopped responding mid-run
 
 }  // namespace vedute

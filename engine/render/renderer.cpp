@@ -97,9 +97,10 @@ Renderer::Frame& Renderer::beginFrame() {
 
 void Renderer::waitFence(VkFence fence) const {
     // A finite wait: a lost or hung device becomes a one-line error, not a hang.
-    VkResult r = vkWaitForFences(ctx_.device(), 1, &fence, VK_TRUE, 60ull * 1000 * 1000 * 1000);
-    if (r == VK_TIMEOUT) throw Error("the Vulkan device did not finish a frame within 60 s", kExitNoDevice);
-    vk::check(r, "vkWaitForFences");
+    if (ctx_.waitForFence(fence, 60ull * 1000 * 1000 * 1000) == VK_TIMEOUT)
+        throw Error("the Vulkan device did not finish a frame within 60 s: it hung or was lost; the run stopped "
+                    "and wrote nothing more",
+                    kExitDeviceLost);
 }
 
 FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,

@@ -33,8 +33,18 @@ const char* resultName(VkResult r) {
 }
 
 void throwResult(VkResult r, const char* what) {
-    int code = (r == VK_ERROR_DEVICE_LOST || r == VK_ERROR_INITIALIZATION_FAILED) ? kExitNoDevice : 1;
+    if (r == VK_ERROR_DEVICE_LOST) throwDeviceLost(what);
+    int code = r == VK_ERROR_INITIALIZATION_FAILED ? kExitNoDevice : 1;
     throw Error(std::string(what) + " failed: " + resultName(r), code);
+}
+
+void throwDeviceLost(const char* what) {
+    // Nothing after this can use the device: the run ends here, with a code
+    // of its own so that a scheduler can tell it from bad input and retry.
+    throw Error(std::string("the Vulkan device was lost (VK_ERROR_DEVICE_LOST in ") + what +
+                    "): the driver reset it or it stopped responding; the run stopped and wrote nothing more. "
+                    "Look in the system log (dmesg) for the driver's reason, then run again",
+                kExitDeviceLost);
 }
 
 }  // namespace vedute::vk

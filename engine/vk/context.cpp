@@ -1,5 +1,7 @@
 #include "vk/context.hpp"
 
+#include "vk/loaded_modules.hpp"
+
 #include "core/error.hpp"
 #include "vk/check.hpp"
 
@@ -134,7 +136,9 @@ std::vector<DeviceInfo> Context::listDevices() {
 }
 
 Context::Context(const ContextOptions& opts)
-    : validate_(opts.validate), quiet_(opts.quiet), forceStaging_(opts.forceStaging), memoryBudget_(opts.memoryBudget) {
+    : validate_(opts.validate), quiet_(opts.quiet), forceStaging_(opts.forceStaging),
+      loseDeviceAtWait_(opts.loseDeviceAtWait), memoryBudget_(opts.memoryBudget) {
+    keepLoadedModules();
     createInstance(opts);
     try {
         std::string want = opts.device;
@@ -390,7 +394,15 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
     check(vkQueueSubmit2(queue_, 1, &si, fence.get()), "vkQueueSubmit2");
-    check(vkWaitForFences(device_, 1, &f, VK_TRUE, UINT64_MAX), "vkWaitForFences");
+    waitForFence(f, UINT64_MAX);
+}
+
+VkResult Context::waitForFence(VkFence fence, uint64_t timeoutNs) {
+    uint32_t n = fenceWaits_.fetch_add(1) + 1;
+    if (loseDeviceAtWait_ != 0 && n >= loseDeviceAtWait_) throwDeviceLost("vkWaitForFences");
+    VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, timeoutNs);
+    if (r != VK_TIMEOUT) check(r, "vkWaitForFences");
+    return r;
 }
 
 void Context::waitIdle() const {

@@ -30,6 +30,10 @@ struct ContextOptions {
     // Device memory the allocations may take, in bytes (0: what the heaps
     // hold). Smaller budgets make allocations fail early (tests, --device-memory).
     uint64_t memoryBudget = 0;
+    // The device reads as lost from this fence wait on (1: the first; 0:
+    // never): how tests reach the VK_ERROR_DEVICE_LOST path on a device
+    // that never loses itself. Apps: $VEDUTE_SIMULATE_DEVICE_LOST.
+    uint32_t loseDeviceAtWait = 0;
 };
 
 struct DeviceInfo {
@@ -104,6 +108,11 @@ public:
 
     void waitIdle() const;
 
+    // vkWaitForFences on one fence: VK_SUCCESS, or VK_TIMEOUT after
+    // `timeoutNs`; a lost device (real or simulated) throws the one-line
+    // device-lost error.
+    VkResult waitForFence(VkFence fence, uint64_t timeoutNs);
+
     // Device memory allocated through vk::Buffer and vk::Image, in bytes:
     // now, and the most at any time since resetPeakAllocated().
     uint64_t allocatedBytes() const { return memoryTally_.current(); }
@@ -133,6 +142,8 @@ private:
     bool validate_ = false;
     bool quiet_ = false;
     bool forceStaging_ = false;
+    uint32_t loseDeviceAtWait_ = 0;
+    std::atomic<uint32_t> fenceWaits_{0};
     CommandPool oneShotPool_;
     std::atomic<uint32_t> validationErrors_{0};
     mutable std::mutex messagesMutex_;

@@ -176,6 +176,23 @@ TEST(CaptureCli, RendersRealModelsAndExportsGltf) {
     EXPECT_EQ(lines(bad.output), 1u);
 }
 
+TEST(CaptureCli, ALostDeviceIsOneLineWithExitCode5AndWritesNothing) {
+    const fs::path out = tempDir() / "lost.png";
+    for (const char* wait : {"1", "2"}) {  // the first wait, and a later one
+        SCOPED_TRACE(wait);
+        CliResult r = capture("--buildings 50 --width 160 --height 100 --msaa 1 --quiet --out " + out.string(),
+                              std::string("VEDUTE_SIMULATE_DEVICE_LOST=") + wait);
+        EXPECT_EQ(r.exitCode, 5) << r.output;
+        EXPECT_EQ(lines(r.output), 1u) << r.output;
+        EXPECT_NE(r.output.find("the Vulkan device was lost (VK_ERROR_DEVICE_LOST"), std::string::npos) << r.output;
+        EXPECT_FALSE(fs::exists(out));
+    }
+    CliResult bad = capture("--buildings 50 --quiet --out " + out.string(), "VEDUTE_SIMULATE_DEVICE_LOST=soon");
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_NE(bad.output.find("VEDUTE_SIMULATE_DEVICE_LOST: 'soon' is not a wait number"), std::string::npos)
+        << bad.output;
+}
+
 TEST(CaptureCli, WhatDoesNotFitInDeviceMemoryIsOneLineAndWritesNothing) {
     const fs::path out = tempDir() / "too-big.png";
     CliResult r = capture("--buildings 50 --width 4096 --height 4096 --msaa 4 --device-memory 64 --quiet --out " +

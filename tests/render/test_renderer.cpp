@@ -187,6 +187,29 @@ TEST_F(Renderer, PendingPipelinedStatisticsSurviveASceneChange) {
     EXPECT_FALSE(renderer.finish().has_value());
 }
 
+TEST(DeviceLost, AFrameOnALostDeviceIsAOneLineErrorWithItsOwnExitCode) {
+    vk::ContextOptions o;
+    o.validate = true;
+    o.loseDeviceAtWait = 1;  // whichever wait comes first: an upload's or the frame's
+    vk::Context ctx(o);
+    std::string msg;
+    int code = 0;
+    try {
+        render::SceneBuffers scene(ctx, box());
+        render::OffscreenTarget target(ctx, 64, 48, VK_SAMPLE_COUNT_1_BIT);
+        render::Renderer renderer(ctx, target.formats());
+        (void)renderer.renderOffscreen(target, scene, boxCamera(), test::testStyle());
+    } catch (const Error& e) {
+        msg = e.what();
+        code = e.exitCode();
+    }
+    EXPECT_EQ(code, kExitDeviceLost) << msg;
+    EXPECT_NE(msg.find("the Vulkan device was lost (VK_ERROR_DEVICE_LOST in vkWaitForFences)"), std::string::npos)
+        << msg;
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    EXPECT_EQ(ctx.validationErrors(), 0u) << "tearing down after the loss is valid";
+}
+
 TEST(DeviceMemory, ATargetOverTheBudgetIsAOneLineErrorAndTheDeviceGoesOn) {
     vk::ContextOptions o;
     o.validate = true;
