@@ -50,13 +50,24 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
   target_compile_options(vedute_warnings INTERFACE -Wno-restrict)
 endif()
 if(VEDUTE_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
-  add_link_options(-fsanitize=address,undefined)
+  # Every UBSan finding aborts the test that hit it (by default UBSan
+  # reports and goes on, and a test would still pass).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined -fno-sanitize-recover=all)
+  # GCC's flow analysis under ASan reports uninitialized reads inside
+  # libstdc++'s <regex> that are not there (-Wmaybe-uninitialized false
+  # positives); the normal build keeps the warning.
+  target_compile_options(vedute_warnings INTERFACE -Wno-maybe-uninitialized)
 endif()
 
 include(cmake/Shaders.cmake)
 
 add_subdirectory(engine)
+if(VEDUTE_SANITIZE)
+  # The dlclose override (engine/vk/loaded_modules.cpp), only in that file.
+  set_source_files_properties(engine/vk/loaded_modules.cpp DIRECTORY engine
+    PROPERTIES COMPILE_DEFINITIONS VEDUTE_SANITIZE_BUILD=1)
+endif()
 add_subdirectory(apps)
 
 if(VEDUTE_BUILD_TESTS)

@@ -1,13 +1,22 @@
 #!/usr/bin/env bash
 # One command on a fresh Debian 12 machine: installs what is missing, builds
-# everything (warnings are errors under CI=true) and runs the whole test
-# suite through ctest. Validation layers are on in every GPU test.
+# the test suite and runs all of it through ctest, then each fuzz target for
+# a short time. Validation layers are on in every GPU test; warnings are
+# errors under CI=true.
+#
+# The suite is built with AddressSanitizer, UndefinedBehaviorSanitizer and
+# LeakSanitizer (scripts/sanitize.sh, folder build-asan): every test runs
+# under them, GPU tests on lavapipe included. VEDUTE_SANITIZE=0 runs the same
+# suite on the Release build (folder build) instead, about twice as fast.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-build="${VEDUTE_BUILD_DIR:-$root/build}"
-"$root/scripts/build.sh" "$build" Release
-cd "$build"
-ctest --output-on-failure --parallel "${VEDUTE_TEST_JOBS:-2}" "$@"
-# Then each loader fuzzer for a short time (skipped without clang/libFuzzer
-# or with VEDUTE_FUZZ_SECONDS=0).
+if [ "${VEDUTE_SANITIZE:-1}" = "0" ]; then
+  build="${VEDUTE_BUILD_DIR:-$root/build}"
+  "$root/scripts/build.sh" "$build" Release
+  (cd "$build" && ctest --output-on-failure --parallel "${VEDUTE_TEST_JOBS:-2}" "$@")
+else
+  "$root/scripts/sanitize.sh" "$@"
+fi
+# Then each fuzz target (skipped without clang/libFuzzer or with
+# VEDUTE_FUZZ_SECONDS=0).
 "$root/scripts/fuzz.sh" "${VEDUTE_FUZZ_SECONDS:-20}"
