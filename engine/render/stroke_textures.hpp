@@ -2,8 +2,9 @@
 // 2003): every edge is a quad textured with a start cap, a middle that
 // repeats along the stroke, and an end cap. This file builds them on the CPU:
 // procedural sets (ink, pencil, brush, dashed, charcoal), user images loaded
-// through the image module (image/image_reader), and flat test textures.
-// No Vulkan here.
+// through the image module (image/image_reader; defined in
+// stroke_image_file.cpp, so the rest needs no image library), and flat test
+// textures. No Vulkan here.
 #pragma once
 
 #include <cstdint>

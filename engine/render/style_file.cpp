@@ -14,7 +14,7 @@
 
 namespace vedute::render {
 
-namespace styles {  // generated from styles/*.json by engine/CMakeLists.txt
+namespace styles {  // generated from styles/*.json by cmake/BuiltinStyles.cmake
 struct Builtin { const char* name; const char* json; };
 extern const Builtin kBuiltins[];
 extern const size_t kBuiltinCount;
