@@ -8,6 +8,29 @@
 
 namespace vedute::json_checks {
 
+namespace {
+
+// Bytes a terminal must not get raw as \xNN: control characters always,
+// and with `ascii` every byte outside printable ASCII (a parser message
+// quotes the input's bytes, which need not be UTF-8: a PNG renamed .json).
+std::string printable(const std::string& s, bool ascii) {
+    static const char* kHex = "0123456789abcdef";
+    std::string out;
+    out.reserve(s.size());
+    for (unsigned char ch : s) {
+        if (ch >= 0x20 && ch != 0x7f && (ch < 0x80 || !ascii)) {
+            out += char(ch);
+        } else {
+            out += "\\x";
+            out += kHex[ch >> 4];
+            out += kHex[ch & 15];
+        }
+    }
+    return out;
+}
+
+}  // namespace
+
 size_t findJsonDepthExcess(std::string_view text, int maxDepth) {
     int depth = 0;
     bool inString = false;
@@ -42,7 +65,11 @@ void checkJsonDepth(std::string_view text, const std::string& file, int maxDepth
                 kExitUsage);
 }
 
-void Ctx::fail(const std::string& path, const std::string& why) const { throw Error(origin + ": " + path + ": " + why); }
+// Keys and strings from the file are valid UTF-8 (the parser checks), but
+// may hold escaped control characters ("a\nb"): kept off the one line.
+void Ctx::fail(const std::string& path, const std::string& why) const {
+    throw Error(origin + ": " + printable(path, false) + ": " + printable(why, false));
+}
 
 json parse(const std::string& text, const std::string& origin) {
     checkJsonDepth(text, origin);
@@ -52,7 +79,7 @@ json parse(const std::string& text, const std::string& origin) {
         // nlohmann's message carries the byte position: keep just that part.
         std::string what = e.what();
         auto pos = what.find("parse error");
-        throw Error(origin + ": malformed JSON: " + (pos != std::string::npos ? what.substr(pos) : what));
+        throw Error(origin + ": malformed JSON: " + printable(pos != std::string::npos ? what.substr(pos) : what, true));
     }
 }
 

@@ -53,6 +53,26 @@ TEST(Style, MalformedJsonNamesTheFile) {
     EXPECT_NE(e.find("bad.json: malformed JSON"), std::string::npos) << e;
 }
 
+// Found by fuzz_style: parser messages quote the input's bytes (a DEL, a
+// PNG's 0x89) and keys may hold escaped control characters; either is
+// written as \xNN so the message stays one printable line.
+TEST(Style, MessagesStayOnePrintableLine) {
+    auto printable = [](const std::string& s) {
+        for (unsigned char ch : s)
+            if (ch < 0x20 || ch == 0x7f) return false;
+        return true;
+    };
+    const std::string parser = errorOf("{\"stroke\x7f\x89PNG");
+    EXPECT_EQ(parser.rfind("bad.json: malformed JSON: ", 0), 0u) << parser;
+    EXPECT_TRUE(printable(parser)) << parser;
+    EXPECT_EQ(parser.find('\x89'), std::string::npos) << parser;
+    const std::string key = errorOf(R"({"sk\ny": 1, "x": 2})");
+    EXPECT_EQ(key.rfind("bad.json: /sk\\x0ay: unknown key", 0), 0u) << key;
+    const std::string value = errorOf(R"({"edges": {"units": "p\u0000x"}})");
+    EXPECT_TRUE(printable(value)) << value;
+    EXPECT_NE(value.find("/edges/units: must be \"px\" or \"m\" (got \"p\\x00x\")"), std::string::npos) << value;
+}
+
 TEST(Style, UnknownKeysAreNamed) {
     EXPECT_NE(errorOf(R"({"skye": "#ffffff"})").find("/skye: unknown key"), std::string::npos);
     EXPECT_NE(errorOf(R"({"tone": {"level": 3}})").find("/tone/level: unknown key"), std::string::npos);
