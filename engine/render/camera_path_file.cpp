@@ -22,6 +22,10 @@ using nlohmann::json;
 using namespace json_checks;
 
 constexpr int kVersion = 1;
+// Keyframe times at least this far apart (seconds): Catmull-Rom tangents
+// divide by the float difference of two times, which for times closer than
+// about 1e-30 s underflows and makes the camera between them NaN.
+constexpr double kMinKeyframeStep = 1e-6;
 
 std::string show(double v) {
     std::ostringstream s;
@@ -44,13 +48,15 @@ glm::vec3 point(const Ctx& c, const json& j, const std::string& path) {
     return p;
 }
 
-// A number in the open interval (lo, hi).
+// A number in the open interval (lo, hi), as the float it is kept in: a
+// fov of 179.999999999 is 180 in float (a projection with tan(90 degrees)).
 float openRange(const Ctx& c, const json& j, const std::string& path, float lo, float hi, const char* what) {
     if (!j.is_number()) c.fail(path, std::string("expected a number (") + what + "), got " + typeName(j));
-    double v = j.get<double>();
-    if (!std::isfinite(v) || v <= lo || v >= hi)
+    const double v = j.get<double>();
+    const float f = std::isfinite(v) && std::abs(v) < 1e30 ? float(v) : NAN;
+    if (!(f > lo && f < hi))
         c.fail(path, "must be between " + show(lo) + " and " + show(hi) + ", exclusive (got " + show(v) + ")");
-    return float(v);
+    return f;
 }
 
 const json& required(const Ctx& c, const json& obj, const std::string& path, const char* key) {
@@ -103,6 +109,10 @@ render::CameraPath parseCameraPath(const std::string& text, const std::string& o
             const render::CameraKeyframe& prev = p.keyframes.back();
             if (k.time <= prev.time)
                 c.fail(path + "/time", "must be greater than the previous keyframe's (" + show(prev.time) + "; got " +
+                                           show(k.time) + ")");
+            if (k.time - prev.time < kMinKeyframeStep)
+                c.fail(path + "/time", "must be at least " + show(kMinKeyframeStep) +
+                                           " s after the previous keyframe's (" + show(prev.time) + "; got " +
                                            show(k.time) + ")");
             if (k.orthoHeight.has_value() != prev.orthoHeight.has_value())
                 c.fail(path + (k.orthoHeight ? "/ortho_height" : "/fov"),

@@ -10,12 +10,12 @@
 //      {"time": 0.0, "position": [x, y, z], "target": [x, y, z], "fov": 45},
 //      ...]}
 //
-// At least one keyframe; times finite and strictly increasing (seconds);
-// positions and targets in metres (Z up, X east, Y north), each target
-// different from its position; "fov" the vertical field of view in degrees,
-// in (0, 180); or, instead of "fov", "ortho_height" (metres visible
-// vertically, > 0) for an orthographic camera, the same kind on every
-// keyframe.
+// At least one keyframe; times finite and strictly increasing (seconds),
+// at least 1e-6 s apart; positions and targets in metres (Z up, X east, Y
+// north), each target different from its position; "fov" the vertical field
+// of view in degrees, in (0, 180); or, instead of "fov", "ortho_height"
+// (metres visible vertically, > 0) for an orthographic camera, the same kind
+// on every keyframe. Ranges hold for the float values kept.
 #pragma once
 
 #include "render/camera_path.hpp"

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <unistd.h>
@@ -86,6 +87,15 @@ TEST(CameraPath, EachInvalidCaseNamesTheFileAndKey) {
          "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive (got 180)"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 0})"),
          "fly.json: /keyframes/1/fov: must be between 0 and 180"},
+        // Found by fuzz_camera_path: in range as doubles, not as the floats kept
+        // (a 180 degree projection; a height the writer writes as 1e8).
+        {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 179.999999999})"),
+         "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive"},
+        {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 1e-50})"),
+         "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive"},
+        // Found by fuzz_camera_path: keyframes 1e-300 s apart made NaN cameras.
+        {withKeyframe(R"({"time": 1e-300, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 30})"),
+         "fly.json: /keyframes/1/time: must be at least 1e-06 s after the previous keyframe's"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0]})"),
          "fly.json: /keyframes/1: missing \"fov\""},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 30, "ortho_height": 5})"),
@@ -94,6 +104,9 @@ TEST(CameraPath, EachInvalidCaseNamesTheFileAndKey) {
          "fly.json: /keyframes/1/ortho_height: every keyframe must use the same projection"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "ortho_height": -5})"),
          "fly.json: /keyframes/1/ortho_height: must be between 0"},
+        {R"({"vedute_camera_path": 1, "keyframes": [{"time": 0, "position": [0, 0, 9], "target": [0, 1, 0],
+             "ortho_height": 99999999.9}]})",
+         "fly.json: /keyframes/0/ortho_height: must be between 0 and 1e+08"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 30, "roll": 3})"),
          "fly.json: /keyframes/1/roll: unknown key"},
     };
@@ -152,6 +165,34 @@ TEST(CameraPath, EvenSamplesCoverTheWholePath) {
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 2, 5), 2.0);
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 4, 5), 4.0);
     EXPECT_DOUBLE_EQ(render::pathSampleTime(p, 0, 1), 0.0);
+}
+
+// What the reader accepts at its limits gives finite cameras everywhere and
+// writes back to the same keyframes (the fuzz target's checks).
+TEST(CameraPath, PathsAtTheLimitsStayFiniteAndWriteBack) {
+    const render::CameraPath p = render::parseCameraPath(
+        R"({"vedute_camera_path": 1, "interpolation": "catmull_rom", "keyframes": [
+            {"time": -1e9, "position": [-1e8, -1e8, 1e8], "target": [1e8, 1e8, -1e8], "fov": 179.9999},
+            {"time": -999999999.99999, "position": [1e8, 1e8, -1e8], "target": [-1e8, 0, 0], "fov": 1e-6},
+            {"time": 1e9, "position": [0, 0, 0], "target": [0, 0, 1], "fov": 90}]})",
+        "edge.json");
+    for (double t : {-1e9, -999999999.999995, 0.0, 1e9}) {
+        const render::Camera cam = render::cameraAt(p, t);
+        for (int i = 0; i < 3; ++i) {
+            EXPECT_TRUE(std::isfinite(cam.eye[i])) << "t = " << t;
+            EXPECT_TRUE(std::isfinite(cam.target[i])) << "t = " << t;
+        }
+        EXPECT_GT(cam.fovYDeg, 0.0f);
+        EXPECT_LT(cam.fovYDeg, 180.0f);
+    }
+    const render::CameraPath q = render::parseCameraPath(render::cameraPathJson(p), "edge.json (written)");
+    ASSERT_EQ(q.keyframes.size(), p.keyframes.size());
+    for (size_t i = 0; i < p.keyframes.size(); ++i) {
+        EXPECT_EQ(q.keyframes[i].time, p.keyframes[i].time);
+        EXPECT_EQ(q.keyframes[i].position, p.keyframes[i].position);
+        EXPECT_EQ(q.keyframes[i].target, p.keyframes[i].target);
+        EXPECT_EQ(q.keyframes[i].fovYDeg, p.keyframes[i].fovYDeg);
+    }
 }
 
 TEST(CameraPath, WrittenFilesReadBackEqual) {
