@@ -1,12 +1,14 @@
 #!/usr/bin/env bash
-# Fuzzes the model loaders (glTF, CityJSON, OSM) with libFuzzer, ASan and
-# UBSan for a short time each:  scripts/fuzz.sh [SECONDS_PER_TARGET]  (20;
-# 0 skips, as scripts/test.sh does with VEDUTE_FUZZ_SECONDS=0)
+# Fuzzes the model loaders (glTF, CityJSON, OSM) and the style and camera
+# path readers with libFuzzer, ASan and UBSan for a short time each:
+#   scripts/fuzz.sh [SECONDS_PER_TARGET]  (20; 0 skips, as scripts/test.sh
+#   does with VEDUTE_FUZZ_SECONDS=0)
 #
 # Builds tests/fuzz (a standalone clang project) in build-fuzz/, seeds one
 # corpus per target (build-fuzz/corpus-<name>) from the real test data
-# ($VEDUTE_TEST_DATA, default ../shared/data next to the checkout) plus the
-# tiny hand-written seeds in tests/fuzz/seeds/<name>/, runs each target with
+# ($VEDUTE_TEST_DATA, default ../shared/data next to the checkout), the
+# style presets (styles/) and the tiny hand-written seeds in
+# tests/fuzz/seeds/<name>/, runs each target with
 # its dictionary (tests/fuzz/dicts/<name>.dict) and exits 1 naming the target
 # and its reproducer (build-fuzz/artifacts/) when one crashed, hung
 # (-timeout=10 per input) or ran out of memory (-rss_limit_mb=2048, also the
@@ -26,7 +28,7 @@ if [ "$seconds" -eq 0 ]; then
 fi
 build="${VEDUTE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 data="${VEDUTE_TEST_DATA:-$root/../shared/data}"
-targets=(gltf cityjson osm)
+targets=(gltf cityjson osm style camera_path)
 max_seed=$((1024 * 1024))  # the targets ignore larger inputs
 
 # clang++ and a libFuzzer runtime that links (Debian: libclang-rt-14-dev).
@@ -77,6 +79,7 @@ for t in "${targets[@]}"; do
     cityjson)
       mapfile -d '' -t -O "${#files[@]}" files < <(from_data -path "$data/cityjson-*" \( -name '*.json' -o -name '*.jsonl' \)) ;;
     osm) mapfile -d '' -t -O "${#files[@]}" files < <(from_data -name '*.osm') ;;
+    style) mapfile -d '' -t -O "${#files[@]}" files < <(find "$root/styles" -name '*.json' -type f -print0) ;;
   esac
   seed "$t" "${files[@]}"
 done

@@ -1,7 +1,8 @@
-# libFuzzer targets for the model loaders (glTF, CityJSON, OSM).
+# libFuzzer targets for the model loaders (glTF, CityJSON, OSM) and the style
+# and camera path readers.
 #
 # A standalone project, not part of the main build: it needs clang (libFuzzer)
-# and compiles only the engine sources the loaders use, so neither Vulkan
+# and compiles only the engine sources the readers use, so neither Vulkan
 # libraries nor OpenImageIO are linked. Run through scripts/fuzz.sh:
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++
 cmake_minimum_required(VERSION 3.25)
@@ -61,9 +62,31 @@ add_library(vedute_fuzz_common STATIC fuzz_common.cpp)
 target_compile_options(vedute_fuzz_common PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
 target_link_libraries(vedute_fuzz_common PUBLIC vedute_fuzz_loaders)
 
-foreach(name gltf cityjson osm)
+# Only what loadStyle / loadCameraPath reach: the style and camera path
+# files, what they fill in (styles, cameras, paths), the procedural stroke
+# names (stroke_textures.cpp; user stroke images are read by
+# stroke_image_file.cpp, not here) and the built-in styles.
+include(${VEDUTE_ROOT}/cmake/BuiltinStyles.cmake)
+set(VEDUTE_FUZZ_BUILTIN_STYLES ${CMAKE_CURRENT_BINARY_DIR}/builtin_styles.cpp)
+vedute_builtin_styles(${VEDUTE_ROOT}/styles ${VEDUTE_FUZZ_BUILTIN_STYLES})
+add_library(vedute_fuzz_render_files STATIC
+  ${ENGINE}/render/style_file.cpp
+  ${ENGINE}/render/edge_style_file.cpp
+  ${ENGINE}/render/style.cpp
+  ${ENGINE}/render/stroke_textures.cpp
+  ${ENGINE}/render/camera.cpp
+  ${ENGINE}/render/camera_path.cpp
+  ${ENGINE}/render/camera_path_file.cpp
+  ${VEDUTE_FUZZ_BUILTIN_STYLES})
+target_include_directories(vedute_fuzz_render_files PUBLIC ${VEDUTE_ROOT}/shaders)  # shared_types.h
+target_compile_options(vedute_fuzz_render_files PRIVATE -fsanitize=fuzzer-no-link,address,undefined)
+target_link_libraries(vedute_fuzz_render_files PUBLIC vedute_fuzz_loaders nlohmann_json::nlohmann_json)
+
+foreach(name gltf cityjson osm style camera_path)
   add_executable(fuzz_${name} fuzz_${name}.cpp)
   target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
   target_link_libraries(fuzz_${name} PRIVATE vedute_fuzz_common)
 endforeach()
+target_link_libraries(fuzz_style PRIVATE vedute_fuzz_render_files)
+target_link_libraries(fuzz_camera_path PRIVATE vedute_fuzz_render_files)
