@@ -87,13 +87,13 @@ TEST(CameraPath, EachInvalidCaseNamesTheFileAndKey) {
          "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive (got 180)"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 0})"),
          "fly.json: /keyframes/1/fov: must be between 0 and 180"},
-        // Found by fuzz_camera_path: in range as doubles, not as the floats kept
-        // (a 180 degree projection; a height the writer writes as 1e8).
+        // In range as doubles, not as the floats kept (a 180 degree projection;
+        // a height the writer writes as 1e8): fuzz_camera_path's checks catch both.
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 179.999999999})"),
          "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 1e-50})"),
          "fly.json: /keyframes/1/fov: must be between 0 and 180, exclusive"},
-        // Found by fuzz_camera_path: keyframes 1e-300 s apart made NaN cameras.
+        // Keyframes 1e-300 s apart made NaN cameras (fuzz_camera_path checks for them).
         {withKeyframe(R"({"time": 1e-300, "position": [0, 0, 0], "target": [1, 0, 0], "fov": 30})"),
          "fly.json: /keyframes/1/time: must be at least 1e-06 s after the previous keyframe's"},
         {withKeyframe(R"({"time": 1, "position": [0, 0, 0], "target": [1, 0, 0]})"),
