@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <map>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,12 @@ struct ObjectMesh {
     std::vector<city::SurfaceClass> cls;
     std::vector<uint32_t> indices;
 };
+
+// Appends one polygon's triangles (index triples into pts; `reversed`:
+// each turned round) with one normal and class, each point added once.
+// `remap` is scratch.
+void appendPolygon(ObjectMesh& om, std::span<const glm::dvec3> pts, std::span<const uint32_t> triangles,
+                   glm::vec3 normal, city::SurfaceClass cls, bool reversed, std::vector<int64_t>& remap);
 
 // Vertices of one document, or template vertices through an instance's matrix.
 struct VertexSource {

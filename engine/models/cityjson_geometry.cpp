@@ -2,7 +2,6 @@
 
 #include "city/polygon_triangulate.hpp"
 #include "models/cityjson_semantics.hpp"
-#include "models/model.hpp"
 
 #include <glm/mat3x3.hpp>
 
@@ -73,38 +72,26 @@ void GeometryReader::polygon(const Json& surface, const VertexSource& src, bool 
                              Target& tgt, const std::string& where) {
     readRings(surface, src, flip, where);
     if (sizes_.empty()) {
-        ++counts_.degenerate;
+        if (tgt.record) tgt.record->add({}, 0, city::Triangulation{}, sem);  // degenerate in every instance
+        else ++counts_.degenerate;
         return;
     }
     const city::Triangulation tri = city::triangulatePolygon(pts_, sizes_);
+    if (tgt.record) {
+        tgt.record->add(pts_, sizes_[0], tri, sem);
+        return;
+    }
     if (tri.status == city::TriangulateStatus::Degenerate) {
         ++counts_.degenerate;
         return;
     }
     if (tri.status == city::TriangulateStatus::Partial) ++counts_.partial;
     const glm::vec3 n(tri.normal);
-    SurfaceClass cls;
-    if (sem) {
-        cls = *sem;
-    } else {
-        cls = guessSurface(n);
-        if (tgt.land && cls == SurfaceClass::Roof) cls = *tgt.land;
-    }
-    ObjectMesh& om = tgt.om;
     counts_.triangles += tri.triangles.size() / 3;
     if (counts_.triangles > counts_.maxTriangles)
         c_.fail("more than " + std::to_string(counts_.maxTriangles) + " triangles for a file of this size (templates or "
                 "instances repeated too often)", where);
-    remap_.assign(pts_.size(), -1);
-    for (uint32_t k : tri.triangles) {
-        if (remap_[k] < 0) {
-            remap_[k] = static_cast<int64_t>(om.pos.size());
-            om.pos.push_back(pts_[k]);
-            om.normal.push_back(n);
-            om.cls.push_back(cls);
-        }
-        om.indices.push_back(static_cast<uint32_t>(remap_[k]));
-    }
+    appendPolygon(tgt.om, pts_, tri.triangles, n, faceClass(n, sem, tgt.land), false, remap_);
 }
 
 void GeometryReader::geometry(const Json& g, const VertexSource& src, bool flip, Target& tgt, const std::string& where,
@@ -114,7 +101,8 @@ void GeometryReader::geometry(const Json& g, const VertexSource& src, bool flip,
     if (typeIt == g.end() || !typeIt->is_string()) c_.fail("malformed geometry: no type", where);
     const std::string& type = typeIt->get_ref<const std::string&>();
     if (!isSurfaceType(type)) {
-        ++counts_.skippedTypes[type];
+        if (tgt.record) tgt.record->skippedType = type;  // counted per instance
+        else ++counts_.skippedTypes[type];
         return;
     }
     if (type == "GeometryInstance") {
@@ -159,6 +147,27 @@ const Json* GeometryReader::templateOf(const Json& g, const std::string& where) 
     return &templates_[static_cast<size_t>(k)];
 }
 
+const TemplateMesh& GeometryReader::templateMesh(size_t k, const std::string& where) {
+    if (templateMeshes_.size() < templates_.size()) templateMeshes_.resize(templates_.size());
+    if (!templateMeshes_[k]) {
+        TemplateMesh tm;
+        ObjectMesh unused;
+        Target rec{unused, std::nullopt, &tm};
+        VertexSource src;
+        src.verts = &templateVertices_;
+        src.what = "template vertex";
+        geometry(templates_[k], src, false, rec, where + ", template " + std::to_string(k), false);
+        templateMeshes_[k] = std::move(tm);
+    }
+    return *templateMeshes_[k];
+}
+
+size_t GeometryReader::instanceTriangles(const Json& g, const std::string& where) {
+    const Json* tpl = templateOf(g, where);
+    const TemplateMesh& tm = templateMesh(static_cast<size_t>(tpl - &templates_[0]), where);
+    return tm.skippedType.empty() ? tm.triangles() : 0;
+}
+
 void GeometryReader::instance(const Json& g, const VertexSource& src, Target& tgt, const std::string& where) {
     const Json* tpl = templateOf(g, where);
     auto b = g.find("boundaries");
@@ -168,14 +177,24 @@ void GeometryReader::instance(const Json& g, const VertexSource& src, Target& tg
     glm::dmat3 m(1.0);
     glm::dvec3 offset(0.0);
     if (auto mIt = g.find("transformationMatrix"); mIt != g.end()) instanceMatrix(c_, *mIt, m, offset, where);
+    const auto k = static_cast<size_t>(tpl - &templates_[0]);
+    const TemplateMesh& tm = templateMesh(k, where);
+    if (!tm.skippedType.empty()) {
+        ++counts_.skippedTypes[tm.skippedType];
+        return;
+    }
+    // Refused before it is built: the template's triangles are known.
+    const size_t total = counts_.triangles + tm.triangles();
+    if (total > counts_.maxTriangles)
+        c_.fail("instances of template " + std::to_string(k) + " (" + std::to_string(tm.triangles()) +
+                    " triangles each) reach " + std::to_string(total) + " triangles, more than " +
+                    std::to_string(counts_.maxTriangles) + " for a file of this size (templates or instances repeated "
+                    "too often)",
+                where);
     VertexSource inst;
-    inst.verts = &templateVertices_;
-    inst.instanced = true;
     inst.m = m;
     inst.offset = offset + ref;
-    inst.what = "template vertex";
-    const bool mirror = glm::determinant(m) < 0.0;
-    geometry(*tpl, inst, mirror, tgt, where + ", template " + std::to_string(tpl - &templates_[0]), false);
+    placeTemplate(tm, inst, glm::determinant(m) < 0.0, tgt.land, tgt.om, counts_);
 }
 
 }  // namespace vedute::models::cityjson

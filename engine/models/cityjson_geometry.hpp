@@ -2,7 +2,8 @@
 // CompositeSurface, Solid (outer and inner shells), MultiSolid,
 // CompositeSolid and GeometryInstance (template vertices through
 // transformationMatrix, moved to the reference point; a mirroring matrix
-// reverses the rings so faces keep facing out). Each polygon (with holes) is
+// reverses the rings so faces keep facing out; each template triangulated
+// once, cityjson_template). Each polygon (with holes) is
 // triangulated in its plane, keeps the winding of its outer ring, and its
 // vertices carry its Newell normal and surface class. Internal to
 // engine/models.
@@ -10,6 +11,7 @@
 
 #include "city/mesh.hpp"
 #include "models/cityjson_common.hpp"
+#include "models/cityjson_template.hpp"
 
 #include <optional>
 #include <string>
@@ -21,6 +23,7 @@ namespace vedute::models::cityjson {
 struct Target {
     ObjectMesh& om;
     std::optional<city::SurfaceClass> land;  // class of up faces without semantics (non-buildings)
+    TemplateMesh* record = nullptr;           // set: a template being read, its polygons kept here instead
 };
 
 class GeometryReader {
@@ -34,6 +37,9 @@ public:
     // `flip` reverses the rings; a template may not be an instance itself.
     void geometry(const Json& g, const VertexSource& src, bool flip, Target& tgt, const std::string& where,
                   bool allowInstance);
+    // The triangles an instance g draws (its template's; read and
+    // triangulated once, on first use), before anything is transformed.
+    size_t instanceTriangles(const Json& g, const std::string& where);
     // A vertex index read through `src`.
     glm::dvec3 vertex(const Json& idx, const VertexSource& src, const std::string& where) const;
 
@@ -44,6 +50,8 @@ private:
     // The ring vertices of `surface` into pts_/sizes_.
     void readRings(const Json& surface, const VertexSource& src, bool flip, const std::string& where);
     const Json* templateOf(const Json& g, const std::string& where) const;
+    // Template k read (and triangulated) the first time an instance uses it.
+    const TemplateMesh& templateMesh(size_t k, const std::string& where);
     void instance(const Json& g, const VertexSource& src, Target& tgt, const std::string& where);
 
     const Ctx& c_;
@@ -54,6 +62,7 @@ private:
     std::vector<glm::dvec3> pts_;
     std::vector<uint32_t> sizes_;
     std::vector<int64_t> remap_;
+    std::vector<std::optional<TemplateMesh>> templateMeshes_;  // by template index
 };
 
 }  // namespace vedute::models::cityjson

@@ -73,9 +73,13 @@ void Reader::objects(const Json& doc, const std::string& where) {
     }
     if (!objs->is_object()) c_.fail("CityObjects is not an object", where);
     counts_.objectCount += objs->size();
+    std::vector<Drawn> drawn;
+    for (auto it = objs->begin(); it != objs->end(); ++it)
+        if (auto lod = objectLod(it.key(), it.value(), *objs, where)) drawn.push_back({&it.key(), &it.value(), *lod});
+    checkInstances(drawn, where);
     VertexSource src;
     src.verts = &verts;
-    for (auto it = objs->begin(); it != objs->end(); ++it) object(it.key(), it.value(), *objs, src, where);
+    for (const Drawn& d : drawn) object(*d.id, *d.obj, d.lod, src, where);
 }
 
 LoadedModel Reader::finish() const { return buildModel(c_, meshes_, counts_, opts_); }
@@ -108,32 +112,59 @@ std::vector<double> Reader::surfaceLods(const Json& geo, const std::string& wher
     return lods;
 }
 
-void Reader::object(const std::string& id, const Json& obj, const Json& all, const VertexSource& src,
-                    const std::string& where) {
-    const std::string prefix = where.empty() ? std::string() : where + ", ";
-    if (!obj.is_object()) c_.fail("CityObject is not an object", prefix + "CityObject '" + id + "'");
+std::string Reader::objectWhere(const std::string& id, const std::string& where) {
+    return (where.empty() ? std::string() : where + ", ") + "CityObject '" + id + "'";
+}
+
+std::optional<double> Reader::objectLod(const std::string& id, const Json& obj, const Json& all,
+                                        const std::string& where) {
+    if (!obj.is_object()) c_.fail("CityObject is not an object", objectWhere(id, where));
     auto geo = obj.find("geometry");
-    if (geo == obj.end()) return;
-    if (!geo->is_array()) c_.fail("malformed CityObject: geometry is not an array", prefix + "CityObject '" + id + "'");
-    if (geo->empty()) return;
+    if (geo == obj.end()) return std::nullopt;
+    if (!geo->is_array()) c_.fail("malformed CityObject: geometry is not an array", objectWhere(id, where));
+    if (geo->empty()) return std::nullopt;
     ++counts_.withGeometry;
-    const std::string type = obj.value("type", "");
-    const std::vector<double> lods = surfaceLods(*geo, prefix + "CityObject '" + id + "'");
-    if (lods.empty()) return;
+    const std::vector<double> lods = surfaceLods(*geo, objectWhere(id, where));
+    if (lods.empty()) return std::nullopt;
     const double lod = chooseLod(lods, opts_.lod);
     counts_.lods.insert(lods.begin(), lods.end());
     if (opts_.lod >= 0 && std::floor(lod) != opts_.lod) ++counts_.otherLodObjects;
     // An LoD0 footprint over children with solids (3D BAG) is drawn by them.
-    if (lod >= 0.0 && lod < 1.0 && opts_.lod != 0 && childHasSolidLod(obj, all, templates_)) return;
+    if (lod >= 0.0 && lod < 1.0 && opts_.lod != 0 && childHasSolidLod(obj, all, templates_)) return std::nullopt;
+    return lod;
+}
 
+void Reader::checkInstances(const std::vector<Drawn>& drawn, const std::string& where) {
+    size_t total = counts_.triangles;
+    bool any = false;
+    for (const Drawn& d : drawn) {
+        const Json& geo = d.obj->at("geometry");
+        for (size_t k = 0; k < geo.size(); ++k) {
+            const Json& g = geo[k];
+            if (g.value("type", "") != "GeometryInstance" || geometryLod(g, templates_) != d.lod) continue;
+            total += geometry_.instanceTriangles(g, objectWhere(*d.id, where) + ", geometry " + std::to_string(k));
+            any = true;
+        }
+    }
+    if (any && total > counts_.maxTriangles)
+        c_.fail("geometry instances would make " + std::to_string(total) + " triangles, more than " +
+                    std::to_string(counts_.maxTriangles) + " for a file of this size (templates or instances repeated "
+                    "too often)",
+                where);
+}
+
+void Reader::object(const std::string& id, const Json& obj, double lod, const VertexSource& src,
+                    const std::string& where) {
+    const Json& geo = obj.at("geometry");
     ObjectMesh om;
     om.name = id;
+    const std::string type = obj.value("type", "");
     const bool building = isBuildingType(type);
     Target tgt{om, building ? std::nullopt : landClass(type)};
-    for (size_t k = 0; k < geo->size(); ++k) {
-        const Json& g = (*geo)[k];
+    for (size_t k = 0; k < geo.size(); ++k) {
+        const Json& g = geo[k];
         if (!isSurfaceType(g.value("type", "")) || geometryLod(g, templates_) != lod) continue;
-        geometry_.geometry(g, src, false, tgt, prefix + "CityObject '" + id + "', geometry " + std::to_string(k), true);
+        geometry_.geometry(g, src, false, tgt, objectWhere(id, where) + ", geometry " + std::to_string(k), true);
         if (!building && g.contains("semantics")) om.refineEdges = true;
     }
     if (building) om.refineEdges = true;

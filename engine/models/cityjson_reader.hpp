@@ -9,6 +9,7 @@
 #include "models/model.hpp"
 
 #include <cstddef>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,8 +34,20 @@ private:
     void transform(const Json& t, const std::string& where);
     std::vector<glm::dvec3> readVertices(const Json& arr, bool transformed, const char* what,
                                          const std::string& where) const;
-    void object(const std::string& id, const Json& obj, const Json& all, const VertexSource& src,
-                const std::string& where);
+    // An object to draw, at its LoD.
+    struct Drawn {
+        const std::string* id;
+        const Json* obj;
+        double lod;
+    };
+    static std::string objectWhere(const std::string& id, const std::string& where);
+    // The LoD obj is drawn at; nullopt: nothing to draw (counted).
+    std::optional<double> objectLod(const std::string& id, const Json& obj, const Json& all,
+                                    const std::string& where);
+    // Fails before anything is built when the drawn objects' geometry
+    // instances alone would exceed the triangle budget.
+    void checkInstances(const std::vector<Drawn>& drawn, const std::string& where);
+    void object(const std::string& id, const Json& obj, double lod, const VertexSource& src, const std::string& where);
     // The LoDs of obj's surface geometries (others counted as skipped).
     std::vector<double> surfaceLods(const Json& geo, const std::string& where);
 

@@ -1,8 +1,16 @@
 #include "models/cityjson_semantics.hpp"
 
+#include "models/model.hpp"
+
 namespace vedute::models::cityjson {
 
 using city::SurfaceClass;
+
+SurfaceClass faceClass(glm::vec3 normal, std::optional<SurfaceClass> sem, std::optional<SurfaceClass> land) {
+    if (sem) return *sem;
+    const SurfaceClass guess = guessSurface(normal);
+    return land && guess == SurfaceClass::Roof ? *land : guess;
+}
 
 bool isBuildingType(const std::string& t) { return t.rfind("Building", 0) == 0; }
 

@@ -5,6 +5,8 @@
 #include "city/mesh.hpp"
 #include "models/cityjson_common.hpp"
 
+#include <glm/vec3.hpp>
+
 #include <optional>
 #include <string>
 
@@ -16,6 +18,10 @@ std::optional<city::SurfaceClass> landClass(const std::string& t);
 // RoofSurface -> roof, WallSurface/Window/Door -> wall, GroundSurface -> ground.
 std::optional<city::SurfaceClass> semanticClass(const std::string& t);
 bool isSurfaceType(const std::string& t);
+// A face's class: its semantics, else guessed from its normal, up faces of
+// a non-building taking the object's `land` class.
+city::SurfaceClass faceClass(glm::vec3 normal, std::optional<city::SurfaceClass> sem,
+                             std::optional<city::SurfaceClass> land);
 
 // An element of a (possibly null or short) semantics values array.
 const Json* element(const Json* arr, size_t i);
