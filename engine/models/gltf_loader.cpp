@@ -80,22 +80,13 @@ void checkAsset(const Ctx& c, const tinygltf::Model& m) {
     checkRequiredExtensions(c, m.extensionsRequired);
 }
 
-// Decodes every used mesh once and counts the output. Instancing can make a
-// small file expand without bound: besides the absolute cap, allow at most 4
-// triangles per byte of buffer data (real models: far fewer).
-uint64_t countTriangles(const Ctx& c, const tinygltf::Model& m, Meshes& meshes, const std::vector<Instance>& inst) {
+// The output budget: instancing can make a small file expand without
+// bound, so besides the absolute cap allow at most 4 triangles per byte of
+// buffer data (real models: far fewer).
+uint64_t triangleLimit(const tinygltf::Model& m) {
     uint64_t dataBytes = 0;
     for (const auto& b : m.buffers) dataBytes += b.data.size();
-    const uint64_t limit = std::min<uint64_t>(kMaxTriangles, std::max<uint64_t>(2'000'000, 4 * (dataBytes + 4096)));
-    uint64_t total = 0;
-    for (const auto& in : inst) {
-        total += meshes.get(in.mesh).triangles;
-        if (total > limit)
-            c.fail("more than " + std::to_string(limit) + " triangles (" + std::to_string(inst.size()) +
-                       " mesh instances), too large to load for a file of this size",
-                   "node " + std::to_string(in.node));
-    }
-    return total;
+    return std::min<uint64_t>(kMaxTriangles, std::max<uint64_t>(2'000'000, 4 * (dataBytes + 4096)));
 }
 
 // Warnings for the skipped primitives; fails when nothing is left to draw.
@@ -129,10 +120,12 @@ void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
     std::string rootWhere;
     const std::vector<int> roots = sceneRoots(c, m, rootWhere);
     const glm::dmat4 frame = outputFrame(c, m, opts, out.warnings);
-    const std::vector<Instance> inst = collectInstances(c, m, acc, roots, frame);
+    // Every used mesh decoded once, and the output counted, as the instances are collected.
+    TriangleBudget budget{[&](int mesh) { return meshes.get(mesh).triangles; }, triangleLimit(m)};
+    const std::vector<Instance> inst = collectInstances(c, m, acc, roots, frame, budget);
     if (inst.empty()) c.fail("no node of the scene has a mesh, nothing to draw", "nodes");
 
-    const uint64_t total = countTriangles(c, m, meshes, inst);
+    const uint64_t total = budget.total;
     reportSkipped(c, meshes.skipped(), total, out.warnings);
     out.origin = modelOrigin(c, meshes, inst);
 

@@ -118,14 +118,15 @@ std::string instanceName(const tinygltf::Model& m, int ni) {
 }
 
 // EXT_mesh_gpu_instancing's TRANSLATION, ROTATION and SCALE, each decoded
-// and checked (empty when not given), and their common count.
+// and checked (empty when not given), and their common count, given to
+// `counted` before anything is decoded.
 struct InstancingData {
     std::vector<double> t, r, s;
     int64_t count = -1;
 };
 
 InstancingData readInstancing(const Ctx& c, const tinygltf::Model& m, const Accessors& acc, int ni,
-                              const std::string& where) {
+                              const std::string& where, const std::function<void(uint64_t)>& counted) {
     const auto& ext = m.nodes[size_t(ni)].extensions.at("EXT_mesh_gpu_instancing");
     const auto& attrs = ext.IsObject() ? ext.Get("attributes") : tinygltf::Value();
     if (!attrs.IsObject()) c.fail("no attributes", where);
@@ -139,7 +140,9 @@ InstancingData readInstancing(const Ctx& c, const tinygltf::Model& m, const Acce
             c.fail(std::string(name) + " " + accWhere(ai) + " is " + typeName(a.type), where);
         if (a.count > kMaxInstances) c.fail(std::string(name) + " has too many instances (" + std::to_string(a.count) + ")", where);
         if (d.count >= 0 && int64_t(a.count) != d.count) c.fail("TRANSLATION, ROTATION and SCALE counts differ", where);
+        const bool first = d.count < 0;
         d.count = int64_t(a.count);
+        if (first) counted(uint64_t(d.count));
         out = acc.decode<double>(ai, where + " " + name);
         for (double v : out)
             if (!std::isfinite(v)) c.fail(std::string(name) + " has a NaN or infinite value", where);
@@ -164,13 +167,26 @@ glm::dmat4 instanceTransform(const InstancingData& d, size_t k) {
     return t;
 }
 
+// `count` instances of `mesh` charged to the budget (`instances` collected
+// before them); fails when they do not fit.
+void charge(const Ctx& c, TriangleBudget& budget, int mesh, uint64_t count, size_t instances,
+            const std::string& where) {
+    budget.total += count * budget.meshTriangles(mesh);
+    if (budget.total > budget.limit)
+        c.fail("more than " + std::to_string(budget.limit) + " triangles (" + std::to_string(instances + count) +
+                   " mesh instances), too large to load for a file of this size",
+               where);
+}
+
 // EXT_mesh_gpu_instancing: one instance per TRANSLATION/ROTATION/SCALE element.
 void addInstancing(const Ctx& c, const tinygltf::Model& m, const Accessors& acc, int ni, const Instance& base,
-                   std::vector<Instance>& inst) {
+                   std::vector<Instance>& inst, TriangleBudget& budget) {
     std::string where = "node " + std::to_string(ni) + ", EXT_mesh_gpu_instancing";
-    const InstancingData d = readInstancing(c, m, acc, ni, where);
-    if (inst.size() + uint64_t(d.count) > kMaxInstances)
-        c.fail("more than " + std::to_string(kMaxInstances) + " mesh instances, too many to load", where);
+    const InstancingData d = readInstancing(c, m, acc, ni, where, [&](uint64_t count) {
+        if (inst.size() + count > kMaxInstances)
+            c.fail("more than " + std::to_string(kMaxInstances) + " mesh instances, too many to load", where);
+        charge(c, budget, base.mesh, count, inst.size(), where);
+    });
     for (int64_t i = 0; i < d.count; ++i) {
         Instance in = base;
         in.world = base.world * instanceTransform(d, size_t(i));
@@ -182,7 +198,7 @@ void addInstancing(const Ctx& c, const tinygltf::Model& m, const Accessors& acc,
 
 // The instances of node `ni` (placed by `world`), if it has a mesh.
 void addNodeInstances(const Ctx& c, const tinygltf::Model& m, const Accessors& acc, int ni, const glm::dmat4& world,
-                      std::vector<Instance>& inst) {
+                      std::vector<Instance>& inst, TriangleBudget& budget) {
     const auto& node = m.nodes[size_t(ni)];
     if (node.mesh < 0) return;
     if (size_t(node.mesh) >= m.meshes.size())
@@ -193,8 +209,12 @@ void addNodeInstances(const Ctx& c, const tinygltf::Model& m, const Accessors& a
     in.node = ni;
     in.mesh = node.mesh;
     in.name = instanceName(m, ni);
-    if (node.extensions.count("EXT_mesh_gpu_instancing")) addInstancing(c, m, acc, ni, in, inst);
-    else inst.push_back(std::move(in));
+    if (node.extensions.count("EXT_mesh_gpu_instancing")) {
+        addInstancing(c, m, acc, ni, in, inst, budget);
+    } else {
+        charge(c, budget, node.mesh, 1, inst.size(), "node " + std::to_string(ni));
+        inst.push_back(std::move(in));
+    }
     if (inst.size() > kMaxInstances)
         c.fail("more than " + std::to_string(kMaxInstances) + " mesh instances, too many to load",
                "node " + std::to_string(ni));
@@ -233,7 +253,8 @@ std::vector<int> sceneRoots(const Ctx& c, const tinygltf::Model& m, std::string&
 }
 
 std::vector<Instance> collectInstances(const Ctx& c, const tinygltf::Model& m, const Accessors& acc,
-                                       const std::vector<int>& roots, const glm::dmat4& frame) {
+                                       const std::vector<int>& roots, const glm::dmat4& frame,
+                                       TriangleBudget& budget) {
     std::vector<Instance> inst;
     // Walk the trees (each node once: a node listed as a root and also as a
     // child is drawn once).
@@ -250,7 +271,7 @@ std::vector<Instance> collectInstances(const Ctx& c, const tinygltf::Model& m, c
             if (seen[size_t(ni)]) continue;
             seen[size_t(ni)] = 1;
             glm::dmat4 world = parentM * localTransform(c, m, ni);
-            addNodeInstances(c, m, acc, ni, world, inst);
+            addNodeInstances(c, m, acc, ni, world, inst, budget);
             const auto& children = m.nodes[size_t(ni)].children;
             for (auto it = children.rbegin(); it != children.rend(); ++it) stack.push_back({*it, world});
         }
@@ -262,6 +283,7 @@ std::vector<Instance> collectInstances(const Ctx& c, const tinygltf::Model& m, c
             in.world = frame;
             in.mesh = int(mi);
             in.name = m.meshes[mi].name.empty() ? "mesh " + std::to_string(mi) : m.meshes[mi].name;
+            charge(c, budget, in.mesh, 1, inst.size(), "meshes");
             inst.push_back(std::move(in));
         }
     return inst;

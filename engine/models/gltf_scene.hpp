@@ -12,6 +12,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -36,9 +38,20 @@ void checkNodeGraph(const Ctx& c, const tinygltf::Model& m);
 // else every parentless node; each checked to exist. `where` names their list.
 std::vector<int> sceneRoots(const Ctx& c, const tinygltf::Model& m, std::string& where);
 
+// The triangles the instances draw, charged as each node is reached and
+// checked against `limit` before its instances are made: a mesh instanced a
+// million times fails at once, not after a million transforms.
+struct TriangleBudget {
+    std::function<uint64_t(int mesh)> meshTriangles;  // an existing mesh's triangles
+    uint64_t limit = 0;
+    uint64_t total = 0;  // of the instances collected
+};
+
 // Every mesh instance under `roots` (each node once), `frame` applied on
-// top; with no scenes and no nodes, every mesh once.
+// top; with no scenes and no nodes, every mesh once. Fails ("too large")
+// when they would draw more than budget.limit triangles.
 std::vector<Instance> collectInstances(const Ctx& c, const tinygltf::Model& m, const Accessors& acc,
-                                       const std::vector<int>& roots, const glm::dmat4& frame);
+                                       const std::vector<int>& roots, const glm::dmat4& frame,
+                                       TriangleBudget& budget);
 
 }  // namespace vedute::models::gltf
