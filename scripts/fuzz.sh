@@ -7,8 +7,9 @@
 # Builds tests/fuzz (a standalone clang project) in build-fuzz/, seeds one
 # corpus per target (build-fuzz/corpus-<name>) from the real test data
 # ($VEDUTE_TEST_DATA, default ../shared/data next to the checkout), the
-# style presets (styles/) and the tiny hand-written seeds in
-# tests/fuzz/seeds/<name>/, runs each target with
+# style presets (styles/), the tiny hand-written seeds in
+# tests/fuzz/seeds/<name>/ and the loader findings kept in tests/fuzz/crashes/
+# (so every run replays them), runs each target with
 # its dictionary (tests/fuzz/dicts/<name>.dict) and exits 1 naming the target
 # and its reproducer (build-fuzz/artifacts/) when one crashed, hung
 # (-timeout=10 per input) or ran out of memory (-rss_limit_mb=2048, also the
@@ -74,6 +75,7 @@ from_data() {  # from_data <find arguments>...: NUL-separated matches under $dat
 }
 for t in "${targets[@]}"; do
   mapfile -d '' -t files < <(find "$root/tests/fuzz/seeds/$t" -type f -print0)
+  mapfile -d '' -t -O "${#files[@]}" files < <(find "$root/tests/fuzz/crashes" -name "$t-*.bin" -type f -print0)
   case "$t" in
     gltf) mapfile -d '' -t -O "${#files[@]}" files < <(from_data \( -name '*.gltf' -o -name '*.glb' \)) ;;
     cityjson)

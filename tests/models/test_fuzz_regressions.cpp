@@ -1,5 +1,7 @@
 // Inputs the fuzzers found that made a loader expand a small file into
-// gigabytes: each now fails with one line or loads small.
+// gigabytes: each now fails with one line or loads small. The failures are
+// found before the output is built: their messages name the count the
+// loader predicted (all the instances), not where building stopped.
 #include "test_support.hpp"
 
 #include "core/error.hpp"
@@ -20,9 +22,11 @@ fs::path copyAs(const std::string& name, const std::string& ext) {
 }
 
 TEST(FuzzRegressions, AmplifyingInputsAreBounded) {
-    struct Case { const char* name; const char* ext; bool mayLoad; };
-    for (const Case& k : {Case{"gltf-instancing-oom", ".gltf", false}, Case{"cityjson-instance-oom", ".json", false},
-                          Case{"osm-member-oom", ".osm", true}}) {
+    struct Case { const char* name; const char* ext; bool mayLoad; const char* predicted; };
+    for (const Case& k : {Case{"gltf-instancing-oom", ".gltf", false, "(1048576 mesh instances)"},
+                          // 500 instances of a 3042-triangle template, counted before any is placed
+                          Case{"cityjson-instance-oom", ".json", false, "would make 1521000 triangles"},
+                          Case{"osm-member-oom", ".osm", true, ""}}) {
         SCOPED_TRACE(k.name);
         fs::path f = copyAs(k.name, k.ext);
         try {
@@ -33,6 +37,7 @@ TEST(FuzzRegressions, AmplifyingInputsAreBounded) {
             EXPECT_FALSE(k.mayLoad) << e.what();
             EXPECT_NE(std::string(e.what()).find(f.string()), std::string::npos) << e.what();
             EXPECT_NE(std::string(e.what()).find("too"), std::string::npos) << e.what();
+            EXPECT_NE(std::string(e.what()).find(k.predicted), std::string::npos) << e.what();
         }
     }
 }
