@@ -1,6 +1,9 @@
 #include "models/osm_extract.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <deque>
+#include <set>
 #include <string_view>
 #include <unordered_set>
 
@@ -21,36 +24,49 @@ Tags tagsOf(const pugi::xml_node& e) {
     return tags;
 }
 
-// Joins way node lists into closed rings; false when one stays open.
-bool joinRings(std::vector<std::vector<int64_t>> ways, std::vector<std::vector<int64_t>>& rings) {
+// Joins way node lists into closed rings; false when one stays open. A ring
+// grows by the first unused way (in list order) with an end on one of its
+// ends, found through an index of the ways' end nodes (scanning every way
+// for every step took minutes for a relation of 50,000 member ways).
+bool joinRings(const std::vector<std::vector<int64_t>>& ways, std::vector<std::vector<int64_t>>& rings) {
+    constexpr size_t kNone = SIZE_MAX;
+    std::unordered_map<int64_t, std::set<size_t>> byEnd;  // node -> unused ways that end there
+    for (size_t k = 0; k < ways.size(); ++k)
+        if (!ways[k].empty()) {
+            byEnd[ways[k].front()].insert(k);
+            byEnd[ways[k].back()].insert(k);
+        }
+    auto firstAt = [&](int64_t node) {
+        auto it = byEnd.find(node);
+        return it == byEnd.end() || it->second.empty() ? kNone : *it->second.begin();
+    };
     std::vector<bool> used(ways.size(), false);
+    auto take = [&](size_t k) {
+        used[k] = true;
+        byEnd[ways[k].front()].erase(k);
+        byEnd[ways[k].back()].erase(k);
+    };
     for (size_t s = 0; s < ways.size(); ++s) {
         if (used[s] || ways[s].empty()) continue;
-        used[s] = true;
-        std::vector<int64_t> ring = ways[s];
+        take(s);
+        std::deque<int64_t> ring(ways[s].begin(), ways[s].end());
         while (ring.size() < 2 || ring.front() != ring.back()) {
-            bool grown = false;
-            for (size_t k = 0; k < ways.size() && !grown; ++k) {
-                if (used[k] || ways[k].empty()) continue;
-                const auto& w = ways[k];
-                if (w.front() == ring.back()) {
-                    ring.insert(ring.end(), w.begin() + 1, w.end());
-                } else if (w.back() == ring.back()) {
-                    ring.insert(ring.end(), w.rbegin() + 1, w.rend());
-                } else if (w.back() == ring.front()) {
-                    ring.insert(ring.begin(), w.begin(), w.end() - 1);
-                } else if (w.front() == ring.front()) {
-                    ring.insert(ring.begin(), w.rbegin(), w.rend() - 1);
-                } else {
-                    continue;
-                }
-                used[k] = true;
-                grown = true;
+            const size_t k = std::min(firstAt(ring.back()), firstAt(ring.front()));
+            if (k == kNone) return false;
+            const auto& w = ways[k];
+            if (w.front() == ring.back()) {
+                ring.insert(ring.end(), w.begin() + 1, w.end());
+            } else if (w.back() == ring.back()) {
+                ring.insert(ring.end(), w.rbegin() + 1, w.rend());
+            } else if (w.back() == ring.front()) {
+                ring.insert(ring.begin(), w.begin(), w.end() - 1);
+            } else {  // w.front() == ring.front()
+                ring.insert(ring.begin(), w.rbegin(), w.rend() - 1);
             }
-            if (!grown) return false;
+            take(k);
         }
         if (ring.size() < 4) return false;
-        rings.push_back(std::move(ring));
+        rings.emplace_back(ring.begin(), ring.end());
     }
     return true;
 }
@@ -85,6 +101,7 @@ void readWays(const pugi::xml_node& root, Extract& ex) {
             c.part = part && !building;
             c.tags = tags;
             c.outer.push_back(way.refs);
+            ex.ringPoints += way.refs.size();
             ex.cands.push_back(std::move(c));
         }
         ex.ways[id] = std::move(way);
@@ -124,9 +141,10 @@ void addRelationRings(const pugi::xml_node& r, const Extract& ex, Candidate& c, 
         ringPoints += it->second.refs.size();
         (role == "inner" ? innerWays : outerWays).push_back(it->second.refs);
     }
-    if (ringPoints > kMaxRingPoints) {  // no building has this many corners: don't triangulate it
+    if (ringPoints > kMaxRingPoints) {  // no building has this many corners: don't join or triangulate it
         c.skip = true;
         skipped.unclosed.add(c.name);
+        return;
     }
     if (!complete) {
         c.skip = true;
@@ -137,7 +155,9 @@ void addRelationRings(const pugi::xml_node& r, const Extract& ex, Candidate& c, 
     }
 }
 
-void readRelations(const pugi::xml_node& root, Extract& ex, Skipped& skipped) {
+// Building multipolygons; stops once the candidates' ring points pass
+// maxRingPoints (the loader then fails).
+void readRelations(const pugi::xml_node& root, Extract& ex, Skipped& skipped, size_t maxRingPoints) {
     for (const pugi::xml_node& r : root.children("relation")) {
         if (!live(r)) continue;
         ++ex.relationCount;
@@ -149,7 +169,11 @@ void readRelations(const pugi::xml_node& root, Extract& ex, Skipped& skipped) {
         c.part = part && !building;
         c.tags = tags;
         addRelationRings(r, ex, c, skipped);
+        if (!c.skip)
+            for (const auto* rings : {&c.outer, &c.inner})
+                for (const auto& ring : *rings) ex.ringPoints += ring.size();
         ex.cands.push_back(std::move(c));
+        if (ex.ringPoints > maxRingPoints) return;
     }
 }
 
@@ -164,12 +188,12 @@ void SkipList::report(const std::string& why, std::vector<std::string>& warnings
     warnings.push_back(s + ")");
 }
 
-Extract readExtract(const pugi::xml_node& root, Skipped& skipped) {
+Extract readExtract(const pugi::xml_node& root, Skipped& skipped, size_t maxRingPoints) {
     Extract ex;
     readNodes(root, ex);
     readWays(root, ex);
     checkWayRings(ex.cands, skipped);  // before the relations join theirs
-    readRelations(root, ex, skipped);
+    readRelations(root, ex, skipped, maxRingPoints);
     return ex;
 }
 

@@ -51,9 +51,11 @@ struct Extract {
     std::unordered_map<int64_t, Way> ways;
     std::vector<Candidate> cands;  // ways first, then relations
     size_t wayCount = 0, relationCount = 0, badNodes = 0;
+    size_t ringPoints = 0;  // node refs of the candidates' rings (skipped relations not counted)
 };
 
-// The building candidates of the <osm> element `root`.
-Extract readExtract(const pugi::xml_node& root, Skipped& skipped);
+// The building candidates of the <osm> element `root`. Stops reading
+// relations once ringPoints passes maxRingPoints (the caller fails then).
+Extract readExtract(const pugi::xml_node& root, Skipped& skipped, size_t maxRingPoints);
 
 }  // namespace vedute::models::osm

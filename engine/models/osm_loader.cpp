@@ -27,23 +27,30 @@
 //   LoadedModel::origin = (centre lon, centre lat, 0) in degrees.
 // - No colour hints (MeshVertex::hint stays 0; building:colour is not read).
 //
-// The steps have files of their own: osm_extract (the XML into building
-// candidates), osm_footprints (rings in metres, outlines drawn by their
-// parts), osm_buildings (faces and edges of one building) and osm_tags
-// (tag values).
+// - Limits (one-line errors naming the file): files up to 1 GiB
+//   (osm::kMaxFileBytes), elements nested at most 64 deep
+//   (xml_checks::kMaxXmlDepth; OSM needs 3), both checked before pugixml
+//   parses; building ring corners, all buildings together, at most one per
+//   8 bytes of file and never fewer than 100,000 (osm::maxRingPoints:
+//   relations can list one way many times); one relation's rings at most
+//   100,000 corners (skipped beyond).
+//
+// The steps have files of their own: osm_document (reading and parsing,
+// with the limits), osm_extract (the XML into building candidates),
+// osm_footprints (rings in metres, outlines drawn by their parts),
+// osm_buildings (faces and edges of one building) and osm_tags (tag
+// values).
 #include "models/model.hpp"
 
 #include "core/error.hpp"
 #include "models/osm_buildings.hpp"
+#include "models/osm_document.hpp"
 #include "models/osm_extract.hpp"
 #include "models/osm_footprints.hpp"
 
 #include <glm/common.hpp>
 #include <pugixml.hpp>
 
-#include <algorithm>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 namespace vedute::models {
@@ -51,34 +58,6 @@ namespace vedute::models {
 namespace {
 
 using namespace osm;
-
-std::string lineOf(const std::string& text, ptrdiff_t offset) {
-    const auto end = text.begin() + std::clamp<ptrdiff_t>(offset, 0, static_cast<ptrdiff_t>(text.size()));
-    return "line " + std::to_string(1 + std::count(text.begin(), end, '\n'));
-}
-
-std::string readText(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot open file");
-    std::ostringstream s;
-    s << in.rdbuf();
-    return s.str();
-}
-
-// The <osm> root of the parsed document; fails for malformed XML or another root.
-pugi::xml_node osmRoot(const std::string& path, const std::string& text, pugi::xml_document& doc) {
-    if (text.find_first_not_of(" \t\r\n") == std::string::npos) throw Error(path + ": empty file (no OSM XML)");
-    const pugi::xml_parse_result parsed = doc.load_buffer(text.data(), text.size());
-    if (!parsed)
-        throw Error(path + ": malformed XML: " + parsed.description() + " (" + lineOf(text, parsed.offset) + ")");
-    const pugi::xml_node root = doc.child("osm");
-    if (!root) {
-        const pugi::xml_node first = doc.first_child();
-        throw Error(path + ": not an OSM XML file (root element <" + std::string(first ? first.name() : "") +
-                    ">, expected <osm>)");
-    }
-    return root;
-}
 
 // Every candidate not skipped as an object of `model`.
 void buildAll(const std::vector<Candidate>& cands, LoadedModel& model, Skipped& skipped, BuildCounts& counts) {
@@ -137,9 +116,14 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
     (void)opts;  // OSM is Z-up, has one level of detail and no creases to find
     const std::string text = readText(path);
     pugi::xml_document doc;
-    const pugi::xml_node root = osmRoot(path, text, doc);
+    const pugi::xml_node root = parseDocument(path, text, doc);
     Skipped skipped;
-    Extract ex = readExtract(root, skipped);
+    const size_t maxPoints = maxRingPoints(text.size());
+    Extract ex = readExtract(root, skipped, maxPoints);
+    if (ex.ringPoints > maxPoints)
+        throw Error(path + ": building outlines with more than " + std::to_string(maxPoints) +
+                    " corners in all, too many for a file of " + std::to_string(text.size()) +
+                    " bytes (member ways listed by too many relations)");
     if (ex.cands.empty())
         throw Error(path + ": no buildings (" + std::to_string(ex.wayCount) + " ways, " +
                     std::to_string(ex.relationCount) + " relations; none tagged building=* or building:part=*)");

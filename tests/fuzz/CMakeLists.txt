@@ -44,6 +44,7 @@ add_library(vedute_fuzz_loaders STATIC
   ${ENGINE}/city/polygon_triangulate.cpp
   ${ENGINE}/city/earcut.cpp
   ${ENGINE}/core/json_checks.cpp
+  ${ENGINE}/core/xml_checks.cpp
   ${ENGINE}/city/extrude.cpp
   ${ENGINE}/city/mesher.cpp
   ${ENGINE}/city/geometry.cpp
