@@ -1,5 +1,6 @@
 #include "models/osm_extract.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <deque>
@@ -27,7 +28,7 @@ Tags tagsOf(const pugi::xml_node& e) {
 // Joins way node lists into closed rings; false when one stays open. A ring
 // grows by the first unused way (in list order) with an end on one of its
 // ends, found through an index of the ways' end nodes (scanning every way
-// for every step took minutes for a relation of 50,000 member ways).
+// at every step is quadratic: 4.4 s under ASan for 10,000 member ways).
 bool joinRings(const std::vector<std::vector<int64_t>>& ways, std::vector<std::vector<int64_t>>& rings) {
     constexpr size_t kNone = SIZE_MAX;
     std::unordered_map<int64_t, std::set<size_t>> byEnd;  // node -> unused ways that end there
