@@ -1,6 +1,7 @@
 #include "render/camera_path_file.hpp"
 
 #include "core/error.hpp"
+#include "core/file_read.hpp"
 #include "core/json_checks.hpp"
 
 #include <nlohmann/json.hpp>
@@ -125,12 +126,7 @@ render::CameraPath parseCameraPath(const std::string& text, const std::string& o
 }
 
 render::CameraPath loadCameraPath(const std::string& path) {
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(path + ": cannot read camera path: " + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw Error(path + ": cannot read camera path: " + std::strerror(errno));
-    return parseCameraPath(ss.str(), path);
+    return parseCameraPath(readSmallFile(path, "camera path"), path);
 }
 
 std::string cameraPathJson(const render::CameraPath& p) {

@@ -1,6 +1,7 @@
 #include "render/style_file.hpp"
 
 #include "core/error.hpp"
+#include "core/file_read.hpp"
 #include "core/json_checks.hpp"
 #include "render/edge_style_file.hpp"
 
@@ -131,12 +132,7 @@ render::Style loadStyle(const std::string& spec) {
         for (const auto& n : builtinStyleNames()) list += (list.empty() ? "" : ", ") + n;
         throw Error("--style " + spec + ": no such built-in style (have " + list + "; or give a .json path)");
     }
-    std::ifstream in(spec, std::ios::binary);
-    if (!in) throw Error(spec + ": cannot read style: " + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (in.bad()) throw Error(spec + ": cannot read style: " + std::strerror(errno));
-    return parseStyle(ss.str(), spec);
+    return parseStyle(readSmallFile(spec, "style"), spec);
 }
 
 }  // namespace vedute::render

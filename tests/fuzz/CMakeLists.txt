@@ -78,6 +78,7 @@ add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/camera.cpp
   ${ENGINE}/render/camera_path.cpp
   ${ENGINE}/render/camera_path_file.cpp
+  ${ENGINE}/core/file_read.cpp
   ${VEDUTE_FUZZ_BUILTIN_STYLES})
 target_include_directories(vedute_fuzz_render_files PUBLIC ${VEDUTE_ROOT}/shaders)  # shared_types.h
 target_compile_options(vedute_fuzz_render_files PRIVATE -fsanitize=fuzzer-no-link,address,undefined)

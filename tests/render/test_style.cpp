@@ -1,5 +1,6 @@
 // Style JSON: every built-in style parses; bad input names the file and key.
 #include "core/error.hpp"
+#include "render/camera_path_file.hpp"
 #include "render/style_file.hpp"
 
 #include <gtest/gtest.h>
@@ -121,6 +122,26 @@ TEST(Style, FilesAreLoadedAndMissingFilesNamed) {
         FAIL() << "expected an error";
     } catch (const Error& e) {
         EXPECT_NE(std::string(e.what()).find("no such built-in style"), std::string::npos);
+    }
+}
+
+TEST(Style, DevicesFoldersAndHugeFilesAreRefusedWithoutReadingThemWhole) {
+    // /dev/zero never ends: the reader stops at the cap instead of filling memory.
+    for (const char* path : {"/dev/zero", "/tmp"}) {
+        SCOPED_TRACE(path);
+        for (bool style : {true, false}) {
+            std::string msg;
+            try {
+                if (style) (void)render::loadStyle(path);
+                else (void)render::loadCameraPath(path);
+            } catch (const Error& e) {
+                msg = e.what();
+            }
+            const std::string kind = style ? "style" : "camera path";
+            const std::string want = std::string(path) == "/tmp" ? ": is a directory, not a " + kind + " file"
+                                                                 : ": larger than 16 MiB, not a " + kind + " file";
+            EXPECT_EQ(msg, std::string(path) + want + (std::string(path) == "/tmp" ? "" : " (they are a few KB)"));
+        }
     }
 }
 
