@@ -1,8 +1,11 @@
 # The engine: one static library, one folder per layer.
+find_package(PNG REQUIRED)  # PNG in-process (engine/image/png_file.cpp)
 file(GLOB_RECURSE VEDUTE_ENGINE_SOURCES CONFIGURE_DEPENDS
   ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 # The benchmark baselines are a library of their own, above the engine.
 list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/baselines/")
+# The OpenImageIO module is loaded at run time, never linked (below).
+list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/image/oiio_module\\.cpp$")
 
 vedute_embed_shaders(vedute_shaders ${PROJECT_SOURCE_DIR}/shaders)
 
@@ -13,7 +16,22 @@ target_include_directories(vedute_engine PUBLIC
 target_compile_definitions(vedute_engine PUBLIC GLM_FORCE_DEPTH_ZERO_TO_ONE GLM_FORCE_RADIANS)
 target_link_libraries(vedute_engine
   PUBLIC Vulkan::Vulkan glm::glm
-  PRIVATE vedute_shaders nlohmann_json::nlohmann_json OpenImageIO::OpenImageIO TinyGLTF::TinyGLTF pugixml::pugixml vedute_warnings)
+  PRIVATE vedute_shaders nlohmann_json::nlohmann_json PNG::PNG TinyGLTF::TinyGLTF pugixml::pugixml ${CMAKE_DL_LIBS}
+          vedute_warnings)
+
+# Image formats other than PNG: OpenImageIO (and the ~250 libraries it pulls
+# in: OpenVDB, GDAL, FFmpeg, OpenCV, ...) in a module of its own, which
+# image/oiio_loader.cpp dlopens on the first such file. The executables do
+# not link it, so a PNG-only run never maps it. The loader looks beside the
+# executable, then in ../lib/vedute (installed), then at the build path.
+add_library(vedute_image_oiio MODULE image/oiio_module.cpp)
+target_include_directories(vedute_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(vedute_image_oiio PRIVATE OpenImageIO::OpenImageIO vedute_warnings)
+set_target_properties(vedute_image_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
+add_dependencies(vedute_engine vedute_image_oiio)
+set_source_files_properties(image/oiio_loader.cpp PROPERTIES
+  COMPILE_DEFINITIONS "VEDUTE_IMAGE_OIIO_BUILD_PATH=\"$<TARGET_FILE:vedute_image_oiio>\"")
+install(TARGETS vedute_image_oiio LIBRARY DESTINATION lib/vedute)
 
 # Built-in styles: every styles/*.json embedded, so `--style panorama` works
 # from any directory and the default style is the file styles/panorama.json.

@@ -9,7 +9,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers vulkan-tools
   glslang-tools spirv-tools
   libglm-dev libglfw3-dev libtinygltf-dev nlohmann-json3-dev libpugixml-dev
-  libopenimageio-dev openimageio-tools
+  libopenimageio-dev openimageio-tools libpng-dev
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
   libimgui-dev

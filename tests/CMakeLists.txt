@@ -1,4 +1,5 @@
 find_package(GTest REQUIRED)
+find_package(PNG REQUIRED)  # test images of every PNG kind, written with libpng
 include(GoogleTest)
 
 # Real test data (shared/data next to the checkout); tests that need it skip
@@ -23,6 +24,12 @@ foreach(area city render models apps)
       DISCOVERY_TIMEOUT 60)
   endif()
 endforeach()
+
+# The render tests check image I/O against OpenImageIO itself and write test
+# images with it; the engine and the executables no longer link it.
+if(TARGET vedute_render_tests)
+  target_link_libraries(vedute_render_tests PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
+endif()
 
 if(TARGET vedute_apps_tests)
   add_dependencies(vedute_apps_tests vedute-capture vedute-bench)

@@ -1,5 +1,8 @@
-// Image files through OpenImageIO: the format follows the extension.
+// Image files; the format follows the extension.
 // PNG/JPEG: 8-bit sRGB; TIFF: 16-bit sRGB; EXR: half-float linear RGBA.
+// PNG is read and written in-process through libpng; every other format goes
+// through OpenImageIO in libvedute_image_oiio.so, loaded on first use (see
+// image/oiio_loader.hpp), so a PNG-only run never maps OpenImageIO.
 #pragma once
 
 #include "image/image.hpp"
@@ -19,9 +22,17 @@ void checkImageOutput(const std::string& path);
 
 // 8-bit sRGB of linear pixels (alpha dropped).
 Image8 toSrgb8(const ImageRGBA& img);
-// Reads any image OpenImageIO can read into 8-bit RGB.
+// Reads an image into 8-bit RGB: PNG through libpng, anything else
+// OpenImageIO can read through the module. Colour comes premultiplied by
+// alpha where the file has alpha; fewer than three channels repeat the last.
 Image8 readImage8(const std::string& path);
 void writeImage8(const std::string& path, const Image8& img);
+
+// Whether `path` is read as PNG: a .png name, or a PNG signature inside.
+bool isPngFile(const std::string& path);
+
+// The format a file's extension names, for messages ("PNG", "TIFF", "BMP").
+std::string formatOf(const std::string& path);
 
 float linearToSrgb(float c);
 

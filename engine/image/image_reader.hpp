@@ -1,6 +1,7 @@
 // An image file read band by band as float channels, for callers that
 // resample large images without ever holding them whole (stroke textures).
-// OpenImageIO stays behind this interface.
+// PNG through libpng; other formats through the OpenImageIO module (loaded
+// on first use), which stays behind this interface.
 #pragma once
 
 #include <memory>
@@ -8,7 +9,8 @@
 
 namespace vedute::image {
 
-// What the file holds, as OpenImageIO reports it.
+// What the file holds (as OpenImageIO reports it for formats other than PNG;
+// PNG is described as OpenImageIO described it).
 struct ImageLayout {
     int width = 0, height = 0, channels = 0;
     int alphaChannel = -1;       // -1: none
@@ -19,7 +21,9 @@ struct ImageLayout {
 class ImageReader {
 public:
     // Opens `path`, asking for straight alpha as stored (formats that only
-    // store associated alpha, such as EXR, leave straightAlpha false).
+    // store associated alpha, such as EXR, leave straightAlpha false). PNG
+    // is expanded as libpng's png_set_expand does: palette to RGB, grey
+    // under 8 bits to 8, tRNS to alpha; interlaced PNGs are decoded whole.
     // ok() false and error() say when it could not be opened.
     explicit ImageReader(const std::string& path);
     ~ImageReader();
