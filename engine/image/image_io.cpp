@@ -77,7 +77,7 @@ float linearToSrgb(float c) {
 
 void checkImageOutput(const std::string& path) {
     if (path.empty()) throw Error("--out: no file name given", kExitOutput);
-    kindOf(path);
+    const Kind kind = kindOf(path);
     fs::path dir = folderOf(path);
     std::error_code ec;
     if (!fs::is_directory(dir, ec)) {
@@ -90,6 +90,9 @@ void checkImageOutput(const std::string& path) {
     if (fs::is_directory(path, ec)) throw Error(path + ": cannot write: is a folder", kExitOutput);
     if (::access(dir.c_str(), W_OK) != 0)
         throw Error(path + ": cannot write: " + std::strerror(errno), kExitOutput);
+    // Formats other than PNG need the OpenImageIO module: say so now, not
+    // after the render.
+    if (kind != Kind::Png) oiioModule(path + ": cannot write " + formatOf(path), kExitOutput);
 }
 
 Image8 toSrgb8(const ImageRGBA& img) {

@@ -16,8 +16,9 @@ namespace vedute::image {
 // file beside `path` and renames it, so no half-written image is left.
 void writeImage(const std::string& path, const ImageRGBA& img);
 
-// Checks, before any expensive work, that `path` has a known image extension
-// and its folder exists and is writable.
+// Checks, before any expensive work, that `path` has a known image extension,
+// its folder exists and is writable, and (for formats other than PNG) the
+// OpenImageIO module loads.
 void checkImageOutput(const std::string& path);
 
 // 8-bit sRGB of linear pixels (alpha dropped).

@@ -1,7 +1,9 @@
-// Image output through OpenImageIO: formats by extension, clear errors, and
-// nothing half-written left behind.
+// Image output: formats by extension (PNG through libpng, the others through
+// the OpenImageIO module), clear errors, and nothing half-written left behind.
 #include "core/error.hpp"
 #include "image/image_io.hpp"
+#include "image/image_reader.hpp"
+#include "image/oiio_loader.hpp"
 
 #include <gtest/gtest.h>
 
@@ -81,6 +83,32 @@ TEST(ImageIo, JpegAndTiffAreWritten) {
     auto in = OIIO::ImageInput::open((tempDir() / "g.tif").string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+}
+
+TEST(ImageIo, TiffAndExrReadBackThroughTheModule) {
+    auto img = gradient(12, 7);
+    const std::string tif = (tempDir() / "back.tif").string(), exr = (tempDir() / "back.exr").string();
+    image::writeImage(tif, img);
+    image::writeImage(exr, img);
+    EXPECT_NE(image::oiioModulePath().find("libvedute_image_oiio.so"), std::string::npos) << image::oiioModulePath();
+    for (const std::string& path : {tif, exr}) {
+        SCOPED_TRACE(path);
+        image::ImageReader in(path);
+        ASSERT_TRUE(in.ok()) << in.error();
+        const image::ImageLayout& l = in.layout();
+        ASSERT_EQ(l.width, 12);
+        ASSERT_EQ(l.height, 7);
+        const bool isExr = path == exr;
+        ASSERT_EQ(l.channels, isExr ? 4 : 3);
+        std::vector<float> px(size_t(12) * 7 * size_t(l.channels));
+        ASSERT_TRUE(in.readRows(0, 7, px.data())) << in.error();
+        for (size_t i = 0; i < size_t(12) * 7; ++i)
+            for (int c = 0; c < 3; ++c) {
+                const float linear = img.pixels[i * 4 + size_t(c)];
+                const float want = isExr ? linear : image::linearToSrgb(linear);
+                ASSERT_NEAR(px[i * size_t(l.channels) + size_t(c)], want, isExr ? 1e-3f : 1.0f / 65535.0f) << i;
+            }
+    }
 }
 
 TEST(ImageIo, UnknownExtensionIsAnOutputError) {
