@@ -5,6 +5,8 @@
 #include "image/png_file.hpp"
 #include "image/png_samples.hpp"
 
+#include <glm/gtc/packing.hpp>
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -101,6 +103,25 @@ Image8 toSrgb8(const ImageRGBA& img) {
         for (int c = 0; c < 3; ++c)
             out.rgb[i * 3 + c] = uint8_t(std::lround(linearToSrgb(img.pixels[i * 4 + c]) * 255.0f));
     return out;
+}
+
+Image8 toSrgb8FromHalf(const uint16_t* rgbaHalf, uint32_t width, uint32_t height) {
+    // A half has 65536 values: one table, filled as toSrgb8 converts each.
+    static const std::vector<uint8_t> kTable = [] {
+        std::vector<uint8_t> t(65536);
+        for (uint32_t h = 0; h < t.size(); ++h)
+            t[h] = uint8_t(std::lround(linearToSrgb(glm::unpackHalf1x16(uint16_t(h))) * 255.0f));
+        return t;
+    }();
+    Image8 out{width, height, std::vector<uint8_t>(size_t(width) * height * 3)};
+    for (size_t i = 0, n = size_t(width) * height; i < n; ++i)
+        for (int c = 0; c < 3; ++c) out.rgb[i * 3 + c] = kTable[rgbaHalf[i * 4 + c]];
+    return out;
+}
+
+bool isEightBitFormat(const std::string& path) {
+    const std::string ext = extensionOf(path);
+    return ext == ".png" || ext == ".jpg" || ext == ".jpeg";
 }
 
 namespace {

@@ -23,6 +23,12 @@ void checkImageOutput(const std::string& path);
 
 // 8-bit sRGB of linear pixels (alpha dropped).
 Image8 toSrgb8(const ImageRGBA& img);
+// The same from half-float linear RGBA (a render target's read-back), with
+// no float copy of the image in between: equal to toSrgb8 of the unpacked
+// floats, value for value.
+Image8 toSrgb8FromHalf(const uint16_t* rgbaHalf, uint32_t width, uint32_t height);
+// Whether `path` names a format written as 8-bit sRGB (PNG, JPEG).
+bool isEightBitFormat(const std::string& path);
 // Reads an image into 8-bit RGB: PNG through libpng, anything else
 // OpenImageIO can read through the module. Colour comes premultiplied by
 // alpha where the file has alpha; fewer than three channels repeat the last.

@@ -1,5 +1,6 @@
 #include "render/offscreen_target.hpp"
 
+#include "image/image_io.hpp"
 #include "vk/context.hpp"
 
 #include <glm/gtc/packing.hpp>
@@ -127,6 +128,11 @@ image::ImageRGBA OffscreenTarget::read() const {
     const auto* half = static_cast<const uint16_t*>(readback_.mapped());
     for (size_t i = 0; i < img.pixels.size(); ++i) img.pixels[i] = glm::unpackHalf1x16(half[i]);
     return img;
+}
+
+image::Image8 OffscreenTarget::readSrgb8() const {
+    readback_.invalidate();
+    return image::toSrgb8FromHalf(static_cast<const uint16_t*>(readback_.mapped()), width_, height_);
 }
 
 }  // namespace vedute::render

@@ -32,6 +32,9 @@ public:
     void copyToReadback(VkCommandBuffer cmd) const;
     // After the frame completed: the pixels as linear float RGBA.
     image::ImageRGBA read() const;
+    // The same as image::toSrgb8(read()), without the float copy (16 bytes
+    // a pixel, 33 MB at 1920 x 1080): what 8-bit formats are written from.
+    image::Image8 readSrgb8() const;
 
 private:
     uint32_t width_, height_;

@@ -9,6 +9,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <glm/gtc/packing.hpp>
+
 #include <filesystem>
 #include <fstream>
 
@@ -57,6 +59,28 @@ TEST(ImageIo, PngRoundTripIsSrgb8) {
     EXPECT_EQ(back.rgb, want.rgb);
     // Linear 0.25 encodes to sRGB ~137.
     EXPECT_EQ(back.at(0, 0)[2], 137);
+}
+
+TEST(ImageIo, HalfReadBackConvertsAsTheFloatPathForEveryHalf) {
+    // 65536 pixels: every half value in each of R, G and B once.
+    const uint32_t w = 256, h = 256;
+    std::vector<uint16_t> half(size_t(w) * h * 4);
+    image::ImageRGBA floats{w, h, std::vector<float>(half.size())};
+    for (uint32_t i = 0; i < w * h; ++i) {
+        const uint16_t v[4] = {uint16_t(i), uint16_t(65535 - i), uint16_t(i ^ 0x5555), uint16_t(i)};
+        for (int c = 0; c < 4; ++c) {
+            half[size_t(i) * 4 + size_t(c)] = v[c];
+            floats.pixels[size_t(i) * 4 + size_t(c)] = glm::unpackHalf1x16(v[c]);
+        }
+    }
+    const image::Image8 direct = image::toSrgb8FromHalf(half.data(), w, h);
+    const image::Image8 viaFloat = image::toSrgb8(floats);
+    ASSERT_EQ(direct.width, w);
+    ASSERT_EQ(direct.height, h);
+    EXPECT_EQ(direct.rgb, viaFloat.rgb);
+    EXPECT_EQ(direct.at(0, 0)[0], 0);          // +0
+    EXPECT_EQ(direct.at(0, 60)[0], 255);       // 0x3c00 = 1.0
+    EXPECT_EQ(direct.at(0, 56)[0], 188);       // 0x3800 = 0.5 linear -> sRGB 188
 }
 
 TEST(ImageIo, ExrIsHalfFloatLinear) {
