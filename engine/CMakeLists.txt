@@ -23,11 +23,14 @@ target_link_libraries(vedute_engine
 # in: OpenVDB, GDAL, FFmpeg, OpenCV, ...) in a module of its own, which
 # image/oiio_loader.cpp dlopens on the first such file. The executables do
 # not link it, so a PNG-only run never maps it. The loader looks beside the
-# executable, then in ../lib/vedute (installed), then at the build path.
+# executable, then in ../lib/vedute (installed), then at the build path; the
+# build puts it beside the apps (build/apps), so they find it the first way
+# and the test binaries the last.
 add_library(vedute_image_oiio MODULE image/oiio_module.cpp)
 target_include_directories(vedute_image_oiio PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_image_oiio PRIVATE OpenImageIO::OpenImageIO vedute_warnings)
-set_target_properties(vedute_image_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden)
+set_target_properties(vedute_image_oiio PROPERTIES CXX_VISIBILITY_PRESET hidden
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/apps)
 add_dependencies(vedute_engine vedute_image_oiio)
 set_source_files_properties(image/oiio_loader.cpp PROPERTIES
   COMPILE_DEFINITIONS "VEDUTE_IMAGE_OIIO_BUILD_PATH=\"$<TARGET_FILE:vedute_image_oiio>\"")
