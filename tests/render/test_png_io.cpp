@@ -80,7 +80,8 @@ std::vector<Kind> everyKind() {
     k.push_back({"rgba8", noisePng(64, 64, PNG_COLOR_TYPE_RGB_ALPHA, 8)});
     k.push_back({"grey8", noisePng(33, 17, PNG_COLOR_TYPE_GRAY, 8)});
     k.push_back({"grey_alpha8", noisePng(40, 40, PNG_COLOR_TYPE_GRAY_ALPHA, 8)});
-    for (int bits : {1, 2, 4}) k.push_back({"grey" + std::to_string(bits), noisePng(45, 13, PNG_COLOR_TYPE_GRAY, bits)});
+    for (int bits : {1, 2, 4})
+        k.push_back({"grey" + std::to_string(bits), noisePng(45, 13, PNG_COLOR_TYPE_GRAY, bits)});
     k.push_back({"palette8", palettePng(8, false)});
     k.push_back({"palette4_trns", palettePng(4, true)});
     k.push_back({"rgb16", noisePng(31, 19, PNG_COLOR_TYPE_RGB, 16)});
@@ -123,43 +124,50 @@ std::vector<uint8_t> oiioPixels(const std::string& path, OIIO::TypeDesc type, bo
     return px;
 }
 
+// readImage8: 8 bits, alpha associated, the first three channels.
+void expectImage8AsOiio(const std::string& path) {
+    OIIO::ImageSpec spec;
+    const std::vector<uint8_t> want = oiioPixels(path, OIIO::TypeDesc::UINT8, false, spec);
+    ASSERT_FALSE(want.empty()) << OIIO::geterror();
+    const image::Image8 got = image::readImage8(path);
+    ASSERT_EQ(got.width, uint32_t(spec.width));
+    ASSERT_EQ(got.height, uint32_t(spec.height));
+    const size_t nch = size_t(spec.nchannels);
+    size_t wrong = 0;
+    for (size_t i = 0; i < size_t(spec.width) * size_t(spec.height); ++i)
+        for (size_t c = 0; c < 3; ++c) wrong += got.rgb[i * 3 + c] != want[i * nch + std::min(c, nch - 1)];
+    EXPECT_EQ(wrong, 0u) << "8-bit samples differ";
+}
+
+// ImageReader: the same layout, straight-alpha floats, read in two bands.
+void expectReaderAsOiio(const std::string& path) {
+    OIIO::ImageSpec spec;
+    const std::vector<uint8_t> want = oiioPixels(path, OIIO::TypeDesc::FLOAT, true, spec);
+    ASSERT_FALSE(want.empty()) << OIIO::geterror();
+    image::ImageReader in(path);
+    ASSERT_TRUE(in.ok()) << in.error();
+    const image::ImageLayout& l = in.layout();
+    EXPECT_EQ(l.width, spec.width);
+    EXPECT_EQ(l.height, spec.height);
+    ASSERT_EQ(l.channels, spec.nchannels);
+    EXPECT_EQ(l.alphaChannel, spec.alpha_channel);
+    EXPECT_EQ(l.straightAlpha, spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0);
+    EXPECT_FALSE(l.tiled);
+    std::vector<float> got(size_t(l.width) * size_t(l.height) * size_t(l.channels));
+    const int split = l.height / 3;
+    const size_t rowFloats = size_t(l.width) * size_t(l.channels);
+    ASSERT_TRUE(in.readRows(0, split, got.data())) << in.error();
+    ASSERT_TRUE(in.readRows(split, l.height, got.data() + size_t(split) * rowFloats)) << in.error();
+    EXPECT_EQ(std::memcmp(got.data(), want.data(), want.size()), 0) << "float samples differ";
+}
+
 TEST(PngIo, EveryKindReadsAsOpenImageIoReadIt) {
     for (const Kind& k : everyKind()) {
         SCOPED_TRACE(k.name);
         const std::string path = (tempDir() / (k.name + ".png")).string();
         ASSERT_TRUE(test::writeTestPng(path, k.png));
-
-        // readImage8: 8 bits, alpha associated, first three channels.
-        OIIO::ImageSpec spec;
-        const std::vector<uint8_t> want8 = oiioPixels(path, OIIO::TypeDesc::UINT8, false, spec);
-        ASSERT_FALSE(want8.empty()) << OIIO::geterror();
-        const image::Image8 got8 = image::readImage8(path);
-        ASSERT_EQ(got8.width, uint32_t(spec.width));
-        ASSERT_EQ(got8.height, uint32_t(spec.height));
-        const int nch = spec.nchannels;
-        size_t wrong8 = 0;
-        for (size_t i = 0; i < size_t(spec.width) * size_t(spec.height); ++i)
-            for (int c = 0; c < 3; ++c) wrong8 += got8.rgb[i * 3 + size_t(c)] != want8[i * size_t(nch) + size_t(std::min(c, nch - 1))];
-        EXPECT_EQ(wrong8, 0u);
-
-        // ImageReader: floats, straight alpha, read in two bands.
-        const std::vector<uint8_t> wantF = oiioPixels(path, OIIO::TypeDesc::FLOAT, true, spec);
-        ASSERT_FALSE(wantF.empty()) << OIIO::geterror();
-        image::ImageReader in(path);
-        ASSERT_TRUE(in.ok()) << in.error();
-        const image::ImageLayout& l = in.layout();
-        EXPECT_EQ(l.width, spec.width);
-        EXPECT_EQ(l.height, spec.height);
-        ASSERT_EQ(l.channels, spec.nchannels);
-        EXPECT_EQ(l.alphaChannel, spec.alpha_channel);
-        EXPECT_EQ(l.straightAlpha, spec.get_int_attribute("oiio:UnassociatedAlpha", 0) != 0);
-        EXPECT_FALSE(l.tiled);
-        std::vector<float> gotF(size_t(l.width) * size_t(l.height) * size_t(l.channels));
-        const int split = l.height / 3;
-        const size_t rowFloats = size_t(l.width) * size_t(l.channels);
-        ASSERT_TRUE(in.readRows(0, split, gotF.data())) << in.error();
-        ASSERT_TRUE(in.readRows(split, l.height, gotF.data() + size_t(split) * rowFloats)) << in.error();
-        EXPECT_EQ(std::memcmp(gotF.data(), wantF.data(), wantF.size()), 0) << "float samples differ";
+        expectImage8AsOiio(path);
+        expectReaderAsOiio(path);
     }
 }
 
