@@ -1,11 +1,15 @@
-// Image output through OpenImageIO: formats by extension, clear errors, and
-// nothing half-written left behind.
+// Image output: formats by extension (PNG through libpng, the others through
+// the OpenImageIO module), clear errors, and nothing half-written left behind.
 #include "core/error.hpp"
 #include "image/image_io.hpp"
+#include "image/image_reader.hpp"
+#include "image/oiio_loader.hpp"
 
 #include <gtest/gtest.h>
 
 #include <OpenImageIO/imageio.h>
+
+#include <glm/gtc/packing.hpp>
 
 #include <filesystem>
 #include <fstream>
@@ -57,6 +61,28 @@ TEST(ImageIo, PngRoundTripIsSrgb8) {
     EXPECT_EQ(back.at(0, 0)[2], 137);
 }
 
+TEST(ImageIo, HalfReadBackConvertsAsTheFloatPathForEveryHalf) {
+    // 65536 pixels: every half value in each of R, G and B once.
+    const uint32_t w = 256, h = 256;
+    std::vector<uint16_t> half(size_t(w) * h * 4);
+    image::ImageRGBA floats{w, h, std::vector<float>(half.size())};
+    for (uint32_t i = 0; i < w * h; ++i) {
+        const uint16_t v[4] = {uint16_t(i), uint16_t(65535 - i), uint16_t(i ^ 0x5555), uint16_t(i)};
+        for (int c = 0; c < 4; ++c) {
+            half[size_t(i) * 4 + size_t(c)] = v[c];
+            floats.pixels[size_t(i) * 4 + size_t(c)] = glm::unpackHalf1x16(v[c]);
+        }
+    }
+    const image::Image8 direct = image::toSrgb8FromHalf(half.data(), w, h);
+    const image::Image8 viaFloat = image::toSrgb8(floats);
+    ASSERT_EQ(direct.width, w);
+    ASSERT_EQ(direct.height, h);
+    EXPECT_EQ(direct.rgb, viaFloat.rgb);
+    EXPECT_EQ(direct.at(0, 0)[0], 0);          // +0
+    EXPECT_EQ(direct.at(0, 60)[0], 255);       // 0x3c00 = 1.0
+    EXPECT_EQ(direct.at(0, 56)[0], 188);       // 0x3800 = 0.5 linear -> sRGB 188
+}
+
 TEST(ImageIo, ExrIsHalfFloatLinear) {
     fs::path p = tempDir() / "g.exr";
     auto img = gradient(8, 8);
@@ -81,6 +107,32 @@ TEST(ImageIo, JpegAndTiffAreWritten) {
     auto in = OIIO::ImageInput::open((tempDir() / "g.tif").string());
     ASSERT_TRUE(in);
     EXPECT_EQ(in->spec().format, OIIO::TypeDesc::UINT16);
+}
+
+TEST(ImageIo, TiffAndExrReadBackThroughTheModule) {
+    auto img = gradient(12, 7);
+    const std::string tif = (tempDir() / "back.tif").string(), exr = (tempDir() / "back.exr").string();
+    image::writeImage(tif, img);
+    image::writeImage(exr, img);
+    EXPECT_NE(image::oiioModulePath().find("libvedute_image_oiio.so"), std::string::npos) << image::oiioModulePath();
+    for (const std::string& path : {tif, exr}) {
+        SCOPED_TRACE(path);
+        image::ImageReader in(path);
+        ASSERT_TRUE(in.ok()) << in.error();
+        const image::ImageLayout& l = in.layout();
+        ASSERT_EQ(l.width, 12);
+        ASSERT_EQ(l.height, 7);
+        const bool isExr = path == exr;
+        ASSERT_EQ(l.channels, isExr ? 4 : 3);
+        std::vector<float> px(size_t(12) * 7 * size_t(l.channels));
+        ASSERT_TRUE(in.readRows(0, 7, px.data())) << in.error();
+        for (size_t i = 0; i < size_t(12) * 7; ++i)
+            for (int c = 0; c < 3; ++c) {
+                const float linear = img.pixels[i * 4 + size_t(c)];
+                const float want = isExr ? linear : image::linearToSrgb(linear);
+                ASSERT_NEAR(px[i * size_t(l.channels) + size_t(c)], want, isExr ? 1e-3f : 1.0f / 65535.0f) << i;
+            }
+    }
 }
 
 TEST(ImageIo, UnknownExtensionIsAnOutputError) {
