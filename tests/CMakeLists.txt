@@ -14,7 +14,7 @@ target_compile_definitions(vedute_test_support PUBLIC
   VEDUTE_DEFAULT_TEST_DATA="${VEDUTE_TEST_DATA}")
 
 # One test executable per folder: tests/<area>/*.cpp -> vedute_<area>_tests.
-foreach(area city render models apps)
+foreach(area city image render models apps)
   file(GLOB area_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/*.cpp)
   if(area_sources)
     add_executable(vedute_${area}_tests ${area_sources})
@@ -25,10 +25,11 @@ foreach(area city render models apps)
   endif()
 endforeach()
 
-# The render tests check image I/O against OpenImageIO itself and write test
-# images with it; the engine and the executables no longer link it.
-if(TARGET vedute_render_tests)
-  target_link_libraries(vedute_render_tests PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
+# The image tests check image I/O against OpenImageIO itself; nothing else
+# links it (every other test process starts without its ~250 libraries,
+# which under ASan cost about a second a process).
+if(TARGET vedute_image_tests)
+  target_link_libraries(vedute_image_tests PRIVATE OpenImageIO::OpenImageIO PNG::PNG)
 endif()
 
 if(TARGET vedute_apps_tests)

@@ -4,9 +4,8 @@
 
 #include "test_support.hpp"
 
+#include "image/png_file.hpp"
 #include "render/stroke_textures.hpp"
-
-#include <OpenImageIO/imageio.h>
 
 #include <glm/geometric.hpp>
 
@@ -16,13 +15,8 @@
 namespace vedute::test {
 
 inline void writeStrokePng(const std::string& path, const render::StrokeImage& img) {
-    auto out = OIIO::ImageOutput::create(path);
-    ASSERT_TRUE(out) << path;
-    OIIO::ImageSpec spec(int(img.width), int(img.height), 4, OIIO::TypeDesc::UINT8);
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // our bytes are straight alpha: store them as given
-    ASSERT_TRUE(out->open(path, spec));
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, img.rgba.data()));
-    out->close();
+    // PNG alpha is straight, as our bytes are: stored as given.
+    ASSERT_EQ(image::png::writePng8(path, img.width, img.height, 4, img.rgba.data()), "") << path;
 }
 
 // Writes start/middle/end PNGs into a temp folder and points the style at them.

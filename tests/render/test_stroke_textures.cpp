@@ -1,11 +1,10 @@
 // Stroke textures (start cap, repeating middle, end cap): the procedural
-// sets, user images loaded through OpenImageIO, and flat test textures.
+// sets, user PNG images, and flat test textures.
 #include "core/error.hpp"
+#include "image/png_file.hpp"
 #include "render/stroke_textures.hpp"
 
 #include <gtest/gtest.h>
-
-#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -110,14 +109,8 @@ fs::path tempDir() {
 }
 
 void writePng(const fs::path& p, int w, int h, int channels, const std::vector<uint8_t>& px) {
-    auto out = OIIO::ImageOutput::create(p.string());
-    ASSERT_TRUE(out);
-    OIIO::ImageSpec spec(w, h, channels, OIIO::TypeDesc::UINT8);
-    if (channels == 2 || channels == 4) spec.alpha_channel = channels - 1;
-    spec.attribute("oiio:UnassociatedAlpha", 1);  // store the bytes as given (PNG alpha is straight)
-    ASSERT_TRUE(out->open(p.string(), spec)) << out->geterror();
-    ASSERT_TRUE(out->write_image(OIIO::TypeDesc::UINT8, px.data())) << out->geterror();
-    ASSERT_TRUE(out->close());
+    // PNG alpha is straight: the bytes are stored as given.
+    ASSERT_EQ(image::png::writePng8(p.string(), uint32_t(w), uint32_t(h), channels, px.data()), "") << p;
 }
 
 const std::vector<std::string> kSolidKinds = {"ink", "pencil", "brush", "charcoal"};
