@@ -30,3 +30,8 @@ if(TARGET vedute_apps_tests)
                                                        VEDUTE_BENCH_EXE="$<TARGET_FILE:vedute-bench>")
   target_link_libraries(vedute_apps_tests PRIVATE vedute_cli nlohmann_json::nlohmann_json)
 endif()
+
+# The soak's growth check (apps/bench) is a pure function: unit-tested here.
+if(TARGET vedute_apps_tests)
+  target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/bench/growth_check.cpp)
+endif()
