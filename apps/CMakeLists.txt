@@ -17,8 +17,8 @@ execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_S
 if(NOT VEDUTE_GIT_REVISION)
   set(VEDUTE_GIT_REVISION unknown)
 endif()
-add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/options.cpp bench/plot_svg.cpp bench/report.cpp
-                            bench/sweep.cpp bench/workload.cpp)
+add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/growth_check.cpp bench/options.cpp
+                            bench/plot_svg.cpp bench/report.cpp bench/soak.cpp bench/sweep.cpp bench/workload.cpp)
 target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 target_compile_definitions(vedute-bench PRIVATE VEDUTE_GIT_REVISION="${VEDUTE_GIT_REVISION}")
 install(TARGETS vedute-bench)

@@ -2,12 +2,14 @@
 // on one model file. For each: generate (or load), mesh, upload, then warm-up
 // and timed frames of a camera workload; per-frame and summary statistics as
 // JSON and CSV, a chart of frame time against size (SVG), and with
-// --calibrate each frame's floor on this device. The report's fields are
-// documented in report.cpp and README.md.
+// --calibrate each frame's floor on this device; or, with --soak N, one
+// scene for N frames with its memory checked for growth (soak.hpp). The
+// report's fields are documented in report.cpp, soak.cpp and README.md.
 #include "calibrate.hpp"
 #include "options.hpp"
 #include "plot_svg.hpp"
 #include "report.hpp"
+#include "soak.hpp"
 #include "sweep.hpp"
 #include "workload.hpp"
 
@@ -57,7 +59,7 @@ json configJson(const Options& o, VkSampleCountFlagBits samples) {
             {"gpu_driven", s.cull == cli::CullMode::GpuDriven}, {"deterministic_cull", s.deterministic},
             {"occlusion_culling", s.occlusion}, {"hierarchical_culling", s.hierarchical},
             {"edge_method", cli::edgeMethodName(s.edgeMethod)}, {"edge_source", cli::edgeSourceName(s.edgeSource)},
-            {"compare", o.baselines}};
+            {"compare", o.baselines}, {"soak", o.soakFrames}};
 }
 
 // The report's head: what ran where, before any run.
@@ -72,6 +74,7 @@ json reportHead(const vk::Context& ctx, const Options& o, VkSampleCountFlagBits 
     report["date"] = date;
     report["config"] = configJson(o, samples);
     report["calibration"] = nullptr;
+    report["soak"] = nullptr;
     return report;
 }
 
@@ -119,16 +122,46 @@ void writeOutputs(const json& report, const std::vector<bench::RunRecord>& runs,
     if (o.jsonPath.empty() && o.csvPath.empty()) std::printf("%s\n", report.dump(2).c_str());
 }
 
+void checkValidation(const vk::Context& ctx) {
+    if (ctx.validationErrors() > 0)
+        throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
+}
+
+// --soak: the report's soak object (runs empty), written before the verdict.
+int soakMain(vk::Context& ctx, const Options& o, VkSampleCountFlagBits samples, json report) {
+    const bench::SoakReport soak = bench::runSoak(ctx, o, samples);
+    checkValidation(ctx);
+    report["soak"] = bench::soakJson(soak);
+    report["runs"] = json::array();
+    report["scaling"] = nullptr;
+    if (!o.jsonPath.empty()) bench::writeText(o.jsonPath, report.dump(2) + "\n");
+    if (!o.csvPath.empty()) bench::writeSoakCsv(o.csvPath, soak);
+    if (o.jsonPath.empty() && o.csvPath.empty()) std::printf("%s\n", report.dump(2).c_str());
+    if (soak.growth) throw Error("soak: " + bench::describe(*soak.growth), bench::kExitSoakGrowth);
+    if (!o.device.quiet) {
+        const bench::MemorySample& last = soak.samples.back();
+        std::fprintf(stderr,
+                     "vedute-bench: soak: %llu frames in %.1f s (%.1f frames/s), %s: host %.1f MiB (RssAnon), "
+                     "device %.1f MiB at the end\n",
+                     (unsigned long long)soak.frames, soak.seconds, double(soak.frames) / soak.seconds,
+                     soak.frames > soak.limits.warmupFrames ? "no growth after the warm-up" : "all warm-up, unchecked",
+                     double(last.hostAnonBytes) / 1048576.0, double(last.deviceBytes) / 1048576.0);
+    }
+    return 0;
+}
+
 int benchMain(int argc, char** argv) {
     cli::Parser p = bench::makeParser();
     if (!p.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(p).listDevices) return cli::listDevices();
     const Options o = bench::readOptions(p);
+    if (o.soakFrames > 0) bench::useOneMallocArena();
 
     vk::Context ctx(cli::contextOptions(o.device));
     const VkSampleCountFlagBits samples = render::supportedSamples(ctx, o.image.msaa);
     checkDeviceCanDraw(ctx, o);
     json report = reportHead(ctx, o, samples);
+    if (o.soakFrames > 0) return soakMain(ctx, o, samples, std::move(report));
     std::optional<bench::Calibration> calibration;
     if (o.calibrate) {
         calibration = calibrate(ctx, o, samples);
@@ -138,8 +171,7 @@ int benchMain(int argc, char** argv) {
     bench::Sweep sweep(ctx, o, samples, calibration);
     std::vector<bench::RunRecord> runs;
     for (size_t r = 0; r < sweep.runCount(); ++r) runs.push_back(sweep.run(r));
-    if (ctx.validationErrors() > 0)
-        throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
+    checkValidation(ctx);
 
     report["runs"] = json::array();
     for (const auto& run : runs) report["runs"].push_back(bench::runJson(run));

@@ -4,6 +4,8 @@
 #include "city/generator.hpp"
 #include "core/error.hpp"
 #include "render/camera_path_file.hpp"
+#include "render/stroke_atlas.hpp"
+#include "render/style_file.hpp"
 
 #include <algorithm>
 #include <cerrno>
@@ -88,6 +90,14 @@ cli::Parser makeParser() {
     cli::addImageOptions(p, Options{}.image);
     cli::addStyleOption(p);
     declareSweepOptions(p);
+    p.section("Soak");
+    p.option("soak", "N", "",
+             "instead of the sweep: N pipelined frames of one scene (the first --sizes value, or --model)\n"
+             "                            orbiting and climbing, the style changing every 50 frames through every\n"
+             "                            preset (--style first); host RSS and device memory sampled every 100\n"
+             "                            frames into --json/--csv; exits 8 when either grew after the warm-up\n"
+             "                            (the most of 20 %, 200 frames and one style cycle; host: 256 KiB allowed)");
+    p.option("soak-styles", "LIST", "", "comma-separated style names or files the soak cycles instead");
     p.section("Culling and edges (the engine's run; --compare adds baselines)");
     cli::addRenderSwitches(p);
     p.section("Output");
@@ -133,12 +143,37 @@ void readOutputs(const cli::Parser& p, Options& o) {
     for (const auto& out : {o.jsonPath, o.csvPath, o.plotPath}) checkWritable(out);
 }
 
+std::vector<render::Style> loadStyles(const std::string& list) {
+    std::vector<render::Style> out;
+    std::stringstream in(list);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        if (item.empty()) throw Error("--soak-styles: an empty name in '" + list + "'");
+        out.push_back(render::loadStyle(item));
+        if (out.back().edges.enabled) (void)render::strokeSetFor(out.back().edges);  // stroke files readable
+    }
+    return out;
+}
+
+// --soak draws its own cameras and styles, untimed, with the engine's switches only.
+void readSoak(const cli::Parser& p, Options& o) {
+    if (!p.given("soak")) {
+        if (p.given("soak-styles")) throw Error("--soak-styles: needs --soak N");
+        return;
+    }
+    o.soakFrames = uint64_t(p.integer("soak", 1, 100000000));
+    if (p.given("soak-styles")) o.soakStyles = loadStyles(p.str("soak-styles"));
+    for (const char* other : {"workload", "camera-path", "warmup", "frames", "compare", "images", "calibrate", "plot"})
+        if (p.given(other)) throw Error(std::string("--") + other + ": cannot be combined with --soak");
+}
+
 }  // namespace
 
 Options readOptions(const cli::Parser& p) {
     Options o;
     o.device = cli::readDeviceOptions(p);
     readScenes(p, o);
+    readSoak(p, o);
     readWorkload(p, o);
     o.image = cli::readImageOptions(p);
     o.warmup = int(p.integer("warmup", 0, 1000));

@@ -36,6 +36,8 @@ struct Options {
     render::Style style;
     std::string imageDir, jsonPath, csvPath, plotPath;
     bool tty = false;  // stderr is a terminal: a progress line rewritten in place
+    uint64_t soakFrames = 0;  // --soak N: one scene, N frames, memory checked (soak.hpp); 0: the sweep
+    std::vector<render::Style> soakStyles;  // --soak-styles, loaded; empty: --style, then every other preset
 };
 
 cli::Parser makeParser();

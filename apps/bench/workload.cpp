@@ -50,4 +50,16 @@ render::Camera workloadCamera(Workload w, const render::Framing& f, float aspect
     return base;
 }
 
+render::Camera soakCamera(const render::Framing& f, float aspect, uint64_t k) {
+    render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, aspect);
+    const float turn = glm::radians(360.0f * float(k % 360) / 360.0f);
+    const float swing = glm::radians(360.0f * float(k % 250) / 250.0f);
+    glm::vec3 d = cam.eye - cam.target;
+    d.z *= 1.0f + 0.5f * std::sin(swing);
+    cam.eye = cam.target + glm::vec3(d.x * std::cos(turn) - d.y * std::sin(turn),
+                                     d.x * std::sin(turn) + d.y * std::cos(turn), d.z);
+    render::fitClipPlanes(cam, f);
+    return cam;
+}
+
 }  // namespace vedute::bench

@@ -1,0 +1,201 @@
+// vedute-bench --soak: 1,000 frames of a small city hold their memory steady
+// (the CI soak: it fails when the growth check does), the report and CSV
+// carry every sample, and leaks injected through the test hook
+// VEDUTE_SOAK_INJECT_LEAK are caught end to end with exit status 8.
+#include "test_support.hpp"
+
+#include "render/style_file.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sys/wait.h>
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+namespace {
+
+const std::string kSmallCity = "--sizes 300 --width 320 --height 180 --msaa 1 --quiet";
+// What the CI soak runs: the small city drawn directly, every preset but
+// blueprint. Lavapipe (Mesa 22.3) compiles a new shader each time it binds a
+// pipeline whose branches read push constants or uniforms it can inline, and
+// keeps them all: the GPU-driven cull shaders (their phase) and the hidden-edge
+// pass (blueprint) grow host memory by ~0.85 MiB and ~0.5 MiB a frame there
+// (BENCHMARKS.md "Soak"). Drop these switches once the engine no longer
+// branches on such values.
+const std::string kSteadyOnLavapipe = kSmallCity + " --no-cull --soak-styles panorama,charcoal,ink,pencil,plan";
+
+// Under AddressSanitizer, freed memory waits in a quarantine (256 MiB by
+// default) that would read as RSS growth, and the allocator hands memory back
+// to the system every few seconds, which moves RSS both ways. A small
+// quarantine fills within the warm-up, and nothing is handed back; the
+// options are appended to whatever ASAN_OPTIONS CI set (and ignored
+// without ASan).
+const std::string kAsanForSoak =
+    "ASAN_OPTIONS=\"${ASAN_OPTIONS}:quarantine_size_mb=4:allocator_release_to_os_interval_ms=-1\" ";
+
+int runBench(const std::string& env, const std::string& args, std::string* output) {
+    const std::string cmd = kAsanForSoak + env + " " + std::string(VEDUTE_BENCH_EXE) + " " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    if (!p) return -1;
+    std::array<char, 4096> buf;
+    while (size_t n = fread(buf.data(), 1, buf.size(), p)) output->append(buf.data(), n);
+    const int status = pclose(p);
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+class TempDir {
+public:
+    TempDir() {
+        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+        path_ = fs::temp_directory_path() / ("vedute_soak_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+        fs::remove_all(path_);
+        fs::create_directories(path_);
+    }
+    ~TempDir() {
+        std::error_code ec;
+        fs::remove_all(path_, ec);
+    }
+    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
+
+private:
+    fs::path path_;
+};
+
+uint64_t u64(const json& j) { return j.get<uint64_t>(); }
+
+void expectSamples(const json& soak, uint64_t frames) {
+    const json& samples = soak["samples"];
+    ASSERT_EQ(samples.size(), frames / 100 + 1 + (frames % 100 != 0));  // every 100 frames, and the last
+    const bool budget = soak["memory_budget_ext"].get<bool>();
+    for (size_t i = 0; i < samples.size(); ++i) {
+        const json& s = samples[i];
+        for (const char* k : {"frame", "seconds", "style", "host_rss_bytes", "host_hwm_bytes", "host_anon_bytes",
+                              "gpu_memory_bytes", "gpu_memory_peak_bytes", "heap_usage_bytes"})
+            ASSERT_TRUE(s.contains(k)) << k;
+        EXPECT_EQ(u64(s["frame"]), std::min<uint64_t>(i * 100, frames));
+        EXPECT_GT(u64(s["host_rss_bytes"]), 0u);
+        EXPECT_GE(u64(s["host_hwm_bytes"]), u64(s["host_rss_bytes"]));
+        EXPECT_GT(u64(s["host_anon_bytes"]), 0u);
+        EXPECT_LE(u64(s["host_anon_bytes"]), u64(s["host_rss_bytes"]));
+        EXPECT_GT(u64(s["gpu_memory_bytes"]), 0u);
+        EXPECT_GE(u64(s["gpu_memory_peak_bytes"]), u64(s["gpu_memory_bytes"]));
+        EXPECT_EQ(s["heap_usage_bytes"].is_null(), !budget);
+        if (i > 0) {
+            EXPECT_GE(s["seconds"].get<double>(), samples[i - 1]["seconds"].get<double>());
+        }
+    }
+}
+
+}  // namespace
+
+// The CI soak: passes only when the growth check finds nothing.
+TEST(BenchSoak, ThousandFramesOfASmallCityHoldTheirMemory) {
+    TempDir dir;
+    std::string out;
+    const int rc =
+        runBench("", "--soak 1000 " + kSteadyOnLavapipe + " --json " + dir / "s.json" + " --csv " + dir / "s.csv", &out);
+    ASSERT_EQ(rc, 0) << out;
+    const json j = json::parse(std::ifstream(dir / "s.json"));
+    EXPECT_EQ(j["schema"], "vedute-bench-report/1");
+    EXPECT_EQ(u64(j["config"]["soak"]), 1000u);
+    EXPECT_TRUE(j["runs"].empty());
+    const json& soak = j["soak"];
+    ASSERT_TRUE(soak.is_object());
+    EXPECT_TRUE(soak["passed"].get<bool>());
+    EXPECT_TRUE(soak["growth"].is_null());
+    EXPECT_EQ(u64(soak["frames"]), 1000u);
+    EXPECT_EQ(u64(soak["objects"]), 300u);
+    EXPECT_EQ(u64(soak["style_every"]), 50u);
+    EXPECT_EQ(u64(soak["sample_every"]), 100u);
+    EXPECT_GT(soak["frames_per_s"].get<double>(), 0.0);
+    const auto styles = soak["styles"].get<std::vector<std::string>>();
+    EXPECT_EQ(styles, (std::vector<std::string>{"panorama", "charcoal", "ink", "pencil", "plan"}));
+    EXPECT_EQ(u64(soak["warmup_frames"]), 300u);  // a style cycle: 5 x 50 frames, on the sample grid
+    EXPECT_EQ(u64(soak["baseline_frames"]), 250u);
+    EXPECT_TRUE(soak["checked"].get<bool>());
+    expectSamples(soak, 1000);
+
+    std::ifstream csv(dir / "s.csv");
+    std::string line;
+    ASSERT_TRUE(std::getline(csv, line));
+    EXPECT_EQ(line, "frame,seconds,style,host_rss_bytes,host_hwm_bytes,host_anon_bytes,gpu_memory_bytes,"
+                    "gpu_memory_peak_bytes,heap_usage_bytes");
+    size_t rows = 0;
+    while (std::getline(csv, line)) ++rows;
+    EXPECT_EQ(rows, 11u);
+}
+
+// Without --soak-styles: every preset, the --style given first.
+TEST(BenchSoak, CyclesEveryPresetStartingWithTheStyleGiven) {
+    std::string out;
+    ASSERT_EQ(runBench("", "--soak 1 --style ink " + kSmallCity, &out), 0) << out;
+    const json j = json::parse(out);
+    const auto styles = j["soak"]["styles"].get<std::vector<std::string>>();
+    ASSERT_EQ(styles.size(), vedute::render::builtinStyleNames().size());
+    EXPECT_EQ(styles[0], "ink");
+    for (const std::string& name : vedute::render::builtinStyleNames())
+        EXPECT_EQ(std::count(styles.begin(), styles.end(), name), 1) << name;
+    EXPECT_FALSE(j["soak"]["checked"].get<bool>());  // one frame: all warm-up
+    EXPECT_TRUE(j["soak"]["passed"].get<bool>());
+    expectSamples(j["soak"], 1);
+}
+
+// The growth the host tolerance must catch: 1 KiB a frame for 1,000 frames,
+// seen as about 700 KiB between the warm-up and the end (not more: nothing
+// else grew).
+TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
+    TempDir dir;
+    std::string out;
+    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=host:1024",
+                            "--soak 1000 " + kSteadyOnLavapipe + " --json " + dir / "s.json", &out);
+    EXPECT_EQ(rc, 8) << out;
+    EXPECT_NE(out.find("vedute-bench: soak: host anonymous memory (RssAnon) grew from "), std::string::npos) << out;
+    // The report is written before the verdict.
+    const json j = json::parse(std::ifstream(dir / "s.json"));
+    EXPECT_FALSE(j["soak"]["passed"].get<bool>());
+    EXPECT_EQ(j["soak"]["growth"]["what"], "host anonymous memory (RssAnon)");
+    const json& g = j["soak"]["growth"];
+    EXPECT_LE(u64(g["from_frame"]), u64(j["soak"]["warmup_frames"]));
+    EXPECT_GE(u64(g["to_frame"]), 800u);  // the least of the last three samples
+    const uint64_t grew = u64(g["to"]) - u64(g["from"]);
+    EXPECT_GT(grew, 512u * 1024);
+    EXPECT_LT(grew, 1536u * 1024);
+}
+
+TEST(BenchSoak, ADeviceLeakFails) {
+    std::string out;
+    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=device:4096", "--soak 400 " + kSteadyOnLavapipe, &out);
+    EXPECT_EQ(rc, 8) << out;
+    EXPECT_NE(out.find("vedute-bench: soak: device memory held grew from "), std::string::npos) << out;
+    // 100 frames after the warm-up's last sample (frame 300), 4 KiB each.
+    EXPECT_NE(out.find("(frame 300) to "), std::string::npos) << out;
+    EXPECT_NE(out.find("(frame 400), +409600 bytes (tolerance 0)"), std::string::npos) << out;
+}
+
+TEST(BenchSoak, RejectsWhatOnlyTheSweepDoes) {
+    for (const char* other : {"--frames 5", "--warmup 1", "--workload street", "--compare direct", "--calibrate"}) {
+        std::string out;
+        EXPECT_EQ(runBench("", std::string("--soak 10 --sizes 10 ") + other, &out), 1) << other;
+        const std::string name = std::string(other).substr(0, std::string(other).find(' '));
+        EXPECT_NE(out.find(name + ": cannot be combined with --soak"), std::string::npos) << out;
+    }
+    std::string out;
+    EXPECT_EQ(runBench("", "--soak-styles ink --sizes 10", &out), 1);
+    EXPECT_NE(out.find("--soak-styles: needs --soak N"), std::string::npos) << out;
+    out.clear();
+    EXPECT_EQ(runBench("", "--soak 10 --soak-styles ink,nosuch --sizes 10", &out), 1);
+    EXPECT_NE(out.find("--style nosuch: no such built-in style"), std::string::npos) << out;
+    out.clear();
+    EXPECT_EQ(runBench("", "--soak 0", &out), 1);
+    EXPECT_NE(out.find("--soak"), std::string::npos) << out;
+    out.clear();
+    EXPECT_EQ(runBench("VEDUTE_SOAK_INJECT_LEAK=lots", "--soak 1 " + kSmallCity, &out), 1);
+    EXPECT_NE(out.find("VEDUTE_SOAK_INJECT_LEAK: expected host:BYTES or device:BYTES"), std::string::npos) << out;
+}
