@@ -179,6 +179,15 @@ TEST(BenchSoak, ADeviceLeakFails) {
     EXPECT_NE(out.find("(frame 400), +409600 bytes (tolerance 0)"), std::string::npos) << out;
 }
 
+TEST(BenchSoak, ASweepReportHasNoSoak) {
+    std::string out;
+    ASSERT_EQ(runBench("", "--sizes 10 --frames 1 --warmup 0 --width 64 --height 64 --quiet", &out), 0) << out;
+    const json j = json::parse(out);
+    ASSERT_TRUE(j.contains("soak"));
+    EXPECT_TRUE(j["soak"].is_null());
+    EXPECT_EQ(u64(j["config"]["soak"]), 0u);
+}
+
 TEST(BenchSoak, RejectsWhatOnlyTheSweepDoes) {
     for (const char* other : {"--frames 5", "--warmup 1", "--workload street", "--compare direct", "--calibrate"}) {
         std::string out;
