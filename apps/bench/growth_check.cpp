@@ -49,9 +49,10 @@ std::optional<Growth> hostGrowth(const std::vector<MemorySample>& samples, const
     for (const MemorySample& s : samples)
         if (s.frame > limits.warmupFrames) later.push_back(&s);
     std::optional<Growth> worst;
-    for (size_t i = 0; i < later.size(); ++i) {
-        const MemorySample* kept = later[i];
-        for (size_t j = i >= 2 ? i - 2 : 0; j < i; ++j)
+    // Every three consecutive samples (all of them when fewer).
+    for (size_t end = std::min<size_t>(3, later.size()); end <= later.size() && end > 0; ++end) {
+        const MemorySample* kept = later[end - 1];
+        for (size_t j = end >= 3 ? end - 3 : 0; j < end; ++j)
             if (value(*later[j]) < value(*kept)) kept = later[j];
         if (value(*kept) <= value(*base) + limits.hostToleranceBytes || (worst && value(*kept) <= worst->to)) continue;
         worst = Growth{"host anonymous memory (RssAnon)", value(*base), value(*kept), base->frame, kept->frame,

@@ -47,8 +47,8 @@ struct Growth {
 // Device memory, exact, may not grow at all: no sample after the warm-up
 // above the most of the baseline window. Host RssAnon is noisy: the median
 // of the baseline window against the least of every three consecutive
-// samples after the warm-up (of one or two at first), which may exceed it by
-// the tolerance; memory caught mid-allocation at a sample or two does not
+// samples after the warm-up (of all of them when fewer), which may exceed it
+// by the tolerance; memory caught mid-allocation at a sample or two does not
 // fail, memory kept for 300 frames does. Device growth is reported when both grew;
 // nullopt when nothing did or no sample falls in the baseline window.
 std::optional<Growth> findGrowth(const std::vector<MemorySample>& samples, const GrowthLimits& limits);

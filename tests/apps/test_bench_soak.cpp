@@ -21,15 +21,8 @@ using nlohmann::json;
 
 namespace {
 
+// The CI soak's city: small, so that 1,000 frames take about 15 s here.
 const std::string kSmallCity = "--sizes 300 --width 320 --height 180 --msaa 1 --quiet";
-// What the CI soak runs: the small city drawn directly, every preset but
-// blueprint. Lavapipe (Mesa 22.3) compiles a new shader each time it binds a
-// pipeline whose branches read push constants or uniforms it can inline, and
-// keeps them all: the GPU-driven cull shaders (their phase) and the hidden-edge
-// pass (blueprint) grow host memory by ~0.85 MiB and ~0.5 MiB a frame there
-// (BENCHMARKS.md "Soak"). Drop these switches once the engine no longer
-// branches on such values.
-const std::string kSteadyOnLavapipe = kSmallCity + " --no-cull --soak-styles panorama,charcoal,ink,pencil,plan";
 
 // Under AddressSanitizer, freed memory waits in a quarantine (256 MiB by
 // default) that would read as RSS growth, and the allocator hands memory back
@@ -100,7 +93,7 @@ TEST(BenchSoak, ThousandFramesOfASmallCityHoldTheirMemory) {
     TempDir dir;
     std::string out;
     const int rc =
-        runBench("", "--soak 1000 " + kSteadyOnLavapipe + " --json " + dir / "s.json" + " --csv " + dir / "s.csv", &out);
+        runBench("", "--soak 1000 " + kSmallCity + " --json " + dir / "s.json" + " --csv " + dir / "s.csv", &out);
     ASSERT_EQ(rc, 0) << out;
     const json j = json::parse(std::ifstream(dir / "s.json"));
     EXPECT_EQ(j["schema"], "vedute-bench-report/1");
@@ -115,10 +108,13 @@ TEST(BenchSoak, ThousandFramesOfASmallCityHoldTheirMemory) {
     EXPECT_EQ(u64(soak["style_every"]), 50u);
     EXPECT_EQ(u64(soak["sample_every"]), 100u);
     EXPECT_GT(soak["frames_per_s"].get<double>(), 0.0);
+    // Every preset, the default --style first.
     const auto styles = soak["styles"].get<std::vector<std::string>>();
-    EXPECT_EQ(styles, (std::vector<std::string>{"panorama", "charcoal", "ink", "pencil", "plan"}));
-    EXPECT_EQ(u64(soak["warmup_frames"]), 300u);  // a style cycle: 5 x 50 frames, on the sample grid
-    EXPECT_EQ(u64(soak["baseline_frames"]), 250u);
+    ASSERT_EQ(styles.size(), vedute::render::builtinStyleNames().size());
+    EXPECT_EQ(styles[0], vedute::render::kDefaultStyle);
+    const uint64_t cycle = styles.size() * 50;  // more than a fifth of 1,000 frames (6 presets: 300)
+    EXPECT_EQ(u64(soak["warmup_frames"]), (std::max<uint64_t>(200, cycle) + 99) / 100 * 100);
+    EXPECT_EQ(u64(soak["baseline_frames"]), cycle);
     EXPECT_TRUE(soak["checked"].get<bool>());
     expectSamples(soak, 1000);
 
@@ -147,6 +143,15 @@ TEST(BenchSoak, CyclesEveryPresetStartingWithTheStyleGiven) {
     expectSamples(j["soak"], 1);
 }
 
+TEST(BenchSoak, SoakStylesGivesTheCycle) {
+    std::string out;
+    ASSERT_EQ(runBench("", "--soak 1 --soak-styles plan,ink " + kSmallCity, &out), 0) << out;
+    const json j = json::parse(out);
+    EXPECT_EQ(j["soak"]["styles"], json::array({"plan", "ink"}));
+    EXPECT_EQ(u64(j["soak"]["baseline_frames"]), 100u);
+    EXPECT_EQ(u64(j["soak"]["warmup_frames"]), 200u);
+}
+
 // The growth the host tolerance must catch: 1 KiB a frame for 1,000 frames,
 // seen as about 700 KiB between the warm-up and the end (not more: nothing
 // else grew).
@@ -154,7 +159,7 @@ TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
     TempDir dir;
     std::string out;
     const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=host:1024",
-                            "--soak 1000 " + kSteadyOnLavapipe + " --json " + dir / "s.json", &out);
+                            "--soak 1000 " + kSmallCity + " --json " + dir / "s.json", &out);
     EXPECT_EQ(rc, 8) << out;
     EXPECT_NE(out.find("vedute-bench: soak: host anonymous memory (RssAnon) grew from "), std::string::npos) << out;
     // The report is written before the verdict.
@@ -171,7 +176,7 @@ TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
 
 TEST(BenchSoak, ADeviceLeakFails) {
     std::string out;
-    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=device:4096", "--soak 400 " + kSteadyOnLavapipe, &out);
+    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=device:4096", "--soak 400 " + kSmallCity, &out);
     EXPECT_EQ(rc, 8) << out;
     EXPECT_NE(out.find("vedute-bench: soak: device memory held grew from "), std::string::npos) << out;
     // 100 frames after the warm-up's last sample (frame 300), 4 KiB each.

@@ -55,6 +55,10 @@ TEST(SoakGrowthCheck, HostNoiseWithinTheTolerancePasses) {
 TEST(SoakGrowthCheck, HighHostSamplesPassAStepKeptFails) {
     auto spike = [](uint64_t k) { return 300 * kMiB + (k == 600 || k == 700 ? 2816 * 1024 : 0); };
     EXPECT_FALSE(findGrowth(series(1000, spike, flatDevice), kLimits).has_value());
+    auto first = [](uint64_t k) { return 300 * kMiB + (k == 400 ? 2816 * 1024 : 0); };  // the first one checked
+    EXPECT_FALSE(findGrowth(series(1000, first, flatDevice), kLimits).has_value());
+    auto shortRun = series(400, [](uint64_t k) { return 300 * kMiB + (k == 400 ? kMiB : 0); }, flatDevice);
+    EXPECT_TRUE(findGrowth(shortRun, kLimits).has_value());  // one sample checked: that one
     auto step = series(1000, [](uint64_t k) { return 300 * kMiB + (k >= 700 ? 600 * 1024 : 0); }, flatDevice);
     auto g = findGrowth(step, kLimits);
     ASSERT_TRUE(g.has_value());
