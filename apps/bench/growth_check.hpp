@@ -18,8 +18,8 @@ struct MemorySample {
     uint64_t frame = 0;                              // frames submitted before the sample was taken
     uint64_t hostRssBytes = 0, hostHwmBytes = 0;     // VmRSS, VmHWM (0 where unknown)
     // RssAnon: the resident memory not backed by files, what a leak grows
-    // (VmRSS also counts the pages of mapped libraries, which the kernel drops
-    // and reads back under memory pressure: megabytes up and down). Checked.
+    // (VmRSS also counts the pages of mapped libraries, which the kernel may
+    // drop and read back). Checked.
     uint64_t hostAnonBytes = 0;
     // vk::MemoryTally: the most held between frames since the previous
     // sample, and the peak at any time (inside frames too) since then.

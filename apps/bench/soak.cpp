@@ -1,7 +1,7 @@
 // What the soak measures, and why so:
-// - Host memory is RssAnon of /proc/self/status (VmRSS also counts mapped
-//   libraries' pages, which the kernel drops and reads back under memory
-//   pressure), read at a quiet point: the frames in flight finished and
+// - Host memory is RssAnon of /proc/self/status, what a leak grows (VmRSS
+//   also counts mapped libraries' pages, which the kernel may drop and read
+//   back), read at a quiet point: the frames in flight finished and
 //   malloc_trim() has handed freed pages back.
 // - One malloc arena (useOneMallocArena): with glibc's default of one per
 //   thread, RssAnon of the CI soak moved by up to +-500 KiB from sample to

@@ -82,8 +82,8 @@ TEST(SoakGrowthCheck, SlowSteadyHostLeakFails) {
     EXPECT_EQ(g->to, s[g->toFrame / kSampleEvery].hostAnonBytes);
 }
 
-// VmRSS also counts mapped libraries' pages, which come and go with memory
-// pressure: only anonymous memory is checked.
+// VmRSS also counts mapped libraries' pages, which the kernel may drop and
+// read back: only anonymous memory is checked.
 TEST(SoakGrowthCheck, FileBackedResidentMemoryIsNotChecked) {
     auto s = series(1000, [](uint64_t) { return 300 * kMiB; }, flatDevice);
     for (auto& m : s) m.hostRssBytes += (m.frame / kSampleEvery % 2) * 4 * kMiB;
