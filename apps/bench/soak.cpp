@@ -10,6 +10,8 @@
 //   filters out (growth_check.hpp).
 // - Tolerance 256 KiB (kHostToleranceBytes): far above that noise, and a
 //   leak of 1 KiB a frame shows as about 600 KiB in a 1,000-frame soak.
+// - Under AddressSanitizer the host value is the heap ASan has handed out
+//   and not had back (readHostMemory), not RssAnon.
 #include "soak.hpp"
 
 #include "report.hpp"
@@ -32,6 +34,9 @@
 #include <cstring>
 #include <fstream>
 #include <malloc.h>  // glibc: malloc_trim, mallopt
+#ifdef __SANITIZE_ADDRESS__
+#include <sanitizer/allocator_interface.h>
+#endif
 #include <memory>
 
 namespace vedute::bench {
@@ -55,6 +60,12 @@ void readHostMemory(MemorySample& s) {
         field("VmHWM:", s.hostHwmBytes);
         field("RssAnon:", s.hostAnonBytes);
     }
+#ifdef __SANITIZE_ADDRESS__
+    // ASan's allocator keeps freed chunks in caches per size class, so its
+    // RssAnon ratchets up without a leak (+1.6 MiB over the CI soak, with
+    // the quarantine off); what it still has handed out is exact.
+    s.hostAnonBytes = __sanitizer_get_current_allocated_bytes();
+#endif
 }
 
 bool hasMemoryBudget(const vk::Context& ctx) {

@@ -3,6 +3,7 @@
 // SVG, the camera-path and model workloads, and one-line errors for bad
 // inputs. No timing thresholds.
 #include "test_support.hpp"
+#include "app_run.hpp"
 
 #include "city/generator.hpp"
 #include "models/gltf_export.hpp"
@@ -24,31 +25,13 @@ using nlohmann::json;
 namespace {
 
 int runBench(const std::string& args, std::string* output) {
-    std::string cmd = std::string(VEDUTE_BENCH_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) output->append(buf.data(), n);
-    int status = pclose(p);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    vedute::test::CliResult r = vedute::test::runCommand(std::string(VEDUTE_BENCH_EXE) + " " + args);
+    output->append(r.output);
+    return r.exitCode;
 }
 
-class TempDir {
-public:
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = fs::temp_directory_path() / ("vedute_bench_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    fs::path path_;
+struct TempDir : vedute::test::TempDir {
+    TempDir() : vedute::test::TempDir("vedute_bench_") {}
 };
 
 void writeFile(const std::string& path, const std::string& text) { std::ofstream(path) << text; }

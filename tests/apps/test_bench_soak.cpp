@@ -3,6 +3,7 @@
 // carry every sample, and leaks injected through the test hook
 // VEDUTE_SOAK_INJECT_LEAK are caught end to end with exit status 8.
 #include "test_support.hpp"
+#include "app_run.hpp"
 
 #include "render/style_file.hpp"
 
@@ -34,31 +35,14 @@ const std::string kAsanForSoak =
     "ASAN_OPTIONS=\"${ASAN_OPTIONS}:quarantine_size_mb=4:allocator_release_to_os_interval_ms=-1\" ";
 
 int runBench(const std::string& env, const std::string& args, std::string* output) {
-    const std::string cmd = kAsanForSoak + env + " " + std::string(VEDUTE_BENCH_EXE) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return -1;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) output->append(buf.data(), n);
-    const int status = pclose(p);
-    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    vedute::test::CliResult r =
+        vedute::test::runCommand(kAsanForSoak + env + " " + std::string(VEDUTE_BENCH_EXE) + " " + args);
+    output->append(r.output);
+    return r.exitCode;
 }
 
-class TempDir {
-public:
-    TempDir() {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        path_ = fs::temp_directory_path() / ("vedute_soak_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
-        fs::remove_all(path_);
-        fs::create_directories(path_);
-    }
-    ~TempDir() {
-        std::error_code ec;
-        fs::remove_all(path_, ec);
-    }
-    std::string operator/(const std::string& name) const { return (path_ / name).string(); }
-
-private:
-    fs::path path_;
+struct TempDir : vedute::test::TempDir {
+    TempDir() : vedute::test::TempDir("vedute_soak_") {}
 };
 
 uint64_t u64(const json& j) { return j.get<uint64_t>(); }

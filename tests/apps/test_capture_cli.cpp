@@ -1,6 +1,7 @@
 // vedute-capture as a user runs it: documented errors and exit codes for bad
 // input, --help, and a real small capture (with validation on).
 #include "test_support.hpp"
+#include "app_run.hpp"
 
 #include "image/image_io.hpp"
 
@@ -15,20 +16,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct CliResult {
-    int exitCode;
-    std::string output;  // stdout and stderr
-};
+using vedute::test::CliResult;
 
 CliResult capture(const std::string& args, const std::string& env = "") {
-    std::string cmd = env + " " + VEDUTE_CAPTURE_EXE + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return {-1, "popen failed"};
-    std::string out;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    return vedute::test::runCommand(env + " " + VEDUTE_CAPTURE_EXE + " " + args);
 }
 
 fs::path tempDir() {

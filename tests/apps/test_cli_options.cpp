@@ -2,6 +2,7 @@
 // the expected camera, render switches from flags, the same one-line errors
 // and help lines in vedute-capture and vedute-bench.
 #include "test_support.hpp"
+#include "app_run.hpp"
 
 #include "common/app_options.hpp"
 #include "common/camera_options.hpp"
@@ -185,14 +186,8 @@ TEST(CliOptions, ImageCityAndDeviceGroups) {
 
 // Both apps, as a user runs them: exit code and everything printed.
 std::pair<int, std::string> runApp(const char* exe, const std::string& args) {
-    const std::string cmd = std::string(exe) + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return {-1, "popen failed"};
-    std::string out;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    vedute::test::CliResult r = vedute::test::runCommand(std::string(exe) + " " + args);
+    return {r.exitCode, r.output};
 }
 
 TEST(CliOptions, CaptureAndBenchGiveTheSameErrors) {

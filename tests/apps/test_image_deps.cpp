@@ -8,6 +8,7 @@
 // and reads PNGs (so nothing dlopens it later either) and then a TIFF (so
 // the check sees a module when one is loaded).
 #include "test_support.hpp"
+#include "app_run.hpp"
 
 #include "image/image_io.hpp"
 #include "image/image_reader.hpp"
@@ -110,20 +111,10 @@ TEST(ImageDeps, PngNeverMapsOpenImageIoAndTiffLoadsIt) {
     EXPECT_EXIT(std::exit(pngOnlyThenTiff()), ::testing::ExitedWithCode(0), "");
 }
 
-struct CliResult {
-    int exitCode;
-    std::string output;
-};
+using vedute::test::CliResult;
 
 CliResult capture(const std::string& env, const std::string& args) {
-    const std::string cmd = env + " " + VEDUTE_CAPTURE_EXE + " " + args + " 2>&1";
-    FILE* p = popen(cmd.c_str(), "r");
-    if (!p) return {-1, "popen failed"};
-    std::string out;
-    std::array<char, 4096> buf;
-    while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-    const int status = pclose(p);
-    return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+    return vedute::test::runCommand(env + " " + VEDUTE_CAPTURE_EXE + " " + args);
 }
 
 TEST(ImageDeps, WithoutTheModuleExrIsOneLineAndPngStillWorks) {
