@@ -35,7 +35,8 @@
 #include <fstream>
 #include <malloc.h>  // glibc: malloc_trim, mallopt
 #ifdef __SANITIZE_ADDRESS__
-#include <sanitizer/allocator_interface.h>
+// libasan's (GCC ships no header for its allocator interface).
+extern "C" size_t __sanitizer_get_current_allocated_bytes();
 #endif
 #include <memory>
 
