@@ -349,4 +349,14 @@ TEST(Bench, BadInputsAreOneLineErrors) {
     expectOneLineError("--calibrate-boxes 0", "vedute-bench: --calibrate-boxes: must be a whole number");
 }
 
+TEST(Bench, AnUnwritableOutputSaysWhyBeforeAnyWork) {
+    TempDir dir;
+    for (const std::string& path : {std::string("/proc/vedute-report.json"), dir / "no-such-folder/r.csv"}) {
+        std::string out;
+        const bool json = path.find(".json") != std::string::npos;
+        EXPECT_EQ(runBench(std::string(json ? "--json " : "--csv ") + path + " --quiet", &out), 3) << out;
+        EXPECT_EQ(out, "vedute-bench: " + path + ": cannot write: No such file or directory\n");
+    }
+}
+
 }  // namespace
