@@ -398,9 +398,11 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
 }
 
 VkResult Context::waitForFence(VkFence fence, uint64_t timeoutNs) {
+    VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, timeoutNs);
+    // A simulated loss comes after the real wait, so that the work it
+    // reports lost has finished and the teardown is that of an idle device.
     uint32_t n = fenceWaits_.fetch_add(1) + 1;
     if (loseDeviceAtWait_ != 0 && n >= loseDeviceAtWait_) throwDeviceLost("vkWaitForFences");
-    VkResult r = vkWaitForFences(device_, 1, &fence, VK_TRUE, timeoutNs);
     if (r != VK_TIMEOUT) check(r, "vkWaitForFences");
     return r;
 }
