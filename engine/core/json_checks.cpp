@@ -1,6 +1,7 @@
 #include "core/json_checks.hpp"
 
 #include "core/error.hpp"
+#include "core/text_position.hpp"
 
 #include <cctype>
 #include <cmath>
@@ -53,15 +54,8 @@ size_t findJsonDepthExcess(std::string_view text, int maxDepth) {
 void checkJsonDepth(std::string_view text, const std::string& file, int maxDepth, const std::string& part) {
     const size_t at = findJsonDepthExcess(text, maxDepth);
     if (at == std::string_view::npos) return;
-    size_t line = 1, lineStart = 0;
-    for (size_t i = 0; i < at; ++i)
-        if (text[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
     throw Error(file + ": JSON nested deeper than " + std::to_string(maxDepth) + " levels (" +
-                    (part.empty() ? std::string() : part + ", ") + "line " + std::to_string(line) + ", column " +
-                    std::to_string(at - lineStart + 1) + ")",
+                    (part.empty() ? std::string() : part + ", ") + lineAndColumn(text, at) + ")",
                 kExitUsage);
 }
 

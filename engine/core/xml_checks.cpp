@@ -1,6 +1,7 @@
 #include "core/xml_checks.hpp"
 
 #include "core/error.hpp"
+#include "core/text_position.hpp"
 
 namespace vedute::xml_checks {
 
@@ -68,14 +69,8 @@ size_t findXmlDepthExcess(std::string_view text, int maxDepth) {
 void checkXmlDepth(std::string_view text, const std::string& file, int maxDepth) {
     const size_t at = findXmlDepthExcess(text, maxDepth);
     if (at == kNone) return;
-    size_t line = 1, lineStart = 0;
-    for (size_t i = 0; i < at; ++i)
-        if (text[i] == '\n') {
-            ++line;
-            lineStart = i + 1;
-        }
-    throw Error(file + ": XML nested deeper than " + std::to_string(maxDepth) + " levels (line " +
-                    std::to_string(line) + ", column " + std::to_string(at - lineStart + 1) + ")",
+    throw Error(file + ": XML nested deeper than " + std::to_string(maxDepth) + " levels (" +
+                    lineAndColumn(text, at) + ")",
                 kExitUsage);
 }
 

@@ -1,6 +1,8 @@
 // PNG through libpng (engine/image/png_file.cpp): every kind of PNG reads
 // to exactly the values OpenImageIO gave before PNG moved off it, written
 // PNGs read back equal, and damaged files give one line naming the file.
+#include "test_support.hpp"
+
 #include "core/error.hpp"
 #include "image/image_io.hpp"
 #include "image/image_reader.hpp"
@@ -26,15 +28,6 @@ fs::path tempDir() {
     fs::path d = fs::temp_directory_path() / ("vedute_png_test_" + std::to_string(::getpid()));
     fs::create_directories(d);
     return d;
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 // A PNG of the given kind filled with noise (and, for 16-bit grey at
@@ -238,19 +231,19 @@ TEST(PngIo, DamagedPngsAreOneLineErrors) {
         return path;
     };
     const std::string cut = variant("cut.png", bytes.substr(0, bytes.size() / 2));
-    expectOneLineNaming(errorOf([&] { image::readImage8(cut); }), cut, "truncated");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(cut); }), cut, "truncated");
     std::string flipped = bytes;
     flipped[bytes.size() / 2] = char(flipped[bytes.size() / 2] ^ 0x55);  // inside IDAT: its CRC fails
     const std::string bad = variant("crc.png", flipped);
-    expectOneLineNaming(errorOf([&] { image::readImage8(bad); }), bad, "CRC");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(bad); }), bad, "CRC");
     const std::string header = variant("header_only.png", bytes.substr(0, 20));
-    expectOneLineNaming(errorOf([&] { image::readImage8(header); }), header, "truncated");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(header); }), header, "truncated");
     const std::string text = variant("text.png", "not a png, only text pretending");
-    expectOneLineNaming(errorOf([&] { image::readImage8(text); }), text, "not a PNG file");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(text); }), text, "not a PNG file");
     const std::string empty = variant("empty.png", "");
-    expectOneLineNaming(errorOf([&] { image::readImage8(empty); }), empty, "empty file");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(empty); }), empty, "empty file");
     const std::string missing = (tempDir() / "missing.png").string();
-    expectOneLineNaming(errorOf([&] { image::readImage8(missing); }), missing, "No such file");
+    expectOneLineNaming(test::errorOf([&] { image::readImage8(missing); }), missing, "No such file");
 
     // The band reader says the same, as a reason of its own.
     image::ImageReader in(cut);

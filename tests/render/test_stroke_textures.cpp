@@ -1,5 +1,7 @@
 // Stroke textures (start cap, repeating middle, end cap): the procedural
 // sets, user PNG images, and flat test textures.
+#include "test_support.hpp"
+
 #include "core/error.hpp"
 #include "image/png_file.hpp"
 #include "render/stroke_textures.hpp"
@@ -91,15 +93,6 @@ float meanAbsAlphaDiff(const StrokeImage& a, const StrokeImage& b) {
     float s = 0.0f;
     for (size_t i = 3; i < a.rgba.size(); i += 4) s += std::abs(float(a.rgba[i]) - float(b.rgba[i])) / 255.0f;
     return s / float(a.rgba.size() / 4);
-}
-
-std::string errorOf(const std::function<void()>& f) {
-    try {
-        f();
-    } catch (const Error& e) {
-        return e.what();
-    }
-    return "";
 }
 
 fs::path tempDir() {
@@ -273,7 +266,7 @@ TEST(StrokeTextures, PencilAndCharcoalAreGrainy) {
 }
 
 TEST(StrokeTextures, UnknownProceduralNameIsAnError) {
-    const std::string msg = errorOf([] { render::proceduralStroke("crayon"); });
+    const std::string msg = vedute::test::errorOf([] { render::proceduralStroke("crayon"); });
     EXPECT_NE(msg.find("'crayon'"), std::string::npos) << msg;
     EXPECT_NE(msg.find("ink"), std::string::npos) << msg;
     EXPECT_NE(msg.find("charcoal"), std::string::npos) << msg;
@@ -369,14 +362,14 @@ TEST(StrokeTextures, RgbPngWithoutAlphaIsAnError) {
     const int w = 16, h = 4;
     const fs::path path = tempDir() / "stroke_rgb.png";
     writePng(path, w, h, 3, std::vector<uint8_t>(size_t(w) * h * 3, 90));
-    const std::string msg = errorOf([&] { render::loadStrokeImage(path.string()); });
+    const std::string msg = vedute::test::errorOf([&] { render::loadStrokeImage(path.string()); });
     EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("no alpha channel"), std::string::npos) << msg;
 }
 
 TEST(StrokeTextures, MissingFileIsAnError) {
     const std::string path = (tempDir() / "no_such_stroke.png").string();
-    const std::string msg = errorOf([&] { render::loadStrokeImage(path); });
+    const std::string msg = vedute::test::errorOf([&] { render::loadStrokeImage(path); });
     EXPECT_EQ(msg.rfind(path + ": cannot read stroke texture", 0), 0u) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
@@ -387,7 +380,7 @@ TEST(StrokeTextures, GarbageAndTruncatedPngsAreErrors) {
         std::ofstream f(garbage, std::ios::binary);
         f << "this is not a png at all, just some text pretending to be one";
     }
-    std::string msg = errorOf([&] { render::loadStrokeImage(garbage.string()); });
+    std::string msg = vedute::test::errorOf([&] { render::loadStrokeImage(garbage.string()); });
     EXPECT_NE(msg.find(garbage.string()), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 
@@ -408,7 +401,7 @@ TEST(StrokeTextures, GarbageAndTruncatedPngsAreErrors) {
         std::ofstream f(cut, std::ios::binary);
         f.write(bytes.data(), std::streamsize(bytes.size() / 2));
     }
-    msg = errorOf([&] { render::loadStrokeImage(cut.string()); });
+    msg = vedute::test::errorOf([&] { render::loadStrokeImage(cut.string()); });
     EXPECT_NE(msg.find(cut.string()), std::string::npos) << msg;
     EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
 }
@@ -417,7 +410,7 @@ TEST(StrokeTextures, AbsurdlyLargeImageIsAnError) {
     const int w = 9000, h = 1;
     const fs::path path = tempDir() / "huge.png";
     writePng(path, w, h, 4, std::vector<uint8_t>(size_t(w) * h * 4, 255));
-    const std::string msg = errorOf([&] { render::loadStrokeImage(path.string()); });
+    const std::string msg = vedute::test::errorOf([&] { render::loadStrokeImage(path.string()); });
     EXPECT_NE(msg.find(path.string()), std::string::npos) << msg;
     EXPECT_NE(msg.find("8192"), std::string::npos) << msg;
 }
