@@ -49,11 +49,14 @@ using uvec4 = glm::uvec4;
 #define SURFACE_BLOCK 4
 #define SURFACE_PARK 5
 #define SURFACE_SQUARE 6
-#define SURFACE_CLASS_COUNT 7
+#define SURFACE_WINDOW 7  // a model's own window surfaces (CityJSON "Window")
+#define SURFACE_DOOR 8    // and door surfaces (CityJSON "Door")
+#define SURFACE_TREE 9    // tree crowns and trunks (depth cues of known size)
+#define SURFACE_CLASS_COUNT 10
 // Palette rows: the surface classes, then landmark walls and roofs.
-#define PALETTE_LANDMARK_WALL 7
-#define PALETTE_LANDMARK_ROOF 8
-#define PALETTE_ROWS 9
+#define PALETTE_LANDMARK_WALL 10
+#define PALETTE_LANDMARK_ROOF 11
+#define PALETTE_ROWS 12
 
 // Vertex attribute "material": bits 0-3 surface class, bit 4 landmark,
 // bits 8-31 building index (0xffffff for ground surfaces).
@@ -72,7 +75,7 @@ using uvec4 = glm::uvec4;
 // push-constant values that steer branches and loops into the shader and
 // compiles it again whenever they change, which a moving camera does every
 // frame (~0.7 s a frame at 1k buildings with an empty shader cache).
-#define FRAME_UNIFORMS_SIZE 624
+#define FRAME_UNIFORMS_SIZE 768
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec3 eye;             // camera position

@@ -43,3 +43,21 @@ endif()
 if(TARGET vedute_apps_tests)
   target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/bench/growth_check.cpp)
 endif()
+
+# The fuzz targets (tests/fuzz/) replayed without libFuzzer over their seeds
+# and kept findings, in this build (under the sanitizers in build-asan):
+# ctest FuzzReplay.<name>. scripts/fuzz.sh fuzzes them with clang.
+set(VEDUTE_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR}/fuzz)
+add_library(vedute_fuzz_replay_common STATIC ${VEDUTE_FUZZ_DIR}/fuzz_common.cpp ${VEDUTE_FUZZ_DIR}/replay_main.cpp)
+target_link_libraries(vedute_fuzz_replay_common PUBLIC vedute_engine PRIVATE vedute_warnings)
+foreach(name gltf cityjson osm style camera_path)
+  add_executable(vedute_fuzz_replay_${name} ${VEDUTE_FUZZ_DIR}/fuzz_${name}.cpp)
+  target_link_libraries(vedute_fuzz_replay_${name} PRIVATE vedute_fuzz_replay_common vedute_warnings)
+  file(GLOB findings CONFIGURE_DEPENDS ${VEDUTE_FUZZ_DIR}/crashes/${name}-*.bin)
+  set(inputs ${VEDUTE_FUZZ_DIR}/seeds/${name} ${findings})
+  if(name STREQUAL "style")
+    list(APPEND inputs ${PROJECT_SOURCE_DIR}/styles)
+  endif()
+  add_test(NAME FuzzReplay.${name} COMMAND vedute_fuzz_replay_${name} ${inputs})
+  set_tests_properties(FuzzReplay.${name} PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
+endforeach()

@@ -21,8 +21,11 @@ enum class SurfaceClass : uint8_t {
     Block = 4,   // the top of a built patch
     Park = 5,
     Square = 6,
+    Window = 7,  // a loaded model's window surfaces (CityJSON "Window")
+    Door = 8,    // and door surfaces (CityJSON "Door")
+    Tree = 9,    // tree crowns and trunks
 };
-inline constexpr int kSurfaceClassCount = 7;
+inline constexpr int kSurfaceClassCount = 10;
 const char* surfaceClassName(SurfaceClass c);
 
 enum class EdgeClass : uint8_t {

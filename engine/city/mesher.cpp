@@ -253,6 +253,9 @@ const char* surfaceClassName(SurfaceClass c) {
         case SurfaceClass::Block: return "block";
         case SurfaceClass::Park: return "park";
         case SurfaceClass::Square: return "square";
+        case SurfaceClass::Window: return "window";
+        case SurfaceClass::Door: return "door";
+        case SurfaceClass::Tree: return "tree";
     }
     return "unknown";
 }

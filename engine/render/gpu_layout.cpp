@@ -111,6 +111,9 @@ static_assert(uint32_t(city::SurfaceClass::Street) == SURFACE_STREET);
 static_assert(uint32_t(city::SurfaceClass::Block) == SURFACE_BLOCK);
 static_assert(uint32_t(city::SurfaceClass::Park) == SURFACE_PARK);
 static_assert(uint32_t(city::SurfaceClass::Square) == SURFACE_SQUARE);
+static_assert(uint32_t(city::SurfaceClass::Window) == SURFACE_WINDOW);
+static_assert(uint32_t(city::SurfaceClass::Door) == SURFACE_DOOR);
+static_assert(uint32_t(city::SurfaceClass::Tree) == SURFACE_TREE);
 static_assert(city::kSurfaceClassCount == SURFACE_CLASS_COUNT);
 static_assert(SURFACE_CLASS_COUNT - 1 <= int(MATERIAL_CLASS_MASK));
 static_assert(PALETTE_LANDMARK_WALL == SURFACE_CLASS_COUNT && PALETTE_LANDMARK_ROOF == SURFACE_CLASS_COUNT + 1 &&

@@ -10,7 +10,7 @@
 namespace vedute::render {
 
 const std::array<const char*, kPaletteRows> kPaletteRowNames = {
-    "wall", "roof", "ground", "street", "block", "park", "square", "landmark_wall", "landmark_roof"};
+    "wall", "roof", "ground", "street", "block", "park", "square", "window", "door", "tree", "landmark_wall", "landmark_roof"};
 
 glm::vec3 lightDirection(const LightStyle& l, const Camera& cam) {
     float az = glm::radians(l.azimuthDeg);

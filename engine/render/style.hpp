@@ -51,6 +51,7 @@ struct ModelColorStyle {
 enum class PaletteRow : int {
     Wall = SURFACE_WALL, Roof = SURFACE_ROOF, Ground = SURFACE_GROUND, Street = SURFACE_STREET,
     Block = SURFACE_BLOCK, Park = SURFACE_PARK, Square = SURFACE_SQUARE,
+    Window = SURFACE_WINDOW, Door = SURFACE_DOOR, Tree = SURFACE_TREE,
     LandmarkWall = PALETTE_LANDMARK_WALL, LandmarkRoof = PALETTE_LANDMARK_ROOF,
 };
 inline constexpr int kPaletteRows = PALETTE_ROWS;

@@ -66,6 +66,19 @@ void parseFog(const Ctx& c, const json& j, render::FogStyle& f) {
     if (f.end <= f.start) c.fail("/fog/end", "must be greater than /fog/start");
 }
 
+// Rows a style leaves out that follow from rows it has: windows and doors a
+// darker wall, trees a darker park (so an older style file keeps its harmony).
+void deriveMissingRows(const json& palette, render::Style& s) {
+    using render::PaletteRow;
+    auto derive = [&](PaletteRow row, PaletteRow from, float scale) {
+        if (palette.contains(render::kPaletteRowNames[int(row)])) return;
+        for (int t = 0; t < 3; ++t) s.palette[int(row)][t] = s.palette[int(from)][t] * scale;
+    };
+    derive(PaletteRow::Window, PaletteRow::Wall, 0.55f);
+    derive(PaletteRow::Door, PaletteRow::Wall, 0.45f);
+    derive(PaletteRow::Tree, PaletteRow::Park, 0.8f);
+}
+
 void parsePalette(const Ctx& c, const json& j, render::Style& s) {
     if (!j.is_object()) c.fail("/palette", std::string("expected an object, got ") + typeName(j));
     for (auto it = j.begin(); it != j.end(); ++it) {
@@ -111,6 +124,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("light")) parseLight(c, j["light"], s.light);
     if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
     if (j.contains("palette")) parsePalette(c, j["palette"], s);
+    deriveMissingRows(j.contains("palette") ? j["palette"] : json::object(), s);
     if (j.contains("model_colors")) parseModelColors(c, j["model_colors"], s.modelColors);
     s.edges = defaultEdgeStyle();
     if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);

@@ -43,6 +43,19 @@ TEST(Style, DefaultIsPanoramaWithThreeTones) {
     EXPECT_LT(lum(wall[1]), lum(wall[2]));
 }
 
+TEST(Style, WindowDoorAndTreeRowsFollowWallAndParkUnlessGiven) {
+    using render::PaletteRow;
+    render::Style s = render::parseStyle(
+        R"({"palette": {"wall": ["#404040", "#808080", "#c0c0c0"], "park": "#408040", "door": "#ff0000"}})", "rows.json");
+    for (int t = 0; t < 3; ++t) {
+        EXPECT_EQ(s.palette[int(PaletteRow::Window)][t], s.palette[int(PaletteRow::Wall)][t] * 0.55f) << t;
+        EXPECT_EQ(s.palette[int(PaletteRow::Tree)][t], s.palette[int(PaletteRow::Park)][t] * 0.8f) << t;
+        EXPECT_NEAR(s.palette[int(PaletteRow::Door)][t].r, 1.0f, 1e-6f) << t;  // given: kept
+        EXPECT_NEAR(s.palette[int(PaletteRow::Door)][t].g, 0.0f, 1e-6f) << t;
+    }
+    EXPECT_NE(s.palette[int(PaletteRow::Window)][0], s.palette[int(PaletteRow::Window)][2]);  // three tones
+}
+
 TEST(Style, HexColoursAreConvertedToLinear) {
     render::Style s = render::parseStyle(R"({"sky": "#808080", "palette": {"wall": "#ffffff"}})", "t.json");
     EXPECT_NEAR(s.sky.r, 0.2158f, 1e-3f);  // sRGB 128 -> linear 0.2158
