@@ -54,6 +54,8 @@ void putFrame() {
     put(frame.viewDir); put(frame.orthographic);
     put(frame.viewportSize); put(frame.unitPixelSize); put(frame.pad3);
     for (int i = 0; i < PALETTE_ROWS * 3; ++i) put(frame.palette[i]);
+    put(frame.lightViewProj);
+    put(frame.shadowMapOn); put(frame.shadowMapBias); put(frame.shadowMapOffset); put(frame.pad4);
 }
 
 void putEdgeStyle() {

@@ -75,7 +75,7 @@ using uvec4 = glm::uvec4;
 // push-constant values that steer branches and loops into the shader and
 // compiles it again whenever they change, which a moving camera does every
 // frame (~0.7 s a frame at 1k buildings with an empty shader cache).
-#define FRAME_UNIFORMS_SIZE 768
+#define FRAME_UNIFORMS_SIZE 848
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec3 eye;             // camera position
@@ -98,7 +98,18 @@ VEDUTE_STRUCT(FrameUniforms) {
     float unitPixelSize;  // world size of one pixel at unit distance (perspective) or of one pixel (orthographic)
     float pad3;
     vec4 palette[PALETTE_ROWS * 3];  // [row * 3 + tone], tone 0 dark, 1 mid, 2 light; linear RGB
+    // Shadow map (render/shadow_map_pass.hpp): faces of buildings another
+    // object hides from the light take the dark tone.
+    mat4 lightViewProj;        // world to the shadow map's clip space
+    uint shadowMapOn;          // 1: test lit faces against the map
+    float shadowMapBias;       // depth bias toward the light (map depth units)
+    float shadowMapOffset;     // normal offset before the lookup (m)
+    float pad4;
 };
+// The frame descriptor set: FrameUniforms, and the shadow map (a depth
+// image with a comparison sampler; a 1x1 "nothing shadowed" map when off).
+#define FRAME_BINDING_UNIFORMS 0
+#define FRAME_BINDING_SHADOW_MAP 1
 
 // Edge classes (equal to vedute::city::EdgeClass; checked in gpu_layout.cpp).
 #define EDGE_GROUND_OUTLINE 0

@@ -11,7 +11,8 @@ layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
 
-layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
+layout(set = 0, binding = FRAME_BINDING_UNIFORMS, std140) readonly buffer Frame { FrameUniforms frame; };
+layout(set = 0, binding = FRAME_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
 
 layout(location = 0) out vec4 outColor;
 
@@ -33,6 +34,20 @@ vec3 applyHint(vec3 c, vec3 h, float s) {
     return mix(c, clamp(t, 0.0, 1.0), s);
 }
 
+// Shadow map (frame.shadowMapOn): whether another object hides this point
+// from the light. The point moves along its normal first (by a texel and a
+// half) and the depth is biased toward the light, so a face never shadows
+// itself; the comparison sampler averages a 2x2 footprint.
+bool hiddenFromLight(vec3 world, vec3 n) {
+    vec4 c = frame.lightViewProj * vec4(world + n * frame.shadowMapOffset, 1.0);
+    vec3 p = c.xyz / c.w;
+    vec2 uv = p.xy * 0.5 + 0.5;
+    if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return false;
+    return texture(shadowMap, vec3(uv, p.z + frame.shadowMapBias)) < 0.5;
+}
+
+bool receivesMapShadow(uint cls) { return cls == SURFACE_WALL || cls == SURFACE_ROOF || cls == SURFACE_WINDOW || cls == SURFACE_DOOR || cls == SURFACE_TREE; }
+
 void main() {
     vec3 n = normalize(inNormal);
     float d = dot(n, frame.lightDir);
@@ -43,6 +58,8 @@ void main() {
         tone = d < frame.darkBelow ? 0u : (d < frame.lightAbove ? 1u : 2u);
     }
     uint cls = inMaterial & MATERIAL_CLASS_MASK;
+    // Buildings shadow each other's faces: the dark tone, no realistic darkening.
+    if (tone > 0u && frame.shadowMapOn != 0u && receivesMapShadow(cls) && hiddenFromLight(inWorld, n)) tone = 0u;
     uint row = cls;
     if ((inMaterial & MATERIAL_LANDMARK_BIT) != 0u) {
         if (cls == SURFACE_WALL) row = PALETTE_LANDMARK_WALL;

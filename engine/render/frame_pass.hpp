@@ -61,10 +61,14 @@ struct FrameContext {
     const Camera& cam;
     const Style& style;
     OffscreenTarget& target;
-    VkDescriptorSet frameSet;  // FrameUniforms
+    VkDescriptorSet frameSet;  // FrameUniforms and the shadow map (FRAME_BINDING_*)
     vk::DeletionQueue& deletions;
     const FrameSettings& settings;
     FrameStats& stats;  // what the host knows at submit
+
+    // This frame's uniforms, written to the GPU after every pass's prepare(),
+    // which may amend them (the shadow map's light view).
+    gpu::FrameUniforms* uniforms = nullptr;
 
     // Decided before recording (Renderer, then each pass's prepare()).
     bool strokes = false;    // the edge pass draws strokes this frame

@@ -34,6 +34,8 @@ AT(FrameUniforms, viewDir, 160);
 AT(FrameUniforms, orthographic, 172);
 AT(FrameUniforms, viewportSize, 176);
 AT(FrameUniforms, palette, 192);
+AT(FrameUniforms, lightViewProj, 192 + PALETTE_ROWS * 3 * 16);
+AT(FrameUniforms, shadowMapOn, 192 + PALETTE_ROWS * 3 * 16 + 64);
 
 static_assert(sizeof(EdgeUniforms) == EDGE_UNIFORMS_SIZE);
 AT(EdgeUniforms, classColor, 0);

@@ -8,6 +8,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/readback_pass.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_map_pass.hpp"
 #include "render/style.hpp"
 #include "render/tone_pass.hpp"
 #include "core/error.hpp"
@@ -29,11 +30,15 @@ double msSince(std::chrono::steady_clock::time_point t0) {
 Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), formats_(formats) {
     VkDevice dev = ctx.device();
     frameLayout_ = vk::createSetLayout(
-        ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+        ctx, {{FRAME_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
                VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
                    (ctx.features().geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u),  // the edge GS baseline
+               nullptr},
+              {FRAME_BINDING_SHADOW_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
                nullptr}});
-    pool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFramesInFlight}});
+    pool_ = vk::createPool(ctx, kFramesInFlight,
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFramesInFlight},
+                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kFramesInFlight}});
 
     VkCommandPoolCreateInfo cci{VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO};
     cci.flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT;
@@ -46,7 +51,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
         f.uniforms = vk::Buffer(ctx, sizeof(gpu::FrameUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "frame uniforms");
         f.set = vk::allocateSet(ctx, pool_.get(), frameLayout_.get());
-        vk::writeStorageBuffer(ctx, f.set, 0, f.uniforms.get());
+        vk::writeStorageBuffer(ctx, f.set, FRAME_BINDING_UNIFORMS, f.uniforms.get());
 
         VkCommandBufferAllocateInfo cai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
         cai.commandPool = cmdPool_.get();
@@ -67,6 +72,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     auto tone = std::make_unique<TonePass>(ctx, frame, formats);
     auto toneLate = std::make_unique<TonePass>(*tone, TonePass::Phase::Late);
     passes_.add(std::make_unique<CullFramePass>());
+    passes_.add(std::make_unique<ShadowMapPass>(ctx, frame));
     passes_.add(std::move(tone));
     passes_.add(std::make_unique<HiZPass>());
     passes_.add(std::make_unique<LateCullFramePass>());
@@ -161,8 +167,6 @@ Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffe
     Frame& f = beginFrame();
     const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
     gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
-    std::memcpy(f.uniforms.mapped(), &u, sizeof(u));
-    f.uniforms.flush();
 
     f.pending = FrameStats{};
     f.pending.frame = f.number;
@@ -173,7 +177,10 @@ Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffe
     fc.occlusion = settings_.occlusion && style.edges.lod.occlusionCulling && !(fc.strokes && style.edges.hiddenEnabled);
     f.pending.trianglesSubmitted = scene.directIndexCount() / 3;
     f.pending.edgesSubmitted = fc.strokes ? scene.directEdgeCount() : 0;
+    fc.uniforms = &u;
     passes_.prepare(fc);
+    std::memcpy(f.uniforms.mapped(), &u, sizeof(u));  // as the passes amended them
+    f.uniforms.flush();
     f.pending.gpuDriven = fc.gpuDriven;
     f.pending.occlusion = fc.occlusion;
 

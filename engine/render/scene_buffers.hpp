@@ -6,6 +6,8 @@
 #include "render/object_buffer.hpp"
 #include "vk/buffer.hpp"
 
+#include <glm/vec3.hpp>
+
 #include <cstdint>
 
 namespace vedute::city { struct CityMesh; }
@@ -51,6 +53,9 @@ public:
     // prisms, which come last: indices and edges before the first of them.
     uint32_t directIndexCount() const { return directIndices_; }
     uint32_t directEdgeCount() const { return directEdges_; }
+    // The scene's bounds (CityMesh::boundsMin/Max).
+    glm::vec3 boundsMin() const { return boundsMin_; }
+    glm::vec3 boundsMax() const { return boundsMax_; }
     uint64_t bytes() const {
         return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size();
     }
@@ -67,6 +72,7 @@ private:
     uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;
+    glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
 };
 
 }  // namespace vedute::render

@@ -110,6 +110,17 @@ struct EdgeStyle {
     EdgeLodStyle lod;
 };
 
+// Buildings shadow each other's faces (beyond the paper): a depth map from
+// the light over the visible part of the city; a lit face another object
+// hides from the light takes its palette's dark tone (no realistic
+// darkening), strokes stay as they are. Ground shadows are separate.
+struct ShadowMapStyle {
+    bool enabled = false;
+    uint32_t resolution = 2048;  // texels per side
+    float distance = 0.0f;       // covers the view up to this far (m; 0: the view's far plane)
+    float bias = 0.3f;           // depth bias toward the light (m), against self-shadowing
+};
+
 struct Style {
     std::string name = "default";
     glm::vec3 sky{0.6f, 0.7f, 0.8f};  // linear RGB
@@ -120,6 +131,7 @@ struct Style {
     std::array<std::array<glm::vec3, 3>, kPaletteRows> palette{};
     ModelColorStyle modelColors;
     EdgeStyle edges;
+    ShadowMapStyle shadowMap;
 };
 
 // The unit vector toward the light for a camera.

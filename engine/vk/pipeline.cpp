@@ -107,7 +107,7 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
 
     const VkPipelineColorBlendAttachmentState att = blendState(d.blend);
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
-    cb.attachmentCount = 1;
+    cb.attachmentCount = d.colorFormat == VK_FORMAT_UNDEFINED ? 0 : 1;  // UNDEFINED: depth only
     cb.pAttachments = &att;
 
     VkDynamicState dyn[] = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
@@ -116,7 +116,7 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     dy.pDynamicStates = dyn;
 
     VkPipelineRenderingCreateInfo ri{VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO};
-    ri.colorAttachmentCount = 1;
+    ri.colorAttachmentCount = cb.attachmentCount;
     ri.pColorAttachmentFormats = &d.colorFormat;
     ri.depthAttachmentFormat = d.depthFormat;
 

@@ -27,7 +27,7 @@ struct GraphicsPipelineDesc {
     bool depthWrite = true;
     VkCompareOp depthCompare = VK_COMPARE_OP_GREATER_OR_EQUAL;  // reversed Z
     bool blend = false;  // premultiplied-free straight alpha blending
-    VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
+    VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;  // VK_FORMAT_UNDEFINED: no colour attachment
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };

@@ -85,6 +85,32 @@ TEST(SyncValidation, EveryEnginePassIsHazardFree) {
     EXPECT_EQ(ctx.validationErrors(), before) << firstMessages(ctx);
 }
 
+TEST(SyncValidation, TheShadowMapPassIsHazardFree) {
+    vk::Context& ctx = syncContext();
+    const uint32_t before = ctx.validationErrors();
+    SyncScene s;
+    render::Style style = render::loadStyle("panorama");
+    style.shadowMap.enabled = true;
+    style.shadowMap.resolution = 256;
+    for (uint32_t msaa : {1u, 4u}) {
+        render::OffscreenTarget target(ctx, 160, 100, render::supportedSamples(ctx, msaa));
+        for (bool culling : {true, false}) {
+            render::Renderer r(ctx, target.formats());
+            r.settings().culling = culling;
+            streetFrames(r, target, s, style, 3);
+        }
+        // Frames in flight share the map: the next one writes it after the last one read it.
+        render::Renderer r(ctx, target.formats());
+        render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(s.city), 1.6f);
+        for (int i = 0; i < 4; ++i) {
+            style.shadowMap.resolution = i < 2 ? 256 : 512;  // a new map while the old one may be in use
+            r.submitOffscreen(target, s.scene, cam, style);
+        }
+        r.finish();
+    }
+    EXPECT_EQ(ctx.validationErrors(), before) << firstMessages(ctx);
+}
+
 TEST(SyncValidation, EveryBaselineIsHazardFree) {
     vk::Context& ctx = syncContext();
     const uint32_t before = ctx.validationErrors();

@@ -1,0 +1,103 @@
+#include "render/light_view.hpp"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace vedute::render {
+
+namespace {
+
+using Corners = std::array<glm::vec3, 8>;
+
+Corners boxCorners(glm::vec3 lo, glm::vec3 hi) {
+    Corners c;
+    for (int k = 0; k < 8; ++k) c[k] = {(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z};
+    return c;
+}
+
+// The corners of the view's frustum, cut at maxDistance (reversed Z: NDC
+// depth 1 is the near plane, 0 the far one).
+Corners frustumCorners(Camera view, float aspect, float maxDistance) {
+    if (maxDistance > view.nearPlane) view.farPlane = std::min(view.farPlane, maxDistance);
+    const glm::mat4 inv = glm::inverse(view.viewProjection(aspect));
+    Corners c;
+    for (int k = 0; k < 8; ++k) {
+        glm::vec4 p = inv * glm::vec4((k & 1) ? 1.0f : -1.0f, (k & 2) ? 1.0f : -1.0f, (k & 4) ? 1.0f : 0.0f, 1.0f);
+        c[k] = glm::vec3(p) / p.w;
+    }
+    return c;
+}
+
+// What the shadow map must cover: the box of the frustum's corners inside
+// the scene's box (the whole scene box when they do not meet).
+void receiverBox(const Corners& frustum, glm::vec3 boxMin, glm::vec3 boxMax, glm::vec3& lo, glm::vec3& hi) {
+    lo = glm::vec3(std::numeric_limits<float>::max());
+    hi = -lo;
+    for (const glm::vec3& p : frustum) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+    lo = glm::max(lo, boxMin);
+    hi = glm::min(hi, boxMax);
+    if (lo.x > hi.x || lo.y > hi.y || lo.z > hi.z) {
+        lo = boxMin;
+        hi = boxMax;
+    }
+}
+
+struct Extent {
+    glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
+    void add(glm::vec3 p) {
+        lo = glm::min(lo, p);
+        hi = glm::max(hi, p);
+    }
+};
+
+Extent inView(const glm::mat4& v, const Corners& pts) {
+    Extent e;
+    for (const glm::vec3& p : pts) e.add(glm::vec3(v * glm::vec4(p, 1.0f)));
+    return e;
+}
+
+}  // namespace
+
+LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, glm::vec3 boxMin, glm::vec3 boxMax,
+                       float maxDistance) {
+    glm::vec3 lo, hi;
+    receiverBox(frustumCorners(view, aspect, maxDistance), boxMin, boxMax, lo, hi);
+    const glm::vec3 centre = (lo + hi) * 0.5f;
+    // Far enough up the light that the whole scene box lies in front.
+    const float back = glm::length(boxMax - boxMin) + glm::length(centre - (boxMin + boxMax) * 0.5f) + 10.0f;
+    LightView lv;
+    Camera& cam = lv.camera;
+    cam.orthographic = true;
+    cam.up = {0.0f, 0.0f, 1.0f};
+    cam.eye = centre + towardLight * back;
+    cam.target = centre;
+    // Centre the receivers' extent across the light's view.
+    const glm::mat4 v0 = cam.view();
+    const Extent receivers = inView(v0, boxCorners(lo, hi));
+    const glm::vec3 mid = (receivers.lo + receivers.hi) * 0.5f;
+    const glm::mat4 toWorld = glm::inverse(v0);
+    const glm::vec3 shift = glm::vec3(toWorld * glm::vec4(mid.x, mid.y, 0.0f, 0.0f));
+    cam.eye += shift;
+    cam.target += shift;
+    const float w = std::max(receivers.hi.x - receivers.lo.x, 1.0f);
+    const float h = std::max(receivers.hi.y - receivers.lo.y, 1.0f);
+    cam.orthoHeight = h;
+    lv.aspect = w / h;
+    // Depth: every caster of the scene box, toward the light or behind.
+    const Extent casters = inView(cam.view(), boxCorners(boxMin, boxMax));
+    cam.nearPlane = std::max(-casters.hi.z - 1.0f, 0.01f);
+    cam.farPlane = -casters.lo.z + 1.0f;
+    lv.depthRange = cam.farPlane - cam.nearPlane;
+    lv.viewProj = cam.viewProjection(lv.aspect);
+    return lv;
+}
+
+}  // namespace vedute::render

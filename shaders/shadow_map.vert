@@ -1,0 +1,10 @@
+#version 460
+// Shadow map pass: face positions seen from the light (depth only).
+#extension GL_GOOGLE_include_directive : require
+#include "shared_types.h"
+
+layout(location = 0) in vec3 inPos;
+
+layout(set = 0, binding = FRAME_BINDING_UNIFORMS, std140) readonly buffer Frame { FrameUniforms frame; };
+
+void main() { gl_Position = frame.lightViewProj * vec4(inPos, 1.0); }

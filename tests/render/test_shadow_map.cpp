@@ -1,0 +1,166 @@
+// The shadow map (ShadowMapStyle): a low box in a tall box's shadow shows
+// its lit faces in the palette's dark tone, and lit tones once it stands
+// outside the shadow (no self-shadowing); the light's view covers what the
+// camera sees; the style section's values are checked.
+#include "test_support.hpp"
+
+#include "city/mesh.hpp"
+#include "render/camera.hpp"
+#include "render/light_view.hpp"
+#include "render/renderer.hpp"
+#include "render/style_file.hpp"
+
+#include <glm/geometric.hpp>
+
+#include <cmath>
+#include <string>
+
+using namespace vedute;
+
+namespace {
+
+constexpr uint32_t kW = 320, kH = 240;
+
+// A tall box at the origin and a low one whose west face looks at it.
+city::CityMesh tallAndLow(glm::vec2 lowCentre) {
+    city::CityMesh m;
+    city::meshBuilding(test::boxBuilding({0, 0}, {10, 10}, 40.0f), 0, m);
+    city::meshBuilding(test::boxBuilding(lowCentre, {10, 10}, 6.0f), 1, m);
+    return m;
+}
+
+// From the south-west, above: the low box's west face and roof in view.
+render::Camera cameraOn(glm::vec2 low) {
+    render::Camera cam;
+    cam.eye = {low.x - 30.0f, low.y - 50.0f, 22.0f};
+    cam.target = {low.x - 5.0f, low.y, 3.0f};
+    cam.fovYDeg = 40.0f;
+    cam.nearPlane = 1.0f;
+    cam.farPlane = 500.0f;
+    return cam;
+}
+
+// Light from the west (the tall box's side), 35 degrees up: the tall box's
+// shadow covers the low box 15 m east of it entirely (it rises 10.5 m over
+// 15 m; the tall box is 40 m).
+render::Style shadowStyle(bool mapOn) {
+    render::Style s = test::testStyle();
+    s.light = {270.0f, 35.0f, render::LightSpace::World};
+    s.tone = {3, 0.1f, 0.5f};
+    s.shadowMap.enabled = mapOn;
+    s.shadowMap.resolution = 1024;
+    return s;
+}
+
+glm::ivec2 project(const render::Camera& cam, glm::vec3 p) {
+    glm::vec4 c = cam.viewProjection(float(kW) / float(kH)) * glm::vec4(p, 1.0f);
+    return {int(std::floor((c.x / c.w * 0.5f + 0.5f) * float(kW))),
+            int(std::floor((c.y / c.w * 0.5f + 0.5f) * float(kH)))};
+}
+
+// How many of a face's sample points (a grid inside it, away from its
+// edges) show the given colour; the grid has `total` points.
+struct FaceSamples {
+    int matching = 0, total = 0;
+};
+FaceSamples countFace(const image::ImageRGBA& img, const render::Camera& cam, glm::vec3 origin, glm::vec3 u,
+                      glm::vec3 v, glm::vec3 colour) {
+    FaceSamples s;
+    for (int i = 1; i <= 5; ++i)
+        for (int j = 1; j <= 5; ++j) {
+            glm::vec3 p = origin + u * (float(i) / 6.0f) + v * (float(j) / 6.0f);
+            glm::ivec2 px = project(cam, p);
+            if (px.x < 0 || px.y < 0 || px.x >= int(kW) || px.y >= int(kH)) continue;
+            ++s.total;
+            const float* c = img.at(uint32_t(px.x), uint32_t(px.y));
+            if (std::abs(c[0] - colour.r) < 2e-3f && std::abs(c[1] - colour.g) < 2e-3f &&
+                std::abs(c[2] - colour.b) < 2e-3f)
+                ++s.matching;
+        }
+    return s;
+}
+
+class ShadowMap : public test::GpuTest {};
+
+// The low box's west wall (x = low.x - 5) and roof (z = 6).
+void expectLowBoxTones(glm::vec2 low, bool mapOn, int wallTone, int roofTone) {
+    const render::Style style = shadowStyle(mapOn);
+    const render::Camera cam = cameraOn(low);
+    const image::ImageRGBA img = test::renderMesh(tallAndLow(low), cam, style, kW, kH);
+    const glm::vec3 wall = style.palette[int(render::PaletteRow::Wall)][wallTone];
+    const glm::vec3 roof = style.palette[int(render::PaletteRow::Roof)][roofTone];
+    FaceSamples w = countFace(img, cam, {low.x - 5, low.y - 5, 0}, {0, 10, 0}, {0, 0, 6}, wall);
+    FaceSamples r = countFace(img, cam, {low.x - 5, low.y - 5, 6}, {10, 0, 0}, {0, 10, 0}, roof);
+    ASSERT_EQ(w.total, 25);
+    ASSERT_EQ(r.total, 25);
+    EXPECT_EQ(w.matching, 25) << "west wall, tone " << wallTone;
+    EXPECT_EQ(r.matching, 25) << "roof, tone " << roofTone;
+}
+
+TEST_F(ShadowMap, ALitFaceInAnotherBuildingsShadowTakesTheDarkTone) {
+    const glm::vec2 inShadow{20.0f, 0.0f};
+    // Lit by dot(N, L): west wall 0.82, roof 0.57, both the light tone without the map.
+    expectLowBoxTones(inShadow, false, 2, 2);
+    expectLowBoxTones(inShadow, true, 0, 0);
+}
+
+TEST_F(ShadowMap, OutOfTheShadowItsFacesKeepTheirTones) {
+    // 40 m south, out of the tall box's shadow (which falls east): nothing between it and the light.
+    expectLowBoxTones({20.0f, -40.0f}, true, 2, 2);
+}
+
+TEST(LightView, CoversWhatTheCameraSeesAndEveryCasterBetween) {
+    const glm::vec3 boxMin{-500, -400, 0}, boxMax{600, 500, 80};
+    render::Camera cam;
+    cam.eye = {-300, -450, 160};
+    cam.target = {0, 0, 0};
+    cam.nearPlane = 1.0f;
+    cam.farPlane = 3000.0f;
+    const float aspect = 16.0f / 9.0f;
+    const glm::vec3 L = glm::normalize(glm::vec3(-0.4f, 0.3f, 0.6f));
+    const render::LightView lv = render::fitLightView(cam, aspect, L, boxMin, boxMax, 0.0f);
+    const glm::mat4 camVP = cam.viewProjection(aspect);
+    int inside = 0;
+    for (int i = 0; i <= 20; ++i)
+        for (int j = 0; j <= 20; ++j)
+            for (int k = 0; k <= 4; ++k) {
+                glm::vec3 p = boxMin + (boxMax - boxMin) * glm::vec3(i / 20.0f, j / 20.0f, k / 4.0f);
+                glm::vec4 c = camVP * glm::vec4(p, 1.0f);
+                bool seen = c.w > 0 && std::abs(c.x) <= c.w && std::abs(c.y) <= c.w && c.z >= 0 && c.z <= c.w;
+                if (!seen) continue;
+                ++inside;
+                // Every point the camera sees lies in the map, and so does every
+                // point between it and the light inside the scene box.
+                for (float t : {0.0f, 20.0f, 60.0f}) {
+                    glm::vec3 q = p + L * t;
+                    if (glm::any(glm::greaterThan(q, boxMax)) || glm::any(glm::lessThan(q, boxMin))) continue;
+                    glm::vec4 m = lv.viewProj * glm::vec4(q, 1.0f);
+                    EXPECT_LE(std::abs(m.x / m.w), 1.0001f) << p.x << "," << p.y << "," << p.z << " t=" << t;
+                    EXPECT_LE(std::abs(m.y / m.w), 1.0001f);
+                    EXPECT_GE(m.z / m.w, 0.0f);
+                    EXPECT_LE(m.z / m.w, 1.0f);
+                }
+            }
+    EXPECT_GT(inside, 100);
+    // Cut at 300 m the map covers less ground: finer texels near the camera.
+    const render::LightView near = render::fitLightView(cam, aspect, L, boxMin, boxMax, 300.0f);
+    EXPECT_LT(near.camera.orthoHeight * near.aspect * near.camera.orthoHeight,
+              lv.camera.orthoHeight * lv.aspect * lv.camera.orthoHeight);
+}
+
+TEST(ShadowMapStyle, ValuesAreCheckedAndNamed) {
+    auto err = [](const std::string& j) { return test::errorOf([&] { render::parseStyle(j, "sm.json"); }); };
+    EXPECT_NE(err(R"({"shadow_map": {"resolution": 100}})").find("/shadow_map/resolution"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": {"resolution": 1000.5}})").find("whole number"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": {"bias": -1}})").find("/shadow_map/bias"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": {"cascades": 2}})").find("/shadow_map/cascades"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": true})").find("/shadow_map"), std::string::npos);
+    render::Style s = render::parseStyle(R"({"shadow_map": {"enabled": true, "resolution": 512, "distance": 800}})",
+                                         "sm.json");
+    EXPECT_TRUE(s.shadowMap.enabled);
+    EXPECT_EQ(s.shadowMap.resolution, 512u);
+    EXPECT_EQ(s.shadowMap.distance, 800.0f);
+    EXPECT_FALSE(render::parseStyle("{}", "sm.json").shadowMap.enabled);
+}
+
+}  // namespace
