@@ -17,7 +17,7 @@ layout(set = 0, binding = 4, std430) readonly buffer Clusters { GpuCluster clust
 layout(set = 0, binding = 5, std430) readonly buffer Edges430 { GpuEdge edges[]; };
 layout(set = 0, binding = 6, std430) readonly buffer Pushes { PyramidPush pyramidPushes[]; };
 // Struct s's words from s * LAYOUT_PROBE_STRIDE; count[s]: how many.
-#define LAYOUT_PROBE_STRIDE 256
+#define LAYOUT_PROBE_STRIDE 512
 layout(set = 0, binding = 7, std430) writeonly buffer Probe { uint count[8]; uint words[]; } probe;
 
 uint section = 0u, at = 0u;
@@ -54,8 +54,9 @@ void putFrame() {
     put(frame.viewDir); put(frame.orthographic);
     put(frame.viewportSize); put(frame.unitPixelSize); put(frame.pad3);
     for (int i = 0; i < PALETTE_ROWS * 3; ++i) put(frame.palette[i]);
-    put(frame.lightViewProj);
-    put(frame.shadowMapOn); put(frame.shadowMapBias); put(frame.shadowMapOffset); put(frame.pad4);
+    for (int i = 0; i < SHADOW_CASCADES_MAX; ++i) put(frame.lightViewProj[i]);
+    put(frame.cascadeFar); put(frame.cascadeBias); put(frame.cascadeOffset);
+    put(frame.shadowCascades); put(frame.pad4); put(frame.pad5); put(frame.pad6);
 }
 
 void putEdgeStyle() {

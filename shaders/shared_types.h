@@ -69,13 +69,15 @@ using uvec4 = glm::uvec4;
 // device address; entry 0 is "no hint", entries past the mesh's table are 0.
 #define HINT_TABLE_SIZE 256
 
+#define SHADOW_CASCADES_MAX 4
+
 // Per-frame constants, one buffer per frame in flight. The per-frame blocks
 // (FrameUniforms, EdgeUniforms, CullUniforms) are read-only std140 storage
 // buffers, not uniform buffers: lavapipe folds uniform-buffer and
 // push-constant values that steer branches and loops into the shader and
 // compiles it again whenever they change, which a moving camera does every
 // frame (~0.7 s a frame at 1k buildings with an empty shader cache).
-#define FRAME_UNIFORMS_SIZE 848
+#define FRAME_UNIFORMS_SIZE 1088
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec3 eye;             // camera position
@@ -99,12 +101,16 @@ VEDUTE_STRUCT(FrameUniforms) {
     float pad3;
     vec4 palette[PALETTE_ROWS * 3];  // [row * 3 + tone], tone 0 dark, 1 mid, 2 light; linear RGB
     // Shadow map (render/shadow_map_pass.hpp): faces of buildings another
-    // object hides from the light take the dark tone.
-    mat4 lightViewProj;        // world to the shadow map's clip space
-    uint shadowMapOn;          // 1: test lit faces against the map
-    float shadowMapBias;       // depth bias toward the light (map depth units)
-    float shadowMapOffset;     // normal offset before the lookup (m)
+    // object hides from the light take the dark tone. Cascade i (a layer of
+    // the map) covers view depths up to cascadeFar[i].
+    mat4 lightViewProj[SHADOW_CASCADES_MAX];  // world to cascade i's clip space
+    vec4 cascadeFar;           // view depth (m, along viewDir) where cascade i ends
+    vec4 cascadeBias;          // depth bias toward the light (map depth units)
+    vec4 cascadeOffset;        // normal offset before the lookup (m)
+    uint shadowCascades;       // cascades in use; 0: no shadow map
     float pad4;
+    float pad5;
+    float pad6;
 };
 // The frame descriptor set: FrameUniforms, and the shadow map (a depth
 // image with a comparison sampler; a 1x1 "nothing shadowed" map when off).

@@ -12,7 +12,7 @@ layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
 
 layout(set = 0, binding = FRAME_BINDING_UNIFORMS, std140) readonly buffer Frame { FrameUniforms frame; };
-layout(set = 0, binding = FRAME_BINDING_SHADOW_MAP) uniform sampler2DShadow shadowMap;
+layout(set = 0, binding = FRAME_BINDING_SHADOW_MAP) uniform sampler2DArrayShadow shadowMap;
 
 layout(location = 0) out vec4 outColor;
 
@@ -34,16 +34,20 @@ vec3 applyHint(vec3 c, vec3 h, float s) {
     return mix(c, clamp(t, 0.0, 1.0), s);
 }
 
-// Shadow map (frame.shadowMapOn): whether another object hides this point
-// from the light. The point moves along its normal first (by a texel and a
-// half) and the depth is biased toward the light, so a face never shadows
-// itself; the comparison sampler averages a 2x2 footprint.
+// Shadow map (frame.shadowCascades > 0): whether another object hides this
+// point from the light, in the first cascade whose slice of the view holds
+// it. The point moves along its normal first (by a texel and a half of that
+// cascade) and the depth is biased toward the light, so a face never
+// shadows itself; the comparison sampler averages a 2x2 footprint.
 bool hiddenFromLight(vec3 world, vec3 n) {
-    vec4 c = frame.lightViewProj * vec4(world + n * frame.shadowMapOffset, 1.0);
+    float depth = dot(world - frame.eye, frame.viewDir);
+    uint k = 0u;
+    while (k + 1u < frame.shadowCascades && depth > frame.cascadeFar[k]) ++k;
+    vec4 c = frame.lightViewProj[k] * vec4(world + n * frame.cascadeOffset[k], 1.0);
     vec3 p = c.xyz / c.w;
     vec2 uv = p.xy * 0.5 + 0.5;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return false;
-    return texture(shadowMap, vec3(uv, p.z + frame.shadowMapBias)) < 0.5;
+    return texture(shadowMap, vec4(uv, float(k), p.z + frame.cascadeBias[k])) < 0.5;
 }
 
 bool receivesMapShadow(uint cls) { return cls == SURFACE_WALL || cls == SURFACE_ROOF || cls == SURFACE_WINDOW || cls == SURFACE_DOOR || cls == SURFACE_TREE; }
@@ -59,7 +63,7 @@ void main() {
     }
     uint cls = inMaterial & MATERIAL_CLASS_MASK;
     // Buildings shadow each other's faces: the dark tone, no realistic darkening.
-    if (tone > 0u && frame.shadowMapOn != 0u && receivesMapShadow(cls) && hiddenFromLight(inWorld, n)) tone = 0u;
+    if (tone > 0u && frame.shadowCascades > 0u && receivesMapShadow(cls) && hiddenFromLight(inWorld, n)) tone = 0u;
     uint row = cls;
     if ((inMaterial & MATERIAL_LANDMARK_BIT) != 0u) {
         if (cls == SURFACE_WALL) row = PALETTE_LANDMARK_WALL;

@@ -35,7 +35,8 @@ AT(FrameUniforms, orthographic, 172);
 AT(FrameUniforms, viewportSize, 176);
 AT(FrameUniforms, palette, 192);
 AT(FrameUniforms, lightViewProj, 192 + PALETTE_ROWS * 3 * 16);
-AT(FrameUniforms, shadowMapOn, 192 + PALETTE_ROWS * 3 * 16 + 64);
+AT(FrameUniforms, cascadeFar, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64);
+AT(FrameUniforms, shadowCascades, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64 + 48);
 
 static_assert(sizeof(EdgeUniforms) == EDGE_UNIFORMS_SIZE);
 AT(EdgeUniforms, classColor, 0);

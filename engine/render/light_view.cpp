@@ -20,10 +20,11 @@ Corners boxCorners(glm::vec3 lo, glm::vec3 hi) {
     return c;
 }
 
-// The corners of the view's frustum, cut at maxDistance (reversed Z: NDC
-// depth 1 is the near plane, 0 the far one).
-Corners frustumCorners(Camera view, float aspect, float maxDistance) {
-    if (maxDistance > view.nearPlane) view.farPlane = std::min(view.farPlane, maxDistance);
+// The corners of the view's frustum between two view depths (reversed Z:
+// NDC depth 1 is the near plane, 0 the far one).
+Corners frustumCorners(Camera view, float aspect, float sliceNear, float sliceFar) {
+    if (sliceFar > view.nearPlane) view.farPlane = std::min(view.farPlane, sliceFar);
+    if (sliceNear > view.nearPlane && sliceNear < view.farPlane) view.nearPlane = sliceNear;
     const glm::mat4 inv = glm::inverse(view.viewProjection(aspect));
     Corners c;
     for (int k = 0; k < 8; ++k) {
@@ -67,9 +68,9 @@ Extent inView(const glm::mat4& v, const Corners& pts) {
 }  // namespace
 
 LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, glm::vec3 boxMin, glm::vec3 boxMax,
-                       float maxDistance) {
+                       float sliceNear, float sliceFar) {
     glm::vec3 lo, hi;
-    receiverBox(frustumCorners(view, aspect, maxDistance), boxMin, boxMax, lo, hi);
+    receiverBox(frustumCorners(view, aspect, sliceNear, sliceFar), boxMin, boxMax, lo, hi);
     const glm::vec3 centre = (lo + hi) * 0.5f;
     // Far enough up the light that the whole scene box lies in front.
     const float back = glm::length(boxMax - boxMin) + glm::length(centre - (boxMin + boxMax) * 0.5f) + 10.0f;
@@ -98,6 +99,27 @@ LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, 
     lv.depthRange = cam.farPlane - cam.nearPlane;
     lv.viewProj = cam.viewProjection(lv.aspect);
     return lv;
+}
+
+// The split's logarithmic share: street views need fine texels in the first
+// hundred metres and have kilometres beyond.
+constexpr float kLogShare = 0.9f;
+
+std::vector<float> cascadeEnds(const Camera& view, glm::vec3 boxMin, glm::vec3 boxMax, float maxDistance, int count) {
+    float farthest = 0.0f;
+    const glm::vec3 f = view.forward();
+    for (const glm::vec3& c : boxCorners(boxMin, boxMax)) farthest = std::max(farthest, glm::dot(c - view.eye, f));
+    float end = std::min(view.farPlane, std::max(farthest, view.nearPlane * 2.0f));
+    if (maxDistance > 0.0f) end = std::min(end, std::max(maxDistance, view.nearPlane * 2.0f));
+    if (view.orthographic) count = 1;
+    std::vector<float> ends(size_t(std::max(count, 1)));
+    const float n = std::max(view.nearPlane, 0.1f);
+    for (size_t i = 0; i < ends.size(); ++i) {
+        const float t = float(i + 1) / float(ends.size());
+        ends[i] = kLogShare * (n * std::pow(end / n, t)) + (1.0f - kLogShare) * (n + (end - n) * t);
+    }
+    ends.back() = end;
+    return ends;
 }
 
 }  // namespace vedute::render

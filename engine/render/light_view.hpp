@@ -9,6 +9,8 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <vector>
+
 namespace vedute::render {
 
 struct LightView {
@@ -19,9 +21,16 @@ struct LightView {
 };
 
 // view/aspect: the main camera; towardLight: unit vector toward the light;
-// boxMin/boxMax: the scene's bounds; maxDistance: cut the view frustum this
-// far from its eye (0: at its far plane).
+// boxMin/boxMax: the scene's bounds; the part of the view frustum between
+// the view depths sliceNear and sliceFar (0: its near / far plane).
 LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, glm::vec3 boxMin, glm::vec3 boxMax,
-                       float maxDistance);
+                       float sliceNear, float sliceFar);
+
+// Where each of `count` cascades ends, in view depth: between the view's
+// near plane and the nearer of maxDistance (0: none), its far plane and the
+// farthest corner of the scene box, mostly logarithmic with a uniform share
+// (the "practical" split: fine texels near the eye, no cascade wasted far away).
+// Orthographic views get one cascade (their texels need no grading).
+std::vector<float> cascadeEnds(const Camera& view, glm::vec3 boxMin, glm::vec3 boxMax, float maxDistance, int count);
 
 }  // namespace vedute::render

@@ -22,6 +22,11 @@ constexpr VkPipelineStageFlags2 kDepthStages =
 constexpr VkAccessFlags2 kDepthAccess =
     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
 
+// shadow_map.vert's push constant: which cascade's view it draws.
+struct PushConstants {
+    uint32_t cascade;
+};
+
 vk::Sampler comparisonSampler(vk::Context& ctx) {
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_LINEAR;  // 2x2 comparisons averaged: softer map edges
@@ -35,29 +40,51 @@ vk::Sampler comparisonSampler(vk::Context& ctx) {
     return vk::Sampler(ctx.device(), s);
 }
 
-vk::Image emptyMap(vk::Context& ctx) {
-    vk::Image img(ctx, {1, 1, ShadowMapPass::kFormat, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
-                  "empty shadow map");
+vk::ImageView layerView(vk::Context& ctx, VkImage image, VkImageViewType type, uint32_t first, uint32_t count) {
+    VkImageViewCreateInfo ci{VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO};
+    ci.image = image;
+    ci.viewType = type;
+    ci.format = ShadowMapPass::kFormat;
+    ci.subresourceRange = {VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, first, count};
+    VkImageView v;
+    vk::check(vkCreateImageView(ctx.device(), &ci, nullptr, &v), "vkCreateImageView");
+    return vk::ImageView(ctx.device(), v);
+}
+
+std::shared_ptr<ShadowMapPass::Map> makeMap(vk::Context& ctx, uint32_t resolution, uint32_t layers,
+                                            VkImageUsageFlags usage, const char* what) {
+    auto m = std::make_shared<ShadowMapPass::Map>();
+    m->image = vk::Image(ctx, {resolution, resolution, ShadowMapPass::kFormat, usage, VK_SAMPLE_COUNT_1_BIT, 1, layers},
+                         what);
+    m->array = layerView(ctx, m->image.get(), VK_IMAGE_VIEW_TYPE_2D_ARRAY, 0, layers);
+    for (uint32_t l = 0; l < layers; ++l) m->layers.push_back(layerView(ctx, m->image.get(), VK_IMAGE_VIEW_TYPE_2D, l, 1));
+    m->resolution = resolution;
+    return m;
+}
+
+std::shared_ptr<ShadowMapPass::Map> emptyMap(vk::Context& ctx) {
+    auto m = makeMap(ctx, 1, 1, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, "empty shadow map");
+    const VkImage img = m->image.get();
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        vk::imageBarrier(cmd, img.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+        vk::imageBarrier(cmd, img, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
                          VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
         VkClearDepthStencilValue far{0.0f, 0};
         VkImageSubresourceRange range{VK_IMAGE_ASPECT_DEPTH_BIT, 0, 1, 0, 1};
-        vkCmdClearDepthStencilImage(cmd, img.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
-        vk::imageBarrier(cmd, img.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+        vkCmdClearDepthStencilImage(cmd, img, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &far, 1, &range);
+        vk::imageBarrier(cmd, img, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                          VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_CLEAR_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     });
-    return img;
+    return m;
 }
 
 }  // namespace
 
 ShadowMapPass::ShadowMapPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout)
     : ctx_(ctx), sampler_(comparisonSampler(ctx)), emptyMap_(emptyMap(ctx)) {
-    layout_ = vk::createPipelineLayout(ctx, {frameLayout});
+    layout_ = vk::createPipelineLayout(ctx, {frameLayout}, {{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PushConstants)}});
     vk::GraphicsPipelineDesc d;
     d.layout = layout_.get();
     d.vertexShader = "shadow_map.vert";
@@ -78,69 +105,93 @@ bool ShadowMapPass::active(const FrameContext& f) const {
 void ShadowMapPass::prepare(FrameContext& f) {
     const ShadowMapStyle& s = f.style.shadowMap;
     const bool on = active(f);
-    if (on) ensureMap(f, s.resolution);
+    std::vector<float> ends;
+    if (on) {
+        ends = cascadeEnds(f.cam, f.scene.boundsMin(), f.scene.boundsMax(), s.distance,
+                           std::clamp(s.cascades, 1, SHADOW_CASCADES_MAX));
+        ensureMap(f, s.resolution, uint32_t(ends.size()));
+    }
     // The frame's slot is free (its previous frame completed): its set may change.
-    const VkImageView view = on ? map_->view() : emptyMap_.view();
-    vk::writeSampledImage(ctx_, f.frameSet, FRAME_BINDING_SHADOW_MAP, sampler_.get(), view);
+    vk::writeSampledImage(ctx_, f.frameSet, FRAME_BINDING_SHADOW_MAP, sampler_.get(),
+                          on ? map_->array.get() : emptyMap_->array.get());
+    lights_.clear();
     if (!on) return;
     const float aspect = float(f.target.width()) / float(f.target.height());
-    light_ = fitLightView(f.cam, aspect, lightDirection(f.style.light, f.cam), f.scene.boundsMin(), f.scene.boundsMax(),
-                          s.distance);
+    const glm::vec3 L = lightDirection(f.style.light, f.cam);
     gpu::FrameUniforms& u = *f.uniforms;
-    u.lightViewProj = light_.viewProj;
-    u.shadowMapOn = 1u;
-    u.shadowMapBias = s.bias / light_.depthRange;
-    // One and a half texels along the normal: a lit face's own depth never wins.
-    u.shadowMapOffset = 1.5f * light_.camera.orthoHeight * std::max(light_.aspect, 1.0f) / float(s.resolution);
-    if (f.gpuDriven && (!cull_ || cull_->sceneId() != f.scene.id())) {
-        f.retireUnused(std::move(cull_));
-        cull_ = std::make_shared<CullPass>(f.ctx, f.scene);
+    u.shadowCascades = uint32_t(ends.size());
+    for (size_t i = 0; i < ends.size(); ++i) {
+        const float sliceNear = i == 0 ? 0.0f : ends[i - 1];
+        const LightView& lv =
+            lights_.emplace_back(fitLightView(f.cam, aspect, L, f.scene.boundsMin(), f.scene.boundsMax(), sliceNear, ends[i]));
+        u.lightViewProj[i] = lv.viewProj;
+        u.cascadeFar[int(i)] = ends[i];
+        u.cascadeBias[int(i)] = s.bias / lv.depthRange;
+        // A texel and a half along the normal: a lit face's own depth never wins.
+        u.cascadeOffset[int(i)] = 1.5f * lv.camera.orthoHeight * std::max(lv.aspect, 1.0f) / float(s.resolution);
     }
+    if (f.gpuDriven) ensureCulls(f, ends.size());
 }
 
-void ShadowMapPass::ensureMap(FrameContext& f, uint32_t resolution) {
-    if (map_ && map_->desc().width == resolution) return;
+void ShadowMapPass::ensureMap(FrameContext& f, uint32_t resolution, uint32_t cascades) {
+    if (map_ && map_->resolution == resolution && map_->layers.size() == cascades) return;
     f.retireUnused(std::move(map_));
-    map_ = std::make_shared<vk::Image>(
-        f.ctx, vk::ImageDesc{resolution, resolution, kFormat,
-                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT},
-        "shadow map");
+    map_ = makeMap(f.ctx, resolution, cascades,
+                   VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, "shadow map");
+}
+
+void ShadowMapPass::ensureCulls(FrameContext& f, size_t cascades) {
+    if (!culls_.empty() && culls_[0]->sceneId() != f.scene.id()) {
+        for (auto& c : culls_) f.retireUnused(std::move(c));
+        culls_.clear();
+    }
+    while (culls_.size() < cascades) culls_.push_back(std::make_shared<CullPass>(f.ctx, f.scene));
 }
 
 void ShadowMapPass::record(FrameContext& f) {
-    DrawList faces;
-    if (f.gpuDriven) {
-        // The light's view, culled like the main one: its frustum, no edge
-        // LOD, one phase; generalized by the distance from the main eye so
-        // both views draw the same stand-ins.
-        gpu::CullUniforms u = cullUniforms(light_.camera, map_->desc().width, map_->desc().height, f.style.edges.lod,
-                                           f.scene.objects().count(), true, f.settings.deterministic);
-        u.flags &= ~CULL_FLAG_EDGE_LOD;
-        u.eye = f.cam.eye;
-        cull_->setHierarchical(f.settings.hierarchical);
-        cull_->setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
-        cull_->record(f.cmd, f.slot, u, CULL_PHASE_SINGLE);
-        vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
-                          VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                          VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
-        faces.indirectFaces = cull_->faceDraws(f.slot, CULL_PHASE_SINGLE);
-    } else {
-        VkDrawIndexedIndirectCommand& all = direct_[f.slot % kFramesInFlight];
-        all = {f.scene.directIndexCount(), 1, 0, 0, 0};
-        faces.faces = {&all, 1};
-    }
-    drawFaces(f, faces);
-}
-
-void ShadowMapPass::drawFaces(FrameContext& f, const DrawList& faces) const {
-    const VkImage map = map_->get();
+    const VkImage map = map_->image.get();
     // After the previous frame's tone pass read it (the renderer's frame-start barrier chains).
     vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
-                     kDepthStages, kDepthAccess);
-    const uint32_t res = map_->desc().width;
+                     kDepthStages, kDepthAccess);  // every layer
+    for (uint32_t c = 0; c < lights_.size(); ++c) drawCascade(f, c, cullCascade(f, c));
+    vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
+    DrawList faces;
+    if (!f.gpuDriven) {
+        VkDrawIndexedIndirectCommand& every = direct_[f.slot % kFramesInFlight];
+        every = {f.scene.directIndexCount(), 1, 0, 0, 0};
+        faces.faces = {&every, 1};
+        return faces;
+    }
+    // The cascade's view, culled like the main one: its frustum, no edge
+    // LOD, one phase; generalized by the distance from the main eye so both
+    // views draw the same stand-ins.
+    const uint32_t res = map_->resolution;
+    gpu::CullUniforms u = cullUniforms(lights_[cascade].camera, res, res, f.style.edges.lod, f.scene.objects().count(),
+                                       true, f.settings.deterministic);
+    u.flags &= ~CULL_FLAG_EDGE_LOD;
+    u.eye = f.cam.eye;
+    CullPass& cull = *culls_[cascade];
+    cull.setHierarchical(f.settings.hierarchical);
+    cull.setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    cull.record(f.cmd, f.slot, u, CULL_PHASE_SINGLE);
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+    faces.indirectFaces = cull.faceDraws(f.slot, CULL_PHASE_SINGLE);
+    return faces;
+}
+
+void ShadowMapPass::drawCascade(FrameContext& f, uint32_t cascade, const DrawList& faces) const {
+    const uint32_t res = map_->resolution;
     VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
-    da.imageView = map_->view();
+    da.imageView = map_->layers[cascade].get();
     da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
     da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
@@ -156,16 +207,14 @@ void ShadowMapPass::drawFaces(FrameContext& f, const DrawList& faces) const {
     vkCmdSetScissor(f.cmd, 0, 1, &sc);
     vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &f.frameSet, 0, nullptr);
+    const PushConstants pc{cascade};
+    vkCmdPushConstants(f.cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
     const VkBuffer vb = f.scene.vertexBuffer();
     const VkDeviceSize off = 0;
     vkCmdBindVertexBuffers(f.cmd, 0, 1, &vb, &off);
     vkCmdBindIndexBuffer(f.cmd, f.scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
     faces.recordFaces(f.cmd);
     vkCmdEndRendering(f.cmd);
-    vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
-                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
-                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
 }  // namespace vedute::render

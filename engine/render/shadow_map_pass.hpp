@@ -1,8 +1,9 @@
-// The shadow map pass (beyond the paper; ShadowMapStyle): the light's view
-// (render/light_view.hpp) is culled by a second instance of the cull pass
-// (the same compute culling, one phase, generalized like the main view),
-// and the faces it keeps are drawn depth-only into the map. The tone pass
-// then gives lit faces of buildings the map says another object hides from
+// The shadow map pass (beyond the paper; ShadowMapStyle): up to
+// SHADOW_CASCADES_MAX cascades, each the light's view of a farther slice of
+// the main view (render/light_view.hpp), culled by its own instance of the
+// cull pass (the same compute culling, one phase, generalized like the main
+// view) and drawn depth-only into one layer of the map. The tone pass then
+// gives lit faces of buildings that the map says another object hides from
 // the light the palette's dark tone (tone.frag). The map is bound in the
 // frame descriptor set (FRAME_BINDING_SHADOW_MAP) every frame: a 1x1
 // "nothing shadowed" map while the style has none.
@@ -15,6 +16,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 namespace vedute::render {
 
@@ -25,26 +27,37 @@ public:
     const char* name() const override { return "shadow_map"; }
     void prepare(FrameContext& f) override;
     bool active(const FrameContext& f) const override;
-    // The light's cull output and the map are the pass's own; it orders
+    // The lights' cull output and the map are the pass's own; it orders
     // them itself (the tone pass reads the map after the end-of-pass barrier).
     std::vector<ResourceUse> uses(const FrameContext&) const override { return {}; }
     void record(FrameContext& f) override;
 
     static constexpr VkFormat kFormat = VK_FORMAT_D32_SFLOAT;
 
+    // The map: layers (cascades) of one depth image, an array view for the
+    // tone pass and a view per layer to render into.
+    struct Map {
+        vk::Image image;
+        vk::ImageView array;
+        std::vector<vk::ImageView> layers;
+        uint32_t resolution = 0;
+    };
+
 private:
-    void ensureMap(FrameContext& f, uint32_t resolution);
-    void drawFaces(FrameContext& f, const DrawList& faces) const;
+    void ensureMap(FrameContext& f, uint32_t resolution, uint32_t cascades);
+    void ensureCulls(FrameContext& f, size_t cascades);
+    DrawList cullCascade(FrameContext& f, uint32_t cascade);
+    void drawCascade(FrameContext& f, uint32_t cascade, const DrawList& faces) const;
 
     vk::Context& ctx_;
     vk::PipelineLayout layout_;
     vk::Pipeline pipeline_;
     vk::Sampler sampler_;      // comparison sampler
-    vk::Image emptyMap_;       // 1x1, depth 0 (far): nothing shadowed
-    std::shared_ptr<vk::Image> map_;
-    std::shared_ptr<CullPass> cull_;  // the light's view
+    std::shared_ptr<Map> emptyMap_;  // 1x1, depth 0 (far): nothing shadowed
+    std::shared_ptr<Map> map_;
+    std::vector<std::shared_ptr<CullPass>> culls_;  // one per cascade
     std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> direct_{};
-    LightView light_;          // this frame's, from prepare()
+    std::vector<LightView> lights_;  // this frame's cascades, from prepare()
 };
 
 }  // namespace vedute::render

@@ -11,7 +11,7 @@ using namespace json_checks;
 
 void parseShadowMapStyle(const Ctx& c, const json& j, render::ShadowMapStyle& s) {
     if (!j.is_object()) c.fail("/shadow_map", std::string("expected an object, got ") + typeName(j));
-    allowKeys(c, j, "/shadow_map", {"enabled", "resolution", "distance", "bias"});
+    allowKeys(c, j, "/shadow_map", {"enabled", "resolution", "distance", "bias", "cascades"});
     if (j.contains("enabled")) s.enabled = boolean(c, j["enabled"], "/shadow_map/enabled");
     if (j.contains("resolution")) {
         // Powers of two are not needed; the bounds keep the map between a
@@ -19,6 +19,11 @@ void parseShadowMapStyle(const Ctx& c, const json& j, render::ShadowMapStyle& s)
         const float r = number(c, j["resolution"], "/shadow_map/resolution", 256.0f, 8192.0f);
         if (r != std::floor(r)) c.fail("/shadow_map/resolution", "must be a whole number of texels");
         s.resolution = uint32_t(r);
+    }
+    if (j.contains("cascades")) {
+        const float n = number(c, j["cascades"], "/shadow_map/cascades", 1.0f, float(SHADOW_CASCADES_MAX));
+        if (n != std::floor(n)) c.fail("/shadow_map/cascades", "must be a whole number");
+        s.cascades = int(n);
     }
     if (j.contains("distance")) s.distance = number(c, j["distance"], "/shadow_map/distance", 0.0f, 1.0e6f);
     if (j.contains("bias")) s.bias = number(c, j["bias"], "/shadow_map/bias", 0.0f, 10.0f);

@@ -117,7 +117,8 @@ struct EdgeStyle {
 struct ShadowMapStyle {
     bool enabled = false;
     uint32_t resolution = 2048;  // texels per side
-    float distance = 0.0f;       // covers the view up to this far (m; 0: the view's far plane)
+    float distance = 0.0f;       // covers the view up to this far (m; 0: its far plane or the scene's end)
+    int cascades = 3;            // maps, each for a farther slice of the view (1..SHADOW_CASCADES_MAX)
     float bias = 0.3f;           // depth bias toward the light (m), against self-shadowing
 };
 

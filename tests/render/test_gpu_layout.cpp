@@ -20,7 +20,7 @@ namespace {
 
 using namespace vedute;
 
-constexpr uint32_t kStride = 256;      // LAYOUT_PROBE_STRIDE in layout_probe.comp
+constexpr uint32_t kStride = 512;      // LAYOUT_PROBE_STRIDE in layout_probe.comp
 constexpr uint32_t kMaxStructs = 8;    // Probe::count in layout_probe.comp
 constexpr uint32_t kUniformBlocks = 3;  // bindings 0-2; then storage buffers; the output last
 

@@ -11,9 +11,11 @@
 #include "render/style_file.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 using namespace vedute;
 
@@ -118,7 +120,7 @@ TEST(LightView, CoversWhatTheCameraSeesAndEveryCasterBetween) {
     cam.farPlane = 3000.0f;
     const float aspect = 16.0f / 9.0f;
     const glm::vec3 L = glm::normalize(glm::vec3(-0.4f, 0.3f, 0.6f));
-    const render::LightView lv = render::fitLightView(cam, aspect, L, boxMin, boxMax, 0.0f);
+    const render::LightView lv = render::fitLightView(cam, aspect, L, boxMin, boxMax, 0.0f, 0.0f);
     const glm::mat4 camVP = cam.viewProjection(aspect);
     int inside = 0;
     for (int i = 0; i <= 20; ++i)
@@ -143,9 +145,57 @@ TEST(LightView, CoversWhatTheCameraSeesAndEveryCasterBetween) {
             }
     EXPECT_GT(inside, 100);
     // Cut at 300 m the map covers less ground: finer texels near the camera.
-    const render::LightView near = render::fitLightView(cam, aspect, L, boxMin, boxMax, 300.0f);
+    const render::LightView near = render::fitLightView(cam, aspect, L, boxMin, boxMax, 0.0f, 300.0f);
     EXPECT_LT(near.camera.orthoHeight * near.aspect * near.camera.orthoHeight,
               lv.camera.orthoHeight * lv.aspect * lv.camera.orthoHeight);
+}
+
+TEST(LightView, CascadesSplitTheViewAndEachCoversItsSlice) {
+    const glm::vec3 boxMin{-2000, -2000, 0}, boxMax{2000, 2000, 60};
+    render::Camera cam;  // street level, looking along the city
+    cam.eye = {0, -1900, 2};
+    cam.target = {0, 0, 2};
+    cam.nearPlane = 0.5f;
+    cam.farPlane = 10000.0f;
+    const float aspect = 1.5f;
+    const std::vector<float> ends = render::cascadeEnds(cam, boxMin, boxMax, 0.0f, 3);
+    ASSERT_EQ(ends.size(), 3u);
+    EXPECT_LT(ends[0], ends[1]);
+    EXPECT_LT(ends[1], ends[2]);
+    EXPECT_NEAR(ends[2], 3900.0f, 1.0f);  // the box's far end, not the 10 km far plane
+    EXPECT_LT(ends[0], 0.1f * ends[2]);   // the first slice is the fine one
+    EXPECT_EQ(render::cascadeEnds(cam, boxMin, boxMax, 500.0f, 3).back(), 500.0f);
+    render::Camera plan = cam;
+    plan.orthographic = true;
+    EXPECT_EQ(render::cascadeEnds(plan, boxMin, boxMax, 0.0f, 3).size(), 1u);
+
+    const glm::vec3 L = glm::normalize(glm::vec3(0.5f, 0.2f, 0.5f));
+    const glm::mat4 inverseVP = glm::inverse(cam.viewProjection(aspect));
+    std::vector<float> texel;  // metres per texel at 1024 texels
+    for (size_t k = 0; k < ends.size(); ++k) {
+        const float lo = k == 0 ? 0.0f : ends[k - 1];
+        const render::LightView lv = render::fitLightView(cam, aspect, L, boxMin, boxMax, lo, ends[k]);
+        texel.push_back(lv.camera.orthoHeight * std::max(lv.aspect, 1.0f) / 1024.0f);
+        // Points the camera sees in the slice (rays through a grid of the
+        // image, at depths across it) that lie in the scene box.
+        int checked = 0;
+        for (int i = 0; i <= 8; ++i)
+            for (int j = 0; j <= 8; ++j) {
+                glm::vec4 q = inverseVP * glm::vec4(i / 4.0f - 1.0f, j / 4.0f - 1.0f, 0.5f, 1.0f);
+                glm::vec3 dir = glm::normalize(glm::vec3(q) / q.w - cam.eye);
+                for (int d = 0; d <= 4; ++d) {
+                    float depth = lo + (ends[k] - lo) * (0.02f + 0.96f * d / 4.0f);
+                    glm::vec3 p = cam.eye + dir * (depth / glm::dot(dir, cam.forward()));
+                    if (glm::any(glm::greaterThan(p, boxMax)) || glm::any(glm::lessThan(p, boxMin))) continue;
+                    ++checked;
+                    glm::vec4 m = lv.viewProj * glm::vec4(p, 1.0f);
+                    EXPECT_LE(std::abs(m.x / m.w), 1.0001f) << "cascade " << k;
+                    EXPECT_LE(std::abs(m.y / m.w), 1.0001f) << "cascade " << k;
+                }
+            }
+        EXPECT_GT(checked, 0) << "cascade " << k;
+    }
+    EXPECT_LT(texel[0], texel[2] / 4.0f);  // near the eye the texels are far finer
 }
 
 TEST(ShadowMapStyle, ValuesAreCheckedAndNamed) {
@@ -153,7 +203,8 @@ TEST(ShadowMapStyle, ValuesAreCheckedAndNamed) {
     EXPECT_NE(err(R"({"shadow_map": {"resolution": 100}})").find("/shadow_map/resolution"), std::string::npos);
     EXPECT_NE(err(R"({"shadow_map": {"resolution": 1000.5}})").find("whole number"), std::string::npos);
     EXPECT_NE(err(R"({"shadow_map": {"bias": -1}})").find("/shadow_map/bias"), std::string::npos);
-    EXPECT_NE(err(R"({"shadow_map": {"cascades": 2}})").find("/shadow_map/cascades"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": {"cascades": 5}})").find("/shadow_map/cascades"), std::string::npos);
+    EXPECT_NE(err(R"({"shadow_map": {"layers": 2}})").find("/shadow_map/layers"), std::string::npos);
     EXPECT_NE(err(R"({"shadow_map": true})").find("/shadow_map"), std::string::npos);
     render::Style s = render::parseStyle(R"({"shadow_map": {"enabled": true, "resolution": 512, "distance": 800}})",
                                          "sm.json");
