@@ -1,6 +1,7 @@
 // vedute-citygen: generates a synthetic city (and optionally its meshes)
 // without rendering, and reports its size, time and peak memory. The
 // generator numbers in BENCHMARKS.md come from here.
+#include "common/app_options.hpp"
 #include "common/cli.hpp"
 
 #include "city/generator.hpp"
@@ -26,6 +27,7 @@ int citygen(int argc, char** argv) {
                   "Generates a synthetic city and reports its size, generation time and peak memory (no GPU needed).");
     p.option("buildings", "N", "5000", "number of buildings (1..16000000)");
     p.option("seed", "S", "1", "seed (same seed, same city)");
+    cli::addTreeOptions(p);
     p.flag("mesh", "also build the meshes (faces and feature edges) and report their size");
     p.flag("json", "print the report as JSON");
     p.flag("quiet", "no progress line");
@@ -33,6 +35,9 @@ int citygen(int argc, char** argv) {
     city::GeneratorConfig cfg;
     cfg.buildings = uint64_t(p.integer("buildings", 1, int64_t(city::kMaxBuildings)));
     cfg.seed = uint64_t(p.integer("seed", 0, INT64_MAX));
+    const cli::TreeOptions trees = cli::readTreeOptions(p);
+    cfg.parkTreeDensity = trees.parkTreeDensity;
+    cfg.streetTreeSpacing = trees.streetTreeSpacing;
     const bool quiet = p.isSet("quiet") || p.isSet("json");
 
     cli::ProgressLine progress("generating " + std::to_string(cfg.buildings) + " buildings", !quiet);
@@ -46,6 +51,9 @@ int citygen(int argc, char** argv) {
     j["buildings"] = c.buildings.size();
     j["patches"] = c.patches.size();
     j["streets"] = c.streets.size();
+    size_t streetTrees = 0;
+    for (const auto& t : c.trees) streetTrees += t.street;
+    j["trees"] = {{"park", c.trees.size() - streetTrees}, {"street", streetTrees}};
     std::array<size_t, city::kRoofStyleCount> roofs{};
     size_t landmarks = 0;
     for (const auto& b : c.buildings) {
@@ -72,6 +80,7 @@ int citygen(int argc, char** argv) {
         std::printf("%zu buildings in %zu patches, %zu streets, %zu landmarks, %.0f x %.0f m\n", c.buildings.size(),
                     c.patches.size(), c.streets.size(), landmarks, double(j["extent_m"][0]), double(j["extent_m"][1]));
         std::printf("roofs: flat %zu, hip %zu, gable %zu, pyramid %zu\n", roofs[0], roofs[1], roofs[2], roofs[3]);
+        std::printf("trees: %zu in parks, %zu along arterials\n", c.trees.size() - streetTrees, streetTrees);
         std::printf("generated in %.3f s, peak memory %.0f MiB\n", genS, genPeak);
         if (p.isSet("mesh"))
             std::printf("meshed in %.3f s: %zu triangles, %zu feature edges, peak memory %.0f MiB\n",

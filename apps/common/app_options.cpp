@@ -14,8 +14,37 @@ void addBuildingsOption(Parser& p) {
     p.option("buildings", "N", std::to_string(CityOptions{}.buildings), "number of buildings of the synthetic city (1..16000000)");
 }
 
+namespace {
+std::string numberText(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%g", v);
+    return buf;
+}
+}  // namespace
+
+void addTreeOptions(Parser& p) {
+    const TreeOptions d;
+    p.option("park-trees", "N", numberText(d.parkTreeDensity),
+             "trees per hectare of park in the synthetic city (0: none, at most " +
+                 numberText(city::kMaxParkTreeDensity) + ")");
+    p.option("street-trees", "M", numberText(d.streetTreeSpacing),
+             "metres between the trees along the synthetic city's arterials (0: none, else " +
+                 numberText(city::kMinStreetTreeSpacing) + ".." + numberText(city::kMaxStreetTreeSpacing) + ")");
+}
+
+TreeOptions readTreeOptions(const Parser& p) {
+    TreeOptions t;
+    t.parkTreeDensity = float(p.real("park-trees", 0.0, city::kMaxParkTreeDensity));
+    t.streetTreeSpacing = float(p.real("street-trees", 0.0, city::kMaxStreetTreeSpacing));
+    if (t.streetTreeSpacing != 0.0f && t.streetTreeSpacing < city::kMinStreetTreeSpacing)
+        throw Error("--street-trees: must be 0 (no street trees) or between " + numberText(city::kMinStreetTreeSpacing) +
+                    " and " + numberText(city::kMaxStreetTreeSpacing) + " (got " + p.str("street-trees") + ")");
+    return t;
+}
+
 void addCityOptions(Parser& p) {
     p.option("seed", "S", "1", "seed of the synthetic city (same seed, same city)");
+    addTreeOptions(p);
     p.option("model", "FILE", "",
              "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
@@ -39,6 +68,7 @@ CityOptions readCityOptions(const Parser& p) {
     CityOptions o;
     if (p.declares("buildings")) o.buildings = uint64_t(p.integer("buildings", 1, int64_t(city::kMaxBuildings)));
     o.seed = uint64_t(p.integer("seed", 0, INT64_MAX));
+    o.trees = readTreeOptions(p);
     o.model = p.str("model");
     o.load = readLoadOptions(p);
     return o;

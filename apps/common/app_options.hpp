@@ -8,6 +8,7 @@
 
 #include "common/cli.hpp"
 
+#include "city/generator.hpp"
 #include "models/model.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
@@ -17,17 +18,26 @@
 
 namespace vedute::cli {
 
-// What to draw: a synthetic city (--buildings, --seed) or a model file
-// (--model, read with --lod and --up).
+// The synthetic city's trees (--park-trees, --street-trees; also vedute-citygen's).
+struct TreeOptions {
+    float parkTreeDensity = city::GeneratorConfig{}.parkTreeDensity;      // trees per hectare of park (0: none)
+    float streetTreeSpacing = city::GeneratorConfig{}.streetTreeSpacing;  // m along arterials (0: none)
+};
+void addTreeOptions(Parser& p);
+TreeOptions readTreeOptions(const Parser& p);
+
+// What to draw: a synthetic city (--buildings, --seed, the trees) or a model
+// file (--model, read with --lod and --up).
 struct CityOptions {
     uint64_t buildings = 5000;  // read only where the app declares --buildings
     uint64_t seed = 1;
     std::string model;          // empty: the synthetic city
     models::LoadOptions load;
+    TreeOptions trees;
 };
 // --buildings N: the one synthetic city's size (vedute-bench sweeps --sizes instead).
 void addBuildingsOption(Parser& p);
-// --seed S, --model FILE, --lod N, --up y|z.
+// --seed S, --park-trees N, --street-trees M, --model FILE, --lod N, --up y|z.
 void addCityOptions(Parser& p);
 CityOptions readCityOptions(const Parser& p);
 

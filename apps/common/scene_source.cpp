@@ -14,6 +14,8 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
     city::GeneratorConfig cfg;
     cfg.buildings = o.buildings;
     cfg.seed = o.seed;
+    cfg.parkTreeDensity = o.trees.parkTreeDensity;
+    cfg.streetTreeSpacing = o.trees.streetTreeSpacing;
     LoadedScene s;
     auto t0 = std::chrono::steady_clock::now();
     ProgressLine progress(std::string(program) + ": generating " + std::to_string(cfg.buildings) + " buildings",
@@ -26,6 +28,7 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
     s.framing = render::framingOf(c);
     s.objects = c.buildings.size();
     s.patches = c.patches.size();
+    s.trees = c.trees.size();
     return s;
 }
 

@@ -20,6 +20,7 @@ struct LoadedScene {
     render::Framing framing;
     uint64_t objects = 0;  // the city's buildings, or the model's objects
     uint64_t patches = 0;  // the city's patches (0 for a model)
+    uint64_t trees = 0;    // the city's trees (0 for a model), in objects of their own (a group per patch)
     // A model's (defaults for the synthetic city): what models::loadModel gave.
     bool isModel = false;
     std::string format;  // "glTF", "CityJSON", "OSM"

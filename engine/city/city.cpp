@@ -118,6 +118,7 @@ uint64_t hashCity(const City& c) {
         for (glm::vec2 v : p.block) h.v2(v);
         h.word(static_cast<uint64_t>(p.kind));
         h.word((uint64_t{p.firstBuilding} << 32) | p.buildingCount);
+        h.word((uint64_t{p.firstTree} << 32) | p.treeCount);
     }
     h.word(c.buildings.size());
     for (const Building& b : c.buildings) {
@@ -128,6 +129,13 @@ uint64_t hashCity(const City& c) {
         h.f32(b.floorHeight);
         h.f32(b.roofPitchDeg);
         h.word((uint64_t{static_cast<uint8_t>(b.roof)} << 40) | (uint64_t{b.landmark} << 32) | b.patch);
+    }
+    h.word(c.trees.size());
+    for (const Tree& t : c.trees) {
+        h.v2(t.pos);
+        h.f32(t.height);
+        h.f32(t.crownRadius);
+        h.word((uint64_t{t.street} << 32) | t.patch);
     }
     h.v2(c.bounds.min);
     h.v2(c.bounds.max);

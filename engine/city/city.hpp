@@ -45,6 +45,8 @@ struct Patch {
     PatchKind kind = PatchKind::Block;
     uint32_t firstBuilding = 0;  // buildings of this patch are contiguous
     uint32_t buildingCount = 0;
+    uint32_t firstTree = 0;  // and so are its trees (City::trees)
+    uint32_t treeCount = 0;
 };
 
 // A building footprint: a simple polygon, counter-clockwise, up to 8 corners
@@ -72,6 +74,17 @@ struct Building {
     uint32_t patch = 0;         // index into City::patches
 };
 
+// A tree: an object of known size, a depth cue (paper section 2). Park
+// trees stand scattered in parks, street trees in rows on the pavements of
+// arterials; a street tree belongs to the patch on whose side it stands.
+struct Tree {
+    glm::vec2 pos{0.0f};       // the trunk's foot (z = 0)
+    float height = 10.0f;      // top of the crown above the ground, m
+    float crownRadius = 3.0f;  // horizontal radius of the crown, m
+    uint32_t patch = 0;        // index into City::patches
+    bool street = false;       // a street tree (else a park tree)
+};
+
 struct Bounds2 {
     glm::vec2 min{0.0f}, max{0.0f};
 };
@@ -81,6 +94,7 @@ struct City {
     std::vector<StreetEdge> streets;
     std::vector<Patch> patches;
     std::vector<Building> buildings;
+    std::vector<Tree> trees;  // patch by patch (Patch::firstTree, treeCount)
     Bounds2 bounds;          // of all patches' outlines
     glm::vec2 centre{0.0f};  // the densest point (tallest buildings)
     float maxHeight = 0.0f;  // highest roof point over all buildings

@@ -9,6 +9,7 @@
 #include "city/roof_shape.hpp"
 #include "city/street_grid.hpp"
 #include "city/street_network.hpp"
+#include "city/trees.hpp"
 #include "core/error.hpp"
 
 #include <glm/geometric.hpp>
@@ -38,6 +39,7 @@ constexpr double kHeightSigma = 0.25;  // log-normal jitter of eave heights
 constexpr uint64_t kPatchSalt = 0x7061746368ull;     // "patch"
 constexpr uint64_t kHeightSalt = 0x686569676874ull;  // "height"
 constexpr uint64_t kLandmarkSalt = 0x6c616e64ull;    // "land"
+constexpr uint64_t kTreeSalt = 0x74726565ull;        // "tree"
 
 // Progress that only moves forward (a regrown grid does not go back).
 struct Reporter {
@@ -222,6 +224,8 @@ struct Generation {
         report(0.9f);
         chooseLandmarks(faces, grid.streets.size());
         report(0.95f);
+        plantTrees(grid, faces);  // after the landmarks: they may widen their footprints
+        report(0.97f);
         keepUsedStreets(grid, faces);
         finish();
         return true;
@@ -346,6 +350,34 @@ struct Generation {
         const float floors = std::max({own + 2.0f, std::round(factor * neighbourHeight / b.floorHeight),
                                        std::round(tallestNeighbour / b.floorHeight) + 1.0f});
         b.height = floors * b.floorHeight;
+    }
+
+    // Park trees and street trees, patch by patch (each patch and kind its
+    // own stream, so a larger city keeps the trees of its middle and either
+    // kind turned off leaves the other as it was).
+    void plantTrees(const StreetGrid& grid, const FaceSet& faces) {
+        for (uint32_t p = 0; p < city.patches.size(); ++p) {
+            Patch& patch = city.patches[p];
+            patch.firstTree = static_cast<uint32_t>(city.trees.size());
+            Rng parkRng(hashCombine(cfg.seed ^ kTreeSalt, 2 * uint64_t{p}));
+            Rng streetRng(hashCombine(cfg.seed ^ kTreeSalt, 2 * uint64_t{p} + 1));
+            if (patch.kind == PatchKind::Park)
+                placeParkTrees(patch.block, p, cfg.parkTreeDensity, parkRng, city.trees);
+            const auto nodes = faces.faceNodes(patchFace[p]);
+            const auto edges = faces.faceEdges(patchFace[p]);
+            SmallPolygon face;
+            std::array<double, SmallPolygon::kCapacity> widths{};
+            for (size_t k = 0; k < nodes.size(); ++k) {
+                const StreetEdge& street = grid.streets[edges[k]];
+                if (face.push(grid.nodes[nodes[k]].pos, street.arterial ? kArterialSide : 0)) widths[k] = street.width;
+            }
+            if (face.count == static_cast<int>(nodes.size())) {
+                const std::span<const Building> own(city.buildings.data() + patch.firstBuilding, patch.buildingCount);
+                placeStreetTrees(face, std::span<const double>(widths.data(), nodes.size()), own, p,
+                                 cfg.streetTreeSpacing, streetRng, city.trees);
+            }
+            patch.treeCount = static_cast<uint32_t>(city.trees.size()) - patch.firstTree;
+        }
     }
 
     // Keeps the streets and nodes the kept patches use, renumbered in order.

@@ -31,11 +31,17 @@ struct GeneratorConfig {
     float centreHeight = 60.0f;   // typical eave height at the centre, m
     float edgeHeight = 9.0f;      // typical eave height at the outskirts, m
     float landmarkRate = 1.0f / 1500.0f;  // landmarks per building (at least one)
+    // Trees, objects of known size as depth cues (paper section 2); 0 turns each off.
+    float parkTreeDensity = 40.0f;    // park trees per hectare of park (0..kMaxParkTreeDensity)
+    float streetTreeSpacing = 16.0f;  // m between street trees along arterials (0, or 6..1000)
 };
 
 // Throws vedute::Error for an unusable config (zero/absurd sizes, NaN,
-// more than kMaxBuildings buildings).
+// more than kMaxBuildings buildings, tree densities and spacings out of range).
 inline constexpr uint64_t kMaxBuildings = 16'000'000;
+// Random packing at kParkTreeSpacing (trees.hpp) tops out near 120 per hectare.
+inline constexpr float kMaxParkTreeDensity = 100.0f;
+inline constexpr float kMinStreetTreeSpacing = 6.0f, kMaxStreetTreeSpacing = 1000.0f;
 void validate(const GeneratorConfig& cfg);
 
 // Optional progress callback: fraction done in [0, 1].

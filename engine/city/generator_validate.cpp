@@ -66,6 +66,13 @@ void validate(const GeneratorConfig& cfg) {
     requireRange("centreHeight", cfg.centreHeight, 1.0, 1000.0);
     requireRange("edgeHeight", cfg.edgeHeight, 1.0, 1000.0);
     requireRange("landmarkRate", cfg.landmarkRate, 0.0, 1.0);
+    requireRange("parkTreeDensity", cfg.parkTreeDensity, 0.0, kMaxParkTreeDensity);
+    const float spacing = cfg.streetTreeSpacing;
+    if (!std::isfinite(spacing) || (spacing != 0.0f && (spacing < kMinStreetTreeSpacing || spacing > kMaxStreetTreeSpacing)))
+        fail("streetTreeSpacing",
+             "must be 0 (no street trees) or a finite number between " + num(kMinStreetTreeSpacing) + " and " +
+                 num(kMaxStreetTreeSpacing),
+             num(spacing));
 }
 
 }  // namespace vedute::city

@@ -69,4 +69,17 @@ TEST(CityModel, HashSeesEverySmallChange) {
     d = c;
     d.maxHeight = 1.0f;
     EXPECT_NE(hashCity(d), h);
+    d = c;
+    d.trees.push_back(Tree{});
+    const uint64_t withTree = hashCity(d);
+    EXPECT_NE(withTree, h);
+    City e = d;
+    e.trees[0].crownRadius = std::nextafter(e.trees[0].crownRadius, 10.0f);
+    EXPECT_NE(hashCity(e), withTree);
+    e = d;
+    e.trees[0].street = true;
+    EXPECT_NE(hashCity(e), withTree);
+    e = d;
+    e.patches[0].treeCount = 1;
+    EXPECT_NE(hashCity(e), withTree);
 }

@@ -92,6 +92,29 @@ TEST(CityValidate, RejectsBadRoofMix) {
     EXPECT_EQ(rejection(with([](auto& c) { c.roofMix = {0.0f, 0.0f, 1.0f, 0.0f}; })), "");
 }
 
+TEST(CityValidate, RejectsTreeDensitiesAndSpacingsOutOfRange) {
+    expectNamed(with([](auto& c) { c.parkTreeDensity = -1.0f; }), "parkTreeDensity");
+    expectNamed(with([](auto& c) { c.parkTreeDensity = kNaN; }), "parkTreeDensity");
+    expectNamed(with([](auto& c) { c.parkTreeDensity = kMaxParkTreeDensity + 1.0f; }), "parkTreeDensity");
+    expectNamed(with([](auto& c) { c.streetTreeSpacing = 3.0f; }), "streetTreeSpacing");
+    expectNamed(with([](auto& c) { c.streetTreeSpacing = -16.0f; }), "streetTreeSpacing");
+    expectNamed(with([](auto& c) { c.streetTreeSpacing = kInf; }), "streetTreeSpacing");
+    expectNamed(with([](auto& c) { c.streetTreeSpacing = kNaN; }), "streetTreeSpacing");
+    expectNamed(with([](auto& c) { c.streetTreeSpacing = 1001.0f; }), "streetTreeSpacing");
+    EXPECT_EQ(rejection(with([](auto& c) { c.streetTreeSpacing = 3.0f; })),
+              "streetTreeSpacing: must be 0 (no street trees) or a finite number between 6 and 1000 (got 3)");
+    // 0 turns either kind off; the bounds themselves are accepted.
+    EXPECT_EQ(rejection(with([](auto& c) {
+                  c.parkTreeDensity = 0.0f;
+                  c.streetTreeSpacing = 0.0f;
+              })), "");
+    EXPECT_EQ(rejection(with([](auto& c) {
+                  c.parkTreeDensity = kMaxParkTreeDensity;
+                  c.streetTreeSpacing = kMinStreetTreeSpacing;
+              })), "");
+    EXPECT_EQ(rejection(with([](auto& c) { c.streetTreeSpacing = kMaxStreetTreeSpacing; })), "");
+}
+
 TEST(CityValidate, GenerateCityValidatesFirst) {
     EXPECT_THROW(generateCity(with([](auto& c) { c.buildings = 0; })), vedute::Error);
     EXPECT_THROW(generateCity(with([](auto& c) { c.blockSize = kNaN; })), vedute::Error);
