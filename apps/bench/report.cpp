@@ -8,7 +8,9 @@
 // run      size (buildings, or the model's objects), source ("generated" |
 //          "model"), model (file name, "" when generated), generate_s
 //          (generation, or loading the model), mesh_s, upload_s,
-//          gpu_scene_bytes, triangles, edges (whole scene), gpu_memory_bytes
+//          gpu_scene_bytes, triangles, edges (whole scene), objects (what a
+//          frame can draw: the buildings and each patch's group of trees, not
+//          the generalized prisms; a model's objects), gpu_memory_bytes
 //          (device memory allocated while the frames ran), gpu_memory_peak_bytes
 //          (the most from upload to the last frame), peak_host_mib (the
 //          process's peak resident memory for this run: reset before it where
@@ -220,6 +222,7 @@ json runJson(const RunRecord& r) {
             {"gpu_scene_bytes", r.sceneBytes},
             {"triangles", r.triangles},
             {"edges", r.edges},
+            {"objects", r.objects},
             {"gpu_memory_bytes", r.gpuMemoryBytes},
             {"gpu_memory_peak_bytes", r.gpuMemoryPeakBytes},
             {"peak_host_mib", r.peakHostMiB},

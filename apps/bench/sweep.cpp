@@ -110,6 +110,7 @@ Sweep::Scene Sweep::upload(size_t r, RunRecord& run) {
     run.triangles = loaded.mesh.indices.size() / 3;
     run.edges = loaded.mesh.edges.size();
     for (const auto& b : loaded.mesh.buildings) scene.directObjects += b.generalized ? 0 : 1;
+    run.objects = scene.directObjects;
     return scene;  // the mesh is freed: the GPU has it now
 }
 

@@ -42,7 +42,7 @@ json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::
     j["image"] = {{"path", r.out}, {"width", r.width}, {"height", r.height}, {"samples", r.samples}};
     j["device"] = {{"name", ctx.deviceName()}, {"type", vk::deviceTypeName(ctx.properties().deviceType)},
                    {"driver", ctx.driverInfo()}};
-    j["city"] = {{"buildings", scene.objects}, {"patches", scene.patches}, {"seed", r.seed},
+    j["city"] = {{"buildings", scene.objects}, {"patches", scene.patches}, {"trees", scene.trees}, {"seed", r.seed},
                  {"model", r.modelPath},
                  {"triangles", scene.mesh.indices.size() / 3}, {"edges", scene.mesh.edges.size()}};
     j["edge_source"] = r.edgeSource;
@@ -74,6 +74,13 @@ std::string passList(const render::FrameStats& s) {
     return passes;
 }
 
+// Objects a frame may draw: buildings (or a model's objects) and groups of
+// trees, not the generalized prisms that stand in for them.
+size_t drawableObjects(const city::CityMesh& mesh) {
+    return size_t(std::count_if(mesh.buildings.begin(), mesh.buildings.end(),
+                                [](const city::BuildingRange& r) { return !r.generalized; }));
+}
+
 void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
     const render::FrameStats& m = r.median;
     std::printf("frame time: %.2f ms GPU (%s), %.2f ms wall%s; %zu triangles, %llu edges\n", m.gpuMs,
@@ -82,7 +89,7 @@ void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
     if (m.gpuDriven)
         std::printf("drawn: %u of %zu objects (%u outside the view, %u occluded); edges: %u drawn (%u objects full "
                     "strokes, %u middle only)\n",
-                    m.cull.faceDraws, size_t(scene.objects), m.cull.frustumCulled, m.cull.occluded,
+                    m.cull.faceDraws, drawableObjects(scene.mesh), m.cull.frustumCulled, m.cull.occluded,
                     m.cull.edgesDrawn, m.cull.fullTier, m.cull.middleTier);
 }
 

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 namespace vedute::city {
@@ -77,14 +78,17 @@ struct BuildingRange {
     uint32_t firstEdge = 0, edgeCount = 0;
     uint32_t patch = kNoPatch;  // the patch the object stands in (generalization)
     bool generalized = false;   // a patch's stand-in prism, not a building
+    bool trees = false;         // a patch's trees (depth cues), not a building
 };
 
 struct CityMesh {
     std::vector<MeshVertex> vertices;
     std::vector<uint32_t> indices;     // triangle list, counter-clockwise seen from outside
     std::vector<MeshEdge> edges;
-    // One per City::buildings entry, then one generalized prism per built
-    // patch (meshCity), then nothing else.
+    // One per City::buildings entry (same index), then one group of trees
+    // per patch with trees (`trees`), then one generalized prism per built
+    // patch (meshCity), then nothing else. Everything before the first
+    // prism is what a frame without culling draws.
     std::vector<BuildingRange> buildings;
     std::vector<glm::vec3> patchCentres;   // by patch index: where generalization distances are measured
     uint32_t groundFirstIndex = 0, groundIndexCount = 0;  // street + patch surfaces
@@ -102,10 +106,19 @@ struct CityMesh {
 void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out);
 
 // Meshes the whole city: ground (street plane + patch surfaces), every
-// building, and per built patch its generalized stand-in (paper sections 2
+// building, the trees of each patch (meshTrees), and per built patch its
+// generalized stand-in (paper sections 2
 // and 3: a prism over the patch's block with its buildings' mean height,
 // drawn instead of them beyond a distance; flagged `generalized`).
 CityMesh meshCity(const City& c);
+// One patch's trees as one object (its BuildingRange has `trees` set and
+// `patch`): per tree a low-poly crown (a vertically scaled icosahedron, 20
+// triangles, its 30 edges EdgeClass::Smooth, so strokes outline only its
+// silhouette) on a three-sided trunk (6 triangles, no edges; open at the
+// ground and inside the crown, where nothing sees it), SurfaceClass::Tree.
+void meshTrees(std::span<const Tree> trees, uint32_t objectIndex, uint32_t patch, CityMesh& out);
+inline constexpr size_t kTreeVertices = 72, kTreeIndices = 78, kTreeEdges = 30;  // what meshTrees appends per tree
+
 // The generalized prism of one patch (a convex counter-clockwise block ring).
 void meshPatchPrism(const std::vector<glm::vec2>& block, float height, uint32_t objectIndex, uint32_t patch,
                     CityMesh& out);

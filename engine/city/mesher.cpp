@@ -6,6 +6,7 @@
 #include "city/mesh.hpp"
 
 #include "city/geometry.hpp"
+#include "city/mesh_emitter.hpp"
 #include "city/roof_shape.hpp"
 
 #include <glm/geometric.hpp>
@@ -22,6 +23,7 @@ constexpr float kCurbHeight = 0.15f;   // street surface below the blocks, m
 constexpr float kStreetMargin = 40.0f;  // street plane beyond the city bounds, m
 constexpr glm::vec3 kUp{0.0f, 0.0f, 1.0f};
 constexpr glm::vec3 kDown{0.0f, 0.0f, -1.0f};
+using detail::Emitter;
 
 struct MeshSize {
     size_t vertices = 0, indices = 0, edges = 0;
@@ -39,54 +41,6 @@ MeshSize buildingMeshSize(const Building& b) {
     }
     return {};
 }
-
-// Newell's normal of a planar polygon (robust for any vertex count).
-glm::vec3 polygonNormal(std::initializer_list<glm::vec3> poly) {
-    const glm::vec3 o = *poly.begin();
-    glm::vec3 n(0.0f);
-    const glm::vec3* p = poly.begin();
-    const size_t count = poly.size();
-    for (size_t i = 0; i < count; ++i) {
-        const glm::vec3 a = p[i] - o, b = p[(i + 1) % count] - o;
-        n += glm::vec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
-    }
-    const float len = glm::length(n);
-    return len > 0.0f ? n / len : kUp;
-}
-
-// Appends faces and edges of one building (or ground) to a mesh.
-struct Emitter {
-    CityMesh& out;
-    uint32_t building;
-    bool landmark;
-
-    uint32_t vertices(std::initializer_list<glm::vec3> poly, glm::vec3 normal, SurfaceClass cls) {
-        const auto base = static_cast<uint32_t>(out.vertices.size());
-        for (const glm::vec3& p : poly) out.vertices.push_back({p, normal, cls, landmark, building});
-        return base;
-    }
-    uint32_t vertices(std::span<const glm::vec3> poly, glm::vec3 normal, SurfaceClass cls) {
-        const auto base = static_cast<uint32_t>(out.vertices.size());
-        for (const glm::vec3& p : poly) out.vertices.push_back({p, normal, cls, landmark, building});
-        return base;
-    }
-    void fan(uint32_t base, size_t n) {
-        for (uint32_t k = 1; k + 1 < n; ++k) {
-            out.indices.push_back(base);
-            out.indices.push_back(base + k);
-            out.indices.push_back(base + k + 1);
-        }
-    }
-    // A convex planar face; returns its normal.
-    glm::vec3 convex(std::initializer_list<glm::vec3> poly, SurfaceClass cls) {
-        const glm::vec3 n = polygonNormal(poly);
-        fan(vertices(poly, n, cls), poly.size());
-        return n;
-    }
-    void edge(glm::vec3 p0, glm::vec3 p1, glm::vec3 n0, glm::vec3 n1, EdgeClass cls) {
-        out.edges.push_back({p0, p1, n0, n1, cls, edgeImportance(cls), building});
-    }
-};
 
 // The footprint as a 2D ring and its corners at the foot and the eave.
 struct Corners {
@@ -331,6 +285,9 @@ CityMesh meshCity(const City& c) {
         total.indices += s.indices;
         total.edges += s.edges;
     }
+    total.vertices += kTreeVertices * c.trees.size();
+    total.indices += kTreeIndices * c.trees.size();
+    total.edges += kTreeEdges * c.trees.size();
     CityMesh m;
     m.vertices.reserve(total.vertices);
     m.indices.reserve(total.indices);
@@ -340,6 +297,12 @@ CityMesh meshCity(const City& c) {
     for (size_t i = 0; i < c.buildings.size(); ++i) {
         meshBuilding(c.buildings[i], static_cast<uint32_t>(i), m);
         m.buildings.back().patch = c.buildings[i].patch;
+    }
+    for (size_t p = 0; p < c.patches.size(); ++p) {  // one object per patch with trees
+        const Patch& patch = c.patches[p];
+        if (patch.treeCount == 0) continue;
+        meshTrees(std::span<const Tree>(c.trees).subspan(patch.firstTree, patch.treeCount),
+                  static_cast<uint32_t>(m.buildings.size()), static_cast<uint32_t>(p), m);
     }
     m.patchCentres.resize(c.patches.size(), glm::vec3(0.0f));
     for (size_t p = 0; p < c.patches.size(); ++p) {

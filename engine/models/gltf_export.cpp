@@ -111,8 +111,8 @@ std::vector<Part> partsOf(const city::CityMesh& mesh, const std::vector<std::str
     for (size_t i = 0; i < mesh.buildings.size(); ++i) {
         const auto& b = mesh.buildings[i];
         if (b.generalized) continue;  // a render-time stand-in for a patch's buildings, not a building
-        parts.push_back({i < names.size() && !names[i].empty() ? names[i] : "building " + std::to_string(i),
-                         b.firstIndex, b.indexCount});
+        const std::string fallback = (b.trees ? "trees " : "building ") + std::to_string(i);
+        parts.push_back({i < names.size() && !names[i].empty() ? names[i] : fallback, b.firstIndex, b.indexCount});
     }
     if (mesh.groundIndexCount > 0) parts.push_back({"ground", mesh.groundFirstIndex, mesh.groundIndexCount});
     return parts;

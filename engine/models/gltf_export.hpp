@@ -16,9 +16,10 @@ namespace vedute::models {
 // data in a sibling "<stem>.bin". Positions are converted back to glTF's
 // Y-up frame ((x, y, z) -> (x, z, -y)); the root node's translation is the
 // origin in that frame (a double), so float positions stay small. Each
-// BuildingRange becomes one node "names[i]" (default "building i") with one
-// triangle primitive (POSITION with min/max, NORMAL, uint32 indices), except
-// generalized ranges (the renderer's patch stand-ins), which are left out; the
+// BuildingRange becomes one node "names[i]" (default "building i", or "trees
+// i" for a patch's trees) with one triangle primitive (POSITION with
+// min/max, NORMAL, uint32 indices), except generalized ranges (the
+// renderer's patch stand-ins), which are left out; the
 // ground range [groundFirstIndex, +groundIndexCount) becomes the node
 // "ground" when it is not empty. Files are written to a temporary name and
 // renamed, so nothing is left half-written. Throws vedute::Error with

@@ -58,9 +58,10 @@ uint64_t u64(const json& j) { return j.get<uint64_t>(); }
 // Every documented field of one run, and its counts consistent.
 void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool pipelineStats) {
     for (const char* k : {"size", "source", "model", "generate_s", "mesh_s", "upload_s", "gpu_scene_bytes", "triangles",
-                          "edges", "gpu_memory_bytes", "gpu_memory_peak_bytes", "peak_host_mib", "frames", "summary"})
+                          "edges", "objects", "gpu_memory_bytes", "gpu_memory_peak_bytes", "peak_host_mib", "frames", "summary"})
         ASSERT_TRUE(run.contains(k)) << k;
     EXPECT_GT(u64(run["gpu_memory_bytes"]), u64(run["gpu_scene_bytes"]));  // the scene, the target, the renderer
+    EXPECT_GE(u64(run["objects"]), u64(run["size"]));  // the buildings (or a model's objects), and groups of trees
     EXPECT_GE(u64(run["gpu_memory_peak_bytes"]), u64(run["gpu_memory_bytes"]));
     EXPECT_GT(run["peak_host_mib"].get<double>(), 0.0);
     ASSERT_EQ(run["frames"].size(), frames);
@@ -73,7 +74,7 @@ void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool p
             ASSERT_TRUE(f.contains(k)) << k;
         // Drawn never exceeds submitted.
         EXPECT_LE(u64(f["edges_drawn"]), u64(f["edges_submitted"]));
-        EXPECT_LE(u64(f["objects_drawn"]), u64(run["size"]) + u64(f["prisms_drawn"]));
+        EXPECT_LE(u64(f["objects_drawn"]), u64(run["objects"]) + u64(f["prisms_drawn"]));
         EXPECT_LE(u64(f["clusters_occluded"]), u64(f["clusters_visible"]));
         EXPECT_LE(u64(f["triangles_submitted"]), u64(run["triangles"]));
         EXPECT_LE(u64(f["edges_submitted"]), u64(run["edges"]));
@@ -270,7 +271,8 @@ TEST(Bench, DirectBaselineDrawsEverythingItSubmits) {
     const json& run = j["runs"][0];
     expectConsistentRun(run, 1, false, j["device"]["pipeline_statistics"].get<bool>());
     const json& f = run["frames"][0];
-    EXPECT_EQ(u64(f["objects_drawn"]), u64(run["size"]));  // buildings, not their patches' prisms
+    EXPECT_EQ(u64(f["objects_drawn"]), u64(run["objects"]));  // buildings and trees, not their patches' prisms
+    EXPECT_GT(u64(run["objects"]), u64(run["size"]));  // a city of 300 has trees along its arterials
     EXPECT_EQ(u64(f["edges_drawn"]), u64(f["edges_submitted"]));
     EXPECT_EQ(u64(f["edges_full"]), u64(f["edges_drawn"]));
     if (f["triangles_drawn"].is_number()) {

@@ -5,10 +5,12 @@
 #include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
 #include <optional>
+#include <span>
 #include <tuple>
 #include <vector>
 
@@ -279,6 +281,44 @@ TEST(CityMesher, VerticesCarryBuildingAndLandmark) {
     EXPECT_NEAR(m.boundsMax.z, 9.0f + rise(8.0f, 30.0f), 1e-4f);
 }
 
+TEST(CityMesher, TreeIsAClosedCrownOnATrunkOfItsSize) {
+    Tree t;
+    t.pos = {30.0f, -20.0f};
+    t.height = 12.0f;
+    t.crownRadius = 3.5f;
+    CityMesh m;
+    meshTrees(std::span<const Tree>(&t, 1), 7, 4, m);
+    ASSERT_EQ(m.buildings.size(), 1u);
+    const BuildingRange& r = m.buildings[0];
+    EXPECT_TRUE(r.trees);
+    EXPECT_FALSE(r.generalized);
+    EXPECT_EQ(r.patch, 4u);
+    EXPECT_EQ(m.vertices.size(), kTreeVertices);
+    ASSERT_EQ(r.indexCount, kTreeIndices);
+    EXPECT_EQ(r.edgeCount, kTreeEdges);
+    float crownLow = 1e30f, reach = 0.0f;
+    for (const MeshVertex& v : m.vertices) {
+        EXPECT_EQ(v.surface, SurfaceClass::Tree);
+        EXPECT_EQ(v.building, 7u);
+        EXPECT_FALSE(v.landmark);
+        reach = std::max(reach, glm::length(glm::vec2(v.pos) - t.pos));
+    }
+    for (uint32_t i = 0; i < 60; ++i) crownLow = std::min(crownLow, m.vertices[m.indices[i]].pos.z);
+    // Known size: the top at the tree's height, the crown as wide as its radius, the trunk on the ground.
+    EXPECT_FLOAT_EQ(m.boundsMax.z, t.height);
+    EXPECT_FLOAT_EQ(m.boundsMin.z, 0.0f);
+    EXPECT_NEAR(reach, t.crownRadius, 1e-4f);
+    EXPECT_GT(crownLow, 0.25f * t.height);  // a visible trunk under the crown
+    // The crown: 20 triangles, closed, facing away from its centre; the
+    // trunk's three walls face away from its axis.
+    expectWatertight(m, 0, 60);
+    expectNormalsOutward(m, 0, 60, glm::vec3(t.pos, 0.5f * (crownLow + t.height)));
+    expectNormalsOutward(m, 60, 18, glm::vec3(t.pos, 1.0f));
+    // Every crown edge lies between two crown faces; silhouettes only.
+    for (const MeshEdge& e : m.edges) EXPECT_EQ(e.cls, EdgeClass::Smooth);
+    expectEdgesBetweenTheirFaces(m);
+}
+
 TEST(CityMesher, ClassNamesAndImportance) {
     EXPECT_STREQ(surfaceClassName(SurfaceClass::Roof), "roof");
     EXPECT_STREQ(edgeClassName(EdgeClass::Ridge), "ridge");
@@ -311,9 +351,13 @@ CityMesh* CityMeshOfGeneratedCity::mesh_ = nullptr;
 
 TEST_F(CityMeshOfGeneratedCity, RangesCoverEveryIndexAndEdgeOnce) {
     const CityMesh& m = *mesh_;
-    size_t builtPatches = 0;
-    for (const Patch& p : city_->patches) builtPatches += p.buildingCount > 0;
-    ASSERT_EQ(m.buildings.size(), city_->buildings.size() + builtPatches);  // buildings, then generalized prisms
+    size_t builtPatches = 0, patchesWithTrees = 0;
+    for (const Patch& p : city_->patches) {
+        builtPatches += p.buildingCount > 0;
+        patchesWithTrees += p.treeCount > 0;
+    }
+    // Buildings, then a group of trees per patch with trees, then generalized prisms.
+    ASSERT_EQ(m.buildings.size(), city_->buildings.size() + patchesWithTrees + builtPatches);
     EXPECT_EQ(m.groundFirstIndex, 0u);
     std::vector<int> indexUse(m.indices.size(), 0), edgeUse(m.edges.size(), 0);
     for (uint32_t i = m.groundFirstIndex; i < m.groundFirstIndex + m.groundIndexCount; ++i) ++indexUse[i];
@@ -331,6 +375,7 @@ TEST_F(CityMeshOfGeneratedCity, EveryBuildingIsWatertight) {
     const CityMesh& m = *mesh_;
     for (size_t b = 0; b < m.buildings.size(); ++b) {
         const BuildingRange& r = m.buildings[b];
+        if (r.trees) continue;  // not buildings: TreeGroupsFollowTheBuildings
         expectWatertight(m, r.firstIndex, r.indexCount);
         const bool isBuilding = b < city_->buildings.size();
         EXPECT_EQ(r.generalized, !isBuilding);
@@ -390,6 +435,7 @@ TEST_F(CityMeshOfGeneratedCity, EachBuiltPatchHasOneGeneralizedPrismAtItsMeanHei
     for (size_t i = 0; i < m.buildings.size(); ++i) {
         const BuildingRange& r = m.buildings[i];
         ASSERT_LT(r.patch, c.patches.size());
+        if (r.trees) continue;  // a patch's trees: TreeGroupsFollowTheBuildings
         if (!r.generalized) {
             EXPECT_EQ(r.patch, c.buildings[i].patch);
             continue;
@@ -408,6 +454,31 @@ TEST_F(CityMeshOfGeneratedCity, EachBuiltPatchHasOneGeneralizedPrismAtItsMeanHei
     }
     for (size_t p = 0; p < c.patches.size(); ++p) EXPECT_EQ(prisms[p], c.patches[p].buildingCount > 0 ? 1 : 0);
     ASSERT_EQ(m.patchCentres.size(), c.patches.size());
+}
+
+TEST_F(CityMeshOfGeneratedCity, TreeGroupsFollowTheBuildings) {
+    const CityMesh& m = *mesh_;
+    const City& c = *city_;
+    size_t k = c.buildings.size();
+    for (size_t p = 0; p < c.patches.size(); ++p) {
+        const uint32_t trees = c.patches[p].treeCount;
+        if (trees == 0) continue;
+        ASSERT_LT(k, m.buildings.size());
+        const BuildingRange& r = m.buildings[k];
+        EXPECT_TRUE(r.trees);
+        EXPECT_FALSE(r.generalized);
+        EXPECT_EQ(r.patch, p);
+        EXPECT_EQ(r.indexCount, kTreeIndices * trees);
+        EXPECT_EQ(r.edgeCount, kTreeEdges * trees);
+        for (uint32_t i = r.firstIndex; i < r.firstIndex + r.indexCount; ++i) {
+            ASSERT_EQ(m.vertices[m.indices[i]].surface, SurfaceClass::Tree);
+            ASSERT_EQ(m.vertices[m.indices[i]].building, k);
+        }
+        ++k;
+    }
+    EXPECT_GT(k, c.buildings.size()) << "the city has trees";
+    for (; k < m.buildings.size(); ++k) EXPECT_TRUE(m.buildings[k].generalized && !m.buildings[k].trees);
+    for (size_t b = 0; b < c.buildings.size(); ++b) EXPECT_FALSE(m.buildings[b].trees);
 }
 
 TEST_F(CityMeshOfGeneratedCity, BoundsEncloseEverything) {

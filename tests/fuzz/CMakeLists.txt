@@ -47,6 +47,7 @@ add_library(vedute_fuzz_loaders STATIC
   ${ENGINE}/core/xml_checks.cpp
   ${ENGINE}/city/extrude.cpp
   ${ENGINE}/city/mesher.cpp
+  ${ENGINE}/city/tree_mesh.cpp
   ${ENGINE}/city/geometry.cpp
   ${ENGINE}/city/city.cpp)
 target_include_directories(vedute_fuzz_loaders PUBLIC ${ENGINE})

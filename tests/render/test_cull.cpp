@@ -211,6 +211,16 @@ TEST_F(Cull, FarPatchesDrawOnePrismNearOnesTheirBuildings) {
         for (uint32_t b = p.firstBuilding; b < p.firstBuilding + p.buildingCount; ++b)
             EXPECT_EQ(drawn(b), !far || c.buildings[b].landmark) << "building " << b << " of patch " << prism.patch;
     }
+    // A patch's trees go with its buildings (trees are no landmarks).
+    size_t treeGroups = 0;
+    for (size_t i = 0; i < mesh.buildings.size(); ++i) {
+        const city::BuildingRange& r = mesh.buildings[i];
+        if (!r.trees) continue;
+        ++treeGroups;
+        bool far = glm::length(mesh.patchCentres[r.patch] - cam.eye) > lod.generalizeDistance;
+        EXPECT_EQ(drawn(i), !far) << "trees of patch " << r.patch;
+    }
+    EXPECT_GT(treeGroups, 0u);
     EXPECT_GT(nearPatches, 0);
     EXPECT_GT(farPatches, 0);
     render::CullCounts counts = pass.counts(0);
@@ -220,7 +230,7 @@ TEST_F(Cull, FarPatchesDrawOnePrismNearOnesTheirBuildings) {
     u = render::cullUniforms(cam, 512, 512, lod, scene.objects().count(), false);
     ctx.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, 0, u); });
     EXPECT_EQ(pass.counts(0).prismsDrawn, 0u);
-    EXPECT_EQ(pass.counts(0).faceDraws, c.buildings.size());
+    EXPECT_EQ(pass.counts(0).faceDraws, c.buildings.size() + treeGroups);  // every building and tree group
 }
 
 TEST_F(Cull, LandmarksKeepFullStrokesAtAnyDistance) {
