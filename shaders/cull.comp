@@ -47,6 +47,13 @@ void main() {
         } else if ((o.flags & OBJECT_FLAG_GENERALIZED) != 0u) {
             kept = false;  // generalization off: prisms are never drawn
         }
+        // With LOD on, trees too small to see are left out the same way
+        // (depth cues, not landmarks).
+        if (kept && (o.flags & OBJECT_FLAG_TREES) != 0u && (flags & CULL_FLAG_EDGE_LOD) != 0u) {
+            bool ortho = (flags & CULL_FLAG_ORTHO) != 0u;
+            float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
+            kept = lodPixels(o, dist, ortho) >= TREE_MIN_PX;
+        }
         if (!kept && count) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
         inside = inside && kept;
         float reach = 0.0;
@@ -84,7 +91,7 @@ void main() {
                 if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark) {
                     bool ortho = (flags & CULL_FLAG_ORTHO) != 0u;
                     float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
-                    float px = 2.0 * o.sphere.w * cull.pixelsPerMetre / dist;  // projected diameter
+                    float px = lodPixels(o, dist, ortho);  // projected diameter
                     if (cull.maxEdgeDistance > 0.0 && !ortho && dist > cull.maxEdgeDistance) tier = TIER_CULLED;
                     else if (px >= cull.lodFullPx) tier = TIER_FULL;
                     else if (px >= cull.lodMiddlePx) tier = TIER_MIDDLE;

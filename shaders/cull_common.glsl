@@ -45,6 +45,15 @@ uint objectGroups() {
     return hierarchical() ? CULL_GROUPS(counters[CULL_COUNTER_LISTED]) : cull.workgroups;
 }
 
+// The projected size (px) the LOD measures an object by, at distance `dist`
+// of its centre (1 when orthographic): its bounding sphere's diameter; a
+// group of trees one tree's size at the group's nearest point.
+float lodPixels(GpuObject o, float dist, bool ortho) {
+    if ((o.flags & OBJECT_FLAG_TREES) != 0u)
+        return TREE_LOD_SIZE * cull.pixelsPerMetre / (ortho ? 1.0 : max(dist - o.sphere.w, 1.0));
+    return 2.0 * o.sphere.w * cull.pixelsPerMetre / dist;
+}
+
 bool sphereInside(vec3 c, float r) {
     for (int i = 0; i < 6; ++i)
         if (dot(cull.planes[i].xyz, c) + cull.planes[i].w < -r) return false;

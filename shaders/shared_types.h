@@ -209,6 +209,14 @@ VEDUTE_STRUCT(GpuCluster) {
 #define OBJECT_FLAG_LANDMARK 1u
 #define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized
 #define OBJECT_FLAG_GENERALIZED 4u  // a patch's stand-in prism
+#define OBJECT_FLAG_TREES 8u        // a patch's group of trees (city::BuildingRange::trees)
+// A group of trees is as large as its patch but every tree in it is small:
+// the cull pass measures it by one tree (TREE_LOD_SIZE metres, the largest
+// crown's diameter) at the group's nearest point, both for its stroke tier
+// and, with CULL_FLAG_EDGE_LOD, to leave it out (like generalization) below
+// TREE_MIN_PX pixels.
+#define TREE_LOD_SIZE 8.0
+#define TREE_MIN_PX 1.5
 
 // Cull pass flags (CullUniforms::flags).
 #define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)
@@ -328,7 +336,8 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_EDGES 4
 #define CULL_COUNTER_FRUSTUM_CULLED 5
 #define CULL_COUNTER_PRISMS 6        // generalized patches drawn
-#define CULL_COUNTER_GENERALIZED 7   // objects left out by generalization (replaced buildings, unused prisms)
+#define CULL_COUNTER_GENERALIZED 7   // objects left out by generalization (replaced buildings, unused prisms,
+                                     // trees below TREE_MIN_PX)
 #define CULL_COUNTER_FACE_DRAWS_LATE 8
 #define CULL_COUNTER_OCCLUDED 9      // hidden by the depth pyramid, not drawn: objects in the frustum,
                                      // and every object of a cluster dropped whole (some of them may

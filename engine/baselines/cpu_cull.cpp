@@ -37,9 +37,11 @@ std::vector<gpu::GpuObject> readObjects(vk::Context& ctx, const ObjectBuffer& ob
     return out;
 }
 
-// cull.comp's generalization rule: the object gives way to (or is) a prism.
+// cull.comp's generalization rule: the object gives way to (or is) a prism,
+// or is a group of trees too small to see.
 bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
+    if (render::treesTooSmall(o, u)) return true;
     if (u.generalizeDistance > 0.0f && (o.flags & OBJECT_FLAG_IN_PATCH)) {
         const bool far = glm::length(o.patchCentre - u.eye) > u.generalizeDistance;
         return prism ? !far : (far && !(o.flags & OBJECT_FLAG_LANDMARK));
@@ -59,9 +61,7 @@ uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const
         fade = 1.0f;
         const uint32_t flags = u.flags;
         if ((flags & CULL_FLAG_EDGE_LOD) && !(o.flags & OBJECT_FLAG_LANDMARK)) {
-            const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
-            const float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(o.sphere) - u.eye), 1e-3f);
-            const float px = 2.0f * o.sphere.w * u.pixelsPerMetre / dist;
+            const float px = render::lodPixels(o, u);
             fade = glm::clamp((px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
         }
     }

@@ -101,6 +101,19 @@ float maxTiltDeg(const EdgeStyle& e) {
     return glm::degrees(std::asin(std::min(s, 0.999f)));
 }
 
+float lodPixels(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+    const bool ortho = (u.flags & CULL_FLAG_ORTHO) != 0;
+    const float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(o.sphere) - u.eye), 1e-3f);
+    if (o.flags & OBJECT_FLAG_TREES)
+        return float(TREE_LOD_SIZE) * u.pixelsPerMetre / (ortho ? 1.0f : std::max(dist - o.sphere.w, 1.0f));
+    return 2.0f * o.sphere.w * u.pixelsPerMetre / dist;
+}
+
+bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+    return (o.flags & OBJECT_FLAG_TREES) != 0 && (u.flags & CULL_FLAG_EDGE_LOD) != 0 &&
+           lodPixels(o, u) < float(TREE_MIN_PX);
+}
+
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     CullResult r;
     const uint32_t flags = u.flags;
@@ -115,6 +128,10 @@ CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
         if (prism ? !far : (far && !landmark)) return r;
     } else if (prism) {
         return r;
+    }
+    if ((o.flags & OBJECT_FLAG_TREES) && (u.flags & CULL_FLAG_EDGE_LOD)) {
+        if (std::abs(lodPixels(o, u) - float(TREE_MIN_PX)) < 1e-3f * float(TREE_MIN_PX)) r.borderline = true;
+        if (treesTooSmall(o, u)) return r;
     }
     if (flags & CULL_FLAG_FRUSTUM) {
         const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
@@ -143,7 +160,7 @@ CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     if ((flags & CULL_FLAG_EDGE_LOD) && !landmark) {
         const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
         float dist = ortho ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
-        float px = 2.0f * o.sphere.w * u.pixelsPerMetre / dist;
+        float px = lodPixels(o, u);
         auto near = [&](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
         if (near(px, u.lodFullPx) || near(px, u.lodMiddlePx) ||
             (u.maxEdgeDistance > 0 && near(dist, u.maxEdgeDistance)))

@@ -17,6 +17,14 @@ struct Camera;
 // (0 <= z <= w), normalized.
 std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& viewProj);
 
+// cull_common.glsl's lodPixels(): the projected size an object's LOD is
+// measured by (its sphere's diameter; for a group of trees one tree's size at
+// the group's nearest point).
+float lodPixels(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+// cull.comp's rule that leaves out a group of trees too small to see (with
+// CULL_FLAG_EDGE_LOD: LOD on).
+bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+
 // strokeReachPx / maxTiltDeg: how far the style's strokes reach past an
 // object's bounds on screen (see strokeReachPx()).
 gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t height, const EdgeLodStyle& lod,

@@ -5,6 +5,7 @@
 // in city/, because the city layer knows nothing of the GPU. The GPU side is
 // checked by tests/render/test_gpu_layout.cpp. No code: only static_asserts.
 #include "city/mesh.hpp"
+#include "city/trees.hpp"
 #include "render/style.hpp"
 #include "shared_types.h"
 
@@ -114,6 +115,7 @@ static_assert(uint32_t(city::SurfaceClass::Square) == SURFACE_SQUARE);
 static_assert(uint32_t(city::SurfaceClass::Window) == SURFACE_WINDOW);
 static_assert(uint32_t(city::SurfaceClass::Door) == SURFACE_DOOR);
 static_assert(uint32_t(city::SurfaceClass::Tree) == SURFACE_TREE);
+static_assert(TREE_LOD_SIZE == 2.0 * double(city::kTreeMaxCrown));  // the cull pass measures trees by the largest crown
 static_assert(city::kSurfaceClassCount == SURFACE_CLASS_COUNT);
 static_assert(SURFACE_CLASS_COUNT - 1 <= int(MATERIAL_CLASS_MASK));
 static_assert(PALETTE_LANDMARK_WALL == SURFACE_CLASS_COUNT && PALETTE_LANDMARK_ROOF == SURFACE_CLASS_COUNT + 1 &&

@@ -44,6 +44,7 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
             patchCentre = mesh.patchCentres[r.patch];
         }
         if (r.generalized) flags |= OBJECT_FLAG_GENERALIZED;
+        if (r.trees) flags |= OBJECT_FLAG_TREES;
         o.flags = flags;
         o.patchIndex = r.patch;
         o.patchCentre = patchCentre;
