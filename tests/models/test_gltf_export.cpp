@@ -77,14 +77,21 @@ const vedute::city::CityMesh& smallCity() {
 TEST(GltfExport, RoundTripGlbAndGltf) {
     TempDir tmp;
     const auto& mesh = smallCity();
-    // The mesher appends generalized patch prisms after the buildings; they are not exported.
-    size_t buildings = 0;
-    for (const auto& b : mesh.buildings) buildings += !b.generalized;
+    // The mesher appends a group of trees per patch with trees, then the
+    // generalized patch prisms, after the buildings; the prisms are not exported.
+    size_t exported = 0, buildings = 0, treeGroups = 0;
+    for (const auto& b : mesh.buildings) {
+        exported += !b.generalized;
+        buildings += !b.generalized && !b.trees;
+        treeGroups += b.trees;
+    }
     ASSERT_EQ(buildings, 50u);
-    for (size_t i = 0; i < buildings; ++i) ASSERT_FALSE(mesh.buildings[i].generalized);
+    ASSERT_GT(treeGroups, 0u);
+    ASSERT_EQ(exported, buildings + treeGroups);
+    for (size_t i = 0; i < exported; ++i) ASSERT_FALSE(mesh.buildings[i].generalized);
     ASSERT_GT(mesh.groundIndexCount, 0u);
     uint64_t exportedIndices = mesh.groundIndexCount;
-    for (size_t i = 0; i < buildings; ++i) exportedIndices += mesh.buildings[i].indexCount;
+    for (size_t i = 0; i < exported; ++i) exportedIndices += mesh.buildings[i].indexCount;
     // Bounds of what is exported (the prisms lie inside them anyway).
     glm::vec3 lo(1e30f), hi(-1e30f);
     auto grow = [&](uint32_t first, uint32_t count) {
@@ -94,10 +101,10 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
         }
     };
     grow(mesh.groundFirstIndex, mesh.groundIndexCount);
-    for (size_t i = 0; i < buildings; ++i) grow(mesh.buildings[i].firstIndex, mesh.buildings[i].indexCount);
+    for (size_t i = 0; i < exported; ++i) grow(mesh.buildings[i].firstIndex, mesh.buildings[i].indexCount);
     const glm::dvec3 origin(155000.25, 463000.5, 2.0);  // RD-like: too big for float
     std::vector<std::string> names;
-    for (size_t i = 0; i < buildings; ++i) names.push_back("house-" + std::to_string(i));
+    for (size_t i = 0; i < exported; ++i) names.push_back("house-" + std::to_string(i));
 
     for (const char* file : {"city.glb", "city.gltf"}) {
         SCOPED_TRACE(file);
@@ -108,7 +115,7 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
         // Valid JSON; POSITION accessors carry min/max; the origin sits in the root node.
         json j = jsonOf(p);
         EXPECT_EQ(j["asset"]["version"], "2.0");
-        ASSERT_EQ(j["nodes"].size(), buildings + 2);  // root + buildings + ground
+        ASSERT_EQ(j["nodes"].size(), exported + 2);  // root + buildings and trees + ground
         EXPECT_EQ(j["nodes"][0]["translation"], json({origin.x, origin.z, -origin.y}));
         size_t positions = 0;
         for (const auto& m : j["meshes"]) {
@@ -117,7 +124,7 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
             EXPECT_EQ(a["min"].size(), 3u);
             ++positions;
         }
-        EXPECT_EQ(positions, buildings + 1);
+        EXPECT_EQ(positions, exported + 1);
         if (p.extension() == ".gltf") {
             EXPECT_EQ(j["buffers"][0]["uri"], "city.bin");
             EXPECT_EQ(fs::file_size(tmp.path() / "city.bin"), j["buffers"][0]["byteLength"].get<uint64_t>());
@@ -125,8 +132,8 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
 
         vedute::models::LoadedModel m = vedute::models::loadGltf(p.string(), {});
         EXPECT_EQ(m.mesh.indices.size(), exportedIndices);  // same triangles, none degenerate
-        ASSERT_EQ(m.mesh.buildings.size(), buildings + 1);
-        for (size_t i = 0; i < buildings; ++i) {
+        ASSERT_EQ(m.mesh.buildings.size(), exported + 1);
+        for (size_t i = 0; i < exported; ++i) {
             EXPECT_EQ(m.mesh.buildings[i].indexCount, mesh.buildings[i].indexCount);
             EXPECT_EQ(m.objectNames[i], names[i]);
         }
@@ -158,6 +165,8 @@ TEST(GltfExport, DefaultNamesAndZeroOrigin) {
     EXPECT_EQ(j["nodes"][1]["name"], "building 0");
     vedute::models::LoadedModel m = vedute::models::loadGltf(p.string(), {});
     EXPECT_EQ(m.objectNames[3], "building 3");
+    EXPECT_EQ(j["nodes"][1 + 50]["name"], "trees 50");  // the first patch's trees follow the 50 buildings
+    EXPECT_EQ(m.objectNames[50], "trees 50");
 }
 
 TEST(GltfExport, UnwritablePathIsAnOutputError) {
