@@ -4,6 +4,7 @@
 #include "core/file_read.hpp"
 #include "core/json_checks.hpp"
 #include "render/edge_style_file.hpp"
+#include "render/light_style_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -41,18 +42,6 @@ void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
         t.darkBelow = number(c, th[0], "/tone/thresholds/0", -1.0f, 1.0f);
         t.lightAbove = number(c, th[1], "/tone/thresholds/1", -1.0f, 1.0f);
         if (t.darkBelow > t.lightAbove) c.fail("/tone/thresholds", "dark_below must not exceed light_above");
-    }
-}
-
-void parseLight(const Ctx& c, const json& j, render::LightStyle& l) {
-    allowKeys(c, j, "/light", {"azimuth", "elevation", "relative_to"});
-    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", -360.0f, 360.0f);
-    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", 0.0f, 90.0f);
-    if (j.contains("relative_to")) {
-        const json& r = j["relative_to"];
-        if (r == "world") l.space = render::LightSpace::World;
-        else if (r == "camera") l.space = render::LightSpace::Camera;
-        else c.fail("/light/relative_to", "must be \"world\" or \"camera\" (got " + r.dump() + ")");
     }
 }
 
@@ -121,7 +110,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("description")) string(c, j["description"], "/description");
     if (j.contains("sky")) s.sky = color(c, j["sky"], "/sky");
     if (j.contains("tone")) parseTone(c, j["tone"], s.tone);
-    if (j.contains("light")) parseLight(c, j["light"], s.light);
+    if (j.contains("light")) parseLightStyle(c, j["light"], s.light);
     if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
     if (j.contains("palette")) parsePalette(c, j["palette"], s);
     deriveMissingRows(j.contains("palette") ? j["palette"] : json::object(), s);

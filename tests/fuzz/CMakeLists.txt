@@ -74,6 +74,8 @@ add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/style_file.cpp
   ${ENGINE}/render/edge_style_file.cpp
   ${ENGINE}/render/style.cpp
+  ${ENGINE}/render/light_style_file.cpp
+  ${ENGINE}/render/sun_position.cpp
   ${ENGINE}/render/stroke_textures.cpp
   ${ENGINE}/render/camera.cpp
   ${ENGINE}/render/camera_path.cpp
