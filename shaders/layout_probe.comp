@@ -41,6 +41,7 @@ void putCull() {
     put(cull.viewProj);
     put(cull.viewDir); put(cull.pyramidLevels);
     put(cull.depthSlack); put(cull.depthSlackM); put(cull.pyramidSize);
+    put(cull.bodyScale); put(cull.roofScale); put(cull.pad3); put(cull.pad4);
 }
 
 void putFrame() {
@@ -54,6 +55,9 @@ void putFrame() {
     put(frame.viewDir); put(frame.orthographic);
     put(frame.viewportSize); put(frame.unitPixelSize); put(frame.pad3);
     for (int i = 0; i < PALETTE_ROWS * 3; ++i) put(frame.palette[i]);
+    put(frame.windowShape);
+    put(frame.windowFloorHeight); put(frame.windowsPx); put(frame.windowBandsPx); put(frame.windowFadePx);
+    put(frame.windowsEnabled); put(frame.bodyScale); put(frame.roofScale); put(frame.heightScaled);
 }
 
 void putEdgeStyle() {
@@ -70,11 +74,11 @@ void putEdgeStyle() {
 void putObject() {
     GpuObject o = objects[1];
     put(o.sphere);
-    put(o.boxMin); put(o.pad0);
-    put(o.boxMax); put(o.pad1);
+    put(o.boxMin); put(o.floorHeight);
+    put(o.boxMax); put(o.eave);
     put(o.firstIndex); put(o.indexCount); put(o.firstEdge); put(o.edgeCount);
     put(o.flags); put(o.patchIndex); put(o.cluster); put(o.pad2);
-    put(o.patchCentre); put(o.pad3);
+    put(o.patchCentre); put(o.ground);
 }
 
 void putCluster() {

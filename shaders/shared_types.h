@@ -75,7 +75,7 @@ using uvec4 = glm::uvec4;
 // push-constant values that steer branches and loops into the shader and
 // compiles it again whenever they change, which a moving camera does every
 // frame (~0.7 s a frame at 1k buildings with an empty shader cache).
-#define FRAME_UNIFORMS_SIZE 768
+#define FRAME_UNIFORMS_SIZE 816
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec3 eye;             // camera position
@@ -98,6 +98,17 @@ VEDUTE_STRUCT(FrameUniforms) {
     float unitPixelSize;  // world size of one pixel at unit distance (perspective) or of one pixel (orthographic)
     float pad3;
     vec4 palette[PALETTE_ROWS * 3];  // [row * 3 + tone], tone 0 dark, 1 mid, 2 light; linear RGB
+    // Procedural windows (paper section 8; tone.frag) and panoramic height
+    // scaling (section 2; height_scale.glsl), from Style::windows and ::heightScale.
+    vec4 windowShape;        // x: window width (fraction of a bay), y: height, z: sill (fractions of a floor), w: bay width (m)
+    float windowFloorHeight; // floor height (m) of objects that do not know their own
+    float windowsPx;         // on-screen floor height (px) from which single windows fade in
+    float windowBandsPx;     // from which floor bands fade in; below: no windows
+    float windowFadePx;      // width of both fade bands (px)
+    uint windowsEnabled;     // 1: draw procedural windows
+    float bodyScale;         // height factor of bodies (ground to eave)
+    float roofScale;         // of roofs (above the eave)
+    uint heightScaled;       // 1 when a factor is not 1 (else no position is touched)
 };
 
 // Edge classes (equal to vedute::city::EdgeClass; checked in gpu_layout.cpp).
@@ -174,9 +185,9 @@ VEDUTE_STRUCT(EdgeUniforms) {
 VEDUTE_STRUCT(GpuObject) {
     vec4 sphere;        // xyz centre, w radius
     vec3 boxMin;
-    float pad0;
+    float floorHeight;  // storey height (m; 0: the style's default)
     vec3 boxMax;
-    float pad1;
+    float eave;         // height of the wall tops (z, m): bodies below, roofs above (height scaling)
     uint firstIndex;
     uint indexCount;
     uint firstEdge;
@@ -186,7 +197,7 @@ VEDUTE_STRUCT(GpuObject) {
     uint cluster;       // the GpuCluster it belongs to
     uint pad2;
     vec3 patchCentre;   // centre of its patch (generalization distance)
-    float pad3;
+    float ground;       // lowest z of its faces: where bodies and floors start
 };
 // A cluster: a run of consecutive objects of one patch (at most
 // CULL_GROUP_SIZE), culled as a whole before its objects are (hierarchical
@@ -209,6 +220,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define OBJECT_FLAG_LANDMARK 1u
 #define OBJECT_FLAG_IN_PATCH 2u     // stands in a patch: may be generalized
 #define OBJECT_FLAG_GENERALIZED 4u  // a patch's stand-in prism
+#define OBJECT_FLAG_OWN_WINDOWS 8u  // has window surfaces of its own: no procedural windows
 
 // Cull pass flags (CullUniforms::flags).
 #define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)
@@ -217,6 +229,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_FLAG_DETERMINISTIC 8u  // ordered compaction (prefix sums): bit-identical frames
 #define CULL_FLAG_OCCLUSION 16u     // two-phase Hi-Z occlusion culling (CULL_PHASE_EARLY, then _LATE)
 #define CULL_FLAG_HIERARCHICAL 32u  // clusters first; objects only of the visible clusters
+#define CULL_FLAG_HEIGHT_SCALE 64u  // bounds follow the panoramic height scaling (bodyScale, roofScale)
 
 // Which dispatch of a frame (push constant of the cull shaders). SINGLE:
 // frustum/LOD only (and records visibility for the next frame's early phase). With occlusion: EARLY draws the faces of the objects
@@ -232,7 +245,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TIER_MIDDLE 1u   // middle texture only
 #define TIER_CULLED 2u   // not drawn
 
-#define CULL_UNIFORMS_SIZE 272
+#define CULL_UNIFORMS_SIZE 288
 VEDUTE_STRUCT(CullUniforms) {
     vec4 planes[6];          // frustum planes: inside where dot(xyz, p) + w >= 0
     vec3 eye;
@@ -259,6 +272,10 @@ VEDUTE_STRUCT(CullUniforms) {
     float depthSlack;        // fraction of the distance
     float depthSlackM;       // metres
     vec2 pyramidSize;        // base level size (texels)
+    float bodyScale;         // panoramic height scaling (with CULL_FLAG_HEIGHT_SCALE)
+    float roofScale;
+    float pad3;
+    float pad4;
 };
 #define CULL_GROUP_SIZE 64
 // Workgroups of CULL_GROUP_SIZE over n items.

@@ -77,6 +77,7 @@ struct BuildingRange {
     uint32_t firstEdge = 0, edgeCount = 0;
     uint32_t patch = kNoPatch;  // the patch the object stands in (generalization)
     bool generalized = false;   // a patch's stand-in prism, not a building
+    float floorHeight = 0.0f;   // storey height (m; 0: unknown, the style's default)
 };
 
 struct CityMesh {

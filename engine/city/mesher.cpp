@@ -296,6 +296,7 @@ void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out) {
     BuildingRange range;
     range.firstIndex = static_cast<uint32_t>(out.indices.size());
     range.firstEdge = static_cast<uint32_t>(out.edges.size());
+    range.floorHeight = b.floorHeight;
     const size_t firstVertex = out.vertices.size();
     if (b.footprint.count >= 3) {
         Emitter e{out, buildingIndex, b.landmark};

@@ -24,7 +24,9 @@ std::optional<SurfaceClass> landClass(const std::string& t) {
 
 std::optional<SurfaceClass> semanticClass(const std::string& t) {
     if (t == "RoofSurface") return SurfaceClass::Roof;
-    if (t == "WallSurface" || t == "Window" || t == "Door") return SurfaceClass::Wall;
+    if (t == "WallSurface") return SurfaceClass::Wall;
+    if (t == "Window") return SurfaceClass::Window;
+    if (t == "Door") return SurfaceClass::Door;
     if (t == "GroundSurface") return SurfaceClass::Ground;
     return std::nullopt;
 }

@@ -15,7 +15,8 @@ namespace vedute::models::cityjson {
 bool isBuildingType(const std::string& t);
 // The class of up-facing faces of a non-building object (nullopt: guess).
 std::optional<city::SurfaceClass> landClass(const std::string& t);
-// RoofSurface -> roof, WallSurface/Window/Door -> wall, GroundSurface -> ground.
+// RoofSurface -> roof, WallSurface -> wall, Window -> window, Door -> door,
+// GroundSurface -> ground.
 std::optional<city::SurfaceClass> semanticClass(const std::string& t);
 bool isSurfaceType(const std::string& t);
 // A face's class: its semantics, else guessed from its normal, up faces of

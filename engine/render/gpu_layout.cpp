@@ -34,6 +34,9 @@ AT(FrameUniforms, viewDir, 160);
 AT(FrameUniforms, orthographic, 172);
 AT(FrameUniforms, viewportSize, 176);
 AT(FrameUniforms, palette, 192);
+AT(FrameUniforms, windowShape, 768);
+AT(FrameUniforms, windowFloorHeight, 784);
+AT(FrameUniforms, windowsEnabled, 800);
 
 static_assert(sizeof(EdgeUniforms) == EDGE_UNIFORMS_SIZE);
 AT(EdgeUniforms, classColor, 0);
@@ -59,6 +62,7 @@ AT(GpuObject, boxMax, 32);
 AT(GpuObject, firstIndex, 48);
 AT(GpuObject, flags, 64);
 AT(GpuObject, patchCentre, 80);
+AT(GpuObject, ground, 92);
 
 static_assert(sizeof(GpuCluster) == GPU_CLUSTER_SIZE);
 AT(GpuCluster, boxMin, 0);
@@ -89,6 +93,7 @@ AT(CullUniforms, viewDir, 240);
 AT(CullUniforms, pyramidLevels, 252);
 AT(CullUniforms, depthSlack, 256);
 AT(CullUniforms, pyramidSize, 264);
+AT(CullUniforms, bodyScale, 272);
 
 #undef AT
 

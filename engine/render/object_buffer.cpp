@@ -16,13 +16,18 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
     for (size_t b = 0; b < mesh.buildings.size(); ++b) {
         const city::BuildingRange& r = mesh.buildings[b];
         glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-        bool landmark = false;
+        bool landmark = false, ownWindows = false;
+        float lowestRoof = std::numeric_limits<float>::max();
         for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
             const city::MeshVertex& v = mesh.vertices[mesh.indices[k]];
             lo = glm::min(lo, v.pos);
             hi = glm::max(hi, v.pos);
             landmark |= v.landmark;
+            ownWindows |= v.surface == city::SurfaceClass::Window;
+            if (v.surface == city::SurfaceClass::Roof) lowestRoof = std::min(lowestRoof, v.pos.z);
         }
+        const bool hasFaces = lo.x <= hi.x;
+        const float faceBottom = lo.z, faceTop = hi.z;
         for (uint32_t e = r.firstEdge; e < r.firstEdge + r.edgeCount; ++e) {  // strokes may lie outside the faces
             lo = glm::min(lo, glm::min(mesh.edges[e].p0, mesh.edges[e].p1));
             hi = glm::max(hi, glm::max(mesh.edges[e].p0, mesh.edges[e].p1));
@@ -37,7 +42,13 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
         o.indexCount = r.indexCount;
         o.firstEdge = r.firstEdge;
         o.edgeCount = r.edgeCount;
+        // Height scaling and floors: bodies from the lowest face up to the
+        // lowest roof corner (the eave), or to the top without roof faces.
+        o.ground = hasFaces ? faceBottom : lo.z;
+        o.eave = hasFaces ? std::min(lowestRoof, faceTop) : hi.z;
+        o.floorHeight = r.floorHeight;
         uint32_t flags = landmark ? OBJECT_FLAG_LANDMARK : 0u;
+        if (ownWindows) flags |= OBJECT_FLAG_OWN_WINDOWS;
         glm::vec3 patchCentre(0.0f);
         if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
             flags |= OBJECT_FLAG_IN_PATCH;
@@ -101,6 +112,7 @@ ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
     count_ = uint32_t(records.size());
     VkDeviceSize bytes = std::max<size_t>(records.size(), 1) * sizeof(gpu::GpuObject);
     buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                                        VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                                         VK_BUFFER_USAGE_TRANSFER_SRC_BIT,  // read back by CpuCuller
                          vk::MemoryUse::DeviceLocal, "object buffer");
     vk::uploadBuffer(ctx, buffer_, records.data(), records.size() * sizeof(gpu::GpuObject));

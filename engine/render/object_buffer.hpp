@@ -27,6 +27,9 @@ class ObjectBuffer {
 public:
     ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh);
     VkBuffer get() const { return buffer_.get(); }
+    // The records' device address (the tone and edge passes read floor
+    // heights and height-scaling bounds through it).
+    VkDeviceAddress address() const { return buffer_.address(); }
     uint32_t count() const { return count_; }
     VkBuffer clusters() const { return clusters_.get(); }
     uint32_t clusterCount() const { return clusterCount_; }
