@@ -34,7 +34,7 @@ void main() {
     // The early phase counts nothing: the late one sees every object.
     const bool count = phase != CULL_PHASE_EARLY;
     if (exists) {
-        o = objects[i];
+        o = loadObject(i);
         bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0u;
         bool inside = phase != CULL_PHASE_EARLY || visibleLastFrame[i] != 0u;
         // Generalization (paper sections 2 and 3): beyond a distance a patch's

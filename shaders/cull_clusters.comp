@@ -17,7 +17,7 @@ void main() {
     const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
     if (c >= C) return;
     const uint flags = cull.flags;
-    GpuCluster k = clusters[c];
+    GpuCluster k = loadCluster(c);
     if (cullPush.phase == CULL_PHASE_LATE) {
         // Late phase (occlusion): of the clusters the early pass kept, drop
         // those hidden behind the depth pyramid whole, unless one of their

@@ -1,6 +1,7 @@
 // Shared by the cull pass's shaders (cull.comp, cull_scan.comp,
 // cull_scatter.comp, cull_cluster*.comp): bindings and the per-object decision.
 #include "shared_types.h"
+#include "height_scale.glsl"
 
 layout(set = 0, binding = CULL_BINDING_UNIFORMS, std140) readonly buffer Cull { CullUniforms cull; };
 layout(set = 0, binding = CULL_BINDING_OBJECTS, std430) readonly buffer Objects { GpuObject objects[]; };
@@ -116,4 +117,34 @@ bool occluded(vec3 lo, vec3 hi) {
     for (int y = a.y; y <= b.y; ++y)
         for (int x = a.x; x <= b.x; ++x) farthest = min(farthest, texelFetch(depthPyramid, ivec2(x, y), level).r);
     return nearest < farthest;
+}
+
+// Panoramic height scaling (CULL_FLAG_HEIGHT_SCALE): object i's bounds as
+// drawn. Heights map monotonically, so the box's z range maps to the scaled
+// range; the sphere is the scaled box's (as objectRecords makes it).
+GpuObject loadObject(uint i) {
+    GpuObject o = objects[i];
+    if ((cull.flags & CULL_FLAG_HEIGHT_SCALE) == 0u) return o;
+    o.boxMin.z = scaleHeight(o.boxMin.z, o.ground, o.eave, cull.bodyScale, cull.roofScale);
+    o.boxMax.z = scaleHeight(o.boxMax.z, o.ground, o.eave, cull.bodyScale, cull.roofScale);
+    vec3 c = 0.5 * (o.boxMin + o.boxMax);
+    o.sphere = vec4(c, length(o.boxMax - c));
+    return o;
+}
+
+// A cluster's bounds grown to hold its objects' scaled boxes and spheres:
+// with m = max(body, roof, 1) a scaled sphere of radius r lies within
+// 2 m r of the unscaled sphere's box (its centre moves by at most
+// (m - 1) r, its radius grows to at most m r, and shrinking may lower
+// the bottom of a sphere by up to r).
+GpuCluster loadCluster(uint c) {
+    GpuCluster k = clusters[c];
+    if ((cull.flags & CULL_FLAG_HEIGHT_SCALE) == 0u) return k;
+    float m = max(max(cull.bodyScale, cull.roofScale), 1.0);
+    float grow = 2.0 * m * k.maxObjectRadius;
+    k.boxMin -= vec3(grow);
+    k.boxMax += vec3(grow);
+    k.sphere.w += grow;
+    k.maxObjectRadius *= m;
+    return k;
 }

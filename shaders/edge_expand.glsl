@@ -51,6 +51,20 @@ vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
 }
 
 layout(buffer_reference, std430, buffer_reference_align = 4) readonly buffer ObjectLodList { uint lod[]; };
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer ObjectList { GpuObject objects[]; };
+
+// Panoramic height scaling: the edge moves with the faces it lies on (the
+// same function of the same corners as in tone.vert), and its faces'
+// normals tilt with the part it lies in.
+void scaleEdge(uint building, inout vec3 p0, inout vec3 p1, inout vec3 n0, inout vec3 n1) {
+    if (frame.heightScaled == 0u || building >= pc.objectCount) return;
+    GpuObject o = ObjectList(pc.objectAddress).objects[building];
+    float s = partScale(min(p0.z, p1.z), o.eave, frame.bodyScale, frame.roofScale);
+    p0 = scalePoint(p0, o.ground, o.eave, frame.bodyScale, frame.roofScale);
+    p1 = scalePoint(p1, o.ground, o.eave, frame.bodyScale, frame.roofScale);
+    n0 = scaleNormal(n0, s);
+    n1 = scaleNormal(n1, s);  // a zero normal (boundary edge) stays zero
+}
 
 // One edge's stroke quad in screen space (pixels), before corner emission.
 struct StrokeQuad {
@@ -81,6 +95,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
 
     vec3 p0 = e.p0, p1 = e.p1;
     vec3 n0 = unpackSnorm4x8(e.n0).xyz, n1 = unpackSnorm4x8(e.n1).xyz;
+    scaleEdge(e.building, p0, p1, n0, n1);
     bool boundary = dot(n1, n1) < 0.25;
     vec3 mid = 0.5 * (p0 + p1);
     vec3 toEye = frame.orthographic != 0u ? -frame.viewDir : normalize(frame.eye - mid);

@@ -2,7 +2,8 @@
 // Tone-shading pass, fragment stage: two- or three-tone shading by
 // dot(N, L), the tone colours picked from a palette by semantic class
 // (paper section 4: a few flat tones read better than smooth Lambert),
-// tinted toward a loaded model's own colour where the face has one.
+// tinted toward a loaded model's own colour where the face has one, with
+// procedural windows on walls where the style asks for them.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 
@@ -10,6 +11,8 @@ layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
+layout(location = 4) flat in vec4 inWall;  // floor height, body height, wall width (m); w: 1 with windows
+layout(location = 5) in vec2 inWallPos;    // metres along the wall and above the ground
 
 layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
 
@@ -33,7 +36,44 @@ vec3 applyHint(vec3 c, vec3 h, float s) {
     return mix(c, clamp(t, 0.0, 1.0), s);
 }
 
+// The share of a pixel's footprint [x - w/2, x + w/2] inside [a, b] (a box filter).
+float boxCover(float x, float w, float a, float b) {
+    w = max(w, 1e-4);
+    return clamp((min(x + 0.5 * w, b) - max(x - 0.5 * w, a)) / w, 0.0, 1.0);
+}
+
+// How much of this fragment is window (paper section 8, figure 9): rows of
+// single windows (one per bay and floor), floor bands (each floor's row
+// merged: the windows' average across the wall), or none, by the on-screen
+// height of one floor. Each level fades in over windowFadePx above its
+// threshold, and windows and bands cover the same share of a wall, so the
+// look changes gradually as the camera moves. fw: the pixel's footprint in
+// wall metres (fwidth); where it nears a bay or a floor, the window's
+// coverage turns into its average, so far walls do not alias.
+float windowCover(vec2 p, vec2 fw, vec4 wall) {
+    float fh = wall.x, body = wall.y, width = wall.z;
+    vec4 shape = frame.windowShape;  // width, height, sill (fractions), bay width (m)
+    float bays = round(width / max(shape.w, 1e-3));
+    if (bays < 1.0 || p.y < 0.0 || p.y >= body) return 0.0;
+    float scaledFloor = frame.heightScaled != 0u ? fh * frame.bodyScale : fh;
+    float pixel = frame.orthographic != 0u ? frame.unitPixelSize
+                                           : max(dot(inWorld - frame.eye, frame.viewDir), 1e-3) * frame.unitPixelSize;
+    float floorPx = scaledFloor / pixel;
+    float fade = max(frame.windowFadePx, 1e-3);
+    float single = clamp((floorPx - frame.windowsPx) / fade, 0.0, 1.0);
+    float band = clamp((floorPx - frame.windowBandsPx) / fade, 0.0, 1.0);
+    if (band <= 0.0) return 0.0;
+    float bay = width / bays;
+    float v = p.y - floor(p.y / fh) * fh, u = p.x - floor(p.x / bay) * bay;
+    float rows = boxCover(v, fw.y, shape.z * fh, (shape.z + shape.y) * fh);
+    rows = mix(rows, shape.y, clamp(2.0 * fw.y / fh - 1.0, 0.0, 1.0));
+    float columns = boxCover(u, fw.x, 0.5 * (1.0 - shape.x) * bay, 0.5 * (1.0 + shape.x) * bay);
+    columns = mix(columns, shape.x, clamp(2.0 * fw.x / bay - 1.0, 0.0, 1.0));
+    return rows * mix(shape.x * band, columns, single);
+}
+
 void main() {
+    vec2 wallFootprint = fwidth(inWallPos);  // in uniform control flow
     vec3 n = normalize(inNormal);
     float d = dot(n, frame.lightDir);
     uint tone;
@@ -51,6 +91,11 @@ void main() {
     vec3 c = frame.palette[row * 3u + tone].rgb;
     // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
     if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
+    if (inWall.w > 0.0) {
+        // Windows take the palette's "window" row in the wall's own tone.
+        float cover = windowCover(inWallPos, wallFootprint, inWall);
+        if (cover > 0.0) c = mix(c, frame.palette[SURFACE_WINDOW * 3u + tone].rgb, cover);
+    }
     if (frame.fogStrength > 0.0) {
         // Linear aerial perspective: far things fade toward the fog colour.
         float dist = length(inWorld - frame.eye);

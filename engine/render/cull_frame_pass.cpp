@@ -3,6 +3,7 @@
 #include "render/camera.hpp"
 #include "render/cull_pass.hpp"
 #include "render/depth_pyramid.hpp"
+#include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style.hpp"
@@ -69,6 +70,7 @@ void CullFramePass::record(FrameContext& f) {
     f.cull = cullUniforms(f.cam, target.width(), target.height(), style.edges.lod, f.scene.objects().count(), true,
                           f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
                           strokeReachM(style.edges));
+    setHeightScale(f.cull, style.heightScale);
     cull_->setHierarchical(f.settings.hierarchical);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;

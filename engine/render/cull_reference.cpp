@@ -1,6 +1,7 @@
 #include "render/cull_reference.hpp"
 
 #include "render/camera.hpp"
+#include "render/height_scale.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -101,7 +102,9 @@ float maxTiltDeg(const EdgeStyle& e) {
     return glm::degrees(std::asin(std::min(s, 0.999f)));
 }
 
-CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) {
+    const gpu::GpuObject o = (u.flags & CULL_FLAG_HEIGHT_SCALE) ? heightScaledBounds(stored, u.bodyScale, u.roofScale)
+                                                               : stored;
     CullResult r;
     const uint32_t flags = u.flags;
     const bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0;

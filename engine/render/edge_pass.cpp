@@ -21,6 +21,8 @@ struct PushConstants {
     uint32_t firstEdge;
     uint32_t hiddenPass;
     uint32_t useLod;
+    uint32_t objectCount;
+    uint32_t objectLo, objectHi;  // the scene's object records (height scaling)
 };
 
 std::string strokeKey(const EdgeStyle& e) {
@@ -111,8 +113,10 @@ void EdgePass::record(FrameContext& f) {
         const Slot& s = slots_[f.slot % kSlots];
         VkDescriptorSet sets[2] = {f.frameSet, s.set};
         const VkDeviceAddress lod = draws.objectLod;
+        const VkDeviceAddress objects = f.scene.objects().address();
         PushConstants pc{uint32_t(edges.address()), uint32_t(edges.address() >> 32), uint32_t(lod),
-                         uint32_t(lod >> 32), 0, 0, lod ? 1u : 0u};
+                         uint32_t(lod >> 32), 0, 0, lod ? 1u : 0u, f.scene.objects().count(),
+                         uint32_t(objects), uint32_t(objects >> 32)};
         vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
         auto draw = [&](bool hidden) {
             pc.hiddenPass = hidden ? 1u : 0u;

@@ -2,6 +2,7 @@
 
 #include "city/mesh.hpp"
 #include "core/error.hpp"
+#include "render/wall_coordinates.hpp"
 #include "shared_types.h"
 #include "vk/context.hpp"
 
@@ -64,6 +65,11 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool ex
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           vk::MemoryUse::DeviceLocal, "index buffer");
     vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
+    const std::vector<WallVertex> walls = wallCoordinates(mesh);
+    walls_ = vk::Buffer(ctx, std::max<size_t>(walls.size(), 1) * sizeof(WallVertex),
+                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        vk::MemoryUse::DeviceLocal, "wall coordinates");
+    vk::uploadBuffer(ctx, walls_, walls.data(), walls.size() * sizeof(WallVertex));
     vk::uploadBuffer(ctx, indices_, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
     indexCount_ = uint32_t(mesh.indices.size());
     directIndices_ = indexCount_;

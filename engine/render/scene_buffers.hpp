@@ -33,6 +33,9 @@ public:
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
+    // One WallVertex per vertex (render/wall_coordinates.hpp): the tone
+    // pass's second vertex stream, for the procedural windows.
+    VkBuffer wallBuffer() const { return walls_.get(); }
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
     const EdgeBuffer& edges() const { return edges_; }
@@ -52,7 +55,7 @@ public:
     uint32_t directIndexCount() const { return directIndices_; }
     uint32_t directEdgeCount() const { return directEdges_; }
     uint64_t bytes() const {
-        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size();
+        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size() + walls_.size();
     }
 
 private:
@@ -64,6 +67,7 @@ private:
     vk::Buffer vertices_;
     vk::Buffer indices_;
     vk::Buffer hints_;
+    vk::Buffer walls_;
     uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;

@@ -1,6 +1,7 @@
 #include "render/style.hpp"
 
 #include "render/camera.hpp"
+#include "render/height_scale.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
@@ -22,6 +23,20 @@ glm::vec3 lightDirection(const LightStyle& l, const Camera& cam) {
     float el = glm::radians(l.elevationDeg);
     return glm::normalize(glm::vec3(std::sin(az) * std::cos(el), std::cos(az) * std::cos(el), std::sin(el)));
 }
+
+namespace {
+void setWindowsAndHeightScale(gpu::FrameUniforms& u, const WindowStyle& w, const HeightScaleStyle& h) {
+    u.windowsEnabled = w.enabled ? 1u : 0u;
+    u.windowShape = glm::vec4(w.width, w.height, w.sill, w.bayWidth);
+    u.windowFloorHeight = w.floorHeight;
+    u.windowsPx = w.windowsPx;
+    u.windowBandsPx = w.bandsPx;
+    u.windowFadePx = w.fadePx;
+    u.bodyScale = h.body;
+    u.roofScale = h.roof;
+    u.heightScaled = heightScaled(h) ? 1u : 0u;
+}
+}  // namespace
 
 gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t width, uint32_t height) {
     const float aspect = float(width) / float(height);
@@ -49,6 +64,7 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
     u.unitPixelSize = cam.orthographic ? cam.orthoHeight / float(height)
                                        : 2.0f * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / float(height);
     u.viewportSize = glm::vec2(float(width), float(height));
+    setWindowsAndHeightScale(u, s.windows, s.heightScale);
     return u;
 }
 

@@ -110,6 +110,29 @@ struct EdgeStyle {
     EdgeLodStyle lod;
 };
 
+// Procedural windows on walls (paper section 8, figure 9), drawn by the
+// face shader from each object's floor height and each wall's width: rows
+// of single windows near, one band per floor farther, nothing far; chosen
+// by the on-screen height of one floor and cross-faded over `fadePx`.
+struct WindowStyle {
+    bool enabled = false;
+    float floorHeight = 3.0f;  // m, for objects that do not know theirs (loaded models)
+    float bayWidth = 3.0f;     // m: a wall of width w has round(w / bayWidth) columns
+    float width = 0.45f;       // window width, fraction of a bay
+    float height = 0.5f;       // window height, fraction of a floor
+    float sill = 0.25f;        // window bottom above its floor, fraction of a floor
+    float windowsPx = 12.0f;   // single windows from this floor height on screen (px)
+    float bandsPx = 4.0f;      // floor bands from this one; below it none
+    float fadePx = 4.0f;       // each level fades in over this many px above its threshold
+};
+
+// Panoramic height scaling (paper section 2): bodies (ground to eave) and
+// roofs (above the eave) scaled in height by separate factors, on the GPU.
+struct HeightScaleStyle {
+    float body = 1.0f;
+    float roof = 1.0f;
+};
+
 struct Style {
     std::string name = "default";
     glm::vec3 sky{0.6f, 0.7f, 0.8f};  // linear RGB
@@ -120,6 +143,8 @@ struct Style {
     std::array<std::array<glm::vec3, 3>, kPaletteRows> palette{};
     ModelColorStyle modelColors;
     EdgeStyle edges;
+    WindowStyle windows;
+    HeightScaleStyle heightScale;
 };
 
 // The unit vector toward the light for a camera.

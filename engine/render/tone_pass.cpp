@@ -1,6 +1,7 @@
 #include "render/tone_pass.hpp"
 
 #include "render/scene_buffers.hpp"
+#include "render/wall_coordinates.hpp"
 #include "vk/pipeline.hpp"
 
 #include <cstddef>
@@ -8,9 +9,12 @@
 namespace vedute::render {
 
 namespace {
-// tone.vert's push constants: the scene's colour hint table (SceneBuffers::hintAddress).
+// tone.vert's push constants: the scene's colour hint table (SceneBuffers::hintAddress)
+// and its object records (floor heights, height-scaling bounds).
 struct PushConstants {
     uint32_t hintAddressLo, hintAddressHi;
+    uint32_t objectAddressLo, objectAddressHi;
+    uint32_t objectCount;
 };
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT;
 }  // namespace
@@ -24,13 +28,17 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     d.layout = p->layout.get();
     d.vertexShader = "tone.vert";
     d.fragmentShader = "tone.frag";
-    d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
+    d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX},
+                  {1, sizeof(WallVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     d.attributes = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FaceVertex, pos)},
         {1, 0, VK_FORMAT_R8G8B8A8_SNORM, offsetof(FaceVertex, normal)},
         {2, 0, VK_FORMAT_R32_UINT, offsetof(FaceVertex, material)},
         // The same four bytes as the normal, unsigned: w is the colour hint index.
         {3, 0, VK_FORMAT_R8G8B8A8_UINT, offsetof(FaceVertex, normal)},
+        // Where the vertex lies along its wall, and the wall's width (procedural windows).
+        {4, 1, VK_FORMAT_R16_UNORM, offsetof(WallVertex, along)},
+        {5, 1, VK_FORMAT_R16_SFLOAT, offsetof(WallVertex, width)},
     };
     d.cullMode = VK_CULL_MODE_BACK_BIT;  // buildings are closed; ground faces up
     d.colorFormat = formats.color;
@@ -58,12 +66,14 @@ void TonePass::record(FrameContext& f) {
         const VkPipelineLayout layout = pipeline_->layout.get();
         vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->pipeline.get());
         vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &f.frameSet, 0, nullptr);
-        VkBuffer vb = scene.vertexBuffer();
-        VkDeviceSize off = 0;
-        vkCmdBindVertexBuffers(f.cmd, 0, 1, &vb, &off);
+        VkBuffer vbs[2] = {scene.vertexBuffer(), scene.wallBuffer()};
+        VkDeviceSize offs[2] = {0, 0};
+        vkCmdBindVertexBuffers(f.cmd, 0, 2, vbs, offs);
         vkCmdBindIndexBuffer(f.cmd, scene.indexBuffer(), 0, VK_INDEX_TYPE_UINT32);
         const VkDeviceAddress hints = scene.hintAddress();
-        PushConstants pc{uint32_t(hints), uint32_t(hints >> 32)};
+        const VkDeviceAddress objects = scene.objects().address();
+        PushConstants pc{uint32_t(hints), uint32_t(hints >> 32), uint32_t(objects), uint32_t(objects >> 32),
+                         scene.objects().count()};
         vkCmdPushConstants(f.cmd, layout, kPushStages, 0, sizeof pc, &pc);
         draws.recordFaces(f.cmd);
     }

@@ -76,6 +76,9 @@ add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/style.cpp
   ${ENGINE}/render/light_style_file.cpp
   ${ENGINE}/render/sun_position.cpp
+  ${ENGINE}/render/window_style_file.cpp
+  ${ENGINE}/render/height_scale_file.cpp
+  ${ENGINE}/render/height_scale.cpp
   ${ENGINE}/render/stroke_textures.cpp
   ${ENGINE}/render/camera.cpp
   ${ENGINE}/render/camera_path.cpp

@@ -54,6 +54,7 @@ render::Style testStyle() {
     render::Style s = render::loadStyle(render::kDefaultStyle);
     s.fog.enabled = false;
     s.edges.enabled = false;  // faces only; edge tests switch strokes on explicitly
+    s.windows.enabled = false;  // plain walls; the window tests switch windows on
     return s;
 }
 
