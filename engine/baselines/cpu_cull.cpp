@@ -1,6 +1,7 @@
 #include "baselines/cpu_cull.hpp"
 
 #include "render/camera.hpp"
+#include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style.hpp"
@@ -132,10 +133,11 @@ void HostCullPass::record(render::FrameContext& f) {
     const SceneBuffers& scene = f.scene;
     if (scene.objects().count() == 0) return everything_.list(f);  // nothing to cull
     const render::EdgeStyle& e = f.style.edges;
-    const CpuDrawList& list =
-        culler_->cull(f.slot, render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
-                                                   scene.objects().count(), true, true, render::strokeReachPx(e),
-                                                   render::maxTiltDeg(e), render::strokeReachM(e)));
+    gpu::CullUniforms u = render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
+                                               scene.objects().count(), true, true, render::strokeReachPx(e),
+                                               render::maxTiltDeg(e), render::strokeReachM(e));
+    render::setHeightScale(u, f.style.heightScale);  // the bounds as drawn
+    const CpuDrawList& list = culler_->cull(f.slot, u);
     std::vector<VkDrawIndexedIndirectCommand>& faces = faces_[f.slot % CpuCuller::kSlots];
     faces.clear();
     if (scene.groundIndexCount() > 0) faces.push_back({scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0});

@@ -11,23 +11,37 @@
 
 namespace vedute::render {
 
+namespace {
+
+// What an object's faces say: their box (empty: lo > hi), whether any is a
+// landmark's or a window surface, and the lowest roof corner.
+struct FaceScan {
+    glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
+    bool landmark = false, ownWindows = false;
+    float lowestRoof = std::numeric_limits<float>::max();
+};
+
+FaceScan scanFaces(const city::CityMesh& mesh, const city::BuildingRange& r) {
+    FaceScan f;
+    for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
+        const city::MeshVertex& v = mesh.vertices[mesh.indices[k]];
+        f.lo = glm::min(f.lo, v.pos);
+        f.hi = glm::max(f.hi, v.pos);
+        f.landmark |= v.landmark;
+        f.ownWindows |= v.surface == city::SurfaceClass::Window;
+        if (v.surface == city::SurfaceClass::Roof) f.lowestRoof = std::min(f.lowestRoof, v.pos.z);
+    }
+    return f;
+}
+
+}  // namespace
+
 std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vector<gpu::GpuCluster>* clustersOut) {
     std::vector<gpu::GpuObject> out(mesh.buildings.size());
     for (size_t b = 0; b < mesh.buildings.size(); ++b) {
         const city::BuildingRange& r = mesh.buildings[b];
-        glm::vec3 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-        bool landmark = false, ownWindows = false;
-        float lowestRoof = std::numeric_limits<float>::max();
-        for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
-            const city::MeshVertex& v = mesh.vertices[mesh.indices[k]];
-            lo = glm::min(lo, v.pos);
-            hi = glm::max(hi, v.pos);
-            landmark |= v.landmark;
-            ownWindows |= v.surface == city::SurfaceClass::Window;
-            if (v.surface == city::SurfaceClass::Roof) lowestRoof = std::min(lowestRoof, v.pos.z);
-        }
-        const bool hasFaces = lo.x <= hi.x;
-        const float faceBottom = lo.z, faceTop = hi.z;
+        const FaceScan faces = scanFaces(mesh, r);
+        glm::vec3 lo = faces.lo, hi = faces.hi;
         for (uint32_t e = r.firstEdge; e < r.firstEdge + r.edgeCount; ++e) {  // strokes may lie outside the faces
             lo = glm::min(lo, glm::min(mesh.edges[e].p0, mesh.edges[e].p1));
             hi = glm::max(hi, glm::max(mesh.edges[e].p0, mesh.edges[e].p1));
@@ -44,11 +58,12 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
         o.edgeCount = r.edgeCount;
         // Height scaling and floors: bodies from the lowest face up to the
         // lowest roof corner (the eave), or to the top without roof faces.
-        o.ground = hasFaces ? faceBottom : lo.z;
-        o.eave = hasFaces ? std::min(lowestRoof, faceTop) : hi.z;
+        const bool hasFaces = faces.lo.x <= faces.hi.x;
+        o.ground = hasFaces ? faces.lo.z : lo.z;
+        o.eave = hasFaces ? std::min(faces.lowestRoof, faces.hi.z) : hi.z;
         o.floorHeight = r.floorHeight;
-        uint32_t flags = landmark ? OBJECT_FLAG_LANDMARK : 0u;
-        if (ownWindows) flags |= OBJECT_FLAG_OWN_WINDOWS;
+        uint32_t flags = faces.landmark ? OBJECT_FLAG_LANDMARK : 0u;
+        if (faces.ownWindows) flags |= OBJECT_FLAG_OWN_WINDOWS;
         glm::vec3 patchCentre(0.0f);
         if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
             flags |= OBJECT_FLAG_IN_PATCH;
