@@ -11,8 +11,8 @@ layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
-layout(location = 4) flat in vec4 inWall;  // floor height, body height, wall width (m); w: 1 with windows
-layout(location = 5) in vec2 inWallPos;    // metres along the wall and above the ground
+layout(location = 4) flat in vec4 inWall;  // floors (0: no windows), floor px at unit depth, 1 / fade px
+layout(location = 5) in vec3 inWallPos;    // bays along the wall, floors above the ground, view depth
 
 layout(set = 0, binding = 0, std140) readonly buffer Frame { FrameUniforms frame; };
 
@@ -47,33 +47,25 @@ float boxCover(float x, float w, float a, float b) {
 // merged: the windows' average across the wall), or none, by the on-screen
 // height of one floor. Each level fades in over windowFadePx above its
 // threshold, and windows and bands cover the same share of a wall, so the
-// look changes gradually as the camera moves. fw: the pixel's footprint in
-// wall metres (fwidth); where it nears a bay or a floor, the window's
-// coverage turns into its average, so far walls do not alias.
-float windowCover(vec2 p, vec2 fw, vec4 wall) {
-    float fh = wall.x, body = wall.y, width = wall.z;
-    vec4 shape = frame.windowShape;  // width, height, sill (fractions), bay width (m)
-    float bays = round(width / max(shape.w, 1e-3));
-    if (bays < 1.0 || p.y < 0.0 || p.y >= body) return 0.0;
-    float scaledFloor = frame.heightScaled != 0u ? fh * frame.bodyScale : fh;
-    float pixel = frame.orthographic != 0u ? frame.unitPixelSize
-                                           : max(dot(inWorld - frame.eye, frame.viewDir), 1e-3) * frame.unitPixelSize;
-    float floorPx = scaledFloor / pixel;
-    float fade = max(frame.windowFadePx, 1e-3);
-    float single = clamp((floorPx - frame.windowsPx) / fade, 0.0, 1.0);
-    float band = clamp((floorPx - frame.windowBandsPx) / fade, 0.0, 1.0);
+// look changes gradually as the camera moves. p: position in wall cells;
+// fw: the pixel's footprint in cells (fwidth); where it nears a cell, the
+// window's coverage turns into its average, so far walls do not alias.
+float windowCover(vec3 p, vec2 fw, vec4 wall) {
+    if (p.y < 0.0 || p.y >= wall.x) return 0.0;
+    float floorPx = wall.y / max(p.z, 1e-6);
+    float band = clamp((floorPx - frame.windowBandsPx) * wall.z, 0.0, 1.0);
     if (band <= 0.0) return 0.0;
-    float bay = width / bays;
-    float v = p.y - floor(p.y / fh) * fh, u = p.x - floor(p.x / bay) * bay;
-    float rows = boxCover(v, fw.y, shape.z * fh, (shape.z + shape.y) * fh);
-    rows = mix(rows, shape.y, clamp(2.0 * fw.y / fh - 1.0, 0.0, 1.0));
-    float columns = boxCover(u, fw.x, 0.5 * (1.0 - shape.x) * bay, 0.5 * (1.0 + shape.x) * bay);
-    columns = mix(columns, shape.x, clamp(2.0 * fw.x / bay - 1.0, 0.0, 1.0));
+    float single = clamp((floorPx - frame.windowsPx) * wall.z, 0.0, 1.0);
+    vec3 shape = frame.windowShape.xyz;  // width (of a bay), height, sill (of a floor)
+    float rows = boxCover(fract(p.y), fw.y, shape.z, shape.z + shape.y);
+    rows = mix(rows, shape.y, clamp(2.0 * fw.y - 1.0, 0.0, 1.0));
+    float columns = boxCover(fract(p.x), fw.x, 0.5 - 0.5 * shape.x, 0.5 + 0.5 * shape.x);
+    columns = mix(columns, shape.x, clamp(2.0 * fw.x - 1.0, 0.0, 1.0));
     return rows * mix(shape.x * band, columns, single);
 }
 
 void main() {
-    vec2 wallFootprint = fwidth(inWallPos);  // in uniform control flow
+    vec2 wallFootprint = fwidth(inWallPos.xy);  // in uniform control flow
     vec3 n = normalize(inNormal);
     float d = dot(n, frame.lightDir);
     uint tone;
@@ -91,7 +83,7 @@ void main() {
     vec3 c = frame.palette[row * 3u + tone].rgb;
     // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
     if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
-    if (inWall.w > 0.0) {
+    if (inWall.x > 0.0) {
         // Windows take the palette's "window" row in the wall's own tone.
         float cover = windowCover(inWallPos, wallFootprint, inWall);
         if (cover > 0.0) c = mix(c, frame.palette[SURFACE_WINDOW * 3u + tone].rgb, cover);

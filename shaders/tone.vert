@@ -34,24 +34,32 @@ layout(location = 0) out vec3 outNormal;
 layout(location = 1) out vec3 outWorld;
 layout(location = 2) flat out uint outMaterial;
 layout(location = 3) flat out vec4 outHint;  // rgb: hint colour (linear); a: 1 with a hint, 0 without
-// Procedural windows: x floor height, y body height (ground to eave), z wall
-// width (m, unscaled); w 1 where the face gets windows, else 0.
+// Procedural windows, in wall cells (one bay wide, one floor tall): x the
+// body's floors (0: no windows on this face), y a floor's height on screen
+// at unit view depth (px; orthographic: at any), z 1 / the fade band (px).
 layout(location = 4) flat out vec4 outWall;
-layout(location = 5) out vec2 outWallPos;    // metres along the wall, above the ground (unscaled)
+// x bays from the wall's start, y floors above the ground, z view depth
+// (orthographic: 1): all linear in the world, so interpolation keeps them exact.
+layout(location = 5) out vec3 outWallPos;
 
-// The wall's floors: the object's floor height (or the style's), fitted so
-// a whole number of floors fills the body exactly (a wall of N floors shows
-// N rows); no windows on faces other than vertical walls, on walls of
-// objects with windows of their own, on patch prisms, below one floor.
-void setWindows(GpuObject o, uint cls) {
+// The wall's cells: the object's floor height (or the style's) fitted so a
+// whole number of floors fills the body exactly (a wall of N floors shows N
+// rows), round(width / bay_width) bays filling its width. No windows on
+// faces other than vertical walls, on walls of objects with windows of
+// their own, on patch prisms, on walls narrower than half a bay or bodies
+// lower than half a floor.
+void setWindows(GpuObject o, uint cls, vec3 pos) {
     bool wall = cls == SURFACE_WALL && inWallWidth > 0.0 &&
                 (o.flags & (OBJECT_FLAG_OWN_WINDOWS | OBJECT_FLAG_GENERALIZED)) == 0u;
     float body = o.eave - o.ground;
     float fh = o.floorHeight > 0.0 ? o.floorHeight : frame.windowFloorHeight;
     float floors = round(body / max(fh, 1e-3));
-    if (!wall || floors < 1.0) return;
-    outWall = vec4(body / floors, body, inWallWidth, 1.0);
-    outWallPos = vec2(inWallAlong * inWallWidth, inPos.z - o.ground);
+    float bays = round(inWallWidth / max(frame.windowShape.w, 1e-3));
+    if (!wall || floors < 1.0 || bays < 1.0) return;
+    float scaledFloor = body / floors * (frame.heightScaled != 0u ? frame.bodyScale : 1.0);
+    outWall = vec4(floors, scaledFloor / frame.unitPixelSize, 1.0 / max(frame.windowFadePx, 1e-3), 0.0);
+    float depth = frame.orthographic != 0u ? 1.0 : dot(pos - frame.eye, frame.viewDir);
+    outWallPos = vec3(inWallAlong * bays, (inPos.z - o.ground) * floors / body, depth);
 }
 
 void main() {
@@ -59,7 +67,7 @@ void main() {
     vec3 normal = inNormal.xyz;
     uint cls = inMaterial & MATERIAL_CLASS_MASK;
     outWall = vec4(0.0);
-    outWallPos = vec2(0.0);
+    outWallPos = vec3(0.0);
     uint object = inMaterial >> MATERIAL_BUILDING_SHIFT;
     if ((frame.heightScaled != 0u || frame.windowsEnabled != 0u) && object < pc.objectCount) {
         GpuObject o = ObjectList(pc.objectAddress).objects[object];
@@ -67,7 +75,7 @@ void main() {
             pos = scalePoint(inPos, o.ground, o.eave, frame.bodyScale, frame.roofScale);
             normal = scaleNormal(normal, cls == SURFACE_ROOF ? frame.roofScale : frame.bodyScale);
         }
-        if (frame.windowsEnabled != 0u) setWindows(o, cls);
+        if (frame.windowsEnabled != 0u) setWindows(o, cls, pos);
     }
     gl_Position = frame.viewProj * vec4(pos, 1.0);
     outNormal = normal;
