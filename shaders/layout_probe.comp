@@ -41,6 +41,7 @@ void putCull() {
     put(cull.viewProj);
     put(cull.viewDir); put(cull.pyramidLevels);
     put(cull.depthSlack); put(cull.depthSlackM); put(cull.pyramidSize);
+    put(cull.bodyScale); put(cull.roofScale); put(cull.pad3); put(cull.pad4);
 }
 
 void putFrame() {
@@ -57,6 +58,9 @@ void putFrame() {
     for (int i = 0; i < SHADOW_CASCADES_MAX; ++i) put(frame.lightViewProj[i]);
     put(frame.cascadeFar); put(frame.cascadeBias); put(frame.cascadeOffset);
     put(frame.shadowCascades); put(frame.pad4); put(frame.pad5); put(frame.pad6);
+    put(frame.windowShape);
+    put(frame.windowFloorHeight); put(frame.windowsPx); put(frame.windowBandsPx); put(frame.windowFadePx);
+    put(frame.windowsEnabled); put(frame.bodyScale); put(frame.roofScale); put(frame.heightScaled);
 }
 
 void putEdgeStyle() {
@@ -73,11 +77,11 @@ void putEdgeStyle() {
 void putObject() {
     GpuObject o = objects[1];
     put(o.sphere);
-    put(o.boxMin); put(o.pad0);
-    put(o.boxMax); put(o.pad1);
+    put(o.boxMin); put(o.floorHeight);
+    put(o.boxMax); put(o.eave);
     put(o.firstIndex); put(o.indexCount); put(o.firstEdge); put(o.edgeCount);
     put(o.flags); put(o.patchIndex); put(o.cluster); put(o.pad2);
-    put(o.patchCentre); put(o.pad3);
+    put(o.patchCentre); put(o.ground);
 }
 
 void putCluster() {

@@ -2,7 +2,8 @@
 // Tone-shading pass, fragment stage: two- or three-tone shading by
 // dot(N, L), the tone colours picked from a palette by semantic class
 // (paper section 4: a few flat tones read better than smooth Lambert),
-// tinted toward a loaded model's own colour where the face has one.
+// tinted toward a loaded model's own colour where the face has one, with
+// procedural windows on walls where the style asks for them.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 
@@ -10,6 +11,8 @@ layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inWorld;
 layout(location = 2) flat in uint inMaterial;
 layout(location = 3) flat in vec4 inHint;  // rgb: hint colour; a: 1 with a hint
+layout(location = 4) flat in vec4 inWall;  // floors (0: no windows), floor px at unit depth, 1 / fade px
+layout(location = 5) in vec3 inWallPos;    // bays along the wall, floors above the ground, view depth
 
 layout(set = 0, binding = FRAME_BINDING_UNIFORMS, std140) readonly buffer Frame { FrameUniforms frame; };
 layout(set = 0, binding = FRAME_BINDING_SHADOW_MAP) uniform sampler2DArrayShadow shadowMap;
@@ -52,7 +55,36 @@ bool hiddenFromLight(vec3 world, vec3 n) {
 
 bool receivesMapShadow(uint cls) { return cls == SURFACE_WALL || cls == SURFACE_ROOF || cls == SURFACE_WINDOW || cls == SURFACE_DOOR || cls == SURFACE_TREE; }
 
+// The share of a pixel's footprint [x - w/2, x + w/2] inside [a, b] (a box filter).
+float boxCover(float x, float w, float a, float b) {
+    w = max(w, 1e-4);
+    return clamp((min(x + 0.5 * w, b) - max(x - 0.5 * w, a)) / w, 0.0, 1.0);
+}
+
+// How much of this fragment is window (paper section 8, figure 9): rows of
+// single windows (one per bay and floor), floor bands (each floor's row
+// merged: the windows' average across the wall), or none, by the on-screen
+// height of one floor. Each level fades in over windowFadePx above its
+// threshold, and windows and bands cover the same share of a wall, so the
+// look changes gradually as the camera moves. p: position in wall cells;
+// fw: the pixel's footprint in cells (fwidth); where it nears a cell, the
+// window's coverage turns into its average, so far walls do not alias.
+float windowCover(vec3 p, vec2 fw, vec4 wall) {
+    if (p.y < 0.0 || p.y >= wall.x) return 0.0;
+    float floorPx = wall.y / max(p.z, 1e-6);
+    float band = clamp((floorPx - frame.windowBandsPx) * wall.z, 0.0, 1.0);
+    if (band <= 0.0) return 0.0;
+    float single = clamp((floorPx - frame.windowsPx) * wall.z, 0.0, 1.0);
+    vec3 shape = frame.windowShape.xyz;  // width (of a bay), height, sill (of a floor)
+    float rows = boxCover(fract(p.y), fw.y, shape.z, shape.z + shape.y);
+    rows = mix(rows, shape.y, clamp(2.0 * fw.y - 1.0, 0.0, 1.0));
+    float columns = boxCover(fract(p.x), fw.x, 0.5 - 0.5 * shape.x, 0.5 + 0.5 * shape.x);
+    columns = mix(columns, shape.x, clamp(2.0 * fw.x - 1.0, 0.0, 1.0));
+    return rows * mix(shape.x * band, columns, single);
+}
+
 void main() {
+    vec2 wallFootprint = fwidth(inWallPos.xy);  // in uniform control flow
     vec3 n = normalize(inNormal);
     float d = dot(n, frame.lightDir);
     uint tone;
@@ -72,6 +104,11 @@ void main() {
     vec3 c = frame.palette[row * 3u + tone].rgb;
     // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
     if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
+    if (inWall.x > 0.0) {
+        // Windows take the palette's "window" row in the wall's own tone.
+        float cover = windowCover(inWallPos, wallFootprint, inWall);
+        if (cover > 0.0) c = mix(c, frame.palette[SURFACE_WINDOW * 3u + tone].rgb, cover);
+    }
     if (frame.fogStrength > 0.0) {
         // Linear aerial perspective: far things fade toward the fog colour.
         float dist = length(inWorld - frame.eye);

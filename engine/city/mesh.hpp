@@ -79,6 +79,7 @@ struct BuildingRange {
     uint32_t patch = kNoPatch;  // the patch the object stands in (generalization)
     bool generalized = false;   // a patch's stand-in prism, not a building
     bool trees = false;         // a patch's trees (depth cues), not a building
+    float floorHeight = 0.0f;   // storey height (m; 0: unknown, the style's default)
 };
 
 struct CityMesh {

@@ -1,6 +1,7 @@
 #include "render/cull_reference.hpp"
 
 #include "render/camera.hpp"
+#include "render/height_scale.hpp"
 
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
@@ -114,7 +115,9 @@ bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
            lodPixels(o, u) < float(TREE_MIN_PX);
 }
 
-CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) {
+    const gpu::GpuObject o = (u.flags & CULL_FLAG_HEIGHT_SCALE) ? heightScaledBounds(stored, u.bodyScale, u.roofScale)
+                                                               : stored;
     CullResult r;
     const uint32_t flags = u.flags;
     const bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0;

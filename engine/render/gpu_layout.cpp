@@ -38,6 +38,9 @@ AT(FrameUniforms, palette, 192);
 AT(FrameUniforms, lightViewProj, 192 + PALETTE_ROWS * 3 * 16);
 AT(FrameUniforms, cascadeFar, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64);
 AT(FrameUniforms, shadowCascades, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64 + 48);
+AT(FrameUniforms, windowShape, 1088);
+AT(FrameUniforms, windowFloorHeight, 1104);
+AT(FrameUniforms, windowsEnabled, 1120);
 
 static_assert(sizeof(EdgeUniforms) == EDGE_UNIFORMS_SIZE);
 AT(EdgeUniforms, classColor, 0);
@@ -63,6 +66,7 @@ AT(GpuObject, boxMax, 32);
 AT(GpuObject, firstIndex, 48);
 AT(GpuObject, flags, 64);
 AT(GpuObject, patchCentre, 80);
+AT(GpuObject, ground, 92);
 
 static_assert(sizeof(GpuCluster) == GPU_CLUSTER_SIZE);
 AT(GpuCluster, boxMin, 0);
@@ -93,6 +97,7 @@ AT(CullUniforms, viewDir, 240);
 AT(CullUniforms, pyramidLevels, 252);
 AT(CullUniforms, depthSlack, 256);
 AT(CullUniforms, pyramidSize, 264);
+AT(CullUniforms, bodyScale, 272);
 
 #undef AT
 

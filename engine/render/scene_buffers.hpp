@@ -35,6 +35,9 @@ public:
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
+    // One WallVertex per vertex (render/wall_coordinates.hpp): the tone
+    // pass's second vertex stream, for the procedural windows.
+    VkBuffer wallBuffer() const { return walls_.get(); }
     uint32_t indexCount() const { return indexCount_; }
     uint32_t vertexCount() const { return vertexCount_; }
     const EdgeBuffer& edges() const { return edges_; }
@@ -57,7 +60,7 @@ public:
     glm::vec3 boundsMin() const { return boundsMin_; }
     glm::vec3 boundsMax() const { return boundsMax_; }
     uint64_t bytes() const {
-        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size();
+        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size() + walls_.size();
     }
 
 private:
@@ -69,6 +72,7 @@ private:
     vk::Buffer vertices_;
     vk::Buffer indices_;
     vk::Buffer hints_;
+    vk::Buffer walls_;
     uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;

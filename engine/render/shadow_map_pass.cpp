@@ -22,8 +22,11 @@ constexpr VkPipelineStageFlags2 kDepthStages =
 constexpr VkAccessFlags2 kDepthAccess =
     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT;
 
-// shadow_map.vert's push constant: which cascade's view it draws.
+// shadow_map.vert's push constants: the object records (height scaling)
+// and which cascade's view it draws.
 struct PushConstants {
+    uint32_t objectAddressLo, objectAddressHi;
+    uint32_t objectCount;
     uint32_t cascade;
 };
 
@@ -89,7 +92,8 @@ ShadowMapPass::ShadowMapPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout
     d.layout = layout_.get();
     d.vertexShader = "shadow_map.vert";
     d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
-    d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FaceVertex, pos)}};
+    d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FaceVertex, pos)},
+                    {1, 0, VK_FORMAT_R32_UINT, offsetof(FaceVertex, material)}};
     // Both sides: open models and ground-level faces cast too; the
     // comparison bias and the normal offset keep faces from shadowing themselves.
     d.cullMode = VK_CULL_MODE_NONE;
@@ -207,7 +211,8 @@ void ShadowMapPass::drawCascade(FrameContext& f, uint32_t cascade, const DrawLis
     vkCmdSetScissor(f.cmd, 0, 1, &sc);
     vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
     vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &f.frameSet, 0, nullptr);
-    const PushConstants pc{cascade};
+    const VkDeviceAddress objects = f.scene.objects().address();
+    const PushConstants pc{uint32_t(objects), uint32_t(objects >> 32), f.scene.objects().count(), cascade};
     vkCmdPushConstants(f.cmd, layout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
     const VkBuffer vb = f.scene.vertexBuffer();
     const VkDeviceSize off = 0;

@@ -5,6 +5,9 @@
 #include "core/json_checks.hpp"
 #include "render/edge_style_file.hpp"
 #include "render/shadow_map_style_file.hpp"
+#include "render/height_scale_file.hpp"
+#include "render/light_style_file.hpp"
+#include "render/window_style_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -42,18 +45,6 @@ void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
         t.darkBelow = number(c, th[0], "/tone/thresholds/0", -1.0f, 1.0f);
         t.lightAbove = number(c, th[1], "/tone/thresholds/1", -1.0f, 1.0f);
         if (t.darkBelow > t.lightAbove) c.fail("/tone/thresholds", "dark_below must not exceed light_above");
-    }
-}
-
-void parseLight(const Ctx& c, const json& j, render::LightStyle& l) {
-    allowKeys(c, j, "/light", {"azimuth", "elevation", "relative_to"});
-    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", -360.0f, 360.0f);
-    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", 0.0f, 90.0f);
-    if (j.contains("relative_to")) {
-        const json& r = j["relative_to"];
-        if (r == "world") l.space = render::LightSpace::World;
-        else if (r == "camera") l.space = render::LightSpace::Camera;
-        else c.fail("/light/relative_to", "must be \"world\" or \"camera\" (got " + r.dump() + ")");
     }
 }
 
@@ -114,7 +105,8 @@ void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
 render::Style parseStyle(const std::string& text, const std::string& origin) {
     Ctx c{origin};
     const json j = json_checks::parse(text, origin);
-    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges", "shadow_map"});
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges",
+                         "shadow_map", "windows", "height_scale"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
@@ -122,7 +114,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("description")) string(c, j["description"], "/description");
     if (j.contains("sky")) s.sky = color(c, j["sky"], "/sky");
     if (j.contains("tone")) parseTone(c, j["tone"], s.tone);
-    if (j.contains("light")) parseLight(c, j["light"], s.light);
+    if (j.contains("light")) parseLightStyle(c, j["light"], s.light);
     if (j.contains("fog")) parseFog(c, j["fog"], s.fog);
     if (j.contains("palette")) parsePalette(c, j["palette"], s);
     deriveMissingRows(j.contains("palette") ? j["palette"] : json::object(), s);
@@ -130,6 +122,8 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     s.edges = defaultEdgeStyle();
     if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);
     if (j.contains("shadow_map")) parseShadowMapStyle(c, j["shadow_map"], s.shadowMap);
+    if (j.contains("windows")) parseWindowStyle(c, j["windows"], s.windows);
+    if (j.contains("height_scale")) parseHeightScaleStyle(c, j["height_scale"], s.heightScale);
     return s;
 }
 
