@@ -50,21 +50,30 @@ void main() {
         if (!kept && count) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
         inside = inside && kept;
         float reach = 0.0;
+        // With ground shadows the bounds hold the object's shadow: a building
+        // outside the view whose shadow falls inside stays, and so does an
+        // occluded one whose shadow is visible.
+        vec3 lo = o.boxMin, hi = o.boxMax;
+        vec4 sphere = o.sphere;
+        if (shadowsOn()) {
+            growByShadow(lo, hi);
+            sphere = sphereOfBox(lo, hi);
+        }
         if (inside && (flags & CULL_FLAG_FRUSTUM) != 0u) {
             // Strokes reach past an object's bounds on screen (width, overshoot,
             // tilt): grow the bounds by that reach so culling never cuts a stroke.
             float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
             reach = cull.strokeReachPx * dist / cull.pixelsPerMetre + o.sphere.w * cull.sinMaxTilt + cull.strokeReachM;
             // Landmarks stay while within a margin of the frustum: no popping at the border.
-            inside = landmark ? sphereInside(o.sphere.xyz, o.sphere.w + reach + cull.landmarkMargin)
-                              : sphereInside(o.sphere.xyz, o.sphere.w + reach) &&
-                                    boxInside(o.boxMin - vec3(reach), o.boxMax + vec3(reach));
+            inside = landmark ? sphereInside(sphere.xyz, sphere.w + reach + cull.landmarkMargin)
+                              : sphereInside(sphere.xyz, sphere.w + reach) &&
+                                    boxInside(lo - vec3(reach), hi + vec3(reach));
             if (!inside && count) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
         }
         bool drawnEarly = false;
         if (phase == CULL_PHASE_LATE) {
             drawnEarly = (objectLod[i] & OBJECT_LOD_EARLY) != 0u;
-            bool visible = inside && !occluded(o.boxMin - vec3(reach), o.boxMax + vec3(reach));
+            bool visible = inside && !occluded(lo - vec3(reach), hi + vec3(reach));
             if (inside && !visible && !drawnEarly) atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
             visibleLastFrame[i] = visible ? 1u : 0u;
             // Drawn early but now hidden: its faces were drawn, its strokes

@@ -18,6 +18,8 @@ void main() {
     if (c >= C) return;
     const uint flags = cull.flags;
     GpuCluster k = clusters[c];
+    vec3 lo = k.boxMin, hi = k.boxMax;  // with ground shadows: grown by its objects' shadows
+    if (shadowsOn()) growClusterByShadow(lo, hi, k.hasLandmark != 0u);
     if (cullPush.phase == CULL_PHASE_LATE) {
         // Late phase (occlusion): of the clusters the early pass kept, drop
         // those hidden behind the depth pyramid whole, unless one of their
@@ -28,7 +30,7 @@ void main() {
             float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye) + k.sphere.w;
             float reach = (cull.strokeReachPx * dist / cull.pixelsPerMetre + k.maxObjectRadius * cull.sinMaxTilt +
                            cull.strokeReachM) * 1.001 + 0.01;
-            if (occluded(k.boxMin - vec3(reach), k.boxMax + vec3(reach))) {
+            if (occluded(lo - vec3(reach), hi + vec3(reach))) {
                 clusterWork[c] = 0u;
                 atomicAdd(counters[CULL_COUNTER_OCCLUDED], n);
                 atomicAdd(counters[CULL_COUNTER_CLUSTERS_OCCLUDED], 1u);
@@ -55,7 +57,7 @@ void main() {
                       cull.strokeReachM;
         if (k.hasLandmark != 0u) reach += cull.landmarkMargin;
         reach = reach * 1.001 + 0.01;  // float rounding must not make it stricter than the object test
-        visible = boxInside(k.boxMin - vec3(reach), k.boxMax + vec3(reach));
+        visible = boxInside(lo - vec3(reach), hi + vec3(reach));
     }
     clusterWork[c] = visible ? k.objectCount : 0u;
     if (visible) {

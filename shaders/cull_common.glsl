@@ -60,6 +60,38 @@ bool boxInside(vec3 lo, vec3 hi) {
     return true;
 }
 
+// Ground shadows (CULL_SHADOWS_ON): the box grown by the shadow an object
+// standing on its base casts: its height along the light's ground offset,
+// and the penumbra around that. Heights count from the box's base, as the
+// shadow pass measures them from the object's.
+bool shadowsOn() { return cull.shadows == CULL_SHADOWS_ON; }
+void growByShadow(inout vec3 lo, inout vec3 hi) {
+    float h = max(hi.z - lo.z, 0.0);
+    vec2 d = cull.shadowOffsetPerMetre * h;
+    float p = cull.shadowPenumbraPerMetre * h;
+    lo.xy += min(d, vec2(0.0)) - vec2(p);
+    hi.xy += max(d, vec2(0.0)) + vec2(p);
+}
+// A cluster's box, grown so it holds every grown object box, and for a
+// landmark (tested by the sphere of its grown box) that sphere's box too:
+// all round by the longest shadow and 1.5 penumbras (the sphere's centre
+// moves by half the offset, its radius grows by at most half the offset
+// and sqrt(2) penumbras).
+void growClusterByShadow(inout vec3 lo, inout vec3 hi, bool landmark) {
+    if (!landmark) {
+        growByShadow(lo, hi);
+        return;
+    }
+    float h = max(hi.z - lo.z, 0.0);
+    float grow = (length(cull.shadowOffsetPerMetre) + 1.5 * cull.shadowPenumbraPerMetre) * h;
+    lo -= vec3(grow);
+    hi += vec3(grow);
+}
+vec4 sphereOfBox(vec3 lo, vec3 hi) {
+    vec3 c = 0.5 * (lo + hi);
+    return vec4(c, length(hi - c));
+}
+
 void writeFaceCommand(uint slot, GpuObject o, uint i) {
     uint b = slot * FACE_COMMAND_WORDS;
     faceCommands[b + 0u] = o.indexCount;

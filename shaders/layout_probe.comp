@@ -16,9 +16,10 @@ layout(set = 0, binding = 3, std430) readonly buffer Objects { GpuObject objects
 layout(set = 0, binding = 4, std430) readonly buffer Clusters { GpuCluster clusters[]; };
 layout(set = 0, binding = 5, std430) readonly buffer Edges430 { GpuEdge edges[]; };
 layout(set = 0, binding = 6, std430) readonly buffer Pushes { PyramidPush pyramidPushes[]; };
+layout(set = 0, binding = 7, std140) readonly buffer Shadow { ShadowUniforms shadow; };
 // Struct s's words from s * LAYOUT_PROBE_STRIDE; count[s]: how many.
 #define LAYOUT_PROBE_STRIDE 256
-layout(set = 0, binding = 7, std430) writeonly buffer Probe { uint count[8]; uint words[]; } probe;
+layout(set = 0, binding = 8, std430) writeonly buffer Probe { uint count[8]; uint words[]; } probe;
 
 uint section = 0u, at = 0u;
 void begin(uint s) { section = s; at = 0u; }
@@ -41,6 +42,7 @@ void putCull() {
     put(cull.viewProj);
     put(cull.viewDir); put(cull.pyramidLevels);
     put(cull.depthSlack); put(cull.depthSlackM); put(cull.pyramidSize);
+    put(cull.shadowOffsetPerMetre); put(cull.shadowPenumbraPerMetre); put(cull.shadows);
 }
 
 void putFrame() {
@@ -98,6 +100,13 @@ void putPyramidPush() {
     put(p.srcSize); put(p.dstSize);
 }
 
+void putShadow() {
+    put(shadow.color);
+    put(shadow.offsetPerMetre); put(shadow.penumbraPerMetre); put(shadow.type);
+    put(shadow.hatchNormal); put(shadow.hatchSpacing); put(shadow.hatchHalfWidth);
+    put(shadow.hatchCross); put(shadow.objectFromInstance); put(shadow.depthPull); put(shadow.depthPullM);
+}
+
 void main() {
     begin(0u); putCull(); end();
     begin(1u); putFrame(); end();
@@ -106,4 +115,5 @@ void main() {
     begin(4u); putCluster(); end();
     begin(5u); putEdge(); end();
     begin(6u); putPyramidPush(); end();
+    begin(7u); putShadow(); end();
 }

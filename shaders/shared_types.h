@@ -232,7 +232,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TIER_MIDDLE 1u   // middle texture only
 #define TIER_CULLED 2u   // not drawn
 
-#define CULL_UNIFORMS_SIZE 272
+#define CULL_UNIFORMS_SIZE 288
 VEDUTE_STRUCT(CullUniforms) {
     vec4 planes[6];          // frustum planes: inside where dot(xyz, p) + w >= 0
     vec3 eye;
@@ -259,7 +259,13 @@ VEDUTE_STRUCT(CullUniforms) {
     float depthSlack;        // fraction of the distance
     float depthSlackM;       // metres
     vec2 pyramidSize;        // base level size (texels)
+    // Ground shadows (CULL_SHADOWS_ON): bounds grow by the shadow each
+    // object casts, so one outside the view whose shadow falls inside stays.
+    vec2 shadowOffsetPerMetre;     // ground offset of a point's shadow per metre of height above its object's base
+    float shadowPenumbraPerMetre;  // soft shadows: penumbra width per metre of height
+    uint shadows;                  // CULL_SHADOWS_ON or 0
 };
+#define CULL_SHADOWS_ON 1u
 #define CULL_GROUP_SIZE 64
 // Workgroups of CULL_GROUP_SIZE over n items.
 #define CULL_GROUPS(n) (((n) + CULL_GROUP_SIZE - 1u) / CULL_GROUP_SIZE)
@@ -347,6 +353,27 @@ VEDUTE_STRUCT(CullUniforms) {
 VEDUTE_STRUCT(PyramidPush) {  // push constants
     uvec2 srcSize;  // texels of the level below (level 0: pixels of the depth buffer)
     uvec2 dstSize;  // texels of this level
+};
+
+// Ground shadows (paper section 7; render/shadow_pass.hpp): the types, and
+// the pass's per-frame constants (a read-only std140 storage buffer, see FrameUniforms).
+#define SHADOW_TYPE_NONE 0u
+#define SHADOW_TYPE_HARD 1u
+#define SHADOW_TYPE_SOFT 2u
+#define SHADOW_TYPE_HATCHED 3u
+#define SHADOW_UNIFORMS_SIZE 64
+VEDUTE_STRUCT(ShadowUniforms) {
+    vec4 color;                // rgb: shadow colour (linear), a: opacity
+    vec2 offsetPerMetre;       // ground offset of a point's shadow per metre of height (-L.xy / L.z)
+    float penumbraPerMetre;    // soft: penumbra width per metre of height (0: hard edges)
+    uint type;                 // SHADOW_TYPE_*
+    vec2 hatchNormal;          // hatched: unit world xy direction across the lines
+    float hatchSpacing;        // metres between line centres
+    float hatchHalfWidth;      // metres
+    uint hatchCross;           // 1: a second set of lines at right angles
+    uint objectFromInstance;   // 1: the draw's firstInstance is the object (culled draws); 0: GpuEdge::building
+    float depthPull;           // quads move toward the eye by this fraction of their distance (perspective)
+    float depthPullM;          // or by this many metres (orthographic)
 };
 
 #ifdef __cplusplus

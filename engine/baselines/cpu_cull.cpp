@@ -3,6 +3,7 @@
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_uniforms.hpp"
 #include "render/style.hpp"
 #include "vk/deletion_queue.hpp"
 #include "vk/context.hpp"
@@ -92,6 +93,7 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
     CpuDrawList& list = s.list;
     list.faces.clear();  // keeps the capacity: no allocation per frame
     list.edges.clear();
+    list.casters.clear();
     list.counts = {};
     auto* lod = static_cast<uint32_t*>(s.lod.mapped());
     for (uint32_t i = 0; i < objects_.size(); ++i) {
@@ -105,6 +107,8 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
         const uint32_t word = cpuObjectLod(o, u, r);
         lod[i] = word;  // only drawn objects' words are ever read
         if (o.indexCount > 0) list.faces.push_back({o.indexCount, 1, o.firstIndex, 0, i});
+        if (o.indexCount > 0 && o.edgeCount > 0)  // as the shadow pass's command step does for the GPU's faces
+            list.casters.push_back({o.edgeCount * EDGE_QUAD_VERTICES, 1, o.firstEdge * EDGE_QUAD_VERTICES, i});
         if ((word & OBJECT_LOD_TIER_MASK) != TIER_CULLED) {
             list.edges.push_back({o.edgeCount * EDGE_QUAD_VERTICES, 1, o.firstEdge * EDGE_QUAD_VERTICES, i});
             ((word & OBJECT_LOD_TIER_MASK) == TIER_FULL ? list.counts.fullTier : list.counts.middleTier)++;
@@ -132,15 +136,17 @@ void HostCullPass::record(render::FrameContext& f) {
     const SceneBuffers& scene = f.scene;
     if (scene.objects().count() == 0) return everything_.list(f);  // nothing to cull
     const render::EdgeStyle& e = f.style.edges;
-    const CpuDrawList& list =
-        culler_->cull(f.slot, render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
-                                                   scene.objects().count(), true, true, render::strokeReachPx(e),
-                                                   render::maxTiltDeg(e), render::strokeReachM(e)));
+    gpu::CullUniforms u = render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
+                                               scene.objects().count(), true, true, render::strokeReachPx(e),
+                                               render::maxTiltDeg(e), render::strokeReachM(e));
+    render::setShadowReach(u, f.style.shadows, render::lightDirection(f.style.light, f.cam));
+    const CpuDrawList& list = culler_->cull(f.slot, u);
     std::vector<VkDrawIndexedIndirectCommand>& faces = faces_[f.slot % CpuCuller::kSlots];
     faces.clear();
     if (scene.groundIndexCount() > 0) faces.push_back({scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0});
     faces.insert(faces.end(), list.faces.begin(), list.faces.end());
     f.faces.faces = faces;
+    f.faces.casters = list.casters;
     f.edges.edges = list.edges;
     f.edges.objectLod = list.objectLod;
     f.stats.cpuCulled = true;

@@ -35,6 +35,7 @@ struct CpuDrawList {
     std::vector<VkDrawIndirectCommand> edges;         // 6 vertices per edge, firstInstance = object
     VkDeviceAddress objectLod = 0;                    // uint per object, as the cull pass writes it
     CullCounts counts;                                // faceDraws/edgeDraws: draw calls listed
+    std::vector<VkDrawIndirectCommand> casters;       // each drawn object's edges (ground shadows)
 };
 
 class CpuCuller {

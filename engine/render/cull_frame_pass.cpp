@@ -5,6 +5,7 @@
 #include "render/depth_pyramid.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_uniforms.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
 #include "vk/deletion_queue.hpp"
@@ -69,6 +70,7 @@ void CullFramePass::record(FrameContext& f) {
     f.cull = cullUniforms(f.cam, target.width(), target.height(), style.edges.lod, f.scene.objects().count(), true,
                           f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
                           strokeReachM(style.edges));
+    setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;

@@ -2,6 +2,7 @@
 
 #include "render/camera.hpp"
 
+#include <glm/common.hpp>
 #include <glm/geometric.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/trigonometric.hpp>
@@ -119,11 +120,25 @@ CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     if (flags & CULL_FLAG_FRUSTUM) {
         const float dist0 = (flags & CULL_FLAG_ORTHO) ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
         const float reach = u.strokeReachPx * dist0 / u.pixelsPerMetre + o.sphere.w * u.sinMaxTilt + u.strokeReachM;
-        const glm::vec3 lo = o.boxMin - glm::vec3(reach), hi = o.boxMax + glm::vec3(reach);
-        const float radius = o.sphere.w + reach + (landmark ? u.landmarkMargin : 0.0f);
+        // Ground shadows: the bounds and their sphere hold the object's shadow (cull_common.glsl).
+        glm::vec3 lo = o.boxMin, hi = o.boxMax;
+        glm::vec4 sphere = o.sphere;
+        if (u.shadows == CULL_SHADOWS_ON) {
+            const float h = std::max(hi.z - lo.z, 0.0f);
+            const glm::vec2 d = u.shadowOffsetPerMetre * h;
+            const float p = u.shadowPenumbraPerMetre * h;
+            lo = glm::vec3(glm::vec2(lo) + glm::min(d, glm::vec2(0.0f)) - glm::vec2(p), lo.z);
+            hi = glm::vec3(glm::vec2(hi) + glm::max(d, glm::vec2(0.0f)) + glm::vec2(p), hi.z);
+            const glm::vec3 centre = 0.5f * (lo + hi);
+            sphere = glm::vec4(centre, glm::length(hi - centre));
+        }
+        lo -= glm::vec3(reach);
+        hi += glm::vec3(reach);
+        const glm::vec3 sc(sphere);
+        const float radius = sphere.w + reach + (landmark ? u.landmarkMargin : 0.0f);
         bool inside = true;
         for (int i = 0; i < 6; ++i) {
-            float d = glm::dot(glm::vec3(u.planes[i]), c) + u.planes[i].w + radius;
+            float d = glm::dot(glm::vec3(u.planes[i]), sc) + u.planes[i].w + radius;
             if (std::abs(d) < eps) r.borderline = true;
             if (d < 0.0f) inside = false;
         }

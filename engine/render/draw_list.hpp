@@ -33,6 +33,10 @@ struct DrawList {
     // Per-object LOD words (tier | fade << 16, see shared_types.h) the edge
     // shader reads through this address; 0: no LOD, every edge drawn full.
     VkDeviceAddress objectLod = 0;
+    // Host-culled frames (a baseline): one draw of each drawn object's edges
+    // (6 vertices an edge, firstInstance = object), the shadow pass's casters.
+    // Empty: the cull pass's face lists say which, or (no culling) every object.
+    std::span<const VkDrawIndirectCommand> casters;
 
     void recordFaces(VkCommandBuffer cmd) const;  // indexed draws
     void recordEdges(VkCommandBuffer cmd) const;  // non-indexed draws

@@ -89,6 +89,16 @@ AT(CullUniforms, viewDir, 240);
 AT(CullUniforms, pyramidLevels, 252);
 AT(CullUniforms, depthSlack, 256);
 AT(CullUniforms, pyramidSize, 264);
+AT(CullUniforms, shadowOffsetPerMetre, 272);
+AT(CullUniforms, shadows, 284);
+
+static_assert(sizeof(ShadowUniforms) == SHADOW_UNIFORMS_SIZE);
+AT(ShadowUniforms, color, 0);
+AT(ShadowUniforms, offsetPerMetre, 16);
+AT(ShadowUniforms, type, 28);
+AT(ShadowUniforms, hatchNormal, 32);
+AT(ShadowUniforms, hatchCross, 48);
+AT(ShadowUniforms, depthPullM, 60);
 
 #undef AT
 

@@ -8,6 +8,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/readback_pass.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_pass.hpp"
 #include "render/style.hpp"
 #include "render/tone_pass.hpp"
 #include "core/error.hpp"
@@ -71,6 +72,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     passes_.add(std::make_unique<HiZPass>());
     passes_.add(std::make_unique<LateCullFramePass>());
     passes_.add(std::move(toneLate));
+    passes_.add(std::make_unique<ShadowPass>(ctx, frame, formats));
     passes_.add(std::make_unique<EdgePass>(ctx, frame, formats));
     passes_.add(std::make_unique<ReadbackPass>());
 }

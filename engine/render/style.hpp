@@ -110,6 +110,27 @@ struct EdgeStyle {
     EdgeLodStyle lod;
 };
 
+// Ground shadows (paper section 7): the region each building shadows on the
+// ground along the light, darkened in the shadow colour (render/shadow_pass.hpp).
+enum class ShadowType { None, Hard, Soft, Hatched };
+
+struct HatchStyle {
+    float angleDeg = 45.0f;  // of the lines, counter-clockwise from the world x axis (east)
+    float spacing = 2.0f;    // metres between line centres
+    float width = 0.4f;      // metres
+    bool cross = false;      // a second set at right angles
+};
+
+struct ShadowStyle {
+    ShadowType type = ShadowType::None;
+    glm::vec3 color{0.1f};  // linear
+    float opacity = 0.35f;  // 0..1: how far the ground moves toward the colour
+    // Soft: the light's angular diameter (degrees). The penumbra grows with
+    // the distance from the caster: softness x distance along the light ray.
+    float softnessDeg = 2.0f;
+    HatchStyle hatch;
+};
+
 struct Style {
     std::string name = "default";
     glm::vec3 sky{0.6f, 0.7f, 0.8f};  // linear RGB
@@ -120,6 +141,7 @@ struct Style {
     std::array<std::array<glm::vec3, 3>, kPaletteRows> palette{};
     ModelColorStyle modelColors;
     EdgeStyle edges;
+    ShadowStyle shadows;
 };
 
 // The unit vector toward the light for a camera.

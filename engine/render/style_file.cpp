@@ -4,6 +4,7 @@
 #include "core/file_read.hpp"
 #include "core/json_checks.hpp"
 #include "render/edge_style_file.hpp"
+#include "render/shadow_style_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -113,7 +114,8 @@ void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
 render::Style parseStyle(const std::string& text, const std::string& origin) {
     Ctx c{origin};
     const json j = json_checks::parse(text, origin);
-    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges"});
+    allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges",
+                         "shadows"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
@@ -128,6 +130,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("model_colors")) parseModelColors(c, j["model_colors"], s.modelColors);
     s.edges = defaultEdgeStyle();
     if (j.contains("edges")) parseEdgeStyle(c, j["edges"], s.edges);
+    if (j.contains("shadows")) parseShadowStyle(c, j["shadows"], s.shadows);
     return s;
 }
 

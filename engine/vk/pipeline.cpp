@@ -53,12 +53,17 @@ struct GraphicsStages {
     }
 };
 
-// Straight alpha over the target, or none.
-VkPipelineColorBlendAttachmentState blendState(bool blend) {
+// Straight alpha over the target, the larger of both (max), or none.
+VkPipelineColorBlendAttachmentState blendState(bool blend, bool max) {
     VkPipelineColorBlendAttachmentState att{};
     att.colorWriteMask = VK_COLOR_COMPONENT_R_BIT | VK_COLOR_COMPONENT_G_BIT | VK_COLOR_COMPONENT_B_BIT |
                          VK_COLOR_COMPONENT_A_BIT;
-    if (blend) {
+    if (max) {
+        att.blendEnable = VK_TRUE;
+        att.srcColorBlendFactor = att.dstColorBlendFactor = VK_BLEND_FACTOR_ONE;  // ignored by MAX
+        att.srcAlphaBlendFactor = att.dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE;
+        att.colorBlendOp = att.alphaBlendOp = VK_BLEND_OP_MAX;
+    } else if (blend) {
         att.blendEnable = VK_TRUE;
         att.srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA;
         att.dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA;
@@ -105,7 +110,7 @@ Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     ds.depthWriteEnable = d.depthWrite;
     ds.depthCompareOp = d.depthCompare;
 
-    const VkPipelineColorBlendAttachmentState att = blendState(d.blend);
+    const VkPipelineColorBlendAttachmentState att = blendState(d.blend, d.blendMax);
     VkPipelineColorBlendStateCreateInfo cb{VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO};
     cb.attachmentCount = 1;
     cb.pAttachments = &att;

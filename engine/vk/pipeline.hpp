@@ -30,6 +30,7 @@ struct GraphicsPipelineDesc {
     VkFormat colorFormat = VK_FORMAT_R16G16B16A16_SFLOAT;
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
+    bool blendMax = false;  // colour = max(source, destination) per channel (instead of `blend`): masks
 };
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& desc);

@@ -73,6 +73,7 @@ vedute_builtin_styles(${VEDUTE_ROOT}/styles ${VEDUTE_FUZZ_BUILTIN_STYLES})
 add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/style_file.cpp
   ${ENGINE}/render/edge_style_file.cpp
+  ${ENGINE}/render/shadow_style_file.cpp
   ${ENGINE}/render/style.cpp
   ${ENGINE}/render/stroke_textures.cpp
   ${ENGINE}/render/camera.cpp

@@ -13,6 +13,7 @@
 #include "render/object_buffer.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_uniforms.hpp"
 
 #include <cstring>
 
@@ -74,6 +75,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
         gpu::CullUniforms u = render::cullUniforms(cam, target.width(), target.height(), style.edges.lod,
                                                    uint32_t(objects.size()), true, true, render::strokeReachPx(style.edges),
                                                    render::maxTiltDeg(style.edges), render::strokeReachM(style.edges));
+        render::setShadowReach(u, style.shadows, render::lightDirection(style.light, cam));  // as the baseline does
         uint32_t faces = 0, edgeDraws = 0, edges = 0, borderline = 0;
         for (const auto& o : objects) {
             render::CullResult r = render::cullObject(o, u);

@@ -39,14 +39,15 @@ struct Input {
 // alone in a std140 block (first kUniformBlocks inputs) or as element 1 of a
 // zeroed storage buffer of four (so a wrong array stride shows too, inside
 // the buffer).
+// block: a std140 block although s >= kUniformBlocks (a per-frame block added later).
 template <class T>
-Input input(vk::Context& ctx, const char* name, uint32_t s) {
+Input input(vk::Context& ctx, const char* name, uint32_t s, bool block = false) {
     static_assert(sizeof(T) % 4 == 0 && sizeof(T) / 4 <= kStride);
     Input in{name, std::vector<uint32_t>(sizeof(T) / 4), {}};
     for (uint32_t i = 0; i < in.words.size(); ++i) in.words[i] = pattern(s, i);
     T t;
     std::memcpy(&t, in.words.data(), sizeof(T));
-    const bool uniform = s < kUniformBlocks;
+    const bool uniform = s < kUniformBlocks || block;
     const VkDeviceSize bytes = uniform ? sizeof(T) : 4 * sizeof(T);
     in.buffer = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                            vk::MemoryUse::Upload, "layout probe input");
@@ -98,6 +99,7 @@ TEST_F(GpuLayout, GlslReadsEveryMemberWhereCppWritesIt) {
     inputs.push_back(input<gpu::GpuCluster>(ctx, "GpuCluster", 4));
     inputs.push_back(input<gpu::GpuEdge>(ctx, "GpuEdge", 5));
     inputs.push_back(input<gpu::PyramidPush>(ctx, "PyramidPush", 6));  // push constants are std430 too
+    inputs.push_back(input<gpu::ShadowUniforms>(ctx, "ShadowUniforms", 7, /*block=*/true));
     const std::vector<uint32_t> got = runProbe(ctx, inputs);
     for (uint32_t s = 0; s < inputs.size(); ++s) {
         const std::vector<uint32_t>& expected = inputs[s].words;

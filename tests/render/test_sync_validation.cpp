@@ -1,8 +1,8 @@
 // Synchronization validation: the Khronos layer's hazard checks on a
 // context of their own, over frames that run every pass of the engine
 // (single and both occlusion phases, strokes with and without hidden
-// edges, MSAA and not, pipelined frames in flight) and every benchmark
-// baseline. Any read-after-write, write-after-read or layout hazard the
+// edges, ground shadows of every type, culled and drawn directly, MSAA and
+// not, pipelined frames in flight) and every benchmark baseline. Any read-after-write, write-after-read or layout hazard the
 // layer reports is a validation error and fails the test.
 #include "test_support.hpp"
 
@@ -74,6 +74,13 @@ TEST(SyncValidation, EveryEnginePassIsHazardFree) {
         for (const char* style : {"panorama", "blueprint"}) {  // blueprint: hidden edges, occlusion off
             render::Renderer r(ctx, target.formats());
             streetFrames(r, target, s, render::loadStyle(style), 4);
+        }
+        // Ground shadows (panorama's are soft): hatched and hard, GPU-driven and drawn directly.
+        for (const char* style : {"architect", "plan"}) {
+            render::Renderer r(ctx, target.formats());
+            streetFrames(r, target, s, render::loadStyle(style), 3);
+            r.settings().culling = false;
+            streetFrames(r, target, s, render::loadStyle(style), 1);
         }
         // Pipelined: frames in flight share the target and the depth pyramid.
         render::Renderer r(ctx, target.formats());

@@ -54,6 +54,7 @@ render::Style testStyle() {
     render::Style s = render::loadStyle(render::kDefaultStyle);
     s.fog.enabled = false;
     s.edges.enabled = false;  // faces only; edge tests switch strokes on explicitly
+    s.shadows.type = render::ShadowType::None;  // and shadow tests shadows
     return s;
 }
 

@@ -40,7 +40,7 @@ city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height,
 image::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa = 1);
 
-// The default style without fog and without edges, for face pixel tests.
+// The default style without fog, edges and ground shadows, for face pixel tests.
 render::Style testStyle();
 
 // The message of the vedute::Error f throws ("" when none).

@@ -1,0 +1,243 @@
+#include "render/shadow_pass.hpp"
+
+#include "render/camera.hpp"
+#include "render/cull_pass.hpp"
+#include "render/edge_buffer.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/scene_buffers.hpp"
+#include "render/shadow_uniforms.hpp"
+#include "render/style.hpp"
+#include "vk/check.hpp"
+#include "vk/context.hpp"
+#include "vk/descriptors.hpp"
+#include "vk/pipeline.hpp"
+
+#include <algorithm>
+#include <cstring>
+
+namespace vedute::render {
+
+namespace {
+
+constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
+constexpr VkDeviceSize kCommandBytes = EDGE_COMMAND_WORDS * 4;  // VkDrawIndirectCommand
+
+struct MaskPush {  // shadow.vert
+    uint32_t edgeAddressLo, edgeAddressHi;
+};
+struct CommandPush {  // shadow_commands.comp
+    uint32_t lists, listSize;
+};
+
+// Command slots per list: the cull pass's (CULL_LATE_FACE_FIRST of its object count).
+uint32_t listSize(const FrameContext& f) { return CULL_LATE_FACE_FIRST(std::max(f.scene.objects().count(), 1u)); }
+uint32_t listCount(const FrameContext& f) { return f.occlusion ? 2u : 1u; }
+
+vk::Sampler nearestSampler(vk::Context& ctx) {
+    VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
+    sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
+    sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    VkSampler s;
+    vk::check(vkCreateSampler(ctx.device(), &sci, nullptr, &s), "vkCreateSampler");
+    return vk::Sampler(ctx.device(), s);
+}
+
+}  // namespace
+
+ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats)
+    : ctx_(ctx), formats_(formats) {
+    const VkShaderStageFlags vs = VK_SHADER_STAGE_VERTEX_BIT, fs = VK_SHADER_STAGE_FRAGMENT_BIT,
+                             cs = VK_SHADER_STAGE_COMPUTE_BIT;
+    layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs | fs, nullptr},
+                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs, nullptr},
+                                        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fs, nullptr}});
+    commandLayout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                               {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+    pool_ = vk::createPool(ctx, 2 * kSlots,
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * kSlots},
+                            {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
+    pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout_.get()}, {{vs, 0, sizeof(MaskPush)}});
+    commandPipelineLayout_ = vk::createPipelineLayout(ctx, {commandLayout_.get()}, {{cs, 0, sizeof(CommandPush)}});
+
+    vk::GraphicsPipelineDesc d;
+    d.layout = pipelineLayout_.get();
+    d.vertexShader = "shadow.vert";
+    d.fragmentShader = "shadow.frag";
+    d.cullMode = VK_CULL_MODE_NONE;  // quads of either winding
+    d.depthWrite = false;            // tested against the faces, never written
+    d.blendMax = true;               // overlapping shadows count once
+    d.colorFormat = kMaskFormat;
+    d.depthFormat = formats.depth;
+    d.samples = formats.samples;
+    mask_ = vk::createGraphicsPipeline(ctx, d);
+    d.vertexShader = "shadow_composite.vert";
+    d.fragmentShader = formats.samples != VK_SAMPLE_COUNT_1_BIT ? "shadow_composite_ms.frag" : "shadow_composite.frag";
+    d.depthTest = false;
+    d.blendMax = false;
+    d.blend = true;
+    d.colorFormat = formats.color;
+    composite_ = vk::createGraphicsPipeline(ctx, d);
+    commandStep_ = vk::createComputePipeline(ctx, commandPipelineLayout_.get(), "shadow_commands.comp");
+    sampler_ = nearestSampler(ctx);
+
+    for (Slot& s : slots_) {
+        s.uniforms = vk::Buffer(ctx, sizeof(gpu::ShadowUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                                vk::MemoryUse::Upload, "shadow uniforms");
+        s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
+        s.commandSet = vk::allocateSet(ctx, pool_.get(), commandLayout_.get());
+        vk::writeStorageBuffer(ctx, s.set, 0, s.uniforms.get());
+    }
+}
+
+ShadowPass::~ShadowPass() = default;
+
+bool ShadowPass::active(const FrameContext& f) const {
+    const ShadowStyle& s = f.style.shadows;
+    return s.type != ShadowType::None && s.opacity > 0.0f && f.scene.edges().count() > 0 &&
+           f.scene.objects().count() > 0;
+}
+
+void ShadowPass::prepare(FrameContext& f) {
+    if (!active(f)) return;
+    if (!maskImage_ || targetId_ != f.target.id()) {
+        // Frames up to the last submitted one may still use the old mask.
+        f.retireUnused(std::move(maskImage_));
+        vk::ImageDesc d{f.target.width(), f.target.height(), kMaskFormat,
+                        VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, formats_.samples};
+        maskImage_ = std::make_unique<vk::Image>(ctx_, d, "shadow mask");
+        targetId_ = f.target.id();
+        ++maskVersion_;
+    }
+    prepareSlot(f, slots_[f.slot % kSlots]);
+}
+
+void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
+    // The slot's previous frame has completed: its buffers and sets are free.
+    const VkBuffer objects = f.scene.objects().get();
+    vk::writeStorageBuffer(ctx_, s.set, 1, objects);
+    if (s.maskVersion != maskVersion_) {
+        vk::writeSampledImage(ctx_, s.set, 2, sampler_.get(), maskImage_->view());
+        s.maskVersion = maskVersion_;
+    }
+    if (!f.gpuDriven) return;
+    if (!s.commands || s.sceneId != f.scene.id()) {
+        f.retireUnused(std::move(s.commands));
+        s.commands = std::make_unique<vk::Buffer>(
+            ctx_, CULL_FACE_LISTS * VkDeviceSize(listSize(f)) * kCommandBytes,
+            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
+            "shadow draw commands");
+        s.sceneId = f.scene.id();
+    }
+    const IndirectDraws faces = f.gpuCull->faceDraws(f.slot, CULL_PHASE_SINGLE);
+    vk::writeStorageBuffer(ctx_, s.commandSet, 0, faces.commands);
+    vk::writeStorageBuffer(ctx_, s.commandSet, 1, faces.count);
+    vk::writeStorageBuffer(ctx_, s.commandSet, 2, objects);
+    vk::writeStorageBuffer(ctx_, s.commandSet, 3, s.commands->get());
+}
+
+std::vector<ResourceUse> ShadowPass::uses(const FrameContext& f) const {
+    // The cull output: read by the command step and the indirect counts.
+    if (!f.gpuDriven) return {};
+    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
+             VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT}};
+}
+
+void ShadowPass::record(FrameContext& f) {
+    const Slot& s = slots_[f.slot % kSlots];
+    // Here, not in prepare(): a host cull pass lists its casters while recording.
+    const bool fromInstance = f.gpuDriven || !f.faces.casters.empty();
+    const gpu::ShadowUniforms u =
+        shadowUniforms(f.style.shadows, lightDirection(f.style.light, f.cam), f.cam, fromInstance);
+    std::memcpy(s.uniforms.mapped(), &u, sizeof u);
+    s.uniforms.flush();
+    if (f.gpuDriven) recordCommands(f, s);
+    recordMask(f, s);
+    recordComposite(f, s);
+}
+
+void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
+    const CommandPush pc{listCount(f), listSize(f)};
+    const uint32_t groups = CULL_GROUPS(pc.lists * pc.listSize);
+    const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;  // lavapipe: 65,535 a dimension
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandStep_.get());
+    vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandPipelineLayout_.get(), 0, 1, &s.commandSet,
+                            0, nullptr);
+    vkCmdPushConstants(f.cmd, commandPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+    vkCmdDispatch(f.cmd, x, y, 1);
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+}
+
+void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {
+    VkCommandBuffer cmd = f.cmd;
+    const VkImage mask = maskImage_->get();
+    const VkAccessFlags2 colorRw = VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT;
+    // After whatever an earlier frame did with it (chains with the renderer's frame-start barrier).
+    vk::imageBarrier(cmd, mask, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                     VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, 0,
+                     VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, colorRw);
+    VkRenderingAttachmentInfo ca{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    ca.imageView = maskImage_->view();
+    ca.imageLayout = VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL;
+    ca.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    ca.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
+    VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
+    da.imageView = f.target.depth().view();
+    da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
+    da.loadOp = VK_ATTACHMENT_LOAD_OP_LOAD;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_NONE;  // read only
+    VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
+    ri.renderArea = {{0, 0}, {f.target.width(), f.target.height()}};
+    ri.layerCount = 1;
+    ri.colorAttachmentCount = 1;
+    ri.pColorAttachments = &ca;
+    ri.pDepthAttachment = &da;
+    vkCmdBeginRendering(cmd, &ri);
+    const VkViewport vp{0.0f, 0.0f, float(f.target.width()), float(f.target.height()), 0.0f, 1.0f};
+    vkCmdSetViewport(cmd, 0, 1, &vp);
+    vkCmdSetScissor(cmd, 0, 1, &ri.renderArea);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mask_.get());
+    const VkDescriptorSet sets[2] = {f.frameSet, s.set};
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
+    const VkDeviceAddress edges = f.scene.edges().address();
+    const MaskPush pc{uint32_t(edges), uint32_t(edges >> 32)};
+    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
+    if (f.gpuDriven) {
+        // One draw per face list, with that list's count.
+        for (uint32_t list = 0; list < listCount(f); ++list) {
+            const IndirectDraws d = f.gpuCull->faceDraws(f.slot, list == 0 ? CULL_PHASE_SINGLE : CULL_PHASE_LATE);
+            vkCmdDrawIndirectCount(cmd, s.commands->get(), VkDeviceSize(list) * listSize(f) * kCommandBytes, d.count,
+                                   d.countOffset, d.maxDraws, uint32_t(kCommandBytes));
+        }
+    } else if (!f.faces.casters.empty()) {
+        for (const VkDrawIndirectCommand& c : f.faces.casters)  // culled on the host (a baseline)
+            vkCmdDraw(cmd, c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);
+    } else {
+        // Everything is drawn: every object's edges (the prisms' come last and are not).
+        const uint32_t edgeCount = std::min(f.scene.directEdgeCount(), f.scene.edges().count());
+        if (edgeCount > 0) vkCmdDraw(cmd, edgeCount * EDGE_QUAD_VERTICES, 1, 0, 0);
+    }
+    vkCmdEndRendering(cmd);
+    // The mask to the composite; the depth test's reads before the composite's rendering.
+    vk::imageBarrier(cmd, mask, VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
+                     VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+    const VkPipelineStageFlags2 tests =
+        VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT;
+    vk::memoryBarrier(cmd, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, tests,
+                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
+}
+
+void ShadowPass::recordComposite(FrameContext& f, const Slot& s) const {
+    f.beginRendering();
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, composite_.get());
+    const VkDescriptorSet sets[2] = {f.frameSet, s.set};
+    vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
+    vkCmdDraw(f.cmd, 3, 1, 0, 0);
+    f.endRendering();
+}
+
+}  // namespace vedute::render

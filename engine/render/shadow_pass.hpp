@@ -1,0 +1,74 @@
+// Ground shadows (paper section 7): for every object the frame draws, the
+// region its shape shadows on the ground along the light, generated on the
+// GPU from the scene's buffers (no per-frame host loop) and drawn between the
+// faces and the strokes:
+//  1. commands (GPU-driven frames): the cull pass's face lists become draws
+//     of the same objects' edges (shadow_commands.comp), with the lists'
+//     counts; without GPU culling every edge is drawn directly (a baseline
+//     that culls on the host lists its objects' edges, DrawList::casters);
+//  2. mask: each edge becomes a quad on the ground between its foot and its
+//     shadow (shadow.vert), rendered into a one-channel mask of the target's
+//     size and sample count with MAX blending, depth-tested (not written)
+//     against the target's depth, so faces in front are never shadowed and
+//     overlapping shadows count once; hard, soft (penumbra) or hatched
+//     (world-anchored lines) in shadow.frag;
+//  3. composite: a full-screen triangle blends the style's shadow colour over
+//     the target by mask x opacity.
+// The cull pass grows each object's bounds by its shadow (shadow_uniforms.hpp),
+// so a building out of view whose shadow falls inside still casts it.
+#pragma once
+
+#include "render/frame_pass.hpp"
+#include "render/target_formats.hpp"
+#include "vk/buffer.hpp"
+#include "vk/handle.hpp"
+#include "vk/image.hpp"
+
+#include <array>
+#include <memory>
+
+namespace vedute::render {
+
+class ShadowPass final : public FramePass {
+public:
+    static constexpr uint32_t kSlots = kFramesInFlight;
+
+    ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
+    ~ShadowPass() override;
+
+    const char* name() const override { return "shadows"; }
+    // The mask for the target, the slot's descriptors and command buffer.
+    void prepare(FrameContext& f) override;
+    // When the style draws shadows and the scene has objects with edges.
+    bool active(const FrameContext& f) const override;
+    bool rendersToTarget() const override { return true; }
+    std::vector<ResourceUse> uses(const FrameContext& f) const override;
+    void record(FrameContext& f) override;
+
+private:
+    struct Slot {
+        vk::Buffer uniforms;
+        VkDescriptorSet set = VK_NULL_HANDLE;          // uniforms, objects, mask
+        VkDescriptorSet commandSet = VK_NULL_HANDLE;   // the command step's buffers
+        std::unique_ptr<vk::Buffer> commands;          // two lists of the cull pass's size
+        uint64_t sceneId = 0;       // the scene `commands` is sized for
+        uint64_t maskVersion = 0;   // of the mask bound in `set`
+    };
+    void prepareSlot(FrameContext& f, Slot& s);
+    void recordCommands(FrameContext& f, const Slot& s) const;
+    void recordMask(FrameContext& f, const Slot& s) const;
+    void recordComposite(FrameContext& f, const Slot& s) const;
+
+    vk::Context& ctx_;
+    TargetFormats formats_;
+    vk::DescriptorSetLayout layout_, commandLayout_;
+    vk::DescriptorPool pool_;
+    vk::PipelineLayout pipelineLayout_, commandPipelineLayout_;
+    vk::Pipeline mask_, composite_, commandStep_;
+    vk::Sampler sampler_;
+    std::unique_ptr<vk::Image> maskImage_;  // for the target last drawn
+    uint64_t targetId_ = 0, maskVersion_ = 0;
+    std::array<Slot, kSlots> slots_;
+};
+
+}  // namespace vedute::render

@@ -1,0 +1,91 @@
+#version 460
+// Shadow pass, mask stage: how much of this ground point the shadow covers,
+// written to the single-channel mask with MAX blending, so overlapping quads
+// (one object's, or neighbours') darken once, without seams. Depth-tested
+// against the faces: a face in front of the ground is never shadowed.
+//   hard:    1;
+//   soft:    1 inside the quad, ramping to 0 across a penumbra that widens
+//            with the distance from the caster (0 at the foot, k h at the
+//            shadow of a point h above the base);
+//   hatched: the coverage of parallel lines computed from the world ground
+//            position (fixed on the ground as the camera moves),
+//            anti-aliased over one pixel's ground footprint, optionally crossed.
+// Fog thins the shadow as it does the faces.
+#extension GL_GOOGLE_include_directive : require
+#include "shadow_common.glsl"
+
+layout(location = 0) in vec3 inGround;
+layout(location = 1) flat in vec4 inFeet;
+layout(location = 2) flat in vec2 inHeights;
+
+layout(location = 0) out float outMask;
+
+// Penumbra ramp beside the segment a-b whose penumbra is wa wide at a and wb at b.
+float ramp(vec2 x, vec2 a, vec2 b, float wa, float wb) {
+    vec2 ab = b - a;
+    float t = clamp(dot(x - a, ab) / max(dot(ab, ab), 1e-12), 0.0, 1.0);
+    float w = mix(wa, wb, t);
+    if (w <= 1e-6) return 0.0;
+    return 1.0 - smoothstep(0.0, 1.0, length(x - (a + t * ab)) / w);
+}
+
+float softMask(vec2 x) {
+    vec2 f0 = inFeet.xy, f1 = inFeet.zw, off = shadow.offsetPerMetre;
+    float h0 = inHeights.x, h1 = inHeights.y;
+    // x = f0 + a (f1 - f0) + b off: inside when 0 <= a <= 1 and 0 <= b <= h(a).
+    vec2 edge = f1 - f0, d = x - f0;
+    float det = cross2(edge, off);
+    float a = cross2(d, off) / det, b = cross2(edge, d) / det;
+    if (a >= 0.0 && a <= 1.0 && b >= 0.0 && b <= mix(h0, h1, a)) return 1.0;
+    float k = shadow.penumbraPerMetre;
+    vec2 s0 = f0 + h0 * off, s1 = f1 + h1 * off;
+    float m = max(ramp(x, f0, s0, 0.0, k * h0), ramp(x, f1, s1, 0.0, k * h1));
+    return max(m, ramp(x, s0, s1, k * h0, k * h1));
+}
+
+// How many metres of ground one pixel spans along ground direction n at
+// point p: the pixel (p_w metres across the view ray) stretched by
+// 1 / sin(grazing angle) along the ray's ground direction. Computed, not
+// taken from derivatives: a quad's border pixels would get their helper
+// lanes' values, and the lines would flicker along every quad edge.
+float groundPixel(vec3 p, vec2 n) {
+    vec3 ray = frame.orthographic != 0u ? frame.viewDir : normalize(p - frame.eye);
+    float across = frame.orthographic != 0u ? frame.unitPixelSize
+                                            : max(dot(p - frame.eye, frame.viewDir), 1e-3) * frame.unitPixelSize;
+    float flatLen = length(ray.xy);
+    if (flatLen < 1e-6) return across;  // looking straight down
+    vec2 along = ray.xy / flatLen;
+    float stretch = 1.0 / max(abs(ray.z), 1e-3);
+    return across * length(vec2(dot(n, along) * stretch, dot(n, vec2(-along.y, along.x))));
+}
+
+// Coverage of lines across unit direction n, shadow.hatchSpacing apart.
+// Where a pixel spans half a spacing or more the lines cannot be told apart:
+// they fade into their mean coverage (no moire in the distance).
+float lines(vec3 p, vec2 n) {
+    float c = dot(p.xy, n);
+    float toLine = abs(fract(c / shadow.hatchSpacing + 0.5) - 0.5) * shadow.hatchSpacing;  // metres
+    float pixel = max(groundPixel(p, n), 1e-6);  // metres per pixel across the lines
+    float sharp = clamp((shadow.hatchHalfWidth - toLine) / pixel + 0.5, 0.0, 1.0);
+    float mean = 2.0 * shadow.hatchHalfWidth / shadow.hatchSpacing;
+    return mix(sharp, mean, smoothstep(0.5, 1.0, pixel / shadow.hatchSpacing));
+}
+
+float hatchMask(vec3 p) {
+    vec2 n = shadow.hatchNormal;
+    float m = lines(p, n);
+    if (shadow.hatchCross != 0u) m = max(m, lines(p, vec2(-n.y, n.x)));
+    return m;
+}
+
+void main() {
+    float m = 1.0;
+    if (shadow.type == SHADOW_TYPE_SOFT) m = softMask(inGround.xy);
+    else if (shadow.type == SHADOW_TYPE_HATCHED) m = hatchMask(inGround);
+    if (frame.fogStrength > 0.0) {
+        float dist = length(inGround - frame.eye);
+        float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);
+        m *= 1.0 - f * frame.fogStrength;
+    }
+    outMask = m;
+}

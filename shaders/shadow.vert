@@ -1,0 +1,122 @@
+#version 460
+// Shadow pass, mask stage (paper section 7): every feature edge of a drawn
+// object becomes one quad ON THE GROUND, at its object's base height,
+// between the edge's vertical foot and its shadow (each endpoint p moved
+// along the light by its height h above the base: p.xy + h * offset). The
+// union of these quads (and the footprint, which the building covers) is
+// the shadow of the object's extrusion, ridges and apexes at their own
+// heights. Pulled from the edge buffer (edge = gl_VertexIndex / 6, corner =
+// gl_VertexIndex % 6) like the strokes.
+//
+// Skipped (degenerate triangles): edges at ground level, edges whose quad
+// has no area (vertical corners, walls along the light), and edges whose
+// sweep goes into their own object (every adjacent wall faces the light):
+// the footprint and the far side's quads cover those. Soft shadows widen
+// each quad by its penumbra; shadow.frag computes the ramp.
+#extension GL_GOOGLE_include_directive : require
+#extension GL_EXT_buffer_reference : require
+#extension GL_EXT_buffer_reference_uvec2 : require
+#include "shadow_common.glsl"
+
+layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer EdgeList { GpuEdge edges[]; };
+layout(push_constant) uniform Push { uvec2 edgeAddress; } pc;
+
+layout(location = 0) out vec3 outGround;     // the ground point (world)
+layout(location = 1) flat out vec4 outFeet;  // the edge's feet f0.xy, f1.xy (soft)
+layout(location = 2) flat out vec2 outHeights;  // their heights above the base (soft)
+
+// The world position of an edge endpoint as the faces draw it: the one
+// place where a scaling of heights would apply to the shadows too.
+vec3 casterPoint(vec3 p, GpuObject o) { return p; }
+
+void cull() {
+    gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
+    outGround = vec3(0.0);
+    outFeet = vec4(0.0);
+    outHeights = vec2(0.0);
+}
+
+// True when the sweep goes into the object: every adjacent face that is
+// not (nearly) horizontal faces against the offset.
+bool sweepsInward(GpuEdge e, vec2 off) {
+    vec3 n[2] = vec3[2](unpackSnorm4x8(e.n0).xyz, unpackSnorm4x8(e.n1).xyz);
+    bool any = false;
+    for (int k = 0; k < 2; ++k) {
+        float horizontal = length(n[k].xy);
+        if (horizontal < 0.1) continue;  // a roof or a missing face: says nothing
+        any = true;
+        if (dot(n[k].xy, off) >= -1e-3 * horizontal * length(off)) return false;
+    }
+    return any;
+}
+
+// Ground point (a, b) of the quad: f0 + a (f1 - f0) + b offset.
+vec2 quadPoint(vec2 f0, vec2 edge, vec2 off, float a, float b) { return f0 + a * edge + b * off; }
+
+// The quad's four corners on the ground: the trapezoid itself, or with a
+// penumbra r grown so that it holds every point within r of it (each side
+// moved out by r; beside the base nothing is needed, the penumbra there is 0).
+void corners(vec2 f0, vec2 f1, float h0, float h1, float r, out vec2 q[4]) {
+    vec2 off = shadow.offsetPerMetre, edge = f1 - f0;
+    q = vec2[4](f0, f1, f1 + h1 * off, f0 + h0 * off);
+    if (r <= 0.0) return;
+    float offLen = length(off);
+    float dv = abs(cross2(edge, off)) / offLen;  // the edge's extent across the light
+    float ea = r / dv;                          // r across, in units of the edge
+    float top = r * length(edge + (h1 - h0) * off) / (dv * offLen);  // r beyond the shadowed edge, in b
+    float b0 = h0 - ea * (h1 - h0) + top, b1 = h1 + ea * (h1 - h0) + top;
+    if (dv >= 0.25 * length(edge) && b0 >= 0.0 && b1 >= 0.0) {
+        q = vec2[4](quadPoint(f0, edge, off, -ea, 0.0), quadPoint(f0, edge, off, 1.0 + ea, 0.0),
+                    quadPoint(f0, edge, off, 1.0 + ea, b1), quadPoint(f0, edge, off, -ea, b0));
+        return;
+    }
+    // Nearly along the light: the rectangle along and across it, grown by r.
+    vec2 u = off / offLen, v = vec2(-u.y, u.x);
+    vec2 lo = vec2(1e30), hi = vec2(-1e30);
+    for (int k = 0; k < 4; ++k) {
+        vec2 c = vec2(dot(q[k], u), dot(q[k], v));
+        lo = min(lo, c);
+        hi = max(hi, c);
+    }
+    lo -= vec2(r);
+    hi += vec2(r);
+    q = vec2[4](lo.x * u + lo.y * v, hi.x * u + lo.y * v, hi.x * u + hi.y * v, lo.x * u + hi.y * v);
+}
+
+// Toward the eye along the view ray (no shift on screen): wins the depth
+// test against the ground faces the quad lies on.
+vec3 pullTowardEye(vec3 p) {
+    if (frame.orthographic != 0u) return p - frame.viewDir * shadow.depthPullM;
+    return frame.eye + (p - frame.eye) * (1.0 - shadow.depthPull);
+}
+
+void main() {
+    const uint quadCorner[6] = uint[6](0u, 1u, 2u, 0u, 2u, 3u);
+    GpuEdge e = EdgeList(pc.edgeAddress).edges[uint(gl_VertexIndex) / EDGE_QUAD_VERTICES];
+    uint object = shadow.objectFromInstance != 0u ? uint(gl_InstanceIndex) : e.building;
+    if (object >= uint(objects.length())) {
+        cull();
+        return;
+    }
+    GpuObject o = objects[object];
+    float base = o.boxMin.z;
+    vec3 p0 = casterPoint(e.p0, o), p1 = casterPoint(e.p1, o);
+    float h0 = max(p0.z - base, 0.0), h1 = max(p1.z - base, 0.0);
+    vec2 off = shadow.offsetPerMetre, edge = p1.xy - p0.xy;
+    // No area: at ground level, no offset, or along the light.
+    if (max(h0, h1) < 1e-3 || abs(cross2(edge, off)) <= 1e-4 * length(edge) * length(off)) {
+        cull();
+        return;
+    }
+    if (sweepsInward(e, off)) {
+        cull();
+        return;
+    }
+    vec2 q[4];
+    corners(p0.xy, p1.xy, h0, h1, shadow.penumbraPerMetre * max(h0, h1), q);
+    vec3 ground = vec3(q[quadCorner[uint(gl_VertexIndex) % EDGE_QUAD_VERTICES]], base);
+    gl_Position = frame.viewProj * vec4(pullTowardEye(ground), 1.0);
+    outGround = ground;
+    outFeet = vec4(p0.xy, p1.xy);
+    outHeights = vec2(h0, h1);
+}
