@@ -62,7 +62,7 @@ TEST_P(StyleReference, BitIdentical) {
 
 std::vector<StyleCase> allCases() {
     std::vector<StyleCase> out;
-    for (const char* s : {"panorama", "plan", "ink", "pencil", "charcoal", "blueprint"})
+    for (const char* s : {"panorama", "plan", "ink", "pencil", "charcoal", "blueprint", "architect"})
         for (render::CameraPreset c : {render::CameraPreset::Birdseye, render::CameraPreset::Street,
                                        render::CameraPreset::Top})
             out.push_back({s, c});
