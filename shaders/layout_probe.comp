@@ -104,7 +104,7 @@ void putShadow() {
     put(shadow.color);
     put(shadow.offsetPerMetre); put(shadow.penumbraPerMetre); put(shadow.type);
     put(shadow.hatchNormal); put(shadow.hatchSpacing); put(shadow.hatchHalfWidth);
-    put(shadow.hatchCross); put(shadow.objectFromInstance); put(shadow.depthPull); put(shadow.depthPullM);
+    put(shadow.hatchCross); put(shadow.source); put(shadow.depthPull); put(shadow.depthPullM);
 }
 
 void main() {

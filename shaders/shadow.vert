@@ -5,18 +5,21 @@
 // along the light by its height h above the base: p.xy + h * offset). The
 // union of these quads (and the footprint, which the building covers) is
 // the shadow of the object's extrusion, ridges and apexes at their own
-// heights. Pulled from the edge buffer (edge = gl_VertexIndex / 6, corner =
-// gl_VertexIndex % 6) like the strokes.
+// heights. Pulled from the edge buffer like the strokes (corner =
+// gl_VertexIndex % 6; the edge: see SHADOW_SOURCE_*).
 //
 // Skipped (degenerate triangles): edges at ground level, edges whose quad
 // has no area (vertical corners, walls along the light), and edges whose
 // sweep goes into their own object (every adjacent wall faces the light):
-// the footprint and the far side's quads cover those. Soft shadows widen
-// each quad by its penumbra; shadow.frag computes the ramp.
+// the footprint and the far side's quads cover those (shadow_caster.glsl).
+// In GPU-driven frames the command step has already left them out of the
+// caster lists, so they cost no vertices there. Soft shadows widen each
+// quad by its penumbra; shadow.frag computes the ramp.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shadow_common.glsl"
+#include "shadow_caster.glsl"
 
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer EdgeList { GpuEdge edges[]; };
 layout(push_constant) uniform Push { uvec2 edgeAddress; } pc;
@@ -25,29 +28,11 @@ layout(location = 0) out vec3 outGround;     // the ground point (world)
 layout(location = 1) flat out vec4 outFeet;  // the edge's feet f0.xy, f1.xy (soft)
 layout(location = 2) flat out vec2 outHeights;  // their heights above the base (soft)
 
-// The world position of an edge endpoint as the faces draw it: the one
-// place where a scaling of heights would apply to the shadows too.
-vec3 casterPoint(vec3 p, GpuObject o) { return p; }
-
 void cull() {
     gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
     outGround = vec3(0.0);
     outFeet = vec4(0.0);
     outHeights = vec2(0.0);
-}
-
-// True when the sweep goes into the object: every adjacent face that is
-// not (nearly) horizontal faces against the offset.
-bool sweepsInward(GpuEdge e, vec2 off) {
-    vec3 n[2] = vec3[2](unpackSnorm4x8(e.n0).xyz, unpackSnorm4x8(e.n1).xyz);
-    bool any = false;
-    for (int k = 0; k < 2; ++k) {
-        float horizontal = length(n[k].xy);
-        if (horizontal < 0.1) continue;  // a roof or a missing face: says nothing
-        any = true;
-        if (dot(n[k].xy, off) >= -1e-3 * horizontal * length(off)) return false;
-    }
-    return any;
 }
 
 // Ground point (a, b) of the quad: f0 + a (f1 - f0) + b offset.
@@ -92,31 +77,20 @@ vec3 pullTowardEye(vec3 p) {
 
 void main() {
     const uint quadCorner[6] = uint[6](0u, 1u, 2u, 0u, 2u, 3u);
-    GpuEdge e = EdgeList(pc.edgeAddress).edges[uint(gl_VertexIndex) / EDGE_QUAD_VERTICES];
-    uint object = shadow.objectFromInstance != 0u ? uint(gl_InstanceIndex) : e.building;
-    if (object >= uint(objects.length())) {
+    uint slot = uint(gl_VertexIndex) / EDGE_QUAD_VERTICES;
+    GpuEdge e = EdgeList(pc.edgeAddress).edges[shadow.source == SHADOW_SOURCE_CASTERS ? casters[slot] : slot];
+    uint object = shadow.source == SHADOW_SOURCE_EDGES ? e.building : uint(gl_InstanceIndex);
+    CasterEdge c;
+    if (object >= uint(objects.length()) || !castsShadow(e, objects[object], c)) {
         cull();
         return;
     }
-    GpuObject o = objects[object];
-    float base = o.boxMin.z;
-    vec3 p0 = casterPoint(e.p0, o), p1 = casterPoint(e.p1, o);
-    float h0 = max(p0.z - base, 0.0), h1 = max(p1.z - base, 0.0);
-    vec2 off = shadow.offsetPerMetre, edge = p1.xy - p0.xy;
-    // No area: at ground level, no offset, or along the light.
-    if (max(h0, h1) < 1e-3 || abs(cross2(edge, off)) <= 1e-4 * length(edge) * length(off)) {
-        cull();
-        return;
-    }
-    if (sweepsInward(e, off)) {
-        cull();
-        return;
-    }
+    float base = objects[object].boxMin.z;
     vec2 q[4];
-    corners(p0.xy, p1.xy, h0, h1, shadow.penumbraPerMetre * max(h0, h1), q);
+    corners(c.p0.xy, c.p1.xy, c.h0, c.h1, shadow.penumbraPerMetre * max(c.h0, c.h1), q);
     vec3 ground = vec3(q[quadCorner[uint(gl_VertexIndex) % EDGE_QUAD_VERTICES]], base);
     gl_Position = frame.viewProj * vec4(pullTowardEye(ground), 1.0);
     outGround = ground;
-    outFeet = vec4(p0.xy, p1.xy);
-    outHeights = vec2(h0, h1);
+    outFeet = vec4(c.p0.xy, c.p1.xy);
+    outHeights = vec2(c.h0, c.h1);
 }

@@ -361,6 +361,13 @@ VEDUTE_STRUCT(PyramidPush) {  // push constants
 #define SHADOW_TYPE_HARD 1u
 #define SHADOW_TYPE_SOFT 2u
 #define SHADOW_TYPE_HATCHED 3u
+// Shadow draws: gl_VertexIndex / EDGE_QUAD_VERTICES is an edge of the edge
+// buffer whose GpuEdge::building is the object (EDGES), or an edge of the
+// object firstInstance (OBJECT_EDGES), or a slot of the caster list the
+// command step wrote for the object firstInstance (CASTERS).
+#define SHADOW_SOURCE_EDGES 0u
+#define SHADOW_SOURCE_OBJECT_EDGES 1u
+#define SHADOW_SOURCE_CASTERS 2u
 #define SHADOW_UNIFORMS_SIZE 64
 VEDUTE_STRUCT(ShadowUniforms) {
     vec4 color;                // rgb: shadow colour (linear), a: opacity
@@ -371,7 +378,7 @@ VEDUTE_STRUCT(ShadowUniforms) {
     float hatchSpacing;        // metres between line centres
     float hatchHalfWidth;      // metres
     uint hatchCross;           // 1: a second set of lines at right angles
-    uint objectFromInstance;   // 1: the draw's firstInstance is the object (culled draws); 0: GpuEdge::building
+    uint source;               // SHADOW_SOURCE_*: what a draw's vertices and instance are
     float depthPull;           // quads move toward the eye by this fraction of their distance (perspective)
     float depthPullM;          // or by this many metres (orthographic)
 };

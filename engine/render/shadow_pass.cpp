@@ -27,6 +27,7 @@ struct MaskPush {  // shadow.vert
 };
 struct CommandPush {  // shadow_commands.comp
     uint32_t lists, listSize;
+    uint32_t edgeAddressLo, edgeAddressHi;
 };
 
 // Command slots per list: the cull pass's (CULL_LATE_FACE_FIRST of its object count).
@@ -48,15 +49,17 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
     : ctx_(ctx), formats_(formats) {
     const VkShaderStageFlags vs = VK_SHADER_STAGE_VERTEX_BIT, fs = VK_SHADER_STAGE_FRAGMENT_BIT,
                              cs = VK_SHADER_STAGE_COMPUTE_BIT;
+    // Graphics: uniforms, objects, the mask (composite), the caster lists.
     layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs | fs, nullptr},
                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs, nullptr},
-                                        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fs, nullptr}});
-    commandLayout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                               {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                               {2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                               {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                        {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fs, nullptr},
+                                        {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs, nullptr}});
+    // Command step: face commands, counters, objects, draw commands, uniforms, caster lists.
+    std::vector<VkDescriptorSetLayoutBinding> commandBindings;
+    for (uint32_t b = 0; b < 6; ++b) commandBindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr});
+    commandLayout_ = vk::createSetLayout(ctx, commandBindings);
     pool_ = vk::createPool(ctx, 2 * kSlots,
-                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 6 * kSlots},
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * kSlots},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout_.get()}, {{vs, 0, sizeof(MaskPush)}});
     commandPipelineLayout_ = vk::createPipelineLayout(ctx, {commandLayout_.get()}, {{cs, 0, sizeof(CommandPush)}});
@@ -88,6 +91,7 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         s.commandSet = vk::allocateSet(ctx, pool_.get(), commandLayout_.get());
         vk::writeStorageBuffer(ctx, s.set, 0, s.uniforms.get());
+        vk::writeStorageBuffer(ctx, s.commandSet, 4, s.uniforms.get());
     }
 }
 
@@ -115,26 +119,32 @@ void ShadowPass::prepare(FrameContext& f) {
 
 void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
     // The slot's previous frame has completed: its buffers and sets are free.
-    const VkBuffer objects = f.scene.objects().get();
-    vk::writeStorageBuffer(ctx_, s.set, 1, objects);
+    if (s.sceneId != f.scene.id()) {
+        f.retireUnused(std::move(s.commands));
+        f.retireUnused(std::move(s.casters));
+        const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+        s.commands = std::make_unique<vk::Buffer>(ctx_, CULL_FACE_LISTS * VkDeviceSize(listSize(f)) * kCommandBytes,
+                                                  storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
+                                                  vk::MemoryUse::DeviceLocal, "shadow draw commands");
+        s.casters = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(std::max(f.scene.edges().count(), 1u)) * 4, storage,
+                                                 vk::MemoryUse::DeviceLocal, "shadow caster lists");
+        const VkBuffer objects = f.scene.objects().get();
+        vk::writeStorageBuffer(ctx_, s.set, 1, objects);
+        vk::writeStorageBuffer(ctx_, s.set, 3, s.casters->get());
+        vk::writeStorageBuffer(ctx_, s.commandSet, 2, objects);
+        vk::writeStorageBuffer(ctx_, s.commandSet, 3, s.commands->get());
+        vk::writeStorageBuffer(ctx_, s.commandSet, 5, s.casters->get());
+        s.sceneId = f.scene.id();
+    }
     if (s.maskVersion != maskVersion_) {
         vk::writeSampledImage(ctx_, s.set, 2, sampler_.get(), maskImage_->view());
         s.maskVersion = maskVersion_;
     }
     if (!f.gpuDriven) return;
-    if (!s.commands || s.sceneId != f.scene.id()) {
-        f.retireUnused(std::move(s.commands));
-        s.commands = std::make_unique<vk::Buffer>(
-            ctx_, CULL_FACE_LISTS * VkDeviceSize(listSize(f)) * kCommandBytes,
-            VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
-            "shadow draw commands");
-        s.sceneId = f.scene.id();
-    }
+    // The scene's cull pass (replaced with the scene): its face lists and counts.
     const IndirectDraws faces = f.gpuCull->faceDraws(f.slot, CULL_PHASE_SINGLE);
     vk::writeStorageBuffer(ctx_, s.commandSet, 0, faces.commands);
     vk::writeStorageBuffer(ctx_, s.commandSet, 1, faces.count);
-    vk::writeStorageBuffer(ctx_, s.commandSet, 2, objects);
-    vk::writeStorageBuffer(ctx_, s.commandSet, 3, s.commands->get());
 }
 
 std::vector<ResourceUse> ShadowPass::uses(const FrameContext& f) const {
@@ -147,9 +157,11 @@ std::vector<ResourceUse> ShadowPass::uses(const FrameContext& f) const {
 void ShadowPass::record(FrameContext& f) {
     const Slot& s = slots_[f.slot % kSlots];
     // Here, not in prepare(): a host cull pass lists its casters while recording.
-    const bool fromInstance = f.gpuDriven || !f.faces.casters.empty();
+    const uint32_t source = f.gpuDriven                  ? SHADOW_SOURCE_CASTERS
+                            : !f.faces.casters.empty() ? SHADOW_SOURCE_OBJECT_EDGES
+                                                       : SHADOW_SOURCE_EDGES;
     const gpu::ShadowUniforms u =
-        shadowUniforms(f.style.shadows, lightDirection(f.style.light, f.cam), f.cam, fromInstance);
+        shadowUniforms(f.style.shadows, lightDirection(f.style.light, f.cam), f.cam, source);
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     if (f.gpuDriven) recordCommands(f, s);
@@ -158,7 +170,8 @@ void ShadowPass::record(FrameContext& f) {
 }
 
 void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
-    const CommandPush pc{listCount(f), listSize(f)};
+    const VkDeviceAddress edges = f.scene.edges().address();
+    const CommandPush pc{listCount(f), listSize(f), uint32_t(edges), uint32_t(edges >> 32)};
     const uint32_t groups = CULL_GROUPS(pc.lists * pc.listSize);
     const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;  // lavapipe: 65,535 a dimension
     vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandStep_.get());
@@ -167,7 +180,8 @@ void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
     vkCmdPushConstants(f.cmd, commandPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
     vkCmdDispatch(f.cmd, x, y, 1);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
-                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT);
+                      VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
+                      VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
 }
 
 void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {

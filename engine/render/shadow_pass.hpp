@@ -3,7 +3,9 @@
 // GPU from the scene's buffers (no per-frame host loop) and drawn between the
 // faces and the strokes:
 //  1. commands (GPU-driven frames): the cull pass's face lists become draws
-//     of the same objects' edges (shadow_commands.comp), with the lists'
+//     of the same objects' casting edges (shadow_commands.comp packs them:
+//     most edges, at ground level, vertical or facing the light, cast
+//     nothing and would cost vertices), with the lists'
 //     counts; without GPU culling every edge is drawn directly (a baseline
 //     that culls on the host lists its objects' edges, DrawList::casters);
 //  2. mask: each edge becomes a quad on the ground between its foot and its
@@ -51,7 +53,8 @@ private:
         VkDescriptorSet set = VK_NULL_HANDLE;          // uniforms, objects, mask
         VkDescriptorSet commandSet = VK_NULL_HANDLE;   // the command step's buffers
         std::unique_ptr<vk::Buffer> commands;          // two lists of the cull pass's size
-        uint64_t sceneId = 0;       // the scene `commands` is sized for
+        std::unique_ptr<vk::Buffer> casters;           // the command step's caster lists, one slot an edge
+        uint64_t sceneId = 0;       // the scene `commands` and `casters` are sized for
         uint64_t maskVersion = 0;   // of the mask bound in `set`
     };
     void prepareSlot(FrameContext& f, Slot& s);

@@ -32,8 +32,7 @@ float shadowPenumbraPerMetre(const ShadowStyle& s, glm::vec3 towardLight) {
     return glm::radians(s.softnessDeg) / std::sin(shadowElevation(towardLight));
 }
 
-gpu::ShadowUniforms shadowUniforms(const ShadowStyle& s, glm::vec3 towardLight, const Camera& cam,
-                                   bool objectFromInstance) {
+gpu::ShadowUniforms shadowUniforms(const ShadowStyle& s, glm::vec3 towardLight, const Camera& cam, uint32_t source) {
     gpu::ShadowUniforms u{};
     u.color = glm::vec4(s.color, s.opacity);
     u.offsetPerMetre = shadowOffsetPerMetre(towardLight);
@@ -49,7 +48,7 @@ gpu::ShadowUniforms shadowUniforms(const ShadowStyle& s, glm::vec3 towardLight, 
     u.hatchSpacing = s.hatch.spacing;
     u.hatchHalfWidth = 0.5f * s.hatch.width;
     u.hatchCross = s.hatch.cross ? 1u : 0u;
-    u.objectFromInstance = objectFromInstance ? 1u : 0u;
+    u.source = source;
     // The quads lie on the ground faces: pulled toward the eye just enough to
     // win the depth test against them (D32F, reversed Z: ~2^-24 relative),
     // far too little to show in front of a wall.

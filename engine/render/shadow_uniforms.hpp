@@ -28,10 +28,9 @@ glm::vec2 shadowOffsetPerMetre(glm::vec3 towardLight);
 // diameter); 0 for the other types.
 float shadowPenumbraPerMetre(const ShadowStyle& s, glm::vec3 towardLight);
 
-// The shadow pass's constants for a frame. objectFromInstance: the draws come
-// from the cull pass (firstInstance is the object), else straight from the edge buffer.
-gpu::ShadowUniforms shadowUniforms(const ShadowStyle& s, glm::vec3 towardLight, const Camera& cam,
-                                   bool objectFromInstance);
+// The shadow pass's constants for a frame; source: what its draws' vertices
+// and instances are (SHADOW_SOURCE_*).
+gpu::ShadowUniforms shadowUniforms(const ShadowStyle& s, glm::vec3 towardLight, const Camera& cam, uint32_t source);
 
 // Grows the cull bounds by each object's shadow when the style draws shadows
 // (CullUniforms' shadow row); leaves u as it is otherwise.
