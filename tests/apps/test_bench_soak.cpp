@@ -160,7 +160,10 @@ TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
 
 TEST(BenchSoak, ADeviceLeakFails) {
     std::string out;
-    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=device:4096", "--soak 400 " + kSmallCity, &out);
+    // Six styles named (a 300-frame style cycle, so the warm-up ends at frame
+    // 300 however many presets there are).
+    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=device:4096",
+                            "--soak 400 --soak-styles panorama,plan,ink,pencil,charcoal,blueprint " + kSmallCity, &out);
     EXPECT_EQ(rc, 8) << out;
     EXPECT_NE(out.find("vedute-bench: soak: device memory held grew from "), std::string::npos) << out;
     // 100 frames after the warm-up's last sample (frame 300), 4 KiB each.

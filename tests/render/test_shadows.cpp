@@ -1,6 +1,6 @@
 // Ground shadows on lavapipe (validation on), measured on the image against
-// the CPU's shadow geometry: a box's shadow is the CPU polygon (IoU), never
-// darkens a face, darkens overlaps once; hatching has the style's spacing and
+// the CPU's shadow geometry: a box's shadow is the CPU polygon (IoU) for
+// world and camera-relative lights, never darkens a face, darkens overlaps once; hatching has the style's spacing and
 // angle, lies only inside the shadow and stays on the ground as the camera
 // pans; soft penumbras widen with the distance from the building; and
 // culling keeps shadows whose casters are out of view.
@@ -18,32 +18,73 @@ constexpr double kPi = 3.14159265358979323846;
 
 class Shadows : public test::GpuTest {};
 
-TEST_F(Shadows, ABoxShadowMatchesTheCpuPolygon) {
-    const uint32_t W = 240, H = 200;
-    const float mpp = 0.4f;
-    const city::Building box = test::boxBuilding({0, 0}, {20, 14}, 16.0f);
-    const render::Style style = shadowStyle(render::ShadowType::Hard, 225.0f, 40.0f);  // light from the south-west
-    const render::Camera cam = topCamera({8, 8}, H, mpp);
+// How well one box's shadow on the image matches the CPU polygon for the
+// style's light as this camera sees it: the IoU of the shadowed ground
+// pixels (the roof hides the footprint), and how many pixels the CPU expects.
+struct Agreement {
+    double iou = 0.0;
+    size_t expected = 0;
+};
+Agreement boxShadowAgreement(const city::Building& box, const render::Style& style, const render::Camera& cam,
+                             uint32_t W, uint32_t H) {
     const Frame f = render1(boxesOnGround({box}), cam, style, W, H);
     const glm::vec2 off = render::shadowOffsetPerMetre(render::lightDirection(style.light, cam));
-    ASSERT_GT(off.x, 0.5f);  // toward the north-east
-    ASSERT_GT(off.y, 0.5f);
     const std::vector<glm::vec2> shadow = boxShadow(box, off);
-    const glm::vec3 lit = rgb(f.img, 2, H - 3);  // the south-west corner: lit ground
+    glm::vec3 lit(-1.0f);  // a corner well away from the shadow: lit ground
+    for (glm::ivec2 c : {glm::ivec2(2, 2), glm::ivec2(W - 3, 2), glm::ivec2(2, H - 3), glm::ivec2(W - 3, H - 3)})
+        if (polygonDistance(shadow, groundAt(cam, W, H, float(c.x), float(c.y))) > 3.0f) lit = rgb(f.img, c.x, c.y);
+    EXPECT_GE(lit.r, 0.0f) << "a corner of the view is lit";
     const glm::vec3 dark = lit * (1.0f - style.shadows.opacity);
-    size_t both = 0, either = 0, expected = 0;
+    size_t both = 0, either = 0;
+    Agreement a;
     for (uint32_t y = 0; y < H; ++y)
         for (uint32_t x = 0; x < W; ++x) {
             const glm::vec2 g = groundAt(cam, W, H, float(x), float(y));
-            const bool want = polygonDistance(shadow, g) < 0.0f && !inFootprint(box, g);  // the roof hides the rest
+            const bool want = polygonDistance(shadow, g) < 0.0f && !inFootprint(box, g);
             const bool got = difference(rgb(f.img, int(x), int(y)), dark) < 0.01f;
             both += want && got;
             either += want || got;
-            expected += want;
+            a.expected += want;
         }
-    ASSERT_GT(expected, 1000u) << "the shadow is in view";
-    const double iou = double(both) / double(either);
-    EXPECT_GE(iou, 0.95) << both << " of " << either << " pixels agree";
+    a.iou = either ? double(both) / double(either) : 0.0;
+    return a;
+}
+
+TEST_F(Shadows, ABoxShadowMatchesTheCpuPolygon) {
+    const uint32_t W = 240, H = 200;
+    const city::Building box = test::boxBuilding({0, 0}, {20, 14}, 16.0f);
+    const render::Style style = shadowStyle(render::ShadowType::Hard, 225.0f, 40.0f);  // light from the south-west
+    const render::Camera cam = topCamera({8, 8}, H, 0.4f);
+    const glm::vec2 off = render::shadowOffsetPerMetre(render::lightDirection(style.light, cam));
+    ASSERT_GT(off.x, 0.5f);  // toward the north-east
+    ASSERT_GT(off.y, 0.5f);
+    const Agreement a = boxShadowAgreement(box, style, cam, W, H);
+    ASSERT_GT(a.expected, 1000u) << "the shadow is in view";
+    EXPECT_GE(a.iou, 0.95);
+}
+
+TEST_F(Shadows, FollowTheLightWorldAndCameraRelative) {
+    const uint32_t W = 240, H = 240;
+    const city::Building box = test::boxBuilding({0, 0}, {12, 12}, 14.0f);
+    render::Camera cam = topCamera({0, 0}, H, 0.4f);
+    for (float azimuth : {60.0f, 160.0f, 300.0f}) {  // world: three directions, three elevations
+        render::Style style = shadowStyle(render::ShadowType::Hard, azimuth, 30.0f + azimuth / 10.0f);
+        const Agreement a = boxShadowAgreement(box, style, cam, W, H);
+        EXPECT_GT(a.expected, 500u) << azimuth;
+        EXPECT_GE(a.iou, 0.95) << "world azimuth " << azimuth;
+    }
+    // Camera-relative: the same style, the view turned; the shadow turns with it.
+    render::Style style = shadowStyle(render::ShadowType::Hard, 300.0f, 40.0f);
+    style.light.space = render::LightSpace::Camera;
+    glm::vec2 first(0.0f);
+    for (glm::vec3 up : {glm::vec3(0, 1, 0), glm::vec3(1, 0, 0)}) {
+        cam.up = up;
+        const glm::vec2 off = render::shadowOffsetPerMetre(render::lightDirection(style.light, cam));
+        if (up.y > 0.0f) first = off;
+        else EXPECT_LT(glm::dot(first, off), 0.1f * glm::dot(first, first)) << "the offset turned with the view";
+        const Agreement a = boxShadowAgreement(box, style, cam, W, H);
+        EXPECT_GE(a.iou, 0.95) << "camera-relative, up " << up.x << "," << up.y;
+    }
 }
 
 TEST_F(Shadows, NeverDarkenABuildingFace) {
