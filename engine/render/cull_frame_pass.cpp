@@ -6,6 +6,7 @@
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/shadow_uniforms.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
 #include "vk/deletion_queue.hpp"
@@ -71,6 +72,7 @@ void CullFramePass::record(FrameContext& f) {
                           f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
                           strokeReachM(style.edges));
     setHeightScale(f.cull, style.heightScale);
+    setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;

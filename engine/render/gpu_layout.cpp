@@ -98,6 +98,17 @@ AT(CullUniforms, pyramidLevels, 252);
 AT(CullUniforms, depthSlack, 256);
 AT(CullUniforms, pyramidSize, 264);
 AT(CullUniforms, bodyScale, 272);
+AT(CullUniforms, shadowOffsetPerMetre, 288);
+AT(CullUniforms, shadows, 300);
+
+static_assert(sizeof(ShadowUniforms) == SHADOW_UNIFORMS_SIZE);
+AT(ShadowUniforms, color, 0);
+AT(ShadowUniforms, offsetPerMetre, 16);
+AT(ShadowUniforms, type, 28);
+AT(ShadowUniforms, hatchNormal, 32);
+AT(ShadowUniforms, hatchCross, 48);
+AT(ShadowUniforms, depthPullM, 60);
+AT(ShadowUniforms, bodyScale, 64);
 
 #undef AT
 

@@ -25,6 +25,13 @@ gpu::GpuObject heightScaledBounds(const gpu::GpuObject& in, float body, float ro
 
 bool heightScaled(const HeightScaleStyle& h) { return h.body != 1.0f || h.roof != 1.0f; }
 
+void setHeightScale(gpu::ShadowUniforms& u, const HeightScaleStyle& h) {
+    if (!heightScaled(h)) return;
+    u.heightScaled = 1u;
+    u.bodyScale = h.body;
+    u.roofScale = h.roof;
+}
+
 void setHeightScale(gpu::CullUniforms& u, const HeightScaleStyle& h) {
     if (!heightScaled(h)) return;
     u.flags |= CULL_FLAG_HEIGHT_SCALE;

@@ -15,6 +15,7 @@ float scaleHeight(float z, float ground, float eave, float body, float roof);
 gpu::GpuObject heightScaledBounds(const gpu::GpuObject& o, float body, float roof);
 // Sets CULL_FLAG_HEIGHT_SCALE and the factors when a factor is not 1.
 void setHeightScale(gpu::CullUniforms& u, const HeightScaleStyle& h);
+void setHeightScale(gpu::ShadowUniforms& u, const HeightScaleStyle& h);  // the ground shadows' casters
 // True when the style scales heights at all (a factor other than 1).
 bool heightScaled(const HeightScaleStyle& h);
 

@@ -8,6 +8,7 @@
 #include "render/height_scale_file.hpp"
 #include "render/light_style_file.hpp"
 #include "render/window_style_file.hpp"
+#include "render/shadow_style_file.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -106,7 +107,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     Ctx c{origin};
     const json j = json_checks::parse(text, origin);
     allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges",
-                         "shadow_map", "windows", "height_scale"});
+                         "shadow_map", "windows", "height_scale", "shadows"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
@@ -124,6 +125,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("shadow_map")) parseShadowMapStyle(c, j["shadow_map"], s.shadowMap);
     if (j.contains("windows")) parseWindowStyle(c, j["windows"], s.windows);
     if (j.contains("height_scale")) parseHeightScaleStyle(c, j["height_scale"], s.heightScale);
+    if (j.contains("shadows")) parseShadowStyle(c, j["shadows"], s.shadows);
     return s;
 }
 

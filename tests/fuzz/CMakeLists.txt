@@ -75,6 +75,7 @@ add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/style_file.cpp
   ${ENGINE}/render/edge_style_file.cpp
   ${ENGINE}/render/shadow_map_style_file.cpp
+  ${ENGINE}/render/shadow_style_file.cpp
   ${ENGINE}/render/style.cpp
   ${ENGINE}/render/light_style_file.cpp
   ${ENGINE}/render/sun_position.cpp

@@ -55,6 +55,7 @@ render::Style testStyle() {
     s.fog.enabled = false;
     s.edges.enabled = false;  // faces only; edge tests switch strokes on explicitly
     s.windows.enabled = false;  // plain walls; the window tests switch windows on
+    s.shadows.type = render::ShadowType::None;  // and shadow tests shadows
     return s;
 }
 
