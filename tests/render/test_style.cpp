@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 
 using namespace vedute;
 
@@ -54,6 +55,20 @@ TEST(Style, WindowDoorAndTreeRowsFollowWallAndParkUnlessGiven) {
         EXPECT_NEAR(s.palette[int(PaletteRow::Door)][t].g, 0.0f, 1e-6f) << t;
     }
     EXPECT_NE(s.palette[int(PaletteRow::Window)][0], s.palette[int(PaletteRow::Window)][2]);  // three tones
+}
+
+// Issue 12: every ground-shadow type and the shadow map are in some preset.
+TEST(Style, ThePresetsShowEveryShadowTypeAndTheShadowMap) {
+    std::set<render::ShadowType> types;
+    bool shadowMap = false;
+    for (const std::string& name : render::builtinStyleNames()) {
+        const render::Style s = render::loadStyle(name);
+        types.insert(s.shadows.type);
+        shadowMap = shadowMap || s.shadowMap.enabled;
+    }
+    for (render::ShadowType t : {render::ShadowType::Hard, render::ShadowType::Soft, render::ShadowType::Hatched})
+        EXPECT_TRUE(types.count(t)) << "shadow type " << int(t) << " in no preset";
+    EXPECT_TRUE(shadowMap) << "no preset with the shadow map";
 }
 
 TEST(Style, HexColoursAreConvertedToLinear) {

@@ -46,10 +46,10 @@ TEST(WindowStyle, DefaultsAreOffAndKeysAreRead) {
     EXPECT_TRUE(render::heightScaled(s.heightScale));
 }
 
-TEST(WindowStyle, PanoramaDrawsWindowsAndTheOtherPresetsDoNot) {
+TEST(WindowStyle, PanoramaAndArchitectDrawWindowsAndTheOtherPresetsDoNot) {
     for (const std::string& name : render::builtinStyleNames()) {
         const render::Style s = render::loadStyle(name);
-        EXPECT_EQ(s.windows.enabled, name == "panorama") << name;
+        EXPECT_EQ(s.windows.enabled, name == "panorama" || name == "architect") << name;
     }
 }
 
