@@ -96,7 +96,7 @@ cli::Parser makeParser() {
              "                            orbiting and climbing, the style changing every 50 frames through every\n"
              "                            preset (--style first); host RSS and device memory sampled every 100\n"
              "                            frames into --json/--csv; exits 8 when either grew after the warm-up\n"
-             "                            (the most of 20 %, 200 frames and one style cycle; host: 256 KiB allowed)");
+             "                            (the most of 20 %, 200 frames and one style cycle; host: 1 MiB allowed)");
     p.option("soak-styles", "LIST", "", "comma-separated style names or files the soak cycles instead");
     p.section("Culling and edges (the engine's run; --compare adds baselines)");
     cli::addRenderSwitches(p);

@@ -25,7 +25,7 @@ inline constexpr int kExitSoakGrowth = 8;
 // Frames drawn in each style before the next.
 inline constexpr uint64_t kStyleEvery = 50;
 // Host RssAnon may rise this much above the baseline (see soak.cpp for why).
-inline constexpr uint64_t kHostToleranceBytes = 256 * 1024;
+inline constexpr uint64_t kHostToleranceBytes = 1024 * 1024;
 
 struct SoakReport {
     uint64_t frames = 0, objects = 0;

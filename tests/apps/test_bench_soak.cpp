@@ -136,13 +136,13 @@ TEST(BenchSoak, SoakStylesGivesTheCycle) {
     EXPECT_EQ(u64(j["soak"]["warmup_frames"]), 200u);
 }
 
-// The growth the host tolerance must catch: 1 KiB a frame for 1,000 frames,
-// seen as about 700 KiB between the warm-up and the end (not more: nothing
-// else grew).
-TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
+// The growth the host tolerance (1 MiB) must catch: 4 KiB a frame for 1,000
+// frames, seen as about 2.4-2.8 MiB between the warm-up and the end (not
+// more: nothing else grew).
+TEST(BenchSoak, AHostLeakOfFourKiBAFrameFails) {
     TempDir dir;
     std::string out;
-    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=host:1024",
+    const int rc = runBench("VEDUTE_SOAK_INJECT_LEAK=host:4096",
                             "--soak 1000 " + kSmallCity + " --json " + dir / "s.json", &out);
     EXPECT_EQ(rc, 8) << out;
     EXPECT_NE(out.find("vedute-bench: soak: host anonymous memory (RssAnon) grew from "), std::string::npos) << out;
@@ -154,8 +154,8 @@ TEST(BenchSoak, AHostLeakOfOneKiBAFrameFails) {
     EXPECT_LE(u64(g["from_frame"]), u64(j["soak"]["warmup_frames"]));
     EXPECT_GE(u64(g["to_frame"]), 800u);  // the least of the last three samples
     const uint64_t grew = u64(g["to"]) - u64(g["from"]);
-    EXPECT_GT(grew, 512u * 1024);
-    EXPECT_LT(grew, 1536u * 1024);
+    EXPECT_GT(grew, 2048u * 1024);
+    EXPECT_LT(grew, 6144u * 1024);
 }
 
 TEST(BenchSoak, ADeviceLeakFails) {
