@@ -55,22 +55,10 @@ inline render::Style shadowStyle(render::ShadowType type, float azimuthDeg, floa
     return s;
 }
 
-struct Frame {
-    image::ImageRGBA img;
-    render::FrameStats stats;
-};
-
+using Frame = test::RenderedFrame;
 inline Frame render1(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style, uint32_t w,
-              uint32_t h, bool culling = true, int frames = 1) {
-    vk::Context& ctx = test::gpu();
-    render::SceneBuffers scene(ctx, mesh);
-    render::OffscreenTarget target(ctx, w, h, VK_SAMPLE_COUNT_1_BIT);
-    render::Renderer r(ctx, target.formats());
-    r.settings().culling = culling;
-    Frame f;
-    for (int i = 0; i < frames; ++i) f.stats = r.renderOffscreen(target, scene, cam, style);
-    f.img = target.read();
-    return f;
+                     uint32_t h, bool culling = true, int frames = 1) {
+    return test::renderFrame(mesh, cam, style, w, h, culling, frames);
 }
 
 inline glm::vec3 rgb(const image::ImageRGBA& img, int x, int y) {

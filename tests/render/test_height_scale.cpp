@@ -52,26 +52,11 @@ render::Camera side() {
     return cam;
 }
 
-glm::vec2 project(const render::Camera& cam, glm::vec3 p) {
-    glm::vec4 c = cam.viewProjection(float(W) / float(H)) * glm::vec4(p, 1.0f);
-    return {(c.x / c.w * 0.5f + 0.5f) * float(W), (c.y / c.w * 0.5f + 0.5f) * float(H)};
-}
+glm::vec2 project(const render::Camera& cam, glm::vec3 p) { return test::toPixel(cam, p, W, H); }
 
-struct Frame {
-    image::ImageRGBA img;
-    render::FrameStats stats;
-};
-
+using Frame = test::RenderedFrame;
 Frame render(const city::CityMesh& m, const render::Camera& cam, const render::Style& s, bool culling = true) {
-    vk::Context& ctx = test::gpu();
-    render::SceneBuffers scene(ctx, m);
-    render::OffscreenTarget target(ctx, W, H, VK_SAMPLE_COUNT_1_BIT);
-    render::Renderer renderer(ctx, target.formats());
-    renderer.settings().culling = culling;
-    Frame f;
-    f.stats = renderer.renderOffscreen(target, scene, cam, s);
-    f.img = target.read();
-    return f;
+    return test::renderFrame(m, cam, s, W, H, culling);
 }
 
 render::Style scaled(float body, float roof) {

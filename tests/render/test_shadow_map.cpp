@@ -11,6 +11,7 @@
 #include "render/style_file.hpp"
 
 #include <glm/geometric.hpp>
+#include <glm/common.hpp>
 #include <glm/matrix.hpp>
 
 #include <cmath>
@@ -55,9 +56,7 @@ render::Style shadowStyle(bool mapOn) {
 }
 
 glm::ivec2 project(const render::Camera& cam, glm::vec3 p) {
-    glm::vec4 c = cam.viewProjection(float(kW) / float(kH)) * glm::vec4(p, 1.0f);
-    return {int(std::floor((c.x / c.w * 0.5f + 0.5f) * float(kW))),
-            int(std::floor((c.y / c.w * 0.5f + 0.5f) * float(kH)))};
+    return glm::ivec2(glm::floor(test::toPixel(cam, p, kW, kH)));
 }
 
 // How many of a face's sample points (a grid inside it, away from its

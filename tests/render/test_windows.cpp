@@ -50,10 +50,7 @@ render::Camera facing(float distance) {
     return cam;
 }
 
-glm::vec2 project(const render::Camera& cam, glm::vec3 p) {
-    glm::vec4 c = cam.viewProjection(float(W) / float(H)) * glm::vec4(p, 1.0f);
-    return {(c.x / c.w * 0.5f + 0.5f) * float(W), (c.y / c.w * 0.5f + 0.5f) * float(H)};
-}
+glm::vec2 project(const render::Camera& cam, glm::vec3 p) { return test::toPixel(cam, p, W, H); }
 
 // Renders several frames of one scene with one renderer.
 struct Bench {

@@ -40,6 +40,24 @@ city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height, city:
     return b;
 }
 
+RenderedFrame renderFrame(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+                          uint32_t width, uint32_t height, bool culling, int frames) {
+    vk::Context& ctx = gpu();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, width, height, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    renderer.settings().culling = culling;
+    RenderedFrame f;
+    for (int i = 0; i < frames; ++i) f.stats = renderer.renderOffscreen(target, scene, cam, style);
+    f.img = target.read();
+    return f;
+}
+
+glm::vec2 toPixel(const render::Camera& cam, glm::vec3 p, uint32_t width, uint32_t height) {
+    glm::vec4 c = cam.viewProjection(float(width) / float(height)) * glm::vec4(p, 1.0f);
+    return {(c.x / c.w * 0.5f + 0.5f) * float(width), (c.y / c.w * 0.5f + 0.5f) * float(height)};
+}
+
 image::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
                              uint32_t width, uint32_t height, uint32_t msaa) {
     vk::Context& ctx = gpu();

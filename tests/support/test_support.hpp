@@ -8,6 +8,7 @@
 #include "image/image.hpp"
 #include "city/mesh.hpp"
 #include "render/camera.hpp"
+#include "render/frame_stats.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
@@ -35,6 +36,19 @@ protected:
 // A rectangular building centred at `centre` (flat roof unless asked).
 city::Building boxBuilding(glm::vec2 centre, glm::vec2 size, float height,
                            city::RoofStyle roof = city::RoofStyle::Flat);
+
+// A frame rendered headless: its resolved linear pixels and its statistics.
+struct RenderedFrame {
+    image::ImageRGBA img;
+    render::FrameStats stats;
+};
+// Renders `frames` frames of a mesh with one renderer (GPU culling on or
+// off, no MSAA) and returns the last.
+RenderedFrame renderFrame(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
+                          uint32_t width, uint32_t height, bool culling = true, int frames = 1);
+
+// Where a world point lands in a width x height image (pixels, not rounded).
+glm::vec2 toPixel(const render::Camera& cam, glm::vec3 p, uint32_t width, uint32_t height);
 
 // Renders a mesh headless and returns the resolved linear pixels.
 image::ImageRGBA renderMesh(const city::CityMesh& mesh, const render::Camera& cam, const render::Style& style,
