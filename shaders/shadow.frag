@@ -3,7 +3,7 @@
 // written to the single-channel mask with MAX blending, so overlapping quads
 // (one object's, or neighbours') darken once, without seams. Depth-tested
 // against the faces: a face in front of the ground is never shadowed.
-//   hard:    1;
+//   hard:    1 (a tree's quad: inside its crown's ellipse or trunk line);
 //   soft:    1 inside the quad, ramping to 0 across a penumbra that widens
 //            with the distance from the caster (0 at the foot, k h at the
 //            shadow of a point h above the base);
@@ -17,6 +17,8 @@
 layout(location = 0) in vec3 inGround;
 layout(location = 1) flat in vec4 inFeet;
 layout(location = 2) flat in vec2 inHeights;
+layout(location = 3) flat in vec4 inTree;   // shadow.vert
+layout(location = 4) flat in vec4 inTrunk;
 
 layout(location = 0) out float outMask;
 
@@ -41,6 +43,23 @@ float softMask(vec2 x) {
     vec2 s0 = f0 + h0 * off, s1 = f1 + h1 * off;
     float m = max(ramp(x, f0, s0, 0.0, k * h0), ramp(x, f1, s1, 0.0, k * h1));
     return max(m, ramp(x, s0, s1, k * h0, k * h1));
+}
+
+// A tree's quad: its crown's ellipse (half axes inTree.z along the light,
+// inTree.w across) and its trunk's line from the foot to the ellipse's
+// centre; soft: ramping out over the penumbra of the crown's height.
+float treeMask(vec2 x) {
+    const float trunkRadius = 0.3;  // city/tree_mesh.cpp kTrunkRadius
+    vec2 off = shadow.offsetPerMetre;
+    vec2 along = length(off) > 1e-6 ? normalize(off) : vec2(1.0, 0.0), across = vec2(-along.y, along.x);
+    vec2 d = x - inTree.xy;
+    float q = length(vec2(dot(d, along) / inTree.z, dot(d, across) / inTree.w));  // 1 on the ellipse
+    vec2 foot = inTrunk.xy, seg = inTree.xy - foot;
+    float t = clamp(dot(x - foot, seg) / max(dot(seg, seg), 1e-12), 0.0, 1.0);
+    float outside = max(min((q - 1.0) * inTree.w, length(x - foot - t * seg) - trunkRadius), 0.0);  // metres, about
+    float pen = shadow.penumbraPerMetre * inTrunk.z;
+    if (pen <= 1e-6) return outside > 0.0 ? 0.0 : 1.0;
+    return 1.0 - smoothstep(0.0, 1.0, outside / pen);
 }
 
 // How many metres of ground one pixel spans along ground direction n at
@@ -80,8 +99,10 @@ float hatchMask(vec3 p) {
 
 void main() {
     float m = 1.0;
-    if (shadow.type == SHADOW_TYPE_SOFT) m = softMask(inGround.xy);
-    else if (shadow.type == SHADOW_TYPE_HATCHED) m = hatchMask(inGround);
+    if (inTrunk.w > 0.5) m = treeMask(inGround.xy);
+    else if (shadow.type == SHADOW_TYPE_SOFT) m = softMask(inGround.xy);
+    if (m <= 0.0) discard;  // beside a tree's ellipse: nothing to write
+    if (shadow.type == SHADOW_TYPE_HATCHED) m *= hatchMask(inGround);
     if (frame.fogStrength > 0.0) {
         float dist = length(inGround - frame.eye);
         float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);

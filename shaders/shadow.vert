@@ -9,11 +9,12 @@
 // gl_VertexIndex % 6; the edge: see SHADOW_SOURCE_*).
 //
 // Skipped (degenerate triangles): edges at ground level, edges whose quad
-// has no area (vertical corners, walls along the light), and edges whose
-// sweep goes into their own object (every adjacent wall faces the light):
-// the footprint and the far side's quads cover those (shadow_caster.glsl).
+// has no area (vertical corners, walls along the light), and edges off the
+// object's outline as the light sees it (both faces lit, or both unlit):
+// the outline's quads and the footprint cover those (shadow_caster.glsl).
 // In GPU-driven frames the command step has already left them out of the
-// caster lists, so they cost no vertices there. Soft shadows widen each
+// caster lists, so they cost no vertices there. A tree casts one quad
+// (its crown's ellipse and its trunk), drawn for its first edge. Soft shadows widen each
 // quad by its penumbra; shadow.frag computes the ramp.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
@@ -28,12 +29,16 @@ layout(push_constant) uniform Push { uvec2 edgeAddress; } pc;
 layout(location = 0) out vec3 outGround;     // the ground point (world)
 layout(location = 1) flat out vec4 outFeet;  // the edge's feet f0.xy, f1.xy (soft)
 layout(location = 2) flat out vec2 outHeights;  // their heights above the base (soft)
+layout(location = 3) flat out vec4 outTree;     // a tree's ellipse: centre.xy, half axes along and across
+layout(location = 4) flat out vec4 outTrunk;    // its trunk's foot.xy, crown height, w: 1 for a tree's quad
 
 void cull() {
     gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
     outGround = vec3(0.0);
     outFeet = vec4(0.0);
     outHeights = vec2(0.0);
+    outTree = vec4(0.0);
+    outTrunk = vec4(0.0);
 }
 
 // Ground point (a, b) of the quad: f0 + a (f1 - f0) + b offset.
@@ -76,22 +81,63 @@ vec3 pullTowardEye(vec3 p) {
     return frame.eye + (p - frame.eye) * (1.0 - shadow.depthPull);
 }
 
+// One corner of a tree's quad: the rectangle along the light that holds
+// its crown's ellipse, its trunk's line and, when soft, their penumbra.
+vec2 treeCorner(TreeShadow t, uint corner) {
+    const float trunkRadius = 0.3;  // city/tree_mesh.cpp kTrunkRadius
+    float pen = shadow.penumbraPerMetre * t.height;
+    vec2 across = vec2(-t.along.y, t.along.x);
+    float sc = dot(t.centre, t.along), sf = dot(t.foot, t.along);
+    float lo = min(sc - t.a, sf - trunkRadius) - pen, hi = sc + t.a + pen;
+    float w = max(t.b, trunkRadius) + pen, c = dot(t.centre, across);
+    float s = (corner == 1u || corner == 2u) ? hi : lo;
+    float v = corner >= 2u ? c + w : c - w;
+    return s * t.along + v * across;
+}
+
 void main() {
     const uint quadCorner[6] = uint[6](0u, 1u, 2u, 0u, 2u, 3u);
     uint slot = uint(gl_VertexIndex) / EDGE_QUAD_VERTICES;
-    GpuEdge e = EdgeList(pc.edgeAddress).edges[shadow.source == SHADOW_SOURCE_CASTERS ? casters[slot] : slot];
-    uint object = shadow.source == SHADOW_SOURCE_EDGES ? e.building : uint(gl_InstanceIndex);
-    CasterEdge c;
-    if (object >= uint(objects.length()) || !castsShadow(e, objects[object], c)) {
+    uint corner = quadCorner[uint(gl_VertexIndex) % EDGE_QUAD_VERTICES];
+    EdgeList list = EdgeList(pc.edgeAddress);
+    uint edge = shadow.source == SHADOW_SOURCE_CASTERS ? casters[slot] : slot;
+    GpuEdge e = list.edges[edge];
+    uint object = shadow.source == SHADOW_SOURCE_OBJECT_EDGES ? uint(gl_InstanceIndex) : e.building;
+    if (object >= uint(objects.length())) {
         cull();
         return;
     }
-    float base = objects[object].boxMin.z;
+    GpuObject o = objects[object];
+    float base = o.boxMin.z;
+    if (isTreeEdge(o)) {
+        if (!isTreeFirstEdge(o, edge)) {
+            cull();
+            return;
+        }
+        TreeShadow t = treeShadow(e, list.edges[edge + TREE_EDGE_BOTTOM], o);
+        vec3 ground = vec3(treeCorner(t, corner), base);
+        gl_Position = frame.viewProj * vec4(pullTowardEye(ground), 1.0);
+        outGround = ground;
+        outFeet = vec4(0.0);
+        outHeights = vec2(0.0);
+        outTree = vec4(t.centre, t.a, t.b);
+        outTrunk = vec4(t.foot, t.height, 1.0);
+        return;
+    }
+    CasterEdge c;
+    if (shadow.source == SHADOW_SOURCE_CASTERS) {
+        c = casterEdge(e, o);  // the command step has tested it
+    } else if (!castsShadow(e, o, c)) {
+        cull();
+        return;
+    }
     vec2 q[4];
     corners(c.p0.xy, c.p1.xy, c.h0, c.h1, shadow.penumbraPerMetre * max(c.h0, c.h1), q);
-    vec3 ground = vec3(q[quadCorner[uint(gl_VertexIndex) % EDGE_QUAD_VERTICES]], base);
+    vec3 ground = vec3(q[corner], base);
     gl_Position = frame.viewProj * vec4(pullTowardEye(ground), 1.0);
     outGround = ground;
     outFeet = vec4(c.p0.xy, c.p1.xy);
     outHeights = vec2(c.h0, c.h1);
+    outTree = vec4(0.0);
+    outTrunk = vec4(0.0);
 }

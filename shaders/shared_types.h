@@ -245,6 +245,11 @@ VEDUTE_STRUCT(GpuCluster) {
 // TREE_MIN_PX pixels.
 #define TREE_LOD_SIZE 8.0
 #define TREE_MIN_PX 1.5
+// Each tree of a group has TREE_EDGES consecutive edges (city/tree_mesh.cpp):
+// the first runs from the crown's top to its widest ring, the
+// TREE_EDGE_BOTTOM-th starts at the crown's bottom (ground shadows read them).
+#define TREE_EDGES 30u
+#define TREE_EDGE_BOTTOM 5u
 #define OBJECT_FLAG_OWN_WINDOWS 16u  // has window surfaces of its own: no procedural windows
 
 // Cull pass flags (CullUniforms::flags).
@@ -406,8 +411,8 @@ VEDUTE_STRUCT(PyramidPush) {  // push constants
 #define SHADOW_TYPE_HATCHED 3u
 // Shadow draws: gl_VertexIndex / EDGE_QUAD_VERTICES is an edge of the edge
 // buffer whose GpuEdge::building is the object (EDGES), or an edge of the
-// object firstInstance (OBJECT_EDGES), or a slot of the caster list the
-// command step wrote for the object firstInstance (CASTERS).
+// object firstInstance (OBJECT_EDGES), or a slot of the frame's caster list
+// the command step wrote, an edge of the object GpuEdge::building (CASTERS).
 #define SHADOW_SOURCE_EDGES 0u
 #define SHADOW_SOURCE_OBJECT_EDGES 1u
 #define SHADOW_SOURCE_CASTERS 2u

@@ -21,7 +21,7 @@ namespace vedute::render {
 namespace {
 
 constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
-constexpr VkDeviceSize kCommandBytes = EDGE_COMMAND_WORDS * 4;  // VkDrawIndirectCommand
+constexpr VkDeviceSize kCommandBytes = sizeof(VkDrawIndirectCommand);
 
 struct MaskPush {  // shadow.vert
     uint32_t edgeAddressLo, edgeAddressHi;
@@ -124,9 +124,9 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
         f.retireUnused(std::move(s.commands));
         f.retireUnused(std::move(s.casters));
         const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
-        s.commands = std::make_unique<vk::Buffer>(ctx_, CULL_FACE_LISTS * VkDeviceSize(listSize(f)) * kCommandBytes,
-                                                  storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT,
-                                                  vk::MemoryUse::DeviceLocal, "shadow draw commands");
+        s.commands = std::make_unique<vk::Buffer>(
+            ctx_, kCommandBytes + 4, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+            vk::MemoryUse::DeviceLocal, "shadow draw command");
         s.casters = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(std::max(f.scene.edges().count(), 1u)) * 4, storage,
                                                  vk::MemoryUse::DeviceLocal, "shadow caster lists");
         const VkBuffer objects = f.scene.objects().get();
@@ -171,6 +171,12 @@ void ShadowPass::record(FrameContext& f) {
 }
 
 void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
+    // The frame's one draw, empty; the command step appends its casters.
+    const uint32_t empty[5] = {0, 1, 0, 0, 1};  // VkDrawIndirectCommand, then the draw count
+    vkCmdUpdateBuffer(f.cmd, s.commands->get(), 0, sizeof empty, &empty);
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     const VkDeviceAddress edges = f.scene.edges().address();
     const CommandPush pc{listCount(f), listSize(f), uint32_t(edges), uint32_t(edges >> 32)};
     const uint32_t groups = CULL_GROUPS(pc.lists * pc.listSize);
@@ -220,12 +226,11 @@ void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {
     const MaskPush pc{uint32_t(edges), uint32_t(edges >> 32)};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
     if (f.gpuDriven) {
-        // One draw per face list, with that list's count.
-        for (uint32_t list = 0; list < listCount(f); ++list) {
-            const IndirectDraws d = f.gpuCull->faceDraws(f.slot, list == 0 ? CULL_PHASE_SINGLE : CULL_PHASE_LATE);
-            vkCmdDrawIndirectCount(cmd, s.commands->get(), VkDeviceSize(list) * listSize(f) * kCommandBytes, d.count,
-                                   d.countOffset, d.maxDraws, uint32_t(kCommandBytes));
-        }
+        // Every caster of the frame. With a count (1): Mesa 22.3's lavapipe
+        // drew nothing from a plain vkCmdDrawIndirect whose arguments a
+        // compute dispatch of the same command buffer had written.
+        vkCmdDrawIndirectCount(cmd, s.commands->get(), 0, s.commands->get(), kCommandBytes, 1,
+                               uint32_t(kCommandBytes));
     } else if (!f.faces.casters.empty()) {
         for (const VkDrawIndirectCommand& c : f.faces.casters)  // culled on the host (a baseline)
             vkCmdDraw(cmd, c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);

@@ -2,12 +2,13 @@
 // region its shape shadows on the ground along the light, generated on the
 // GPU from the scene's buffers (no per-frame host loop) and drawn between the
 // faces and the strokes:
-//  1. commands (GPU-driven frames): the cull pass's face lists become draws
-//     of the same objects' casting edges (shadow_commands.comp packs them:
-//     most edges, at ground level, vertical or facing the light, cast
-//     nothing and would cost vertices), with the lists'
-//     counts; without GPU culling every edge is drawn directly (a baseline
-//     that culls on the host lists its objects' edges, DrawList::casters);
+//  1. commands (GPU-driven frames): the objects of the cull pass's face
+//     lists append their casting edges to one list, drawn by one indirect
+//     draw (shadow_commands.comp: most edges, at ground level, vertical or
+//     off the outline the light sees, cast nothing and would cost vertices;
+//     a tree casts one quad); without GPU culling every edge is drawn
+//     directly (a baseline that culls on the host lists its objects' edges,
+//     DrawList::casters);
 //  2. mask: each edge becomes a quad on the ground between its foot and its
 //     shadow (shadow.vert), rendered into a one-channel mask of the target's
 //     size and sample count with MAX blending, depth-tested (not written)
@@ -52,8 +53,8 @@ private:
         vk::Buffer uniforms;
         VkDescriptorSet set = VK_NULL_HANDLE;          // uniforms, objects, mask
         VkDescriptorSet commandSet = VK_NULL_HANDLE;   // the command step's buffers
-        std::unique_ptr<vk::Buffer> commands;          // two lists of the cull pass's size
-        std::unique_ptr<vk::Buffer> casters;           // the command step's caster lists, one slot an edge
+        std::unique_ptr<vk::Buffer> commands;          // the frame's one draw of every caster
+        std::unique_ptr<vk::Buffer> casters;           // the command step's caster list (edge indices)
         uint64_t sceneId = 0;       // the scene `commands` and `casters` are sized for
         uint64_t maskVersion = 0;   // of the mask bound in `set`
     };

@@ -76,18 +76,12 @@ inline glm::vec2 groundAt(const render::Camera& cam, uint32_t w, uint32_t h, flo
     return glm::vec2(p + t * (q - p));
 }
 
-// The CPU shadow of a flat-roofed box: the convex hull of its footprint and
-// the footprint moved by height x offset.
-inline std::vector<glm::vec2> boxShadow(const city::Building& b, glm::vec2 offsetPerMetre) {
-    std::vector<glm::vec2> pts;
-    for (int i = 0; i < 4; ++i) {
-        pts.push_back(b.footprint.pts[i]);
-        pts.push_back(b.footprint.pts[i] + b.height * offsetPerMetre);
-    }
+// The convex hull of points, counter-clockwise (Andrew's monotone chain).
+inline std::vector<glm::vec2> convexHull(std::vector<glm::vec2> pts) {
     std::sort(pts.begin(), pts.end(), [](glm::vec2 a, glm::vec2 c) { return a.x < c.x || (a.x == c.x && a.y < c.y); });
     auto turn = [](glm::vec2 o, glm::vec2 a, glm::vec2 c) { return (a.x - o.x) * (c.y - o.y) - (a.y - o.y) * (c.x - o.x); };
     std::vector<glm::vec2> hull;
-    for (int pass = 0; pass < 2; ++pass) {  // Andrew's monotone chain: lower, then upper
+    for (int pass = 0; pass < 2; ++pass) {  // lower, then upper
         const size_t start = hull.size();
         for (glm::vec2 p : pts) {
             while (hull.size() >= start + 2 && turn(hull[hull.size() - 2], hull.back(), p) <= 0) hull.pop_back();
@@ -96,7 +90,26 @@ inline std::vector<glm::vec2> boxShadow(const city::Building& b, glm::vec2 offse
         hull.pop_back();
         std::reverse(pts.begin(), pts.end());
     }
-    return hull;  // counter-clockwise
+    return hull;
+}
+
+// The CPU shadow of a flat-roofed box: the convex hull of its footprint and
+// the footprint moved by height x offset.
+inline std::vector<glm::vec2> boxShadow(const city::Building& b, glm::vec2 offsetPerMetre) {
+    std::vector<glm::vec2> pts;
+    for (int i = 0; i < 4; ++i) {
+        pts.push_back(b.footprint.pts[i]);
+        pts.push_back(b.footprint.pts[i] + b.height * offsetPerMetre);
+    }
+    return convexHull(pts);
+}
+
+// The CPU shadow of a convex solid standing at z = 0: the hull of its
+// vertices each moved along the light to the ground.
+inline std::vector<glm::vec2> solidShadow(const std::vector<glm::vec3>& vertices, glm::vec2 offsetPerMetre) {
+    std::vector<glm::vec2> pts;
+    for (glm::vec3 v : vertices) pts.push_back(glm::vec2(v) + v.z * offsetPerMetre);
+    return convexHull(pts);
 }
 
 // Signed distance to a convex counter-clockwise polygon (negative inside).
