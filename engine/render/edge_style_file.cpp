@@ -1,4 +1,5 @@
 #include "render/edge_style_file.hpp"
+#include "render/style_limits.hpp"
 
 #include "render/stroke_textures.hpp"
 
@@ -8,6 +9,7 @@
 namespace vedute::render {
 
 using namespace json_checks;
+namespace L = limits;
 using nlohmann::json;
 
 const std::array<const char*, 10> kEdgeClassKeys = {
@@ -70,39 +72,39 @@ void parseStroke(const Ctx& c, const json& j, render::EdgeStyle& e) {
 
 // Width, colour, brightness, alpha: defaults for all classes, or one class.
 void parseLook(const Ctx& c, const json& j, const std::string& path, render::EdgeClassStyle& k) {
-    if (j.contains("width")) k.width = number(c, j["width"], path + "/width", 0.0f, 256.0f);
+    if (j.contains("width")) k.width = number(c, j["width"], path + "/width", L::kEdgeWidth.lo, L::kEdgeWidth.hi);
     if (j.contains("color")) k.color = color(c, j["color"], path + "/color");
-    if (j.contains("brightness")) k.brightness = number(c, j["brightness"], path + "/brightness", 0.0f, 4.0f);
-    if (j.contains("alpha")) k.alpha = number(c, j["alpha"], path + "/alpha", 0.0f, 1.0f);
+    if (j.contains("brightness")) k.brightness = number(c, j["brightness"], path + "/brightness", L::kEdgeBrightness.lo, L::kEdgeBrightness.hi);
+    if (j.contains("alpha")) k.alpha = number(c, j["alpha"], path + "/alpha", L::kUnit.lo, L::kUnit.hi);
 }
 
 // The random spreads of width, brightness and alpha.
 void parseJitterSpreads(const Ctx& c, const json& jj, render::EdgeStyle& e) {
     allowKeys(c, jj, "/edges/jitter", {"width", "brightness", "alpha"});
-    if (jj.contains("width")) e.widthSpread = number(c, jj["width"], "/edges/jitter/width", 0.0f, 1.0f);
-    if (jj.contains("brightness")) e.brightnessSpread = number(c, jj["brightness"], "/edges/jitter/brightness", 0.0f, 1.0f);
-    if (jj.contains("alpha")) e.alphaSpread = number(c, jj["alpha"], "/edges/jitter/alpha", 0.0f, 1.0f);
+    if (jj.contains("width")) e.widthSpread = number(c, jj["width"], "/edges/jitter/width", L::kUnit.lo, L::kUnit.hi);
+    if (jj.contains("brightness")) e.brightnessSpread = number(c, jj["brightness"], "/edges/jitter/brightness", L::kUnit.lo, L::kUnit.hi);
+    if (jj.contains("alpha")) e.alphaSpread = number(c, jj["alpha"], "/edges/jitter/alpha", L::kUnit.lo, L::kUnit.hi);
 }
 
 void parseHidden(const Ctx& c, const json& h, render::EdgeStyle& e) {
     allowKeys(c, h, "/edges/hidden", {"enabled", "alpha", "dash"});
     e.hiddenEnabled = h.contains("enabled") ? boolean(c, h["enabled"], "/edges/hidden/enabled") : true;
-    if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", 0.0f, 1.0f);
-    if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", 0.0f, 1024.0f);
+    if (h.contains("alpha")) e.hiddenAlpha = number(c, h["alpha"], "/edges/hidden/alpha", L::kUnit.lo, L::kUnit.hi);
+    if (h.contains("dash")) e.hiddenDashPx = number(c, h["dash"], "/edges/hidden/dash", L::kHiddenDash.lo, L::kHiddenDash.hi);
 }
 
 void parseLod(const Ctx& c, const json& l, render::EdgeLodStyle& d) {
     allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
                                         "generalize_distance", "occlusion_culling"});
     if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
-    if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", 0.0f, 100000.0f);
-    if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", 0.0f, 100000.0f);
-    if (l.contains("fade_px")) d.fadePx = number(c, l["fade_px"], "/edges/lod/fade_px", 0.0f, 100000.0f);
-    if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", 0.0f, 1e7f);
+    if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", L::kLodPx.lo, L::kLodPx.hi);
+    if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", L::kLodPx.lo, L::kLodPx.hi);
+    if (l.contains("fade_px")) d.fadePx = number(c, l["fade_px"], "/edges/lod/fade_px", L::kLodPx.lo, L::kLodPx.hi);
+    if (l.contains("max_distance")) d.maxDistance = number(c, l["max_distance"], "/edges/lod/max_distance", L::kLodDistance.lo, L::kLodDistance.hi);
     if (l.contains("landmark_margin"))
-        d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", 0.0f, 1e5f);
+        d.landmarkMargin = number(c, l["landmark_margin"], "/edges/lod/landmark_margin", L::kLandmarkMargin.lo, L::kLandmarkMargin.hi);
     if (l.contains("generalize_distance"))
-        d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", 0.0f, 1e7f);
+        d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", L::kLodDistance.lo, L::kLodDistance.hi);
     if (l.contains("occlusion_culling"))
         d.occlusionCulling = boolean(c, l["occlusion_culling"], "/edges/lod/occlusion_culling");
     if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
@@ -146,20 +148,20 @@ void parseUnitsAndLook(const Ctx& c, const json& j, render::EdgeStyle& e) {
 
 // Stroke length, overshoot and tilt along each edge.
 void parseStrokeShape(const Ctx& c, const json& j, render::EdgeStyle& e) {
-    if (j.contains("cap_length")) e.capLengthPx = number(c, j["cap_length"], "/edges/cap_length", 0.0f, 1024.0f);
-    if (j.contains("period")) e.periodPx = number(c, j["period"], "/edges/period", 1.0f, 4096.0f);
+    if (j.contains("cap_length")) e.capLengthPx = number(c, j["cap_length"], "/edges/cap_length", L::kCapLength.lo, L::kCapLength.hi);
+    if (j.contains("period")) e.periodPx = number(c, j["period"], "/edges/period", L::kPeriod.lo, L::kPeriod.hi);
     if (j.contains("overshoot")) {
-        parseJitter(c, j["overshoot"], "/edges/overshoot", e.overshoot, -256.0f, 256.0f, &e.relativeLength);
-        if (e.relativeLength && (e.overshoot.mean < -0.5f || e.overshoot.mean > 1.0f))
+        parseJitter(c, j["overshoot"], "/edges/overshoot", e.overshoot, L::kOvershoot.lo, L::kOvershoot.hi, &e.relativeLength);
+        if (e.relativeLength && (e.overshoot.mean < L::kRelativeOvershoot.lo || e.overshoot.mean > L::kRelativeOvershoot.hi))
             c.fail("/edges/overshoot/mean", "relative overshoot must be between -0.5 and 1 (fractions of the length)");
     }
-    if (j.contains("tilt")) parseJitter(c, j["tilt"], "/edges/tilt", e.tiltDeg, -45.0f, 45.0f);
+    if (j.contains("tilt")) parseJitter(c, j["tilt"], "/edges/tilt", e.tiltDeg, L::kTilt.lo, L::kTilt.hi);
 }
 
 // The jitter seed, which edges are selected, and the depth test's biases.
 void parseSelection(const Ctx& c, const json& j, render::EdgeStyle& e) {
     if (j.contains("seed")) {
-        if (!j["seed"].is_number_integer() || j["seed"].get<int64_t>() < 0 || j["seed"].get<int64_t>() > 16777215)
+        if (!j["seed"].is_number_integer() || j["seed"].get<int64_t>() < 0 || j["seed"].get<int64_t>() > int64_t(L::kMaxEdgeSeed))
             c.fail("/edges/seed", "must be a whole number between 0 and 16777215 (got " + j["seed"].dump() + ")");
         e.seed = j["seed"].get<uint32_t>();
     }
@@ -168,9 +170,9 @@ void parseSelection(const Ctx& c, const json& j, render::EdgeStyle& e) {
         if (s != "classes" && s != "features") c.fail("/edges/select", "must be \"classes\" or \"features\" (got \"" + s + "\")");
         e.selectFeatures = s == "features";
     }
-    if (j.contains("crease_angle")) e.creaseAngleDeg = number(c, j["crease_angle"], "/edges/crease_angle", 0.0f, 180.0f);
-    if (j.contains("depth_bias")) e.depthBias = number(c, j["depth_bias"], "/edges/depth_bias", 0.0f, 0.1f);
-    if (j.contains("slope_bias")) e.slopeBias = number(c, j["slope_bias"], "/edges/slope_bias", 0.0f, 16.0f);
+    if (j.contains("crease_angle")) e.creaseAngleDeg = number(c, j["crease_angle"], "/edges/crease_angle", L::kCreaseAngle.lo, L::kCreaseAngle.hi);
+    if (j.contains("depth_bias")) e.depthBias = number(c, j["depth_bias"], "/edges/depth_bias", L::kDepthBias.lo, L::kDepthBias.hi);
+    if (j.contains("slope_bias")) e.slopeBias = number(c, j["slope_bias"], "/edges/slope_bias", L::kSlopeBias.lo, L::kSlopeBias.hi);
 }
 
 }  // namespace

@@ -1,4 +1,5 @@
 #include "render/light_style_file.hpp"
+#include "render/style_limits.hpp"
 
 #include "render/sun_position.hpp"
 
@@ -9,6 +10,7 @@
 namespace vedute::render {
 
 using namespace json_checks;
+namespace L = limits;
 using nlohmann::json;
 
 namespace {
@@ -88,6 +90,12 @@ void parseSun(const Ctx& c, const json& j, LightStyle& l) {
 
 }  // namespace
 
+std::vector<NamedLight> lightPresets() {
+    std::vector<NamedLight> out;
+    for (const LightPreset& p : kPresets) out.push_back({p.name, p.light});
+    return out;
+}
+
 void parseLightStyle(const Ctx& c, const json& j, LightStyle& l) {
     allowKeys(c, j, "/light", {"azimuth", "elevation", "relative_to", "preset", "sun"});
     if (j.contains("sun")) {
@@ -97,8 +105,8 @@ void parseLightStyle(const Ctx& c, const json& j, LightStyle& l) {
         return;
     }
     if (j.contains("preset")) parsePreset(c, j["preset"], l);  // explicit keys below adjust it
-    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", -360.0f, 360.0f);
-    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", 0.0f, 90.0f);
+    if (j.contains("azimuth")) l.azimuthDeg = number(c, j["azimuth"], "/light/azimuth", L::kAzimuth.lo, L::kAzimuth.hi);
+    if (j.contains("elevation")) l.elevationDeg = number(c, j["elevation"], "/light/elevation", L::kElevation.lo, L::kElevation.hi);
     if (j.contains("relative_to")) {
         const json& r = j["relative_to"];
         if (r == "world") l.space = LightSpace::World;

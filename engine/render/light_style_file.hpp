@@ -6,8 +6,17 @@
 #include "core/json_checks.hpp"
 #include "render/style.hpp"
 
+#include <vector>
+
 namespace vedute::render {
 
 void parseLightStyle(const json_checks::Ctx& c, const nlohmann::json& j, render::LightStyle& l);
+
+// The named lights "preset" accepts, in order (the viewer's panel lists them).
+struct NamedLight {
+    const char* name;
+    LightStyle light;
+};
+std::vector<NamedLight> lightPresets();
 
 }  // namespace vedute::render

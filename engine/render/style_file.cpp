@@ -1,4 +1,5 @@
 #include "render/style_file.hpp"
+#include "render/style_limits.hpp"
 
 #include "core/error.hpp"
 #include "core/file_read.hpp"
@@ -30,6 +31,7 @@ namespace {
 
 using nlohmann::json;
 using namespace json_checks;
+namespace L = limits;
 
 void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
     allowKeys(c, j, "/tone", {"levels", "thresholds"});
@@ -43,8 +45,8 @@ void parseTone(const Ctx& c, const json& j, render::ToneStyle& t) {
         const json& th = j["thresholds"];
         if (!th.is_array() || th.size() != 2)
             c.fail("/tone/thresholds", "expected [dark_below, light_above], two numbers in -1..1");
-        t.darkBelow = number(c, th[0], "/tone/thresholds/0", -1.0f, 1.0f);
-        t.lightAbove = number(c, th[1], "/tone/thresholds/1", -1.0f, 1.0f);
+        t.darkBelow = number(c, th[0], "/tone/thresholds/0", L::kToneThreshold.lo, L::kToneThreshold.hi);
+        t.lightAbove = number(c, th[1], "/tone/thresholds/1", L::kToneThreshold.lo, L::kToneThreshold.hi);
         if (t.darkBelow > t.lightAbove) c.fail("/tone/thresholds", "dark_below must not exceed light_above");
     }
 }
@@ -53,9 +55,9 @@ void parseFog(const Ctx& c, const json& j, render::FogStyle& f) {
     allowKeys(c, j, "/fog", {"enabled", "color", "start", "end", "strength"});
     if (j.contains("enabled")) f.enabled = boolean(c, j["enabled"], "/fog/enabled");
     if (j.contains("color")) f.color = color(c, j["color"], "/fog/color");
-    if (j.contains("start")) f.start = number(c, j["start"], "/fog/start", 0.0f, 100.0f);
-    if (j.contains("end")) f.end = number(c, j["end"], "/fog/end", 0.0f, 100.0f);
-    if (j.contains("strength")) f.strength = number(c, j["strength"], "/fog/strength", 0.0f, 1.0f);
+    if (j.contains("start")) f.start = number(c, j["start"], "/fog/start", L::kFogDistance.lo, L::kFogDistance.hi);
+    if (j.contains("end")) f.end = number(c, j["end"], "/fog/end", L::kFogDistance.lo, L::kFogDistance.hi);
+    if (j.contains("strength")) f.strength = number(c, j["strength"], "/fog/strength", L::kUnit.lo, L::kUnit.hi);
     if (f.end <= f.start) c.fail("/fog/end", "must be greater than /fog/start");
 }
 
@@ -98,7 +100,7 @@ void parsePalette(const Ctx& c, const json& j, render::Style& s) {
 
 void parseModelColors(const Ctx& c, const json& j, render::ModelColorStyle& m) {
     allowKeys(c, j, "/model_colors", {"strength"});
-    if (j.contains("strength")) m.strength = number(c, j["strength"], "/model_colors/strength", 0.0f, 1.0f);
+    if (j.contains("strength")) m.strength = number(c, j["strength"], "/model_colors/strength", L::kUnit.lo, L::kUnit.hi);
 }
 
 }  // namespace

@@ -1,10 +1,12 @@
 #include "render/window_style_file.hpp"
+#include "render/style_limits.hpp"
 
 #include <sstream>
 
 namespace vedute::render {
 
 using namespace json_checks;
+namespace L = limits;
 using nlohmann::json;
 
 void parseWindowStyle(const Ctx& c, const json& j, WindowStyle& w) {
@@ -14,14 +16,14 @@ void parseWindowStyle(const Ctx& c, const json& j, WindowStyle& w) {
         if (j.contains(key)) out = number(c, j[key], std::string("/windows/") + key, lo, hi);
     };
     if (j.contains("enabled")) w.enabled = boolean(c, j["enabled"], "/windows/enabled");
-    read("floor_height", w.floorHeight, 1.0f, 20.0f);
-    read("bay_width", w.bayWidth, 0.5f, 50.0f);
-    read("width", w.width, 0.05f, 0.95f);
-    read("height", w.height, 0.05f, 0.95f);
-    read("sill", w.sill, 0.0f, 0.9f);
-    read("windows_px", w.windowsPx, 1.0f, 1000.0f);
-    read("bands_px", w.bandsPx, 0.5f, 1000.0f);
-    read("fade_px", w.fadePx, 0.0f, 100.0f);
+    read("floor_height", w.floorHeight, L::kFloorHeight.lo, L::kFloorHeight.hi);
+    read("bay_width", w.bayWidth, L::kBayWidth.lo, L::kBayWidth.hi);
+    read("width", w.width, L::kWindowSize.lo, L::kWindowSize.hi);
+    read("height", w.height, L::kWindowSize.lo, L::kWindowSize.hi);
+    read("sill", w.sill, L::kWindowSill.lo, L::kWindowSill.hi);
+    read("windows_px", w.windowsPx, L::kWindowsPx.lo, L::kWindowsPx.hi);
+    read("bands_px", w.bandsPx, L::kBandsPx.lo, L::kBandsPx.hi);
+    read("fade_px", w.fadePx, L::kWindowFadePx.lo, L::kWindowFadePx.hi);
     if (w.sill + w.height > 1.0f) {
         std::ostringstream s;
         s << "sill + height must not exceed 1, a window within its floor (got " << w.sill << " + " << w.height << ")";
