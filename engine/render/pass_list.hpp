@@ -23,6 +23,8 @@ public:
     // handed back, for the caller to retire. Throws when there is none.
     std::unique_ptr<FramePass> replace(std::string_view name, std::unique_ptr<FramePass> pass);
     bool drawsStrokes() const;  // some pass draws the edges as strokes
+    // Inserts a pass just before the pass of this name (throws when there is none).
+    void insertBefore(std::string_view name, std::unique_ptr<FramePass> pass);
 
     void prepare(FrameContext& f) const;
     void record(FrameContext& f, vk::GpuTimer& timer, vk::PipelineStats& stats) const;

@@ -51,6 +51,9 @@ public:
     // see engine/baselines/); the old one is destroyed once the frames that
     // used it completed.
     void replacePass(std::string_view name, std::unique_ptr<FramePass> pass);
+    // Adds a pass to the frame just before the pass of this name (an
+    // overlay such as the viewer's UI: after the edges, before the read-back).
+    void addPass(std::unique_ptr<FramePass> pass, std::string_view before = "readback");
 
     vk::Context& context() const { return ctx_; }
     const TargetFormats& formats() const { return formats_; }
