@@ -5,6 +5,7 @@
 
 #include <cctype>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace vedute::json_checks {
@@ -95,12 +96,16 @@ void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::init
 float number(const Ctx& c, const json& j, const std::string& path, float lo, float hi) {
     if (!j.is_number()) c.fail(path, std::string("expected a number, got ") + typeName(j));
     double v = j.get<double>();
-    if (!std::isfinite(v) || v < lo || v > hi) {
+    // Compared as the float it becomes: a bound such as 0.95f lies below the
+    // decimal 0.95, which a written style holds for the float 0.95f.
+    const bool fits = std::isfinite(v) && std::abs(v) <= double(std::numeric_limits<float>::max());
+    const float f = fits ? float(v) : 0.0f;
+    if (!fits || f < lo || f > hi) {
         std::ostringstream s;
         s << "must be between " << lo << " and " << hi << " (got " << v << ")";
         c.fail(path, s.str());
     }
-    return float(v);
+    return f;
 }
 
 bool boolean(const Ctx& c, const json& j, const std::string& path) {
@@ -128,6 +133,16 @@ glm::vec3 color(const Ctx& c, const json& j, const std::string& path) {
     if (j.is_array() && j.size() == 3) {
         glm::vec3 out;
         for (int i = 0; i < 3; ++i) out[i] = srgbToLinear(number(c, j[i], path + "/" + std::to_string(i), 0.0f, 1.0f));
+        return out;
+    }
+    // {"linear": [r, g, b]}: linear values as they are (what render::writeStyle
+    // writes for a colour no sRGB value maps to exactly, such as a default).
+    if (j.is_object()) {
+        allowKeys(c, j, path, {"linear"});
+        const json& l = j.contains("linear") ? j["linear"] : json();
+        if (!l.is_array() || l.size() != 3) c.fail(path + "/linear", "expected [r, g, b] in 0..1 (linear)");
+        glm::vec3 out;
+        for (int i = 0; i < 3; ++i) out[i] = number(c, l[i], path + "/linear/" + std::to_string(i), 0.0f, 1.0f);
         return out;
     }
     c.fail(path, std::string("expected a colour \"#rrggbb\" or [r, g, b] in 0..1, got ") + typeName(j));

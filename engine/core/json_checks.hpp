@@ -49,7 +49,7 @@ void allowKeys(const Ctx& c, const json& obj, const std::string& path, std::init
 float number(const Ctx& c, const json& j, const std::string& path, float lo, float hi);
 bool boolean(const Ctx& c, const json& j, const std::string& path);
 std::string string(const Ctx& c, const json& j, const std::string& path);
-// "#rrggbb" or [r, g, b] in 0..1, sRGB; returned linear.
+// "#rrggbb" or [r, g, b] in 0..1, sRGB, or {"linear": [r, g, b]}; returned linear.
 glm::vec3 color(const Ctx& c, const json& j, const std::string& path);
 float srgbToLinear(float c);
 
