@@ -6,6 +6,8 @@ file(GLOB_RECURSE VEDUTE_ENGINE_SOURCES CONFIGURE_DEPENDS
 list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/baselines/")
 # The OpenImageIO module is loaded at run time, never linked (below).
 list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/image/oiio_module\\.cpp$")
+# The viewer's UI (Dear ImGui) is a library of its own, above the engine.
+list(FILTER VEDUTE_ENGINE_SOURCES EXCLUDE REGEX "/engine/ui/[^/]*\\.cpp$")
 
 vedute_embed_shaders(vedute_shaders ${PROJECT_SOURCE_DIR}/shaders)
 
@@ -47,3 +49,13 @@ target_sources(vedute_engine PRIVATE ${builtin_styles})
 file(GLOB VEDUTE_BASELINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/baselines/*.cpp)
 add_library(vedute_baselines STATIC ${VEDUTE_BASELINE_SOURCES})
 target_link_libraries(vedute_baselines PUBLIC vedute_engine PRIVATE vedute_warnings)
+
+# The viewer's UI (engine/ui/): Dear ImGui from Debian's libimgui-dev (a
+# static libimgui.a; its Vulkan backend needs a VkRenderPass and push
+# constants, so ui/ui_pass.cpp draws ImGui's geometry itself), the style
+# panel, the stats overlay. No windowing library: the viewer feeds input.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+file(GLOB VEDUTE_UI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+add_library(vedute_ui STATIC ${VEDUTE_UI_SOURCES})
+target_link_libraries(vedute_ui PUBLIC vedute_engine PkgConfig::IMGUI PRIVATE vedute_warnings)

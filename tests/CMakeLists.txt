@@ -61,3 +61,11 @@ foreach(name gltf cityjson osm style camera_path)
   add_test(NAME FuzzReplay.${name} COMMAND vedute_fuzz_replay_${name} ${inputs})
   set_tests_properties(FuzzReplay.${name} PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
 endforeach()
+
+# The viewer's UI (engine/ui): its own test binary, linked to vedute_ui.
+file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
+add_executable(vedute_ui_tests ${ui_test_sources})
+target_link_libraries(vedute_ui_tests PRIVATE vedute_ui vedute_test_support GTest::gtest_main vedute_warnings)
+gtest_discover_tests(vedute_ui_tests
+  PROPERTIES ENVIRONMENT "VEDUTE_TEST_DATA=${VEDUTE_TEST_DATA}"
+  DISCOVERY_TIMEOUT 60)
