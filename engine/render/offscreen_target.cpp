@@ -119,6 +119,22 @@ void OffscreenTarget::copyToReadback(VkCommandBuffer cmd) const {
     vkCmdPipelineBarrier2(cmd, &dep);
 }
 
+void OffscreenTarget::blitColorTo(VkCommandBuffer cmd, VkImage dst, uint32_t dstWidth, uint32_t dstHeight) const {
+    // After the read-back copy of the frame submitted before (same layout: an
+    // execution dependency; the blit only reads).
+    vk::imageBarrier(cmd, color_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT,
+                     VK_ACCESS_2_MEMORY_WRITE_BIT, VK_PIPELINE_STAGE_2_BLIT_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+    VkImageBlit region{};
+    region.srcSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.srcOffsets[1] = {int32_t(width_), int32_t(height_), 1};
+    region.dstSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+    region.dstOffsets[1] = {int32_t(dstWidth), int32_t(dstHeight), 1};
+    const bool sameSize = dstWidth == width_ && dstHeight == height_;
+    vkCmdBlitImage(cmd, color_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, dst, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1,
+                   &region, sameSize ? VK_FILTER_NEAREST : VK_FILTER_LINEAR);
+}
+
 image::ImageRGBA OffscreenTarget::read() const {
     readback_.invalidate();
     image::ImageRGBA img;

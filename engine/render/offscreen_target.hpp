@@ -30,6 +30,13 @@ public:
     void endPass(VkCommandBuffer cmd) const;
     // Records: copy the colour to the read-back buffer (after the last pass).
     void copyToReadback(VkCommandBuffer cmd) const;
+    // Records, in a command buffer submitted after a frame's (its read-back
+    // left the colour in TRANSFER_SRC_OPTIMAL): the resolved colour blitted
+    // to `dst` (in TRANSFER_DST_OPTIMAL, dstWidth x dstHeight; scaled
+    // linearly when the sizes differ). An sRGB `dst` gets sRGB-encoded
+    // values, as the 8-bit read-back does: how a viewer presents a frame.
+    // The next frame's first pass waits for the blit (its frame-start barrier).
+    void blitColorTo(VkCommandBuffer cmd, VkImage dst, uint32_t dstWidth, uint32_t dstHeight) const;
     // After the frame completed: the pixels as linear float RGBA.
     image::ImageRGBA read() const;
     // The same as image::toSrgb8(read()), without the float copy (16 bytes

@@ -78,6 +78,15 @@ std::unique_ptr<FramePass> PassList::replace(std::string_view name, std::unique_
     throw Error("renderer: no pass named '" + std::string(name) + "' to replace");
 }
 
+void PassList::insertBefore(std::string_view name, std::unique_ptr<FramePass> pass) {
+    for (auto it = passes_.begin(); it != passes_.end(); ++it)
+        if (name == (*it)->name()) {
+            passes_.insert(it, std::move(pass));
+            return;
+        }
+    throw Error("renderer: no pass named '" + std::string(name) + "' to insert before");
+}
+
 bool PassList::drawsStrokes() const {
     for (const auto& p : passes_)
         if (p->drawsStrokes()) return true;

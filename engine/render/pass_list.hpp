@@ -22,6 +22,8 @@ public:
     // Swaps the pass of this name (a benchmark baseline); the old one is
     // handed back, for the caller to retire. Throws when there is none.
     std::unique_ptr<FramePass> replace(std::string_view name, std::unique_ptr<FramePass> pass);
+    // Puts a pass just before the pass of this name. Throws when there is none.
+    void insertBefore(std::string_view name, std::unique_ptr<FramePass> pass);
     bool drawsStrokes() const;  // some pass draws the edges as strokes
 
     void prepare(FrameContext& f) const;

@@ -87,6 +87,8 @@ void Renderer::replacePass(std::string_view name, std::unique_ptr<FramePass> pas
     deletions_.retire(frameNumber_, passes_.replace(name, std::move(pass)));
 }
 
+void Renderer::addPass(std::unique_ptr<FramePass> pass) { passes_.insertBefore("readback", std::move(pass)); }
+
 Renderer::~Renderer() {
     ctx_.waitIdle();
     deletions_.flush();

@@ -51,6 +51,11 @@ public:
     // see engine/baselines/); the old one is destroyed once the frames that
     // used it completed.
     void replacePass(std::string_view name, std::unique_ptr<FramePass> pass);
+    // Appends a pass to the frame, after every drawing pass and just before
+    // "readback", so what it draws into the target is read back (and
+    // presented) too: how a viewer adds its overlay (a UI pass). Takes
+    // effect from the next frame.
+    void addPass(std::unique_ptr<FramePass> pass);
 
     vk::Context& context() const { return ctx_; }
     const TargetFormats& formats() const { return formats_; }
