@@ -5,6 +5,7 @@
 #include "common/app_options.hpp"
 #include "common/camera_options.hpp"
 #include "common/cli.hpp"
+#include "common/frame_output.hpp"
 #include "common/render_switches.hpp"
 #include "common/scene_source.hpp"
 
@@ -96,11 +97,7 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
     if (o.frames > 1) renderer.renderOffscreen(target, scene, cam, o.style);  // warm-up, not counted
     for (int i = 0; i < o.frames; ++i) r.frames.push_back(renderer.renderOffscreen(target, scene, cam, o.style));
     r.median = capture::medianFrame(r.frames);
-    // 8-bit formats straight from the read-back: no float copy of the frame.
-    if (image::isEightBitFormat(o.out))
-        image::writeImage8(o.out, target.readSrgb8());
-    else
-        image::writeImage(o.out, target.read());
+    cli::writeFrame(o.out, target);
 }
 
 capture::CaptureRecord recordOf(const Options& o) {
