@@ -50,7 +50,10 @@ double approachLog(double cur, double goal, double keep) {
 double wrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
 glm::dvec3 CameraPose::forward() const {
-    return {std::cos(yaw) * std::cos(pitch), std::sin(yaw) * std::cos(pitch), std::sin(pitch)};
+    // Straight down is exactly down (cos(pi/2) is 6e-17 in double): a plan
+    // view's eye is then exactly above its pivot.
+    const double c = std::abs(std::abs(pitch) - kPi / 2) < 1e-12 ? 0.0 : std::cos(pitch);
+    return {std::cos(yaw) * c, std::sin(yaw) * c, std::sin(pitch)};
 }
 
 glm::dvec3 CameraPose::up() const {

@@ -18,6 +18,12 @@ using render::CameraController;
 namespace {
 
 constexpr float kAspect = 16.0f / 9.0f;
+// Where a point lands on the GPU camera, in normalised image units: 5e-4
+// (a quarter of a pixel 1000 pixels wide). The controller's rays are exact
+// in double; the GPU camera (render::Camera::view) looks along eye + forward
+// summed in float, which turns it by up to ~3e-5 rad with the eye 2 km away
+// (1.1e-4 here).
+constexpr double kNdcTolerance = 5e-4;
 
 render::Framing cityFraming() {
     render::Framing f = render::framingOfBox({-500.0f, -400.0f, 0.0f}, {500.0f, 400.0f, 60.0f});
@@ -75,8 +81,8 @@ TEST(CameraController, ZoomKeepsThePointUnderTheCursor) {
     settle(c);
     EXPECT_NEAR(c.current().distance, before * std::pow(0.85, 3.0), 1e-6 * before);
     const glm::dvec2 at = ndcOf(c, p);
-    EXPECT_NEAR(at.x, cursor.x, 1e-4);
-    EXPECT_NEAR(at.y, cursor.y, 1e-4);
+    EXPECT_NEAR(at.x, cursor.x, kNdcTolerance);
+    EXPECT_NEAR(at.y, cursor.y, kNdcTolerance);
 }
 
 TEST(CameraController, PanKeepsTheGrabbedPointUnderTheCursor) {
@@ -87,8 +93,8 @@ TEST(CameraController, PanKeepsTheGrabbedPointUnderTheCursor) {
     settle(c);
     EXPECT_GT(glm::length(c.current().pivot - pivotBefore), 10.0);
     const glm::dvec2 at = ndcOf(c, grabbed);
-    EXPECT_NEAR(at.x, 0.1 - 0.3, 1e-4);
-    EXPECT_NEAR(at.y, 0.2 + 0.2, 1e-4);
+    EXPECT_NEAR(at.x, 0.1 - 0.3, kNdcTolerance);
+    EXPECT_NEAR(at.y, 0.2 + 0.2, kNdcTolerance);
 }
 
 TEST(CameraController, OrbitTurnsAboutThePointUnderTheCursor) {
@@ -101,8 +107,8 @@ TEST(CameraController, OrbitTurnsAboutThePointUnderTheCursor) {
     EXPECT_NEAR(c.current().yaw, yaw - 80.0 * 0.005, 1e-9);
     EXPECT_NEAR(c.current().pitch, pitch - 30.0 * 0.005, 1e-9);
     const glm::dvec2 at = ndcOf(c, p);
-    EXPECT_NEAR(at.x, cursor.x, 1e-4);
-    EXPECT_NEAR(at.y, cursor.y, 1e-4);
+    EXPECT_NEAR(at.x, cursor.x, kNdcTolerance);
+    EXPECT_NEAR(at.y, cursor.y, kNdcTolerance);
     c.orbit(p, 0.0, -1e5);  // never below the horizon
     EXPECT_LE(c.goal().pitch, -0.02 + 1e-12);
 }
@@ -119,8 +125,8 @@ TEST(CameraController, PlanViewOrbitOnlyTurnsAndZoomKeepsThePoint) {
     settle(c);
     EXPECT_NEAR(c.current().orthoHeight, h * 0.85 * 0.85, 1e-6 * h);
     const glm::dvec2 at = ndcOf(c, p);
-    EXPECT_NEAR(at.x, 0.5, 1e-4);
-    EXPECT_NEAR(at.y, 0.5, 1e-4);
+    EXPECT_NEAR(at.x, 0.5, kNdcTolerance);
+    EXPECT_NEAR(at.y, 0.5, kNdcTolerance);
 }
 
 // The same input, shown at 30 and at 120 frames a second, is at the same
@@ -145,24 +151,33 @@ TEST(CameraController, DampedMotionIsTheSameAt30And120Fps) {
 }
 
 TEST(CameraController, FlyingIsTheSameAt30And120Fps) {
-    auto run = [](int fps) {
+    auto run = [](int fps, bool turn) {
         CameraController c(cityFraming(), glm::dvec3(0.0), kAspect);
         c.preset(render::CameraPreset::Street, kAspect);
         settle(c);
         const glm::dvec3 start = c.current().eye();
-        for (int i = 0; i < fps; ++i) {  // one second: forward and to the right, turning
-            c.setFlyInput({1.0, 0.5, 0.0});
-            c.look(120.0 / fps, 0.0);
+        if (turn) c.look(120.0, -40.0);
+        const int frames = turn ? fps / 2 : fps;  // one second forward, right and up; or half a second turning in place
+        for (int i = 0; i < frames; ++i) {
+            c.setFlyInput(turn ? glm::dvec3(0.0) : glm::dvec3(1.0, 0.5, 0.25));
             c.update(1.0 / fps);
         }
         return std::make_pair(c.current().eye() - start, c);
     };
-    const auto [a, ca] = run(30);
-    const auto [b, cb] = run(120);
+    const auto [a, ca] = run(30, false);
+    const auto [b, cb] = run(120, false);
     EXPECT_GT(glm::length(a), 5.0);  // it moved (at least 10 m/s, less the lag)
-    // Look turns are steps: equal to 1e-3 m over a second of flight.
-    EXPECT_LE(glm::length(a - b), 1e-3);
+    EXPECT_LE(glm::length(a - b), 1e-6);
     EXPECT_EQ(ca.mode(), render::CameraMode::Fly);
+    // A turn given at once (a drag's step) settles the same way at both rates.
+    // (Turning while moving samples the direction once a frame: that input,
+    // not the damping, differs with the frame rate.)
+    const auto [ta, tca] = run(30, true);
+    const auto [tb, tcb] = run(120, true);
+    EXPECT_NEAR(tca.current().yaw, tcb.current().yaw, 1e-9);
+    EXPECT_NEAR(tca.current().pitch, tcb.current().pitch, 1e-9);
+    EXPECT_GT(tca.current().yaw, tca.goal().yaw + 1e-4);  // still turning after 0.5 s (6 time constants)
+    EXPECT_LE(glm::length(ta - tb), 1e-6);
 }
 
 // A model 1e6 m from the world origin (rebased for the GPU) gets the camera

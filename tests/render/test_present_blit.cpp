@@ -95,7 +95,8 @@ TEST_F(PresentBlit, BlitToAnSrgbImageMatchesTheEightBitReadback) {
     render::Renderer renderer(ctx, target.formats());
     renderer.renderOffscreen(target, scene, boxCamera(), test::testStyle());
 
-    vk::Image dst(ctx, {w, h, VK_FORMAT_B8G8R8A8_SRGB, VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+    vk::Image dst(ctx, {w, h, VK_FORMAT_B8G8R8A8_SRGB, VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT},  // (vk::Image makes a view)
                   "blit test image");
     vk::Buffer out(ctx, VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "blit test");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
