@@ -1,5 +1,6 @@
 add_library(vedute_cli STATIC common/cli.cpp common/app_options.cpp common/camera_options.cpp
-                              common/render_switches.cpp common/scene_source.cpp)
+                              common/render_switches.cpp common/scene_source.cpp
+                              common/frame_output.cpp)
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
@@ -22,3 +23,11 @@ add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/growth_chec
 target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 target_compile_definitions(vedute-bench PRIVATE VEDUTE_GIT_REVISION="${VEDUTE_GIT_REVISION}")
 install(TARGETS vedute-bench)
+
+# The interactive viewer: the only app with a window (GLFW); capture and
+# bench never link it.
+find_package(glfw3 3.3 REQUIRED)
+add_executable(vedute-view view/main.cpp view/path_recorder.cpp view/presenter.cpp view/view_options.cpp
+                           view/viewer.cpp view/window.cpp)
+target_link_libraries(vedute-view PRIVATE vedute_cli vedute_engine glfw vedute_warnings)
+install(TARGETS vedute-view)

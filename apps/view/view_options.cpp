@@ -1,0 +1,110 @@
+#include "view_options.hpp"
+
+#include "core/error.hpp"
+#include "image/image_io.hpp"
+#include "render/camera_path_file.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <sstream>
+
+namespace vedute::view {
+
+namespace {
+
+const char* kKeys =
+    "Keys: left drag orbits about the point under the cursor (fly mode: looks around), right or\n"
+    "middle drag (or shift + left) pans, the wheel zooms toward the cursor; Tab switches orbit and fly\n"
+    "mode (W A S D move, Q E down and up, shift faster); 1 bird's-eye, 2 oblique, 3 top (orthographic),\n"
+    "4 street level; F frames the city; K records a keyframe, L records continuously (again: stops),\n"
+    "P plays the camera path (again: stops); F12 writes a screenshot; H prints this; Esc quits.";
+
+VkPresentModeKHR parsePresentMode(const std::string& s) {
+    if (s == "fifo") return VK_PRESENT_MODE_FIFO_KHR;
+    if (s == "mailbox") return VK_PRESENT_MODE_MAILBOX_KHR;
+    if (s == "immediate") return VK_PRESENT_MODE_IMMEDIATE_KHR;
+    throw Error("--present: must be fifo, mailbox or immediate (got " + s + ")");
+}
+
+}  // namespace
+
+const char* keyHelp() { return kKeys; }
+
+cli::Parser makeViewParser() {
+    cli::Parser p("vedute-view", "[options]",
+                  std::string("Shows a synthetic city (or a loaded model) in a window, drawn by the same renderer as\n"
+                              "vedute-capture, with a camera you move.\n\n") + kKeys);
+    p.section("City");
+    cli::addBuildingsOption(p);
+    cli::addCityOptions(p);
+    p.section("Camera (the first view)");
+    cli::addCameraOptions(p);
+    p.section("Window");
+    cli::addImageOptions(p, {1280, 720, 4});
+    cli::addStyleOption(p);
+    p.option("present", "fifo|mailbox|immediate", "fifo",
+             "present mode (fifo: in step with the display; falls back to fifo with a warning)");
+    p.section("Screenshots and camera paths");
+    p.option("screenshot", "FILE", "", "on exit, write the last frame as vedute-capture would (.png, .jpg, .tif, .exr)");
+    p.option("screenshot-scale", "K", "1", "screenshots (F12, --screenshot) at K times the window's size (1..8)");
+    p.option("camera-path", "FILE", "", "camera path JSON (format: README) that P plays");
+    p.flag("play", "play --camera-path at once");
+    p.option("record-path", "FILE", "vedute-path.json", "where K and L save the recorded camera path");
+    p.section("Scripted runs (tests, demos)");
+    p.option("frames", "N", "0", "quit after N frames (0: when the window is closed)");
+    p.option("resize-at", "FRAME:WxH,...", "", "resize the window after FRAME frames to W x H (screen units)");
+    p.section("Culling and edges (baselines)");
+    cli::addRenderSwitches(p);
+    p.section("Device");
+    cli::addDeviceOptions(p);
+    return p;
+}
+
+std::vector<ScriptedResize> parseResizes(const std::string& s) {
+    std::vector<ScriptedResize> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        ScriptedResize r;
+        unsigned long long frame = 0;
+        int w = 0, h = 0;
+        char colon = 0, x = 0, extra = 0;
+        std::istringstream one(item);
+        if (!(one >> frame >> colon >> w >> x >> h) || colon != ':' || (x != 'x' && x != 'X') || (one >> extra) ||
+            w < 1 || h < 1 || w > 16384 || h > 16384)
+            throw Error("--resize-at: expected FRAME:WxH with W and H in 1..16384 (got '" + item + "')");
+        if (!out.empty() && frame <= out.back().frame)
+            throw Error("--resize-at: frames must increase (got '" + item + "')");
+        r.frame = frame;
+        r.width = w;
+        r.height = h;
+        out.push_back(r);
+    }
+    return out;
+}
+
+ViewOptions readViewOptions(const cli::Parser& p) {
+    ViewOptions o;
+    o.device = cli::readDeviceOptions(p);
+    o.city = cli::readCityOptions(p);
+    o.image = cli::readImageOptions(p);
+    o.camera = cli::readCameraOptions(p);
+    o.switches = cli::readRenderSwitches(p);
+    o.present = parsePresentMode(p.str("present"));
+    o.frames = uint64_t(p.integer("frames", 0, INT64_MAX));
+    o.screenshot = p.str("screenshot");
+    if (!o.screenshot.empty()) image::checkImageOutput(o.screenshot);
+    o.screenshotScale = uint32_t(p.integer("screenshot-scale", 1, 8));
+    if (std::max(o.image.width, o.image.height) * o.screenshotScale > 16384)
+        throw Error("--screenshot-scale: the screenshot would be over 16384 pixels wide or high");
+    o.resizes = parseResizes(p.str("resize-at"));
+    o.cameraPath = p.str("camera-path");
+    o.play = p.isSet("play");
+    if (o.play && o.cameraPath.empty()) throw Error("--play: needs --camera-path FILE");
+    if (!o.cameraPath.empty()) (void)render::loadCameraPath(o.cameraPath);  // a broken file fails now
+    o.recordPath = p.str("record-path");
+    o.style = cli::readStyle(p);
+    return o;
+}
+
+}  // namespace vedute::view

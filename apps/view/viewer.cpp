@@ -1,0 +1,269 @@
+#include "viewer.hpp"
+
+#include "common/frame_output.hpp"
+#include "common/render_switches.hpp"
+#include "core/error.hpp"
+#include "render/camera_path_file.hpp"
+#include "vk/context.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+
+namespace vedute::view {
+
+namespace {
+
+render::TargetFormats formatsWith(VkSampleCountFlagBits samples) {
+    render::TargetFormats f;
+    f.samples = samples;
+    return f;
+}
+
+double secondsNow() {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+Viewer::Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context& ctx, Window& window,
+               Presenter& presenter, const render::SceneBuffers& buffers)
+    : o_(o),
+      scene_(scene),
+      ctx_(ctx),
+      window_(window),
+      presenter_(presenter),
+      buffers_(buffers),
+      samples_(render::supportedSamples(ctx, o.image.msaa)),
+      renderer_(ctx, formatsWith(samples_)),
+      style_(o.style),
+      camera_(scene.framing, scene.origin, 1.0f),
+      boxes_(render::objectBoxes(scene.mesh)) {
+    cli::configure(renderer_, o.switches);
+    fitToWindow();
+    camera_.setCamera(cli::makeCamera(o.camera, scene.framing, aspect()), true);
+    if (!o.camera.eye && o.camera.preset == render::CameraPreset::Street) camera_.setMode(render::CameraMode::Fly);
+    if (o.play) player_.start(render::loadCameraPath(o.cameraPath));
+}
+
+void Viewer::say(const std::string& line) const {
+    if (!o_.device.quiet) std::printf("vedute-view: %s\n", line.c_str());
+}
+
+float Viewer::aspect() const { return float(target_->width()) / float(target_->height()); }
+
+void Viewer::fitToWindow() {
+    const VkExtent2D fb = window_.framebufferSize();
+    if (presenter_.fit(fb)) {
+        const VkExtent2D e = presenter_.swapchain().extent();
+        say("swapchain recreated: " + std::to_string(e.width) + "x" + std::to_string(e.height));
+    }
+    if (target_ && target_->width() == fb.width && target_->height() == fb.height) return;
+    if (target_) {
+        if (auto s = renderer_.finish()) latest_ = s;
+        ctx_.waitIdle();  // the last present still reads the old target
+    }
+    target_ = std::make_unique<render::OffscreenTarget>(ctx_, fb.width, fb.height, samples_);
+}
+
+void Viewer::scriptedResize() {
+    for (const ScriptedResize& r : o_.resizes)
+        if (r.frame == frames_) window_.setSize(r.width, r.height);
+}
+
+int Viewer::run() {
+    say(ctx_.deviceName() + ", " + std::to_string(target_->width()) + "x" + std::to_string(target_->height()) +
+        ", present mode " + vk::presentModeName(presenter_.swapchain().presentMode()) + "; H lists the keys");
+    const double start = secondsNow();
+    double last = start;
+    while (!window_.shouldClose()) {
+        window_.pollEvents();
+        if (window_.shouldClose()) break;
+        scriptedResize();
+        fitToWindow();
+        const double now = secondsNow();
+        const double dt = std::clamp(now - last, 0.0, 0.25);  // a stall does not fling the camera
+        last = now;
+        clockS_ = now - start;
+        handleInput(window_.takeInput());
+        if (onFrame_) onFrame_(style_, latest_);
+        if (player_.playing()) camera_.setCamera(player_.step(dt), true);
+        camera_.update(dt);
+        shown_ = camera_.camera();
+        if (recorder_.tick(shown_, clockS_)) pathUnsaved_ = true;
+        if (auto s = renderer_.submitOffscreen(*target_, buffers_, shown_, style_)) latest_ = s;
+        presenter_.present(*target_);
+        ++frames_;
+        if (screenshotAsked_) screenshot(nextScreenshotName());
+        screenshotAsked_ = false;
+        if (o_.frames > 0 && frames_ >= o_.frames) break;
+    }
+    if (auto s = renderer_.finish()) latest_ = s;
+    if (!o_.screenshot.empty()) screenshot(o_.screenshot);
+    if (pathUnsaved_) savePath();
+    const double seconds = secondsNow() - start;
+    say(std::to_string(frames_) + " frames in " + std::to_string(seconds) + " s; swapchain recreated " +
+        std::to_string(presenter_.recreations()) + " times");
+    if (ctx_.validationErrors() > 0)
+        throw Error("validation: " + std::to_string(ctx_.validationErrors()) + " Vulkan validation error(s) (see above)");
+    return 0;
+}
+
+glm::dvec2 Viewer::ndc(glm::dvec2 cursor) const {
+    const glm::dvec2 size = window_.windowSize();
+    return cursor / size * 2.0 - 1.0;
+}
+
+glm::dvec3 Viewer::pointUnder(glm::dvec2 cursor) const {
+    const render::Ray r = camera_.toLocal(camera_.ray(ndc(cursor), aspect()));
+    return camera_.toWorld(render::pointUnderRay(r, boxes_, scene_.framing.min.z, camera_.current().distance));
+}
+
+void Viewer::handleInput(const Input& in) {
+    const bool keys = !uiWantsKeyboard_ || !uiWantsKeyboard_();
+    const bool mouse = !uiWantsMouse_ || !uiWantsMouse_();
+    if (keys)
+        for (const Input::Key& k : in.keys) onKey(k);
+    flyInput();
+    if (!mouse) {
+        drag_.reset();
+        return;
+    }
+    for (const Input::Button& b : in.buttons) onButton(b);
+    const bool moved = in.cursorDelta.x != 0.0 || in.cursorDelta.y != 0.0;
+    if (drag_ && moved) {
+        player_.stop();
+        if (drag_->pan)
+            camera_.pan(drag_->anchor, ndc(in.cursor), aspect());
+        else if (camera_.mode() == render::CameraMode::Fly)
+            camera_.look(in.cursorDelta.x, in.cursorDelta.y);
+        else
+            camera_.orbit(drag_->anchor, in.cursorDelta.x, in.cursorDelta.y);
+    }
+    if (in.scroll != 0.0) {
+        player_.stop();
+        camera_.zoom(pointUnder(in.cursor), in.scroll);
+    }
+}
+
+void Viewer::onButton(const Input::Button& b) {
+    if (!b.pressed) {
+        if (drag_ && drag_->button == b.button) drag_.reset();
+        return;
+    }
+    const bool pan = b.button == GLFW_MOUSE_BUTTON_RIGHT || b.button == GLFW_MOUSE_BUTTON_MIDDLE ||
+                     (b.button == GLFW_MOUSE_BUTTON_LEFT && (b.mods & GLFW_MOD_SHIFT));
+    if (b.button != GLFW_MOUSE_BUTTON_LEFT && !pan) return;
+    drag_ = Drag{b.button, pan, pointUnder(b.at)};
+}
+
+void Viewer::flyInput() {
+    const bool keys = !uiWantsKeyboard_ || !uiWantsKeyboard_();
+    if (!keys || camera_.mode() != render::CameraMode::Fly) {
+        camera_.setFlyInput(glm::dvec3(0.0));
+        return;
+    }
+    auto axis = [&](int plus, int minus) { return double(window_.keyHeld(plus)) - double(window_.keyHeld(minus)); };
+    const glm::dvec3 move(axis(GLFW_KEY_W, GLFW_KEY_S), axis(GLFW_KEY_D, GLFW_KEY_A), axis(GLFW_KEY_E, GLFW_KEY_Q));
+    if (move != glm::dvec3(0.0)) player_.stop();
+    const bool fast = window_.keyHeld(GLFW_KEY_LEFT_SHIFT) || window_.keyHeld(GLFW_KEY_RIGHT_SHIFT);
+    camera_.setFlyInput(move, fast ? 4.0 : 1.0);
+}
+
+void Viewer::onKey(const Input::Key& k) {
+    auto preset = [&](render::CameraPreset p) {
+        player_.stop();
+        camera_.preset(p, aspect());
+    };
+    switch (k.key) {
+        case GLFW_KEY_ESCAPE: window_.requestClose(); break;
+        case GLFW_KEY_1: preset(render::CameraPreset::Birdseye); break;
+        case GLFW_KEY_2: preset(render::CameraPreset::Oblique); break;
+        case GLFW_KEY_3: preset(render::CameraPreset::Top); break;
+        case GLFW_KEY_4: preset(render::CameraPreset::Street); break;
+        case GLFW_KEY_F: player_.stop(); camera_.frameScene(aspect()); break;
+        case GLFW_KEY_TAB:
+            camera_.setMode(camera_.mode() == render::CameraMode::Fly ? render::CameraMode::Orbit
+                                                                       : render::CameraMode::Fly);
+            say(camera_.mode() == render::CameraMode::Fly ? "fly mode" : "orbit mode");
+            break;
+        case GLFW_KEY_K: recordKeyframe(); break;
+        case GLFW_KEY_L:
+            recorder_.toggleContinuous();
+            say(recorder_.continuous() ? "recording the camera path" : "recording stopped");
+            if (!recorder_.continuous()) savePath();
+            break;
+        case GLFW_KEY_P: togglePlayback(); break;
+        case GLFW_KEY_F12: screenshotAsked_ = true; break;
+        case GLFW_KEY_H: std::printf("%s\n", keyHelp()); break;
+        default: break;
+    }
+}
+
+void Viewer::recordKeyframe() {
+    std::string why;
+    if (!recorder_.add(shown_, clockS_, &why)) {
+        say(why);
+        return;
+    }
+    say("keyframe " + std::to_string(recorder_.path().keyframes.size()) + " at " +
+        std::to_string(recorder_.path().keyframes.back().time) + " s");
+    savePath();
+}
+
+void Viewer::savePath() {
+    if (recorder_.empty()) return;
+    try {
+        render::writeCameraPath(o_.recordPath, recorder_.path());
+        say("camera path saved to " + o_.recordPath);
+        pathUnsaved_ = false;
+    } catch (const Error& e) {
+        std::fprintf(stderr, "vedute-view: %s\n", e.what());
+    }
+}
+
+void Viewer::togglePlayback() {
+    if (player_.playing()) {
+        player_.stop();
+        say("playback stopped");
+    } else if (!o_.cameraPath.empty()) {
+        player_.start(render::loadCameraPath(o_.cameraPath));
+        say("playing " + o_.cameraPath);
+    } else if (!recorder_.empty()) {
+        player_.start(recorder_.path());
+        say("playing the recorded path");
+    } else {
+        say("no camera path to play: record one (K, L) or give --camera-path");
+    }
+}
+
+std::string Viewer::nextScreenshotName() const {
+    for (int i = 1;; ++i) {
+        char name[32];
+        std::snprintf(name, sizeof name, "vedute-view-%03d.png", i);
+        if (!std::filesystem::exists(name)) return name;
+    }
+}
+
+// Through the capture's code: the frame's read-back written as vedute-capture
+// writes it; at a multiple of the window's size, the same camera rendered
+// again into a target that size.
+void Viewer::screenshot(const std::string& path) {
+    if (auto s = renderer_.finish()) latest_ = s;
+    const uint32_t k = o_.screenshotScale;
+    if (k == 1) {
+        cli::writeFrame(path, *target_);
+    } else {
+        render::OffscreenTarget big(ctx_, target_->width() * k, target_->height() * k, samples_);
+        renderer_.renderOffscreen(big, buffers_, shown_, style_);
+        cli::writeFrame(path, big);
+        ctx_.waitIdle();
+    }
+    say("wrote " + path + " (" + std::to_string(target_->width() * k) + "x" + std::to_string(target_->height() * k) +
+        ")");
+}
+
+}  // namespace vedute::view

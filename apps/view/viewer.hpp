@@ -1,0 +1,96 @@
+// vedute-view's frame loop: input to the camera controller, the frame drawn
+// by the renderer (the same passes as vedute-capture) into an offscreen
+// target the size of the window's framebuffer, and presented; screenshots,
+// camera-path recording and playback, scripted resizes and frame counts.
+//
+// Hooks for a UI drawn over the city (a Dear ImGui panel): its pass goes in
+// with renderer().addPass(pass) (drawn after the city, before the read-back,
+// so screenshots show it too unless it skips them); setFrameCallback runs
+// before each frame with the style it may change and the latest statistics;
+// setInputClaim lets it keep the mouse or the keyboard (WantCaptureMouse /
+// WantCaptureKeyboard) before the camera sees them.
+#pragma once
+
+#include "path_recorder.hpp"
+#include "presenter.hpp"
+#include "view_options.hpp"
+#include "window.hpp"
+
+#include "common/scene_source.hpp"
+#include "render/camera_controller.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+namespace vedute::view {
+
+class Viewer {
+public:
+    using FrameCallback = std::function<void(render::Style& style, const std::optional<render::FrameStats>& latest)>;
+
+    Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context& ctx, Window& window,
+           Presenter& presenter, const render::SceneBuffers& buffers);
+
+    render::Renderer& renderer() { return renderer_; }
+    void setFrameCallback(FrameCallback f) { onFrame_ = std::move(f); }
+    void setInputClaim(std::function<bool()> wantsMouse, std::function<bool()> wantsKeyboard) {
+        uiWantsMouse_ = std::move(wantsMouse);
+        uiWantsKeyboard_ = std::move(wantsKeyboard);
+    }
+
+    // Runs until the window closes, Esc, or --frames; then writes
+    // --screenshot. Returns the exit code.
+    int run();
+
+private:
+    struct Drag {
+        int button;
+        bool pan;
+        glm::dvec3 anchor;  // world: the point under the cursor at the press
+    };
+    void fitToWindow();
+    void scriptedResize();
+    void handleInput(const Input& in);
+    void onKey(const Input::Key& k);
+    void onButton(const Input::Button& b);
+    void flyInput();
+    glm::dvec2 ndc(glm::dvec2 cursor) const;
+    glm::dvec3 pointUnder(glm::dvec2 cursor) const;
+    float aspect() const;
+    void recordKeyframe();
+    void savePath();
+    void togglePlayback();
+    void screenshot(const std::string& path);
+    std::string nextScreenshotName() const;
+    void say(const std::string& line) const;
+
+    const ViewOptions& o_;
+    const cli::LoadedScene& scene_;
+    vk::Context& ctx_;
+    Window& window_;
+    Presenter& presenter_;
+    const render::SceneBuffers& buffers_;
+    VkSampleCountFlagBits samples_;
+    std::unique_ptr<render::OffscreenTarget> target_;
+    render::Renderer renderer_;
+    render::Style style_;
+    render::CameraController camera_;
+    std::vector<render::Box> boxes_;
+    render::Camera shown_;  // the last frame's camera
+    PathRecorder recorder_;
+    PathPlayer player_;
+    std::optional<Drag> drag_;
+    FrameCallback onFrame_;
+    std::function<bool()> uiWantsMouse_, uiWantsKeyboard_;
+    std::optional<render::FrameStats> latest_;
+    uint64_t frames_ = 0;
+    double clockS_ = 0.0;  // seconds since the loop started
+    bool screenshotAsked_ = false, pathUnsaved_ = false;
+};
+
+}  // namespace vedute::view
