@@ -44,6 +44,14 @@ if(TARGET vedute_apps_tests)
   target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/bench/growth_check.cpp)
 endif()
 
+# The viewer: its tests run vedute-view under xvfb-run; its camera-path
+# recorder (apps/view) is unit-tested here.
+if(TARGET vedute_apps_tests)
+  add_dependencies(vedute_apps_tests vedute-view)
+  target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_VIEW_EXE="$<TARGET_FILE:vedute-view>")
+  target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view/path_recorder.cpp)
+endif()
+
 # The fuzz targets (tests/fuzz/) replayed without libFuzzer over their seeds
 # and kept findings, in this build (under the sanitizers in build-asan):
 # ctest FuzzReplay.<name>. scripts/fuzz.sh fuzzes them with clang.

@@ -27,7 +27,7 @@ bool PathRecorder::add(const render::Camera& cam, double now, std::string* why) 
 
 bool PathRecorder::tick(const render::Camera& cam, double now) {
     if (!continuous_) return false;
-    if (!path_.keyframes.empty() && now - startS_ < path_.keyframes.back().time + kContinuousStepS) return false;
+    if (!path_.keyframes.empty() && now - startS_ < path_.keyframes.back().time + kContinuousStepS - 1e-9) return false;
     return add(cam, now, nullptr);
 }
 

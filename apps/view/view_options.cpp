@@ -4,6 +4,8 @@
 #include "image/image_io.hpp"
 #include "render/camera_path_file.hpp"
 
+#include <GLFW/glfw3.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <sstream>
@@ -53,6 +55,7 @@ cli::Parser makeViewParser() {
     p.section("Scripted runs (tests, demos)");
     p.option("frames", "N", "0", "quit after N frames (0: when the window is closed)");
     p.option("resize-at", "FRAME:WxH,...", "", "resize the window after FRAME frames to W x H (screen units)");
+    p.option("keys-at", "FRAME:KEY,...", "", "press KEY after FRAME frames (0-9, A-Z, F1-F12, TAB, ESC), e.g. 2:K,5:2,9:F12");
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -83,6 +86,37 @@ std::vector<ScriptedResize> parseResizes(const std::string& s) {
     return out;
 }
 
+namespace {
+int keyCode(const std::string& name) {
+    if (name.size() == 1 && name[0] >= '0' && name[0] <= '9') return GLFW_KEY_0 + (name[0] - '0');
+    if (name.size() == 1 && name[0] >= 'A' && name[0] <= 'Z') return GLFW_KEY_A + (name[0] - 'A');
+    if (name == "TAB") return GLFW_KEY_TAB;
+    if (name == "ESC") return GLFW_KEY_ESCAPE;
+    if (name.size() >= 2 && name.size() <= 3 && name[0] == 'F') {
+        const int n = std::atoi(name.c_str() + 1);
+        if (n >= 1 && n <= 12 && name.find_first_not_of("0123456789", 1) == std::string::npos) return GLFW_KEY_F1 + n - 1;
+    }
+    return 0;
+}
+}  // namespace
+
+std::vector<ScriptedKey> parseKeys(const std::string& s) {
+    std::vector<ScriptedKey> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        const size_t colon = item.find(':');
+        char* end = nullptr;
+        const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+        const int key = colon == std::string::npos ? 0 : keyCode(item.substr(colon + 1));
+        if (colon == std::string::npos || colon == 0 || end != item.c_str() + colon || key == 0)
+            throw Error("--keys-at: expected FRAME:KEY with KEY one of 0-9, A-Z, F1-F12, TAB, ESC (got '" + item + "')");
+        if (!out.empty() && frame < out.back().frame) throw Error("--keys-at: frames must not decrease (got '" + item + "')");
+        out.push_back({frame, key});
+    }
+    return out;
+}
+
 ViewOptions readViewOptions(const cli::Parser& p) {
     ViewOptions o;
     o.device = cli::readDeviceOptions(p);
@@ -98,6 +132,7 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     if (std::max(o.image.width, o.image.height) * o.screenshotScale > 16384)
         throw Error("--screenshot-scale: the screenshot would be over 16384 pixels wide or high");
     o.resizes = parseResizes(p.str("resize-at"));
+    o.keys = parseKeys(p.str("keys-at"));
     o.cameraPath = p.str("camera-path");
     o.play = p.isSet("play");
     if (o.play && o.cameraPath.empty()) throw Error("--play: needs --camera-path FILE");

@@ -24,6 +24,13 @@ struct ScriptedResize {
     int width = 0, height = 0;
 };
 
+// --keys-at FRAME:KEY: after that many frames the key is pressed (tests,
+// demos), handled as a real press.
+struct ScriptedKey {
+    uint64_t frame = 0;
+    int key = 0;  // GLFW_KEY_*
+};
+
 struct ViewOptions {
     cli::CityOptions city;
     cli::CameraOptions camera;
@@ -36,6 +43,7 @@ struct ViewOptions {
     std::string screenshot;      // written from the last frame on exit
     uint32_t screenshotScale = 1;
     std::vector<ScriptedResize> resizes;  // by frame
+    std::vector<ScriptedKey> keys;        // by frame
     std::string cameraPath;      // played back with P (or at once with --play)
     bool play = false;
     std::string recordPath = "vedute-path.json";  // where K and L record to
@@ -49,5 +57,7 @@ ViewOptions readViewOptions(const cli::Parser& p);
 
 // "40:640x480,80:800x600" (frames increasing).
 std::vector<ScriptedResize> parseResizes(const std::string& s);
+// "2:K,5:2,9:F12" (frames not decreasing); keys 0-9, A-Z, F1-F12, TAB, ESC.
+std::vector<ScriptedKey> parseKeys(const std::string& s);
 
 }  // namespace vedute::view

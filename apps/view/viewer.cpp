@@ -88,7 +88,10 @@ int Viewer::run() {
         const double dt = std::clamp(now - last, 0.0, 0.25);  // a stall does not fling the camera
         last = now;
         clockS_ = now - start;
-        handleInput(window_.takeInput());
+        Input in = window_.takeInput();
+        for (const ScriptedKey& k : o_.keys)
+            if (k.frame == frames_) in.keys.push_back({k.key, 0});
+        handleInput(in);
         if (onFrame_) onFrame_(style_, latest_);
         if (player_.playing()) camera_.setCamera(player_.step(dt), true);
         camera_.update(dt);

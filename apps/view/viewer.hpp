@@ -1,7 +1,8 @@
 // vedute-view's frame loop: input to the camera controller, the frame drawn
 // by the renderer (the same passes as vedute-capture) into an offscreen
 // target the size of the window's framebuffer, and presented; screenshots,
-// camera-path recording and playback, scripted resizes and frame counts.
+// camera-path recording and playback, scripted resizes, key presses and
+// frame counts.
 //
 // Hooks for a UI drawn over the city (a Dear ImGui panel): its pass goes in
 // with renderer().addPass(pass) (drawn after the city, before the read-back,
