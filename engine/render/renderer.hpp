@@ -52,7 +52,9 @@ public:
     // used it completed.
     void replacePass(std::string_view name, std::unique_ptr<FramePass> pass);
     // Adds a pass to the frame just before the pass of this name (an
-    // overlay such as the viewer's UI: after the edges, before the read-back).
+    // overlay such as the viewer's UI: after the edges, before the
+    // read-back, so what it draws is read back and presented too). Takes
+    // effect from the next frame.
     void addPass(std::unique_ptr<FramePass> pass, std::string_view before = "readback");
 
     vk::Context& context() const { return ctx_; }
