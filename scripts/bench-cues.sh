@@ -7,7 +7,9 @@
 # variant, and the targets' ratios (ground shadows <= 25 % and windows <= 15 %
 # of the face pass, the shadow map <= 30 % of the frame).
 #   scripts/bench-cues.sh [OUT] [SIZES]   (bench-cues/, 10000,100000)
-#   environment: BUILD_DIR (build), BASE_STYLE (architect), LP_NUM_THREADS (2)
+#   environment: BUILD_DIR (build), BASE_STYLE (architect), LP_NUM_THREADS (2),
+#   VARIANTS (all of them: "off hard soft hatched windows shadow_map all";
+#   "off" always runs, the ratios need it)
 # The variants are the base style with the cue sections changed, written to
 # OUT as JSON files. About 10 minutes on a 2-core machine with llvmpipe; run
 # it on a quiet machine (it fills Mesa's shader cache first, untimed).
@@ -23,7 +25,8 @@ export LP_NUM_THREADS="${LP_NUM_THREADS:-2}"
 command -v python3 >/dev/null || { echo "bench-cues.sh: needs python3 (to write the style variants)" >&2; exit 1; }
 mkdir -p "$out"
 
-variants=(off hard soft hatched windows shadow_map all)
+read -r -a variants <<<"${VARIANTS:-off hard soft hatched windows shadow_map all}"
+[[ " ${variants[*]} " == *" off "* ]] || variants=(off "${variants[@]}")
 python3 - "$root/styles/$base.json" "$out" "${variants[@]}" <<'PY'
 import json, sys
 base, out, names = sys.argv[1], sys.argv[2], sys.argv[3:]
@@ -73,6 +76,8 @@ for w in ("orbit", "street"):
                   f"{med(r, 'shadow_map'):.1f} | {med(r, 'edges'):.1f} |")
         t_off = med(off, "tone") + med(off, "tone_late")
         def ratio(n, what):
+            if n not in runs:
+                return float("nan")
             r = runs[n][i]
             if what == "ground":
                 return sum(med(r, k) for k in r["summary"]["passes_ms"] if k.startswith("shadow") and k != "shadow_map") / t_off
