@@ -98,6 +98,12 @@ struct CityMesh {
     // entry k - 1; at most kMaxHintColors). Only the glTF loader sets them
     // (material baseColorFactor); the synthetic city, CityJSON and OSM have none.
     std::vector<glm::vec3> hintColors;
+    // Every shell is closed and wound as `indices` says (the generator's
+    // buildings, trees and prisms): seen from the light, its faces turned
+    // away lie behind ones turned toward it, so the shadow map may leave
+    // them out. Loaded models may have open surfaces (models::loadModel
+    // clears it).
+    bool closedShells = true;
 };
 
 // Appends one building's faces (walls, roof, bottom) and feature edges, and

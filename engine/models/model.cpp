@@ -22,10 +22,15 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
     };
     if (!std::filesystem::exists(path)) throw Error(path + ": no such file");
     if (std::filesystem::is_directory(path)) throw Error(path + ": is a directory, not a model file");
-    if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
-    if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
-    if (ends(".osm")) return loadOsm(path, opts);
-    throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
+    auto load = [&] {
+        if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
+        if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
+        if (ends(".osm")) return loadOsm(path, opts);
+        throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
+    };
+    LoadedModel model = load();
+    model.mesh.closedShells = false;  // a model's surfaces may be open (a wall alone, a gap)
+    return model;
 }
 
 }  // namespace vedute::models

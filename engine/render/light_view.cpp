@@ -2,6 +2,7 @@
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
 #include <algorithm>
 #include <array>
@@ -105,6 +106,20 @@ LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, 
 // hundred metres and have kilometres beyond.
 constexpr float kLogShare = 0.9f;
 
+// How wide a map texel may be, in screen pixels where its cascade begins,
+// before the view takes another cascade: about a pixel keeps shadow edges
+// as sharp as the strokes beside them.
+constexpr float kTexelsPx = 1.0f;
+
+// The nearest view depth a point of the scene box can have: its nearest
+// corner's (a box's depth is least at a corner), at least the near plane.
+float nearestDepth(const Camera& view, glm::vec3 boxMin, glm::vec3 boxMax) {
+    float nearest = std::numeric_limits<float>::max();
+    const glm::vec3 f = view.forward();
+    for (const glm::vec3& c : boxCorners(boxMin, boxMax)) nearest = std::min(nearest, glm::dot(c - view.eye, f));
+    return std::max(nearest, std::max(view.nearPlane, 0.1f));
+}
+
 std::vector<float> cascadeEnds(const Camera& view, glm::vec3 boxMin, glm::vec3 boxMax, float maxDistance, int count) {
     float farthest = 0.0f;
     const glm::vec3 f = view.forward();
@@ -113,13 +128,36 @@ std::vector<float> cascadeEnds(const Camera& view, glm::vec3 boxMin, glm::vec3 b
     if (maxDistance > 0.0f) end = std::min(end, std::max(maxDistance, view.nearPlane * 2.0f));
     if (view.orthographic) count = 1;
     std::vector<float> ends(size_t(std::max(count, 1)));
-    const float n = std::max(view.nearPlane, 0.1f);
+    // From the nearest point of the scene: a view from above wastes no
+    // cascade on the empty air between the eye and the city.
+    const float n = std::min(nearestDepth(view, boxMin, boxMax), end * 0.5f);
     for (size_t i = 0; i < ends.size(); ++i) {
         const float t = float(i + 1) / float(ends.size());
         ends[i] = kLogShare * (n * std::pow(end / n, t)) + (1.0f - kLogShare) * (n + (end - n) * t);
     }
     ends.back() = end;
     return ends;
+}
+
+int cascadesNeeded(const Camera& view, float aspect, uint32_t imageHeight, glm::vec3 towardLight, glm::vec3 boxMin,
+                   glm::vec3 boxMax, float maxDistance, uint32_t resolution, int maxCount) {
+    maxCount = std::max(maxCount, 1);
+    if (view.orthographic) return 1;
+    const float start = nearestDepth(view, boxMin, boxMax);
+    // A pixel's width (m) per metre of view depth.
+    const float pixelPerDepth = 2.0f * std::tan(glm::radians(view.fovYDeg) * 0.5f) / float(std::max(imageHeight, 1u));
+    for (int count = 1; count < maxCount; ++count) {
+        const std::vector<float> ends = cascadeEnds(view, boxMin, boxMax, maxDistance, count);
+        bool fine = true;
+        for (size_t k = 0; k < ends.size() && fine; ++k) {
+            const float sliceNear = k == 0 ? 0.0f : ends[k - 1];
+            const LightView lv = fitLightView(view, aspect, towardLight, boxMin, boxMax, sliceNear, ends[k]);
+            const float texel = lv.camera.orthoHeight * std::max(lv.aspect, 1.0f) / float(resolution);
+            fine = texel <= kTexelsPx * pixelPerDepth * std::max(sliceNear, start);
+        }
+        if (fine) return count;
+    }
+    return maxCount;
 }
 
 }  // namespace vedute::render

@@ -9,6 +9,7 @@
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <vector>
 
 namespace vedute::render {
@@ -26,11 +27,21 @@ struct LightView {
 LightView fitLightView(const Camera& view, float aspect, glm::vec3 towardLight, glm::vec3 boxMin, glm::vec3 boxMax,
                        float sliceNear, float sliceFar);
 
-// Where each of `count` cascades ends, in view depth: between the view's
-// near plane and the nearer of maxDistance (0: none), its far plane and the
-// farthest corner of the scene box, mostly logarithmic with a uniform share
-// (the "practical" split: fine texels near the eye, no cascade wasted far away).
+// Where each of `count` cascades ends, in view depth: between the nearest
+// point of the scene box (at least the near plane) and the nearer of
+// maxDistance (0: none), the far plane and the farthest corner of the box,
+// mostly logarithmic with a uniform share (the "practical" split: fine
+// texels near the eye, no cascade wasted far away).
 // Orthographic views get one cascade (their texels need no grading).
 std::vector<float> cascadeEnds(const Camera& view, glm::vec3 boxMin, glm::vec3 boxMax, float maxDistance, int count);
+
+// How many cascades (1..maxCount) the view needs: the fewest whose map
+// texels (resolution per side) are at most about one pixel of an
+// imageHeight-pixel image where each cascade begins (its nearest view
+// depth); maxCount where no fewer are. A bird's-eye view of a city (depth
+// range of a few times) needs one; a street view (centimetres to
+// kilometres) all of them.
+int cascadesNeeded(const Camera& view, float aspect, uint32_t imageHeight, glm::vec3 towardLight, glm::vec3 boxMin,
+                   glm::vec3 boxMax, float maxDistance, uint32_t resolution, int maxCount);
 
 }  // namespace vedute::render

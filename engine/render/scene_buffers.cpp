@@ -31,6 +31,7 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool ex
     id_ = nextId.fetch_add(1);
     boundsMin_ = mesh.boundsMin;
     boundsMax_ = mesh.boundsMax;
+    closedShells_ = mesh.closedShells;
     if (mesh.indices.empty() && mesh.edges.empty()) throw Error("scene: the mesh has no faces and no edges");
     if (mesh.indices.size() % 3 != 0) throw Error("scene: index count is not a multiple of 3");
     if (mesh.hintColors.size() > city::kMaxHintColors)

@@ -59,6 +59,8 @@ public:
     // The scene's bounds (CityMesh::boundsMin/Max).
     glm::vec3 boundsMin() const { return boundsMin_; }
     glm::vec3 boundsMax() const { return boundsMax_; }
+    // CityMesh::closedShells.
+    bool closedShells() const { return closedShells_; }
     uint64_t bytes() const {
         return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size() + walls_.size();
     }
@@ -77,6 +79,7 @@ private:
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;
     glm::vec3 boundsMin_{0.0f}, boundsMax_{0.0f};
+    bool closedShells_ = false;
 };
 
 }  // namespace vedute::render

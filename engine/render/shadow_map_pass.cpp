@@ -94,12 +94,17 @@ ShadowMapPass::ShadowMapPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout
     d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX}};
     d.attributes = {{0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(FaceVertex, pos)},
                     {1, 0, VK_FORMAT_R32_UINT, offsetof(FaceVertex, material)}};
+    d.colorFormat = VK_FORMAT_UNDEFINED;  // depth only
+    d.depthFormat = kFormat;
     // Both sides: open models and ground-level faces cast too; the
     // comparison bias and the normal offset keep faces from shadowing themselves.
     d.cullMode = VK_CULL_MODE_NONE;
-    d.colorFormat = VK_FORMAT_UNDEFINED;  // depth only
-    d.depthFormat = kFormat;
-    pipeline_ = vk::createGraphicsPipeline(ctx, d);
+    twoSided_ = vk::createGraphicsPipeline(ctx, d);
+    // Closed shells: the faces turned toward the light hide the others, and
+    // the map holds the nearest depth, so it is the same without them (at
+    // half the rasterized triangles).
+    d.cullMode = VK_CULL_MODE_BACK_BIT;
+    lightFacing_ = vk::createGraphicsPipeline(ctx, d);
 }
 
 bool ShadowMapPass::active(const FrameContext& f) const {
@@ -110,9 +115,14 @@ void ShadowMapPass::prepare(FrameContext& f) {
     const ShadowMapStyle& s = f.style.shadowMap;
     const bool on = active(f);
     std::vector<float> ends;
+    const float aspect = float(f.target.width()) / float(f.target.height());
+    const glm::vec3 L = lightDirection(f.style.light, f.cam);
     if (on) {
-        ends = cascadeEnds(f.cam, f.scene.boundsMin(), f.scene.boundsMax(), s.distance,
-                           std::clamp(s.cascades, 1, SHADOW_CASCADES_MAX));
+        // As many cascades as the view needs (the style's count at most).
+        const int count = cascadesNeeded(f.cam, aspect, f.target.height(), L, f.scene.boundsMin(),
+                                         f.scene.boundsMax(), s.distance, s.resolution,
+                                         std::clamp(s.cascades, 1, SHADOW_CASCADES_MAX));
+        ends = cascadeEnds(f.cam, f.scene.boundsMin(), f.scene.boundsMax(), s.distance, count);
         ensureMap(f, s.resolution, uint32_t(ends.size()));
     }
     // The frame's slot is free (its previous frame completed): its set may change.
@@ -120,8 +130,6 @@ void ShadowMapPass::prepare(FrameContext& f) {
                           on ? map_->array.get() : emptyMap_->array.get());
     lights_.clear();
     if (!on) return;
-    const float aspect = float(f.target.width()) / float(f.target.height());
-    const glm::vec3 L = lightDirection(f.style.light, f.cam);
     gpu::FrameUniforms& u = *f.uniforms;
     u.shadowCascades = uint32_t(ends.size());
     for (size_t i = 0; i < ends.size(); ++i) {
@@ -138,7 +146,9 @@ void ShadowMapPass::prepare(FrameContext& f) {
 }
 
 void ShadowMapPass::ensureMap(FrameContext& f, uint32_t resolution, uint32_t cascades) {
-    if (map_ && map_->resolution == resolution && map_->layers.size() == cascades) return;
+    // Layers stay once made: a view that needs fewer cascades for a while
+    // uses the first ones, and the image is not made again each time.
+    if (map_ && map_->resolution == resolution && map_->layers.size() >= cascades) return;
     f.retireUnused(std::move(map_));
     map_ = makeMap(f.ctx, resolution, cascades,
                    VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_SAMPLED_BIT, "shadow map");
@@ -181,6 +191,11 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
                                        true, f.settings.deterministic);
     u.flags &= ~CULL_FLAG_EDGE_LOD;
     u.eye = f.cam.eye;
+    // The map is square but the light's view is not (LightView::aspect):
+    // its frustum, not a square one, says what the map shows.
+    const std::array<glm::vec4, 6> planes = frustumPlanes(lights_[cascade].viewProj);
+    for (int i = 0; i < 6; ++i) u.planes[i] = planes[i];
+    u.viewProj = lights_[cascade].viewProj;
     CullPass& cull = *culls_[cascade];
     cull.setHierarchical(f.settings.hierarchical);
     cull.setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
@@ -209,7 +224,8 @@ void ShadowMapPass::drawCascade(FrameContext& f, uint32_t cascade, const DrawLis
     VkRect2D sc{{0, 0}, {res, res}};
     vkCmdSetViewport(f.cmd, 0, 1, &vp);
     vkCmdSetScissor(f.cmd, 0, 1, &sc);
-    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_.get());
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS,
+                      f.scene.closedShells() ? lightFacing_.get() : twoSided_.get());
     vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_.get(), 0, 1, &f.frameSet, 0, nullptr);
     const VkDeviceAddress objects = f.scene.objects().address();
     const PushConstants pc{uint32_t(objects), uint32_t(objects >> 32), f.scene.objects().count(), cascade};

@@ -51,7 +51,8 @@ private:
 
     vk::Context& ctx_;
     vk::PipelineLayout layout_;
-    vk::Pipeline pipeline_;
+    vk::Pipeline twoSided_;     // any mesh
+    vk::Pipeline lightFacing_;  // closed shells (SceneBuffers::closedShells): back faces culled
     vk::Sampler sampler_;      // comparison sampler
     std::shared_ptr<Map> emptyMap_;  // 1x1, depth 0 (far): nothing shadowed
     std::shared_ptr<Map> map_;

@@ -13,7 +13,9 @@
 #include <glm/geometric.hpp>
 #include <glm/common.hpp>
 #include <glm/matrix.hpp>
+#include <glm/trigonometric.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -83,11 +85,19 @@ FaceSamples countFace(const image::ImageRGBA& img, const render::Camera& cam, gl
 
 class ShadowMap : public test::GpuTest {};
 
-// The low box's west wall (x = low.x - 5) and roof (z = 6).
-void expectLowBoxTones(glm::vec2 low, bool mapOn, int wallTone, int roofTone) {
+// The low box's west wall (x = low.x - 5) and roof (z = 6). farBox: one
+// more box 1.5 km north, so that the scene reaches to the far plane and the
+// view needs several cascades.
+void expectLowBoxTones(glm::vec2 low, bool mapOn, int wallTone, int roofTone, bool farBox = false) {
     const render::Style style = shadowStyle(mapOn);
     const render::Camera cam = cameraOn(low);
-    const image::ImageRGBA img = test::renderMesh(tallAndLow(low), cam, style, kW, kH);
+    city::CityMesh mesh = tallAndLow(low);
+    if (farBox) city::meshBuilding(test::boxBuilding({0, 1500}, {10, 10}, 20.0f), 2, mesh);
+    const int needed = render::cascadesNeeded(cam, float(kW) / float(kH), kH, render::lightDirection(style.light, cam),
+                                              mesh.boundsMin, mesh.boundsMax, style.shadowMap.distance,
+                                              style.shadowMap.resolution, style.shadowMap.cascades);
+    EXPECT_EQ(needed, farBox ? style.shadowMap.cascades : 1);
+    const image::ImageRGBA img = test::renderMesh(mesh, cam, style, kW, kH);
     const glm::vec3 wall = style.palette[int(render::PaletteRow::Wall)][wallTone];
     const glm::vec3 roof = style.palette[int(render::PaletteRow::Roof)][roofTone];
     FaceSamples w = countFace(img, cam, {low.x - 5, low.y - 5, 0}, {0, 10, 0}, {0, 0, 6}, wall);
@@ -105,9 +115,50 @@ TEST_F(ShadowMap, ALitFaceInAnotherBuildingsShadowTakesTheDarkTone) {
     expectLowBoxTones(inShadow, true, 0, 0);
 }
 
+TEST_F(ShadowMap, AViewThatNeedsSeveralCascadesShadowsTheSame) {
+    expectLowBoxTones({20.0f, 0.0f}, true, 0, 0, true);
+    expectLowBoxTones({20.0f, -40.0f}, true, 2, 2, true);
+}
+
 TEST_F(ShadowMap, OutOfTheShadowItsFacesKeepTheirTones) {
     // 40 m south, out of the tall box's shadow (which falls east): nothing between it and the light.
     expectLowBoxTones({20.0f, -40.0f}, true, 2, 2);
+}
+
+// The tall box without its west wall (the side toward the light): an open
+// shell, whose east wall the light reaches from behind (its back face).
+// Degenerate triangles keep the index ranges.
+city::CityMesh openTallAndLow(glm::vec2 low, bool closedShells) {
+    city::CityMesh m = tallAndLow(low);
+    const city::BuildingRange tall = m.buildings[0];
+    for (uint32_t t = tall.firstIndex; t < tall.firstIndex + tall.indexCount; t += 3)
+        if (m.vertices[m.indices[t]].normal.x < -0.5f) m.indices[t + 1] = m.indices[t + 2] = m.indices[t];
+    m.closedShells = closedShells;
+    return m;
+}
+
+TEST_F(ShadowMap, ClosedShellsCastByTheirLightFacingFacesOpenOnesByBoth) {
+    const glm::vec2 low{20.0f, 0.0f};
+    const render::Style style = shadowStyle(true);
+    const render::Camera cam = cameraOn(low);
+    const glm::vec3 wallLit = style.palette[int(render::PaletteRow::Wall)][2];
+    const glm::vec3 wallDark = style.palette[int(render::PaletteRow::Wall)][0];
+    const glm::vec3 west{low.x - 5, low.y - 5, 0};
+    // A mesh that may be open (a loaded model's) is drawn two-sided: the
+    // east wall's back face hides the low box from the light.
+    const image::ImageRGBA open = test::renderMesh(openTallAndLow(low, false), cam, style, kW, kH);
+    EXPECT_EQ(countFace(open, cam, west, {0, 10, 0}, {0, 0, 6}, wallDark).matching, 25);
+    // Said to be closed, only the faces turned toward the light are drawn:
+    // the east wall is not, and the light passes where the west wall would
+    // be. (Culling the other side would keep the east wall and shade it.)
+    const image::ImageRGBA closed = test::renderMesh(openTallAndLow(low, true), cam, style, kW, kH);
+    EXPECT_EQ(countFace(closed, cam, west, {0, 10, 0}, {0, 0, 6}, wallLit).matching, 25);
+    // And for a closed box both ways give the same image.
+    city::CityMesh box = tallAndLow(low);
+    const image::ImageRGBA culled = test::renderMesh(box, cam, style, kW, kH);
+    box.closedShells = false;
+    const image::ImageRGBA both = test::renderMesh(box, cam, style, kW, kH);
+    EXPECT_EQ(culled.pixels, both.pixels);
 }
 
 TEST(LightView, CoversWhatTheCameraSeesAndEveryCasterBetween) {
@@ -195,6 +246,60 @@ TEST(LightView, CascadesSplitTheViewAndEachCoversItsSlice) {
         EXPECT_GT(checked, 0) << "cascade " << k;
     }
     EXPECT_LT(texel[0], texel[2] / 4.0f);  // near the eye the texels are far finer
+}
+
+// The texel of each cascade of a split, against a pixel's width where the
+// cascade begins (at least the scene's nearest point): the rule
+// cascadesNeeded() keeps, recomputed here from fitLightView.
+std::vector<float> texelsPerPixel(const render::Camera& cam, float aspect, uint32_t height, glm::vec3 L,
+                                  glm::vec3 boxMin, glm::vec3 boxMax, uint32_t res, int count) {
+    float nearest = 1e30f;
+    for (int k = 0; k < 8; ++k) {
+        glm::vec3 c((k & 1) ? boxMax.x : boxMin.x, (k & 2) ? boxMax.y : boxMin.y, (k & 4) ? boxMax.z : boxMin.z);
+        nearest = std::min(nearest, glm::dot(c - cam.eye, cam.forward()));
+    }
+    nearest = std::max(nearest, cam.nearPlane);
+    const std::vector<float> ends = render::cascadeEnds(cam, boxMin, boxMax, 0.0f, count);
+    std::vector<float> ratio;
+    for (size_t k = 0; k < ends.size(); ++k) {
+        const float lo = k == 0 ? 0.0f : ends[k - 1];
+        const render::LightView lv = render::fitLightView(cam, aspect, L, boxMin, boxMax, lo, ends[k]);
+        const float texel = lv.camera.orthoHeight * std::max(lv.aspect, 1.0f) / float(res);
+        const float pixel = std::max(lo, nearest) * 2.0f * std::tan(glm::radians(cam.fovYDeg) / 2.0f) / float(height);
+        ratio.push_back(texel / pixel);
+    }
+    return ratio;
+}
+
+TEST(LightView, TheViewChoosesHowManyCascadesItNeeds) {
+    const glm::vec3 boxMin{-1000, -1000, 0}, boxMax{1000, 1000, 60};
+    const float aspect = 1280.0f / 720.0f;
+    const glm::vec3 L = glm::normalize(glm::vec3(-0.5f, 0.4f, 0.6f));
+    const render::Framing framing = render::framingOfBox(boxMin, boxMax);
+    // The bird's-eye view: the city's depth range is a few times its
+    // nearest point; one 2048 map has texels under a pixel there.
+    const render::Camera bird = render::presetCamera(render::CameraPreset::Birdseye, framing, aspect);
+    const int birdCount = render::cascadesNeeded(bird, aspect, 720, L, boxMin, boxMax, 0.0f, 2048, 3);
+    EXPECT_EQ(birdCount, 1);
+    for (float r : texelsPerPixel(bird, aspect, 720, L, boxMin, boxMax, 2048, birdCount)) EXPECT_LE(r, 1.0f);
+    // A quarter of the texels: the same view needs more cascades.
+    const int coarse = render::cascadesNeeded(bird, aspect, 720, L, boxMin, boxMax, 0.0f, 512, 3);
+    EXPECT_GT(coarse, 1);
+    // The fewest that meet the rule: one fewer has a cascade whose texels
+    // are wider than a pixel where it begins.
+    if (coarse < 3) {
+        for (float r : texelsPerPixel(bird, aspect, 720, L, boxMin, boxMax, 512, coarse)) EXPECT_LE(r, 1.0f);
+        const std::vector<float> fewer = texelsPerPixel(bird, aspect, 720, L, boxMin, boxMax, 512, coarse - 1);
+        EXPECT_GT(*std::max_element(fewer.begin(), fewer.end()), 1.0f);
+    }
+    // Street level (centimetres to kilometres): the style's most, 3 or 4.
+    const render::Camera street = render::presetCamera(render::CameraPreset::Street, framing, aspect);
+    EXPECT_EQ(render::cascadesNeeded(street, aspect, 720, L, boxMin, boxMax, 0.0f, 2048, 3), 3);
+    EXPECT_EQ(render::cascadesNeeded(street, aspect, 720, L, boxMin, boxMax, 0.0f, 2048, 4), 4);
+    // A plan view: one, as cascadeEnds gives it.
+    render::Camera plan = bird;
+    plan.orthographic = true;
+    EXPECT_EQ(render::cascadesNeeded(plan, aspect, 720, L, boxMin, boxMax, 0.0f, 2048, 3), 1);
 }
 
 TEST(ShadowMapStyle, ValuesAreCheckedAndNamed) {
