@@ -101,7 +101,8 @@ void main() {
     float m = 1.0;
     if (inTrunk.w > 0.5) m = treeMask(inGround.xy);
     else if (shadow.type == SHADOW_TYPE_SOFT) m = softMask(inGround.xy);
-    if (m <= 0.0) discard;  // beside a tree's ellipse: nothing to write
+    // No discard beside a tree's ellipse (0 blends to nothing): a discard
+    // would move llvmpipe's depth test after the shader, for every fragment.
     if (shadow.type == SHADOW_TYPE_HATCHED) m *= hatchMask(inGround);
     if (frame.fogStrength > 0.0) {
         float dist = length(inGround - frame.eye);
