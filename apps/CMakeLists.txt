@@ -12,16 +12,19 @@ add_executable(vedute-citygen citygen/main.cpp)
 target_link_libraries(vedute-citygen PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-citygen)
 
-# The git revision the benchmark reports (configure time; "unknown" outside git).
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-                OUTPUT_VARIABLE VEDUTE_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT VEDUTE_GIT_REVISION)
-  set(VEDUTE_GIT_REVISION unknown)
-endif()
+# The git revision the benchmark reports: written at every build (only
+# rewritten when it changed), so the report names the tree built.
+set(VEDUTE_REVISION_HEADER ${CMAKE_CURRENT_BINARY_DIR}/generated/git_revision.hpp)
+add_custom_target(vedute_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DOUT=${VEDUTE_REVISION_HEADER}
+          -P ${PROJECT_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${VEDUTE_REVISION_HEADER}
+  COMMENT "git revision for vedute-bench")
 add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/growth_check.cpp bench/options.cpp
                             bench/plot_svg.cpp bench/report.cpp bench/soak.cpp bench/sweep.cpp bench/workload.cpp)
 target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
-target_compile_definitions(vedute-bench PRIVATE VEDUTE_GIT_REVISION="${VEDUTE_GIT_REVISION}")
+add_dependencies(vedute-bench vedute_git_revision)
+target_include_directories(vedute-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 install(TARGETS vedute-bench)
 
 # The interactive viewer: the only app with a window (GLFW); capture and

@@ -12,6 +12,7 @@
 #include "soak.hpp"
 #include "sweep.hpp"
 #include "workload.hpp"
+#include "git_revision.hpp"  // generated at build time (cmake/GitRevision.cmake)
 
 #include "common/app_options.hpp"
 #include "common/cli.hpp"
@@ -27,9 +28,6 @@
 #include <ctime>
 #include <optional>
 
-#ifndef VEDUTE_GIT_REVISION
-#define VEDUTE_GIT_REVISION "unknown"
-#endif
 
 using namespace vedute;
 using nlohmann::json;

@@ -1,10 +1,20 @@
-// Renderer::addPass: a pass appended to the frame runs where asked (by
-// default just before the read-back, so what it draws is in the pixels).
+// What a viewer needs of the renderer: Renderer::addPass (a pass appended
+// to the frame runs where asked, by default just before the read-back, so
+// what it draws is in the pixels), and the frame's colour blitted to an
+// 8-bit sRGB image (a swapchain image) with the same values the 8-bit
+// read-back gives.
 #include "test_support.hpp"
 
 #include "core/error.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+#include "vk/buffer.hpp"
+#include "vk/context.hpp"
+#include "vk/image.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+#include <string>
 
 using namespace vedute;
 
@@ -93,6 +103,51 @@ TEST_F(AddPass, APassGoesBeforeTheNamedPassAndAnUnknownNameIsAnError) {
     EXPECT_NE(test::errorOf([&] { renderer.addPass(std::make_unique<MarkerPass>(VkRect2D{}), "nope"); })
                   .find("no pass named 'nope'"),
               std::string::npos);
+}
+
+class PresentBlit : public test::GpuTest {};
+
+// The blit a viewer presents with: into a B8G8R8A8_SRGB image (the usual
+// swapchain format), read back, against the frame's 8-bit read-back.
+TEST_F(PresentBlit, BlitToAnSrgbImageMatchesTheEightBitReadback) {
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, box());
+    const uint32_t w = 64, h = 48;
+    render::OffscreenTarget target(ctx, w, h, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    renderer.renderOffscreen(target, scene, boxCamera(), test::testStyle());
+
+    vk::Image dst(ctx, {w, h, VK_FORMAT_B8G8R8A8_SRGB, VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                                                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT},  // (vk::Image makes a view)
+                  "blit test image");
+    vk::Buffer out(ctx, VkDeviceSize(w) * h * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "blit test");
+    ctx.submitAndWait([&](VkCommandBuffer cmd) {
+        vk::imageBarrier(cmd, dst.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
+                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT);
+        target.blitColorTo(cmd, dst.get(), w, h);
+        vk::imageBarrier(cmd, dst.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                         VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_BLIT_BIT,
+                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
+        VkBufferImageCopy region{};
+        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
+        region.imageExtent = {w, h, 1};
+        vkCmdCopyImageToBuffer(cmd, dst.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, out.get(), 1, &region);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
+                          VK_ACCESS_2_HOST_READ_BIT);
+    });
+    out.invalidate();
+    const auto* bgra = static_cast<const uint8_t*>(out.mapped());
+    const image::Image8 ref = target.readSrgb8();
+    // Tolerance: 1 of 255 per channel (the device's float-to-sRGB rounding
+    // against the read-back's table), and the same image: colours vary.
+    int worst = 0, distinct = 0;
+    for (size_t i = 0; i < size_t(w) * h; ++i) {
+        for (int c = 0; c < 3; ++c) worst = std::max(worst, std::abs(int(bgra[i * 4 + 2 - c]) - int(ref.rgb[i * 3 + c])));
+        if (ref.rgb[i * 3] != ref.rgb[0]) ++distinct;
+    }
+    EXPECT_LE(worst, 1);
+    EXPECT_GT(distinct, 100);  // the box is in the frame, not a blank image compared with a blank one
 }
 
 }  // namespace
