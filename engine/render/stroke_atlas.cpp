@@ -1,11 +1,11 @@
 #include "render/stroke_atlas.hpp"
 
 #include "render/style.hpp"
-#include "vk/buffer.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
 
 #include <cstring>
+#include <vector>
 
 namespace vedute::render {
 
@@ -25,24 +25,10 @@ StrokeAtlas::StrokeAtlas(vk::Context& ctx, const StrokeSet& set) {
     d.layers = 3;
     image_ = vk::Image(ctx, d, "stroke textures");
 
-    const VkDeviceSize layerBytes = VkDeviceSize(kStrokeTexWidth) * kStrokeTexHeight * 4;
-    vk::Buffer staging(ctx, layerBytes * 3, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUse::Upload, "stroke staging");
-    for (int i = 0; i < 3; ++i)
-        std::memcpy(static_cast<char*>(staging.mapped()) + layerBytes * i, layers[i]->rgba.data(), layerBytes);
-    staging.flush();
-    ctx.submitAndWait([&](VkCommandBuffer cmd) {
-        vk::imageBarrier(cmd, image_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                         VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 3};
-        region.imageExtent = {kStrokeTexWidth, kStrokeTexHeight, 1};
-        vkCmdCopyBufferToImage(cmd, staging.get(), image_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        vk::imageBarrier(cmd, image_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    });
+    const size_t layerBytes = size_t(kStrokeTexWidth) * kStrokeTexHeight * 4;
+    std::vector<uint8_t> texels(layerBytes * 3);
+    for (int i = 0; i < 3; ++i) std::memcpy(texels.data() + layerBytes * i, layers[i]->rgba.data(), layerBytes);
+    vk::uploadImage(ctx, image_, texels.data(), texels.size());
 
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = VK_FILTER_LINEAR;

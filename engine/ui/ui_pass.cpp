@@ -67,23 +67,7 @@ void UiPass::uploadFont(const UiFontAtlas& font) {
     d.format = VK_FORMAT_R8G8B8A8_UNORM;  // coverage, not colour: no sRGB decoding
     d.usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
     font_ = vk::Image(ctx_, d, "ui font atlas");
-    vk::Buffer staging(ctx_, font.rgba.size(), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, vk::MemoryUse::Upload,
-                       "ui font staging");
-    std::memcpy(staging.mapped(), font.rgba.data(), font.rgba.size());
-    staging.flush();
-    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
-        vk::imageBarrier(cmd, font_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                         VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0,
-                         VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT);
-        VkBufferImageCopy region{};
-        region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
-        region.imageExtent = {font.width, font.height, 1};
-        vkCmdCopyBufferToImage(cmd, staging.get(), font_.get(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-        vk::imageBarrier(cmd, font_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                         VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT,
-                         VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                         VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
-    });
+    vk::uploadImage(ctx_, font_, font.rgba.data(), font.rgba.size());
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = VK_FILTER_LINEAR;
     sci.minFilter = VK_FILTER_LINEAR;

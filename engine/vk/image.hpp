@@ -39,6 +39,12 @@ private:
 
 bool isDepthFormat(VkFormat f);
 
+// Fills every layer of a sampled colour image (TRANSFER_DST usage) from
+// `data` (the layers one after another, tightly packed) through a staging
+// buffer, and leaves it SHADER_READ_ONLY_OPTIMAL for fragment shaders.
+// Waits for the copy.
+void uploadImage(Context& ctx, const Image& image, const void* data, VkDeviceSize bytes);
+
 // One synchronization2 global memory barrier (buffers, compute results).
 void memoryBarrier(VkCommandBuffer cmd, VkPipelineStageFlags2 srcStage, VkAccessFlags2 srcAccess,
                    VkPipelineStageFlags2 dstStage, VkAccessFlags2 dstAccess);
