@@ -114,6 +114,9 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     uint seed = e.seed ^ hash(style.seed + 0x51ed27u);
     cls = min(cls, uint(EDGE_CLASS_COUNT - 1));
     float width = style.classWidth[cls].x * max(1.0 + style.widthSpread * rnd(seed, 1u), 0.05);
+    // The viewer's selection: its strokes wider, in the highlight colour, opaque.
+    bool selected = frame.selectedObject != SELECTED_NONE && e.building == frame.selectedObject;
+    if (selected) width *= 1.75;
     float bright = max(1.0 + style.brightnessSpread * rnd(seed, 2u), 0.0);
     float alpha = color.a * clamp(1.0 + style.alphaSpread * rnd(seed, 3u), 0.0, 1.0);
     float over0 = style.overshootMean + style.overshootSpread * rnd(seed, 4u);
@@ -177,6 +180,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     }
     q.a0 = a0; q.a1 = a1; q.perp = perp;
     q.w0 = w0; q.w1 = w1; q.za = za; q.zb = zb; q.total = total;
+    if (selected) { rgb = unpackUnorm4x8(frame.selectionColor).rgb; alpha = 1.0; }
     q.color = vec4(rgb, alpha);
     q.middleOnly = middleOnly;
     return true;

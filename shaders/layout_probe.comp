@@ -59,7 +59,7 @@ void putFrame() {
     for (int i = 0; i < PALETTE_ROWS * 3; ++i) put(frame.palette[i]);
     for (int i = 0; i < SHADOW_CASCADES_MAX; ++i) put(frame.lightViewProj[i]);
     put(frame.cascadeFar); put(frame.cascadeBias); put(frame.cascadeOffset);
-    put(frame.shadowCascades); put(frame.pad4); put(frame.pad5); put(frame.pad6);
+    put(frame.shadowCascades); put(frame.pad4); put(frame.selectedObject); put(frame.selectionColor);
     put(frame.windowShape);
     put(frame.windowFloorHeight); put(frame.windowsPx); put(frame.windowBandsPx); put(frame.windowFadePx);
     put(frame.windowsEnabled); put(frame.bodyScale); put(frame.roofScale); put(frame.heightScaled);

@@ -109,8 +109,10 @@ VEDUTE_STRUCT(FrameUniforms) {
     vec4 cascadeOffset;        // normal offset before the lookup (m)
     uint shadowCascades;       // cascades in use; 0: no shadow map
     float pad4;
-    float pad5;
-    float pad6;
+    // The viewer's selection (render/pick_pass.hpp): the object whose faces
+    // tone.frag tints and whose strokes the edge pass draws in the highlight.
+    uint selectedObject;       // BuildingRange index; SELECTED_NONE: none
+    uint selectionColor;       // the highlight, linear rgb as unorm4x8 (x in the low byte)
     // Procedural windows (paper section 8; tone.frag) and panoramic height
     // scaling (section 2; height_scale.glsl), from Style::windows and ::heightScale.
     vec4 windowShape;        // x: window width (fraction of a bay), y: height, z: sill (fractions of a floor), w: bay width (m)
@@ -123,6 +125,7 @@ VEDUTE_STRUCT(FrameUniforms) {
     float roofScale;         // of roofs (above the eave)
     uint heightScaled;       // 1 when a factor is not 1 (else no position is touched)
 };
+#define SELECTED_NONE 0xffffffffu  // FrameUniforms::selectedObject: nothing selected
 // The frame descriptor set: FrameUniforms, and the shadow map (a depth
 // image with a comparison sampler; a 1x1 "nothing shadowed" map when off).
 #define FRAME_BINDING_UNIFORMS 0

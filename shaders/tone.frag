@@ -115,5 +115,8 @@ void main() {
         float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);
         c = mix(c, frame.fogColor.rgb, f * frame.fogStrength);
     }
+    // The viewer's selection: its faces lean toward the highlight colour.
+    if (frame.selectedObject != SELECTED_NONE && (inMaterial >> MATERIAL_BUILDING_SHIFT) == frame.selectedObject)
+        c = mix(c, unpackUnorm4x8(frame.selectionColor).rgb, 0.55);
     outColor = vec4(c, 1.0);
 }

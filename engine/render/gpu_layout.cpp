@@ -38,6 +38,8 @@ AT(FrameUniforms, palette, 192);
 AT(FrameUniforms, lightViewProj, 192 + PALETTE_ROWS * 3 * 16);
 AT(FrameUniforms, cascadeFar, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64);
 AT(FrameUniforms, shadowCascades, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64 + 48);
+AT(FrameUniforms, selectedObject, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64 + 56);
+AT(FrameUniforms, selectionColor, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_MAX * 64 + 60);
 AT(FrameUniforms, windowShape, 1088);
 AT(FrameUniforms, windowFloorHeight, 1104);
 AT(FrameUniforms, windowsEnabled, 1120);

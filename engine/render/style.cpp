@@ -65,6 +65,7 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
                                        : 2.0f * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / float(height);
     u.viewportSize = glm::vec2(float(width), float(height));
     setWindowsAndHeightScale(u, s.windows, s.heightScale);
+    u.selectedObject = SELECTED_NONE;  // the viewer's picker sets it (render/pick_pass.hpp)
     return u;
 }
 
