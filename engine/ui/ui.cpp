@@ -111,6 +111,7 @@ bool Ui::frame(const UiInput& input, render::Style& style, const std::optional<r
     if (options_.panelOpen) changed = panel_.draw(style, renderer_.settings());
     else changed = panel_.pollWatcher(style);
     if (options_.statsOpen) stats_.draw(renderer_.context());
+    if (object_) objectWindow_.draw(*object_);
     ImGui::Render();
     snapshot();
     return changed;

@@ -13,6 +13,7 @@
 
 #include "render/frame_stats.hpp"
 #include "render/style.hpp"
+#include "ui/object_window.hpp"
 #include "ui/stats_overlay.hpp"
 #include "ui/style_panel.hpp"
 #include "ui/ui_input.hpp"
@@ -66,8 +67,15 @@ public:
     // Reloads this style file into the style whenever it changes on disk.
     void watchStyleFile(const std::string& path) { panel_.watch(path); }
 
+    // The selection window's contents (a picked object); nullopt: no window.
+    void showObject(std::optional<ObjectInfo> info) { object_ = std::move(info); }
+    const std::optional<ObjectInfo>& shownObject() const { return object_; }
+
     StylePanel& panel() { return panel_; }
     StatsOverlay& stats() { return stats_; }
+    const StylePanel& panel() const { return panel_; }
+    const StatsOverlay& stats() const { return stats_; }
+    const ObjectWindow& objectWindow() const { return objectWindow_; }
 
 private:
     void feed(const UiInput& in);
@@ -79,6 +87,8 @@ private:
     std::shared_ptr<UiChannel> channel_;  // to the pass, which the renderer owns
     StylePanel panel_;
     StatsOverlay stats_;
+    std::optional<ObjectInfo> object_;
+    ObjectWindow objectWindow_;
 };
 
 }  // namespace vedute::ui

@@ -205,4 +205,29 @@ TEST_F(Ui, TheStatsOverlayShowsInItsRectangle) {
     EXPECT_GT(d.inside, d.insideArea / 2);
 }
 
+// The selection window (a picked object's values) at the bottom left,
+// inside its rectangle only; gone again with showObject(nullopt).
+TEST_F(Ui, TheSelectionWindowShowsInItsRectangle) {
+    const render::Style style = render::loadStyle("plan");
+    Stage st(640, 400);
+    ui::Ui u(st.renderer, {.panelOpen = false, .statsOpen = false});
+    render::Style s = style;
+    for (int i = 0; i < 2; ++i) u.frame(st.input(), s);
+    const std::vector<float> hidden = st.render(s);
+    u.showObject(ui::ObjectInfo{"building 12", {{"height", "21.0 m"}, {"floors", "7"}, {"roof", "hip"}}});
+    for (int i = 0; i < 2; ++i) u.frame(st.input(), s);
+    const std::vector<float> shown = st.render(s);
+    const glm::vec4 rect = toPixels(u.objectWindow().rect(), 1.0f);
+    ASSERT_GT(rect.z - rect.x, 60.0f);
+    ASSERT_GT(rect.w - rect.y, 40.0f);
+    EXPECT_LE(rect.x, 12.0f) << "at the left";
+    EXPECT_GE(rect.w, 385.0f) << "at the bottom";
+    const Diff d = diff(hidden, shown, 640, rect);
+    EXPECT_EQ(d.outside, 0u);
+    EXPECT_GT(d.inside, d.insideArea / 2);
+    u.showObject(std::nullopt);
+    for (int i = 0; i < 2; ++i) u.frame(st.input(), s);
+    EXPECT_TRUE(st.render(s) == hidden);
+}
+
 }  // namespace
