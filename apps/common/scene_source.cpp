@@ -29,6 +29,9 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
     s.objects = c.buildings.size();
     s.patches = c.patches.size();
     s.trees = c.trees.size();
+    s.buildings.reserve(c.buildings.size());
+    for (const city::Building& b : c.buildings)
+        s.buildings.push_back({b.height, b.floorHeight, b.roofPitchDeg, b.patch, b.roof, b.landmark});
     return s;
 }
 

@@ -15,6 +15,15 @@
 
 namespace vedute::cli {
 
+// What a synthetic building is, kept per building for the viewer's
+// selection window (the mesh keeps only geometry): 20 bytes a building.
+struct BuildingFacts {
+    float height = 0.0f, floorHeight = 0.0f, roofPitchDeg = 0.0f;  // eave height, storey height (m)
+    uint32_t patch = 0;
+    city::RoofStyle roof = city::RoofStyle::Flat;
+    bool landmark = false;
+};
+
 struct LoadedScene {
     city::CityMesh mesh;
     render::Framing framing;
@@ -27,6 +36,7 @@ struct LoadedScene {
     glm::dvec3 origin{0.0};
     std::vector<std::string> objectNames;
     double generateS = 0, meshS = 0;  // generating (or loading) and meshing, seconds
+    std::vector<BuildingFacts> buildings;  // the synthetic city's, by building index (empty for a model)
 };
 
 // Generates o.buildings buildings (with a progress line unless quiet), or

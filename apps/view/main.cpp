@@ -3,6 +3,7 @@
 // a camera moved with the mouse and keys, screenshots and camera paths.
 #include "presenter.hpp"
 #include "view_options.hpp"
+#include "view_ui.hpp"
 #include "viewer.hpp"
 #include "window.hpp"
 
@@ -10,6 +11,8 @@
 #include "common/render_switches.hpp"
 #include "common/scene_source.hpp"
 #include "vk/context.hpp"
+
+#include <optional>
 
 using namespace vedute;
 
@@ -32,7 +35,11 @@ int viewMain(int argc, char** argv) {
     const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches});
     view::Presenter presenter(ctx, surface.get(), window.framebufferSize(), o.present, o.device.quiet);
     view::Viewer viewer(o, scene, ctx, window, presenter, *buffers);
-    return viewer.run();
+    std::optional<view::ViewUi> ui;  // before the viewer's renderer goes: destroyed first
+    if (!o.noUi) ui.emplace(viewer, window, o, scene);
+    const int rc = viewer.run();
+    if (ui) ui->sayLayout();
+    return rc;
 }
 
 }  // namespace

@@ -19,7 +19,8 @@ const char* kKeys =
     "middle drag (or shift + left) pans, the wheel zooms toward the cursor; Tab switches orbit and fly\n"
     "mode (W A S D move, Q E down and up, shift faster); 1 bird's-eye, 2 oblique, 3 top (orthographic),\n"
     "4 street level; F frames the city; K records a keyframe, L records continuously (again: stops),\n"
-    "P plays the camera path (again: stops); F12 writes a screenshot; H prints this; Esc quits.";
+    "P plays the camera path (again: stops); F12 writes a screenshot; H prints this; Esc quits.\n"
+    "F1 shows the style panel, F2 the statistics; a left click (no drag) on a building selects it.";
 
 VkPresentModeKHR parsePresentMode(const std::string& s) {
     if (s == "fifo") return VK_PRESENT_MODE_FIFO_KHR;
@@ -56,6 +57,13 @@ cli::Parser makeViewParser() {
     p.option("frames", "N", "0", "quit after N frames (0: when the window is closed)");
     p.option("resize-at", "FRAME:WxH,...", "", "resize the window after FRAME frames to W x H (screen units)");
     p.option("keys-at", "FRAME:KEY,...", "", "press KEY after FRAME frames (0-9, A-Z, F1-F12, TAB, ESC), e.g. 2:K,5:2,9:F12");
+    p.section("Style panel and statistics");
+    p.flag("no-ui", "no style panel, statistics or selection window (frames exactly as vedute-capture's)");
+    p.flag("stats", "the statistics overlay open at start (F2 toggles it)");
+    p.flag("screenshot-ui", "screenshots (F12, --screenshot) with the panel and overlay in them (else left out)");
+    p.option("style-replace-at", "FRAME:FILE,...", "",
+             "after FRAME frames write FILE over the --style file, as an editor would (tests of reloading)");
+    p.option("click-at", "FRAME:X:Y,...", "", "click (left, no drag) at X, Y (screen units) after FRAME frames");
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -117,6 +125,47 @@ std::vector<ScriptedKey> parseKeys(const std::string& s) {
     return out;
 }
 
+namespace {
+// "FRAME:REST" items of a comma list, frames not decreasing; `option` names the error.
+template <class Item, class Parse>
+std::vector<Item> parseFrameList(const std::string& s, const char* option, const char* form, Parse parseRest) {
+    std::vector<Item> out;
+    std::stringstream in(s);
+    std::string item;
+    while (std::getline(in, item, ',')) {
+        const size_t colon = item.find(':');
+        char* end = nullptr;
+        const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
+        Item one;
+        if (colon == std::string::npos || colon == 0 || end != item.c_str() + colon ||
+            !parseRest(item.substr(colon + 1), one))
+            throw Error(std::string(option) + ": expected " + form + " (got '" + item + "')");
+        one.frame = frame;
+        if (!out.empty() && frame < out.back().frame)
+            throw Error(std::string(option) + ": frames must not decrease (got '" + item + "')");
+        out.push_back(std::move(one));
+    }
+    return out;
+}
+}  // namespace
+
+std::vector<ScriptedStyleWrite> parseStyleWrites(const std::string& s) {
+    return parseFrameList<ScriptedStyleWrite>(s, "--style-replace-at", "FRAME:FILE", [](const std::string& rest,
+                                                                                      ScriptedStyleWrite& w) {
+        w.from = rest;
+        return !rest.empty();
+    });
+}
+
+std::vector<ScriptedClick> parseClicks(const std::string& s) {
+    return parseFrameList<ScriptedClick>(s, "--click-at", "FRAME:X:Y with X, Y >= 0", [](const std::string& rest,
+                                                                                       ScriptedClick& c) {
+        std::istringstream one(rest);
+        char colon = 0, extra = 0;
+        return bool(one >> c.x >> colon >> c.y) && colon == ':' && !(one >> extra) && c.x >= 0.0 && c.y >= 0.0;
+    });
+}
+
 ViewOptions readViewOptions(const cli::Parser& p) {
     ViewOptions o;
     o.device = cli::readDeviceOptions(p);
@@ -139,6 +188,19 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     if (!o.cameraPath.empty()) (void)render::loadCameraPath(o.cameraPath);  // a broken file fails now
     o.recordPath = p.str("record-path");
     o.style = cli::readStyle(p);
+    o.noUi = p.isSet("no-ui");
+    o.statsAtStart = p.isSet("stats");
+    o.screenshotUi = p.isSet("screenshot-ui");
+    if (o.screenshotUi && o.noUi) throw Error("--screenshot-ui: there is no UI with --no-ui");
+    if (o.screenshotUi && o.screenshotScale != 1)
+        throw Error("--screenshot-ui: only at --screenshot-scale 1 (the UI is laid out for the window)");
+    // A style file (not a built-in name, which loadStyle tells by its having no '/' or '.') is watched.
+    const std::string style = p.str("style");
+    if (style.find_first_of("/.") != std::string::npos) o.styleFile = style;
+    o.styleWrites = parseStyleWrites(p.str("style-replace-at"));
+    if (!o.styleWrites.empty() && o.styleFile.empty())
+        throw Error("--style-replace-at: needs --style FILE (the file to write over)");
+    o.clicks = parseClicks(p.str("click-at"));
     return o;
 }
 

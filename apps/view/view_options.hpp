@@ -31,6 +31,21 @@ struct ScriptedKey {
     int key = 0;  // GLFW_KEY_*
 };
 
+// --style-replace-at FRAME:FILE: after that many frames FILE's contents are
+// written over the --style file, as an editor saving it would (tests of the
+// reload on change: deterministic, through the same watcher).
+struct ScriptedStyleWrite {
+    uint64_t frame = 0;
+    std::string from;
+};
+
+// --click-at FRAME:X:Y: after that many frames a left click (press and
+// release, no drag) at X, Y (screen units from the top left): picking.
+struct ScriptedClick {
+    uint64_t frame = 0;
+    double x = 0.0, y = 0.0;
+};
+
 struct ViewOptions {
     cli::CityOptions city;
     cli::CameraOptions camera;
@@ -47,6 +62,13 @@ struct ViewOptions {
     std::string cameraPath;      // played back with P (or at once with --play)
     bool play = false;
     std::string recordPath = "vedute-path.json";  // where K and L record to
+    // The UI (view_ui.hpp): off with --no-ui; the statistics open at start;
+    // screenshots with the UI in them; the --style file, watched (empty: a
+    // built-in style).
+    bool noUi = false, statsAtStart = false, screenshotUi = false;
+    std::string styleFile;
+    std::vector<ScriptedStyleWrite> styleWrites;  // by frame
+    std::vector<ScriptedClick> clicks;            // by frame
 };
 
 cli::Parser makeViewParser();
@@ -59,5 +81,10 @@ ViewOptions readViewOptions(const cli::Parser& p);
 std::vector<ScriptedResize> parseResizes(const std::string& s);
 // "2:K,5:2,9:F12" (frames not decreasing); keys 0-9, A-Z, F1-F12, TAB, ESC.
 std::vector<ScriptedKey> parseKeys(const std::string& s);
+
+// "3:b.json,6:c.json" (frames not decreasing).
+std::vector<ScriptedStyleWrite> parseStyleWrites(const std::string& s);
+// "4:160:100,9:10:10" (frames not decreasing; X, Y >= 0).
+std::vector<ScriptedClick> parseClicks(const std::string& s);
 
 }  // namespace vedute::view

@@ -8,10 +8,14 @@
 
 #include <GLFW/glfw3.h>
 
+#include <glm/common.hpp>
+#include <glm/geometric.hpp>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <system_error>
 
 namespace vedute::view {
 
@@ -39,6 +43,7 @@ Viewer::Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context&
       buffers_(buffers),
       samples_(render::supportedSamples(ctx, o.image.msaa)),
       renderer_(ctx, formatsWith(samples_)),
+      picker_(renderer_),
       style_(o.style),
       camera_(scene.framing, scene.origin, 1.0f),
       boxes_(render::objectBoxes(scene.mesh)) {
@@ -74,7 +79,40 @@ void Viewer::scriptedResize() {
         if (r.frame == frames_) window_.setSize(r.width, r.height);
 }
 
+void Viewer::scriptedStyleWrite() {
+    for (const ScriptedStyleWrite& w : o_.styleWrites) {
+        if (w.frame != frames_) continue;
+        std::error_code ec;
+        std::filesystem::copy_file(w.from, o_.styleFile, std::filesystem::copy_options::overwrite_existing, ec);
+        if (ec) throw Error("--style-replace-at: cannot write " + w.from + " over " + o_.styleFile + ": " + ec.message());
+        say("wrote " + w.from + " over " + o_.styleFile);
+    }
+}
+
+// A scripted click: the left button pressed and released at the point (the
+// cursor there for this frame, so the UI judges the same point).
+void Viewer::scriptedClicks(Input& in) const {
+    for (const ScriptedClick& c : o_.clicks) {
+        if (c.frame != frames_) continue;
+        const glm::dvec2 at(c.x, c.y);
+        in.cursor = at;
+        in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, true, at});
+        in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, false, at});
+    }
+}
+
+// Without a UI the viewer watches the --style file itself.
+void Viewer::pollStyleFile() {
+    if (!watcher_) return;
+    switch (watcher_->poll(style_)) {
+        case ui::StyleFileWatcher::Event::Reloaded: say("reloaded " + watcher_->path()); break;
+        case ui::StyleFileWatcher::Event::Failed: say(watcher_->error()); break;
+        case ui::StyleFileWatcher::Event::Unchanged: break;
+    }
+}
+
 int Viewer::run() {
+    if (!onFrame_ && !o_.styleFile.empty()) watcher_.emplace(o_.styleFile);
     say(ctx_.deviceName() + ", " + std::to_string(target_->width()) + "x" + std::to_string(target_->height()) +
         ", present mode " + vk::presentModeName(presenter_.swapchain().presentMode()) + "; H lists the keys");
     const double start = secondsNow();
@@ -88,11 +126,15 @@ int Viewer::run() {
         const double dt = std::clamp(now - last, 0.0, 0.25);  // a stall does not fling the camera
         last = now;
         clockS_ = now - start;
+        scriptedStyleWrite();
         Input in = window_.takeInput();
         for (const ScriptedKey& k : o_.keys)
             if (k.frame == frames_) in.keys.push_back({k.key, 0});
+        scriptedClicks(in);
+        // The UI first: what it claims of the input, the camera does not see.
+        if (onFrame_) onFrame_(in, dt, style_, latest_);
+        else pollStyleFile();
         handleInput(in);
-        if (onFrame_) onFrame_(style_, latest_);
         if (player_.playing()) camera_.setCamera(player_.step(dt), true);
         camera_.update(dt);
         shown_ = camera_.camera();
@@ -100,11 +142,13 @@ int Viewer::run() {
         if (auto s = renderer_.submitOffscreen(*target_, buffers_, shown_, style_)) latest_ = s;
         presenter_.present(*target_);
         ++frames_;
+        takePick();
         if (screenshotAsked_) screenshot(nextScreenshotName());
         screenshotAsked_ = false;
         if (o_.frames > 0 && frames_ >= o_.frames) break;
     }
     if (auto s = renderer_.finish()) latest_ = s;
+    takePick();
     if (!o_.screenshot.empty()) screenshot(o_.screenshot);
     if (pathUnsaved_) savePath();
     const double seconds = secondsNow() - start;
@@ -152,11 +196,17 @@ void Viewer::handleInput(const Input& in) {
     }
 }
 
+// A left press and release within a few screen units of each other is a
+// click: it picks (the camera may have orbited by that much, no more).
 void Viewer::onButton(const Input::Button& b) {
+    const bool left = b.button == GLFW_MOUSE_BUTTON_LEFT && !(b.mods & GLFW_MOD_SHIFT);
     if (!b.pressed) {
         if (drag_ && drag_->button == b.button) drag_.reset();
+        if (left && pressAt_ && glm::length(b.at - *pressAt_) <= 3.0) requestPick(b.at);
+        if (left) pressAt_.reset();
         return;
     }
+    if (left) pressAt_ = b.at;
     const bool pan = b.button == GLFW_MOUSE_BUTTON_RIGHT || b.button == GLFW_MOUSE_BUTTON_MIDDLE ||
                      (b.button == GLFW_MOUSE_BUTTON_LEFT && (b.mods & GLFW_MOD_SHIFT));
     if (b.button != GLFW_MOUSE_BUTTON_LEFT && !pan) return;
@@ -206,6 +256,22 @@ void Viewer::onKey(const Input::Key& k) {
     }
 }
 
+void Viewer::requestPick(glm::dvec2 cursor) {
+    const glm::dvec2 size = window_.windowSize();
+    const glm::dvec2 px = glm::floor(cursor / size * glm::dvec2(target_->width(), target_->height()));
+    picker_.pick(glm::uvec2(glm::max(px, glm::dvec2(0.0))));
+}
+
+// The answer to a click, once its frame completed: selects (or clears).
+void Viewer::takePick() {
+    const std::optional<render::PickHit> hit = picker_.take();
+    if (!hit) return;
+    picker_.select(hit->object);
+    say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +
+        (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")));
+    if (onSelect_) onSelect_(hit->object);
+}
+
 void Viewer::recordKeyframe() {
     std::string why;
     if (!recorder_.add(shown_, clockS_, &why)) {
@@ -252,16 +318,23 @@ std::string Viewer::nextScreenshotName() const {
 }
 
 // Through the capture's code: the frame's read-back written as vedute-capture
-// writes it; at a multiple of the window's size, the same camera rendered
-// again into a target that size.
+// writes it; at a multiple of the window's size, or without the UI and the
+// selection's highlight (unless --screenshot-ui), the same camera rendered
+// again into a target of its own.
 void Viewer::screenshot(const std::string& path) {
     if (auto s = renderer_.finish()) latest_ = s;
     const uint32_t k = o_.screenshotScale;
-    if (k == 1) {
+    const std::optional<uint32_t> selected = picker_.selected();
+    const bool plain = !o_.screenshotUi && (uiInFrames_ || selected);
+    if (k == 1 && !plain) {
         cli::writeFrame(path, *target_);
     } else {
+        if (plain && uiInFrames_) uiInFrames_(false);
+        if (plain) picker_.select(std::nullopt);
         render::OffscreenTarget big(ctx_, target_->width() * k, target_->height() * k, samples_);
         renderer_.renderOffscreen(big, buffers_, shown_, style_);
+        if (plain && uiInFrames_) uiInFrames_(true);
+        picker_.select(selected);
         cli::writeFrame(path, big);
         ctx_.waitIdle();
     }

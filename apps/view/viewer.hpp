@@ -1,15 +1,17 @@
 // vedute-view's frame loop: input to the camera controller, the frame drawn
 // by the renderer (the same passes as vedute-capture) into an offscreen
 // target the size of the window's framebuffer, and presented; screenshots,
-// camera-path recording and playback, scripted resizes, key presses and
-// frame counts.
+// camera-path recording and playback, scripted resizes, key presses,
+// clicks, style-file writes and frame counts; picking (a left click without
+// a drag selects the object under the cursor, render/pick_pass.hpp).
 //
-// Hooks for a UI drawn over the city (a Dear ImGui panel): its pass goes in
-// with renderer().addPass(pass) (drawn after the city, before the read-back,
-// so screenshots show it too unless it skips them); setFrameCallback runs
-// before each frame with the style it may change and the latest statistics;
-// setInputClaim lets it keep the mouse or the keyboard (WantCaptureMouse /
-// WantCaptureKeyboard) before the camera sees them.
+// Hooks for a UI drawn over the city (view_ui.hpp: the Dear ImGui panel):
+// its pass goes in with renderer().addPass(pass) (drawn after the city,
+// before the read-back); setFrameCallback runs before each frame, before the
+// camera sees the input, with the input, the style it may change and the
+// latest statistics; setInputClaim lets it keep the mouse or the keyboard
+// (WantCaptureMouse / WantCaptureKeyboard); setUiInFrames switches its pass
+// off for screenshots; setSelectionCallback hears of each pick.
 #pragma once
 
 #include "path_recorder.hpp"
@@ -19,9 +21,11 @@
 
 #include "common/scene_source.hpp"
 #include "render/camera_controller.hpp"
+#include "render/pick_pass.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+#include "ui/style_file_watcher.hpp"
 
 #include <functional>
 #include <memory>
@@ -32,7 +36,9 @@ namespace vedute::view {
 
 class Viewer {
 public:
-    using FrameCallback = std::function<void(render::Style& style, const std::optional<render::FrameStats>& latest)>;
+    using FrameCallback = std::function<void(const Input& in, double dt, render::Style& style,
+                                             const std::optional<render::FrameStats>& latest)>;
+    using SelectionCallback = std::function<void(std::optional<uint32_t> object)>;
 
     Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context& ctx, Window& window,
            Presenter& presenter, const render::SceneBuffers& buffers);
@@ -43,6 +49,9 @@ public:
         uiWantsMouse_ = std::move(wantsMouse);
         uiWantsKeyboard_ = std::move(wantsKeyboard);
     }
+    void setUiInFrames(std::function<void(bool on)> f) { uiInFrames_ = std::move(f); }
+    void setSelectionCallback(SelectionCallback f) { onSelect_ = std::move(f); }
+    render::Picker& picker() { return picker_; }
 
     // Runs until the window closes, Esc, or --frames; then writes
     // --screenshot. Returns the exit code.
@@ -56,6 +65,11 @@ private:
     };
     void fitToWindow();
     void scriptedResize();
+    void scriptedStyleWrite();
+    void scriptedClicks(Input& in) const;
+    void pollStyleFile();
+    void requestPick(glm::dvec2 cursor);
+    void takePick();
     void handleInput(const Input& in);
     void onKey(const Input::Key& k);
     void onButton(const Input::Button& b);
@@ -79,6 +93,7 @@ private:
     VkSampleCountFlagBits samples_;
     std::unique_ptr<render::OffscreenTarget> target_;
     render::Renderer renderer_;
+    render::Picker picker_;
     render::Style style_;
     render::CameraController camera_;
     std::vector<render::Box> boxes_;
@@ -88,6 +103,10 @@ private:
     std::optional<Drag> drag_;
     FrameCallback onFrame_;
     std::function<bool()> uiWantsMouse_, uiWantsKeyboard_;
+    std::function<void(bool)> uiInFrames_;
+    SelectionCallback onSelect_;
+    std::optional<ui::StyleFileWatcher> watcher_;  // the --style file, without a UI (the panel watches it otherwise)
+    std::optional<glm::dvec2> pressAt_;            // where the left button went down (a click, unless it drags)
     std::optional<render::FrameStats> latest_;
     uint64_t frames_ = 0;
     double clockS_ = 0.0;  // seconds since the loop started

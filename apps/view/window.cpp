@@ -44,6 +44,7 @@ Window::Window(int width, int height, const std::string& title) {
     glfwSetMouseButtonCallback(window_, onButton);
     glfwSetScrollCallback(window_, onScroll);
     glfwSetCursorPosCallback(window_, onCursor);
+    glfwSetCharCallback(window_, onChar);
     glfwGetCursorPos(window_, &lastCursor_.x, &lastCursor_.y);
     input_.cursor = lastCursor_;
 }
@@ -104,7 +105,12 @@ void Window::onButton(GLFWwindow* w, int button, int action, int mods) {
     self.input_.buttons.push_back({button, mods, action == GLFW_PRESS, self.input_.cursor});
 }
 
-void Window::onScroll(GLFWwindow* w, double, double dy) { owner(w).input_.scroll += dy; }
+void Window::onScroll(GLFWwindow* w, double dx, double dy) {
+    owner(w).input_.scroll += dy;
+    owner(w).input_.scrollX += dx;
+}
+
+void Window::onChar(GLFWwindow* w, unsigned int codepoint) { owner(w).input_.text.push_back(codepoint); }
 
 void Window::onCursor(GLFWwindow* w, double x, double y) {
     Window& self = owner(w);

@@ -12,6 +12,7 @@
 
 #include <glm/vec2.hpp>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct Input {
     std::vector<Button> buttons;
     double scroll = 0.0;
     glm::dvec2 cursor{0.0}, cursorDelta{0.0};
+    double scrollX = 0.0;         // horizontal wheel steps
+    std::vector<uint32_t> text;   // Unicode characters typed (for a UI's text fields)
 };
 
 class Window {
@@ -67,6 +70,7 @@ private:
     static void onButton(GLFWwindow* w, int button, int action, int mods);
     static void onScroll(GLFWwindow* w, double dx, double dy);
     static void onCursor(GLFWwindow* w, double x, double y);
+    static void onChar(GLFWwindow* w, unsigned int codepoint);
 
     GLFWwindow* window_ = nullptr;
     Input input_;

@@ -9,13 +9,25 @@
 #include "image/image_io.hpp"
 #include "render/camera_path_file.hpp"
 
+#include "../../apps/view/glfw_ui_input.hpp"
+#include "../../apps/view/object_info.hpp"
 #include "../../apps/view/path_recorder.hpp"
+#include "common/scene_source.hpp"
+#include "render/style_file.hpp"
+#include "render/style_write.hpp"
 
+#include <GLFW/glfw3.h>
 #include <glm/geometric.hpp>
+#include <glm/vec4.hpp>
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <optional>
 #include <string>
 
 namespace {
@@ -185,7 +197,9 @@ TEST(Viewer, NoDisplayIsAOneLineError) {
 TEST(Viewer, BadOptionsAreOneLineErrors) {
     for (const char* args : {"--present vsync", "--resize-at 3:640", "--resize-at 5:10x10,4:20x20",
                              "--screenshot-scale 9", "--play", "--camera-path /no/such.json", "--keys-at 3:PGUP",
-                             "--keys-at 5:K,4:P"}) {
+                             "--keys-at 5:K,4:P", "--style-replace-at 3:b.json", "--click-at 3:10",
+                             "--click-at 5:1:1,4:2:2", "--click-at 3:-1:4", "--no-ui --screenshot-ui",
+                             "--screenshot-ui --screenshot-scale 2"}) {
         const CliResult r = viewWithoutDisplay(args);
         EXPECT_EQ(r.exitCode, 1) << args << ": " << r.output;
         EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << ": " << r.output;
@@ -202,8 +216,228 @@ TEST(Viewer, HelpListsTheKeysAndOptions) {
     const CliResult r = viewWithoutDisplay("--help");
     EXPECT_EQ(r.exitCode, 0);
     for (const char* s : {"--present", "--frames", "--screenshot FILE", "--screenshot-scale", "--camera-path", "--play",
-                          "--resize-at", "--keys-at", "--buildings", "--model", "--style", "--camera", "F12", "Tab", "street level"})
+                          "--resize-at", "--keys-at", "--buildings", "--model", "--style", "--camera", "F12", "Tab", "street level",
+                          "--no-ui", "--stats", "--screenshot-ui", "--style-replace-at", "--click-at", "F1", "F2"})
         EXPECT_NE(r.output.find(s), std::string::npos) << s;
+}
+
+// A rectangle "x0,y0-x1,y1" the viewer printed after `label`, in pixels.
+std::optional<glm::vec4> printedRect(const std::string& output, const std::string& label) {
+    const size_t at = output.find(label + " at ");
+    if (at == std::string::npos) return std::nullopt;
+    glm::vec4 r;
+    if (std::sscanf(output.c_str() + at + label.size() + 4, "%f,%f-%f,%f", &r.x, &r.y, &r.z, &r.w) != 4)
+        return std::nullopt;
+    return r;
+}
+
+// Channels that differ inside the rectangle (grown by ImGui's 1 px fringe) and outside it.
+struct Split {
+    size_t inside = 0, outside = 0, insidePixels = 0;
+};
+Split split(const vedute::image::Image8& a, const vedute::image::Image8& b, glm::vec4 r) {
+    r += glm::vec4(-1.0f, -1.0f, 1.0f, 1.0f);
+    Split s;
+    for (size_t i = 0; i < a.rgb.size(); ++i) {
+        const size_t p = i / 3;
+        const float x = float(p % a.width) + 0.5f, y = float(p / a.width) + 0.5f;
+        const bool in = x >= r.x && x < r.z && y >= r.y && y < r.w;
+        if (in && i % 3 == 0) ++s.insidePixels;
+        if (a.rgb[i] != b.rgb[i]) (in ? s.inside : s.outside) += 1;
+    }
+    return s;
+}
+
+const std::string kWide = "--buildings 300 --seed 3 --width 640 --height 400 --msaa 4 --camera oblique";
+
+// F1 opens the style panel; a screenshot with --screenshot-ui has it, one
+// without is the capture's image, and the two differ only inside the
+// panel's rectangle (which the viewer prints on exit). F2 and --stats: the
+// statistics overlay, the same way.
+TEST(ViewerUi, ThePanelOpensByKeyAndScreenshotsLeaveItOutUnlessAsked) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    const std::string run = kWide + " --frames 6 --keys-at 2:F1 --validate --screenshot ";
+    const CliResult with = view(run + (dir / "with.png") + " --screenshot-ui");
+    ASSERT_EQ(with.exitCode, 0) << with.output;
+    EXPECT_EQ(with.output.find("validation"), std::string::npos) << with.output;
+    const CliResult without = view(run + (dir / "without.png"));
+    ASSERT_EQ(without.exitCode, 0) << without.output;
+    const CliResult c = capture(kWide + " --quiet --out " + (dir / "capture.png"));
+    ASSERT_EQ(c.exitCode, 0) << c.output;
+    const auto rect = printedRect(with.output, "style panel");
+    ASSERT_TRUE(rect.has_value()) << with.output;
+    ASSERT_GT(rect->z - rect->x, 100.0f);
+    ASSERT_LT(rect->z, 640.0f) << "the panel leaves room to its right";
+    const auto a = vedute::image::readImage8(dir / "with.png"), b = vedute::image::readImage8(dir / "without.png"),
+               cap = vedute::image::readImage8(dir / "capture.png");
+    const Difference plain = compare(b, cap);
+    EXPECT_LE(plain.worst, 2) << "without the UI: the capture's image";
+    EXPECT_LE(plain.differing, 0.005);
+    const Split s = split(a, b, *rect);
+    EXPECT_EQ(s.outside, 0u) << "the UI changed pixels outside the panel";
+    EXPECT_GT(s.inside, s.insidePixels) << "the panel covers its rectangle";
+
+    const CliResult stats = view(kWide + " --frames 6 --stats --keys-at 3:F1,4:F1 --validate --screenshot-ui --screenshot " +
+                                 (dir / "stats.png"));
+    ASSERT_EQ(stats.exitCode, 0) << stats.output;
+    EXPECT_EQ(stats.output.find("style panel at"), std::string::npos) << "F1 twice: closed again";
+    const auto statsRect = printedRect(stats.output, "statistics");
+    ASSERT_TRUE(statsRect.has_value()) << stats.output;
+    const Split t = split(vedute::image::readImage8(dir / "stats.png"), cap, *statsRect);
+    EXPECT_EQ(t.outside, 0u);
+    EXPECT_GT(t.inside, t.insidePixels / 2);
+}
+
+// --no-ui: the live frame itself (no second rendering) is the capture's.
+TEST(ViewerUi, WithoutTheUiTheFrameIsTheCapturesImage) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    const CliResult v = view(kCity + " --camera oblique --frames 5 --no-ui --validate --keys-at 2:F1 --screenshot " +
+                             (dir / "view.png"));
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_EQ(v.output.find("style panel at"), std::string::npos) << v.output;
+    const CliResult c = capture(kCity + " --camera oblique --quiet --out " + (dir / "capture.png"));
+    ASSERT_EQ(c.exitCode, 0) << c.output;
+    const Difference d = compare(vedute::image::readImage8(dir / "view.png"), vedute::image::readImage8(dir / "capture.png"));
+    EXPECT_LE(d.worst, 2);
+    EXPECT_LE(d.differing, 0.005);
+}
+
+// The --style file rewritten on disk during the run (at a scripted frame,
+// by the viewer itself, as an editor would) is reloaded: the last frame is
+// the capture in the new style; a file that no longer parses keeps the old
+// style and prints its one-line error. With the panel's watcher and, with
+// --no-ui, the viewer's own.
+TEST(ViewerUi, TheStyleFileReloadsWhenItChangesOnDisk) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    vedute::render::saveStyle(vedute::render::loadStyle("panorama"), dir / "watched.json");
+    vedute::render::saveStyle(vedute::render::loadStyle("plan"), dir / "plan.json");
+    std::ofstream(dir / "broken.json") << "{\"tone\": {\"levels\": 7}}\n";
+    const CliResult planCapture = capture(kCity + " --camera oblique --style plan --quiet --out " + (dir / "plan.png"));
+    const CliResult panoramaCapture =
+        capture(kCity + " --camera oblique --style panorama --quiet --out " + (dir / "panorama.png"));
+    ASSERT_EQ(planCapture.exitCode, 0) << planCapture.output;
+    ASSERT_EQ(panoramaCapture.exitCode, 0) << panoramaCapture.output;
+    for (const char* uiArg : {"", " --no-ui"}) {
+        const std::string ui = uiArg;
+        std::filesystem::copy_file(dir / "watched.json", dir / "start.json", std::filesystem::copy_options::overwrite_existing);
+        const std::string run = kCity + " --camera oblique --frames 8 --validate --style " + (dir / "start.json") + ui;
+        const CliResult reload = view(run + " --style-replace-at 3:" + (dir / "plan.json") + " --screenshot " + (dir / "r.png"));
+        ASSERT_EQ(reload.exitCode, 0) << reload.output;
+        EXPECT_NE(reload.output.find("reloaded " + (dir / "start.json")), std::string::npos) << ui << reload.output;
+        Difference d = compare(vedute::image::readImage8(dir / "r.png"), vedute::image::readImage8(dir / "plan.png"));
+        EXPECT_LE(d.worst, 2) << ui << ": the new style drawn";
+        EXPECT_LE(d.differing, 0.005) << ui;
+
+        std::filesystem::copy_file(dir / "watched.json", dir / "start.json", std::filesystem::copy_options::overwrite_existing);
+        const CliResult broken = view(run + " --style-replace-at 3:" + (dir / "broken.json") + " --screenshot " + (dir / "b.png"));
+        ASSERT_EQ(broken.exitCode, 0) << broken.output;
+        const size_t at = broken.output.find("vedute-view: " + (dir / "start.json") + ": ");
+        ASSERT_NE(at, std::string::npos) << ui << ": the parse error names the file\n" << broken.output;
+        EXPECT_NE(broken.output.substr(at, broken.output.find('\n', at) - at).find("levels"), std::string::npos)
+            << ui << ": and the key";
+        d = compare(vedute::image::readImage8(dir / "b.png"), vedute::image::readImage8(dir / "panorama.png"));
+        EXPECT_LE(d.worst, 2) << ui << ": the old style kept";
+        EXPECT_LE(d.differing, 0.005) << ui;
+    }
+}
+
+// A scripted click (press and release, no drag) picks the object under the
+// cursor, with or without the UI; the selection window names it, the
+// highlight shows only with --screenshot-ui. (That the pick is the object
+// at the pixel is tested headless: tests/render/test_pick.cpp.)
+TEST(ViewerUi, AClickSelectsTheObjectUnderTheCursor) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    const std::string run = kCity + " --camera oblique --frames 6 --click-at 2:160:100 --validate --screenshot ";
+    const CliResult v = view(run + (dir / "plain.png"));
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    const size_t at = v.output.find("picked pixel 160,100: object ");
+    ASSERT_NE(at, std::string::npos) << v.output;
+    const std::string id = v.output.substr(at + 29, v.output.find('\n', at) - at - 29);
+    EXPECT_NE(v.output.find("selection window at"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(": building " + id + "\n"), std::string::npos) << v.output;
+    const CliResult noUi = view(run + (dir / "noui.png") + " --no-ui");
+    ASSERT_EQ(noUi.exitCode, 0) << noUi.output;
+    EXPECT_NE(noUi.output.find("picked pixel 160,100: object " + id + "\n"), std::string::npos) << noUi.output;
+    const CliResult shown = view(run + (dir / "shown.png") + " --screenshot-ui");
+    ASSERT_EQ(shown.exitCode, 0) << shown.output;
+    const CliResult c = capture(kCity + " --camera oblique --quiet --out " + (dir / "capture.png"));
+    ASSERT_EQ(c.exitCode, 0) << c.output;
+    const auto cap = vedute::image::readImage8(dir / "capture.png");
+    EXPECT_LE(compare(vedute::image::readImage8(dir / "plain.png"), cap).worst, 2) << "no highlight in a plain screenshot";
+    EXPECT_LE(compare(vedute::image::readImage8(dir / "noui.png"), cap).worst, 2);
+    EXPECT_GT(compare(vedute::image::readImage8(dir / "shown.png"), cap).differing, 0.001) << "highlight and window shown";
+}
+
+// What the selection window says of a synthetic building, a patch's trees
+// and a model's object.
+TEST(ObjectInfo, SaysWhatTheSceneKnowsOfTheObject) {
+    vedute::cli::CityOptions o;
+    o.buildings = 40;
+    o.seed = 3;
+    const vedute::cli::LoadedScene scene = vedute::cli::loadScene(o, "test", true);
+    ASSERT_EQ(scene.buildings.size(), 40u);
+    const vedute::cli::BuildingFacts& b = scene.buildings[7];
+    const vedute::ui::ObjectInfo info = vedute::view::describeObject(scene, 7);
+    EXPECT_EQ(info.title, "building 7");
+    auto row = [&](const vedute::ui::ObjectInfo& i, const std::string& name) {
+        for (const auto& [n, v] : i.rows)
+            if (n == name) return v;
+        return std::string("(missing)");
+    };
+    EXPECT_EQ(row(info, "floors"), std::to_string(int(std::lround(b.height / b.floorHeight))));
+    EXPECT_EQ(row(info, "patch"), std::to_string(b.patch));
+    EXPECT_EQ(row(info, "roof"), vedute::city::roofStyleName(b.roof));
+    EXPECT_EQ(row(info, "landmark"), b.landmark ? "yes" : "no");
+    for (uint32_t k = 40; k < scene.mesh.buildings.size(); ++k)
+        if (scene.mesh.buildings[k].trees) {
+            EXPECT_EQ(vedute::view::describeObject(scene, k).title.rfind("trees of patch ", 0), 0u);
+            break;
+        }
+    vedute::cli::LoadedScene model;
+    model.isModel = true;
+    model.format = "CityJSON";
+    model.mesh.buildings.resize(2);
+    model.objectNames = {"NL.IMBAG.Pand.1", "NL.IMBAG.Pand.2"};
+    const vedute::ui::ObjectInfo m = vedute::view::describeObject(model, 1);
+    EXPECT_EQ(m.title, "object 1");
+    EXPECT_EQ(row(m, "name"), "NL.IMBAG.Pand.2");
+    EXPECT_EQ(row(m, "format"), "CityJSON");
+    EXPECT_EQ(vedute::view::describeObject(model, 5).rows.size(), 0u) << "past the objects: the id only";
+}
+
+// GLFW's input as the UI reads it: points and the HiDPI scale, a click
+// released before the frame still down for it, keys held or pressed, text.
+TEST(GlfwUiInput, ConvertsTheWindowsInput) {
+    vedute::view::Input in;
+    in.cursor = {100.0, 50.0};
+    in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, true, in.cursor});
+    in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, false, in.cursor});
+    in.keys.push_back({GLFW_KEY_BACKSPACE, 0});
+    in.scroll = 2.0;
+    in.scrollX = -1.0;
+    in.text = {U'\u00e9'};
+    const auto held = [](int key) { return key == GLFW_KEY_LEFT || key == GLFW_KEY_LEFT_SHIFT; };
+    const auto u = vedute::view::toUiInput(in, 0.02, {640.0, 360.0}, {1280, 720}, held, [](int) { return false; });
+    EXPECT_EQ(u.displaySize, glm::vec2(640.0f, 360.0f));
+    EXPECT_EQ(u.framebufferScale, glm::vec2(2.0f, 2.0f));
+    EXPECT_DOUBLE_EQ(u.deltaTime, 0.02);
+    EXPECT_TRUE(u.mouseInWindow);
+    EXPECT_EQ(u.mousePos, glm::vec2(100.0f, 50.0f));
+    EXPECT_TRUE(u.mouseDown[0]) << "a click within one frame is not lost";
+    EXPECT_FALSE(u.mouseDown[1]);
+    EXPECT_EQ(u.wheel, glm::vec2(-1.0f, 2.0f));
+    EXPECT_TRUE(u.keysDown[size_t(vedute::ui::UiKey::Backspace)]) << "pressed this frame";
+    EXPECT_TRUE(u.keysDown[size_t(vedute::ui::UiKey::Left)]) << "held";
+    EXPECT_FALSE(u.keysDown[size_t(vedute::ui::UiKey::Right)]);
+    EXPECT_TRUE(u.shift);
+    EXPECT_FALSE(u.ctrl);
+    EXPECT_EQ(u.text, std::vector<uint32_t>{0xe9u});
+    in.cursor = {-3.0, 10.0};
+    EXPECT_FALSE(vedute::view::toUiInput(in, 0.02, {640.0, 360.0}, {1280, 720}, held, held).mouseInWindow);
 }
 
 // The viewer's recorder writes paths the camera-path reader (and so

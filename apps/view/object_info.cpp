@@ -1,0 +1,54 @@
+#include "object_info.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <string>
+
+namespace vedute::view {
+
+namespace {
+
+std::string metres(float v) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.1f m", double(v));
+    return s;
+}
+
+void buildingRows(const cli::BuildingFacts& b, ui::ObjectInfo& out) {
+    const int floors = b.floorHeight > 0.0f ? int(std::lround(b.height / b.floorHeight)) : 0;
+    char pitch[32];
+    std::snprintf(pitch, sizeof pitch, "%.0f deg", double(b.roofPitchDeg));
+    out.rows = {{"height", metres(b.height)},
+                {"floors", std::to_string(floors)},
+                {"storey height", metres(b.floorHeight)},
+                {"roof", city::roofStyleName(b.roof)},
+                {"roof pitch", pitch},
+                {"patch", std::to_string(b.patch)},
+                {"landmark", b.landmark ? "yes" : "no"}};
+}
+
+}  // namespace
+
+ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object) {
+    ui::ObjectInfo out;
+    out.title = "object " + std::to_string(object);
+    if (object >= scene.mesh.buildings.size()) return out;
+    const city::BuildingRange& r = scene.mesh.buildings[object];
+    const std::string patch = r.patch == city::kNoPatch ? "none" : std::to_string(r.patch);
+    if (r.trees) {
+        out.title = "trees of patch " + patch + " (object " + std::to_string(object) + ")";
+        out.rows = {{"patch", patch}};
+    } else if (r.generalized) {
+        out.title = "stand-in of patch " + patch + " (object " + std::to_string(object) + ")";
+        out.rows = {{"patch", patch}, {"drawn", "instead of the patch's buildings, far away"}};
+    } else if (scene.isModel) {
+        out.rows = {{"name", object < scene.objectNames.size() ? scene.objectNames[object] : ""},
+                    {"format", scene.format}};
+    } else if (object < scene.buildings.size()) {
+        out.title = "building " + std::to_string(object);
+        buildingRows(scene.buildings[object], out);
+    }
+    return out;
+}
+
+}  // namespace vedute::view

@@ -1,0 +1,75 @@
+#include "view_ui.hpp"
+
+#include "glfw_ui_input.hpp"
+#include "object_info.hpp"
+
+#include <GLFW/glfw3.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <utility>
+
+namespace vedute::view {
+
+namespace {
+
+bool pressedNow(const Input& in, int key) {
+    return std::any_of(in.keys.begin(), in.keys.end(), [&](const Input::Key& k) { return k.key == key; });
+}
+
+std::string pixels(glm::vec4 r, glm::vec2 scale) {
+    char s[96];
+    std::snprintf(s, sizeof s, "%.0f,%.0f-%.0f,%.0f", double(r.x * scale.x), double(r.y * scale.y),
+                  double(r.z * scale.x), double(r.w * scale.y));
+    return s;
+}
+
+}  // namespace
+
+ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o, const cli::LoadedScene& scene)
+    : window_(window), o_(o), ui_(viewer.renderer(), {.panelOpen = false, .statsOpen = o.statsAtStart}) {
+    if (!o.styleFile.empty()) {
+        ui_.watchStyleFile(o.styleFile);
+        ui_.panel().filePath() = o.styleFile;
+    }
+    viewer.setFrameCallback([this](const Input& in, double dt, render::Style& style,
+                                   const std::optional<render::FrameStats>& latest) { frame(in, dt, style, latest); });
+    viewer.setInputClaim([this] { return ui_.wantsMouse(); }, [this] { return ui_.wantsKeyboard(); });
+    viewer.setUiInFrames([this](bool on) { ui_.setDrawnInFrames(on); });
+    viewer.setSelectionCallback([this, &scene](std::optional<uint32_t> object) {
+        if (object) ui_.showObject(describeObject(scene, *object));
+        else ui_.showObject(std::nullopt);
+    });
+}
+
+void ViewUi::say(const std::string& line) const {
+    if (!o_.device.quiet) std::printf("vedute-view: %s\n", line.c_str());
+}
+
+ui::UiInput ViewUi::uiInput(const Input& in, double dt) const {
+    return toUiInput(in, dt, window_.windowSize(), window_.framebufferSize(),
+                     [this](int k) { return window_.keyHeld(k); }, [this](int b) { return window_.buttonHeld(b); });
+}
+
+void ViewUi::frame(const Input& in, double dt, render::Style& style, const std::optional<render::FrameStats>& latest) {
+    if (pressedNow(in, GLFW_KEY_F1)) ui_.setPanelOpen(!ui_.panelOpen());
+    if (pressedNow(in, GLFW_KEY_F2)) ui_.setStatsOpen(!ui_.statsOpen());
+    ui_.frame(uiInput(in, dt), style, latest);
+    // Reloads and their errors, loads and saves: the panel's line, printed too.
+    if (ui_.panel().message() != lastMessage_) {
+        lastMessage_ = ui_.panel().message();
+        if (!lastMessage_.empty()) say(lastMessage_);
+    }
+}
+
+void ViewUi::sayLayout() const {
+    const VkExtent2D fb = window_.framebufferSize();
+    const glm::dvec2 size = window_.windowSize();
+    const glm::vec2 scale(float(double(fb.width) / size.x), float(double(fb.height) / size.y));
+    if (ui_.panelOpen()) say("style panel at " + pixels(ui_.panel().rect(), scale) + " (pixels)");
+    if (ui_.statsOpen()) say("statistics at " + pixels(ui_.stats().rect(), scale) + " (pixels)");
+    if (ui_.shownObject())
+        say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
+}
+
+}  // namespace vedute::view
