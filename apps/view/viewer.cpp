@@ -268,7 +268,8 @@ void Viewer::takePick() {
     if (!hit) return;
     picker_.select(hit->object);
     say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +
-        (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")));
+        (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")) +
+        " (pick pass " + std::to_string(hit->gpuMs) + " ms GPU)");
     if (onSelect_) onSelect_(hit->object);
 }
 

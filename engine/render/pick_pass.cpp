@@ -5,6 +5,7 @@
 #include "render/scene_buffers.hpp"
 #include "render/wall_coordinates.hpp"
 #include "vk/context.hpp"
+#include "vk/gpu_timer.hpp"
 #include "vk/pipeline.hpp"
 
 #include <glm/common.hpp>
@@ -99,7 +100,7 @@ void PickPass::prepare(FrameContext& f) {
     channel_->request.reset();
     const uint32_t w = f.target.width(), h = f.target.height();
     if (p.x >= w || p.y >= h) {  // outside the target: nothing there
-        channel_->answer = PickHit{f.number, p, std::nullopt};
+        channel_->answer = PickHit{f.number, p, std::nullopt, 0.0};
         return;
     }
     s.pixel = p;
@@ -184,7 +185,9 @@ void PickPass::record(FrameContext& f) {
         buffer->invalidate();
         uint32_t v = kNothing;
         std::memcpy(&v, buffer->mapped(), sizeof v);
-        channel->answer = PickHit{stats.frame, pixel, v < count ? std::optional<uint32_t>(v) : std::nullopt};
+        channel->answer = PickHit{stats.frame, pixel, v < count ? std::optional<uint32_t>(v) : std::nullopt, 0.0};
+        for (const vk::PassTime& p : stats.passes)
+            if (p.name == "pick") channel->answer->gpuMs = p.ms;
     });
 }
 

@@ -37,6 +37,7 @@ struct PickHit {
     uint64_t frame = 0;  // the frame it was read from
     glm::uvec2 pixel{0};
     std::optional<uint32_t> object;  // the object (BuildingRange index) at the pixel; nullopt: ground or sky
+    double gpuMs = 0.0;  // what the pick pass took on the GPU (timestamps; 0 where none were read)
 };
 
 // What the picker and its pass share, so that either may be destroyed first.

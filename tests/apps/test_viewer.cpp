@@ -356,12 +356,12 @@ TEST(ViewerUi, AClickSelectsTheObjectUnderTheCursor) {
     ASSERT_EQ(v.exitCode, 0) << v.output;
     const size_t at = v.output.find("picked pixel 160,100: object ");
     ASSERT_NE(at, std::string::npos) << v.output;
-    const std::string id = v.output.substr(at + 29, v.output.find('\n', at) - at - 29);
+    const std::string id = v.output.substr(at + 29, v.output.find(' ', at + 29) - at - 29);
     EXPECT_NE(v.output.find("selection window at"), std::string::npos) << v.output;
     EXPECT_NE(v.output.find(": building " + id + "\n"), std::string::npos) << v.output;
     const CliResult noUi = view(run + (dir / "noui.png") + " --no-ui");
     ASSERT_EQ(noUi.exitCode, 0) << noUi.output;
-    EXPECT_NE(noUi.output.find("picked pixel 160,100: object " + id + "\n"), std::string::npos) << noUi.output;
+    EXPECT_NE(noUi.output.find("picked pixel 160,100: object " + id + " "), std::string::npos) << noUi.output;
     const CliResult shown = view(run + (dir / "shown.png") + " --screenshot-ui");
     ASSERT_EQ(shown.exitCode, 0) << shown.output;
     const CliResult c = capture(kCity + " --camera oblique --quiet --out " + (dir / "capture.png"));

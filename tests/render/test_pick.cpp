@@ -168,6 +168,7 @@ TEST_P(Pick, TheObjectAtAPixelIsTheOneTheCpuRayMeetsFirst) {
             const auto hit = st.pick({x, y}, style);
             ASSERT_TRUE(hit.has_value()) << "the frame answered";
             EXPECT_EQ(hit->pixel, glm::uvec2(x, y));
+            EXPECT_GT(hit->gpuMs, 0.0) << "the pass ran, timed";
             EXPECT_EQ(hit->object, cpu->object) << "at " << x << "," << y;
             (cpu->object ? buildings : ground) += 1;
         }
