@@ -112,7 +112,7 @@ void putShadow() {
     put(shadow.offsetPerMetre); put(shadow.penumbraPerMetre); put(shadow.type);
     put(shadow.hatchNormal); put(shadow.hatchSpacing); put(shadow.hatchHalfWidth);
     put(shadow.hatchCross); put(shadow.source); put(shadow.depthPull); put(shadow.depthPullM);
-    put(shadow.bodyScale); put(shadow.roofScale); put(shadow.heightScaled); put(shadow.pad0);
+    put(shadow.bodyScale); put(shadow.roofScale); put(shadow.heightScaled); put(shadow.closedShells);
 }
 
 void main() {

@@ -49,14 +49,15 @@ float softMask(vec2 x) {
 // inTree.w across) and its trunk's line from the foot to the ellipse's
 // centre; soft: ramping out over the penumbra of the crown's height.
 float treeMask(vec2 x) {
-    const float trunkRadius = 0.3;  // city/tree_mesh.cpp kTrunkRadius
+    const float trunkRadius = TREE_TRUNK_RADIUS;
     vec2 off = shadow.offsetPerMetre;
     vec2 along = length(off) > 1e-6 ? normalize(off) : vec2(1.0, 0.0), across = vec2(-along.y, along.x);
     vec2 d = x - inTree.xy;
     float q = length(vec2(dot(d, along) / inTree.z, dot(d, across) / inTree.w));  // 1 on the ellipse
+    float beyond = q > 1.0 ? (q - 1.0) * length(d) / q : 0.0;  // metres past the ellipse, along the ray from its centre
     vec2 foot = inTrunk.xy, seg = inTree.xy - foot;
     float t = clamp(dot(x - foot, seg) / max(dot(seg, seg), 1e-12), 0.0, 1.0);
-    float outside = max(min((q - 1.0) * inTree.w, length(x - foot - t * seg) - trunkRadius), 0.0);  // metres, about
+    float outside = max(min(beyond, length(x - foot - t * seg) - trunkRadius), 0.0);
     float pen = shadow.penumbraPerMetre * inTrunk.z;
     if (pen <= 1e-6) return outside > 0.0 ? 0.0 : 1.0;
     return 1.0 - smoothstep(0.0, 1.0, outside / pen);

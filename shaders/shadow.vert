@@ -84,7 +84,7 @@ vec3 pullTowardEye(vec3 p) {
 // One corner of a tree's quad: the rectangle along the light that holds
 // its crown's ellipse, its trunk's line and, when soft, their penumbra.
 vec2 treeCorner(TreeShadow t, uint corner) {
-    const float trunkRadius = 0.3;  // city/tree_mesh.cpp kTrunkRadius
+    const float trunkRadius = TREE_TRUNK_RADIUS;
     float pen = shadow.penumbraPerMetre * t.height;
     vec2 across = vec2(-t.along.y, t.along.x);
     float sc = dot(t.centre, t.along), sf = dot(t.foot, t.along);

@@ -10,10 +10,27 @@ vec3 casterPoint(vec3 p, GpuObject o) {
 
 // Whether a face of this normal faces the light. The light is (-off, 1)
 // up to its length (off = -L.xy / L.z); height scaling stretches slopes by
-// the roof factor (a vertical wall's answer does not change with it).
+// the roof factor (a vertical wall's answer does not change with it; the
+// closed shells this is used for have vertical walls and sloped roofs).
 bool facesLight(vec3 n, vec2 off) {
     float slope = shadow.heightScaled != 0u ? shadow.roofScale : 1.0;
     return n.z - slope * dot(n.xy, off) > 1e-4;
+}
+
+// True when the sweep goes into the object: every adjacent face that is
+// not (nearly) horizontal faces against the offset; the footprint and the
+// far side's quads cover that region. Needs no face to be lit the right
+// way round: the rule for meshes whose winding may be inconsistent.
+bool sweepsInward(GpuEdge e, vec2 off) {
+    vec3 n[2] = vec3[2](unpackSnorm4x8(e.n0).xyz, unpackSnorm4x8(e.n1).xyz);
+    bool any = false;
+    for (int k = 0; k < 2; ++k) {
+        float horizontal = length(n[k].xy);
+        if (horizontal < 0.1) continue;  // a roof or a missing face: says nothing
+        any = true;
+        if (dot(n[k].xy, off) >= -1e-3 * horizontal * length(off)) return false;
+    }
+    return any;
 }
 
 // True when the edge lies on the object's outline as the light sees it:
@@ -45,12 +62,14 @@ CasterEdge casterEdge(GpuEdge e, GpuObject o) {
 }
 
 // False when the edge's quad has no area (at ground level, along the light,
-// no offset) or lies inside its object's shadow (onLightOutline).
+// no offset) or lies inside its object's shadow: off the light's outline
+// for closed shells, sweeping into the object for other meshes (their
+// normals' signs are not to be trusted).
 bool castsShadow(GpuEdge e, GpuObject o, out CasterEdge c) {
     c = casterEdge(e, o);
     vec2 off = shadow.offsetPerMetre, edge = c.p1.xy - c.p0.xy;
     if (max(c.h0, c.h1) < 1e-3 || abs(cross2(edge, off)) <= 1e-4 * length(edge) * length(off)) return false;
-    return onLightOutline(e, off);
+    return shadow.closedShells != 0u ? onLightOutline(e, off) : !sweepsInward(e, off);
 }
 
 // Trees (OBJECT_FLAG_TREES) cast one ground quad each, not one per crown

@@ -33,7 +33,10 @@ float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 #include "height_scale.glsl"
 #include "shadow_caster.glsl"
 
-void append(uint edge) { casters[atomicAdd(draw.vertexCount, EDGE_QUAD_VERTICES) / EDGE_QUAD_VERTICES] = edge; }
+void append(uint edge) {
+    uint slot = atomicAdd(draw.vertexCount, EDGE_QUAD_VERTICES) / EDGE_QUAD_VERTICES;
+    if (slot < uint(casters.length())) casters[slot] = edge;  // never more than the edges (one list per object)
+}
 
 void main() {
     uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * CULL_GROUP_SIZE + gl_GlobalInvocationID.x;

@@ -253,6 +253,7 @@ VEDUTE_STRUCT(GpuCluster) {
 // TREE_EDGE_BOTTOM-th starts at the crown's bottom (ground shadows read them).
 #define TREE_EDGES 30u
 #define TREE_EDGE_BOTTOM 5u
+#define TREE_TRUNK_RADIUS 0.3  // metres (city::kTreeTrunkRadius)
 #define OBJECT_FLAG_OWN_WINDOWS 16u  // has window surfaces of its own: no procedural windows
 
 // Cull pass flags (CullUniforms::flags).
@@ -435,7 +436,7 @@ VEDUTE_STRUCT(ShadowUniforms) {
     float bodyScale;           // panoramic height scaling (height_scale.glsl), as the faces draw it
     float roofScale;
     uint heightScaled;         // 1 when a factor is not 1
-    float pad0;
+    uint closedShells;         // 1: faces wind outward consistently (SceneBuffers::closedShells)
 };
 
 #ifdef __cplusplus

@@ -125,6 +125,7 @@ CityMesh meshCity(const City& c);
 // ground and inside the crown, where nothing sees it), SurfaceClass::Tree.
 void meshTrees(std::span<const Tree> trees, uint32_t objectIndex, uint32_t patch, CityMesh& out);
 inline constexpr size_t kTreeVertices = 72, kTreeIndices = 78, kTreeEdges = 30;  // what meshTrees appends per tree
+inline constexpr float kTreeTrunkRadius = 0.3f;  // m
 
 // The generalized prism of one patch (a convex counter-clockwise block ring).
 void meshPatchPrism(const std::vector<glm::vec2>& block, float height, uint32_t objectIndex, uint32_t patch,

@@ -15,7 +15,6 @@
 namespace vedute::city {
 namespace {
 
-constexpr float kTrunkRadius = 0.3f;      // m
 constexpr float kCrownAspect = 1.1f;      // half height / radius of a free crown
 constexpr float kMaxCrownShare = 0.32f;   // of the tree's height, each half of the crown
 constexpr float kPi = 3.14159265358979f;
@@ -70,7 +69,7 @@ void meshTrunk(detail::Emitter& e, const Tree& t, float top, float turn) {
     std::array<glm::vec2, 3> ring;
     for (int k = 0; k < 3; ++k) {
         const float a = 2.0f * kPi * (turn + float(k)) / 3.0f;
-        ring[k] = t.pos + kTrunkRadius * glm::vec2(std::cos(a), std::sin(a));
+        ring[k] = t.pos + kTreeTrunkRadius * glm::vec2(std::cos(a), std::sin(a));
     }
     for (int k = 0; k < 3; ++k) {
         const glm::vec2 a = ring[k], b = ring[(k + 1) % 3];

@@ -137,7 +137,8 @@ static_assert(uint32_t(city::SurfaceClass::Window) == SURFACE_WINDOW);
 static_assert(uint32_t(city::SurfaceClass::Door) == SURFACE_DOOR);
 static_assert(uint32_t(city::SurfaceClass::Tree) == SURFACE_TREE);
 static_assert(TREE_LOD_SIZE == 2.0 * double(city::kTreeMaxCrown));  // the cull pass measures trees by the largest crown
-static_assert(TREE_EDGES == city::kTreeEdges);  // the ground shadows read a tree's edges by position (tree_mesh.cpp)
+static_assert(TREE_EDGES == city::kTreeEdges);
+static_assert(float(TREE_TRUNK_RADIUS) == city::kTreeTrunkRadius);  // the ground shadows read a tree's edges by position (tree_mesh.cpp)
 static_assert(city::kSurfaceClassCount == SURFACE_CLASS_COUNT);
 static_assert(SURFACE_CLASS_COUNT - 1 <= int(MATERIAL_CLASS_MASK));
 static_assert(PALETTE_LANDMARK_WALL == SURFACE_CLASS_COUNT && PALETTE_LANDMARK_ROOF == SURFACE_CLASS_COUNT + 1 &&

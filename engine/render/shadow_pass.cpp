@@ -128,7 +128,7 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
             ctx_, kCommandBytes + 4, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
             vk::MemoryUse::DeviceLocal, "shadow draw command");
         s.casters = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(std::max(f.scene.edges().count(), 1u)) * 4, storage,
-                                                 vk::MemoryUse::DeviceLocal, "shadow caster lists");
+                                                 vk::MemoryUse::DeviceLocal, "shadow caster list");
         const VkBuffer objects = f.scene.objects().get();
         vk::writeStorageBuffer(ctx_, s.set, 1, objects);
         vk::writeStorageBuffer(ctx_, s.set, 3, s.casters->get());
@@ -149,10 +149,10 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
 }
 
 std::vector<ResourceUse> ShadowPass::uses(const FrameContext& f) const {
-    // The cull output: read by the command step and the indirect counts.
+    // The cull output: its face lists and counts, read by the command step
+    // (the mask's draw takes its arguments from the pass's own buffer).
     if (!f.gpuDriven) return {};
-    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT,
-             VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT}};
+    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT}};
 }
 
 void ShadowPass::record(FrameContext& f) {
@@ -163,6 +163,7 @@ void ShadowPass::record(FrameContext& f) {
                                                        : SHADOW_SOURCE_EDGES;
     gpu::ShadowUniforms u = shadowUniforms(f.style.shadows, lightDirection(f.style.light, f.cam), f.cam, source);
     setHeightScale(u, f.style.heightScale);
+    u.closedShells = f.scene.closedShells() ? 1u : 0u;
     std::memcpy(s.uniforms.mapped(), &u, sizeof u);
     s.uniforms.flush();
     if (f.gpuDriven) recordCommands(f, s);

@@ -9,8 +9,8 @@
 //     a tree casts one quad); without GPU culling every edge is drawn
 //     directly (a baseline that culls on the host lists its objects' edges,
 //     DrawList::casters);
-//  2. mask: each edge becomes a quad on the ground between its foot and its
-//     shadow (shadow.vert), rendered into a one-channel mask of the target's
+//  2. mask: each casting edge becomes a quad on the ground between its foot
+//     and its shadow, each tree one quad (shadow.vert), rendered into a one-channel mask of the target's
 //     size and sample count with MAX blending, depth-tested (not written)
 //     against the target's depth, so faces in front are never shadowed and
 //     overlapping shadows count once; hard, soft (penumbra) or hatched

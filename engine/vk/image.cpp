@@ -98,10 +98,12 @@ void imageBarrier(VkCommandBuffer cmd, VkImage image, VkImageAspectFlags aspect,
 }
 
 void uploadImage(Context& ctx, const Image& image, const void* data, VkDeviceSize bytes) {
+    const ImageDesc& d = image.desc();
+    if (d.mipLevels != 1 || bytes != VkDeviceSize(d.width) * d.height * d.layers * 4)
+        throw Error("uploadImage: only single-level images of 4-byte texels, the whole image at once");
     Buffer staging(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload, "image staging");
     std::memcpy(staging.mapped(), data, bytes);
     staging.flush();
-    const ImageDesc& d = image.desc();
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         imageBarrier(cmd, image.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_COPY_BIT,

@@ -39,8 +39,9 @@ private:
 
 bool isDepthFormat(VkFormat f);
 
-// Fills every layer of a sampled colour image (TRANSFER_DST usage) from
-// `data` (the layers one after another, tightly packed) through a staging
+// Fills every layer of a sampled colour image (TRANSFER_DST usage, one mip
+// level, 4-byte texels) from `data` (the layers one after another, tightly
+// packed; anything else throws) through a staging
 // buffer, and leaves it SHADER_READ_ONLY_OPTIMAL for fragment shaders.
 // Waits for the copy.
 void uploadImage(Context& ctx, const Image& image, const void* data, VkDeviceSize bytes);

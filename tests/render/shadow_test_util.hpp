@@ -1,6 +1,7 @@
-// Helpers of the ground-shadow tests (test_shadows.cpp, test_shadow_culling.cpp):
-// boxes on a ground plane, a top-down camera, one-frame renders, the ground
-// point under a pixel, and the CPU's shadow polygon of a box.
+// Helpers of the ground-shadow tests (test_shadows.cpp, test_shadow_culling.cpp,
+// test_shadow_shapes.cpp): boxes on a ground plane, a top-down camera,
+// one-frame renders, the ground point under a pixel, and the CPU's shadow
+// polygons (a box's, a convex solid's: hulls of points moved along the light).
 #pragma once
 
 #include "test_support.hpp"

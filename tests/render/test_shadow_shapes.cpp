@@ -53,7 +53,10 @@ TEST_F(ShadowShapes, ASlopedRoofsShadowIsTheHullOfItsVerticesMovedAlongTheLight)
             std::vector<glm::vec3> vertices;
             for (const city::MeshVertex& v : mesh.vertices)
                 if (v.building == 0) vertices.push_back(v.pos);
-            const render::Style style = shadowStyle(render::ShadowType::Hard, 250.0f, elevation);  // across the ridge
+            // From the south, across the ridge (it runs east-west, along the
+            // longer side): under the pitch the north roof plane is unlit and
+            // the ridge is on the outline; above it both planes are lit.
+            const render::Style style = shadowStyle(render::ShadowType::Hard, 190.0f, elevation);
             const glm::vec2 off = render::shadowOffsetPerMetre(render::lightDirection(style.light, cam));
             const std::vector<glm::vec2> shadow = solidShadow(vertices, off);
             ASSERT_GT(polygonDistance(shadow, groundAt(cam, W, H, 1, 1)), 3.0f) << "the corner is lit";
@@ -128,6 +131,32 @@ TEST_F(ShadowShapes, ATreeCastsItsCrownsEllipseAndItsTrunksLine) {
     if (!f.stats.pipeline.empty()) {  // the device counts: one quad, and the composite's triangle
         EXPECT_LE(vk::passCounts(f.stats.pipeline, "shadows").vertexInvocations, 6u + 3u);
     }
+}
+
+// Soft: the tree's penumbra ramps out to lit ground inside its quad, also
+// at the far end along the light (the long axis), where a ramp measured by
+// the short axis would still be dark at the quad's edge: a hard step.
+TEST_F(ShadowShapes, ASoftTreeShadowFadesOutBeforeItsQuadEnds) {
+    const uint32_t W = 240, H = 240;
+    const city::Tree tree{{0, 0}, 12.0f, 3.5f};
+    const render::Camera cam = topCamera({9, 0}, H, 0.12f);
+    render::Style style = shadowStyle(render::ShadowType::Soft, 270.0f, 35.0f);  // from the west: shadows east
+    style.shadows.softnessDeg = 12.0f;  // a wide penumbra
+    const Frame f = render1(treeOnGround(tree), cam, style, W, H);
+    const glm::vec3 lit = rgb(f.img, 1, 1);
+    // Along the light from the crown's shadow outward (east, the image's x), on the axis.
+    const int y = int(std::lround(test::toPixel(cam, glm::vec3(0, 0, 0), W, H).y));
+    float darkest = 0.0f, last = 0.0f, biggestStep = 0.0f;
+    const int x0 = int(std::lround(test::toPixel(cam, glm::vec3(tree.crownRadius + 1.0f, 0, 0), W, H).x));
+    for (int x = x0; x < int(W) - 1; ++x) {
+        const float dark = 1.0f - rgb(f.img, x, y).g / lit.g;
+        darkest = std::max(darkest, dark);
+        if (x > x0) biggestStep = std::max(biggestStep, std::abs(dark - last));
+        last = dark;
+    }
+    EXPECT_GT(darkest, 0.3f) << "the shadow is on the axis";
+    EXPECT_LT(last, 0.01f) << "lit again before the view's edge";
+    EXPECT_LT(biggestStep, 0.08f) << "no step anywhere along the ramp";
 }
 
 }  // namespace
