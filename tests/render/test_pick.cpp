@@ -5,10 +5,9 @@
 // gives nothing; the selection's highlight changes only that object's
 // pixels (and, with strokes, its strokes' width around them), and nothing
 // when nothing is selected.
+#include "small_city.hpp"
 #include "test_support.hpp"
 
-#include "city/generator.hpp"
-#include "city/mesh.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/pick_pass.hpp"
 #include "render/renderer.hpp"
@@ -29,17 +28,9 @@ using namespace vedute;
 
 namespace {
 
-struct Scene {
-    city::City city = [] {
-        city::GeneratorConfig cfg;
-        cfg.buildings = 150;
-        cfg.seed = 5;
-        return city::generateCity(cfg);
-    }();
-    city::CityMesh mesh = city::meshCity(city);
-    render::SceneBuffers buffers{test::gpu(), mesh};
+struct Scene : test::SmallCity {
     std::vector<render::Box> boxes;  // by object (all of mesh.buildings)
-    Scene() {
+    Scene() : SmallCity(150, 5) {
         for (const city::BuildingRange& b : mesh.buildings) {
             render::Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
             for (uint32_t i = b.firstIndex; i < b.firstIndex + b.indexCount; ++i) {

@@ -2,11 +2,10 @@
 // field and renders the same pixels; a style saved to a file loads back to
 // the same image; values that no 8-bit colour or short decimal holds
 // survive too.
+#include "small_city.hpp"
 #include "test_support.hpp"
 #include "style_compare.hpp"
 
-#include "city/generator.hpp"
-#include "city/mesh.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style_file.hpp"
@@ -24,15 +23,8 @@ namespace {
 constexpr uint32_t kWidth = 160, kHeight = 100;
 
 // One small city, renderer and target for all the renders of this file.
-struct Stage {
-    city::City city = [] {
-        city::GeneratorConfig cfg;
-        cfg.buildings = 150;
-        cfg.seed = 3;
-        return city::generateCity(cfg);
-    }();
-    city::CityMesh mesh = city::meshCity(city);
-    render::SceneBuffers scene{test::gpu(), mesh};
+struct Stage : test::SmallCity {
+    Stage() : SmallCity(150, 3) {}
     render::OffscreenTarget target{test::gpu(), kWidth, kHeight, VK_SAMPLE_COUNT_1_BIT};
     render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(city),
                                               float(kWidth) / kHeight);
@@ -40,7 +32,7 @@ struct Stage {
     // A fresh renderer per render: no history from the style before.
     std::vector<float> render(const render::Style& style) {
         render::Renderer renderer(test::gpu(), target.formats());
-        renderer.renderOffscreen(target, scene, cam, style);
+        renderer.renderOffscreen(target, buffers, cam, style);
         return target.read().pixels;
     }
 };

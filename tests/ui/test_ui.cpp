@@ -2,10 +2,9 @@
 // a frame only inside its windows, a click driven through ui::UiInput edits
 // the style and the next frame, the stats overlay shows, and switched off
 // the frame is exactly the frame without the UI.
+#include "small_city.hpp"
 #include "test_support.hpp"
 
-#include "city/generator.hpp"
-#include "city/mesh.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style_file.hpp"
@@ -17,15 +16,8 @@ using namespace vedute;
 
 namespace {
 
-struct Scene {
-    city::City city = [] {
-        city::GeneratorConfig cfg;
-        cfg.buildings = 150;
-        cfg.seed = 5;
-        return city::generateCity(cfg);
-    }();
-    city::CityMesh mesh = city::meshCity(city);
-    render::SceneBuffers buffers{test::gpu(), mesh};
+struct Scene : test::SmallCity {
+    Scene() : SmallCity(150, 5) {}
 };
 
 Scene& scene() {
