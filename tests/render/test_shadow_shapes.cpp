@@ -98,27 +98,26 @@ TEST_F(ShadowShapes, ATreesEdgesAreLaidOutAsTheShadowPassReadsThem) {
     }
 }
 
+// Against the tree's own mesh, not the shader's formula: the crown (a
+// convex icosahedron) and the trunk (a convex prism) each cast the hull of
+// their vertices moved along the light; the ellipse approximates the first.
 TEST_F(ShadowShapes, ATreeCastsItsCrownsEllipseAndItsTrunksLine) {
     const uint32_t W = 200, H = 200;
     const city::Tree tree{{0, 0}, 12.0f, 3.5f};
     const city::CityMesh mesh = treeOnGround(tree);
-    float top = 0.0f, bottom = 1e9f;
-    for (const city::MeshEdge& e : mesh.edges) {
-        top = std::max({top, e.p0.z, e.p1.z});
-        bottom = std::min({bottom, e.p0.z, e.p1.z});
+    std::vector<glm::vec3> crown, trunk;
+    for (const city::MeshVertex& v : mesh.vertices) {
+        if (v.building != 0) continue;  // the ground
+        const float fromAxis = glm::distance(glm::vec2(v.pos), tree.pos);
+        (std::abs(fromAxis - city::kTreeTrunkRadius) < 0.05f ? trunk : crown).push_back(v.pos);
     }
-    const float centreZ = 0.5f * (top + bottom), halfHeight = 0.5f * (top - bottom);
+    ASSERT_EQ(trunk.size(), 12u) << "three walls of four corners";
     const render::Camera cam = topCamera({6, 6}, H, 0.15f);
     const render::Style style = shadowStyle(render::ShadowType::Hard, 225.0f, 45.0f);  // toward the north-east
     const glm::vec2 off = render::shadowOffsetPerMetre(render::lightDirection(style.light, cam));
-    const glm::vec2 along = glm::normalize(off), across(-along.y, along.x), centre = tree.pos + centreZ * off;
-    const float a = std::sqrt(tree.crownRadius * tree.crownRadius + halfHeight * halfHeight * glm::dot(off, off));
+    const std::vector<glm::vec2> crownShadow = solidShadow(crown, off), trunkShadow = solidShadow(trunk, off);
     auto inShadow = [&](glm::vec2 g) {
-        const glm::vec2 d = g - centre;
-        const float q = glm::length(glm::vec2(glm::dot(d, along) / a, glm::dot(d, across) / tree.crownRadius));
-        const glm::vec2 seg = centre - tree.pos;
-        const float t = std::clamp(glm::dot(g - tree.pos, seg) / glm::dot(seg, seg), 0.0f, 1.0f);
-        return q < 1.0f || glm::distance(g, tree.pos + t * seg) < 0.3f;
+        return polygonDistance(crownShadow, g) < 0.0f || polygonDistance(trunkShadow, g) < 0.0f;
     };
     ASSERT_FALSE(inShadow(groundAt(cam, W, H, 1, 1))) << "the corner is lit";
     size_t expected = 0;
@@ -127,7 +126,9 @@ TEST_F(ShadowShapes, ATreeCastsItsCrownsEllipseAndItsTrunksLine) {
         f, cam, W, H, style.shadows.opacity, inShadow,
         [&](glm::vec2 g) { return glm::distance(g, tree.pos) < tree.crownRadius + 0.2f; }, expected);
     EXPECT_GT(expected, 1500u) << "the shadow is in view";
-    EXPECT_GE(iou, 0.95);
+    // 0.897 measured: the ellipse passes through the crown's ring vertices, so it
+    // also covers what lies outside the facets' chords.
+    EXPECT_GE(iou, 0.85) << "an ellipse for a faceted crown";
     if (!f.stats.pipeline.empty()) {  // the device counts: one quad, and the composite's triangle
         EXPECT_LE(vk::passCounts(f.stats.pipeline, "shadows").vertexInvocations, 6u + 3u);
     }
