@@ -106,26 +106,7 @@ int keyCode(const std::string& name) {
     }
     return 0;
 }
-}  // namespace
 
-std::vector<ScriptedKey> parseKeys(const std::string& s) {
-    std::vector<ScriptedKey> out;
-    std::stringstream in(s);
-    std::string item;
-    while (std::getline(in, item, ',')) {
-        const size_t colon = item.find(':');
-        char* end = nullptr;
-        const unsigned long long frame = colon == std::string::npos ? 0 : std::strtoull(item.c_str(), &end, 10);
-        const int key = colon == std::string::npos ? 0 : keyCode(item.substr(colon + 1));
-        if (colon == std::string::npos || colon == 0 || end != item.c_str() + colon || key == 0)
-            throw Error("--keys-at: expected FRAME:KEY with KEY one of 0-9, A-Z, F1-F12, TAB, ESC (got '" + item + "')");
-        if (!out.empty() && frame < out.back().frame) throw Error("--keys-at: frames must not decrease (got '" + item + "')");
-        out.push_back({frame, key});
-    }
-    return out;
-}
-
-namespace {
 // "FRAME:REST" items of a comma list, frames not decreasing; `option` names the error.
 template <class Item, class Parse>
 std::vector<Item> parseFrameList(const std::string& s, const char* option, const char* form, Parse parseRest) {
@@ -148,6 +129,14 @@ std::vector<Item> parseFrameList(const std::string& s, const char* option, const
     return out;
 }
 }  // namespace
+
+std::vector<ScriptedKey> parseKeys(const std::string& s) {
+    return parseFrameList<ScriptedKey>(s, "--keys-at", "FRAME:KEY with KEY one of 0-9, A-Z, F1-F12, TAB, ESC",
+                                       [](const std::string& rest, ScriptedKey& k) {
+                                           k.key = keyCode(rest);
+                                           return k.key != 0;
+                                       });
+}
 
 std::vector<ScriptedStyleWrite> parseStyleWrites(const std::string& s) {
     return parseFrameList<ScriptedStyleWrite>(s, "--style-replace-at", "FRAME:FILE", [](const std::string& rest,
