@@ -103,6 +103,7 @@ LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts) {
     // it runs. One scan of the whole file covers every CityJSONSeq line too,
     // as each value starts again from depth 0; the message names the line.
     json_checks::checkJsonDepth(text, path);
+    reportProgress(opts, 0.1f);
     std::istringstream in(text);
     cityjson::Reader reader(path, opts, text.size());
     size_t values = 0;
@@ -132,6 +133,7 @@ LoadedModel loadCityJson(const std::string& path, const LoadOptions& opts) {
             reader.feature(doc, "line " + std::to_string(line));
         }
         ++values;
+        reportProgress(opts, 0.1f + 0.8f * float(in.tellg() < 0 ? text.size() : size_t(in.tellg())) / float(text.size()));
     }
     if (values == 0) throw Error(path + ": empty file");
     return reader.finish();

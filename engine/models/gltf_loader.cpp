@@ -132,6 +132,7 @@ void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
     PropertyTables tables(m, acc);
     ObjectWriter writer(opts, tables, out, out.origin);
     writer.reserve(total);
+    reportProgress(opts, 0.5f);  // the meshes decoded, the instances collected: the output is written next
     for (const auto& in : inst) writer.addInstance(in, meshes.get(in.mesh));
     const uint64_t degenerate = writer.degenerate();
     if (degenerate) out.warnings.push_back(std::to_string(degenerate) + " degenerate triangles skipped");
@@ -151,6 +152,7 @@ LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
     try {
         tinygltf::Model model;
         gltf::parseGltf(c, path, model, out.warnings);
+        reportProgress(opts, 0.3f);
         gltf::buildModel(c, model, opts, out);
     } catch (const Error&) {
         throw;

@@ -28,7 +28,9 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
         if (ends(".osm")) return loadOsm(path, opts);
         throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
     };
+    reportProgress(opts, 0.0f);
     LoadedModel model = load();
+    reportProgress(opts, 1.0f);
     model.mesh.closedShells = false;  // a model's surfaces may be open (a wall alone, a gap)
     return model;
 }

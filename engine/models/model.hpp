@@ -8,6 +8,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -18,7 +19,18 @@ struct LoadOptions {
     std::optional<bool> zUp;      // nullopt: guess (glTF is Y-up by spec; CityJSON/OSM are Z-up)
     float creaseAngleDeg = 30.0f; // feature edges: dihedral angle above which an edge is a crease
     int lod = -1;                 // CityJSON level of detail; -1: the highest present
+    // Called now and then with the share done (0..1, not decreasing): coarse,
+    // by phases (and CityJSONSeq features read), 1 at the end. It may throw
+    // to abandon the load (the viewer's cancellation): a type not derived
+    // from std::exception passes through unchanged (the glTF loader turns
+    // std::exceptions into its own errors). Empty: none.
+    std::function<void(float)> progress;
 };
+
+// Calls opts.progress, when set.
+inline void reportProgress(const LoadOptions& opts, float fraction) {
+    if (opts.progress) opts.progress(fraction);
+}
 
 struct LoadedModel {
     // Faces and feature edges in metres, Z up, around a local origin; one

@@ -113,10 +113,12 @@ void report(const Skipped& skipped, const BuildCounts& counts, size_t badNodes, 
 }  // namespace
 
 LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
-    (void)opts;  // OSM is Z-up, has one level of detail and no creases to find
+    // OSM is Z-up, has one level of detail and no creases to find: opts gives only the progress.
     const std::string text = readText(path);
+    reportProgress(opts, 0.1f);
     pugi::xml_document doc;
     const pugi::xml_node root = parseDocument(path, text, doc);
+    reportProgress(opts, 0.3f);
     Skipped skipped;
     const size_t maxPoints = maxRingPoints(text.size());
     Extract ex = readExtract(root, skipped, maxPoints);
@@ -135,7 +137,9 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
     model.format = "OSM";
     model.origin = glm::dvec3(centre, 0.0);
     BuildCounts counts;
+    reportProgress(opts, 0.5f);
     buildAll(ex.cands, model, skipped, counts);
+    reportProgress(opts, 0.95f);
     report(skipped, counts, ex.badNodes, model.warnings);
 
     city::CityMesh& mesh = model.mesh;
