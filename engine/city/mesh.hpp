@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -117,7 +118,10 @@ void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out);
 // generalized stand-in (paper sections 2
 // and 3: a prism over the patch's block with its buildings' mean height,
 // drawn instead of them beyond a distance; flagged `generalized`).
-CityMesh meshCity(const City& c);
+// `progress` (optional) hears the share done, 0..1, every 1024 buildings
+// and at the end; it may throw to abandon the meshing (the viewer's
+// cancellation).
+CityMesh meshCity(const City& c, const std::function<void(float)>& progress = {});
 // One patch's trees as one object (its BuildingRange has `trees` set and
 // `patch`): per tree a low-poly crown (a vertically scaled icosahedron, 20
 // triangles, its 30 edges EdgeClass::Smooth, so strokes outline only its

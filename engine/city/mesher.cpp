@@ -273,7 +273,7 @@ void meshBuilding(const Building& b, uint32_t buildingIndex, CityMesh& out) {
     extendBounds(out, firstVertex);
 }
 
-CityMesh meshCity(const City& c) {
+CityMesh meshCity(const City& c, const std::function<void(float)>& progress) {
     MeshSize total{4, 6, 0};
     for (const Patch& p : c.patches)
         if (p.block.size() >= 3) {
@@ -298,6 +298,7 @@ CityMesh meshCity(const City& c) {
     for (size_t i = 0; i < c.buildings.size(); ++i) {
         meshBuilding(c.buildings[i], static_cast<uint32_t>(i), m);
         m.buildings.back().patch = c.buildings[i].patch;
+        if (progress && i % 1024 == 1023) progress(0.9f * float(i + 1) / float(c.buildings.size()));
     }
     for (size_t p = 0; p < c.patches.size(); ++p) {  // one object per patch with trees
         const Patch& patch = c.patches[p];
@@ -319,6 +320,7 @@ CityMesh meshCity(const City& c) {
         meshPatchPrism(patch.block, float(sum / patch.buildingCount), static_cast<uint32_t>(m.buildings.size()),
                        static_cast<uint32_t>(p), m);
     }
+    if (progress) progress(1.0f);
     return m;
 }
 
