@@ -10,7 +10,11 @@ namespace vedute::cli {
 
 namespace {
 
-LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet) {
+void report(const LoadProgress& progress, float fraction) {
+    if (progress) progress(fraction);
+}
+
+LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet, const LoadProgress& progress) {
     city::GeneratorConfig cfg;
     cfg.buildings = o.buildings;
     cfg.seed = o.seed;
@@ -18,12 +22,14 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
     cfg.streetTreeSpacing = o.trees.streetTreeSpacing;
     LoadedScene s;
     auto t0 = std::chrono::steady_clock::now();
-    ProgressLine progress(std::string(program) + ": generating " + std::to_string(cfg.buildings) + " buildings",
-                          !quiet);
-    const city::City c = city::generateCity(cfg, progress);
+    ProgressLine line(std::string(program) + ": generating " + std::to_string(cfg.buildings) + " buildings", !quiet);
+    const city::City c = city::generateCity(cfg, [&](float f) {
+        line(f);
+        report(progress, 0.3f * f);
+    });
     s.generateS = secondsSince(t0);
     t0 = std::chrono::steady_clock::now();
-    s.mesh = city::meshCity(c);
+    s.mesh = city::meshCity(c, [&](float f) { report(progress, 0.3f + 0.7f * f); });
     s.meshS = secondsSince(t0);
     s.framing = render::framingOf(c);
     s.objects = c.buildings.size();
@@ -35,9 +41,11 @@ LoadedScene generateScene(const CityOptions& o, const char* program, bool quiet)
     return s;
 }
 
-LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet) {
+LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet, const LoadProgress& progress) {
     const auto t0 = std::chrono::steady_clock::now();
-    models::LoadedModel model = models::loadModel(o.model, o.load);
+    models::LoadOptions load = o.load;
+    load.progress = progress;  // a model comes meshed: its load is all of it
+    models::LoadedModel model = models::loadModel(o.model, load);
     LoadedScene s;
     s.generateS = secondsSince(t0);
     if (!quiet)
@@ -55,8 +63,8 @@ LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet
 
 }  // namespace
 
-LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet) {
-    return o.model.empty() ? generateScene(o, program, quiet) : loadModelScene(o, program, quiet);
+LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet, const LoadProgress& progress) {
+    return o.model.empty() ? generateScene(o, program, quiet, progress) : loadModelScene(o, program, quiet, progress);
 }
 
 }  // namespace vedute::cli

@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -39,9 +40,14 @@ struct LoadedScene {
     std::vector<BuildingFacts> buildings;  // the synthetic city's, by building index (empty for a model)
 };
 
+// The share of a load done, 0..1 (the viewer's progress bar); it may throw
+// to abandon the load (a type not derived from std::exception).
+using LoadProgress = std::function<void(float)>;
+
 // Generates o.buildings buildings (with a progress line unless quiet), or
 // loads o.model; warnings go to stderr as "program: file: warning: ..."
-// unless quiet. Throws vedute::Error for an unreadable model.
-LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet);
+// unless quiet. Throws vedute::Error for an unreadable model. `progress`
+// (optional) hears how far it got: generating to 0.3, meshing to 1; a model's loader all the way.
+LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet, const LoadProgress& progress = {});
 
 }  // namespace vedute::cli

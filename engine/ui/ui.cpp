@@ -112,6 +112,7 @@ bool Ui::frame(const UiInput& input, render::Style& style, const std::optional<r
     else changed = panel_.pollWatcher(style);
     if (options_.statsOpen) stats_.draw(renderer_.context());
     if (object_) objectWindow_.draw(*object_);
+    loadWindow_.draw(loading_, loadError_);
     ImGui::Render();
     snapshot();
     return changed;

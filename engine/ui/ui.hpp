@@ -13,6 +13,7 @@
 
 #include "render/frame_stats.hpp"
 #include "render/style.hpp"
+#include "ui/load_window.hpp"
 #include "ui/object_window.hpp"
 #include "ui/stats_overlay.hpp"
 #include "ui/style_panel.hpp"
@@ -20,6 +21,7 @@
 
 #include <memory>
 #include <optional>
+#include <string>
 
 struct ImGuiContext;
 
@@ -77,6 +79,13 @@ public:
     const StatsOverlay& stats() const { return stats_; }
     const ObjectWindow& objectWindow() const { return objectWindow_; }
 
+    // A background load's progress bar (nullopt: none), and a failed load's
+    // one line, shown until dismissed or replaced ("" clears it).
+    void showLoading(std::optional<LoadProgress> loading) { loading_ = std::move(loading); }
+    void showLoadError(std::string line) { loadError_ = std::move(line); }
+    const std::string& loadError() const { return loadError_; }
+    const LoadWindow& loadWindow() const { return loadWindow_; }
+
 private:
     void feed(const UiInput& in);
     void snapshot();  // ImGui's draw data to the pass
@@ -89,6 +98,9 @@ private:
     StatsOverlay stats_;
     std::optional<ObjectInfo> object_;
     ObjectWindow objectWindow_;
+    std::optional<LoadProgress> loading_;
+    std::string loadError_;
+    LoadWindow loadWindow_;
 };
 
 }  // namespace vedute::ui
