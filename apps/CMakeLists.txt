@@ -31,6 +31,7 @@ install(TARGETS vedute-bench)
 # bench never link it.
 find_package(glfw3 3.3 REQUIRED)
 add_executable(vedute-view view/main.cpp view/path_recorder.cpp view/presenter.cpp view/view_options.cpp
-                           view/viewer.cpp view/window.cpp view/view_ui.cpp view/object_info.cpp view/glfw_ui_input.cpp)
+                           view/viewer.cpp view/window.cpp view/view_ui.cpp view/object_info.cpp view/glfw_ui_input.cpp
+                           view/scene_loader.cpp view/view_scene.cpp view/viewer_loading.cpp)
 target_link_libraries(vedute-view PRIVATE vedute_cli vedute_engine vedute_ui glfw vedute_warnings)
 install(TARGETS vedute-view)

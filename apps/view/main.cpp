@@ -2,6 +2,7 @@
 // showing the frames the renderer draws (the same passes as vedute-capture),
 // a camera moved with the mouse and keys, screenshots and camera paths.
 #include "presenter.hpp"
+#include "scene_loader.hpp"
 #include "view_options.hpp"
 #include "view_ui.hpp"
 #include "viewer.hpp"
@@ -23,8 +24,9 @@ int viewMain(int argc, char** argv) {
     if (!args.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(args).listDevices) return cli::listDevices();
     const view::ViewOptions o = view::readViewOptions(args);
-    // The scene before the window: a broken file fails with no window opened.
-    const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-view", o.device.quiet);
+    // The scene loads once the window is open (Viewer::run, in the
+    // background); a missing or unreadable file fails before any window.
+    if (!o.city.model.empty()) view::checkModelReadable(o.city.model);
 
     view::Window window(int(o.image.width), int(o.image.height), "Vedute");
     vk::ContextOptions co = cli::contextOptions(o.device);
@@ -32,11 +34,10 @@ int viewMain(int argc, char** argv) {
     co.deviceExtensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME};
     vk::Context ctx(co);
     view::Surface surface(ctx.instance(), window);
-    const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches});
     view::Presenter presenter(ctx, surface.get(), window.framebufferSize(), o.present, o.device.quiet);
-    view::Viewer viewer(o, scene, ctx, window, presenter, *buffers);
+    view::Viewer viewer(o, ctx, window, presenter);
     std::optional<view::ViewUi> ui;  // before the viewer's renderer goes: destroyed first
-    if (!o.noUi) ui.emplace(viewer, window, o, scene);
+    if (!o.noUi) ui.emplace(viewer, window, o);
     const int rc = viewer.run();
     if (ui) ui->sayLayout();
     return rc;

@@ -20,7 +20,8 @@ const char* kKeys =
     "mode (W A S D move, Q E down and up, shift faster); 1 bird's-eye, 2 oblique, 3 top (orthographic),\n"
     "4 street level; F frames the city; K records a keyframe, L records continuously (again: stops),\n"
     "P plays the camera path (again: stops); F12 writes a screenshot; H prints this; Esc quits.\n"
-    "F1 shows the style panel, F2 the statistics; a left click (no drag) on a building selects it.";
+    "F1 shows the style panel, F2 the statistics; a left click (no drag) on a building selects it.\n"
+    "A model file dropped onto the window loads in the background (the first, if several) and replaces the scene.";
 
 VkPresentModeKHR parsePresentMode(const std::string& s) {
     if (s == "fifo") return VK_PRESENT_MODE_FIFO_KHR;
@@ -54,7 +55,9 @@ cli::Parser makeViewParser() {
     p.flag("play", "play --camera-path at once");
     p.option("record-path", "FILE", "vedute-path.json", "where K and L save the recorded camera path");
     p.section("Scripted runs (tests, demos)");
-    p.option("frames", "N", "0", "quit after N frames (0: when the window is closed)");
+    p.option("frames", "N", "0",
+             "quit after N frames (0: when the window is closed); frames drawn while a scene loads are not counted, "
+             "and scripted input (--*-at) waits for loads too");
     p.option("resize-at", "FRAME:WxH,...", "", "resize the window after FRAME frames to W x H (screen units)");
     p.option("keys-at", "FRAME:KEY,...", "", "press KEY after FRAME frames (0-9, A-Z, F1-F12, TAB, ESC), e.g. 2:K,5:2,9:F12");
     p.section("Style panel and statistics");
@@ -64,6 +67,9 @@ cli::Parser makeViewParser() {
     p.option("style-replace-at", "FRAME:FILE,...", "",
              "after FRAME frames write FILE over the --style file, as an editor would (tests of reloading)");
     p.option("click-at", "FRAME:X:Y,...", "", "click (left, no drag) at X, Y (screen units) after FRAME frames");
+    p.option("drop-at", "FRAME:FILE,...", "", "drop FILE (a model) onto the window after FRAME frames");
+    p.option("drawn-frames", "N", "0",
+             "quit after N frames drawn, those while loading included (a close during a load: it is cancelled)");
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -155,6 +161,13 @@ std::vector<ScriptedClick> parseClicks(const std::string& s) {
     });
 }
 
+std::vector<ScriptedDrop> parseDrops(const std::string& s) {
+    return parseFrameList<ScriptedDrop>(s, "--drop-at", "FRAME:FILE", [](const std::string& rest, ScriptedDrop& d) {
+        d.file = rest;
+        return !rest.empty();
+    });
+}
+
 ViewOptions readViewOptions(const cli::Parser& p) {
     ViewOptions o;
     o.device = cli::readDeviceOptions(p);
@@ -190,6 +203,8 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     if (!o.styleWrites.empty() && o.styleFile.empty())
         throw Error("--style-replace-at: needs --style FILE (the file to write over)");
     o.clicks = parseClicks(p.str("click-at"));
+    o.drops = parseDrops(p.str("drop-at"));
+    o.drawnFrames = uint64_t(p.integer("drawn-frames", 0, INT64_MAX));
     return o;
 }
 

@@ -46,6 +46,13 @@ struct ScriptedClick {
     double x = 0.0, y = 0.0;
 };
 
+// --drop-at FRAME:FILE: after that many frames FILE is dropped onto the
+// window, as a file manager would (tests of loading: the same handling).
+struct ScriptedDrop {
+    uint64_t frame = 0;
+    std::string file;
+};
+
 struct ViewOptions {
     cli::CityOptions city;
     cli::CameraOptions camera;
@@ -69,6 +76,8 @@ struct ViewOptions {
     std::string styleFile;
     std::vector<ScriptedStyleWrite> styleWrites;  // by frame
     std::vector<ScriptedClick> clicks;            // by frame
+    std::vector<ScriptedDrop> drops;              // by frame
+    uint64_t drawnFrames = 0;  // --drawn-frames: quit after this many frames, loading or not (0: no limit)
 };
 
 cli::Parser makeViewParser();
@@ -86,5 +95,7 @@ std::vector<ScriptedKey> parseKeys(const std::string& s);
 std::vector<ScriptedStyleWrite> parseStyleWrites(const std::string& s);
 // "4:160:100,9:10:10" (frames not decreasing; X, Y >= 0).
 std::vector<ScriptedClick> parseClicks(const std::string& s);
+// "3:city.json,9:other.glb" (frames not decreasing).
+std::vector<ScriptedDrop> parseDrops(const std::string& s);
 
 }  // namespace vedute::view

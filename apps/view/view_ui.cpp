@@ -26,8 +26,9 @@ std::string pixels(glm::vec4 r, glm::vec2 scale) {
 
 }  // namespace
 
-ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o, const cli::LoadedScene& scene)
-    : window_(window), o_(o), ui_(viewer.renderer(), {.panelOpen = false, .statsOpen = o.statsAtStart}) {
+ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o)
+    : viewer_(viewer),
+      window_(window), o_(o), ui_(viewer.renderer(), {.panelOpen = false, .statsOpen = o.statsAtStart}) {
     if (!o.styleFile.empty()) {
         ui_.watchStyleFile(o.styleFile);
         ui_.panel().filePath() = o.styleFile;
@@ -36,9 +37,13 @@ ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o, const cli::
                                    const std::optional<render::FrameStats>& latest) { frame(in, dt, style, latest); });
     viewer.setInputClaim([this] { return ui_.wantsMouse(); }, [this] { return ui_.wantsKeyboard(); });
     viewer.setUiInFrames([this](bool on) { ui_.setDrawnInFrames(on); });
-    viewer.setSelectionCallback([this, &scene](std::optional<uint32_t> object) {
-        if (object) ui_.showObject(describeObject(scene, *object));
+    viewer.setSelectionCallback([this](std::optional<uint32_t> object) {
+        if (object) ui_.showObject(describeObject(viewer_.scene(), *object));
         else ui_.showObject(std::nullopt);
+    });
+    viewer.setLoadCallback([this](const Viewer::LoadEvent& e) {
+        if (e.kind == Viewer::LoadEvent::Kind::Started) ui_.showLoadError("");
+        if (e.kind == Viewer::LoadEvent::Kind::Failed) ui_.showLoadError(e.error);
     });
 }
 
@@ -54,6 +59,9 @@ ui::UiInput ViewUi::uiInput(const Input& in, double dt) const {
 void ViewUi::frame(const Input& in, double dt, render::Style& style, const std::optional<render::FrameStats>& latest) {
     if (pressedNow(in, GLFW_KEY_F1)) ui_.setPanelOpen(!ui_.panelOpen());
     if (pressedNow(in, GLFW_KEY_F2)) ui_.setStatsOpen(!ui_.statsOpen());
+    const std::optional<LoadStatus> loading = viewer_.loading();
+    if (loading) ui_.showLoading(ui::LoadProgress{loading->name, loading->fraction});
+    else ui_.showLoading(std::nullopt);
     ui_.frame(uiInput(in, dt), style, latest);
     // Reloads and their errors, loads and saves: the panel's line, printed too.
     if (ui_.panel().message() != lastMessage_) {
@@ -68,6 +76,8 @@ void ViewUi::sayLayout() const {
     const glm::vec2 scale(float(double(fb.width) / size.x), float(double(fb.height) / size.y));
     if (ui_.panelOpen()) say("style panel at " + pixels(ui_.panel().rect(), scale) + " (pixels)");
     if (ui_.statsOpen()) say("statistics at " + pixels(ui_.stats().rect(), scale) + " (pixels)");
+    if (!ui_.loadError().empty())
+        say("load error at " + pixels(ui_.loadWindow().rect(), scale) + " (pixels): " + ui_.loadError());
     if (ui_.shownObject())
         say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
 }

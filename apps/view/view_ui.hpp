@@ -5,7 +5,9 @@
 // camera; F1 shows or hides the panel, F2 the statistics. The --style file
 // is watched (a reload or a parse error is the panel's one line, also
 // printed); screenshots leave the UI out unless --screenshot-ui. A pick
-// opens the selection window with what the scene knows of the object.
+// opens the selection window with what the scene knows of the object. A
+// background load shows its progress bar; a failed one its error, until
+// dismissed or the next load; a new scene closes the selection window.
 #pragma once
 
 #include "view_options.hpp"
@@ -21,7 +23,7 @@ namespace vedute::view {
 
 class ViewUi {
 public:
-    ViewUi(Viewer& viewer, Window& window, const ViewOptions& o, const cli::LoadedScene& scene);
+    ViewUi(Viewer& viewer, Window& window, const ViewOptions& o);
     // After the run: where the open panel and overlay were (pixels), for
     // scripted runs that compare screenshots with and without the UI.
     void sayLayout() const;
@@ -31,6 +33,7 @@ private:
     ui::UiInput uiInput(const Input& in, double dt) const;
     void say(const std::string& line) const;
 
+    Viewer& viewer_;
     Window& window_;
     const ViewOptions& o_;
     ui::Ui ui_;

@@ -33,25 +33,33 @@ double secondsNow() {
 
 }  // namespace
 
-Viewer::Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context& ctx, Window& window,
-               Presenter& presenter, const render::SceneBuffers& buffers)
+Viewer::Viewer(const ViewOptions& o, vk::Context& ctx, Window& window, Presenter& presenter)
     : o_(o),
-      scene_(scene),
       ctx_(ctx),
       window_(window),
       presenter_(presenter),
-      buffers_(buffers),
+      current_{placeholderScene(), nullptr, {}, true},
       samples_(render::supportedSamples(ctx, o.image.msaa)),
       renderer_(ctx, formatsWith(samples_)),
       picker_(renderer_),
       style_(o.style),
-      camera_(scene.framing, scene.origin, 1.0f),
-      boxes_(render::objectBoxes(scene.mesh)) {
+      camera_(current_.scene->framing, current_.scene->origin, 1.0f),
+      loader_("vedute-view", o.device.quiet) {
+    current_.buffers = cli::makeSceneBuffers(ctx, current_.scene->mesh, {o.switches});
     cli::configure(renderer_, o.switches);
     fitToWindow();
-    camera_.setCamera(cli::makeCamera(o.camera, scene.framing, aspect()), true);
-    if (!o.camera.eye && o.camera.preset == render::CameraPreset::Street) camera_.setMode(render::CameraMode::Fly);
-    if (o.play) player_.start(render::loadCameraPath(o.cameraPath));
+    frameCamera();
+}
+
+// On exit: a running load is abandoned (at its next progress report), its thread waited for.
+void Viewer::cancelLoad() {
+    const std::optional<LoadStatus> running = loader_.status();
+    if (!running) return;
+    const double t0 = secondsNow();
+    const bool abandoned = loader_.cancel();
+    say(std::string(abandoned ? "cancelled" : "closed before taking") + " the load of " + running->name + " at " +
+        std::to_string(int(running->fraction * 100.0f)) + " % (its thread ended " +
+        std::to_string(int((secondsNow() - t0) * 1000.0)) + " ms after the close)");
 }
 
 void Viewer::say(const std::string& line) const {
@@ -115,38 +123,53 @@ int Viewer::run() {
     if (!onFrame_ && !o_.styleFile.empty()) watcher_.emplace(o_.styleFile);
     say(ctx_.deviceName() + ", " + std::to_string(target_->width()) + "x" + std::to_string(target_->height()) +
         ", present mode " + vk::presentModeName(presenter_.swapchain().presentMode()) + "; H lists the keys");
+    startLoad({o_.city, requestName(o_.city)});
     const double start = secondsNow();
     double last = start;
     while (!window_.shouldClose()) {
         window_.pollEvents();
         if (window_.shouldClose()) break;
-        scriptedResize();
+        pollLoader();
+        // Scripted input once per counted frame, never while a load runs.
+        const bool scripted = !loader_.busy() && scriptedAt_ != frames_;
+        if (scripted) {
+            scriptedAt_ = frames_;
+            scriptedResize();
+        }
         fitToWindow();
         const double now = secondsNow();
         const double dt = std::clamp(now - last, 0.0, 0.25);  // a stall does not fling the camera
         last = now;
         clockS_ = now - start;
-        scriptedStyleWrite();
         Input in = window_.takeInput();
-        for (const ScriptedKey& k : o_.keys)
-            if (k.frame == frames_) in.keys.push_back({k.key, 0});
-        scriptedClicks(in);
+        if (scripted) {
+            scriptedStyleWrite();
+            for (const ScriptedKey& k : o_.keys)
+                if (k.frame == frames_) in.keys.push_back({k.key, 0});
+            scriptedClicks(in);
+            scriptedDrops(in);
+        }
         // The UI first: what it claims of the input, the camera does not see.
         if (onFrame_) onFrame_(in, dt, style_, latest_);
         else pollStyleFile();
         handleInput(in);
+        handleDrops(in.drops);
         if (player_.playing()) camera_.setCamera(player_.step(dt), true);
         camera_.update(dt);
         shown_ = camera_.camera();
         if (recorder_.tick(shown_, clockS_)) pathUnsaved_ = true;
-        if (auto s = renderer_.submitOffscreen(*target_, buffers_, shown_, style_)) latest_ = s;
+        const bool counted = !loader_.busy();  // a load started by this frame's input: not counted
+        if (auto s = renderer_.submitOffscreen(*target_, *current_.buffers, shown_, style_)) latest_ = s;
         presenter_.present(*target_);
-        ++frames_;
+        ++(counted ? frames_ : loadingFrames_);
         takePick();
         if (screenshotAsked_) screenshot(nextScreenshotName());
         screenshotAsked_ = false;
         if (o_.frames > 0 && frames_ >= o_.frames) break;
+        ++drawn_;
+        if (o_.drawnFrames > 0 && drawn_ >= o_.drawnFrames) break;
     }
+    cancelLoad();
     if (auto s = renderer_.finish()) latest_ = s;
     takePick();
     if (!o_.screenshot.empty()) screenshot(o_.screenshot);
@@ -166,7 +189,8 @@ glm::dvec2 Viewer::ndc(glm::dvec2 cursor) const {
 
 glm::dvec3 Viewer::pointUnder(glm::dvec2 cursor) const {
     const render::Ray r = camera_.toLocal(camera_.ray(ndc(cursor), aspect()));
-    return camera_.toWorld(render::pointUnderRay(r, boxes_, scene_.framing.min.z, camera_.current().distance));
+    return camera_.toWorld(
+        render::pointUnderRay(r, current_.boxes, current_.scene->framing.min.z, camera_.current().distance));
 }
 
 void Viewer::handleInput(const Input& in) {
@@ -262,10 +286,11 @@ void Viewer::requestPick(glm::dvec2 cursor) {
     picker_.pick(glm::uvec2(glm::max(px, glm::dvec2(0.0))));
 }
 
-// The answer to a click, once its frame completed: selects (or clears).
+// The answer to a click, once its frame completed: selects (or clears);
+// one from a frame of the scene before is dropped.
 void Viewer::takePick() {
     const std::optional<render::PickHit> hit = picker_.take();
-    if (!hit) return;
+    if (!hit || hit->frame < sceneSince_) return;
     picker_.select(hit->object);
     say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +
         (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")) +
@@ -333,7 +358,7 @@ void Viewer::screenshot(const std::string& path) {
         if (plain && uiInFrames_) uiInFrames_(false);
         if (plain) picker_.select(std::nullopt);
         render::OffscreenTarget big(ctx_, target_->width() * k, target_->height() * k, samples_);
-        renderer_.renderOffscreen(big, buffers_, shown_, style_);
+        renderer_.renderOffscreen(big, *current_.buffers, shown_, style_);
         if (plain && uiInFrames_) uiInFrames_(true);
         picker_.select(selected);
         cli::writeFrame(path, big);

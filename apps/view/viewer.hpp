@@ -16,7 +16,9 @@
 
 #include "path_recorder.hpp"
 #include "presenter.hpp"
+#include "scene_loader.hpp"
 #include "view_options.hpp"
+#include "view_scene.hpp"
 #include "window.hpp"
 
 #include "common/scene_source.hpp"
@@ -39,9 +41,15 @@ public:
     using FrameCallback = std::function<void(const Input& in, double dt, render::Style& style,
                                              const std::optional<render::FrameStats>& latest)>;
     using SelectionCallback = std::function<void(std::optional<uint32_t> object)>;
+    struct LoadEvent {
+        enum class Kind { Started, Loaded, Failed } kind;
+        std::string name;
+        std::string error;  // Failed: the one line
+    };
+    using LoadCallback = std::function<void(const LoadEvent&)>;
 
-    Viewer(const ViewOptions& o, const cli::LoadedScene& scene, vk::Context& ctx, Window& window,
-           Presenter& presenter, const render::SceneBuffers& buffers);
+    // Shows a placeholder until run() has loaded o.city.
+    Viewer(const ViewOptions& o, vk::Context& ctx, Window& window, Presenter& presenter);
 
     render::Renderer& renderer() { return renderer_; }
     void setFrameCallback(FrameCallback f) { onFrame_ = std::move(f); }
@@ -51,7 +59,11 @@ public:
     }
     void setUiInFrames(std::function<void(bool on)> f) { uiInFrames_ = std::move(f); }
     void setSelectionCallback(SelectionCallback f) { onSelect_ = std::move(f); }
+    void setLoadCallback(LoadCallback f) { onLoad_ = std::move(f); }
     render::Picker& picker() { return picker_; }
+    // The scene shown (the placeholder's has no objects until the first load is in).
+    const cli::LoadedScene& scene() const { return *current_.scene; }
+    std::optional<LoadStatus> loading() const { return loader_.status(); }
 
     // Runs until the window closes, Esc, or --frames; then writes
     // --screenshot. Returns the exit code.
@@ -64,6 +76,14 @@ private:
         glm::dvec3 anchor;  // world: the point under the cursor at the press
     };
     void fitToWindow();
+    void requestLoad(LoadRequest r);
+    void startLoad(LoadRequest r);
+    void pollLoader();
+    void cancelLoad();
+    void install(LoadResult& r);
+    void frameCamera();
+    void handleDrops(const std::vector<std::string>& files);
+    void scriptedDrops(Input& in) const;
     void scriptedResize();
     void scriptedStyleWrite();
     void scriptedClicks(Input& in) const;
@@ -85,11 +105,10 @@ private:
     void say(const std::string& line) const;
 
     const ViewOptions& o_;
-    const cli::LoadedScene& scene_;
     vk::Context& ctx_;
     Window& window_;
     Presenter& presenter_;
-    const render::SceneBuffers& buffers_;
+    ViewScene current_;
     VkSampleCountFlagBits samples_;
     std::unique_ptr<render::OffscreenTarget> target_;
     render::Renderer renderer_;
@@ -105,12 +124,19 @@ private:
     std::function<bool()> uiWantsMouse_, uiWantsKeyboard_;
     std::function<void(bool)> uiInFrames_;
     SelectionCallback onSelect_;
+    LoadCallback onLoad_;
     std::optional<ui::StyleFileWatcher> watcher_;  // the --style file, without a UI (the panel watches it otherwise)
     std::optional<glm::dvec2> pressAt_;            // where the left button went down (a click, unless it drags)
     std::optional<render::FrameStats> latest_;
-    uint64_t frames_ = 0;
+    uint64_t frames_ = 0;                // counted: drawn while no load ran
+    uint64_t scriptedAt_ = UINT64_MAX;   // the frame count whose scripted input has been given
+    uint64_t loadingFrames_ = 0;         // drawn while the running load ran
+    uint64_t drawn_ = 0;                 // every frame drawn (--drawn-frames)
+    uint64_t sceneSince_ = 0;            // the renderer's first frame of the current scene (picks before are stale)
     double clockS_ = 0.0;  // seconds since the loop started
     bool screenshotAsked_ = false, pathUnsaved_ = false;
+    std::optional<LoadRequest> queued_;  // the newest request made while a load ran
+    SceneLoader loader_;                 // last: its thread ends before anything else goes
 };
 
 }  // namespace vedute::view

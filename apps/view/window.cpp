@@ -45,6 +45,7 @@ Window::Window(int width, int height, const std::string& title) {
     glfwSetScrollCallback(window_, onScroll);
     glfwSetCursorPosCallback(window_, onCursor);
     glfwSetCharCallback(window_, onChar);
+    glfwSetDropCallback(window_, onDrop);
     glfwGetCursorPos(window_, &lastCursor_.x, &lastCursor_.y);
     input_.cursor = lastCursor_;
 }
@@ -111,6 +112,10 @@ void Window::onScroll(GLFWwindow* w, double dx, double dy) {
 }
 
 void Window::onChar(GLFWwindow* w, unsigned int codepoint) { owner(w).input_.text.push_back(codepoint); }
+
+void Window::onDrop(GLFWwindow* w, int count, const char** paths) {
+    for (int i = 0; i < count; ++i) owner(w).input_.drops.emplace_back(paths[i]);
+}
 
 void Window::onCursor(GLFWwindow* w, double x, double y) {
     Window& self = owner(w);

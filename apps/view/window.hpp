@@ -39,6 +39,7 @@ struct Input {
     glm::dvec2 cursor{0.0}, cursorDelta{0.0};
     double scrollX = 0.0;         // horizontal wheel steps
     std::vector<uint32_t> text;   // Unicode characters typed (for a UI's text fields)
+    std::vector<std::string> drops;  // files dropped onto the window (paths, in the order given)
 };
 
 class Window {
@@ -71,6 +72,7 @@ private:
     static void onScroll(GLFWwindow* w, double dx, double dy);
     static void onCursor(GLFWwindow* w, double x, double y);
     static void onChar(GLFWwindow* w, unsigned int codepoint);
+    static void onDrop(GLFWwindow* w, int count, const char** paths);
 
     GLFWwindow* window_ = nullptr;
     Input input_;

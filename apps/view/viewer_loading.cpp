@@ -1,0 +1,117 @@
+// The viewer's scene loading (viewer.hpp): requests from the command line
+// and from files dropped onto the window, the background load's end taken
+// between frames, and the new scene uploaded and put in place.
+#include "viewer.hpp"
+
+#include "common/render_switches.hpp"
+#include "render/camera_path_file.hpp"
+
+#include <chrono>
+#include <cstdio>
+
+namespace vedute::view {
+
+namespace {
+
+double secondsSince(std::chrono::steady_clock::time_point t0) {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+std::string fixed(double v, int digits) {
+    char s[32];
+    std::snprintf(s, sizeof s, "%.*f", digits, v);
+    return s;
+}
+
+}  // namespace
+
+// A dropped file replaces the scene; of several dropped at once the first.
+void Viewer::handleDrops(const std::vector<std::string>& files) {
+    if (files.empty()) return;
+    if (files.size() > 1)
+        say(std::to_string(files.size()) + " files dropped: loading the first, " + files.front() + "; the other " +
+            std::to_string(files.size() - 1) + " ignored");
+    cli::CityOptions city = o_.city;
+    city.model = files.front();
+    requestLoad({city, requestName(city)});
+}
+
+void Viewer::scriptedDrops(Input& in) const {
+    for (const ScriptedDrop& d : o_.drops)
+        if (d.frame == frames_) in.drops.push_back(d.file);
+}
+
+// One load at a time: a request while one runs waits, and a newer one
+// replaces it (only the newest is worth loading).
+void Viewer::requestLoad(LoadRequest r) {
+    if (!loader_.busy()) {
+        startLoad(std::move(r));
+        return;
+    }
+    say(r.name + " loads once " + loader_.status()->name + " is in" +
+        (queued_ ? " (instead of " + queued_->name + ")" : std::string()));
+    queued_ = std::move(r);
+}
+
+void Viewer::startLoad(LoadRequest r) {
+    say("loading " + r.name + " in the background");
+    const std::string name = r.name;
+    loadingFrames_ = 0;
+    loader_.start(std::move(r));
+    if (onLoad_) onLoad_({LoadEvent::Kind::Started, name, {}});
+}
+
+// Between frames: a finished load goes in (or its error out), then the
+// queued request starts. A load ends only after at least one frame was
+// drawn during it, so a window always opens on a frame of its own.
+void Viewer::pollLoader() {
+    if (!loader_.busy() || loadingFrames_ == 0) return;
+    std::optional<LoadResult> r = loader_.take();
+    if (!r) return;
+    if (r->scene) {
+        install(*r);
+    } else {
+        std::fprintf(stderr, "vedute-view: %s\n", r->error.c_str());
+        if (onLoad_) onLoad_({LoadEvent::Kind::Failed, r->name, r->error});
+    }
+    if (queued_) {
+        LoadRequest next = std::move(*queued_);
+        queued_.reset();
+        startLoad(std::move(next));
+    }
+}
+
+// The loaded scene uploaded (here, on the main thread) and shown from the
+// next frame; the old buffers go once the frames in flight that read them
+// are done.
+void Viewer::install(LoadResult& r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::shared_ptr<render::SceneBuffers> buffers = cli::makeSceneBuffers(ctx_, r.scene->mesh, {o_.switches});
+    const double uploadS = secondsSince(t0);
+    renderer_.deletionQueue().retire(renderer_.frameNumber(), std::move(current_.buffers));
+    const bool first = current_.placeholder;
+    current_ = {std::move(r.scene), std::move(buffers), std::move(r.boxes), false};
+    sceneSince_ = renderer_.frameNumber() + 1;
+    picker_.select(std::nullopt);
+    drag_.reset();
+    pressAt_.reset();
+    frameCamera();
+    if (o_.play && first) player_.start(render::loadCameraPath(o_.cameraPath));
+    say("loaded " + r.name + ": " + std::to_string(current_.scene->objects) + " objects, " +
+        std::to_string(current_.buffers->indexCount() / 3) + " triangles in " + fixed(r.seconds, 2) +
+        " s in the background (" + std::to_string(loadingFrames_) + " frames drawn meanwhile), uploaded in " +
+        fixed(uploadS, 3) + " s (" + fixed(double(current_.buffers->bytes()) / 1048576.0, 1) + " MiB)");
+    if (onLoad_) onLoad_({LoadEvent::Kind::Loaded, r.name, {}});
+    if (onSelect_) onSelect_(std::nullopt);
+}
+
+// The command line's camera (an explicit one as given, a preset framed on
+// the scene), for each new scene.
+void Viewer::frameCamera() {
+    const cli::LoadedScene& s = *current_.scene;
+    camera_ = render::CameraController(s.framing, s.origin, 1.0f);
+    camera_.setCamera(cli::makeCamera(o_.camera, s.framing, aspect()), true);
+    if (!o_.camera.eye && o_.camera.preset == render::CameraPreset::Street) camera_.setMode(render::CameraMode::Fly);
+}
+
+}  // namespace vedute::view
