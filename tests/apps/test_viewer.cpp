@@ -7,6 +7,8 @@
 #include "app_run.hpp"
 
 #include "image/image_io.hpp"
+#include "models/model.hpp"
+#include "test_support.hpp"
 #include "render/camera_path_file.hpp"
 
 #include "../../apps/view/glfw_ui_input.hpp"
@@ -22,6 +24,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -471,6 +474,125 @@ TEST(PathRecorder, RecordsKeyframesThatLoadBack) {
     EXPECT_NEAR(back.keyframes[1].time, 1.5, 1e-9);
     EXPECT_EQ(back.keyframes[1].position, glm::vec3(15.0f, -20.0f, 30.0f));
     EXPECT_EQ(back.keyframes[0].fovYDeg, 50.0f);
+}
+
+// Loading (issue 13): scenes load in the background, the window open and
+// drawing meanwhile; a dropped model replaces the scene; a broken one
+// leaves it and says why. Scripted runs wait for loads (--frames counts,
+// and --*-at fire at, frames drawn while no load runs).
+
+std::string modelFile(const std::string& rel) {
+    const auto dir = vedute::test::testDataDir();
+    return dir ? *dir + "/" + rel : std::string();
+}
+
+// The number printed after `label` (e.g. "(", then " frames drawn meanwhile").
+long printedNumberBefore(const std::string& output, const std::string& suffix) {
+    const size_t at = output.find(suffix);
+    if (at == std::string::npos) return -1;
+    size_t from = at;
+    while (from > 0 && std::isdigit(static_cast<unsigned char>(output[from - 1]))) --from;
+    return from == at ? -1 : std::stol(output.substr(from, at - from));
+}
+
+// The command line's city loads with the window open: frames are drawn
+// (placeholder ground, UI) before it is in, then --frames counts from it.
+TEST(ViewerLoading, TheCommandLinesCityLoadsWhileFramesAreDrawn) {
+    REQUIRE_DISPLAY();
+    const CliResult v = view("--buildings 3000 --seed 5 --width 320 --height 200 --frames 3 --validate");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_EQ(v.output.find("validation"), std::string::npos) << v.output;
+    const size_t started = v.output.find("loading 3000 buildings (seed 5) in the background");
+    const size_t loaded = v.output.find("loaded 3000 buildings (seed 5): 3000 objects");
+    ASSERT_NE(started, std::string::npos) << v.output;
+    ASSERT_NE(loaded, std::string::npos) << v.output;
+    EXPECT_LT(started, loaded);
+    EXPECT_GE(printedNumberBefore(v.output, " frames drawn meanwhile"), 1) << v.output;
+    EXPECT_NE(v.output.find(": 3 frames in"), std::string::npos) << v.output;
+}
+
+// A model dropped at a frame replaces the city: its object count, and the
+// screenshot is vedute-capture's image of the model (same camera preset,
+// size and style; tolerance as above), not the city's.
+TEST(ViewerLoading, ADroppedModelReplacesTheScene) {
+    REQUIRE_DISPLAY();
+    const std::string model = modelFile("cityjson-cjio-testdata/delft.json");
+    if (model.empty()) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";
+    vedute::test::TempDir dir("vedute_view_");
+    const size_t objects = vedute::models::loadModel(model).objectNames.size();
+    const CliResult v = view(kCity + " --camera oblique --frames 5 --drop-at 2:" + model + " --validate --screenshot " +
+                             (dir / "view.png"));
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_EQ(v.output.find("validation"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("loaded delft.json: " + std::to_string(objects) + " objects"), std::string::npos)
+        << v.output;
+    EXPECT_NE(v.output.find(": 5 frames in"), std::string::npos) << v.output;
+    const std::string shape = " --width 320 --height 200 --msaa 4 --camera oblique --quiet --out ";
+    ASSERT_EQ(capture("--model " + model + shape + (dir / "model.png")).exitCode, 0);
+    ASSERT_EQ(capture(kCity + " --camera oblique --quiet --out " + (dir / "city.png")).exitCode, 0);
+    const auto shot = vedute::image::readImage8(dir / "view.png");
+    const Difference same = compare(shot, vedute::image::readImage8(dir / "model.png"));
+    EXPECT_LE(same.worst, 2);
+    EXPECT_LE(same.differing, 0.005);
+    EXPECT_GT(compare(shot, vedute::image::readImage8(dir / "city.png")).differing, 0.05) << "still the city";
+}
+
+// A broken file dropped (with a second one, ignored) prints its one-line
+// error naming it, shows it in the window (the load window's rectangle is
+// the only change over the capture's image: the city kept), and the run
+// goes on to exit 0. A broken model on the command line: the same, over
+// the empty placeholder.
+TEST(ViewerLoading, ABrokenDroppedFileLeavesTheSceneAndSaysWhy) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    const std::string broken = dir / "broken.glb";
+    std::ofstream(broken, std::ios::binary) << "glTF but not really";
+    const CliResult v = view(kWide + " --frames 5 --drop-at 2:" + broken + ",2:" + (dir / "other.json") +
+                             " --validate --screenshot-ui --screenshot " + (dir / "view.png"));
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_EQ(v.output.find("validation"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("2 files dropped: loading the first, " + broken + "; the other 1 ignored"),
+              std::string::npos) << v.output;
+    const size_t line = v.output.find("vedute-view: " + broken + ": ");
+    ASSERT_NE(line, std::string::npos) << v.output;
+    const std::string error = v.output.substr(line + 13, v.output.find('\n', line) - line - 13);
+    EXPECT_NE(v.output.find("load error at"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("(pixels): " + error + "\n"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(": 5 frames in"), std::string::npos) << v.output;
+    const auto rect = printedRect(v.output, "load error");
+    ASSERT_TRUE(rect) << v.output;
+    ASSERT_EQ(capture(kWide + " --quiet --out " + (dir / "capture.png")).exitCode, 0);
+    const Split s = split(vedute::image::readImage8(dir / "view.png"), vedute::image::readImage8(dir / "capture.png"),
+                          *rect);
+    EXPECT_GT(s.inside, s.insidePixels / 4) << "the error box is drawn";
+    EXPECT_EQ(s.outside, 0u) << "the city is kept";
+
+    const CliResult cli = view("--model " + broken + " --width 320 --height 200 --frames 3 --validate");
+    ASSERT_EQ(cli.exitCode, 0) << cli.output;
+    EXPECT_NE(cli.output.find("vedute-view: " + error + "\n"), std::string::npos) << cli.output;
+    EXPECT_NE(cli.output.find(": 3 frames in"), std::string::npos) << cli.output;
+}
+
+// Closing the window while a load runs abandons it (at its next progress
+// report) and waits for its thread: the run ends, exit 0.
+TEST(ViewerLoading, ClosingDuringALoadCancelsIt) {
+    REQUIRE_DISPLAY();
+    const CliResult v = view("--buildings 200000 --width 320 --height 200 --drawn-frames 3 --validate");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_NE(v.output.find("cancelled the load of 200000 buildings"), std::string::npos) << v.output;
+    EXPECT_EQ(v.output.find("loaded 200000"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find(": 0 frames in"), std::string::npos) << v.output;
+}
+
+TEST(ViewerLoading, DropOptionsAreCheckedAndListed) {
+    for (const char* args : {"--drop-at 3", "--drop-at 5:a.json,4:b.json", "--drop-at 3:", "--drawn-frames -1"}) {
+        const CliResult r = viewWithoutDisplay(args);
+        EXPECT_EQ(r.exitCode, 1) << args << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << ": " << r.output;
+    }
+    const CliResult help = viewWithoutDisplay("--help");
+    for (const char* s : {"--drop-at", "--drawn-frames", "dropped onto the window"})
+        EXPECT_NE(help.output.find(s), std::string::npos) << s;
 }
 
 }  // namespace
