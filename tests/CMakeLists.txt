@@ -51,7 +51,8 @@ if(TARGET vedute_apps_tests)
   target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_VIEW_EXE="$<TARGET_FILE:vedute-view>")
   target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view/path_recorder.cpp
                                            ${PROJECT_SOURCE_DIR}/apps/view/object_info.cpp
-                                           ${PROJECT_SOURCE_DIR}/apps/view/glfw_ui_input.cpp)
+                                           ${PROJECT_SOURCE_DIR}/apps/view/glfw_ui_input.cpp
+                                           ${PROJECT_SOURCE_DIR}/apps/view/scene_loader.cpp)
 endif()
 
 # The fuzz targets (tests/fuzz/) replayed without libFuzzer over their seeds

@@ -14,7 +14,10 @@
 #include "../../apps/view/glfw_ui_input.hpp"
 #include "../../apps/view/object_info.hpp"
 #include "../../apps/view/path_recorder.hpp"
+#include "../../apps/view/scene_loader.hpp"
 #include "common/scene_source.hpp"
+#include "core/error.hpp"
+#include "render/scene_ray.hpp"
 #include "render/style_file.hpp"
 #include "render/style_write.hpp"
 
@@ -24,6 +27,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -32,6 +36,7 @@
 #include <fstream>
 #include <optional>
 #include <string>
+#include <thread>
 
 namespace {
 
@@ -593,6 +598,54 @@ TEST(ViewerLoading, DropOptionsAreCheckedAndListed) {
     const CliResult help = viewWithoutDisplay("--help");
     for (const char* s : {"--drop-at", "--drawn-frames", "dropped onto the window"})
         EXPECT_NE(help.output.find(s), std::string::npos) << s;
+}
+
+// The loader alone (no window): a city loads on its thread with the same
+// scene as cli::loadScene, a broken file ends in its one line, a cancel
+// ends a long load and leaves the loader free for the next.
+std::optional<vedute::view::LoadResult> waitFor(vedute::view::SceneLoader& loader) {
+    while (loader.busy()) {
+        if (auto r = loader.take()) return r;
+        std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+    return std::nullopt;
+}
+
+TEST(SceneLoader, LoadsOnItsThreadAndSaysWhyNot) {
+    vedute::view::SceneLoader loader("test", true);
+    vedute::cli::CityOptions city;
+    city.buildings = 200;
+    city.seed = 9;
+    loader.start({city, vedute::view::requestName(city)});
+    ASSERT_TRUE(loader.busy());
+    ASSERT_TRUE(loader.status());
+    EXPECT_EQ(loader.status()->name, "200 buildings (seed 9)");
+    const auto r = waitFor(loader);
+    ASSERT_TRUE(r && r->scene) << (r ? r->error : "nothing");
+    const vedute::cli::LoadedScene direct = vedute::cli::loadScene(city, "test", true);
+    EXPECT_EQ(r->scene->objects, 200u);
+    EXPECT_EQ(r->scene->mesh.indices, direct.mesh.indices);
+    EXPECT_EQ(r->boxes.size(), vedute::render::objectBoxes(direct.mesh).size());
+    EXPECT_FALSE(loader.busy());
+
+    vedute::test::TempDir dir("vedute_loader_");
+    std::ofstream(dir / "bad.json") << "{ not json";
+    city.model = dir / "bad.json";
+    loader.start({city, vedute::view::requestName(city)});
+    const auto bad = waitFor(loader);
+    ASSERT_TRUE(bad);
+    EXPECT_FALSE(bad->scene);
+    EXPECT_EQ(bad->error.rfind(dir / "bad.json" + ": malformed JSON", 0), 0u) << bad->error;
+    EXPECT_EQ(bad->error.find('\n'), std::string::npos);
+
+    city.model.clear();
+    city.buildings = 300000;
+    loader.start({city, "big"});
+    EXPECT_TRUE(loader.cancel());
+    EXPECT_FALSE(loader.busy());
+    EXPECT_FALSE(loader.cancel());  // nothing runs
+    EXPECT_THROW(vedute::view::checkModelReadable(dir / "missing.glb"), vedute::Error);
+    EXPECT_NO_THROW(vedute::view::checkModelReadable(dir / "bad.json"));
 }
 
 }  // namespace
