@@ -61,7 +61,11 @@ import json, sys
 out, names = sys.argv[1], sys.argv[2:]
 def med(run, key):
     p = run["summary"]["passes_ms"].get(key)
-    return p["median"] if p else 0.0
+    m = p["median"] if p else 0.0
+    if key == "shadow_map":  # both halves (shadow_map_late: with occlusion culling)
+        q = run["summary"]["passes_ms"].get("shadow_map_late")
+        m += q["median"] if q else 0.0
+    return m
 for w in ("orbit", "street"):
     runs = {n: json.load(open(f"{out}/{w}-{n}.json"))["runs"] for n in names}
     print(f"\n{w}: median ms (GPU), per pass")
@@ -71,7 +75,7 @@ for w in ("orbit", "street"):
         for n in names:
             r = runs[n][i]
             tone = med(r, "tone") + med(r, "tone_late")
-            ground = sum(med(r, k) for k in r["summary"]["passes_ms"] if k.startswith("shadow") and k != "shadow_map")
+            ground = sum(med(r, k) for k in r["summary"]["passes_ms"] if k.startswith("shadow") and not k.startswith("shadow_map"))
             print(f"| {r['size']} | {n} | {r['summary']['gpu_ms']['median']:.1f} | {tone:.1f} | {ground:.1f} | "
                   f"{med(r, 'shadow_map'):.1f} | {med(r, 'edges'):.1f} |")
         t_off = med(off, "tone") + med(off, "tone_late")
@@ -80,7 +84,7 @@ for w in ("orbit", "street"):
                 return float("nan")
             r = runs[n][i]
             if what == "ground":
-                return sum(med(r, k) for k in r["summary"]["passes_ms"] if k.startswith("shadow") and k != "shadow_map") / t_off
+                return sum(med(r, k) for k in r["summary"]["passes_ms"] if k.startswith("shadow") and not k.startswith("shadow_map")) / t_off
             if what == "windows":
                 return (med(r, "tone") + med(r, "tone_late") - t_off) / t_off
             return med(r, "shadow_map") / r["summary"]["gpu_ms"]["median"]

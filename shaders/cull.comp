@@ -76,6 +76,11 @@ void main() {
                               : sphereInside(sphere.xyz, sphere.w + reach) &&
                                     boxInside(lo - vec3(reach), hi + vec3(reach));
             if (!inside && count) atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], 1u);
+            // A shadow map cascade: no caster whose shadow falls on nothing drawn.
+            if (inside && !castsOnReceivers(lo, hi)) {
+                inside = false;
+                if (count) atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
+            }
         }
         bool drawnEarly = false;
         if (phase == CULL_PHASE_LATE) {

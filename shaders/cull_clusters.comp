@@ -58,6 +58,8 @@ void main() {
         if (k.hasLandmark != 0u) reach += cull.landmarkMargin;
         reach = reach * 1.001 + 0.01;  // float rounding must not make it stricter than the object test
         visible = boxInside(lo - vec3(reach), hi + vec3(reach));
+        // A shadow map cascade: a cluster none of whose shadows reach a receiver.
+        visible = visible && castsOnReceivers(lo, hi);
     }
     clusterWork[c] = visible ? k.objectCount : 0u;
     if (visible) {

@@ -27,6 +27,9 @@ layout(set = 0, binding = CULL_BINDING_CLUSTERS, std430) readonly buffer Cluster
 // Hierarchical culling's work area: see CLUSTER_WORK_SUMS.
 layout(set = 0, binding = CULL_BINDING_CLUSTER_WORK, std430) buffer ClusterWork { uint clusterWork[]; };
 
+// With CULL_FLAG_RECEIVERS (a shadow map cascade): see SHADOW_RECEIVER_GRID.
+layout(set = 0, binding = CULL_BINDING_RECEIVERS, std430) readonly buffer Receivers { uint receivers[]; };
+
 bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
 uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
 uint groupIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }
@@ -188,4 +191,36 @@ GpuCluster loadCluster(uint c) {
     k.sphere.w += grow;
     k.maxObjectRadius *= m;
     return k;
+}
+
+// A shadow map cascade (CULL_FLAG_RECEIVERS): whether some face the main
+// view draws lies below the box as the light sees it (the same grid cell,
+// at most as near the light), i.e. whether its shadow can fall on one.
+bool castsOnReceivers(vec3 lo, vec3 hi) {
+    if ((cull.flags & CULL_FLAG_RECEIVERS) == 0u) return true;
+    vec2 a = vec2(1e30), b = vec2(-1e30);
+    float nearest = -1e30;  // reversed Z: the largest depth is the nearest to the light
+    for (int k = 0; k < 8; ++k) {
+        vec3 c = vec3((k & 1) != 0 ? hi.x : lo.x, (k & 2) != 0 ? hi.y : lo.y, (k & 4) != 0 ? hi.z : lo.z);
+        vec4 q = cull.viewProj * vec4(c, 1.0);
+        a = min(a, q.xy / q.w);
+        b = max(b, q.xy / q.w);
+        nearest = max(nearest, q.z / q.w);
+    }
+    const float need = 2.0 - nearest;  // a cell's value must reach this
+    const int G = int(SHADOW_RECEIVER_GRID);
+    ivec2 ca = clamp(ivec2(floor((a * 0.5 + 0.5) * float(G))), ivec2(0), ivec2(G - 1));
+    ivec2 cb = clamp(ivec2(floor((b * 0.5 + 0.5) * float(G))), ivec2(0), ivec2(G - 1));
+    int base = 0, stride = G;
+    if ((cb.x - ca.x + 1) * (cb.y - ca.y + 1) > SHADOW_RECEIVER_FINE_MAX) {
+        const int step = G / int(SHADOW_RECEIVER_COARSE);
+        ca /= step;
+        cb /= step;
+        base = G * G;
+        stride = int(SHADOW_RECEIVER_COARSE);
+    }
+    for (int y = ca.y; y <= cb.y; ++y)
+        for (int x = ca.x; x <= cb.x; ++x)
+            if (uintBitsToFloat(receivers[base + y * stride + x]) >= need) return true;
+    return false;
 }

@@ -264,6 +264,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_FLAG_OCCLUSION 16u     // two-phase Hi-Z occlusion culling (CULL_PHASE_EARLY, then _LATE)
 #define CULL_FLAG_HIERARCHICAL 32u  // clusters first; objects only of the visible clusters
 #define CULL_FLAG_HEIGHT_SCALE 64u  // bounds follow the panoramic height scaling (bodyScale, roofScale)
+#define CULL_FLAG_RECEIVERS 128u    // a shadow map cascade: only casters above receivers (SHADOW_RECEIVER_*)
 
 // Which dispatch of a frame (push constant of the cull shaders). SINGLE:
 // frustum/LOD only (and records visibility for the next frame's early phase). With occlusion: EARLY draws the faces of the objects
@@ -339,7 +340,8 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_BINDING_VISIBILITY 8
 #define CULL_BINDING_CLUSTERS 9
 #define CULL_BINDING_CLUSTER_WORK 10
-#define CULL_STORAGE_BUFFERS 9  // every binding but the uniforms and the pyramid
+#define CULL_BINDING_RECEIVERS 11  // with CULL_FLAG_RECEIVERS (SHADOW_RECEIVER_*)
+#define CULL_STORAGE_BUFFERS 10  // every binding but the uniforms and the pyramid
 
 // The indirect commands the cull pass writes, in 4-byte words:
 // VkDrawIndexedIndirectCommand for faces, VkDrawIndirectCommand for edges.
@@ -438,6 +440,22 @@ VEDUTE_STRUCT(ShadowUniforms) {
     uint heightScaled;         // 1 when a factor is not 1
     uint closedShells;         // 1: faces wind outward consistently (SceneBuffers::closedShells)
 };
+
+// Shadow map receivers (render/shadow_map_pass.hpp, shadow_receivers.comp):
+// per cascade a grid over the light's view (its NDC xy square) whose cells
+// hold, for the faces the main view draws there, how far from the light
+// the farthest of them lies: floatBitsToUint(2 - z), z the light's NDC
+// depth (reversed: 1 near the light), less a margin; 0 where none. The
+// cascade's cull keeps a caster only where its nearest point is at least
+// as near the light as that (z_caster >= 2 - cell). A coarse grid
+// (SHADOW_RECEIVER_COARSE, each cell the max of 8 x 8 fine ones) follows
+// the fine one; casters covering more than SHADOW_RECEIVER_FINE_MAX fine
+// cells test the coarse cells.
+#define SHADOW_RECEIVER_GRID 128u
+#define SHADOW_RECEIVER_COARSE 16u
+#define SHADOW_RECEIVER_WORDS (SHADOW_RECEIVER_GRID * SHADOW_RECEIVER_GRID + SHADOW_RECEIVER_COARSE * SHADOW_RECEIVER_COARSE)
+#define SHADOW_RECEIVER_FINE_MAX 64
+#define SHADOW_RECEIVER_GROUP 64
 
 #ifdef __cplusplus
 }  // namespace vedute::gpu

@@ -42,7 +42,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                         {CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
                                         {CULL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                         {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                        {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
@@ -69,6 +70,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     const VkDeviceSize n = std::max<uint32_t>(objects_, 1);
     visibility_ = vk::Buffer(ctx, n * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              vk::MemoryUse::DeviceLocal, "object visibility");
+    noReceivers_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal, "no receivers");
     // A 1x1 pyramid at the far plane (reversed Z: 0): nothing occludes.
     emptyPyramid_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
                               "empty depth pyramid");
@@ -128,6 +130,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_VISIBILITY, visibility_.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTERS, scene.objects().clusters());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTER_WORK, s.clusterWork.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_RECEIVERS, noReceivers_.get());
     }
 }
 
@@ -139,6 +142,11 @@ void CullPass::setPyramid(uint32_t slot, VkImageView view, VkSampler sampler) {
         sampler = emptySampler_.get();
     }
     vk::writeSampledImage(ctx_, slots_[slot % kSlots].set, CULL_BINDING_PYRAMID, sampler, view, VK_IMAGE_LAYOUT_GENERAL);
+}
+
+void CullPass::setReceivers(uint32_t slot, VkBuffer buffer, VkDeviceSize offset) {
+    vk::writeStorageBuffer(ctx_, slots_[slot % kSlots].set, CULL_BINDING_RECEIVERS, buffer, offset,
+                           VkDeviceSize(SHADOW_RECEIVER_WORDS) * 4);
 }
 
 // Fills (vkCmdFillBuffer) are synchronized as transfers (TRANSFER covers

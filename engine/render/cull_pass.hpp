@@ -42,6 +42,10 @@ public:
     // GENERAL layout); VK_NULL_HANDLE (and the default): a 1x1 "nothing
     // drawn" pyramid. Call before each record() of the slot.
     void setPyramid(uint32_t slot, VkImageView view, VkSampler sampler);
+    // A shadow map cascade's receiver grid (CULL_FLAG_RECEIVERS, read by
+    // the slot's dispatches; SHADOW_RECEIVER_WORDS words at offset); until
+    // set, a grid that is never read.
+    void setReceivers(uint32_t slot, VkBuffer buffer, VkDeviceSize offset);
     // Face commands and count of one phase (SINGLE and EARLY share the first
     // list), the edge commands (written by SINGLE or LATE), and the
     // per-object LOD words the edge shader reads.
@@ -82,6 +86,7 @@ private:
     bool hierarchical_ = true;
     bool hasHistory_ = false;
     vk::Buffer visibility_;  // per object: visible at the end of the last frame (occlusion)
+    vk::Buffer noReceivers_;  // bound until setReceivers()
     vk::Image emptyPyramid_;
     vk::Sampler emptySampler_;
     struct Slot {

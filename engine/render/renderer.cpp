@@ -32,7 +32,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     VkDevice dev = ctx.device();
     frameLayout_ = vk::createSetLayout(
         ctx, {{FRAME_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT |
+               VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT | VK_SHADER_STAGE_COMPUTE_BIT |  // + shadow map receivers
                    (ctx.features().geometryShader ? VkShaderStageFlags(VK_SHADER_STAGE_GEOMETRY_BIT) : 0u),  // the edge GS baseline
                nullptr},
               {FRAME_BINDING_SHADOW_MAP, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, VK_SHADER_STAGE_FRAGMENT_BIT,
@@ -73,10 +73,13 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     auto tone = std::make_unique<TonePass>(ctx, frame, formats);
     auto toneLate = std::make_unique<TonePass>(*tone, TonePass::Phase::Late);
     passes_.add(std::make_unique<CullFramePass>());
-    passes_.add(std::make_unique<ShadowMapPass>(ctx, frame));
+    auto shadowMap = std::make_unique<ShadowMapPass>(ctx, frame);
+    auto shadowMapLate = std::make_unique<ShadowMapLatePass>(*shadowMap);
+    passes_.add(std::move(shadowMap));
     passes_.add(std::move(tone));
     passes_.add(std::make_unique<HiZPass>());
     passes_.add(std::make_unique<LateCullFramePass>());
+    passes_.add(std::move(shadowMapLate));
     passes_.add(std::move(toneLate));
     passes_.add(std::make_unique<ShadowPass>(ctx, frame, formats));
     passes_.add(std::make_unique<EdgePass>(ctx, frame, formats));

@@ -2,6 +2,7 @@
 
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
+#include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style.hpp"
@@ -29,6 +30,16 @@ struct PushConstants {
     uint32_t objectCount;
     uint32_t cascade;
 };
+
+// shadow_receivers.comp's push constants.
+struct ReceiverPush {
+    uint32_t objectAddressLo, objectAddressHi;
+    uint32_t lodAddressLo, lodAddressHi;  // the main view's per-object LOD words
+    uint32_t objectCount;
+    uint32_t resolution;
+};
+
+constexpr VkDeviceSize kReceiverGridBytes = VkDeviceSize(SHADOW_RECEIVER_WORDS) * 4;
 
 vk::Sampler comparisonSampler(vk::Context& ctx) {
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
@@ -105,6 +116,24 @@ ShadowMapPass::ShadowMapPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout
     // half the rasterized triangles).
     d.cullMode = VK_CULL_MODE_BACK_BIT;
     lightFacing_ = vk::createGraphicsPipeline(ctx, d);
+
+    const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
+    receiverSetLayout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+    receiverPool_ = vk::createPool(ctx, kFramesInFlight, {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kFramesInFlight}});
+    receiverLayout_ = vk::createPipelineLayout(ctx, {frameLayout, receiverSetLayout_.get()}, {{cs, 0, sizeof(ReceiverPush)}});
+    markReceivers_ = vk::createComputePipeline(ctx, receiverLayout_.get(), "shadow_receivers.comp");
+    for (uint32_t k = 0; k < kFramesInFlight; ++k) {
+        receiverGrids_[k] = vk::Buffer(ctx, SHADOW_CASCADES_MAX * kReceiverGridBytes,
+                                       VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                       vk::MemoryUse::DeviceLocal, "shadow receiver grids");
+        receiverSets_[k] = vk::allocateSet(ctx, receiverPool_.get(), receiverSetLayout_.get());
+        vk::writeStorageBuffer(ctx, receiverSets_[k], 0, receiverGrids_[k].get());
+    }
+}
+
+std::vector<ResourceUse> ShadowMapPass::uses(const FrameContext& f) const {
+    if (!f.gpuDriven) return {};
+    return {{FrameResource::Draws, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT}};
 }
 
 bool ShadowMapPass::active(const FrameContext& f) const {
@@ -159,7 +188,11 @@ void ShadowMapPass::ensureCulls(FrameContext& f, size_t cascades) {
         for (auto& c : culls_) f.retireUnused(std::move(c));
         culls_.clear();
     }
-    while (culls_.size() < cascades) culls_.push_back(std::make_shared<CullPass>(f.ctx, f.scene));
+    while (culls_.size() < cascades) {
+        const VkDeviceSize offset = culls_.size() * kReceiverGridBytes;
+        culls_.push_back(std::make_shared<CullPass>(f.ctx, f.scene));
+        for (uint32_t k = 0; k < kFramesInFlight; ++k) culls_.back()->setReceivers(k, receiverGrids_[k].get(), offset);
+    }
 }
 
 void ShadowMapPass::record(FrameContext& f) {
@@ -168,14 +201,55 @@ void ShadowMapPass::record(FrameContext& f) {
     vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
                      kDepthStages, kDepthAccess);  // every layer
-    for (uint32_t c = 0; c < lights_.size(); ++c) drawCascade(f, c, cullCascade(f, c));
+    drawCascades(f, false);
     vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
 }
 
-DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
+void ShadowMapPass::recordLate(FrameContext& f) {
+    const VkImage map = map_->image.get();
+    // The early tone pass has read the map; its layers are kept and added to.
+    vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, 0,
+                     kDepthStages, kDepthAccess);
+    // The early half's draws and culls are done with the commands and grids the late half rewrites.
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0,
+                      VK_PIPELINE_STAGE_2_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, 0);
+    drawCascades(f, true);
+    vk::imageBarrier(f.cmd, map, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL, kDepthStages,
+                     VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
+                     VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
+}
+
+void ShadowMapPass::drawCascades(FrameContext& f, bool keep) {
+    if (f.gpuDriven) markReceivers(f);
+    for (uint32_t c = 0; c < lights_.size(); ++c) drawCascade(f, c, cullCascade(f, c, keep), keep);
+}
+
+void ShadowMapPass::markReceivers(FrameContext& f) {
+    const VkBuffer grids = receiverGrids_[f.slot % kFramesInFlight].get();
+    vkCmdFillBuffer(f.cmd, grids, 0, VK_WHOLE_SIZE, 0);
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    const uint32_t objects = f.scene.objects().count();
+    const VkDeviceAddress o = f.scene.objects().address(), lod = f.gpuCull->objectLodAddress(f.slot);
+    const ReceiverPush pc{uint32_t(o), uint32_t(o >> 32), uint32_t(lod), uint32_t(lod >> 32), objects, map_->resolution};
+    const VkDescriptorSet sets[2] = {f.frameSet, receiverSets_[f.slot % kFramesInFlight]};
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, markReceivers_.get());
+    vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, receiverLayout_.get(), 0, 2, sets, 0, nullptr);
+    vkCmdPushConstants(f.cmd, receiverLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+    const uint32_t groups = (objects + SHADOW_RECEIVER_GROUP - 1) / SHADOW_RECEIVER_GROUP;
+    const uint32_t x = std::min<uint32_t>(groups, 65535), y = x ? (groups + x - 1) / x : 0;
+    if (x > 0) vkCmdDispatch(f.cmd, x, y, 1);
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+}
+
+DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade, bool late) {
     DrawList faces;
     if (!f.gpuDriven) {
         VkDrawIndexedIndirectCommand& every = direct_[f.slot % kFramesInFlight];
@@ -189,8 +263,18 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
     const uint32_t res = map_->resolution;
     gpu::CullUniforms u = cullUniforms(lights_[cascade].camera, res, res, f.style.edges.lod, f.scene.objects().count(),
                                        true, f.settings.deterministic);
-    u.flags &= ~CULL_FLAG_EDGE_LOD;
     u.eye = f.cam.eye;
+    // Trees the main view leaves out as too small (the same test, from its
+    // eye and pixel scale) cast no shadow either: at 100k buildings in the
+    // orbit they were 1 M of the map's 2.5 M triangles, for shadows under a
+    // pixel. (The edge tiers it also picks are never drawn.)
+    u.pixelsPerMetre = f.cull.pixelsPerMetre;
+    u.flags = (u.flags & ~CULL_FLAG_ORTHO) | (f.cull.flags & CULL_FLAG_ORTHO);
+    // Bounds as drawn: shadow_map.vert scales heights like the tone pass.
+    setHeightScale(u, f.style.heightScale);
+    // Only casters whose shadow may fall on a face the main view draws
+    // (markReceivers): at street level a few hundred objects, not all in the light's box.
+    u.flags |= CULL_FLAG_RECEIVERS;
     // The map is square but the light's view is not (LightView::aspect):
     // its frustum, not a square one, says what the map shows.
     const std::array<glm::vec4, 6> planes = frustumPlanes(lights_[cascade].viewProj);
@@ -198,7 +282,8 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
     u.viewProj = lights_[cascade].viewProj;
     CullPass& cull = *culls_[cascade];
     cull.setHierarchical(f.settings.hierarchical);
-    cull.setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
+    // Its set was bound by the first half already: written once a frame.
+    if (!late) cull.setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
     cull.record(f.cmd, f.slot, u, CULL_PHASE_SINGLE);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT,
@@ -207,12 +292,12 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade) {
     return faces;
 }
 
-void ShadowMapPass::drawCascade(FrameContext& f, uint32_t cascade, const DrawList& faces) const {
+void ShadowMapPass::drawCascade(FrameContext& f, uint32_t cascade, const DrawList& faces, bool keep) const {
     const uint32_t res = map_->resolution;
     VkRenderingAttachmentInfo da{VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     da.imageView = map_->layers[cascade].get();
     da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
-    da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
+    da.loadOp = keep ? VK_ATTACHMENT_LOAD_OP_LOAD : VK_ATTACHMENT_LOAD_OP_CLEAR;
     da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;
     da.clearValue.depthStencil = {0.0f, 0};  // reversed Z: far
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};

@@ -36,8 +36,8 @@ VkDescriptorSet allocateSet(Context& ctx, VkDescriptorPool pool, VkDescriptorSet
 
 namespace {
 void writeBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkDescriptorType type, VkBuffer buffer,
-                 VkDeviceSize size) {
-    VkDescriptorBufferInfo bi{buffer, 0, size};
+                 VkDeviceSize size, VkDeviceSize offset = 0) {
+    VkDescriptorBufferInfo bi{buffer, offset, size};
     VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
     w.dstSet = set;
     w.dstBinding = binding;
@@ -54,6 +54,11 @@ void writeUniformBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkB
 
 void writeStorageBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer) {
     writeBuffer(ctx, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer, VK_WHOLE_SIZE);
+}
+
+void writeStorageBuffer(Context& ctx, VkDescriptorSet set, uint32_t binding, VkBuffer buffer, VkDeviceSize offset,
+                        VkDeviceSize size) {
+    writeBuffer(ctx, set, binding, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, buffer, size, offset);
 }
 
 namespace {

@@ -7,7 +7,10 @@
 #include "city/mesh.hpp"
 #include "render/camera.hpp"
 #include "render/light_view.hpp"
+#include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+#include "vk/pipeline_stats.hpp"
 #include "render/style_file.hpp"
 
 #include <glm/geometric.hpp>
@@ -123,6 +126,55 @@ TEST_F(ShadowMap, AViewThatNeedsSeveralCascadesShadowsTheSame) {
 TEST_F(ShadowMap, OutOfTheShadowItsFacesKeepTheirTones) {
     // 40 m south, out of the tall box's shadow (which falls east): nothing between it and the light.
     expectLowBoxTones({20.0f, -40.0f}, true, 2, 2);
+}
+
+// With occlusion culling the late cull finds faces the early one did not
+// (not in view last frame); their casters join the map before the late
+// faces are shaded, so they are shadowed in the frame they appear, not
+// one frame later.
+TEST_F(ShadowMap, FacesFirstDrawnByTheLateCullAreShadowedInThatFrame) {
+    const glm::vec2 low{20.0f, 0.0f};
+    const render::Style style = shadowStyle(true);
+    const render::Camera cam = cameraOn(low);
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, tallAndLow(low));
+    render::OffscreenTarget target(ctx, kW, kH, render::supportedSamples(ctx, 1));
+    render::Renderer renderer(ctx, target.formats());
+    render::Camera away = cam;  // both boxes behind it
+    away.target = cam.eye + (cam.eye - cam.target);
+    renderer.renderOffscreen(target, scene, away, style);
+    const render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
+    ASSERT_TRUE(s.occlusion);
+    EXPECT_EQ(s.cull.lateFaceDraws, 2u);  // nothing was visible last frame
+    const image::ImageRGBA img = target.read();
+    const glm::vec3 wall = style.palette[int(render::PaletteRow::Wall)][0];
+    const glm::vec3 roof = style.palette[int(render::PaletteRow::Roof)][0];
+    EXPECT_EQ(countFace(img, cam, {low.x - 5, low.y - 5, 0}, {0, 10, 0}, {0, 0, 6}, wall).matching, 25);
+    EXPECT_EQ(countFace(img, cam, {low.x - 5, low.y - 5, 6}, {10, 0, 0}, {0, 10, 0}, roof).matching, 25);
+}
+
+// A cascade draws only casters whose shadow can fall on a face the main
+// view draws: a box off to the side, inside the light's view but
+// shadowing nothing in view, is left out of the map.
+TEST_F(ShadowMap, CastersAboveNothingDrawnAreLeftOut) {
+    const glm::vec2 low{20.0f, 0.0f};
+    render::Style style = shadowStyle(true);
+    style.shadowMap.cascades = 1;  // each object drawn once at most
+    const render::Camera cam = cameraOn(low);
+    city::CityMesh mesh = tallAndLow(low);
+    // South-east of the low box, out of view; its shadow falls east, away from everything.
+    city::meshBuilding(test::boxBuilding({low.x + 40.0f, low.y - 60.0f}, {10, 10}, 30.0f), 2, mesh);
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, kW, kH, render::supportedSamples(ctx, 1));
+    render::Renderer renderer(ctx, target.formats());
+    const render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(s.cull.faceDraws, 2u);  // the main view draws the two boxes
+    const uint64_t twoBoxes = (mesh.buildings[0].indexCount + mesh.buildings[1].indexCount) / 3;
+    EXPECT_EQ(vk::passCounts(s.pipeline, "shadow_map").inputAssemblyPrimitives, twoBoxes);
+    const image::ImageRGBA img = target.read();
+    const glm::vec3 wall = style.palette[int(render::PaletteRow::Wall)][0];
+    EXPECT_EQ(countFace(img, cam, {low.x - 5, low.y - 5, 0}, {0, 10, 0}, {0, 0, 6}, wall).matching, 25);
 }
 
 // The tall box without its west wall (the side toward the light): an open
