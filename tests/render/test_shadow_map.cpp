@@ -162,8 +162,9 @@ TEST_F(ShadowMap, CastersAboveNothingDrawnAreLeftOut) {
     style.shadowMap.cascades = 1;  // each object drawn once at most
     const render::Camera cam = cameraOn(low);
     city::CityMesh mesh = tallAndLow(low);
-    // South-east of the low box, out of view; its shadow falls east, away from everything.
-    city::meshBuilding(test::boxBuilding({low.x + 40.0f, low.y - 60.0f}, {10, 10}, 30.0f), 2, mesh);
+    // South-east of the low box, out of view but inside the box of the view's frustum
+    // (so in the light's view); its shadow falls east, away from everything.
+    city::meshBuilding(test::boxBuilding({low.x + 10.0f, low.y - 35.0f}, {10, 10}, 30.0f), 2, mesh);
     vk::Context& ctx = test::gpu();
     render::SceneBuffers scene(ctx, mesh);
     render::OffscreenTarget target(ctx, kW, kH, render::supportedSamples(ctx, 1));
