@@ -5,8 +5,10 @@
 // along the light by its height h above the base: p.xy + h * offset). The
 // union of these quads (and the footprint, which the building covers) is
 // the shadow of the object's extrusion, ridges and apexes at their own
-// heights. Pulled from the edge buffer like the strokes (corner =
-// gl_VertexIndex % 6; the edge: see SHADOW_SOURCE_*).
+// heights. Pulled from the edge buffer like the strokes, but indexed: four
+// vertices a quad, not six (corner = gl_VertexIndex % SHADOW_QUAD_CORNERS,
+// the index buffer's two triangles share two of them; the edge: see
+// SHADOW_SOURCE_*).
 //
 // Skipped (degenerate triangles): edges at ground level, edges whose quad
 // has no area (vertical corners, walls along the light), and edges off the
@@ -96,9 +98,8 @@ vec2 treeCorner(TreeShadow t, uint corner) {
 }
 
 void main() {
-    const uint quadCorner[6] = uint[6](0u, 1u, 2u, 0u, 2u, 3u);
-    uint slot = uint(gl_VertexIndex) / EDGE_QUAD_VERTICES;
-    uint corner = quadCorner[uint(gl_VertexIndex) % EDGE_QUAD_VERTICES];
+    uint slot = uint(gl_VertexIndex) / SHADOW_QUAD_CORNERS;
+    uint corner = uint(gl_VertexIndex) % SHADOW_QUAD_CORNERS;
     EdgeList list = EdgeList(pc.edgeAddress);
     uint edge = shadow.source == SHADOW_SOURCE_CASTERS ? casters[slot] : slot;
     GpuEdge e = list.edges[edge];

@@ -2,6 +2,14 @@
 // command step (shadow_commands.comp) decide it with these same functions.
 // Needs cross2(), `shadow` (ShadowUniforms) and height_scale.glsl included first.
 
+// A caster's quad is drawn indexed: SHADOW_QUAD_INDICES indices (two
+// triangles, as many as a stroke's EDGE_QUAD_VERTICES, so the host's draws
+// count edges alike) whose values are SHADOW_QUAD_CORNERS vertices an edge:
+// lavapipe shades the two shared corners once, not twice
+// (render/shadow_pass.cpp: the index buffer, kQuadCorners/kQuadIndices).
+#define SHADOW_QUAD_CORNERS 4u
+#define SHADOW_QUAD_INDICES 6u
+
 // The world position of an edge endpoint as the faces draw it (panoramic
 // height scaling, height_scale.glsl).
 vec3 casterPoint(vec3 p, GpuObject o) {

@@ -2,10 +2,11 @@
 // Shadow pass, command step (GPU-driven frames): the cull pass's face
 // commands say which objects are drawn this frame (firstInstance = the
 // object); each one's casting edges (a tree: one per tree) are appended to
-// ONE caster list with its draw command, EDGE_QUAD_VERTICES vertices a
-// caster: a single draw for the whole frame (lavapipe pays for every draw),
+// ONE caster list with its indexed draw command, SHADOW_QUAD_INDICES
+// indices a caster: a single draw for the whole frame (lavapipe pays for every draw),
 // whose order does not matter (the mask blends with MAX). One thread per
-// command slot of the face lists.
+// command slot of the face lists; it tests only the object's candidates
+// (shadow_candidates.comp, listed once per scene), not all of its edges.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
@@ -16,11 +17,18 @@ layout(local_size_x = CULL_GROUP_SIZE) in;
 layout(set = 0, binding = 0, std430) readonly buffer FaceCommands { uint faceCommands[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Counters { uint counters[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Objects { GpuObject objects[]; };
-// The frame's one VkDrawIndirectCommand (vertexCount zeroed before).
-layout(set = 0, binding = 3, std430) buffer ShadowDraw { uint vertexCount, instanceCount, firstVertex, firstInstance; } draw;
+// The frame's one VkDrawIndexedIndirectCommand (indexCount zeroed before).
+layout(set = 0, binding = 3, std430) buffer ShadowDraw {
+    uint indexCount, instanceCount, firstIndex;
+    int vertexOffset;
+    uint firstInstance;
+} draw;
 layout(set = 0, binding = 4, std140) readonly buffer Shadow { ShadowUniforms shadow; };
 // The casters: edge indices (the object is the edge's building).
 layout(set = 0, binding = 5, std430) writeonly buffer Casters { uint casters[]; };
+// Each object's candidates: edges candidates[firstEdge + i], i < candidateCounts[object].
+layout(set = 0, binding = 6, std430) readonly buffer Candidates { uint candidates[]; };
+layout(set = 0, binding = 7, std430) readonly buffer CandidateCounts { uint candidateCounts[]; };
 layout(buffer_reference, std430, buffer_reference_align = 16) readonly buffer EdgeList { GpuEdge edges[]; };
 
 layout(push_constant) uniform Push {
@@ -34,7 +42,7 @@ float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 #include "shadow_caster.glsl"
 
 void append(uint edge) {
-    uint slot = atomicAdd(draw.vertexCount, EDGE_QUAD_VERTICES) / EDGE_QUAD_VERTICES;
+    uint slot = atomicAdd(draw.indexCount, SHADOW_QUAD_INDICES) / SHADOW_QUAD_INDICES;
     if (slot < uint(casters.length())) casters[slot] = edge;  // never more than the edges (one list per object)
 }
 
@@ -50,11 +58,13 @@ void main() {
     // vertices are lavapipe's dearest work here. An object is in one list at
     // most, so no edge is appended twice.
     EdgeList edges = EdgeList(pc.edgeAddress);
-    if (isTreeEdge(o)) {
-        for (uint e = o.firstEdge; e < o.firstEdge + o.edgeCount; e += TREE_EDGES) append(e);  // shadow_caster.glsl
+    uint n = candidateCounts[object];
+    if (isTreeEdge(o)) {  // shadow_caster.glsl: its candidates are its trees' first edges
+        for (uint i = 0u; i < n; ++i) append(candidates[o.firstEdge + i]);
         return;
     }
-    for (uint e = o.firstEdge; e < o.firstEdge + o.edgeCount; ++e) {
+    for (uint i = 0u; i < n; ++i) {
+        uint e = candidates[o.firstEdge + i];
         CasterEdge c;
         if (castsShadow(edges.edges[e], o, c)) append(e);
     }

@@ -15,13 +15,18 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
 namespace vedute::render {
 
 namespace {
 
 constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
-constexpr VkDeviceSize kCommandBytes = sizeof(VkDrawIndirectCommand);
+constexpr VkDeviceSize kCommandBytes = sizeof(VkDrawIndexedIndirectCommand);
+// A caster's quad (shadow_caster.glsl): 6 indices of 4 vertices. The host's
+// caster draws count EDGE_QUAD_VERTICES an edge, which are the indices here.
+constexpr uint32_t kQuadCorners = 4, kQuadIndices = 6;
+static_assert(kQuadIndices == EDGE_QUAD_VERTICES);
 
 struct MaskPush {  // shadow.vert
     uint32_t edgeAddressLo, edgeAddressHi;
@@ -30,6 +35,17 @@ struct CommandPush {  // shadow_commands.comp
     uint32_t lists, listSize;
     uint32_t edgeAddressLo, edgeAddressHi;
 };
+struct CandidatePush {  // shadow_candidates.comp
+    uint32_t objectCount, pad;
+    uint32_t edgeAddressLo, edgeAddressHi;
+};
+
+// Workgroups for n items (lavapipe: at most 65,535 in a dimension).
+VkExtent2D groupsFor(uint32_t n) {
+    const uint32_t groups = CULL_GROUPS(n);
+    const uint32_t x = std::min<uint32_t>(std::max(groups, 1u), 65535);
+    return {x, (groups + x - 1) / x};
+}
 
 // Command slots per list: the cull pass's (CULL_LATE_FACE_FIRST of its object count).
 uint32_t listSize(const FrameContext& f) { return CULL_LATE_FACE_FIRST(std::max(f.scene.objects().count(), 1u)); }
@@ -55,15 +71,21 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
                                         {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs, nullptr},
                                         {2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, fs, nullptr},
                                         {3, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, vs, nullptr}});
-    // Command step: face commands, counters, objects, draw commands, uniforms, caster lists.
+    // Command step: face commands, counters, objects, draw commands, uniforms,
+    // caster lists, candidates, their counts.
     std::vector<VkDescriptorSetLayoutBinding> commandBindings;
-    for (uint32_t b = 0; b < 6; ++b) commandBindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr});
+    for (uint32_t b = 0; b < 8; ++b) commandBindings.push_back({b, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr});
     commandLayout_ = vk::createSetLayout(ctx, commandBindings);
-    pool_ = vk::createPool(ctx, 2 * kSlots,
-                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 9 * kSlots},
+    // Candidates (once per scene): objects, candidates, their counts.
+    commandBindings.resize(3);
+    candidateLayout_ = vk::createSetLayout(ctx, commandBindings);
+    pool_ = vk::createPool(ctx, 2 * kSlots + 1,
+                           {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 11 * kSlots + 3},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
     pipelineLayout_ = vk::createPipelineLayout(ctx, {frameLayout, layout_.get()}, {{vs, 0, sizeof(MaskPush)}});
     commandPipelineLayout_ = vk::createPipelineLayout(ctx, {commandLayout_.get()}, {{cs, 0, sizeof(CommandPush)}});
+    candidatePipelineLayout_ =
+        vk::createPipelineLayout(ctx, {candidateLayout_.get()}, {{cs, 0, sizeof(CandidatePush)}});
 
     vk::GraphicsPipelineDesc d;
     d.layout = pipelineLayout_.get();
@@ -84,6 +106,8 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
     d.colorFormat = formats.color;
     composite_ = vk::createGraphicsPipeline(ctx, d);
     commandStep_ = vk::createComputePipeline(ctx, commandPipelineLayout_.get(), "shadow_commands.comp");
+    candidateStep_ = vk::createComputePipeline(ctx, candidatePipelineLayout_.get(), "shadow_candidates.comp");
+    candidateSet_ = vk::allocateSet(ctx, pool_.get(), candidateLayout_.get());
     sampler_ = nearestSampler(ctx);
 
     for (Slot& s : slots_) {
@@ -115,7 +139,55 @@ void ShadowPass::prepare(FrameContext& f) {
         targetId_ = f.target.id();
         ++maskVersion_;
     }
+    prepareQuadIndices(f);
+    prepareCandidates(f);
     prepareSlot(f, slots_[f.slot % kSlots]);
+}
+
+void ShadowPass::prepareQuadIndices(FrameContext& f) {
+    // Every edge may be drawn (the direct draw): one quad an edge at most.
+    const uint32_t quads = std::max(f.scene.edges().count(), 1u);
+    if (quadIndices_ && quadCapacity_ >= quads) return;
+    f.retireUnused(std::move(quadIndices_));
+    std::vector<uint32_t> indices(size_t(quads) * kQuadIndices);
+    const uint32_t corners[kQuadIndices] = {0, 1, 2, 0, 2, 3};
+    for (size_t q = 0; q < quads; ++q)
+        for (uint32_t k = 0; k < kQuadIndices; ++k) indices[q * kQuadIndices + k] = uint32_t(q) * kQuadCorners + corners[k];
+    const VkDeviceSize bytes = indices.size() * sizeof(uint32_t);
+    quadIndices_ = std::make_unique<vk::Buffer>(ctx_, bytes,
+                                                VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                                                vk::MemoryUse::DeviceLocal, "shadow quad indices");
+    vk::uploadBuffer(ctx_, *quadIndices_, indices.data(), bytes);
+    quadCapacity_ = quads;
+}
+
+void ShadowPass::prepareCandidates(FrameContext& f) {
+    // Once per scene, before any frame that reads them (so no frame waits on another).
+    if (candidates_ && candidateScene_ == f.scene.id()) return;
+    f.retireUnused(std::move(candidates_));
+    f.retireUnused(std::move(candidateCounts_));
+    const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
+    const uint32_t objects = std::max(f.scene.objects().count(), 1u);
+    candidates_ = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(std::max(f.scene.edges().count(), 1u)) * 4, storage,
+                                               vk::MemoryUse::DeviceLocal, "shadow candidates");
+    candidateCounts_ = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(objects) * 4, storage,
+                                                    vk::MemoryUse::DeviceLocal, "shadow candidate counts");
+    vk::writeStorageBuffer(ctx_, candidateSet_, 0, f.scene.objects().get());
+    vk::writeStorageBuffer(ctx_, candidateSet_, 1, candidates_->get());
+    vk::writeStorageBuffer(ctx_, candidateSet_, 2, candidateCounts_->get());
+    const VkDeviceAddress edges = f.scene.edges().address();
+    const CandidatePush pc{f.scene.objects().count(), 0, uint32_t(edges), uint32_t(edges >> 32)};
+    const VkExtent2D groups = groupsFor(objects);
+    ctx_.submitAndWait([&](VkCommandBuffer cmd) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, candidateStep_.get());
+        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, candidatePipelineLayout_.get(), 0, 1,
+                                &candidateSet_, 0, nullptr);
+        vkCmdPushConstants(cmd, candidatePipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
+        vkCmdDispatch(cmd, groups.width, groups.height, 1);
+        vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                          VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
+    });
+    candidateScene_ = f.scene.id();
 }
 
 void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
@@ -135,6 +207,8 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
         vk::writeStorageBuffer(ctx_, s.commandSet, 2, objects);
         vk::writeStorageBuffer(ctx_, s.commandSet, 3, s.commands->get());
         vk::writeStorageBuffer(ctx_, s.commandSet, 5, s.casters->get());
+        vk::writeStorageBuffer(ctx_, s.commandSet, 6, candidates_->get());
+        vk::writeStorageBuffer(ctx_, s.commandSet, 7, candidateCounts_->get());
         s.sceneId = f.scene.id();
     }
     if (s.maskVersion != maskVersion_) {
@@ -173,20 +247,19 @@ void ShadowPass::record(FrameContext& f) {
 
 void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
     // The frame's one draw, empty; the command step appends its casters.
-    const uint32_t empty[5] = {0, 1, 0, 0, 1};  // VkDrawIndirectCommand, then the draw count
+    const uint32_t empty[6] = {0, 1, 0, 0, 0, 1};  // VkDrawIndexedIndirectCommand, then the draw count
     vkCmdUpdateBuffer(f.cmd, s.commands->get(), 0, sizeof empty, &empty);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     const VkDeviceAddress edges = f.scene.edges().address();
     const CommandPush pc{listCount(f), listSize(f), uint32_t(edges), uint32_t(edges >> 32)};
-    const uint32_t groups = CULL_GROUPS(pc.lists * pc.listSize);
-    const uint32_t x = std::min<uint32_t>(groups, 65535), y = (groups + x - 1) / x;  // lavapipe: 65,535 a dimension
+    const VkExtent2D groups = groupsFor(pc.lists * pc.listSize);
     vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandStep_.get());
     vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandPipelineLayout_.get(), 0, 1, &s.commandSet,
                             0, nullptr);
     vkCmdPushConstants(f.cmd, commandPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
-    vkCmdDispatch(f.cmd, x, y, 1);
+    vkCmdDispatch(f.cmd, groups.width, groups.height, 1);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
@@ -226,19 +299,21 @@ void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {
     const VkDeviceAddress edges = f.scene.edges().address();
     const MaskPush pc{uint32_t(edges), uint32_t(edges >> 32)};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
+    vkCmdBindIndexBuffer(cmd, quadIndices_->get(), 0, VK_INDEX_TYPE_UINT32);
     if (f.gpuDriven) {
         // Every caster of the frame. With a count (1): Mesa 22.3's lavapipe
         // drew nothing from a plain vkCmdDrawIndirect whose arguments a
         // compute dispatch of the same command buffer had written.
-        vkCmdDrawIndirectCount(cmd, s.commands->get(), 0, s.commands->get(), kCommandBytes, 1,
-                               uint32_t(kCommandBytes));
+        vkCmdDrawIndexedIndirectCount(cmd, s.commands->get(), 0, s.commands->get(), kCommandBytes, 1,
+                                      uint32_t(kCommandBytes));
     } else if (!f.faces.casters.empty()) {
-        for (const VkDrawIndirectCommand& c : f.faces.casters)  // culled on the host (a baseline)
-            vkCmdDraw(cmd, c.vertexCount, c.instanceCount, c.firstVertex, c.firstInstance);
+        // Culled on the host (a baseline): EDGE_QUAD_VERTICES an edge, = kQuadIndices.
+        for (const VkDrawIndirectCommand& c : f.faces.casters)
+            vkCmdDrawIndexed(cmd, c.vertexCount, c.instanceCount, c.firstVertex, 0, c.firstInstance);
     } else {
         // Everything is drawn: every object's edges (the prisms' come last and are not).
         const uint32_t edgeCount = std::min(f.scene.directEdgeCount(), f.scene.edges().count());
-        if (edgeCount > 0) vkCmdDraw(cmd, edgeCount * EDGE_QUAD_VERTICES, 1, 0, 0);
+        if (edgeCount > 0) vkCmdDrawIndexed(cmd, edgeCount * kQuadIndices, 1, 0, 0, 0);
     }
     vkCmdEndRendering(cmd);
     // The mask to the composite; the depth test's reads before the composite's rendering.

@@ -6,11 +6,14 @@
 //     lists append their casting edges to one list, drawn by one indirect
 //     draw (shadow_commands.comp: most edges, at ground level, vertical or
 //     off the outline the light sees, cast nothing and would cost vertices;
-//     a tree casts one quad); without GPU culling every edge is drawn
+//     a tree casts one quad; it tests only each object's candidates, the
+//     edges that may cast under some light, listed once per scene by
+//     shadow_candidates.comp); without GPU culling every edge is drawn
 //     directly (a baseline that culls on the host lists its objects' edges,
 //     DrawList::casters);
 //  2. mask: each casting edge becomes a quad on the ground between its foot
-//     and its shadow, each tree one quad (shadow.vert), rendered into a one-channel mask of the target's
+//     and its shadow, each tree one quad (shadow.vert; indexed, four
+//     vertices a quad), rendered into a one-channel mask of the target's
 //     size and sample count with MAX blending, depth-tested (not written)
 //     against the target's depth, so faces in front are never shadowed and
 //     overlapping shadows count once; hard, soft (penumbra) or hatched
@@ -59,20 +62,29 @@ private:
         uint64_t maskVersion = 0;   // of the mask bound in `set`
     };
     void prepareSlot(FrameContext& f, Slot& s);
+    void prepareQuadIndices(FrameContext& f);
+    void prepareCandidates(FrameContext& f);
     void recordCommands(FrameContext& f, const Slot& s) const;
     void recordMask(FrameContext& f, const Slot& s) const;
     void recordComposite(FrameContext& f, const Slot& s) const;
 
     vk::Context& ctx_;
     TargetFormats formats_;
-    vk::DescriptorSetLayout layout_, commandLayout_;
+    vk::DescriptorSetLayout layout_, commandLayout_, candidateLayout_;
     vk::DescriptorPool pool_;
-    vk::PipelineLayout pipelineLayout_, commandPipelineLayout_;
-    vk::Pipeline mask_, composite_, commandStep_;
+    vk::PipelineLayout pipelineLayout_, commandPipelineLayout_, candidatePipelineLayout_;
+    vk::Pipeline mask_, composite_, commandStep_, candidateStep_;
     vk::Sampler sampler_;
     std::unique_ptr<vk::Image> maskImage_;  // for the target last drawn
     uint64_t targetId_ = 0, maskVersion_ = 0;
     std::array<Slot, kSlots> slots_;
+    // The mask's index buffer: SHADOW_QUAD_INDICES indices for each of quadCapacity_ quads.
+    std::unique_ptr<vk::Buffer> quadIndices_;
+    uint32_t quadCapacity_ = 0;
+    // Each object's candidate casters and their counts, for the scene candidateScene_.
+    VkDescriptorSet candidateSet_ = VK_NULL_HANDLE;
+    std::unique_ptr<vk::Buffer> candidates_, candidateCounts_;
+    uint64_t candidateScene_ = 0;
 };
 
 }  // namespace vedute::render
