@@ -17,7 +17,7 @@
 // In GPU-driven frames the command step has already left them out of the
 // caster lists, so they cost no vertices there. A tree casts one quad
 // (its crown's ellipse and its trunk), drawn for its first edge. Soft shadows widen each
-// quad by its penumbra; shadow.frag computes the ramp.
+// quad by its penumbra; shadow_soft.frag computes the ramp.
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
@@ -31,8 +31,8 @@ layout(push_constant) uniform Push { uvec2 edgeAddress; } pc;
 layout(location = 0) out vec3 outGround;     // the ground point (world)
 layout(location = 1) flat out vec4 outFeet;  // the edge's feet f0.xy, f1.xy (soft)
 layout(location = 2) flat out vec2 outHeights;  // their heights above the base (soft)
-layout(location = 3) flat out vec4 outTree;     // a tree's ellipse: centre.xy, half axes along and across
-layout(location = 4) flat out vec4 outTrunk;    // its trunk's foot.xy, crown height, w: 1 for a tree's quad
+layout(location = 3) flat out vec4 outTree;     // a tree's ellipse: centre.xy, half axes along and across (0: no tree)
+layout(location = 4) flat out float outTreeHeight;  // its crown's centre above the base (its trunk: the offset back to the foot)
 
 void cull() {
     gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
@@ -40,7 +40,7 @@ void cull() {
     outFeet = vec4(0.0);
     outHeights = vec2(0.0);
     outTree = vec4(0.0);
-    outTrunk = vec4(0.0);
+    outTreeHeight = 0.0;
 }
 
 // Ground point (a, b) of the quad: f0 + a (f1 - f0) + b offset.
@@ -121,8 +121,8 @@ void main() {
         outGround = ground;
         outFeet = vec4(0.0);
         outHeights = vec2(0.0);
-        outTree = vec4(t.centre, t.a, t.b);
-        outTrunk = vec4(t.foot, t.height, 1.0);
+        outTree = vec4(t.centre, max(t.a, 1e-6), t.b);
+        outTreeHeight = t.height;
         return;
     }
     CasterEdge c;
@@ -140,5 +140,5 @@ void main() {
     outFeet = vec4(c.p0.xy, c.p1.xy);
     outHeights = vec2(c.h0, c.h1);
     outTree = vec4(0.0);
-    outTrunk = vec4(0.0);
+    outTreeHeight = 0.0;
 }

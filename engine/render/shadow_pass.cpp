@@ -97,7 +97,9 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
     d.colorFormat = kMaskFormat;
     d.depthFormat = formats.depth;
     d.samples = formats.samples;
-    mask_ = vk::createGraphicsPipeline(ctx, d);
+    mask_ = vk::createGraphicsPipeline(ctx, d);  // hard and hatched
+    d.fragmentShader = "shadow_soft.frag";        // the soft penumbra reads more of each quad
+    maskSoft_ = vk::createGraphicsPipeline(ctx, d);
     d.vertexShader = "shadow_composite.vert";
     d.fragmentShader = formats.samples != VK_SAMPLE_COUNT_1_BIT ? "shadow_composite_ms.frag" : "shadow_composite.frag";
     d.depthTest = false;
@@ -293,7 +295,8 @@ void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {
     const VkViewport vp{0.0f, 0.0f, float(f.target.width()), float(f.target.height()), 0.0f, 1.0f};
     vkCmdSetViewport(cmd, 0, 1, &vp);
     vkCmdSetScissor(cmd, 0, 1, &ri.renderArea);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, mask_.get());
+    const bool soft = f.style.shadows.type == ShadowType::Soft;
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, soft ? maskSoft_.get() : mask_.get());
     const VkDescriptorSet sets[2] = {f.frameSet, s.set};
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelineLayout_.get(), 0, 2, sets, 0, nullptr);
     const VkDeviceAddress edges = f.scene.edges().address();

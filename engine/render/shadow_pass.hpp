@@ -16,8 +16,8 @@
 //     vertices a quad), rendered into a one-channel mask of the target's
 //     size and sample count with MAX blending, depth-tested (not written)
 //     against the target's depth, so faces in front are never shadowed and
-//     overlapping shadows count once; hard, soft (penumbra) or hatched
-//     (world-anchored lines) in shadow.frag;
+//     overlapping shadows count once; hard or hatched (world-anchored
+//     lines) in shadow.frag, soft (penumbra) in shadow_soft.frag;
 //  3. composite: a full-screen triangle blends the style's shadow colour over
 //     the target by mask x opacity.
 // The cull pass grows each object's bounds by its shadow (shadow_uniforms.hpp),
@@ -73,7 +73,7 @@ private:
     vk::DescriptorSetLayout layout_, commandLayout_, candidateLayout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_, commandPipelineLayout_, candidatePipelineLayout_;
-    vk::Pipeline mask_, composite_, commandStep_, candidateStep_;
+    vk::Pipeline mask_, maskSoft_, composite_, commandStep_, candidateStep_;
     vk::Sampler sampler_;
     std::unique_ptr<vk::Image> maskImage_;  // for the target last drawn
     uint64_t targetId_ = 0, maskVersion_ = 0;
