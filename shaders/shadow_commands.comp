@@ -2,8 +2,8 @@
 // Shadow pass, command step (GPU-driven frames): the cull pass's face
 // commands say which objects are drawn this frame (firstInstance = the
 // object); each one's casting edges (a tree: one per tree) are appended to
-// ONE caster list with its indexed draw command, SHADOW_QUAD_INDICES
-// indices a caster: a single draw for the whole frame (lavapipe pays for every draw),
+// ONE caster list, counted (shadow_draws.comp then writes its indexed
+// draws, a few for the whole frame: lavapipe pays for every draw),
 // whose order does not matter (the mask blends with MAX). One thread per
 // command slot of the face lists; it tests only the object's candidates
 // (shadow_candidates.comp, listed once per scene), not all of its edges.
@@ -17,12 +17,8 @@ layout(local_size_x = CULL_GROUP_SIZE) in;
 layout(set = 0, binding = 0, std430) readonly buffer FaceCommands { uint faceCommands[]; };
 layout(set = 0, binding = 1, std430) readonly buffer Counters { uint counters[]; };
 layout(set = 0, binding = 2, std430) readonly buffer Objects { GpuObject objects[]; };
-// The frame's one VkDrawIndexedIndirectCommand (indexCount zeroed before).
-layout(set = 0, binding = 3, std430) buffer ShadowDraw {
-    uint indexCount, instanceCount, firstIndex;
-    int vertexOffset;
-    uint firstInstance;
-} draw;
+// The frame's caster count (zeroed before; shadow_draws.comp reads it).
+layout(set = 0, binding = 3, std430) buffer ShadowDraw { uint casterCount; } draw;
 layout(set = 0, binding = 4, std140) readonly buffer Shadow { ShadowUniforms shadow; };
 // The casters: edge indices (the object is the edge's building).
 layout(set = 0, binding = 5, std430) writeonly buffer Casters { uint casters[]; };
@@ -42,7 +38,7 @@ float cross2(vec2 a, vec2 b) { return a.x * b.y - a.y * b.x; }
 #include "shadow_caster.glsl"
 
 void append(uint edge) {
-    uint slot = atomicAdd(draw.indexCount, SHADOW_QUAD_INDICES) / SHADOW_QUAD_INDICES;
+    uint slot = atomicAdd(draw.casterCount, 1u);
     if (slot < uint(casters.length())) casters[slot] = edge;  // never more than the edges (one list per object)
 }
 

@@ -22,11 +22,28 @@ namespace vedute::render {
 namespace {
 
 constexpr VkFormat kMaskFormat = VK_FORMAT_R8_UNORM;
-constexpr VkDeviceSize kCommandBytes = sizeof(VkDrawIndexedIndirectCommand);
 // A caster's quad (shadow_caster.glsl): 6 indices of 4 vertices. The host's
 // caster draws count EDGE_QUAD_VERTICES an edge, which are the indices here.
 constexpr uint32_t kQuadCorners = 4, kQuadIndices = 6;
 static_assert(kQuadIndices == EDGE_QUAD_VERTICES);
+// The index buffer's quads (shadow_draws.comp: SHADOW_DRAW_QUADS): longer
+// draws are split, each moved along by its vertexOffset (1.5 MiB of
+// indices, whatever the scene's size).
+constexpr uint32_t kDrawQuads = 65536;
+// The command buffer (shadow_draws.comp): caster count, draw count, two
+// words of padding, then the draws.
+constexpr VkDeviceSize kDrawHeaderBytes = 16, kDrawCountOffset = 4;
+constexpr uint32_t kDrawStride = sizeof(VkDrawIndexedIndirectCommand);
+
+// Draws a frame needs at most: every edge a caster.
+uint32_t maxDraws(const FrameContext& f) { return (std::max(f.scene.edges().count(), 1u) + kDrawQuads - 1) / kDrawQuads; }
+
+// Quads [first, first + quads) of a draw path, kDrawQuads a draw.
+void drawQuads(VkCommandBuffer cmd, uint32_t first, uint32_t quads, uint32_t instances, uint32_t firstInstance) {
+    for (uint32_t done = 0; done < quads; done += kDrawQuads)
+        vkCmdDrawIndexed(cmd, std::min(kDrawQuads, quads - done) * kQuadIndices, instances, 0,
+                         int32_t((first + done) * kQuadCorners), firstInstance);
+}
 
 struct MaskPush {  // shadow.vert
     uint32_t edgeAddressLo, edgeAddressHi;
@@ -108,9 +125,11 @@ ShadowPass::ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, cons
     d.colorFormat = formats.color;
     composite_ = vk::createGraphicsPipeline(ctx, d);
     commandStep_ = vk::createComputePipeline(ctx, commandPipelineLayout_.get(), "shadow_commands.comp");
+    drawStep_ = vk::createComputePipeline(ctx, commandPipelineLayout_.get(), "shadow_draws.comp");
     candidateStep_ = vk::createComputePipeline(ctx, candidatePipelineLayout_.get(), "shadow_candidates.comp");
     candidateSet_ = vk::allocateSet(ctx, pool_.get(), candidateLayout_.get());
     sampler_ = nearestSampler(ctx);
+    createQuadIndices();
 
     for (Slot& s : slots_) {
         s.uniforms = vk::Buffer(ctx, sizeof(gpu::ShadowUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -141,26 +160,19 @@ void ShadowPass::prepare(FrameContext& f) {
         targetId_ = f.target.id();
         ++maskVersion_;
     }
-    prepareQuadIndices(f);
     prepareCandidates(f);
     prepareSlot(f, slots_[f.slot % kSlots]);
 }
 
-void ShadowPass::prepareQuadIndices(FrameContext& f) {
-    // Every edge may be drawn (the direct draw): one quad an edge at most.
-    const uint32_t quads = std::max(f.scene.edges().count(), 1u);
-    if (quadIndices_ && quadCapacity_ >= quads) return;
-    f.retireUnused(std::move(quadIndices_));
-    std::vector<uint32_t> indices(size_t(quads) * kQuadIndices);
+void ShadowPass::createQuadIndices() {
+    std::vector<uint32_t> indices(size_t(kDrawQuads) * kQuadIndices);
     const uint32_t corners[kQuadIndices] = {0, 1, 2, 0, 2, 3};
-    for (size_t q = 0; q < quads; ++q)
-        for (uint32_t k = 0; k < kQuadIndices; ++k) indices[q * kQuadIndices + k] = uint32_t(q) * kQuadCorners + corners[k];
+    for (uint32_t q = 0; q < kDrawQuads; ++q)
+        for (uint32_t k = 0; k < kQuadIndices; ++k) indices[size_t(q) * kQuadIndices + k] = q * kQuadCorners + corners[k];
     const VkDeviceSize bytes = indices.size() * sizeof(uint32_t);
-    quadIndices_ = std::make_unique<vk::Buffer>(ctx_, bytes,
-                                                VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                                                vk::MemoryUse::DeviceLocal, "shadow quad indices");
-    vk::uploadBuffer(ctx_, *quadIndices_, indices.data(), bytes);
-    quadCapacity_ = quads;
+    quadIndices_ = vk::Buffer(ctx_, bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                              vk::MemoryUse::DeviceLocal, "shadow quad indices");
+    vk::uploadBuffer(ctx_, quadIndices_, indices.data(), bytes);
 }
 
 void ShadowPass::prepareCandidates(FrameContext& f) {
@@ -199,8 +211,9 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
         f.retireUnused(std::move(s.casters));
         const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
         s.commands = std::make_unique<vk::Buffer>(
-            ctx_, kCommandBytes + 4, storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-            vk::MemoryUse::DeviceLocal, "shadow draw command");
+            ctx_, kDrawHeaderBytes + VkDeviceSize(maxDraws(f)) * kDrawStride,
+            storage | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+            vk::MemoryUse::DeviceLocal, "shadow draw commands");
         s.casters = std::make_unique<vk::Buffer>(ctx_, VkDeviceSize(std::max(f.scene.edges().count(), 1u)) * 4, storage,
                                                  vk::MemoryUse::DeviceLocal, "shadow caster list");
         const VkBuffer objects = f.scene.objects().get();
@@ -248,8 +261,8 @@ void ShadowPass::record(FrameContext& f) {
 }
 
 void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
-    // The frame's one draw, empty; the command step appends its casters.
-    const uint32_t empty[6] = {0, 1, 0, 0, 0, 1};  // VkDrawIndexedIndirectCommand, then the draw count
+    // No casters yet (and no draws); the command step appends them.
+    const uint32_t empty[4] = {0, 0, 0, 0};
     vkCmdUpdateBuffer(f.cmd, s.commands->get(), 0, sizeof empty, &empty);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -262,6 +275,12 @@ void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
                             0, nullptr);
     vkCmdPushConstants(f.cmd, commandPipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof pc, &pc);
     vkCmdDispatch(f.cmd, groups.width, groups.height, 1);
+    // The casters' count to their draws (shadow_draws.comp).
+    vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
+                      VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
+                      VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
+    vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, drawStep_.get());
+    vkCmdDispatch(f.cmd, 1, 1, 1);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT,
                       VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT,
                       VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
@@ -302,21 +321,21 @@ void ShadowPass::recordMask(FrameContext& f, const Slot& s) const {
     const VkDeviceAddress edges = f.scene.edges().address();
     const MaskPush pc{uint32_t(edges), uint32_t(edges >> 32)};
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof pc, &pc);
-    vkCmdBindIndexBuffer(cmd, quadIndices_->get(), 0, VK_INDEX_TYPE_UINT32);
+    vkCmdBindIndexBuffer(cmd, quadIndices_.get(), 0, VK_INDEX_TYPE_UINT32);
     if (f.gpuDriven) {
-        // Every caster of the frame. With a count (1): Mesa 22.3's lavapipe
-        // drew nothing from a plain vkCmdDrawIndirect whose arguments a
-        // compute dispatch of the same command buffer had written.
-        vkCmdDrawIndexedIndirectCount(cmd, s.commands->get(), 0, s.commands->get(), kCommandBytes, 1,
-                                      uint32_t(kCommandBytes));
+        // Every caster of the frame, kDrawQuads a draw. With a count: Mesa
+        // 22.3's lavapipe drew nothing from a plain indirect draw whose
+        // arguments a compute dispatch of the same command buffer had written.
+        vkCmdDrawIndexedIndirectCount(cmd, s.commands->get(), kDrawHeaderBytes, s.commands->get(), kDrawCountOffset,
+                                      maxDraws(f), kDrawStride);
     } else if (!f.faces.casters.empty()) {
-        // Culled on the host (a baseline): EDGE_QUAD_VERTICES an edge, = kQuadIndices.
+        // Culled on the host (a baseline): EDGE_QUAD_VERTICES an edge.
         for (const VkDrawIndirectCommand& c : f.faces.casters)
-            vkCmdDrawIndexed(cmd, c.vertexCount, c.instanceCount, c.firstVertex, 0, c.firstInstance);
+            drawQuads(cmd, c.firstVertex / EDGE_QUAD_VERTICES, c.vertexCount / EDGE_QUAD_VERTICES, c.instanceCount,
+                      c.firstInstance);
     } else {
         // Everything is drawn: every object's edges (the prisms' come last and are not).
-        const uint32_t edgeCount = std::min(f.scene.directEdgeCount(), f.scene.edges().count());
-        if (edgeCount > 0) vkCmdDrawIndexed(cmd, edgeCount * kQuadIndices, 1, 0, 0, 0);
+        drawQuads(cmd, 0, std::min(f.scene.directEdgeCount(), f.scene.edges().count()), 1, 0);
     }
     vkCmdEndRendering(cmd);
     // The mask to the composite; the depth test's reads before the composite's rendering.

@@ -56,13 +56,13 @@ private:
         vk::Buffer uniforms;
         VkDescriptorSet set = VK_NULL_HANDLE;          // uniforms, objects, mask
         VkDescriptorSet commandSet = VK_NULL_HANDLE;   // the command step's buffers
-        std::unique_ptr<vk::Buffer> commands;          // the frame's one draw of every caster
+        std::unique_ptr<vk::Buffer> commands;          // the frame's caster count and draws (shadow_draws.comp)
         std::unique_ptr<vk::Buffer> casters;           // the command step's caster list (edge indices)
         uint64_t sceneId = 0;       // the scene `commands` and `casters` are sized for
         uint64_t maskVersion = 0;   // of the mask bound in `set`
     };
     void prepareSlot(FrameContext& f, Slot& s);
-    void prepareQuadIndices(FrameContext& f);
+    void createQuadIndices();
     void prepareCandidates(FrameContext& f);
     void recordCommands(FrameContext& f, const Slot& s) const;
     void recordMask(FrameContext& f, const Slot& s) const;
@@ -73,14 +73,13 @@ private:
     vk::DescriptorSetLayout layout_, commandLayout_, candidateLayout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_, commandPipelineLayout_, candidatePipelineLayout_;
-    vk::Pipeline mask_, maskSoft_, composite_, commandStep_, candidateStep_;
+    vk::Pipeline mask_, maskSoft_, composite_, commandStep_, drawStep_, candidateStep_;
     vk::Sampler sampler_;
     std::unique_ptr<vk::Image> maskImage_;  // for the target last drawn
     uint64_t targetId_ = 0, maskVersion_ = 0;
     std::array<Slot, kSlots> slots_;
-    // The mask's index buffer: SHADOW_QUAD_INDICES indices for each of quadCapacity_ quads.
-    std::unique_ptr<vk::Buffer> quadIndices_;
-    uint32_t quadCapacity_ = 0;
+    // The mask's index buffer: SHADOW_QUAD_INDICES indices for each of kDrawQuads quads.
+    vk::Buffer quadIndices_;
     // Each object's candidate casters and their counts, for the scene candidateScene_.
     VkDescriptorSet candidateSet_ = VK_NULL_HANDLE;
     std::unique_ptr<vk::Buffer> candidates_, candidateCounts_;
