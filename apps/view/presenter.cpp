@@ -102,7 +102,7 @@ void Presenter::submit(const Slot& s, uint32_t image) const {
     si.pCommandBufferInfos = &cbi;
     si.signalSemaphoreInfoCount = 1;
     si.pSignalSemaphoreInfos = &signal;
-    vk::check(vkQueueSubmit2(ctx_.queue(), 1, &si, s.fence.get()), "vkQueueSubmit2");
+    ctx_.submit(si, s.fence.get());
 }
 
 }  // namespace vedute::view

@@ -46,7 +46,7 @@ void SceneLoader::start(LoadRequest request) {
     thread_ = std::thread([this, r = std::move(request)] { load(r); });
 }
 
-// On the loading thread: everything but the GPU upload.
+// On the loading thread: everything, the GPU upload included.
 void SceneLoader::load(const LoadRequest& request) {
     const auto t0 = std::chrono::steady_clock::now();
     LoadResult out;
@@ -58,6 +58,10 @@ void SceneLoader::load(const LoadRequest& request) {
                 fraction_ = f;
             }));
         out.boxes = render::objectBoxes(scene->mesh);
+        if (cancel_) throw Cancelled{};
+        const auto u0 = std::chrono::steady_clock::now();
+        out.buffers = upload_(*scene);
+        out.uploadSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - u0).count();
         out.scene = std::move(scene);
     } catch (const Cancelled&) {
         out.error = "cancelled";

@@ -1,15 +1,19 @@
 // The viewer's background loading: one scene at a time (a synthetic city
 // generated and meshed, or a model file loaded, cli::loadScene) on a thread
-// of its own, with the share done for a progress bar; the viewer takes the
-// finished scene (or its one-line error) between frames and uploads it.
+// of its own, with the share done for a progress bar, uploaded there too
+// (the buffers' packing is seconds of CPU work at 100k buildings; the
+// context locks its queue); the viewer takes the finished scene (or its
+// one-line error) between frames and puts it in place.
 // Closing the viewer cancels a load (at its next progress report) and
 // waits for the thread: it never outlives the loader.
 #pragma once
 
 #include "common/scene_source.hpp"
+#include "render/scene_buffers.hpp"
 #include "render/scene_ray.hpp"
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -30,9 +34,11 @@ struct LoadRequest {
 struct LoadResult {
     std::string name;
     std::unique_ptr<cli::LoadedScene> scene;  // null: failed
+    std::shared_ptr<render::SceneBuffers> buffers;  // the scene's, uploaded
     std::vector<render::Box> boxes;
     std::string error;
-    double seconds = 0.0;  // on the loading thread
+    double seconds = 0.0;        // on the loading thread, the upload included
+    double uploadSeconds = 0.0;  // of which the upload
 };
 
 struct LoadStatus {
@@ -48,7 +54,10 @@ void checkModelReadable(const std::string& path);
 
 class SceneLoader {
 public:
-    SceneLoader(std::string program, bool quiet) : program_(std::move(program)), quiet_(quiet) {}
+    // `upload` makes a loaded scene's GPU buffers, on the loading thread.
+    using Upload = std::function<std::shared_ptr<render::SceneBuffers>(const cli::LoadedScene&)>;
+    SceneLoader(std::string program, bool quiet, Upload upload)
+        : program_(std::move(program)), quiet_(quiet), upload_(std::move(upload)) {}
     ~SceneLoader();  // cancels and joins
     SceneLoader(const SceneLoader&) = delete;
     SceneLoader& operator=(const SceneLoader&) = delete;
@@ -72,6 +81,7 @@ private:
 
     std::string program_;
     bool quiet_;
+    Upload upload_;
     std::thread thread_;
     std::optional<std::string> running_;  // the running (or finished, not taken) load's name
     std::atomic<float> fraction_{0.0f};

@@ -44,7 +44,9 @@ Viewer::Viewer(const ViewOptions& o, vk::Context& ctx, Window& window, Presenter
       picker_(renderer_),
       style_(o.style),
       camera_(current_.scene->framing, current_.scene->origin, 1.0f),
-      loader_("vedute-view", o.device.quiet) {
+      loader_("vedute-view", o.device.quiet, [&ctx, &o](const cli::LoadedScene& s) {
+          return std::shared_ptr<render::SceneBuffers>(cli::makeSceneBuffers(ctx, s.mesh, {o.switches}));
+      }) {
     current_.buffers = cli::makeSceneBuffers(ctx, current_.scene->mesh, {o.switches});
     cli::configure(renderer_, o.switches);
     fitToWindow();
@@ -179,7 +181,8 @@ int Viewer::run() {
         std::to_string(presenter_.recreations()) + " times");
     if (ctx_.validationErrors() > 0)
         throw Error("validation: " + std::to_string(ctx_.validationErrors()) + " Vulkan validation error(s) (see above)");
-    return 0;
+    // Bad input on the command line exits non-zero, after the window showed why.
+    return nothingLoaded_ ? 1 : 0;
 }
 
 glm::dvec2 Viewer::ndc(glm::dvec2 cursor) const {

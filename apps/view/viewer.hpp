@@ -135,6 +135,7 @@ private:
     uint64_t sceneSince_ = 0;            // the renderer's first frame of the current scene (picks before are stale)
     double clockS_ = 0.0;  // seconds since the loop started
     bool screenshotAsked_ = false, pathUnsaved_ = false;
+    bool nothingLoaded_ = false;  // the command line's scene failed to load, and nothing since
     std::optional<LoadRequest> queued_;  // the newest request made while a load ran
     SceneLoader loader_;                 // last: its thread ends before anything else goes
 };

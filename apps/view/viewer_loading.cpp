@@ -6,16 +6,11 @@
 #include "common/render_switches.hpp"
 #include "render/camera_path_file.hpp"
 
-#include <chrono>
 #include <cstdio>
 
 namespace vedute::view {
 
 namespace {
-
-double secondsSince(std::chrono::steady_clock::time_point t0) {
-    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-}
 
 std::string fixed(double v, int digits) {
     char s[32];
@@ -72,6 +67,8 @@ void Viewer::pollLoader() {
         install(*r);
     } else {
         std::fprintf(stderr, "vedute-view: %s\n", r->error.c_str());
+        // Nothing loaded yet: the command line's scene failed (the exit code says so).
+        if (current_.placeholder) nothingLoaded_ = true;
         if (onLoad_) onLoad_({LoadEvent::Kind::Failed, r->name, r->error});
     }
     if (queued_) {
@@ -81,16 +78,15 @@ void Viewer::pollLoader() {
     }
 }
 
-// The loaded scene uploaded (here, on the main thread) and shown from the
-// next frame; the old buffers go once the frames in flight that read them
-// are done.
+// The loaded scene (uploaded on the loading thread) shown from the next
+// frame; the old buffers go once the frames in flight that read them are
+// done.
 void Viewer::install(LoadResult& r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::shared_ptr<render::SceneBuffers> buffers = cli::makeSceneBuffers(ctx_, r.scene->mesh, {o_.switches});
-    const double uploadS = secondsSince(t0);
+    const double uploadS = r.uploadSeconds;
     renderer_.deletionQueue().retire(renderer_.frameNumber(), std::move(current_.buffers));
     const bool first = current_.placeholder;
-    current_ = {std::move(r.scene), std::move(buffers), std::move(r.boxes), false};
+    nothingLoaded_ = false;
+    current_ = {std::move(r.scene), std::move(r.buffers), std::move(r.boxes), false};
     sceneSince_ = renderer_.frameNumber() + 1;
     picker_.select(std::nullopt);
     drag_.reset();
@@ -99,7 +95,7 @@ void Viewer::install(LoadResult& r) {
     if (o_.play && first) player_.start(render::loadCameraPath(o_.cameraPath));
     say("loaded " + r.name + ": " + std::to_string(current_.scene->objects) + " objects, " +
         std::to_string(current_.buffers->indexCount() / 3) + " triangles in " + fixed(r.seconds, 2) +
-        " s in the background (" + std::to_string(loadingFrames_) + " frames drawn meanwhile), uploaded in " +
+        " s in the background (" + std::to_string(loadingFrames_) + " frames drawn meanwhile), of which the upload " +
         fixed(uploadS, 3) + " s (" + fixed(double(current_.buffers->bytes()) / 1048576.0, 1) + " MiB)");
     if (onLoad_) onLoad_({LoadEvent::Kind::Loaded, r.name, {}});
     if (onSelect_) onSelect_(std::nullopt);

@@ -223,7 +223,7 @@ void Renderer::submit(Frame& f) {
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
-    vk::check(vkQueueSubmit2(ctx_.queue(), 1, &si, f.fence.get()), "vkQueueSubmit2");
+    ctx_.submit(si, f.fence.get());
 }
 
 }  // namespace vedute::render

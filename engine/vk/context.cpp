@@ -367,6 +367,7 @@ std::vector<std::string> Context::validationMessages() const {
 }
 
 void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) {
+    const std::lock_guard pool(oneShotMutex_);
     VkCommandBufferAllocateInfo ai{VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO};
     ai.commandPool = oneShotPool_.get();
     ai.level = VK_COMMAND_BUFFER_LEVEL_PRIMARY;
@@ -393,8 +394,18 @@ void Context::submitAndWait(const std::function<void(VkCommandBuffer)>& record) 
     VkSubmitInfo2 si{VK_STRUCTURE_TYPE_SUBMIT_INFO_2};
     si.commandBufferInfoCount = 1;
     si.pCommandBufferInfos = &cbi;
-    check(vkQueueSubmit2(queue_, 1, &si, fence.get()), "vkQueueSubmit2");
+    submit(si, fence.get());
     waitForFence(f, UINT64_MAX);
+}
+
+void Context::submit(const VkSubmitInfo2& info, VkFence fence) {
+    const std::lock_guard lock(queueMutex_);
+    check(vkQueueSubmit2(queue_, 1, &info, fence), "vkQueueSubmit2");
+}
+
+VkResult Context::present(const VkPresentInfoKHR& info) {
+    const std::lock_guard lock(queueMutex_);
+    return vkQueuePresentKHR(queue_, &info);
 }
 
 VkResult Context::waitForFence(VkFence fence, uint64_t timeoutNs) {
@@ -408,6 +419,7 @@ VkResult Context::waitForFence(VkFence fence, uint64_t timeoutNs) {
 }
 
 void Context::waitIdle() const {
+    const std::lock_guard lock(queueMutex_);
     if (device_) vkDeviceWaitIdle(device_);
 }
 

@@ -103,9 +103,16 @@ public:
     std::vector<std::string> validationMessages() const;
 
     // Records a one-shot command buffer, submits it and waits. For uploads
-    // and read-backs outside the frame loop, never inside a frame.
+    // and read-backs outside the frame loop, never inside a frame. Safe on
+    // any thread (the viewer uploads a scene on its loading thread while the
+    // main thread draws): the one-shot pool and the queue are locked.
     void submitAndWait(const std::function<void(VkCommandBuffer)>& record);
 
+    // The queue's work, from any thread: Vulkan wants every use of a queue
+    // externally synchronized, so every submit, present and device wait of
+    // the engine and the apps goes through these.
+    void submit(const VkSubmitInfo2& info, VkFence fence);
+    VkResult present(const VkPresentInfoKHR& info);
     void waitIdle() const;
 
     // vkWaitForFences on one fence: VK_SUCCESS, or VK_TIMEOUT after
@@ -145,6 +152,8 @@ private:
     uint32_t loseDeviceAtWait_ = 0;
     std::atomic<uint32_t> fenceWaits_{0};
     CommandPool oneShotPool_;
+    std::mutex oneShotMutex_;        // guards oneShotPool_ (held through a submitAndWait)
+    mutable std::mutex queueMutex_;  // guards queue_ (submit, present, device waits)
     std::atomic<uint32_t> validationErrors_{0};
     mutable std::mutex messagesMutex_;
     std::vector<std::string> messages_;

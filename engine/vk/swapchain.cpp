@@ -185,7 +185,7 @@ Swapchain::Status Swapchain::present(uint32_t image) {
     pi.swapchainCount = 1;
     pi.pSwapchains = &swapchain_;
     pi.pImageIndices = &image;
-    const VkResult r = vkQueuePresentKHR(ctx_->queue(), &pi);
+    const VkResult r = ctx_->present(pi);
     if (r == VK_ERROR_OUT_OF_DATE_KHR) return Status::OutOfDate;
     if (r == VK_SUBOPTIMAL_KHR) return Status::Suboptimal;
     check(r, "vkQueuePresentKHR");

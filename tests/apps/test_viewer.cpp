@@ -15,6 +15,7 @@
 #include "../../apps/view/object_info.hpp"
 #include "../../apps/view/path_recorder.hpp"
 #include "../../apps/view/scene_loader.hpp"
+#include "common/render_switches.hpp"
 #include "common/scene_source.hpp"
 #include "core/error.hpp"
 #include "render/scene_ray.hpp"
@@ -27,6 +28,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cctype>
 #include <cmath>
@@ -546,7 +548,7 @@ TEST(ViewerLoading, ADroppedModelReplacesTheScene) {
 // error naming it, shows it in the window (the load window's rectangle is
 // the only change over the capture's image: the city kept), and the run
 // goes on to exit 0. A broken model on the command line: the same, over
-// the empty placeholder.
+// the empty placeholder, but the exit code is 1 (bad input).
 TEST(ViewerLoading, ABrokenDroppedFileLeavesTheSceneAndSaysWhy) {
     REQUIRE_DISPLAY();
     vedute::test::TempDir dir("vedute_view_");
@@ -573,7 +575,7 @@ TEST(ViewerLoading, ABrokenDroppedFileLeavesTheSceneAndSaysWhy) {
     EXPECT_EQ(s.outside, 0u) << "the city is kept";
 
     const CliResult cli = view("--model " + broken + " --width 320 --height 200 --frames 3 --validate");
-    ASSERT_EQ(cli.exitCode, 0) << cli.output;
+    ASSERT_EQ(cli.exitCode, 1) << "bad input on the command line\n" << cli.output;
     EXPECT_NE(cli.output.find("vedute-view: " + error + "\n"), std::string::npos) << cli.output;
     EXPECT_NE(cli.output.find(": 3 frames in"), std::string::npos) << cli.output;
 }
@@ -612,7 +614,13 @@ std::optional<vedute::view::LoadResult> waitFor(vedute::view::SceneLoader& loade
 }
 
 TEST(SceneLoader, LoadsOnItsThreadAndSaysWhyNot) {
-    vedute::view::SceneLoader loader("test", true);
+    // The upload runs on the loading thread too, against the tests' own context.
+    std::atomic<bool> uploadedElsewhere{false};
+    const std::thread::id self = std::this_thread::get_id();
+    vedute::view::SceneLoader loader("test", true, [&](const vedute::cli::LoadedScene& s) {
+        uploadedElsewhere = std::this_thread::get_id() != self;
+        return std::shared_ptr<vedute::render::SceneBuffers>(vedute::cli::makeSceneBuffers(vedute::test::gpu(), s.mesh, {{}}));
+    });
     vedute::cli::CityOptions city;
     city.buildings = 200;
     city.seed = 9;
@@ -626,6 +634,9 @@ TEST(SceneLoader, LoadsOnItsThreadAndSaysWhyNot) {
     EXPECT_EQ(r->scene->objects, 200u);
     EXPECT_EQ(r->scene->mesh.indices, direct.mesh.indices);
     EXPECT_EQ(r->boxes.size(), vedute::render::objectBoxes(direct.mesh).size());
+    ASSERT_TRUE(r->buffers);
+    EXPECT_EQ(r->buffers->indexCount(), direct.mesh.indices.size());
+    EXPECT_TRUE(uploadedElsewhere) << "the upload ran on the loading thread";
     EXPECT_FALSE(loader.busy());
 
     vedute::test::TempDir dir("vedute_loader_");
