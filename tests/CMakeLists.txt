@@ -79,3 +79,9 @@ target_link_libraries(vedute_ui_tests PRIVATE vedute_ui vedute_test_support GTes
 gtest_discover_tests(vedute_ui_tests
   PROPERTIES ENVIRONMENT "VEDUTE_TEST_DATA=${VEDUTE_TEST_DATA}"
   DISCOVERY_TIMEOUT 60)
+
+# The object attribute tests read OSM files themselves, independently of the loader.
+if(TARGET vedute_models_tests)
+  find_package(pugixml REQUIRED)
+  target_link_libraries(vedute_models_tests PRIVATE pugixml::pugixml)
+endif()

@@ -65,6 +65,7 @@ struct Counts {
     std::map<std::string, size_t> skippedTypes;  // geometry type -> count
     std::set<double> lods;       // every LoD of a surface geometry in the file
     size_t otherLodObjects = 0;  // objects drawn at another LoD than --lod asked for
+    size_t badAttributes = 0;    // malformed "attributes", "parents" or "children" skipped
     // "N geometries not drawn (no surfaces): <types>".
     std::string skippedSummary() const;
 };

@@ -7,6 +7,8 @@
 //   its own vertices; the header's transform applies to all of them.
 // - Every CityObject with drawable geometry becomes one object (BuildingRange,
 //   objectNames entry = its id). BuildingParts are objects of their own.
+//   Its attributes (LoadedModel::attributes): type, parents, children and
+//   every member of "attributes" (see cityjson_attributes.hpp).
 // - LoD: by default the highest LoD of each object; with opts.lod = N the
 //   highest LoD whose integer part is N ("2.2" over "2.1" for N = 2), else the
 //   nearest lower LoD, else the lowest one above. All geometries of the chosen

@@ -66,6 +66,9 @@ void addWarnings(const Counts& counts, std::vector<std::string>& warnings) {
                            " polygons triangulated only in part (self-intersecting rings)");
     if (counts.emptyObjects > 0)
         warnings.push_back(std::to_string(counts.emptyObjects) + " CityObjects with geometry drew nothing");
+    if (counts.badAttributes > 0)
+        warnings.push_back(std::to_string(counts.badAttributes) +
+                           " malformed CityObject attributes, parents or children lists not kept");
 }
 
 }  // namespace

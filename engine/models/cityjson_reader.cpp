@@ -1,5 +1,6 @@
 #include "models/cityjson_reader.hpp"
 
+#include "models/cityjson_attributes.hpp"
 #include "models/cityjson_lod.hpp"
 #include "models/cityjson_mesh.hpp"
 #include "models/cityjson_semantics.hpp"
@@ -82,7 +83,12 @@ void Reader::objects(const Json& doc, const std::string& where) {
     for (const Drawn& d : drawn) object(*d.id, *d.obj, d.lod, src, where);
 }
 
-LoadedModel Reader::finish() const { return buildModel(c_, meshes_, counts_, opts_); }
+LoadedModel Reader::finish() {
+    LoadedModel model = buildModel(c_, meshes_, counts_, opts_);
+    attributes_.shrink();
+    model.attributes = std::move(attributes_);
+    return model;
+}
 
 std::vector<glm::dvec3> Reader::readVertices(const Json& arr, bool transformed, const char* what,
                                              const std::string& where) const {
@@ -173,6 +179,7 @@ void Reader::object(const std::string& id, const Json& obj, double lod, const Ve
         return;
     }
     meshes_.push_back(std::move(om));
+    counts_.badAttributes += appendAttributes(obj, attributes_);
 }
 
 }  // namespace vedute::models::cityjson

@@ -7,6 +7,7 @@
 #include "models/cityjson_common.hpp"
 #include "models/cityjson_geometry.hpp"
 #include "models/model.hpp"
+#include "models/object_attributes.hpp"
 
 #include <cstddef>
 #include <optional>
@@ -28,7 +29,7 @@ public:
     // CityObjects with the document's vertices.
     void objects(const Json& doc, const std::string& where);
     // Everything read, as the loaded model.
-    LoadedModel finish() const;
+    LoadedModel finish();
 
 private:
     void transform(const Json& t, const std::string& where);
@@ -58,6 +59,7 @@ private:
     Json templates_ = Json::array();
     std::vector<glm::dvec3> templateVertices_;
     std::vector<ObjectMesh> meshes_;
+    ObjectAttributes attributes_;  // per entry of meshes_
     GeometryReader geometry_{c_, templates_, templateVertices_, counts_};
 };
 

@@ -19,7 +19,8 @@
 // attribute feature IDs (3D Tiles: one feature per building) is split
 // further into one object per feature ID, named from its
 // EXT_structural_metadata property table's id-like string property when it
-// has one. Triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN) get three own
+// has one. Each object keeps its node and mesh names, node extras, feature
+// id and property table row as attributes (gltf_properties.hpp). Triangles (TRIANGLES, TRIANGLE_STRIP, TRIANGLE_FAN) get three own
 // vertices each with the flat face normal of the stored (float) triangle;
 // degenerate triangles are dropped with a warning; point and line
 // primitives are skipped with a warning. File normals are ignored; a
@@ -59,6 +60,7 @@
 #include "models/gltf_meshes.hpp"
 #include "models/gltf_objects.hpp"
 #include "models/gltf_parse.hpp"
+#include "models/gltf_properties.hpp"
 #include "models/gltf_scene.hpp"
 
 #include <tiny_gltf.h>
@@ -130,11 +132,16 @@ void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
     out.origin = modelOrigin(c, meshes, inst);
 
     PropertyTables tables(m, acc);
-    ObjectWriter writer(opts, tables, out, out.origin);
+    FeatureProperties properties(m, acc);
+    ObjectWriter writer(opts, tables, properties, out, out.origin);
     writer.reserve(total);
     for (const auto& in : inst) writer.addInstance(in, meshes.get(in.mesh));
     const uint64_t degenerate = writer.degenerate();
     if (degenerate) out.warnings.push_back(std::to_string(degenerate) + " degenerate triangles skipped");
+    if (properties.unreadable())
+        out.warnings.push_back(std::to_string(properties.unreadable()) +
+                               " EXT_structural_metadata properties or values unreadable (not kept)");
+    out.attributes.shrink();
     if (out.mesh.indices.empty())
         c.fail("no triangles, nothing to draw (all " + std::to_string(degenerate) + " are degenerate)", "meshes");
     out.mesh.groundFirstIndex = uint32_t(out.mesh.indices.size());

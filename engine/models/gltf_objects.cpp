@@ -47,8 +47,9 @@ glm::dvec3 modelOrigin(const Ctx& c, Meshes& meshes, const std::vector<Instance>
     return glm::dvec3((lo.x + hi.x) * 0.5, (lo.y + hi.y) * 0.5, lo.z);
 }
 
-ObjectWriter::ObjectWriter(const LoadOptions& opts, PropertyTables& tables, LoadedModel& out, glm::dvec3 origin)
-    : tables_(tables), out_(out), origin_(origin) {
+ObjectWriter::ObjectWriter(const LoadOptions& opts, PropertyTables& tables, FeatureProperties& properties,
+                           LoadedModel& out, glm::dvec3 origin)
+    : tables_(tables), properties_(properties), out_(out), origin_(origin) {
     feo_.creaseAngleDeg = opts.creaseAngleDeg;
 }
 
@@ -77,6 +78,8 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         g = gEnd;
         if (objIdx_.empty()) continue;
         finishObject(range, object, std::move(name));
+        const int table = feature == kNoFeature ? -1 : md.prims[refs_[g - 1].prim].propertyTable;
+        properties_.append(in, md.hasFeatures ? feature : kNoFeature, table, out_.attributes);
     }
 }
 

@@ -10,6 +10,7 @@
 #include "models/gltf_common.hpp"
 #include "models/gltf_features.hpp"
 #include "models/gltf_meshes.hpp"
+#include "models/gltf_properties.hpp"
 #include "models/gltf_scene.hpp"
 #include "models/model.hpp"
 
@@ -27,8 +28,9 @@ glm::dvec3 modelOrigin(const Ctx& c, Meshes& meshes, const std::vector<Instance>
 
 class ObjectWriter {
 public:
-    // Objects go to out.mesh and out.objectNames, positions relative to `origin`.
-    ObjectWriter(const LoadOptions& opts, PropertyTables& tables, LoadedModel& out, glm::dvec3 origin);
+    // Objects go to out.mesh, out.objectNames and out.attributes, positions relative to `origin`.
+    ObjectWriter(const LoadOptions& opts, PropertyTables& tables, FeatureProperties& properties, LoadedModel& out,
+                 glm::dvec3 origin);
 
     // Reserves room for `triangles` output triangles.
     void reserve(uint64_t triangles);
@@ -43,6 +45,7 @@ private:
     void finishObject(city::BuildingRange range, uint32_t object, std::string name);
 
     PropertyTables& tables_;
+    FeatureProperties& properties_;
     LoadedModel& out_;
     glm::dvec3 origin_;
     city::FeatureEdgeOptions feo_;

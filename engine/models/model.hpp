@@ -5,6 +5,7 @@
 #pragma once
 
 #include "city/mesh.hpp"
+#include "models/object_attributes.hpp"
 
 #include <glm/vec3.hpp>
 
@@ -30,6 +31,8 @@ struct LoadedModel {
     std::vector<std::string> objectNames;  // per BuildingRange
     std::vector<std::string> warnings;     // loaded anyway ("3 point primitives skipped")
     std::string format;                    // "glTF", "CityJSON", "OSM"
+    // What the file says of each object (per BuildingRange; see object_attributes.hpp).
+    ObjectAttributes attributes;
 };
 
 // By extension. Throws vedute::Error (one line: "<file>: <what> (<where>)")

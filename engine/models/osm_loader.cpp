@@ -5,7 +5,7 @@
 //   but "no") and relations type=multipolygon with such a tag; the outer and
 //   inner member ways are joined end to end into rings (either direction).
 //   Each is one object (BuildingRange, objectNames "way/<id>" or
-//   "relation/<id>"). A building outline that contains (the centroid of) a
+//   "relation/<id>"; its attributes: every tag of the way or relation). A building outline that contains (the centroid of) a
 //   building:part is skipped: its parts draw it (Simple 3D Buildings).
 // - Skipped with a warning: unclosed rings, ways or members missing from the
 //   extract, degenerate footprints, min_height at or above the top.
@@ -81,6 +81,8 @@ void buildAll(const std::vector<Candidate>& cands, LoadedModel& model, Skipped& 
         range.edgeCount = static_cast<uint32_t>(mesh.edges.size()) - range.firstEdge;
         mesh.buildings.push_back(range);
         model.objectNames.push_back(c.name);
+        model.attributes.beginObject();
+        for (const auto& [key, value] : c.tags) model.attributes.add(key, value);
     }
 }
 
@@ -136,6 +138,7 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts) {
     model.origin = glm::dvec3(centre, 0.0);
     BuildCounts counts;
     buildAll(ex.cands, model, skipped, counts);
+    model.attributes.shrink();
     report(skipped, counts, ex.badNodes, model.warnings);
 
     city::CityMesh& mesh = model.mesh;
