@@ -50,6 +50,7 @@ LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet
     s.format = std::move(model.format);
     s.origin = model.origin;
     s.objectNames = std::move(model.objectNames);
+    s.attributes = std::move(model.attributes);
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include "common/app_options.hpp"
 
 #include "city/mesh.hpp"
+#include "models/object_attributes.hpp"
 #include "render/camera.hpp"
 
 #include <glm/vec3.hpp>
@@ -37,6 +38,7 @@ struct LoadedScene {
     std::vector<std::string> objectNames;
     double generateS = 0, meshS = 0;  // generating (or loading) and meshing, seconds
     std::vector<BuildingFacts> buildings;  // the synthetic city's, by building index (empty for a model)
+    models::ObjectAttributes attributes;   // a model's, per object: what its file says (models::LoadedModel)
 };
 
 // Generates o.buildings buildings (with a progress line unless quiet), or

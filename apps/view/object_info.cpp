@@ -42,8 +42,10 @@ ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object) {
         out.title = "stand-in of patch " + patch + " (object " + std::to_string(object) + ")";
         out.rows = {{"patch", patch}, {"drawn", "instead of the patch's buildings, far away"}};
     } else if (scene.isModel) {
-        out.rows = {{"name", object < scene.objectNames.size() ? scene.objectNames[object] : ""},
+        out.rows = {{"id", object < scene.objectNames.size() ? scene.objectNames[object] : ""},
                     {"format", scene.format}};
+        for (const models::ObjectAttributes::Entry& e : scene.attributes.of(object))
+            out.rows.emplace_back(std::string(e.key), std::string(e.value));
     } else if (object < scene.buildings.size()) {
         out.title = "building " + std::to_string(object);
         buildingRows(scene.buildings[object], out);

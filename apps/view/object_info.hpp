@@ -1,11 +1,12 @@
 // What the viewer's selection window shows of a picked object: its index
 // and what the scene keeps of it. A synthetic building: height, floors,
 // storey height, roof style and pitch, patch, landmark; a patch's trees or
-// generalized stand-in: which patch; a loaded model's object: its name (the
-// glTF node or mesh name, the CityJSON CityObject id, the OSM way or
-// relation id) and the model's format. Models keep no other attributes per
-// object (CityJSON attributes, glTF feature ids and properties, OSM tags are
-// not carried into the mesh).
+// generalized stand-in: which patch; a loaded model's object: its id (the
+// glTF node or mesh name or feature id, the CityJSON CityObject id, the OSM
+// way or relation id), the model's format and what its file says of it
+// (models::ObjectAttributes: CityJSON type, parents, children and
+// attributes; glTF node and mesh names, extras, feature id and property
+// table row; OSM tags), in the file's order.
 #pragma once
 
 #include "common/scene_source.hpp"

@@ -68,8 +68,9 @@ void ViewUi::sayLayout() const {
     const glm::vec2 scale(float(double(fb.width) / size.x), float(double(fb.height) / size.y));
     if (ui_.panelOpen()) say("style panel at " + pixels(ui_.panel().rect(), scale) + " (pixels)");
     if (ui_.statsOpen()) say("statistics at " + pixels(ui_.stats().rect(), scale) + " (pixels)");
-    if (ui_.shownObject())
-        say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
+    if (!ui_.shownObject()) return;
+    say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
+    for (const auto& [name, value] : ui_.shownObject()->rows) say("  " + name + ": " + value);
 }
 
 }  // namespace vedute::view

@@ -23,7 +23,8 @@ class ViewUi {
 public:
     ViewUi(Viewer& viewer, Window& window, const ViewOptions& o, const cli::LoadedScene& scene);
     // After the run: where the open panel and overlay were (pixels), for
-    // scripted runs that compare screenshots with and without the UI.
+    // scripted runs that compare screenshots with and without the UI, and
+    // what the selection window lists ("  name: value" lines).
     void sayLayout() const;
 
 private:

@@ -17,6 +17,7 @@
 #include "render/style_write.hpp"
 
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
@@ -402,11 +403,54 @@ TEST(ObjectInfo, SaysWhatTheSceneKnowsOfTheObject) {
     model.format = "CityJSON";
     model.mesh.buildings.resize(2);
     model.objectNames = {"NL.IMBAG.Pand.1", "NL.IMBAG.Pand.2"};
+    model.attributes.beginObject();
+    model.attributes.add("type", "BuildingPart");
+    model.attributes.beginObject();
+    model.attributes.add("type", "Building");
+    model.attributes.add("b3_dak_type", "slanted");
     const vedute::ui::ObjectInfo m = vedute::view::describeObject(model, 1);
     EXPECT_EQ(m.title, "object 1");
-    EXPECT_EQ(row(m, "name"), "NL.IMBAG.Pand.2");
+    EXPECT_EQ(row(m, "id"), "NL.IMBAG.Pand.2");
     EXPECT_EQ(row(m, "format"), "CityJSON");
+    EXPECT_EQ(row(m, "type"), "Building") << "the object's own attributes, not another's";
+    EXPECT_EQ(row(m, "b3_dak_type"), "slanted");
+    EXPECT_EQ(m.rows.size(), 4u);
     EXPECT_EQ(vedute::view::describeObject(model, 5).rows.size(), 0u) << "past the objects: the id only";
+}
+
+// A click on a loaded model's building: the selection window lists what its
+// file says of it (the CityObject's type and attributes, read here from the
+// file), printed by the viewer at exit.
+TEST(ViewerUi, TheSelectionWindowListsAModelObjectsAttributes) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    // One box building filling the view: the centre pixel is on it.
+    const std::string file = (dir / "house.city.json");
+    const std::string text =
+        R"({"type":"CityJSON","version":"2.0","transform":{"scale":[1,1,1],"translate":[0,0,0]},)"
+        R"("CityObjects":{"house-1":{"type":"Building","attributes":{"name":"Haus am See","yearOfConstruction":1911,)"
+        R"("roofs":{"shape":"gabled","tiles":["red","grey"]}},"geometry":[{"type":"Solid","lod":"1",)"
+        R"("boundaries":[[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]]}]}},)"
+        R"("vertices":[[0,0,0],[20,0,0],[20,20,0],[0,20,0],[0,0,15],[20,0,15],[20,20,15],[0,20,15]]})";
+    std::ofstream(file) << text;
+    const CliResult v = view("--model " + file + " --width 320 --height 200 --frames 6 --click-at 2:160:100 --validate");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    ASSERT_NE(v.output.find("picked pixel 160,100: object 0 "), std::string::npos) << v.output;
+    ASSERT_NE(v.output.find("selection window at"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("vedute-view:   id: house-1\n"), std::string::npos) << v.output;
+    const auto obj = nlohmann::ordered_json::parse(text)["CityObjects"]["house-1"];
+    EXPECT_NE(v.output.find("vedute-view:   type: " + obj["type"].get<std::string>() + "\n"), std::string::npos) << v.output;
+    for (auto it = obj["attributes"].begin(); it != obj["attributes"].end(); ++it) {
+        const std::string at = "vedute-view:   " + it.key() + ": ";
+        const size_t p = v.output.find(at);
+        ASSERT_NE(p, std::string::npos) << it.key() << "\n" << v.output;
+        const std::string shown = v.output.substr(p + at.size(), v.output.find('\n', p + 1) - p - at.size());
+        if (it.value().is_string()) {
+            EXPECT_EQ(shown, it.value().get<std::string>());
+        } else {
+            EXPECT_EQ(nlohmann::ordered_json::parse(shown), it.value()) << shown;
+        }
+    }
 }
 
 // GLFW's input as the UI reads it: points and the HiDPI scale, a click

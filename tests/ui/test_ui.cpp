@@ -222,4 +222,30 @@ TEST_F(Ui, TheSelectionWindowShowsInItsRectangle) {
     EXPECT_TRUE(st.render(s) == hidden);
 }
 
+// A model's object with many rows and long values: the window stops at
+// ObjectWindow::kMaxWidth and half the screen's height (the rows scroll,
+// long values wrap), and still draws only inside its rectangle.
+TEST_F(Ui, TheSelectionWindowStaysBoundedWithManyLongRows) {
+    const render::Style style = render::loadStyle("plan");
+    Stage st(640, 400);
+    ui::Ui u(st.renderer, {.panelOpen = false, .statsOpen = false});
+    render::Style s = style;
+    for (int i = 0; i < 2; ++i) u.frame(st.input(), s);
+    const std::vector<float> hidden = st.render(s);
+    ui::ObjectInfo info{"object 3", {}};
+    for (int k = 0; k < 120; ++k) info.rows.emplace_back("attribute " + std::to_string(k), "value " + std::to_string(k));
+    info.rows.emplace_back("description", std::string(3000, 'w'));
+    u.showObject(info);
+    for (int i = 0; i < 3; ++i) u.frame(st.input(), s);
+    const std::vector<float> shown = st.render(s);
+    const glm::vec4 rect = toPixels(u.objectWindow().rect(), 1.0f);
+    EXPECT_LE(rect.z - rect.x, ui::ObjectWindow::kMaxWidth + 2.0f) << "long values wrap";
+    EXPECT_GE(rect.z - rect.x, ui::ObjectWindow::kMaxWidth - 1.0f) << "held at its widest";
+    EXPECT_LE(rect.w - rect.y, 400.0f * 0.5f + 2.0f) << "the rows scroll";
+    EXPECT_GE(rect.w, 385.0f) << "at the bottom";
+    const Diff d = diff(hidden, shown, 640, rect);
+    EXPECT_EQ(d.outside, 0u);
+    EXPECT_GT(d.inside, d.insideArea / 2);
+}
+
 }  // namespace
