@@ -9,6 +9,8 @@
 #include "vk/pipeline.hpp"
 
 #include <glm/common.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 #include <cstddef>
@@ -67,7 +69,9 @@ PickPass::PickPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, std::sha
     id_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32_UINT,
                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
                     "pick object id");
-    depth_ = vk::Image(ctx, {1, 1, VK_FORMAT_D32_SFLOAT, VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT}, "pick depth");
+    depth_ = vk::Image(ctx, {1, 1, VK_FORMAT_D32_SFLOAT,
+                             VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT},
+                       "pick depth");
     VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(PushConstants)};
     layout_ = vk::createPipelineLayout(ctx, {frameLayout}, {push});
     vk::GraphicsPipelineDesc d;
@@ -85,7 +89,7 @@ PickPass::PickPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, std::sha
         s.window = vk::Buffer(ctx, sizeof(glm::vec4),
                               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT,
                               vk::MemoryUse::Upload, "pick window");
-        s.readback = std::make_shared<vk::Buffer>(ctx, sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+        s.readback = std::make_shared<vk::Buffer>(ctx, 2 * sizeof(uint32_t), VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                                   vk::MemoryUse::Readback, "pick read-back");
     }
 }
@@ -127,7 +131,7 @@ void PickPass::draw(FrameContext& f, const Slot& s) const {
     da.imageView = depth_.view();
     da.imageLayout = VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL;
     da.loadOp = VK_ATTACHMENT_LOAD_OP_CLEAR;
-    da.storeOp = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+    da.storeOp = VK_ATTACHMENT_STORE_OP_STORE;  // read back: the point under the cursor
     da.clearValue.depthStencil = {0.0f, 0};  // reversed Z: far
     VkRenderingInfo ri{VK_STRUCTURE_TYPE_RENDERING_INFO};
     ri.renderArea = {{0, 0}, {1, 1}};
@@ -167,27 +171,46 @@ void PickPass::record(FrameContext& f) {
                      VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL, VK_PIPELINE_STAGE_2_COPY_BIT, 0,
                      VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT);
     vk::imageBarrier(f.cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_UNDEFINED,
-                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests, 0, tests,
+                     VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, tests | VK_PIPELINE_STAGE_2_COPY_BIT, 0, tests,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);
     draw(f, s);
     vk::imageBarrier(f.cmd, id_.get(), VK_IMAGE_ASPECT_COLOR_BIT, VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL,
                      VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT,
                      VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, VK_PIPELINE_STAGE_2_COPY_BIT,
                      VK_ACCESS_2_TRANSFER_READ_BIT);
+    vk::imageBarrier(f.cmd, depth_.get(), VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL,
+                     VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, tests, VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT,
+                     VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_READ_BIT);
     VkBufferImageCopy region{};
     region.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1};
     region.imageExtent = {1, 1, 1};
     vkCmdCopyImageToBuffer(f.cmd, id_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.readback->get(), 1, &region);
+    region.bufferOffset = sizeof(uint32_t);
+    region.imageSubresource.aspectMask = VK_IMAGE_ASPECT_DEPTH_BIT;
+    vkCmdCopyImageToBuffer(f.cmd, depth_.get(), VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, s.readback->get(), 1, &region);
     vk::memoryBarrier(f.cmd, VK_PIPELINE_STAGE_2_COPY_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_PIPELINE_STAGE_2_HOST_BIT,
                       VK_ACCESS_2_HOST_READ_BIT);
-    f.onComplete.push_back([channel = channel_, buffer = s.readback, pixel = *s.pixel,
+    // The pixel's centre in normalized device coordinates and the frame's
+    // inverse view-projection (what pick.vert drew with), for the point.
+    const glm::uvec2 pixel = *s.pixel;
+    const glm::dvec2 ndc = (glm::dvec2(pixel) + 0.5) / glm::dvec2(f.target.width(), f.target.height()) * 2.0 - 1.0;
+    const glm::dmat4 unproject = glm::inverse(glm::dmat4(f.uniforms->viewProj));
+    f.onComplete.push_back([channel = channel_, buffer = s.readback, pixel, ndc, unproject,
                             count = f.scene.objects().count()](FrameStats& stats) {
         buffer->invalidate();
         uint32_t v = kNothing;
+        float depth = 0.0f;
         std::memcpy(&v, buffer->mapped(), sizeof v);
-        channel->answer = PickHit{stats.frame, pixel, v < count ? std::optional<uint32_t>(v) : std::nullopt, 0.0};
+        std::memcpy(&depth, static_cast<const uint8_t*>(buffer->mapped()) + sizeof v, sizeof depth);
+        PickHit hit{stats.frame, pixel, v < count ? std::optional<uint32_t>(v) : std::nullopt, 0.0};
+        hit.depth = depth;
+        if (depth > 0.0f) {  // reversed Z: 0 is the clear value, nothing drawn
+            const glm::dvec4 p = unproject * glm::dvec4(ndc, double(depth), 1.0);
+            hit.point = glm::dvec3(p) / p.w;
+        }
         for (const vk::PassTime& p : stats.passes)
-            if (p.name == "pick") channel->answer->gpuMs = p.ms;
+            if (p.name == "pick") hit.gpuMs = p.ms;
+        channel->answer = hit;
     });
 }
 

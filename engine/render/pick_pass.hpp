@@ -7,7 +7,9 @@
 // tested; the one value is read back when the frame completes. Exact on the
 // visible pixel (the tone pass's sample at the pixel centre), at the cost of
 // the frame's vertex work once per click, whatever the city's size; frames
-// without a request skip the pass. The selection is FrameUniforms::
+// without a request skip the pass. The pixel's depth is read back too: the
+// hit carries the exact point under the cursor (the viewer orbits and zooms
+// about it). The selection is FrameUniforms::
 // selectedObject: tone.frag tints the object's faces, the edge pass draws
 // its strokes in the highlight colour and wider.
 //
@@ -38,6 +40,12 @@ struct PickHit {
     glm::uvec2 pixel{0};
     std::optional<uint32_t> object;  // the object (BuildingRange index) at the pixel; nullopt: ground or sky
     double gpuMs = 0.0;  // what the pick pass took on the GPU (timestamps; 0 where none were read)
+    // Where the visible face is at the pixel's centre, in the scene's local
+    // coordinates (the mesh's, as the faces were drawn: height scaling
+    // included): the pass's depth read back through the frame's inverse
+    // view-projection. nullopt: sky (no face at the pixel).
+    std::optional<glm::dvec3> point;
+    float depth = 0.0f;  // the depth buffer's value there (reversed Z: 1 near, 0 nothing)
 };
 
 // What the picker and its pass share, so that either may be destroyed first.
@@ -83,7 +91,7 @@ public:
 private:
     struct Slot {
         vk::Buffer window;    // the pick's stretch of the projection (pick.vert)
-        std::shared_ptr<vk::Buffer> readback;  // the one object index (read when the frame completes)
+        std::shared_ptr<vk::Buffer> readback;  // the object index, then the depth (read when the frame completes)
         std::optional<glm::uvec2> pixel;  // this slot's frame picks it
     };
     void draw(FrameContext& f, const Slot& s) const;

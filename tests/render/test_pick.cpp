@@ -20,6 +20,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -92,6 +93,7 @@ void nearestIn(const render::Ray& r, uint32_t first, uint32_t count, double& bes
 // the ground or nothing. Generalized stand-ins are not drawn (generalization off).
 struct CpuHit {
     std::optional<uint32_t> object;
+    std::optional<double> t;  // along the ray to the face met first (building or ground); nullopt: sky
 };
 CpuHit cpuPick(const render::Ray& r) {
     const Scene& s = scene();
@@ -108,6 +110,7 @@ CpuHit cpuPick(const render::Ray& r) {
         nearestIn(r, b.firstIndex, b.indexCount, best, found);
         if (found) hit.object = o;
     }
+    if (best < std::numeric_limits<double>::max()) hit.t = best;
     return hit;
 }
 
@@ -169,6 +172,40 @@ TEST_P(Pick, TheObjectAtAPixelIsTheOneTheCpuRayMeetsFirst) {
 
 INSTANTIATE_TEST_SUITE_P(Culling, Pick, ::testing::Bool(),
                          [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "GpuDriven" : "Direct"; });
+
+// The hit's point (the pass's depth read back, unprojected) is where the
+// CPU ray through the pixel's centre meets the visible face, building or
+// ground: within 1e-5 of the distance from the eye (float depth and
+// matrices) plus a millimetre. Nothing drawn at a pixel: no point.
+class PickPoint : public test::GpuTest {};
+
+TEST_F(PickPoint, IsWhereTheRayMeetsTheVisibleFace) {
+    Stage st;
+    const render::Style style = plainStyle("panorama");
+    int faces = 0, sky = 0;
+    double worst = 0.0;
+    for (uint32_t y = 3; y < kH; y += 17)
+        for (uint32_t x = 5; x < kW; x += 21) {
+            const auto cpu = cpuPickClear(st.cam, {x, y});
+            if (!cpu) continue;
+            const auto hit = st.pick({x, y}, style);
+            ASSERT_TRUE(hit.has_value());
+            const render::Ray r = rayThrough(st.cam, glm::dvec2(x, y) + 0.5);
+            if (!cpu->t) {
+                EXPECT_FALSE(hit->point.has_value()) << "sky at " << x << "," << y;
+                ++sky;
+                continue;
+            }
+            ASSERT_TRUE(hit->point.has_value()) << "a face at " << x << "," << y;
+            const glm::dvec3 want = r.at(*cpu->t);
+            const double err = glm::length(*hit->point - want);
+            EXPECT_LE(err, 1e-5 * *cpu->t + 1e-3) << "at " << x << "," << y << ", " << *cpu->t << " m away";
+            worst = std::max(worst, err / *cpu->t);
+            ++faces;
+        }
+    EXPECT_GE(faces, 40);
+    std::printf("picked points: %d faces, worst error %.2g of the distance; %d sky pixels\n", faces, worst, sky);
+}
 
 class Highlight : public test::GpuTest {};
 
