@@ -33,4 +33,5 @@ find_package(glfw3 3.3 REQUIRED)
 add_executable(vedute-view view/main.cpp view/path_recorder.cpp view/presenter.cpp view/view_options.cpp
                            view/viewer.cpp view/window.cpp view/view_ui.cpp view/object_info.cpp view/glfw_ui_input.cpp)
 target_link_libraries(vedute-view PRIVATE vedute_cli vedute_engine vedute_ui glfw vedute_warnings)
+target_sources(vedute-view PRIVATE view/pick_pivot.cpp)  # the exact point under the cursor
 install(TARGETS vedute-view)

@@ -85,3 +85,8 @@ if(TARGET vedute_models_tests)
   find_package(pugixml REQUIRED)
   target_link_libraries(vedute_models_tests PRIVATE pugixml::pugixml)
 endif()
+
+# The viewer's pivot from pick answers, tested without a window.
+if(TARGET vedute_apps_tests)
+  target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view/pick_pivot.cpp)
+endif()

@@ -164,8 +164,13 @@ glm::dvec2 Viewer::ndc(glm::dvec2 cursor) const {
     return cursor / size * 2.0 - 1.0;
 }
 
+// The exact point of the newest pick answer when it is still under the
+// cursor, else the ray cast against the objects' boxes.
 glm::dvec3 Viewer::pointUnder(glm::dvec2 cursor) const {
-    const render::Ray r = camera_.toLocal(camera_.ray(ndc(cursor), aspect()));
+    const render::Ray world = camera_.ray(ndc(cursor), aspect());
+    const double scale = camera_.current().orthographic ? camera_.current().orthoHeight : 0.0;
+    if (const auto exact = pivot_.at(targetPixel(cursor), world, scale)) return *exact;
+    const render::Ray r = camera_.toLocal(world);
     return camera_.toWorld(render::pointUnderRay(r, boxes_, scene_.framing.min.z, camera_.current().distance));
 }
 
@@ -193,6 +198,7 @@ void Viewer::handleInput(const Input& in) {
     if (in.scroll != 0.0) {
         player_.stop();
         camera_.zoom(pointUnder(in.cursor), in.scroll);
+        requestPivot(in.cursor);  // the next steps zoom toward the exact point
     }
 }
 
@@ -210,7 +216,8 @@ void Viewer::onButton(const Input::Button& b) {
     const bool pan = b.button == GLFW_MOUSE_BUTTON_RIGHT || b.button == GLFW_MOUSE_BUTTON_MIDDLE ||
                      (b.button == GLFW_MOUSE_BUTTON_LEFT && (b.mods & GLFW_MOD_SHIFT));
     if (b.button != GLFW_MOUSE_BUTTON_LEFT && !pan) return;
-    drag_ = Drag{b.button, pan, pointUnder(b.at)};
+    drag_ = Drag{b.button, pan, pointUnder(b.at), targetPixel(b.at)};
+    requestPivot(b.at);  // its answer makes the anchor exact, a frame or two into the drag
 }
 
 void Viewer::flyInput() {
@@ -256,16 +263,35 @@ void Viewer::onKey(const Input::Key& k) {
     }
 }
 
-void Viewer::requestPick(glm::dvec2 cursor) {
+glm::uvec2 Viewer::targetPixel(glm::dvec2 cursor) const {
     const glm::dvec2 size = window_.windowSize();
     const glm::dvec2 px = glm::floor(cursor / size * glm::dvec2(target_->width(), target_->height()));
-    picker_.pick(glm::uvec2(glm::max(px, glm::dvec2(0.0))));
+    return glm::uvec2(glm::max(px, glm::dvec2(0.0)));
 }
 
-// The answer to a click, once its frame completed: selects (or clears).
+void Viewer::requestPick(glm::dvec2 cursor) {
+    selectAt_ = targetPixel(cursor);
+    picker_.pick(*selectAt_);
+}
+
+// A pick for the point under the cursor only (no selection); a click's
+// pending pick answers that too, and is not replaced.
+void Viewer::requestPivot(glm::dvec2 cursor) {
+    if (!selectAt_) picker_.pick(targetPixel(cursor));
+}
+
+// A pick's answer, once its frame completed: the exact point under the
+// cursor (a drag's anchor from its press); a click's selects (or clears).
 void Viewer::takePick() {
     const std::optional<render::PickHit> hit = picker_.take();
     if (!hit) return;
+    pivot_.update(*hit, camera_.origin());
+    if (drag_ && !drag_->exact && drag_->pixel == hit->pixel && hit->point) {
+        drag_->anchor = camera_.toWorld(*hit->point);
+        drag_->exact = true;
+    }
+    if (selectAt_ != hit->pixel) return;
+    selectAt_.reset();
     picker_.select(hit->object);
     say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +
         (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")) +

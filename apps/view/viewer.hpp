@@ -15,6 +15,7 @@
 #pragma once
 
 #include "path_recorder.hpp"
+#include "pick_pivot.hpp"
 #include "presenter.hpp"
 #include "view_options.hpp"
 #include "window.hpp"
@@ -62,6 +63,8 @@ private:
         int button;
         bool pan;
         glm::dvec3 anchor;  // world: the point under the cursor at the press
+        glm::uvec2 pixel;   // the press's target pixel: its pick answer makes the anchor exact
+        bool exact = false;
     };
     void fitToWindow();
     void scriptedResize();
@@ -69,6 +72,8 @@ private:
     void scriptedClicks(Input& in) const;
     void pollStyleFile();
     void requestPick(glm::dvec2 cursor);
+    glm::uvec2 targetPixel(glm::dvec2 cursor) const;
+    void requestPivot(glm::dvec2 cursor);
     void takePick();
     void handleInput(const Input& in);
     void onKey(const Input::Key& k);
@@ -107,6 +112,8 @@ private:
     SelectionCallback onSelect_;
     std::optional<ui::StyleFileWatcher> watcher_;  // the --style file, without a UI (the panel watches it otherwise)
     std::optional<glm::dvec2> pressAt_;            // where the left button went down (a click, unless it drags)
+    PickPivot pivot_;                              // the newest pick's exact point under the cursor
+    std::optional<glm::uvec2> selectAt_;           // a click's pixel: its pick answer selects
     std::optional<render::FrameStats> latest_;
     uint64_t frames_ = 0;
     double clockS_ = 0.0;  // seconds since the loop started

@@ -12,6 +12,7 @@
 #include "../../apps/view/glfw_ui_input.hpp"
 #include "../../apps/view/object_info.hpp"
 #include "../../apps/view/path_recorder.hpp"
+#include "../../apps/view/pick_pivot.hpp"
 #include "common/scene_source.hpp"
 #include "render/style_file.hpp"
 #include "render/style_write.hpp"
@@ -451,6 +452,37 @@ TEST(ViewerUi, TheSelectionWindowListsAModelObjectsAttributes) {
             EXPECT_EQ(nlohmann::ordered_json::parse(shown), it.value()) << shown;
         }
     }
+}
+
+// The pivot from pick answers: used while the cursor is on the answer's
+// pixel and the camera's ray through it still passes the point (within
+// PickPivot::kTolerance of the distance); a sky answer clears it.
+TEST(PickPivot, TheExactPointWhileItIsStillUnderTheCursor) {
+    vedute::view::PickPivot pivot;
+    vedute::render::Ray ray;
+    ray.origin = {0.0, 0.0, 100.0};
+    ray.dir = glm::normalize(glm::dvec3(1.0, 0.0, -1.0));
+    EXPECT_FALSE(pivot.at({10, 20}, ray).has_value()) << "no answer yet";
+    vedute::render::PickHit hit;
+    hit.pixel = {10, 20};
+    hit.point = glm::dvec3(50.0, 0.0, 50.0) - glm::dvec3(1000.0, 2000.0, 0.0);  // local
+    pivot.update(hit, {1000.0, 2000.0, 0.0});
+    const auto p = pivot.at({10, 20}, ray);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_EQ(*p, glm::dvec3(50.0, 0.0, 50.0)) << "in world coordinates";
+    EXPECT_FALSE(pivot.at({11, 20}, ray).has_value()) << "another pixel";
+    const double along = std::sqrt(2.0) * 50.0;
+    vedute::render::Ray turned = ray;
+    turned.origin.y += 0.5 * vedute::view::PickPivot::kTolerance * along;
+    EXPECT_TRUE(pivot.at({10, 20}, turned).has_value()) << "within the tolerance";
+    turned.origin.y += 1.0 * vedute::view::PickPivot::kTolerance * along;
+    EXPECT_FALSE(pivot.at({10, 20}, turned).has_value()) << "the camera moved: stale";
+    vedute::render::Ray behind = ray;
+    behind.dir = -ray.dir;
+    EXPECT_FALSE(pivot.at({10, 20}, behind).has_value()) << "behind the eye";
+    hit.point.reset();
+    pivot.update(hit, {});
+    EXPECT_FALSE(pivot.at({10, 20}, ray).has_value()) << "sky";
 }
 
 // GLFW's input as the UI reads it: points and the HiDPI scale, a click
