@@ -271,6 +271,8 @@ glm::uvec2 Viewer::targetPixel(glm::dvec2 cursor) const {
 
 void Viewer::requestPick(glm::dvec2 cursor) {
     selectAt_ = targetPixel(cursor);
+    selectAskedS_ = secondsNow();
+    selectAskedFrame_ = frames_;
     picker_.pick(*selectAt_);
 }
 
@@ -295,7 +297,9 @@ void Viewer::takePick() {
     picker_.select(hit->object);
     say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +
         (hit->object ? "object " + std::to_string(*hit->object) : std::string("nothing (ground or sky)")) +
-        " (pick pass " + std::to_string(hit->gpuMs) + " ms GPU)");
+        " (pick pass " + std::to_string(hit->gpuMs) + " ms GPU; answered " +
+        std::to_string((secondsNow() - selectAskedS_) * 1000.0) + " ms, " +
+        std::to_string(frames_ - selectAskedFrame_) + " frames after the click)");
     if (onSelect_) onSelect_(hit->object);
 }
 

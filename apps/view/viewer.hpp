@@ -114,6 +114,8 @@ private:
     std::optional<glm::dvec2> pressAt_;            // where the left button went down (a click, unless it drags)
     PickPivot pivot_;                              // the newest pick's exact point under the cursor
     std::optional<glm::uvec2> selectAt_;           // a click's pixel: its pick answer selects
+    double selectAskedS_ = 0.0;                    // when (secondsNow) and at which frame it was asked
+    uint64_t selectAskedFrame_ = 0;
     std::optional<render::FrameStats> latest_;
     uint64_t frames_ = 0;
     double clockS_ = 0.0;  // seconds since the loop started
