@@ -15,6 +15,10 @@ namespace {
 using Json = nlohmann::ordered_json;
 
 constexpr uint64_t kMaxArrayLength = 1u << 16;  // elements of one variable-length array value
+constexpr uint64_t kShownElements = 1024;       // of an array value read; the rest is "..."
+// Elements read for one model at most: instancing can make millions of
+// objects share one feature's long array; past this, values are unreadable.
+constexpr uint64_t kMaxElementReads = uint64_t(1) << 26;
 
 std::string stringOf(const tinygltf::Value& v, const std::string& fallback = {}) {
     return v.IsString() ? v.Get<std::string>() : fallback;
@@ -221,7 +225,11 @@ bool FeatureProperties::element(const Column& col, uint64_t e, uint64_t k, Json&
 bool FeatureProperties::value(const Column& col, uint64_t row, Json& out) const {
     const bool checkNoData = !col.noData.is_null();
     auto read = [&](bool raw, Json& v) {
-        if (!col.array) return element(col, row, raw ? std::numeric_limits<uint64_t>::max() : 0, v);
+        if (!col.array) {
+            if (reads_ >= kMaxElementReads) return false;
+            ++reads_;
+            return element(col, row, raw ? std::numeric_limits<uint64_t>::max() : 0, v);
+        }
         uint64_t first = row * col.count, n = col.count;
         if (col.count == 0) {
             uint64_t end;
@@ -232,11 +240,14 @@ bool FeatureProperties::value(const Column& col, uint64_t row, Json& out) const 
             n = end - first;
         }
         v = Json::array();
-        for (uint64_t k = 0; k < n; ++k) {
+        for (uint64_t k = 0; k < std::min(n, kShownElements); ++k) {
             Json el;
+            if (reads_ >= kMaxElementReads) return false;
+            ++reads_;
             if (!element(col, first + k, raw ? std::numeric_limits<uint64_t>::max() : k, el)) return false;
             v.push_back(std::move(el));
         }
+        if (n > kShownElements) v.push_back("...");
         return true;
     };
     if (checkNoData) {

@@ -15,7 +15,8 @@
 // ("12.5", "[1,2,3]", "[\"a\",\"b\"]"); matrices as their column-major
 // component list. A property that cannot be read (malformed schema, views
 // out of range) is skipped, a value out of its views is "(unreadable)":
-// both are counted for one warning, never an error.
+// both are counted for one warning, never an error. Arrays show their
+// first 1024 elements, then "..."; a model reads 2^26 elements at most.
 // Internal to engine/models.
 #pragma once
 
@@ -77,6 +78,7 @@ private:
     const Accessors& acc_;
     std::map<int, Table> tables_;
     uint64_t unreadable_ = 0;
+    mutable uint64_t reads_ = 0;  // elements read so far (a budget: see the .cpp)
 };
 
 }  // namespace vedute::models::gltf

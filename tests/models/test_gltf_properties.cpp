@@ -124,6 +124,9 @@ fs::path writeMetadataGltf(const fs::path& dir) {
     props["broken"] = {{"values", 99}};
     props["short"] = {{"values", f.view<uint32_t>({77})}};
     props["badArray"] = {{"values", f.view<uint16_t>({1})}, {"arrayOffsets", f.view<uint32_t>({0, 1, 900})}};
+    std::string many;
+    for (int i = 0; i < 1500; ++i) many.push_back(char(i % 251));
+    props["many"] = {{"values", f.view(many)}, {"arrayOffsets", f.view<uint32_t>({0, 1500, 1500})}};
     const json classDef = {
         {"name", {{"type", "STRING"}}},
         {"height", {{"type", "SCALAR"}, {"componentType", "FLOAT32"}, {"offset", 1.0}, {"scale", 2.0}}},
@@ -138,7 +141,8 @@ fs::path writeMetadataGltf(const fs::path& dir) {
         {"year", {{"type", "SCALAR"}, {"componentType", "INT32"}, {"noData", -1}, {"default", 1900}}},
         {"broken", {{"type", "SCALAR"}, {"componentType", "FLOAT32"}}},
         {"short", {{"type", "SCALAR"}, {"componentType", "UINT32"}}},
-        {"badArray", {{"type", "SCALAR"}, {"componentType", "UINT16"}, {"array", true}}}};
+        {"badArray", {{"type", "SCALAR"}, {"componentType", "UINT16"}, {"array", true}}},
+        {"many", {{"type", "SCALAR"}, {"componentType", "UINT8"}, {"array", true}}}};
     json kind = {{"valueType", "UINT8"}, {"values", json::array()}};
     kind["values"].push_back({{"name", "house"}, {"value", 0}});
     kind["values"].push_back({{"name", "church"}, {"value", 5}});
@@ -228,6 +232,12 @@ TEST(GltfProperties, EveryPropertyTypeIsReadAsTheSchemaSays) {
     EXPECT_EQ(attr(m, b, "short"), "(unreadable)");
     EXPECT_EQ(parsed(attr(m, a, "badArray")), OJson({1}));
     EXPECT_EQ(attr(m, b, "badArray"), "(unreadable)");
+    // A long array: its first 1024 elements, then "...".
+    const OJson many = parsed(attr(m, a, "many"));
+    ASSERT_EQ(many.size(), 1025u);
+    for (size_t i = 0; i < 1024; ++i) ASSERT_EQ(many[i], OJson(i % 251)) << i;
+    EXPECT_EQ(many[1024], "...");
+    EXPECT_EQ(parsed(attr(m, b, "many")), OJson::array());
     EXPECT_EQ(warningCount(m, "EXT_structural_metadata properties or values unreadable (not kept)"), 3u);
 }
 
