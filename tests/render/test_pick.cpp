@@ -21,6 +21,8 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -31,7 +33,7 @@ namespace {
 
 struct Scene : test::SmallCity {
     std::vector<render::Box> boxes;  // by object (all of mesh.buildings)
-    Scene() : SmallCity(150, 5) {
+    Scene(uint32_t buildings, uint32_t seed) : SmallCity(buildings, seed) {
         for (const city::BuildingRange& b : mesh.buildings) {
             render::Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
             for (uint32_t i = b.firstIndex; i < b.firstIndex + b.indexCount; ++i) {
@@ -43,8 +45,12 @@ struct Scene : test::SmallCity {
     }
 };
 
+// The city the helpers below pick in: the small one, or a big one while a
+// test sets `bigScene`.
+Scene* bigScene = nullptr;
 Scene& scene() {
-    static Scene s;
+    if (bigScene) return *bigScene;
+    static Scene s(150, 5);
     return s;
 }
 
@@ -205,6 +211,46 @@ TEST_F(PickPoint, IsWhereTheRayMeetsTheVisibleFace) {
         }
     EXPECT_GE(faces, 40);
     std::printf("picked points: %d faces, worst error %.2g of the distance; %d sky pixels\n", faces, worst, sky);
+}
+
+// The same on a big generated city, when asked: VEDUTE_PICK_CITY=N
+// buildings (a million take minutes to generate and draw on lavapipe, so
+// the suite skips it), seen from street level with GPU-driven culling and
+// occlusion: every clear pixel of a lattice picks the object the CPU ray
+// meets first, at the point where it meets it.
+TEST_F(PickPoint, OnABigCityWhenAsked) {
+    const char* n = std::getenv("VEDUTE_PICK_CITY");
+    if (!n) GTEST_SKIP() << "set VEDUTE_PICK_CITY=1000000 to pick in the million-building city";
+    Scene big(uint32_t(std::stoul(n)), 1);
+    bigScene = &big;
+    struct Reset {
+        ~Reset() { bigScene = nullptr; }
+    } reset;
+    Stage st;
+    st.renderer.settings().culling = true;
+    st.cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(big.city), float(kW) / float(kH));
+    const render::Style style = plainStyle("panorama");
+    int buildings = 0, checked = 0;
+    double worstMs = 0.0;
+    for (uint32_t y = 4; y < kH; y += 24)
+        for (uint32_t x = 6; x < kW; x += 32) {
+            const auto cpu = cpuPickClear(st.cam, {x, y});
+            if (!cpu) continue;
+            const auto hit = st.pick({x, y}, style);
+            ASSERT_TRUE(hit.has_value());
+            EXPECT_EQ(hit->object, cpu->object) << "at " << x << "," << y;
+            ASSERT_EQ(hit->point.has_value(), cpu->t.has_value()) << "at " << x << "," << y;
+            if (cpu->t) {
+                const glm::dvec3 want = rayThrough(st.cam, glm::dvec2(x, y) + 0.5).at(*cpu->t);
+                EXPECT_LE(glm::length(*hit->point - want), 1e-5 * *cpu->t + 1e-3) << "at " << x << "," << y;
+            }
+            buildings += cpu->object.has_value();
+            ++checked;
+            worstMs = std::max(worstMs, hit->gpuMs);
+        }
+    EXPECT_GE(buildings, 10);
+    std::printf("%s buildings: %d pixels checked (%d on buildings), pick pass at most %.1f ms GPU\n", n, checked,
+                buildings, worstMs);
 }
 
 class Highlight : public test::GpuTest {};
