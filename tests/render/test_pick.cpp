@@ -181,9 +181,12 @@ INSTANTIATE_TEST_SUITE_P(Culling, Pick, ::testing::Bool(),
 
 // The hit's point (the pass's depth read back, unprojected) is where the
 // CPU ray through the pixel's centre meets the visible face, building or
-// ground: within 1e-5 of the distance from the eye (float depth and
-// matrices) plus a millimetre. Nothing drawn at a pixel: no point.
+// ground, within pointTolerance. Nothing drawn at a pixel: no point.
 class PickPoint : public test::GpuTest {};
+
+// How far the picked point may be from the CPU's: 1e-5 of the distance
+// (float depth and matrices) and a millimetre.
+double pointTolerance(double distance) { return 1e-5 * distance + 1e-3; }
 
 TEST_F(PickPoint, IsWhereTheRayMeetsTheVisibleFace) {
     Stage st;
@@ -205,7 +208,7 @@ TEST_F(PickPoint, IsWhereTheRayMeetsTheVisibleFace) {
             ASSERT_TRUE(hit->point.has_value()) << "a face at " << x << "," << y;
             const glm::dvec3 want = r.at(*cpu->t);
             const double err = glm::length(*hit->point - want);
-            EXPECT_LE(err, 1e-5 * *cpu->t + 1e-3) << "at " << x << "," << y << ", " << *cpu->t << " m away";
+            EXPECT_LE(err, pointTolerance(*cpu->t)) << "at " << x << "," << y << ", " << *cpu->t << " m away";
             worst = std::max(worst, err / *cpu->t);
             ++faces;
         }
@@ -231,7 +234,7 @@ TEST_F(PickPoint, OnABigCityWhenAsked) {
     st.cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(big.city), float(kW) / float(kH));
     const render::Style style = plainStyle("panorama");
     int buildings = 0, checked = 0;
-    double worstMs = 0.0;
+    double worstMs = 0.0, worstMm = 0.0;
     for (uint32_t y = 4; y < kH; y += 24)
         for (uint32_t x = 6; x < kW; x += 32) {
             const auto cpu = cpuPickClear(st.cam, {x, y});
@@ -242,15 +245,21 @@ TEST_F(PickPoint, OnABigCityWhenAsked) {
             ASSERT_EQ(hit->point.has_value(), cpu->t.has_value()) << "at " << x << "," << y;
             if (cpu->t) {
                 const glm::dvec3 want = rayThrough(st.cam, glm::dvec2(x, y) + 0.5).at(*cpu->t);
-                EXPECT_LE(glm::length(*hit->point - want), 1e-5 * *cpu->t + 1e-3) << "at " << x << "," << y;
+                const double err = glm::length(*hit->point - want);
+                // Looser than in the small city: the pass's stretched projection puts
+                // the big city's long triangles (streets a kilometre long) far outside
+                // its 1 x 1 viewport, and lavapipe clips and interpolates their depth in
+                // float (measured: up to 2.2 mm, 5 to 30 m away).
+                EXPECT_LE(err, 1e-4 * *cpu->t + 3e-3) << "at " << x << "," << y << ", " << *cpu->t << " m away";
+                worstMm = std::max(worstMm, err * 1000.0);
             }
             buildings += cpu->object.has_value();
             ++checked;
             worstMs = std::max(worstMs, hit->gpuMs);
         }
     EXPECT_GE(buildings, 10);
-    std::printf("%s buildings: %d pixels checked (%d on buildings), pick pass at most %.1f ms GPU\n", n, checked,
-                buildings, worstMs);
+    std::printf("%s buildings: %d pixels checked (%d on buildings), points within %.2f mm, pick pass at most %.1f ms GPU\n",
+                n, checked, buildings, worstMm, worstMs);
 }
 
 class Highlight : public test::GpuTest {};
