@@ -246,7 +246,7 @@ TEST_F(PickPoint, OnABigCityWhenAsked) {
             if (cpu->t) {
                 const glm::dvec3 want = rayThrough(st.cam, glm::dvec2(x, y) + 0.5).at(*cpu->t);
                 const double err = glm::length(*hit->point - want);
-                // Looser than in the small city: the pass's stretched projection puts
+                // Looser than in the small city, probably as the pass's stretched projection puts
                 // the big city's long triangles (streets a kilometre long) far outside
                 // its 1 x 1 viewport, and lavapipe clips and interpolates their depth in
                 // float (measured: up to 2.2 mm, 5 to 30 m away).
