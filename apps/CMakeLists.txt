@@ -34,4 +34,5 @@ add_executable(vedute-view view/main.cpp view/path_recorder.cpp view/presenter.c
                            view/viewer.cpp view/window.cpp view/view_ui.cpp view/object_info.cpp view/glfw_ui_input.cpp
                            view/scene_loader.cpp view/view_scene.cpp view/viewer_loading.cpp)
 target_link_libraries(vedute-view PRIVATE vedute_cli vedute_engine vedute_ui glfw vedute_warnings)
+target_sources(vedute-view PRIVATE view/pick_pivot.cpp)  # the exact point under the cursor
 install(TARGETS vedute-view)

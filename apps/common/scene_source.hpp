@@ -5,6 +5,7 @@
 #include "common/app_options.hpp"
 
 #include "city/mesh.hpp"
+#include "models/object_attributes.hpp"
 #include "render/camera.hpp"
 
 #include <glm/vec3.hpp>
@@ -38,6 +39,7 @@ struct LoadedScene {
     std::vector<std::string> objectNames;
     double generateS = 0, meshS = 0;  // generating (or loading) and meshing, seconds
     std::vector<BuildingFacts> buildings;  // the synthetic city's, by building index (empty for a model)
+    models::ObjectAttributes attributes;   // a model's, per object: what its file says (models::LoadedModel)
 };
 
 // The share of a load done, 0..1 (the viewer's progress bar); it may throw

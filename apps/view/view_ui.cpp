@@ -78,8 +78,9 @@ void ViewUi::sayLayout() const {
     if (ui_.statsOpen()) say("statistics at " + pixels(ui_.stats().rect(), scale) + " (pixels)");
     if (!ui_.loadError().empty())
         say("load error at " + pixels(ui_.loadWindow().rect(), scale) + " (pixels): " + ui_.loadError());
-    if (ui_.shownObject())
-        say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
+    if (!ui_.shownObject()) return;
+    say("selection window at " + pixels(ui_.objectWindow().rect(), scale) + " (pixels): " + ui_.shownObject()->title);
+    for (const auto& [name, value] : ui_.shownObject()->rows) say("  " + name + ": " + value);
 }
 
 }  // namespace vedute::view

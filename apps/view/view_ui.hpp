@@ -25,7 +25,8 @@ class ViewUi {
 public:
     ViewUi(Viewer& viewer, Window& window, const ViewOptions& o);
     // After the run: where the open panel and overlay were (pixels), for
-    // scripted runs that compare screenshots with and without the UI.
+    // scripted runs that compare screenshots with and without the UI, and
+    // what the selection window lists ("  name: value" lines).
     void sayLayout() const;
 
 private:

@@ -15,6 +15,7 @@
 #pragma once
 
 #include "path_recorder.hpp"
+#include "pick_pivot.hpp"
 #include "presenter.hpp"
 #include "scene_loader.hpp"
 #include "view_options.hpp"
@@ -74,6 +75,8 @@ private:
         int button;
         bool pan;
         glm::dvec3 anchor;  // world: the point under the cursor at the press
+        glm::uvec2 pixel;   // the press's target pixel: its pick answer makes the anchor exact
+        bool exact = false;
     };
     void fitToWindow();
     void requestLoad(LoadRequest r);
@@ -89,6 +92,8 @@ private:
     void scriptedClicks(Input& in) const;
     void pollStyleFile();
     void requestPick(glm::dvec2 cursor);
+    glm::uvec2 targetPixel(glm::dvec2 cursor) const;
+    void requestPivot(glm::dvec2 cursor);
     void takePick();
     void handleInput(const Input& in);
     void onKey(const Input::Key& k);
@@ -115,7 +120,6 @@ private:
     render::Picker picker_;
     render::Style style_;
     render::CameraController camera_;
-    std::vector<render::Box> boxes_;
     render::Camera shown_;  // the last frame's camera
     PathRecorder recorder_;
     PathPlayer player_;
@@ -127,6 +131,10 @@ private:
     LoadCallback onLoad_;
     std::optional<ui::StyleFileWatcher> watcher_;  // the --style file, without a UI (the panel watches it otherwise)
     std::optional<glm::dvec2> pressAt_;            // where the left button went down (a click, unless it drags)
+    PickPivot pivot_;                              // the newest pick's exact point under the cursor
+    std::optional<glm::uvec2> selectAt_;           // a click's pixel: its pick answer selects
+    double selectAskedS_ = 0.0;                    // when (secondsNow) and at which frame it was asked
+    uint64_t selectAskedFrame_ = 0;
     std::optional<render::FrameStats> latest_;
     uint64_t frames_ = 0;                // counted: drawn while no load ran
     uint64_t scriptedAt_ = UINT64_MAX;   // the frame count whose scripted input has been given

@@ -15,6 +15,7 @@
 #include "../../apps/view/object_info.hpp"
 #include "../../apps/view/path_recorder.hpp"
 #include "../../apps/view/scene_loader.hpp"
+#include "../../apps/view/pick_pivot.hpp"
 #include "common/render_switches.hpp"
 #include "common/scene_source.hpp"
 #include "core/error.hpp"
@@ -23,6 +24,7 @@
 #include "render/style_write.hpp"
 
 #include <GLFW/glfw3.h>
+#include <nlohmann/json.hpp>
 #include <glm/geometric.hpp>
 #include <glm/vec4.hpp>
 #include <gtest/gtest.h>
@@ -412,11 +414,85 @@ TEST(ObjectInfo, SaysWhatTheSceneKnowsOfTheObject) {
     model.format = "CityJSON";
     model.mesh.buildings.resize(2);
     model.objectNames = {"NL.IMBAG.Pand.1", "NL.IMBAG.Pand.2"};
+    model.attributes.beginObject();
+    model.attributes.add("type", "BuildingPart");
+    model.attributes.beginObject();
+    model.attributes.add("type", "Building");
+    model.attributes.add("b3_dak_type", "slanted");
     const vedute::ui::ObjectInfo m = vedute::view::describeObject(model, 1);
     EXPECT_EQ(m.title, "object 1");
-    EXPECT_EQ(row(m, "name"), "NL.IMBAG.Pand.2");
+    EXPECT_EQ(row(m, "id"), "NL.IMBAG.Pand.2");
     EXPECT_EQ(row(m, "format"), "CityJSON");
+    EXPECT_EQ(row(m, "type"), "Building") << "the object's own attributes, not another's";
+    EXPECT_EQ(row(m, "b3_dak_type"), "slanted");
+    EXPECT_EQ(m.rows.size(), 4u);
     EXPECT_EQ(vedute::view::describeObject(model, 5).rows.size(), 0u) << "past the objects: the id only";
+}
+
+// A click on a loaded model's building: the selection window lists what its
+// file says of it (the CityObject's type and attributes, read here from the
+// file), printed by the viewer at exit.
+TEST(ViewerUi, TheSelectionWindowListsAModelObjectsAttributes) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    // One box building filling the view: the centre pixel is on it.
+    const std::string file = (dir / "house.city.json");
+    const std::string text =
+        R"({"type":"CityJSON","version":"2.0","transform":{"scale":[1,1,1],"translate":[0,0,0]},)"
+        R"("CityObjects":{"house-1":{"type":"Building","attributes":{"name":"Haus am See","yearOfConstruction":1911,)"
+        R"("roofs":{"shape":"gabled","tiles":["red","grey"]}},"geometry":[{"type":"Solid","lod":"1",)"
+        R"("boundaries":[[[[0,3,2,1]],[[4,5,6,7]],[[0,1,5,4]],[[1,2,6,5]],[[2,3,7,6]],[[3,0,4,7]]]]}]}},)"
+        R"("vertices":[[0,0,0],[20,0,0],[20,20,0],[0,20,0],[0,0,15],[20,0,15],[20,20,15],[0,20,15]]})";
+    std::ofstream(file) << text;
+    const CliResult v = view("--model " + file + " --width 320 --height 200 --frames 6 --click-at 2:160:100 --validate");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    ASSERT_NE(v.output.find("picked pixel 160,100: object 0 "), std::string::npos) << v.output;
+    ASSERT_NE(v.output.find("selection window at"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("vedute-view:   id: house-1\n"), std::string::npos) << v.output;
+    const auto obj = nlohmann::ordered_json::parse(text)["CityObjects"]["house-1"];
+    EXPECT_NE(v.output.find("vedute-view:   type: " + obj["type"].get<std::string>() + "\n"), std::string::npos) << v.output;
+    for (auto it = obj["attributes"].begin(); it != obj["attributes"].end(); ++it) {
+        const std::string at = "vedute-view:   " + it.key() + ": ";
+        const size_t p = v.output.find(at);
+        ASSERT_NE(p, std::string::npos) << it.key() << "\n" << v.output;
+        const std::string shown = v.output.substr(p + at.size(), v.output.find('\n', p + 1) - p - at.size());
+        if (it.value().is_string()) {
+            EXPECT_EQ(shown, it.value().get<std::string>());
+        } else {
+            EXPECT_EQ(nlohmann::ordered_json::parse(shown), it.value()) << shown;
+        }
+    }
+}
+
+// The pivot from pick answers: used while the cursor is on the answer's
+// pixel and the camera's ray through it still passes the point (within
+// PickPivot::kTolerance of the distance); a sky answer clears it.
+TEST(PickPivot, TheExactPointWhileItIsStillUnderTheCursor) {
+    vedute::view::PickPivot pivot;
+    vedute::render::Ray ray;
+    ray.origin = {0.0, 0.0, 100.0};
+    ray.dir = glm::normalize(glm::dvec3(1.0, 0.0, -1.0));
+    EXPECT_FALSE(pivot.at({10, 20}, ray).has_value()) << "no answer yet";
+    vedute::render::PickHit hit;
+    hit.pixel = {10, 20};
+    hit.point = glm::dvec3(50.0, 0.0, 50.0) - glm::dvec3(1000.0, 2000.0, 0.0);  // local
+    pivot.update(hit, {1000.0, 2000.0, 0.0});
+    const auto p = pivot.at({10, 20}, ray);
+    ASSERT_TRUE(p.has_value());
+    EXPECT_EQ(*p, glm::dvec3(50.0, 0.0, 50.0)) << "in world coordinates";
+    EXPECT_FALSE(pivot.at({11, 20}, ray).has_value()) << "another pixel";
+    const double along = std::sqrt(2.0) * 50.0;
+    vedute::render::Ray turned = ray;
+    turned.origin.y += 0.5 * vedute::view::PickPivot::kTolerance * along;
+    EXPECT_TRUE(pivot.at({10, 20}, turned).has_value()) << "within the tolerance";
+    turned.origin.y += 1.0 * vedute::view::PickPivot::kTolerance * along;
+    EXPECT_FALSE(pivot.at({10, 20}, turned).has_value()) << "the camera moved: stale";
+    vedute::render::Ray behind = ray;
+    behind.dir = -ray.dir;
+    EXPECT_FALSE(pivot.at({10, 20}, behind).has_value()) << "behind the eye";
+    hit.point.reset();
+    pivot.update(hit, {});
+    EXPECT_FALSE(pivot.at({10, 20}, ray).has_value()) << "sky";
 }
 
 // GLFW's input as the UI reads it: points and the HiDPI scale, a click

@@ -20,6 +20,9 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -30,7 +33,7 @@ namespace {
 
 struct Scene : test::SmallCity {
     std::vector<render::Box> boxes;  // by object (all of mesh.buildings)
-    Scene() : SmallCity(150, 5) {
+    Scene(uint32_t buildings, uint32_t seed) : SmallCity(buildings, seed) {
         for (const city::BuildingRange& b : mesh.buildings) {
             render::Box box{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
             for (uint32_t i = b.firstIndex; i < b.firstIndex + b.indexCount; ++i) {
@@ -42,8 +45,12 @@ struct Scene : test::SmallCity {
     }
 };
 
+// The city the helpers below pick in: the small one, or a big one while a
+// test sets `bigScene`.
+Scene* bigScene = nullptr;
 Scene& scene() {
-    static Scene s;
+    if (bigScene) return *bigScene;
+    static Scene s(150, 5);
     return s;
 }
 
@@ -92,6 +99,7 @@ void nearestIn(const render::Ray& r, uint32_t first, uint32_t count, double& bes
 // the ground or nothing. Generalized stand-ins are not drawn (generalization off).
 struct CpuHit {
     std::optional<uint32_t> object;
+    std::optional<double> t;  // along the ray to the face met first (building or ground); nullopt: sky
 };
 CpuHit cpuPick(const render::Ray& r) {
     const Scene& s = scene();
@@ -108,6 +116,7 @@ CpuHit cpuPick(const render::Ray& r) {
         nearestIn(r, b.firstIndex, b.indexCount, best, found);
         if (found) hit.object = o;
     }
+    if (best < std::numeric_limits<double>::max()) hit.t = best;
     return hit;
 }
 
@@ -169,6 +178,89 @@ TEST_P(Pick, TheObjectAtAPixelIsTheOneTheCpuRayMeetsFirst) {
 
 INSTANTIATE_TEST_SUITE_P(Culling, Pick, ::testing::Bool(),
                          [](const ::testing::TestParamInfo<bool>& i) { return i.param ? "GpuDriven" : "Direct"; });
+
+// The hit's point (the pass's depth read back, unprojected) is where the
+// CPU ray through the pixel's centre meets the visible face, building or
+// ground, within pointTolerance. Nothing drawn at a pixel: no point.
+class PickPoint : public test::GpuTest {};
+
+// How far the picked point may be from the CPU's: 1e-5 of the distance
+// (float depth and matrices) and a millimetre.
+double pointTolerance(double distance) { return 1e-5 * distance + 1e-3; }
+
+TEST_F(PickPoint, IsWhereTheRayMeetsTheVisibleFace) {
+    Stage st;
+    const render::Style style = plainStyle("panorama");
+    int faces = 0, sky = 0;
+    double worst = 0.0;
+    for (uint32_t y = 3; y < kH; y += 17)
+        for (uint32_t x = 5; x < kW; x += 21) {
+            const auto cpu = cpuPickClear(st.cam, {x, y});
+            if (!cpu) continue;
+            const auto hit = st.pick({x, y}, style);
+            ASSERT_TRUE(hit.has_value());
+            const render::Ray r = rayThrough(st.cam, glm::dvec2(x, y) + 0.5);
+            if (!cpu->t) {
+                EXPECT_FALSE(hit->point.has_value()) << "sky at " << x << "," << y;
+                ++sky;
+                continue;
+            }
+            ASSERT_TRUE(hit->point.has_value()) << "a face at " << x << "," << y;
+            const glm::dvec3 want = r.at(*cpu->t);
+            const double err = glm::length(*hit->point - want);
+            EXPECT_LE(err, pointTolerance(*cpu->t)) << "at " << x << "," << y << ", " << *cpu->t << " m away";
+            worst = std::max(worst, err / *cpu->t);
+            ++faces;
+        }
+    EXPECT_GE(faces, 40);
+    std::printf("picked points: %d faces, worst error %.2g of the distance; %d sky pixels\n", faces, worst, sky);
+}
+
+// The same on a big generated city, when asked: VEDUTE_PICK_CITY=N
+// buildings (a million take minutes to generate and draw on lavapipe, so
+// the suite skips it), seen from street level with GPU-driven culling and
+// occlusion: every clear pixel of a lattice picks the object the CPU ray
+// meets first, at the point where it meets it.
+TEST_F(PickPoint, OnABigCityWhenAsked) {
+    const char* n = std::getenv("VEDUTE_PICK_CITY");
+    if (!n) GTEST_SKIP() << "set VEDUTE_PICK_CITY=1000000 to pick in the million-building city";
+    Scene big(uint32_t(std::stoul(n)), 1);
+    bigScene = &big;
+    struct Reset {
+        ~Reset() { bigScene = nullptr; }
+    } reset;
+    Stage st;
+    st.renderer.settings().culling = true;
+    st.cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(big.city), float(kW) / float(kH));
+    const render::Style style = plainStyle("panorama");
+    int buildings = 0, checked = 0;
+    double worstMs = 0.0, worstMm = 0.0;
+    for (uint32_t y = 4; y < kH; y += 24)
+        for (uint32_t x = 6; x < kW; x += 32) {
+            const auto cpu = cpuPickClear(st.cam, {x, y});
+            if (!cpu) continue;
+            const auto hit = st.pick({x, y}, style);
+            ASSERT_TRUE(hit.has_value());
+            EXPECT_EQ(hit->object, cpu->object) << "at " << x << "," << y;
+            ASSERT_EQ(hit->point.has_value(), cpu->t.has_value()) << "at " << x << "," << y;
+            if (cpu->t) {
+                const glm::dvec3 want = rayThrough(st.cam, glm::dvec2(x, y) + 0.5).at(*cpu->t);
+                const double err = glm::length(*hit->point - want);
+                // Looser than in the small city, probably as the pass's stretched projection puts
+                // the big city's long triangles (streets a kilometre long) far outside
+                // its 1 x 1 viewport, and lavapipe clips and interpolates their depth in
+                // float (measured: up to 2.2 mm, 5 to 30 m away).
+                EXPECT_LE(err, 1e-4 * *cpu->t + 3e-3) << "at " << x << "," << y << ", " << *cpu->t << " m away";
+                worstMm = std::max(worstMm, err * 1000.0);
+            }
+            buildings += cpu->object.has_value();
+            ++checked;
+            worstMs = std::max(worstMs, hit->gpuMs);
+        }
+    EXPECT_GE(buildings, 10);
+    std::printf("%s buildings: %d pixels checked (%d on buildings), points within %.2f mm, pick pass at most %.1f ms GPU\n",
+                n, checked, buildings, worstMm, worstMs);
+}
 
 class Highlight : public test::GpuTest {};
 
