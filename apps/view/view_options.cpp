@@ -63,6 +63,8 @@ cli::Parser makeViewParser() {
     p.section("Style panel and statistics");
     p.flag("no-ui", "no style panel, statistics or selection window (frames exactly as vedute-capture's)");
     p.flag("stats", "the statistics overlay open at start (F2 toggles it)");
+    p.option("ui-scale", "S", "0", "the panel's and overlays' size (0.5..4; 0: the display's content scale, "
+                                   "e.g. 2 where Xft.dpi is 192)");
     p.flag("screenshot-ui", "screenshots (F12, --screenshot) with the panel and overlay in them (else left out)");
     p.option("style-replace-at", "FRAME:FILE,...", "",
              "after FRAME frames write FILE over the --style file, as an editor would (tests of reloading)");
@@ -192,6 +194,9 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     o.style = cli::readStyle(p);
     o.noUi = p.isSet("no-ui");
     o.statsAtStart = p.isSet("stats");
+    o.uiScale = float(p.real("ui-scale", 0.0, 4.0));
+    if (o.uiScale > 0.0f && o.uiScale < 0.5f) throw Error("--ui-scale: " + std::to_string(o.uiScale) +
+                                                          " is below 0.5 (0 takes the display's)");
     o.screenshotUi = p.isSet("screenshot-ui");
     if (o.screenshotUi && o.noUi) throw Error("--screenshot-ui: there is no UI with --no-ui");
     if (o.screenshotUi && o.screenshotScale != 1)

@@ -73,6 +73,7 @@ struct ViewOptions {
     // screenshots with the UI in them; the --style file, watched (empty: a
     // built-in style).
     bool noUi = false, statsAtStart = false, screenshotUi = false;
+    float uiScale = 0.0f;  // 0: the window's content scale over its framebuffer scale
     std::string styleFile;
     std::vector<ScriptedStyleWrite> styleWrites;  // by frame
     std::vector<ScriptedClick> clicks;            // by frame

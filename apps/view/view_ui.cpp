@@ -26,9 +26,25 @@ std::string pixels(glm::vec4 r, glm::vec2 scale) {
 
 }  // namespace
 
+namespace {
+
+// The UI's scale: as asked, or the display's content scale beyond what the
+// framebuffer already has (macOS: a 2x framebuffer and content scale 2 is 1;
+// X11 with Xft.dpi 192: the same framebuffer, content scale 2 is 2).
+float uiScaleFor(const ViewOptions& o, const Window& window) {
+    if (o.uiScale > 0.0f) return o.uiScale;
+    const double framebuffer = double(window.framebufferSize().width) / window.windowSize().x;
+    return std::clamp(float(window.contentScale() / std::max(framebuffer, 1e-3)), 0.5f, 4.0f);
+}
+
+}  // namespace
+
 ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o)
     : viewer_(viewer),
-      window_(window), o_(o), ui_(viewer.renderer(), {.panelOpen = false, .statsOpen = o.statsAtStart}) {
+      window_(window),
+      o_(o),
+      ui_(viewer.renderer(), {.panelOpen = false, .statsOpen = o.statsAtStart, .scale = uiScaleFor(o, window)}) {
+    if (ui_.scale() != 1.0f) say("UI scale " + std::to_string(ui_.scale()));
     if (!o.styleFile.empty()) {
         ui_.watchStyleFile(o.styleFile);
         ui_.panel().filePath() = o.styleFile;

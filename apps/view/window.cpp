@@ -7,6 +7,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace vedute::view {
@@ -76,6 +77,12 @@ glm::dvec2 Window::windowSize() const {
     int w = 0, h = 0;
     glfwGetWindowSize(window_, &w, &h);
     return {double(std::max(w, 1)), double(std::max(h, 1))};
+}
+
+double Window::contentScale() const {
+    float x = 1.0f, y = 1.0f;
+    glfwGetWindowContentScale(window_, &x, &y);
+    return std::isfinite(x) && x > 0.0f ? double(x) : 1.0;
 }
 
 void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }

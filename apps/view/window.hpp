@@ -58,6 +58,7 @@ public:
     void requestClose();
     VkExtent2D framebufferSize() const;  // pixels (HiDPI: more than the window size)
     glm::dvec2 windowSize() const;       // screen units, what the cursor is measured in
+    double contentScale() const;         // the display's DPI over the platform's default (X11: Xft.dpi / 96)
     void setSize(int width, int height);
     // Polls events; while the window has no pixels (minimised) waits for
     // events instead of spinning, until it has or is closed.

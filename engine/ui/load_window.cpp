@@ -1,4 +1,5 @@
 #include "ui/load_window.hpp"
+#include "ui/ui_scale.hpp"
 
 #include <imgui.h>
 
@@ -10,7 +11,7 @@ void LoadWindow::draw(const std::optional<LoadProgress>& loading, std::string& e
     rect_ = glm::vec4(0.0f);
     if (!loading && error.empty()) return;
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, 10.0f), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x * 0.5f, scaled(10.0f)), ImGuiCond_Always, ImVec2(0.5f, 0.0f));
     ImGui::SetNextWindowBgAlpha(1.0f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
@@ -18,7 +19,7 @@ void LoadWindow::draw(const std::optional<LoadProgress>& loading, std::string& e
     if (ImGui::Begin("Loading", nullptr, flags)) {
         if (loading) {
             ImGui::Text("Loading %s", loading->name.c_str());
-            ImGui::ProgressBar(std::clamp(loading->fraction, 0.0f, 1.0f), ImVec2(300.0f, 0.0f));
+            ImGui::ProgressBar(std::clamp(loading->fraction, 0.0f, 1.0f), ImVec2(scaled(300.0f), 0.0f));
         }
         if (!error.empty()) {
             if (loading) ImGui::Separator();

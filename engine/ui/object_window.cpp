@@ -1,4 +1,5 @@
 #include "ui/object_window.hpp"
+#include "ui/ui_scale.hpp"
 
 #include <imgui.h>
 
@@ -21,8 +22,8 @@ std::string clipped(const std::string& v) {
 // True when a row is wider than that: its value wraps.
 bool sizeConstraints(const ObjectInfo& info) {
     const ImGuiIO& io = ImGui::GetIO();
-    const float maxWidth = std::max(120.0f, std::min(ObjectWindow::kMaxWidth, io.DisplaySize.x - 20.0f));
-    const float maxHeight = std::max(80.0f, io.DisplaySize.y * 0.5f);
+    const float maxWidth = std::max(scaled(120.0f), std::min(scaled(ObjectWindow::kMaxWidth), io.DisplaySize.x - scaled(20.0f)));
+    const float maxHeight = std::max(scaled(80.0f), io.DisplaySize.y * 0.5f);
     const float gap = ImGui::GetStyle().CellPadding.x * 4.0f + ImGui::GetStyle().WindowPadding.x * 2.0f;
     float names = 0.0f, values = 0.0f;  // the table's columns fit their widest cell
     for (const auto& [name, value] : info.rows) {
@@ -39,7 +40,7 @@ bool sizeConstraints(const ObjectInfo& info) {
 
 void ObjectWindow::draw(const ObjectInfo& info) {
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(10.0f, io.DisplaySize.y - 10.0f), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+    ImGui::SetNextWindowPos(ImVec2(scaled(10.0f), io.DisplaySize.y - scaled(10.0f)), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
     ImGui::SetNextWindowBgAlpha(1.0f);
     const bool wrap = sizeConstraints(info);
     // No NoDecoration: it would take the scrollbar too.

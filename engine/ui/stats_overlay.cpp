@@ -1,4 +1,5 @@
 #include "ui/stats_overlay.hpp"
+#include "ui/ui_scale.hpp"
 
 #include "vk/context.hpp"
 
@@ -36,7 +37,7 @@ void StatsOverlay::drawCulling(const render::FrameStats& s) const {
 
 void StatsOverlay::draw(const vk::Context& ctx) {
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - 10.0f, 10.0f), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
+    ImGui::SetNextWindowPos(ImVec2(io.DisplaySize.x - scaled(10.0f), scaled(10.0f)), ImGuiCond_Always, ImVec2(1.0f, 0.0f));
     ImGui::SetNextWindowBgAlpha(0.9f);
     const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoFocusOnAppearing |
@@ -47,7 +48,7 @@ void StatsOverlay::draw(const vk::Context& ctx) {
         std::array<float, kHistory> ordered{};
         for (size_t i = 0; i < count_; ++i) ordered[i] = frameMs_[(next_ + kHistory - count_ + i) % kHistory];
         const float top = std::max(33.4f, *std::max_element(ordered.begin(), ordered.end()));
-        ImGui::PlotLines("##frametime", ordered.data(), int(count_), 0, "frame ms", 0.0f, top, ImVec2(240, 48));
+        ImGui::PlotLines("##frametime", ordered.data(), int(count_), 0, "frame ms", 0.0f, top, ImVec2(scaled(240.0f), scaled(48.0f)));
         if (latest_) {
             const render::FrameStats& s = *latest_;
             ImGui::Text("frame %llu: GPU %.2f ms, CPU record %.2f ms", static_cast<unsigned long long>(s.frame),

@@ -1,4 +1,5 @@
 #include "ui/style_panel.hpp"
+#include "ui/ui_scale.hpp"
 
 #include "core/error.hpp"
 #include "render/light_style_file.hpp"
@@ -55,8 +56,8 @@ bool StylePanel::draw(render::Style& style, render::FrameSettings& settings) {
     widgets_.beginFrame();
     bool changed = pollWatcher(style);
     const ImGuiIO& io = ImGui::GetIO();
-    ImGui::SetNextWindowPos(ImVec2(10.0f, 10.0f), ImGuiCond_FirstUseEver);
-    const ImVec2 initial(std::min(400.0f, io.DisplaySize.x * 0.6f), std::max(100.0f, io.DisplaySize.y - 20.0f));
+    ImGui::SetNextWindowPos(ImVec2(scaled(10.0f), scaled(10.0f)), ImGuiCond_FirstUseEver);
+    const ImVec2 initial(std::min(scaled(400.0f), io.DisplaySize.x * 0.6f), std::max(scaled(100.0f), io.DisplaySize.y - scaled(20.0f)));
     ImGui::SetNextWindowSize(initial, ImGuiCond_FirstUseEver);
     if (ImGui::Begin("Style", nullptr, ImGuiWindowFlags_MenuBar)) {
         menu(style, changed);
@@ -142,7 +143,7 @@ bool StylePanel::frameSettings(render::FrameSettings& f) {
 // azimuth (up: north, or the view direction for camera-relative light), its
 // distance the elevation (centre 90 degrees, rim 0). Drag to move the light.
 bool StylePanel::lightPad(render::LightStyle& l) {
-    const float size = 120.0f, radius = size * 0.5f - 4.0f;
+    const float size = scaled(120.0f), radius = size * 0.5f - scaled(4.0f);
     const ImVec2 p0 = ImGui::GetCursorScreenPos();
     const ImVec2 centre(p0.x + size * 0.5f, p0.y + size * 0.5f);
     ImGui::InvisibleButton("light pad", ImVec2(size, size));
@@ -164,7 +165,7 @@ bool StylePanel::lightPad(render::LightStyle& l) {
     dl->AddLine(ImVec2(centre.x, centre.y - radius), ImVec2(centre.x, centre.y + radius), IM_COL32(120, 120, 120, 255));
     dl->AddLine(ImVec2(centre.x - radius, centre.y), ImVec2(centre.x + radius, centre.y), IM_COL32(120, 120, 120, 255));
     const float r = radius * (1.0f - l.elevationDeg / 90.0f), a = glm::radians(l.azimuthDeg);
-    dl->AddCircleFilled(ImVec2(centre.x + r * std::sin(a), centre.y - r * std::cos(a)), 5.0f,
+    dl->AddCircleFilled(ImVec2(centre.x + r * std::sin(a), centre.y - r * std::cos(a)), scaled(5.0f),
                         IM_COL32(255, 220, 90, 255));
     return changed;
 }

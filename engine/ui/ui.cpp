@@ -1,4 +1,5 @@
 #include "ui/ui.hpp"
+#include "ui/ui_scale.hpp"
 
 #include "render/renderer.hpp"
 #include "ui/ui_draw_data.hpp"
@@ -7,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstring>
 
@@ -28,10 +30,14 @@ private:
     ImGuiContext* previous_;
 };
 
-UiFontAtlas buildFont(ImGuiIO& io) {
+UiFontAtlas buildFont(ImGuiIO& io, float scale) {
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
-    io.Fonts->AddFontDefault();  // ProggyClean, built in: no font files
+    ImFontConfig font;  // as AddFontDefault() sets it without a template: a pixel font, unfiltered
+    font.OversampleH = font.OversampleV = 1;
+    font.PixelSnapH = true;
+    font.SizePixels = std::round(kBaseFontPixels * scale);  // ProggyClean, built in: no font files
+    io.Fonts->AddFontDefault(&font);
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
     io.Fonts->SetTexID(ImTextureID(nullptr));  // one texture: the pass binds it for every command
     UiFontAtlas atlas;
@@ -73,7 +79,8 @@ Ui::Ui(render::Renderer& renderer, const UiOptions& options) : renderer_(rendere
     // Opaque windows: blended in the linear target, ImGui's 94 % dark
     // background over a pale city reads as grey.
     ImGui::GetStyle().Colors[ImGuiCol_WindowBg].w = 1.0f;
-    const UiFontAtlas font = buildFont(io);
+    ImGui::GetStyle().ScaleAllSizes(options.scale);
+    const UiFontAtlas font = buildFont(io, options.scale);
     ImGui::SetCurrentContext(previous);
     channel_ = std::make_shared<UiChannel>();
     renderer.addPass(std::make_unique<UiPass>(renderer.context(), renderer.formats(), font, channel_));

@@ -35,6 +35,10 @@ struct UiOptions {
     bool panelOpen = true;
     bool statsOpen = false;
     float fontScale = 1.0f;  // beyond the framebuffer scale (HiDPI is the viewer's framebufferScale)
+    // Everything (the font's pixels, padding, fixed widths) times this, for
+    // displays whose content scale is above 1 at the framebuffer's own scale
+    // (X11, Windows: Xft.dpi 192 is 2); the font is rasterized at the size.
+    float scale = 1.0f;
 };
 
 class Ui {
@@ -60,6 +64,7 @@ public:
 
     void setPanelOpen(bool open) { options_.panelOpen = open; }
     bool panelOpen() const { return options_.panelOpen; }
+    float scale() const { return options_.scale; }
     void setStatsOpen(bool open) { options_.statsOpen = open; }
     bool statsOpen() const { return options_.statsOpen; }
     // The switch for screenshots: off, frames have no UI in them.

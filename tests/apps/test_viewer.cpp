@@ -656,6 +656,39 @@ TEST(ViewerLoading, ABrokenDroppedFileLeavesTheSceneAndSaysWhy) {
     EXPECT_NE(cli.output.find(": 3 frames in"), std::string::npos) << cli.output;
 }
 
+// HiDPI on X11: a display whose Xft.dpi is 192 has a content scale of 2
+// (the framebuffer stays the window's size), so the UI is drawn twice as
+// large: the statistics overlay (its rows fixed, their text not) twice as
+// tall and twice as far from the corner, within 2 %; --ui-scale 1 draws it
+// as on a plain display. (-noreset: Xvfb would forget the property when
+// xprop disconnects.)
+TEST(Viewer, AHighDpiDisplayScalesTheUi) {
+    REQUIRE_DISPLAY();
+    if (std::system("command -v xprop >/dev/null 2>&1") != 0) {
+        if (underCi()) FAIL() << "xprop is missing (x11-utils, scripts/install-deps.sh); CI=true needs it";
+        GTEST_SKIP() << "no xprop (install x11-utils) to set the display's Xft.dpi";
+    }
+    const std::string run = std::string(VEDUTE_VIEW_EXE) + " --buildings 50 --width 900 --height 1000 --frames 2 --stats";
+    const auto onDpi = [&](const std::string& dpi, const std::string& args) {
+        return runCommand("xvfb-run -a -s '-noreset -screen 0 1920x1080x24' sh -c 'xprop -root -f RESOURCE_MANAGER "
+                          "8s -set RESOURCE_MANAGER \"Xft.dpi: " + dpi + "\" && " + run + " " + args + "'");
+    };
+    const CliResult plain = onDpi("96", ""), high = onDpi("192", ""), asked = onDpi("192", "--ui-scale 1");
+    for (const CliResult* r : {&plain, &high, &asked}) ASSERT_EQ(r->exitCode, 0) << r->output;
+    EXPECT_EQ(plain.output.find("UI scale"), std::string::npos) << plain.output;
+    EXPECT_NE(high.output.find("UI scale 2.0"), std::string::npos) << high.output;
+    const auto a = printedRect(plain.output, "statistics"), b = printedRect(high.output, "statistics"),
+               c = printedRect(asked.output, "statistics");
+    ASSERT_TRUE(a && b && c) << plain.output << high.output << asked.output;
+    const float tall = a->w - a->y;
+    EXPECT_NEAR((b->w - b->y) / tall, 2.0f, 0.04f) << plain.output << high.output;
+    EXPECT_NEAR(b->y / a->y, 2.0f, 0.04f);
+    EXPECT_NEAR(c->w - c->y, tall, 1.0f) << asked.output;
+    const CliResult bad = viewWithoutDisplay("--ui-scale 0.2");
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_NE(bad.output.find("--ui-scale"), std::string::npos) << bad.output;
+}
+
 // Closing the window while a load runs abandons it (at its next progress
 // report) and waits for its thread: the run ends, exit 0.
 TEST(ViewerLoading, ClosingDuringALoadCancelsIt) {
