@@ -13,7 +13,7 @@ packages=(
   libgtest-dev libgmock-dev
   clang libclang-rt-14-dev
   libimgui-dev
-  xvfb xauth x11-utils
+  xvfb xauth x11-utils libx11-dev
   python3
 )
 

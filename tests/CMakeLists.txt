@@ -55,6 +55,17 @@ if(TARGET vedute_apps_tests)
                                            ${PROJECT_SOURCE_DIR}/apps/view/scene_loader.cpp)
 endif()
 
+# The minimise test's stand-in for a window manager (Xvfb has none): it sets
+# the viewer window's WM_STATE as one does.
+find_package(X11)
+if(TARGET vedute_apps_tests AND X11_FOUND)
+  add_executable(x11_window_state apps/tools/x11_window_state.cpp)
+  target_include_directories(x11_window_state PRIVATE ${X11_INCLUDE_DIR})
+  target_link_libraries(x11_window_state PRIVATE ${X11_LIBRARIES} vedute_warnings)
+  add_dependencies(vedute_apps_tests x11_window_state)
+  target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_X11_WINDOW_STATE_EXE="$<TARGET_FILE:x11_window_state>")
+endif()
+
 # The fuzz targets (tests/fuzz/) replayed without libFuzzer over their seeds
 # and kept findings, in this build (under the sanitizers in build-asan):
 # ctest FuzzReplay.<name>. scripts/fuzz.sh fuzzes them with clang.

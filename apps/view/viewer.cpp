@@ -129,7 +129,8 @@ int Viewer::run() {
     const double start = secondsNow();
     double last = start;
     while (!window_.shouldClose()) {
-        window_.pollEvents();
+        if (const double hiddenS = window_.pollEvents(); hiddenS > 0.0)
+            say("minimised for " + std::to_string(hiddenS) + " s: no frames drawn meanwhile");
         if (window_.shouldClose()) break;
         pollLoader();
         // Scripted input once per counted frame, never while a load runs.

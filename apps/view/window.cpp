@@ -7,6 +7,7 @@
 #include <GLFW/glfw3.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <string>
 
@@ -87,11 +88,18 @@ double Window::contentScale() const {
 
 void Window::setSize(int width, int height) { glfwSetWindowSize(window_, width, height); }
 
-void Window::pollEvents() {
+double Window::pollEvents() {
     glfwPollEvents();
-    for (VkExtent2D fb = framebufferSize(); (fb.width == 0 || fb.height == 0) && !shouldClose();
-         fb = framebufferSize())
-        glfwWaitEvents();  // minimised: sleep until something happens
+    // Minimised: sleep until something happens. Windows and Wayland report
+    // a 0 x 0 framebuffer; X11 keeps the size and only says iconified.
+    const auto hidden = [this] {
+        const VkExtent2D fb = framebufferSize();
+        return fb.width == 0 || fb.height == 0 || glfwGetWindowAttrib(window_, GLFW_ICONIFIED) == GLFW_TRUE;
+    };
+    if (!hidden()) return 0.0;
+    const auto t0 = std::chrono::steady_clock::now();
+    while (hidden() && !shouldClose()) glfwWaitEvents();
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
 bool Window::keyHeld(int key) const { return glfwGetKey(window_, key) == GLFW_PRESS; }

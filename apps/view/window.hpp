@@ -60,9 +60,10 @@ public:
     glm::dvec2 windowSize() const;       // screen units, what the cursor is measured in
     double contentScale() const;         // the display's DPI over the platform's default (X11: Xft.dpi / 96)
     void setSize(int width, int height);
-    // Polls events; while the window has no pixels (minimised) waits for
-    // events instead of spinning, until it has or is closed.
-    void pollEvents();
+    // Polls events; while the window is minimised (no pixels, or iconified)
+    // waits for events instead of spinning, until it is back or closed.
+    // Returns the seconds it waited (0: it was not minimised).
+    double pollEvents();
     bool keyHeld(int key) const;
     bool buttonHeld(int button) const;
     Input takeInput();  // and starts gathering the next

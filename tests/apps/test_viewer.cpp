@@ -689,6 +689,27 @@ TEST(Viewer, AHighDpiDisplayScalesTheUi) {
     EXPECT_NE(bad.output.find("--ui-scale"), std::string::npos) << bad.output;
 }
 
+#ifdef VEDUTE_X11_WINDOW_STATE_EXE
+// Minimised, the viewer sleeps in glfwWaitEvents (no frame drawn, no busy
+// loop) until it is restored, then draws on. Xvfb has no window manager:
+// x11_window_state plays its part (WM_STATE Iconic for 1.5 s, then Normal).
+TEST(Viewer, MinimisedItSleepsUntilRestored) {
+    REQUIRE_DISPLAY();
+    const std::string state = VEDUTE_X11_WINDOW_STATE_EXE;
+    const std::string script = std::string(VEDUTE_VIEW_EXE) +
+                               " --buildings 50 --width 320 --height 200 --frames 100 & " + state +
+                               " Vedute iconic && sleep 1.5 && " + state + " Vedute normal; wait $!";
+    const CliResult r = runCommand(kXvfb + "sh -c '" + script + "'");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const size_t at = r.output.find("vedute-view: minimised for ");
+    ASSERT_NE(at, std::string::npos) << r.output;
+    const double seconds = std::atof(r.output.c_str() + at + 27);
+    EXPECT_GE(seconds, 1.0) << r.output;
+    EXPECT_LT(seconds, 10.0) << r.output;
+    EXPECT_NE(r.output.find(": 100 frames in"), std::string::npos) << "it draws on once restored\n" << r.output;
+}
+#endif
+
 // Closing the window while a load runs abandons it (at its next progress
 // report) and waits for its thread: the run ends, exit 0.
 TEST(ViewerLoading, ClosingDuringALoadCancelsIt) {
