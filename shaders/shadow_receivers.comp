@@ -54,7 +54,7 @@ void mark(uint cascade, vec3 lo, vec3 hi) {
     // Its depth likewise: the bias, the normal offset and a metre (NDC depth per metre: the z row).
     const float perMetre = length(vec3(m[0][2], m[1][2], m[2][2]));
     farthest -= frame.cascadeBias[cascade] + (offset + 1.0) * perMetre;
-    const uint value = floatBitsToUint(2.0 - farthest);
+    const uint value = floatBitsToUint(max(2.0 - farthest, 0.0));  // ordered as uints only when not negative
     const int G = int(SHADOW_RECEIVER_GRID);
     const ivec2 ca = clamp(ivec2(floor((a * 0.5 + 0.5) * float(G))), ivec2(0), ivec2(G - 1));
     const ivec2 cb = clamp(ivec2(floor((b * 0.5 + 0.5) * float(G))), ivec2(0), ivec2(G - 1));

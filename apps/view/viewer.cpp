@@ -243,7 +243,7 @@ void Viewer::onButton(const Input::Button& b) {
     const bool pan = b.button == GLFW_MOUSE_BUTTON_RIGHT || b.button == GLFW_MOUSE_BUTTON_MIDDLE ||
                      (b.button == GLFW_MOUSE_BUTTON_LEFT && (b.mods & GLFW_MOD_SHIFT));
     if (b.button != GLFW_MOUSE_BUTTON_LEFT && !pan) return;
-    drag_ = Drag{b.button, pan, pointUnder(b.at), targetPixel(b.at)};
+    drag_ = Drag{b.button, pan, pointUnder(b.at), targetPixel(b.at), renderer_.frameNumber()};
     requestPivot(b.at);  // its answer makes the anchor exact, a frame or two into the drag
 }
 
@@ -315,7 +315,7 @@ void Viewer::takePick() {
     const std::optional<render::PickHit> hit = picker_.take();
     if (!hit || hit->frame < sceneSince_) return;  // from a frame of the scene before
     pivot_.update(*hit, camera_.origin());
-    if (drag_ && !drag_->exact && drag_->pixel == hit->pixel && hit->point) {
+    if (drag_ && !drag_->exact && drag_->pixel == hit->pixel && hit->frame > drag_->since && hit->point) {
         drag_->anchor = camera_.toWorld(*hit->point);
         drag_->exact = true;
     }

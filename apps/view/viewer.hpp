@@ -76,6 +76,7 @@ private:
         bool pan;
         glm::dvec3 anchor;  // world: the point under the cursor at the press
         glm::uvec2 pixel;   // the press's target pixel: its pick answer makes the anchor exact
+        uint64_t since = 0;  // the renderer's frame at the press: answers from before are not its
         bool exact = false;
     };
     void fitToWindow();

@@ -91,6 +91,8 @@ void Viewer::install(LoadResult& r) {
     picker_.select(std::nullopt);
     drag_.reset();
     pressAt_.reset();
+    selectAt_.reset();  // its answer, if it comes, is the old scene's (takePick drops it)
+    pivot_ = PickPivot{};
     frameCamera();
     if (o_.play && first) player_.start(render::loadCameraPath(o_.cameraPath));
     say("loaded " + r.name + ": " + std::to_string(current_.scene->objects) + " objects, " +

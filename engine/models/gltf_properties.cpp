@@ -5,6 +5,7 @@
 #include "models/gltf_value_json.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstring>
 #include <limits>
 
@@ -19,6 +20,7 @@ constexpr uint64_t kShownElements = 1024;       // of an array value read; the r
 // Elements read for one model at most: instancing can make millions of
 // objects share one feature's long array; past this, values are unreadable.
 constexpr uint64_t kMaxElementReads = uint64_t(1) << 26;
+constexpr uint64_t kMaxStringBytes = uint64_t(256) << 20;  // string bytes copied per model, all values together
 
 std::string stringOf(const tinygltf::Value& v, const std::string& fallback = {}) {
     return v.IsString() ? v.Get<std::string>() : fallback;
@@ -106,8 +108,9 @@ bool FeatureProperties::column(const tinygltf::Value& schema, const tinygltf::Va
         const tinygltf::Value& values = member(en, "values");
         for (size_t i = 0; i < values.ArrayLen(); ++i) {
             const tinygltf::Value& e = values.Get(int(i));
-            if (member(e, "value").IsNumber())
-                col.enumNames[int64_t(member(e, "value").GetNumberAsDouble())] = stringOf(member(e, "name"));
+            const double v = member(e, "value").IsNumber() ? member(e, "value").GetNumberAsDouble() : 0.5;
+            if (std::fabs(v) < 9.0e15 && v == std::floor(v))  // a whole number an int64 holds exactly
+                col.enumNames[int64_t(v)] = stringOf(member(e, "name"));
         }
     } else if (col.type != "STRING" && col.type != "BOOLEAN") {
         col.componentType = stringOf(member(def, "componentType"));
@@ -202,7 +205,12 @@ bool FeatureProperties::element(const Column& col, uint64_t e, uint64_t k, Json&
             !readUnsigned(col.stringOffsets.data, col.stringOffsets.size, e + 1, col.stringOffsetBytes, b) || a > b ||
             b > col.values.size)
             return false;
-        out = std::string(reinterpret_cast<const char*>(col.values.data + a), size_t(b - a));
+        // Cut here, not only when stored: offsets may name the whole view
+        // for every element (a small file, gigabytes of copies).
+        const uint64_t n = std::min<uint64_t>(b - a, ObjectAttributes::kMaxValueBytes + 1);
+        if (bytesCopied_ + n > kMaxStringBytes) return false;
+        bytesCopied_ += n;
+        out = std::string(reinterpret_cast<const char*>(col.values.data + a), size_t(n));
         return true;
     }
     if (col.components == 1) {
@@ -261,16 +269,26 @@ bool FeatureProperties::value(const Column& col, uint64_t row, Json& out) const 
     return read(false, out);
 }
 
+// A node's extras as entries, made once per node: an instanced node's
+// objects (up to millions) share them.
+const std::vector<std::pair<std::string, std::string>>& FeatureProperties::extrasOf(int node) {
+    const auto found = extras_.find(node);
+    if (found != extras_.end()) return found->second;
+    std::vector<std::pair<std::string, std::string>>& entries = extras_[node];
+    const Json extras = toJson(m_.nodes[size_t(node)].extras);
+    if (extras.is_object())
+        for (auto it = extras.begin(); it != extras.end(); ++it) entries.emplace_back("extras." + it.key(), jsonText(it.value()));
+    else if (!extras.is_null())
+        entries.emplace_back("extras", jsonText(extras));
+    return entries;
+}
+
 void FeatureProperties::append(const Instance& in, uint32_t feature, int tableIndex, ObjectAttributes& out) {
     out.beginObject();
     if (in.node >= 0 && size_t(in.node) < m_.nodes.size()) {
         const tinygltf::Node& node = m_.nodes[size_t(in.node)];
         if (!node.name.empty()) out.add("node", node.name);
-        const Json extras = toJson(node.extras);
-        if (extras.is_object())
-            for (auto it = extras.begin(); it != extras.end(); ++it) out.add("extras." + it.key(), jsonText(it.value()));
-        else if (!extras.is_null())
-            out.add("extras", jsonText(extras));
+        for (const auto& [key, text] : extrasOf(in.node)) out.add(key, text);
     }
     if (in.mesh >= 0 && size_t(in.mesh) < m_.meshes.size() && !m_.meshes[size_t(in.mesh)].name.empty())
         out.add("mesh", m_.meshes[size_t(in.mesh)].name);

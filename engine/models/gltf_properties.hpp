@@ -73,12 +73,15 @@ private:
     bool value(const Column& col, uint64_t row, nlohmann::ordered_json& out) const;
     bool element(const Column& col, uint64_t e, uint64_t k, nlohmann::ordered_json& out) const;
     bool number(const Column& col, uint64_t index, uint64_t k, int c, nlohmann::ordered_json& out) const;
+    const std::vector<std::pair<std::string, std::string>>& extrasOf(int node);
 
     const tinygltf::Model& m_;
     const Accessors& acc_;
     std::map<int, Table> tables_;
     uint64_t unreadable_ = 0;
-    mutable uint64_t reads_ = 0;  // elements read so far (a budget: see the .cpp)
+    mutable uint64_t reads_ = 0;        // elements read so far (a budget: see the .cpp)
+    mutable uint64_t bytesCopied_ = 0;  // string bytes read so far (a budget too)
+    std::map<int, std::vector<std::pair<std::string, std::string>>> extras_;  // by node
 };
 
 }  // namespace vedute::models::gltf
