@@ -21,24 +21,10 @@ using vedute::city::SurfaceClass;
 
 namespace {
 
-std::string dataFile(const std::string& rel) {
-    auto dir = vedute::test::testDataDir();
-    return dir ? (fs::path(*dir) / rel).string() : std::string();
-}
+#define REQUIRE_DATA(rel) VEDUTE_REQUIRE_DATA(rel)
 
-#define REQUIRE_DATA(rel)                                                                \
-    const std::string file = dataFile(rel);                                              \
-    if (file.empty()) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";      \
-    ASSERT_TRUE(fs::exists(file)) << file
-
-// A file in a per-test temporary folder.
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() / ("vedute_cj_" + std::string(info->name()));
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_cj_", name, text);
 }
 
 size_t triangleCount(const LoadedModel& m) { return m.mesh.indices.size() / 3; }
@@ -232,7 +218,7 @@ TEST(CityJson, LodSelectionCountsExactly) {
 TEST(CityJson, CityJsonSeqMatchesTheSameDataAsOneDocument) {
     REQUIRE_DATA("cityjson-3dbag-samples/cjseq/3dbag_b2.city.jsonl");
     const LoadedModel seq = loadCityJson(file, {});
-    const LoadedModel one = loadCityJson(dataFile("cityjson-3dbag-samples/cjseq/3dbag_b2.city.json"), {});
+    const LoadedModel one = loadCityJson(vedute::test::testDataFile("cityjson-3dbag-samples/cjseq/3dbag_b2.city.json"), {});
     // Two BuildingParts with LoD2.2 solids (their parent Buildings have no geometry).
     EXPECT_EQ(seq.mesh.buildings.size(), 2u);
     EXPECT_EQ(one.mesh.buildings.size(), 2u);
@@ -262,7 +248,7 @@ TEST(CityJson, SeqFilesWithFootprintParentsDrawTheParts) {
     const LoadedModel f = loadCityJson(file, lod0);
     EXPECT_EQ(f.mesh.buildings.size(), 104u);
 
-    const std::string subset = dataFile("cityjson-3dbag-samples/duckdb-cityjson/delft_subset.city.jsonl");
+    const std::string subset = vedute::test::testDataFile("cityjson-3dbag-samples/duckdb-cityjson/delft_subset.city.jsonl");
     const LoadedModel d = loadCityJson(subset, {});
     EXPECT_EQ(d.mesh.buildings.size(), 10u);
 }
@@ -407,7 +393,7 @@ TEST(CityJson, HollowSolidAndMultiSolid) {
     }
     EXPECT_EQ(inner, 12);
 
-    const LoadedModel ms = loadCityJson(dataFile("cityjson-edge-cases/duckdb-cityjson/multisolid.city.json"), {});
+    const LoadedModel ms = loadCityJson(vedute::test::testDataFile("cityjson-edge-cases/duckdb-cityjson/multisolid.city.json"), {});
     EXPECT_EQ(triangleCount(ms), 4u);  // two solids of one square each
     EXPECT_EQ(ms.mesh.buildings.size(), 1u);
 }
@@ -419,7 +405,7 @@ TEST(CityJson, SemanticSurfacesFromTheCorpus) {
     EXPECT_TRUE(surfaceClasses(m).count(SurfaceClass::Wall));
     // All 19 polygons of this fixture are one collinear triangle: nothing to draw, said so.
     const std::string err = errorOf([] {
-        loadCityJson(dataFile("cityjson-edge-cases/cityjson-corpus/conformance/v2_0/semantic_all_types/"
+        loadCityJson(vedute::test::testDataFile("cityjson-edge-cases/cityjson-corpus/conformance/v2_0/semantic_all_types/"
                               "semantic_all_types.city.json"),
                      {});
     });
@@ -473,7 +459,7 @@ TEST(CityJson, CorpusInvalidCasesAreRejected) {
     const std::string e1 = errorOf([&] { loadCityJson(file, {}); });
     EXPECT_NE(e1.find("invalid_missing_type.json"), std::string::npos) << e1;
     EXPECT_NE(e1.find("type"), std::string::npos) << e1;
-    const std::string f2 = dataFile(
+    const std::string f2 = vedute::test::testDataFile(
         "cityjson-edge-cases/cityjson-corpus/invalid/invalid_out_of_range_vertex_index/invalid_out_of_range_vertex_index.json");
     const std::string e2 = errorOf([&] { loadCityJson(f2, {}); });
     EXPECT_NE(e2.find("invalid_out_of_range_vertex_index.json"), std::string::npos) << e2;

@@ -22,12 +22,7 @@ using vedute::test::errorOf;
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() / ("vedute_cj_instances_" + std::string(info->name()));
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_cj_instances_", name, text);
 }
 
 // A CityJSON 2.0 document around CityObjects, vertices and geometry-templates (JSON text).

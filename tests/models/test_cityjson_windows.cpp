@@ -21,11 +21,7 @@ using vedute::models::loadCityJson;
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const fs::path dir = fs::temp_directory_path() / "vedute_cj_windows";
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_cj_windows_", name, text);
 }
 
 // A wall (0..10 x, y = 0, 0..6 z) with a window and a door set in front of

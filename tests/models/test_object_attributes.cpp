@@ -25,23 +25,10 @@ using Json = nlohmann::ordered_json;
 
 namespace {
 
-std::string dataFile(const std::string& rel) {
-    auto dir = vedute::test::testDataDir();
-    return dir ? (fs::path(*dir) / rel).string() : std::string();
-}
-
-#define REQUIRE_DATA(rel)                                                           \
-    const std::string file = dataFile(rel);                                         \
-    if (file.empty()) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)"; \
-    ASSERT_TRUE(fs::exists(file)) << file
+#define REQUIRE_DATA(rel) VEDUTE_REQUIRE_DATA(rel)
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() / ("vedute_attrs_" + std::string(info->name()));
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_attrs_", name, text);
 }
 
 using Entries = std::vector<std::pair<std::string, std::string>>;
@@ -254,7 +241,7 @@ void expectOsmTags(const std::string& file) {
 TEST(OsmAttributes, EveryBuildingKeepsItsTags) {
     REQUIRE_DATA("osm-buildings/hamburg_hagenbeck.osm");
     expectOsmTags(file);
-    expectOsmTags(dataFile("osm-buildings/singapore_sample-buildings.osm"));
+    expectOsmTags(vedute::test::testDataFile("osm-buildings/singapore_sample-buildings.osm"));
 }
 
 // Odd tag text (entities, non-ASCII, empty values, a long value) is kept as it is.

@@ -23,12 +23,7 @@ using vedute::models::loadOsm;
 namespace {
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() / ("vedute_osm_" + std::string(info->name()));
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_osm_", name, text);
 }
 
 using vedute::test::errorOf;

@@ -27,12 +27,7 @@ namespace {
 constexpr size_t kNone = std::string::npos;
 
 std::string writeTemp(const std::string& name, const std::string& text) {
-    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    const fs::path dir = fs::temp_directory_path() / ("vedute_osm_limits_" + std::string(info->name()));
-    fs::create_directories(dir);
-    const fs::path p = dir / name;
-    std::ofstream(p, std::ios::binary) << text;
-    return p.string();
+    return vedute::test::writeTestFile("vedute_osm_limits_", name, text);
 }
 
 std::string repeat(const std::string& s, size_t n) {

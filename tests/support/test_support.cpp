@@ -7,6 +7,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 
 namespace vedute::test {
 
@@ -88,6 +89,21 @@ std::optional<std::string> testDataDir() {
         return std::nullopt;
     }
     return dir;
+}
+
+std::string testDataFile(const std::string& relative) {
+    const auto dir = testDataDir();
+    return dir ? (std::filesystem::path(*dir) / relative).string() : std::string();
+}
+
+std::string writeTestFile(const std::string& prefix, const std::string& name, const std::string& text) {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / (prefix + (info ? std::string(info->name()) : std::string("any")));
+    std::filesystem::create_directories(dir);
+    const std::filesystem::path p = dir / name;
+    std::ofstream(p, std::ios::binary) << text;
+    return p.string();
 }
 
 std::string sourceDir() { return VEDUTE_SOURCE_DIR; }

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <string>
@@ -71,6 +72,17 @@ std::string errorOf(F&& f) {
 // Folder of real test models ($VEDUTE_TEST_DATA, default ../shared/data);
 // nullopt (and the caller skips) when it does not exist.
 std::optional<std::string> testDataDir();
+// A file in it ("" when there is no test data folder).
+std::string testDataFile(const std::string& relative);
+// Skips (CI=true: fails) without the test data folder; declares `file`, the
+// data file's path, and asserts that it exists.
+#define VEDUTE_REQUIRE_DATA(relative)                                                          \
+    const std::string file = vedute::test::testDataFile(relative);                             \
+    if (file.empty()) GTEST_SKIP() << "test data not found (set VEDUTE_TEST_DATA)";            \
+    ASSERT_TRUE(std::filesystem::exists(file)) << file
+
+// Writes `text` to TMP/<prefix><the running test's name>/<name>; returns its path.
+std::string writeTestFile(const std::string& prefix, const std::string& name, const std::string& text);
 
 // The source tree (for reference images and styles).
 std::string sourceDir();
