@@ -65,7 +65,9 @@ void Viewer::cancelLoad() {
 }
 
 void Viewer::say(const std::string& line) const {
-    if (!o_.device.quiet) std::printf("vedute-view: %s\n", line.c_str());
+    if (o_.device.quiet) return;
+    std::printf("vedute-view: %s\n", line.c_str());
+    std::fflush(stdout);  // a log file or pipe reads each line as it happens
 }
 
 float Viewer::aspect() const { return float(target_->width()) / float(target_->height()); }

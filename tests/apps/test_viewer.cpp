@@ -695,10 +695,14 @@ TEST(Viewer, AHighDpiDisplayScalesTheUi) {
 // x11_window_state plays its part (WM_STATE Iconic for 1.5 s, then Normal).
 TEST(Viewer, MinimisedItSleepsUntilRestored) {
     REQUIRE_DISPLAY();
-    const std::string state = VEDUTE_X11_WINDOW_STATE_EXE;
-    const std::string script = std::string(VEDUTE_VIEW_EXE) +
-                               " --buildings 50 --width 320 --height 200 --frames 100 & " + state +
-                               " Vedute iconic && sleep 1.5 && " + state + " Vedute normal; wait $!";
+    // Minimised once the city is in (the frame loop runs: a busy start-up
+    // on a loaded machine would otherwise see the state late), for 1.5 s.
+    vedute::test::TempDir dir("vedute_view_");
+    const std::string state = VEDUTE_X11_WINDOW_STATE_EXE, log = dir / "view.log";
+    const std::string script =
+        std::string(VEDUTE_VIEW_EXE) + " --buildings 50 --width 320 --height 200 --frames 100 > " + log +
+        " 2>&1 & for i in $(seq 400); do grep -q \"loaded 50\" " + log + " && break; sleep 0.05; done; " + state +
+        " Vedute iconic && sleep 1.5 && " + state + " Vedute normal; wait $!; status=$?; cat " + log + "; exit $status";
     const CliResult r = runCommand(kXvfb + "sh -c '" + script + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const size_t at = r.output.find("vedute-view: minimised for ");
