@@ -68,8 +68,18 @@ bool underCi() {
         }                                                                                             \
     } while (0)
 
+// A command under xvfb-run. Once in a while, on a loaded machine, xvfb-run
+// cannot remove its own temporary folder after the command ran and exits 5
+// instead of with the command's status: that run is repeated (once).
+CliResult underXvfb(const std::string& command) {
+    static const std::string kCleanupFailed = "xvfb-run: error: problem while cleaning up temporary directory";
+    CliResult r = runCommand(command);
+    if (r.exitCode == 5 && r.output.find(kCleanupFailed) != std::string::npos) r = runCommand(command);
+    return r;
+}
+
 CliResult view(const std::string& args, const std::string& cwd = ".") {
-    return runCommand("cd '" + cwd + "' && " + kXvfb + VEDUTE_VIEW_EXE + " " + args);
+    return underXvfb("cd '" + cwd + "' && " + kXvfb + VEDUTE_VIEW_EXE + " " + args);
 }
 CliResult viewWithoutDisplay(const std::string& args) {
     return runCommand(std::string("env -u DISPLAY -u WAYLAND_DISPLAY ") + VEDUTE_VIEW_EXE + " " + args);
@@ -670,7 +680,7 @@ TEST(Viewer, AHighDpiDisplayScalesTheUi) {
     }
     const std::string run = std::string(VEDUTE_VIEW_EXE) + " --buildings 50 --width 900 --height 1000 --frames 2 --stats";
     const auto onDpi = [&](const std::string& dpi, const std::string& args) {
-        return runCommand("xvfb-run -a -s '-noreset -screen 0 1920x1080x24' sh -c 'xprop -root -f RESOURCE_MANAGER "
+        return underXvfb("xvfb-run -a -s '-noreset -screen 0 1920x1080x24' sh -c 'xprop -root -f RESOURCE_MANAGER "
                           "8s -set RESOURCE_MANAGER \"Xft.dpi: " + dpi + "\" && " + run + " " + args + "'");
     };
     const CliResult plain = onDpi("96", ""), high = onDpi("192", ""), asked = onDpi("192", "--ui-scale 1");
@@ -703,7 +713,7 @@ TEST(Viewer, MinimisedItSleepsUntilRestored) {
         std::string(VEDUTE_VIEW_EXE) + " --buildings 50 --width 320 --height 200 --frames 100 > " + log +
         " 2>&1 & for i in $(seq 400); do grep -q \"loaded 50\" " + log + " && break; sleep 0.05; done; " + state +
         " Vedute iconic && sleep 1.5 && " + state + " Vedute normal; wait $!; status=$?; cat " + log + "; exit $status";
-    const CliResult r = runCommand(kXvfb + "sh -c '" + script + "'");
+    const CliResult r = underXvfb(kXvfb + "sh -c '" + script + "'");
     ASSERT_EQ(r.exitCode, 0) << r.output;
     const size_t at = r.output.find("vedute-view: minimised for ");
     ASSERT_NE(at, std::string::npos) << r.output;
