@@ -69,6 +69,8 @@ cli::Parser makeViewParser() {
     p.option("style-replace-at", "FRAME:FILE,...", "",
              "after FRAME frames write FILE over the --style file, as an editor would (tests of reloading)");
     p.option("click-at", "FRAME:X:Y,...", "", "click (left, no drag) at X, Y (screen units) after FRAME frames");
+    p.option("pan-at", "FRAME:X0:Y0:X1:Y1,...", "",
+             "drag with the right button (pan) from X0, Y0 to X1, Y1 over the 4 frames after FRAME, released at the 5th");
     p.option("drop-at", "FRAME:FILE,...", "", "drop FILE (a model) onto the window after FRAME frames");
     p.option("drawn-frames", "N", "0",
              "quit after N frames drawn, those while loading included (a close during a load: it is cancelled)");
@@ -163,6 +165,16 @@ std::vector<ScriptedClick> parseClicks(const std::string& s) {
     });
 }
 
+std::vector<ScriptedPan> parsePans(const std::string& s) {
+    return parseFrameList<ScriptedPan>(s, "--pan-at", "FRAME:X0:Y0:X1:Y1 with every coordinate >= 0",
+                                       [](const std::string& rest, ScriptedPan& d) {
+        std::istringstream one(rest);
+        char c1 = 0, c2 = 0, c3 = 0, extra = 0;
+        return bool(one >> d.x0 >> c1 >> d.y0 >> c2 >> d.x1 >> c3 >> d.y1) && c1 == ':' && c2 == ':' && c3 == ':' &&
+               !(one >> extra) && std::min({d.x0, d.y0, d.x1, d.y1}) >= 0.0;
+    });
+}
+
 std::vector<ScriptedDrop> parseDrops(const std::string& s) {
     return parseFrameList<ScriptedDrop>(s, "--drop-at", "FRAME:FILE", [](const std::string& rest, ScriptedDrop& d) {
         d.file = rest;
@@ -209,6 +221,7 @@ ViewOptions readViewOptions(const cli::Parser& p) {
         throw Error("--style-replace-at: needs --style FILE (the file to write over)");
     o.clicks = parseClicks(p.str("click-at"));
     o.drops = parseDrops(p.str("drop-at"));
+    o.pans = parsePans(p.str("pan-at"));
     o.drawnFrames = uint64_t(p.integer("drawn-frames", 0, INT64_MAX));
     return o;
 }

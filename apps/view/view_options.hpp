@@ -46,6 +46,15 @@ struct ScriptedClick {
     double x = 0.0, y = 0.0;
 };
 
+// --pan-at FRAME:X0:Y0:X1:Y1: the right button pressed at (X0, Y0) at that
+// frame, the cursor moved to (X1, Y1) over the next kPanSteps frames, then
+// released: a pan drag as the mouse does it.
+struct ScriptedPan {
+    static constexpr uint64_t kPanSteps = 4;
+    uint64_t frame = 0;
+    double x0 = 0.0, y0 = 0.0, x1 = 0.0, y1 = 0.0;
+};
+
 // --drop-at FRAME:FILE: after that many frames FILE is dropped onto the
 // window, as a file manager would (tests of loading: the same handling).
 struct ScriptedDrop {
@@ -78,6 +87,7 @@ struct ViewOptions {
     std::vector<ScriptedStyleWrite> styleWrites;  // by frame
     std::vector<ScriptedClick> clicks;            // by frame
     std::vector<ScriptedDrop> drops;              // by frame
+    std::vector<ScriptedPan> pans;                // by frame
     uint64_t drawnFrames = 0;  // --drawn-frames: quit after this many frames, loading or not (0: no limit)
 };
 
@@ -98,5 +108,7 @@ std::vector<ScriptedStyleWrite> parseStyleWrites(const std::string& s);
 std::vector<ScriptedClick> parseClicks(const std::string& s);
 // "3:city.json,9:other.glb" (frames not decreasing).
 std::vector<ScriptedDrop> parseDrops(const std::string& s);
+// "5:320:200:400:260" (frames not decreasing).
+std::vector<ScriptedPan> parsePans(const std::string& s);
 
 }  // namespace vedute::view

@@ -111,6 +111,23 @@ void Viewer::scriptedClicks(Input& in) const {
         in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, true, at});
         in.buttons.push_back({GLFW_MOUSE_BUTTON_LEFT, 0, false, at});
     }
+    // A pan: pressed at its frame, moved a step a frame, released a frame
+    // after the last step (a release goes before the frame's move).
+    for (const ScriptedPan& d : o_.pans) {
+        if (frames_ < d.frame || frames_ > d.frame + ScriptedPan::kPanSteps + 1) continue;
+        const uint64_t step = frames_ - d.frame;
+        const glm::dvec2 from(d.x0, d.y0), to(d.x1, d.y1);
+        if (step > ScriptedPan::kPanSteps) {
+            in.cursor = to;
+            in.buttons.push_back({GLFW_MOUSE_BUTTON_RIGHT, 0, false, to});
+            continue;
+        }
+        const glm::dvec2 at = glm::mix(from, to, double(step) / double(ScriptedPan::kPanSteps));
+        const glm::dvec2 before = glm::mix(from, to, double(step == 0 ? 0 : step - 1) / double(ScriptedPan::kPanSteps));
+        in.cursor = at;
+        in.cursorDelta = at - before;
+        if (step == 0) in.buttons.push_back({GLFW_MOUSE_BUTTON_RIGHT, 0, true, at});
+    }
 }
 
 // Without a UI the viewer watches the --style file itself.

@@ -724,6 +724,34 @@ TEST(Viewer, MinimisedItSleepsUntilRestored) {
 }
 #endif
 
+// A pan drag (right button) keeps the point under the cursor under it: the
+// object picked at the press's pixel before the drag is the one picked at
+// the release's pixel after it (damping settled), and without the drag
+// another object is there. The pivot is the pick pass's exact point.
+TEST(Viewer, APanDragKeepsThePointUnderTheCursor) {
+    REQUIRE_DISPLAY();
+    const std::string run = "--buildings 200 --width 640 --height 400 --frames 30 --click-at 3:300:220,25:420:260";
+    const auto picked = [](const std::string& out, const std::string& pixel) -> std::optional<std::string> {
+        const size_t at = out.find("picked pixel " + pixel + ": ");
+        if (at == std::string::npos) return std::nullopt;
+        const size_t from = at + 15 + pixel.size();
+        return out.substr(from, out.find(' ', out.find(' ', from) + 1) - from);  // "object N" or "nothing (ground"
+    };
+    const CliResult panned = view(run + " --pan-at 6:300:220:420:260 --validate"), still = view(run + " --validate");
+    ASSERT_EQ(panned.exitCode, 0) << panned.output;
+    ASSERT_EQ(still.exitCode, 0) << still.output;
+    const auto before = picked(panned.output, "300,220"), after = picked(panned.output, "420,260"),
+               unpanned = picked(still.output, "420,260");
+    ASSERT_TRUE(before && after && unpanned) << panned.output << still.output;
+    ASSERT_EQ(before->rfind("object ", 0), 0u) << "the press is on a building: " << *before;
+    EXPECT_EQ(*after, *before) << panned.output;
+    EXPECT_NE(*unpanned, *before) << "without the pan another object is there\n" << still.output;
+    EXPECT_EQ(panned.output.find("validation"), std::string::npos) << panned.output;
+    const CliResult bad = viewWithoutDisplay("--pan-at 3:1:2:3");
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_NE(bad.output.find("--pan-at"), std::string::npos) << bad.output;
+}
+
 // Closing the window while a load runs abandons it (at its next progress
 // report) and waits for its thread: the run ends, exit 0.
 TEST(ViewerLoading, ClosingDuringALoadCancelsIt) {
