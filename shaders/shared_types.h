@@ -415,10 +415,12 @@ VEDUTE_STRUCT(PyramidPush) {  // push constants
 #define SHADOW_TYPE_HARD 1u
 #define SHADOW_TYPE_SOFT 2u
 #define SHADOW_TYPE_HATCHED 3u
-// Shadow draws: gl_VertexIndex / EDGE_QUAD_VERTICES is an edge of the edge
-// buffer whose GpuEdge::building is the object (EDGES), or an edge of the
-// object firstInstance (OBJECT_EDGES), or a slot of the frame's caster list
-// the command step wrote, an edge of the object GpuEdge::building (CASTERS).
+// Shadow draws (indexed, SHADOW_QUAD_CORNERS vertices a quad, see
+// shadow_caster.glsl): gl_VertexIndex / SHADOW_QUAD_CORNERS is an edge of
+// the edge buffer whose GpuEdge::building is the object (EDGES), or an edge
+// of the object firstInstance (OBJECT_EDGES), or a slot of the frame's
+// caster list the command step wrote, an edge of the object
+// GpuEdge::building (CASTERS).
 #define SHADOW_SOURCE_EDGES 0u
 #define SHADOW_SOURCE_OBJECT_EDGES 1u
 #define SHADOW_SOURCE_CASTERS 2u
