@@ -35,11 +35,15 @@ void main() {
     const bool count = phase != CULL_PHASE_EARLY;
     if (exists) {
         o = loadObject(i);
+        // A split object is drawn by its parts; a part is measured (edge
+        // LOD) and casts its shadow as its object.
+        const bool split = (o.flags & OBJECT_FLAG_SPLIT) != 0u;
+        const GpuObject whole = (o.flags & OBJECT_FLAG_PART) != 0u ? loadObject(o.identity) : o;
         bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0u;
         bool inside = phase != CULL_PHASE_EARLY || visibleLastFrame[i] != 0u;
         // Generalization (paper sections 2 and 3): beyond a distance a patch's
         // buildings give way to its prism; landmarks are never generalized.
-        bool kept = true;
+        bool kept = !split;
         if (cull.generalizeDistance > 0.0 && (o.flags & OBJECT_FLAG_IN_PATCH) != 0u) {
             bool far = length(o.patchCentre - cull.eye) > cull.generalizeDistance;
             bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0u;
@@ -54,7 +58,7 @@ void main() {
             float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
             kept = lodPixels(o, dist, ortho) >= TREE_MIN_PX;
         }
-        if (!kept && count) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
+        if (!kept && count && !split) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
         inside = inside && kept;
         float reach = 0.0;
         // With ground shadows the bounds hold the object's shadow: a building
@@ -63,7 +67,7 @@ void main() {
         vec3 lo = o.boxMin, hi = o.boxMax;
         vec4 sphere = o.sphere;
         if (shadowsOn()) {
-            growByShadow(lo, hi);
+            growByShadow(lo, hi, whole.boxMin.z);
             sphere = sphereOfBox(lo, hi);
         }
         if (inside && (flags & CULL_FLAG_FRUSTUM) != 0u) {
@@ -104,8 +108,8 @@ void main() {
                 fade = 1.0;
                 if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark) {
                     bool ortho = (flags & CULL_FLAG_ORTHO) != 0u;
-                    float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
-                    float px = lodPixels(o, dist, ortho);  // projected diameter
+                    float dist = ortho ? 1.0 : max(length(whole.sphere.xyz - cull.eye), 1e-3);
+                    float px = lodPixels(whole, dist, ortho);  // projected diameter
                     if (cull.maxEdgeDistance > 0.0 && !ortho && dist > cull.maxEdgeDistance) tier = TIER_CULLED;
                     else if (px >= cull.lodFullPx) tier = TIER_FULL;
                     else if (px >= cull.lodMiddlePx) tier = TIER_MIDDLE;

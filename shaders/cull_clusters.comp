@@ -19,7 +19,7 @@ void main() {
     const uint flags = cull.flags;
     GpuCluster k = loadCluster(c);  // height-scaled bounds
     vec3 lo = k.boxMin, hi = k.boxMax;  // with ground shadows: grown by its objects' shadows
-    if (shadowsOn()) growClusterByShadow(lo, hi, k.hasLandmark != 0u);
+    if (shadowsOn()) growClusterByShadow(lo, hi, k.base, k.hasLandmark != 0u);
     if (cullPush.phase == CULL_PHASE_LATE) {
         // Late phase (occlusion): of the clusters the early pass kept, drop
         // those hidden behind the depth pyramid whole, unless one of their
@@ -32,7 +32,7 @@ void main() {
                            cull.strokeReachM) * 1.001 + 0.01;
             if (occluded(lo - vec3(reach), hi + vec3(reach))) {
                 clusterWork[c] = 0u;
-                atomicAdd(counters[CULL_COUNTER_OCCLUDED], n);
+                atomicAdd(counters[CULL_COUNTER_OCCLUDED], n - k.splitObjects);
                 atomicAdd(counters[CULL_COUNTER_CLUSTERS_OCCLUDED], 1u);
                 return;
             }
@@ -46,7 +46,7 @@ void main() {
     if (cull.generalizeDistance > 0.0 && k.wholePatch != 0u && k.hasLandmark == 0u &&
         length(k.patchCentre - cull.eye) > cull.generalizeDistance) {
         clusterWork[c] = 0u;
-        atomicAdd(counters[CULL_COUNTER_GENERALIZED], k.objectCount);
+        atomicAdd(counters[CULL_COUNTER_GENERALIZED], k.objectCount - k.splitObjects);
         return;
     }
     bool visible = true;
@@ -66,6 +66,6 @@ void main() {
         atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
         atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before the dispatch
     } else {
-        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount);
+        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount - k.splitObjects);
     }
 }

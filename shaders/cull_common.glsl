@@ -75,11 +75,11 @@ bool boxInside(vec3 lo, vec3 hi) {
 
 // Ground shadows (CULL_SHADOWS_ON): the box grown by the shadow an object
 // standing on its base casts: its height along the light's ground offset,
-// and the penumbra around that. Heights count from the box's base, as the
-// shadow pass measures them from the object's.
+// and the penumbra around that. Heights count from `base`, the object's
+// box bottom, as the shadow pass measures them (a part's: its object's).
 bool shadowsOn() { return cull.shadows == CULL_SHADOWS_ON; }
-void growByShadow(inout vec3 lo, inout vec3 hi) {
-    float h = max(hi.z - lo.z, 0.0);
+void growByShadow(inout vec3 lo, inout vec3 hi, float base) {
+    float h = max(hi.z - min(base, lo.z), 0.0);
     vec2 d = cull.shadowOffsetPerMetre * h;
     float p = cull.shadowPenumbraPerMetre * h;
     lo.xy += min(d, vec2(0.0)) - vec2(p);
@@ -90,12 +90,12 @@ void growByShadow(inout vec3 lo, inout vec3 hi) {
 // all round by the longest shadow and 1.5 penumbras (the sphere's centre
 // moves by half the offset, its radius grows by at most half the offset
 // and sqrt(2) penumbras).
-void growClusterByShadow(inout vec3 lo, inout vec3 hi, bool landmark) {
+void growClusterByShadow(inout vec3 lo, inout vec3 hi, float base, bool landmark) {
     if (!landmark) {
-        growByShadow(lo, hi);
+        growByShadow(lo, hi, base);
         return;
     }
-    float h = max(hi.z - lo.z, 0.0);
+    float h = max(hi.z - min(base, lo.z), 0.0);
     float grow = (length(cull.shadowOffsetPerMetre) + 1.5 * cull.shadowPenumbraPerMetre) * h;
     lo -= vec3(grow);
     hi += vec3(grow);

@@ -82,7 +82,7 @@ void putObject() {
     put(o.boxMin); put(o.floorHeight);
     put(o.boxMax); put(o.eave);
     put(o.firstIndex); put(o.indexCount); put(o.firstEdge); put(o.edgeCount);
-    put(o.flags); put(o.patchIndex); put(o.cluster); put(o.pad2);
+    put(o.flags); put(o.patchIndex); put(o.cluster); put(o.identity);
     put(o.patchCentre); put(o.ground);
 }
 
@@ -91,7 +91,7 @@ void putCluster() {
     put(k.boxMin); put(k.maxObjectRadius);
     put(k.boxMax); put(k.hasLandmark);
     put(k.sphere);
-    put(k.firstObject); put(k.objectCount); put(k.pad0); put(k.pad1);
+    put(k.firstObject); put(k.objectCount); put(k.base); put(k.splitObjects);
     put(k.patchCentre); put(k.wholePatch);
 }
 

@@ -108,7 +108,7 @@ void main() {
         cull();
         return;
     }
-    GpuObject o = objects[object];
+    GpuObject o = objects[objects[object].identity];  // a part casts as its object (base, trees)
     float base = o.boxMin.z;
     if (isTreeEdge(o)) {
         if (!isTreeFirstEdge(o, edge)) {

@@ -38,6 +38,11 @@ void main() {
     uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * CULL_GROUP_SIZE + gl_GlobalInvocationID.x;
     if (k >= pc.objectCount) return;
     GpuObject o = objects[k];
+    if ((o.flags & OBJECT_FLAG_SPLIT) != 0u) {  // its parts list its edges
+        counts[k] = 0u;
+        return;
+    }
+    o.boxMin.z = objects[o.identity].boxMin.z;  // a part's heights count from its object's base
     uint n = 0u, end = min(o.firstEdge + o.edgeCount, uint(candidates.length()));
     EdgeList edges = EdgeList(pc.edgeAddress);
     if ((o.flags & OBJECT_FLAG_TREES) != 0u) {

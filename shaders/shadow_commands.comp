@@ -50,6 +50,7 @@ void main() {
     if (k - list * pc.listSize >= count) return;
     uint object = faceCommands[k * FACE_COMMAND_WORDS + FACE_COMMAND_OBJECT];
     GpuObject o = objects[object];
+    o.boxMin.z = objects[o.identity].boxMin.z;  // a part's heights count from its object's base
     // Only the casting edges: the others would be degenerate triangles, and
     // vertices are lavapipe's dearest work here. An object is in one list at
     // most, so no edge is appended twice.

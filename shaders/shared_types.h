@@ -200,7 +200,11 @@ VEDUTE_STRUCT(EdgeUniforms) {
 };
 
 // One drawable object (a building, or an object of a loaded model): its
-// bounds for culling and its ranges in the index and edge buffers.
+// bounds for culling and its ranges in the index and edge buffers. Objects
+// come first, one record each, in CityMesh::buildings order (vertex
+// materials and edges name them by that index); an object larger than a
+// cluster (render/object_clusters.hpp) is drawn by part records that follow
+// them all, and its own record (OBJECT_FLAG_SPLIT) only names it.
 #define GPU_OBJECT_SIZE 96
 VEDUTE_STRUCT(GpuObject) {
     vec4 sphere;        // xyz centre, w radius
@@ -215,7 +219,7 @@ VEDUTE_STRUCT(GpuObject) {
     uint flags;         // OBJECT_FLAG_*
     uint patchIndex;    // its patch (city::kNoPatch: none)
     uint cluster;       // the GpuCluster it belongs to
-    uint pad2;
+    uint identity;      // the object it draws (its own index; a part's: its object's, OBJECT_FLAG_PART)
     vec3 patchCentre;   // centre of its patch (generalization distance)
     float ground;       // lowest z of its faces: where bodies and floors start
 };
@@ -231,8 +235,8 @@ VEDUTE_STRUCT(GpuCluster) {
     vec4 sphere;            // xyz centre, w radius (of the box)
     uint firstObject;
     uint objectCount;       // <= CULL_GROUP_SIZE
-    uint pad0;
-    uint pad1;
+    float base;             // lowest base of its objects' shadows (a part's: its object's boxMin.z)
+    uint splitObjects;      // of them, split objects (OBJECT_FLAG_SPLIT: never drawn, never counted)
     vec3 patchCentre;       // its patch's centre
     uint wholePatch;        // 1 when all its objects are buildings of that patch
                             // (generalization can replace the whole cluster), else 0
@@ -255,6 +259,9 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TREE_EDGE_BOTTOM 5u
 #define TREE_TRUNK_RADIUS 0.3  // metres (city::kTreeTrunkRadius)
 #define OBJECT_FLAG_OWN_WINDOWS 16u  // has window surfaces of its own: no procedural windows
+#define OBJECT_FLAG_SPLIT 32u  // drawn by its parts (OBJECT_FLAG_PART records), never itself
+#define OBJECT_FLAG_PART 64u   // one cluster of a split object (identity): bounds and ranges its own,
+                               // everything else (flags, ground, eave, patch) the object's
 
 // Cull pass flags (CullUniforms::flags).
 #define CULL_FLAG_FRUSTUM 1u   // test against the frustum (else everything is visible)

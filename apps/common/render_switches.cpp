@@ -15,6 +15,8 @@ void addRenderSwitches(Parser& p) {
     p.flag("cpu-cull", "baseline: cull on the host, one draw call per visible object");
     p.flag("no-occlusion", "no two-phase Hi-Z occlusion culling (also: style edges.lod.occlusion_culling)");
     p.flag("no-hierarchy", "test every object, not patches (clusters) first");
+    p.flag("no-clusters", "cull an object cut into clusters (a model's large meshes) as a whole, by its\n"
+                          "                            own bounds: the same image, for comparison");
     p.option("edge-source", "pulled|expanded|geometry", "pulled",
              "baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
              "                            buffer, or expanded by a geometry shader");
@@ -50,6 +52,7 @@ RenderSwitches readRenderSwitches(const Parser& p) {
     s.deterministic = !p.isSet("fast-cull");
     s.occlusion = !p.isSet("no-occlusion");
     s.hierarchical = !p.isSet("no-hierarchy");
+    s.clusters = !p.isSet("no-clusters");
     return s;
 }
 
@@ -103,7 +106,12 @@ std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const c
     bool expanded = false;
     for (const RenderSwitches& s : drawnWith)
         for (const std::string& name : baselinesOf(s)) expanded = expanded || baselines::find(name).expandedEdges;
-    return std::make_unique<render::SceneBuffers>(ctx, mesh, expanded);
+    // The parts' bounds are scene data: one choice for every configuration.
+    const bool clusters = drawnWith.empty() || drawnWith.front().clusters;
+    for (const RenderSwitches& s : drawnWith)
+        if (s.clusters != clusters) throw Error("--no-clusters: cannot be compared with clusters in one run");
+    return std::make_unique<render::SceneBuffers>(ctx, mesh, expanded,
+                                                  clusters ? render::PartBounds::Own : render::PartBounds::Object);
 }
 
 }  // namespace vedute::cli

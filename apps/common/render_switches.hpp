@@ -1,5 +1,5 @@
 // The culling and edge switches (--no-cull, --fast-cull, --cpu-cull,
-// --no-occlusion, --no-hierarchy, --edge-source, --edge-method): the engine's
+// --no-occlusion, --no-hierarchy, --no-clusters, --edge-source, --edge-method): the engine's
 // way by default, a benchmark baseline each otherwise. configure() is the
 // only place the apps set the renderer's modes, and makeSceneBuffers() the
 // only place they build scene buffers, so a change of the renderer's
@@ -29,6 +29,7 @@ struct RenderSwitches {
     bool deterministic = true;  // ordered command compaction (off: --fast-cull)
     bool occlusion = true;      // two-phase Hi-Z occlusion culling
     bool hierarchical = true;   // clusters (a patch's buildings) tested first
+    bool clusters = true;       // parts of large objects culled by their own bounds (off: --no-clusters)
     EdgeSource edgeSource = EdgeSource::Pulled;
     EdgeMethod edgeMethod = EdgeMethod::Strokes;
 };

@@ -19,7 +19,7 @@
 namespace vedute::baselines {
 
 using render::ObjectBuffer;
-using render::cullObject;
+using render::cullRecord;
 
 namespace {
 
@@ -53,7 +53,8 @@ bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
 
 }  // namespace
 
-uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const CullResult& r) {
+uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::GpuObject& whole, const gpu::CullUniforms& u,
+                      const CullResult& r) {
     if (!r.visible) return TIER_CULLED;
     const bool faces = o.indexCount > 0;
     uint32_t tier = TIER_CULLED;
@@ -63,7 +64,7 @@ uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const
         fade = 1.0f;
         const uint32_t flags = u.flags;
         if ((flags & CULL_FLAG_EDGE_LOD) && !(o.flags & OBJECT_FLAG_LANDMARK)) {
-            const float px = render::lodPixels(o, u);
+            const float px = render::lodPixels(whole, u);  // a part is measured as its object
             fade = glm::clamp((px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
         }
     }
@@ -99,13 +100,14 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
     auto* lod = static_cast<uint32_t*>(s.lod.mapped());
     for (uint32_t i = 0; i < objects_.size(); ++i) {
         const gpu::GpuObject& o = objects_[i];
-        const CullResult r = cullObject(o, u);
+        if (o.flags & OBJECT_FLAG_SPLIT) continue;  // drawn by its parts
+        const CullResult r = cullRecord(objects_, i, u);
         if (!r.visible) {
             (generalizedAway(o, u) ? list.counts.generalizedAway : list.counts.frustumCulled)++;
             continue;
         }
         if (o.flags & OBJECT_FLAG_GENERALIZED) ++list.counts.prismsDrawn;
-        const uint32_t word = cpuObjectLod(o, u, r);
+        const uint32_t word = cpuObjectLod(o, objects_[o.identity < objects_.size() ? o.identity : i], u, r);
         lod[i] = word;  // only drawn objects' words are ever read
         if (o.indexCount > 0) list.faces.push_back({o.indexCount, 1, o.firstIndex, 0, i});
         if (o.indexCount > 0 && o.edgeCount > 0)  // as the shadow pass's command step does for the GPU's faces

@@ -67,7 +67,9 @@ private:
 
 // The object's LOD word exactly as cull.comp computes it (tier, faces bit,
 // fade << 16) for a visible object; TIER_CULLED and no faces otherwise.
-uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::CullUniforms& u, const CullResult& r);
+// whole: o's object's record when o is a part (its LOD is the object's), else o.
+uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::GpuObject& whole, const gpu::CullUniforms& u,
+                      const CullResult& r);
 
 // The frame's "cull" pass, on the host: no occlusion, no GPU work.
 class HostCullPass final : public render::FramePass {

@@ -116,10 +116,16 @@ bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
            lodPixels(o, u) < float(TREE_MIN_PX);
 }
 
-CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) {
-    const gpu::GpuObject o = (u.flags & CULL_FLAG_HEIGHT_SCALE) ? heightScaledBounds(stored, u.bodyScale, u.roofScale)
-                                                               : stored;
+namespace {
+
+// cull.comp's test of `stored`, whose edge LOD and shadow base are those of
+// `storedWhole` (its object's record for a part, else itself).
+CullResult cullWithObject(const gpu::GpuObject& stored, const gpu::GpuObject& storedWhole, const gpu::CullUniforms& u) {
+    const bool scaled = (u.flags & CULL_FLAG_HEIGHT_SCALE) != 0;
+    const gpu::GpuObject o = scaled ? heightScaledBounds(stored, u.bodyScale, u.roofScale) : stored;
+    const gpu::GpuObject w = scaled ? heightScaledBounds(storedWhole, u.bodyScale, u.roofScale) : storedWhole;
     CullResult r;
+    if (o.flags & OBJECT_FLAG_SPLIT) return r;
     const uint32_t flags = u.flags;
     const bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0;
     const glm::vec3 c(o.sphere);
@@ -144,7 +150,7 @@ CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) 
         glm::vec3 lo = o.boxMin, hi = o.boxMax;
         glm::vec4 sphere = o.sphere;
         if (u.shadows == CULL_SHADOWS_ON) {
-            const float h = std::max(hi.z - lo.z, 0.0f);
+            const float h = std::max(hi.z - std::min(w.boxMin.z, lo.z), 0.0f);
             const glm::vec2 d = u.shadowOffsetPerMetre * h;
             const float p = u.shadowPenumbraPerMetre * h;
             lo = glm::vec3(glm::vec2(lo) + glm::min(d, glm::vec2(0.0f)) - glm::vec2(p), lo.z);
@@ -177,8 +183,8 @@ CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) 
     r.tier = TIER_FULL;
     if ((flags & CULL_FLAG_EDGE_LOD) && !landmark) {
         const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
-        float dist = ortho ? 1.0f : std::max(glm::length(c - u.eye), 1e-3f);
-        float px = lodPixels(o, u);
+        float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(w.sphere) - u.eye), 1e-3f);
+        float px = lodPixels(w, u);
         auto near = [&](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
         if (near(px, u.lodFullPx) || near(px, u.lodMiddlePx) ||
             (u.maxEdgeDistance > 0 && near(dist, u.maxEdgeDistance)))
@@ -189,6 +195,16 @@ CullResult cullObject(const gpu::GpuObject& stored, const gpu::CullUniforms& u) 
         else r.tier = TIER_CULLED;
     }
     return r;
+}
+
+}  // namespace
+
+CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u) { return cullWithObject(o, o, u); }
+
+CullResult cullRecord(std::span<const gpu::GpuObject> records, uint32_t i, const gpu::CullUniforms& u) {
+    const gpu::GpuObject& o = records[i];
+    const bool part = (o.flags & OBJECT_FLAG_PART) != 0 && o.identity < records.size();
+    return cullWithObject(o, part ? records[o.identity] : o, u);
 }
 
 }  // namespace vedute::render

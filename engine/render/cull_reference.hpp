@@ -7,6 +7,7 @@
 #include "shared_types.h"
 
 #include <array>
+#include <span>
 #include <vector>
 
 namespace vedute::render {
@@ -51,6 +52,10 @@ struct CullResult {
     // float rounding may put the GPU on the other side.
     bool borderline = false;
 };
+// An object's record on its own (not a part).
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+// Record i of objectRecords(): a split object is never drawn; a part is
+// tested by its own bounds and measured (edge LOD, shadow base) as its object.
+CullResult cullRecord(std::span<const gpu::GpuObject> records, uint32_t i, const gpu::CullUniforms& u);
 
 }  // namespace vedute::render

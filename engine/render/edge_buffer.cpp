@@ -21,7 +21,7 @@ uint32_t packSnorm8(float x, float y, float z) {
     return q(x) | q(y) << 8 | q(z) << 16;
 }
 
-std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh) {
+std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh, const std::vector<uint32_t>& order) {
     std::vector<gpu::GpuEdge> out(mesh.edges.size());
     uint32_t lastBuilding = city::kNoBuilding, local = 0;
     for (size_t i = 0; i < mesh.edges.size(); ++i) {
@@ -43,11 +43,15 @@ std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh) {
         g.classFlags = uint32_t(e.cls) | (landmark ? EDGE_LANDMARK_BIT : 0u);
         g.seed = edgeSeed(e.building, local);
     }
-    return out;
+    if (order.empty()) return out;
+    std::vector<gpu::GpuEdge> ordered(out.size());
+    for (size_t k = 0; k < out.size(); ++k) ordered[k] = out[order[k]];
+    return ordered;
 }
 
-EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, bool withExpanded) {
-    std::vector<gpu::GpuEdge> edges = packEdges(mesh);
+EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, const std::vector<uint32_t>& order,
+                       bool withExpanded) {
+    std::vector<gpu::GpuEdge> edges = packEdges(mesh, order);
     count_ = uint32_t(edges.size());
     // Keep a valid (tiny) buffer even without edges so the pass can bind it.
     VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(gpu::GpuEdge), edges.size() * sizeof(gpu::GpuEdge));

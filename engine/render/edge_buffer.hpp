@@ -18,13 +18,17 @@ namespace vedute::render {
 // an edge keeps its jitter whatever else is in the scene.
 uint32_t edgeSeed(uint32_t building, uint32_t indexInBuilding);
 uint32_t packSnorm8(float x, float y, float z);
-std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh);
+// In the mesh's order, or with `order` (not empty) edge k = mesh.edges[order[k]]
+// (ObjectCut::edgeOrder); seeds are the mesh order's either way.
+std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh, const std::vector<uint32_t>& order = {});
 
 class EdgeBuffer {
 public:
     // withExpanded: also build the benchmark baseline's vertex buffer (each
     // edge stored six times, once per quad corner).
-    EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, bool withExpanded = false);
+    // order: see packEdges.
+    EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, const std::vector<uint32_t>& order,
+               bool withExpanded = false);
 
     VkDeviceAddress address() const { return buffer_.address(); }
     uint32_t count() const { return count_; }

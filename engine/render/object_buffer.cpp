@@ -21,10 +21,10 @@ struct FaceScan {
     float lowestRoof = std::numeric_limits<float>::max();
 };
 
-FaceScan scanFaces(const city::CityMesh& mesh, const city::BuildingRange& r) {
+FaceScan scanFaces(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t firstIndex, uint32_t indexCount) {
     FaceScan f;
-    for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
-        const city::MeshVertex& v = mesh.vertices[mesh.indices[k]];
+    for (uint32_t k = firstIndex; k < firstIndex + indexCount; ++k) {
+        const city::MeshVertex& v = mesh.vertices[cut.index(mesh, k)];
         f.lo = glm::min(f.lo, v.pos);
         f.hi = glm::max(f.hi, v.pos);
         f.landmark |= v.landmark;
@@ -34,47 +34,85 @@ FaceScan scanFaces(const city::CityMesh& mesh, const city::BuildingRange& r) {
     return f;
 }
 
+// The box of a range of faces and edges (strokes may lie outside the faces).
+void growByEdges(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t firstEdge, uint32_t edgeCount,
+                 glm::vec3& lo, glm::vec3& hi) {
+    for (uint32_t k = firstEdge; k < firstEdge + edgeCount; ++k) {
+        const city::MeshEdge& e = mesh.edges[cut.edge(k)];
+        lo = glm::min(lo, glm::min(e.p0, e.p1));
+        hi = glm::max(hi, glm::max(e.p0, e.p1));
+    }
+    if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
+}
+
+void setBounds(gpu::GpuObject& o, glm::vec3 lo, glm::vec3 hi) {
+    const glm::vec3 c = 0.5f * (lo + hi);
+    o.sphere = glm::vec4(c, glm::length(hi - c));
+    o.boxMin = lo;
+    o.boxMax = hi;
+}
+
+gpu::GpuObject objectRecord(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t b) {
+    const city::BuildingRange& r = mesh.buildings[b];
+    const FaceScan faces = scanFaces(mesh, cut, r.firstIndex, r.indexCount);
+    glm::vec3 lo = faces.lo, hi = faces.hi;
+    growByEdges(mesh, cut, r.firstEdge, r.edgeCount, lo, hi);
+    gpu::GpuObject o{};
+    setBounds(o, lo, hi);
+    o.firstIndex = r.firstIndex;
+    o.indexCount = r.indexCount;
+    o.firstEdge = r.firstEdge;
+    o.edgeCount = r.edgeCount;
+    // Height scaling and floors: bodies from the lowest face up to the
+    // lowest roof corner (the eave), or to the top without roof faces.
+    const bool hasFaces = faces.lo.x <= faces.hi.x;
+    o.ground = hasFaces ? faces.lo.z : lo.z;
+    o.eave = hasFaces ? std::min(faces.lowestRoof, faces.hi.z) : hi.z;
+    o.floorHeight = r.floorHeight;
+    uint32_t flags = faces.landmark ? OBJECT_FLAG_LANDMARK : 0u;
+    if (faces.ownWindows) flags |= OBJECT_FLAG_OWN_WINDOWS;
+    glm::vec3 patchCentre(0.0f);
+    if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
+        flags |= OBJECT_FLAG_IN_PATCH;
+        patchCentre = mesh.patchCentres[r.patch];
+    }
+    if (r.generalized) flags |= OBJECT_FLAG_GENERALIZED;
+    if (r.trees) flags |= OBJECT_FLAG_TREES;
+    if (cut.isSplit(b)) flags |= OBJECT_FLAG_SPLIT;
+    o.flags = flags;
+    o.patchIndex = r.patch;
+    o.patchCentre = patchCentre;
+    o.identity = b;
+    return o;
+}
+
+// A part: its own bounds (or its object's, with PartBounds::Object) and
+// ranges, the rest its object's.
+gpu::GpuObject partRecord(const city::CityMesh& mesh, const ObjectCut& cut, const ObjectPart& p,
+                          const gpu::GpuObject& object, PartBounds bounds) {
+    gpu::GpuObject o = object;
+    o.flags = (object.flags & ~OBJECT_FLAG_SPLIT) | OBJECT_FLAG_PART;
+    o.firstIndex = p.firstIndex;
+    o.indexCount = p.indexCount;
+    o.firstEdge = p.firstEdge;
+    o.edgeCount = p.edgeCount;
+    if (bounds == PartBounds::Own) {
+        const FaceScan faces = scanFaces(mesh, cut, p.firstIndex, p.indexCount);
+        glm::vec3 lo = faces.lo, hi = faces.hi;
+        growByEdges(mesh, cut, p.firstEdge, p.edgeCount, lo, hi);
+        setBounds(o, lo, hi);
+    }
+    return o;
+}
+
 }  // namespace
 
-std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vector<gpu::GpuCluster>* clustersOut) {
-    std::vector<gpu::GpuObject> out(mesh.buildings.size());
-    for (size_t b = 0; b < mesh.buildings.size(); ++b) {
-        const city::BuildingRange& r = mesh.buildings[b];
-        const FaceScan faces = scanFaces(mesh, r);
-        glm::vec3 lo = faces.lo, hi = faces.hi;
-        for (uint32_t e = r.firstEdge; e < r.firstEdge + r.edgeCount; ++e) {  // strokes may lie outside the faces
-            lo = glm::min(lo, glm::min(mesh.edges[e].p0, mesh.edges[e].p1));
-            hi = glm::max(hi, glm::max(mesh.edges[e].p0, mesh.edges[e].p1));
-        }
-        if (lo.x > hi.x) lo = hi = glm::vec3(0.0f);
-        gpu::GpuObject& o = out[b];
-        glm::vec3 c = 0.5f * (lo + hi);
-        o.sphere = glm::vec4(c, glm::length(hi - c));
-        o.boxMin = lo;
-        o.boxMax = hi;
-        o.firstIndex = r.firstIndex;
-        o.indexCount = r.indexCount;
-        o.firstEdge = r.firstEdge;
-        o.edgeCount = r.edgeCount;
-        // Height scaling and floors: bodies from the lowest face up to the
-        // lowest roof corner (the eave), or to the top without roof faces.
-        const bool hasFaces = faces.lo.x <= faces.hi.x;
-        o.ground = hasFaces ? faces.lo.z : lo.z;
-        o.eave = hasFaces ? std::min(faces.lowestRoof, faces.hi.z) : hi.z;
-        o.floorHeight = r.floorHeight;
-        uint32_t flags = faces.landmark ? OBJECT_FLAG_LANDMARK : 0u;
-        if (faces.ownWindows) flags |= OBJECT_FLAG_OWN_WINDOWS;
-        glm::vec3 patchCentre(0.0f);
-        if (r.patch != city::kNoPatch && r.patch < mesh.patchCentres.size()) {
-            flags |= OBJECT_FLAG_IN_PATCH;
-            patchCentre = mesh.patchCentres[r.patch];
-        }
-        if (r.generalized) flags |= OBJECT_FLAG_GENERALIZED;
-        if (r.trees) flags |= OBJECT_FLAG_TREES;
-        o.flags = flags;
-        o.patchIndex = r.patch;
-        o.patchCentre = patchCentre;
-    }
+std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, const ObjectCut& cut,
+                                          std::vector<gpu::GpuCluster>* clustersOut, PartBounds partBounds) {
+    std::vector<gpu::GpuObject> out;
+    out.reserve(mesh.buildings.size() + cut.parts.size());
+    for (uint32_t b = 0; b < mesh.buildings.size(); ++b) out.push_back(objectRecord(mesh, cut, b));
+    for (const ObjectPart& p : cut.parts) out.push_back(partRecord(mesh, cut, p, out[p.object], partBounds));
     // Each object knows its cluster (the cull pass marks clusters with objects drawn early).
     std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
     for (uint32_t c = 0; c < clusters.size(); ++c)
@@ -82,6 +120,10 @@ std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vecto
             out[i].cluster = c;
     if (clustersOut) *clustersOut = std::move(clusters);
     return out;
+}
+
+std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, std::vector<gpu::GpuCluster>* clusters) {
+    return objectRecords(mesh, cutObjects(mesh), clusters);
 }
 
 std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& objects) {
@@ -103,6 +145,7 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
             c = gpu::GpuCluster{};
             c.boxMin = glm::vec3(std::numeric_limits<float>::max());
             c.boxMax = glm::vec3(-std::numeric_limits<float>::max());
+            c.base = std::numeric_limits<float>::max();
             c.firstObject = i;
         }
         // The box of the object's sphere too: landmarks are tested by their sphere.
@@ -112,6 +155,10 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
         c.maxObjectRadius = std::max(c.maxObjectRadius, o.sphere.w);
         c.boxMax = glm::max(c.boxMax, hi);
         if (o.flags & OBJECT_FLAG_LANDMARK) c.hasLandmark = 1u;
+        if (o.flags & OBJECT_FLAG_SPLIT) ++c.splitObjects;
+        // Shadows count heights from the object's base, a part's too (cull_common.glsl).
+        const gpu::GpuObject& whole = o.identity < objects.size() ? objects[o.identity] : o;
+        c.base = std::min(c.base, std::min(whole.boxMin.z, o.boxMin.z));
         // Generalizable as a whole only if every object is a building of one patch.
         const bool building = (o.flags & OBJECT_FLAG_IN_PATCH) != 0u && !prism;
         if (c.objectCount == 0) c.patchCentre = o.patchCentre;
@@ -122,9 +169,11 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
     return out;
 }
 
-ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh) {
+ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds) {
     std::vector<gpu::GpuCluster> clusters;
-    const std::vector<gpu::GpuObject> records = objectRecords(mesh, &clusters);
+    const std::vector<gpu::GpuObject> records = objectRecords(mesh, cut, &clusters, bounds);
+    objects_ = uint32_t(mesh.buildings.size());
+    parts_ = uint32_t(cut.parts.size());
     count_ = uint32_t(records.size());
     VkDeviceSize bytes = std::max<size_t>(records.size(), 1) * sizeof(gpu::GpuObject);
     buffer_ = vk::Buffer(ctx, bytes, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |

@@ -24,8 +24,12 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
            (b << MATERIAL_BUILDING_SHIFT);
 }
 
-SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges)
-    : edges_(ctx, mesh, expandedEdges), objects_(ctx, mesh),
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges, PartBounds partBounds)
+    : SceneBuffers(ctx, mesh, cutObjects(mesh), expandedEdges, partBounds) {}
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, bool expandedEdges,
+                           PartBounds partBounds)
+    : edges_(ctx, mesh, cut.edgeOrder, expandedEdges), objects_(ctx, mesh, cut, partBounds),
       groundFirst_(mesh.groundFirstIndex), groundCount_(mesh.groundIndexCount) {
     static std::atomic<uint64_t> nextId{1};
     id_ = nextId.fetch_add(1);
@@ -73,7 +77,8 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool ex
                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         vk::MemoryUse::DeviceLocal, "wall coordinates");
     vk::uploadBuffer(ctx, walls_, walls.data(), walls.size() * sizeof(WallVertex));
-    vk::uploadBuffer(ctx, indices_, mesh.indices.data(), mesh.indices.size() * sizeof(uint32_t));
+    const std::vector<uint32_t>& indices = cut.indices.empty() ? mesh.indices : cut.indices;
+    vk::uploadBuffer(ctx, indices_, indices.data(), indices.size() * sizeof(uint32_t));
     indexCount_ = uint32_t(mesh.indices.size());
     directIndices_ = indexCount_;
     directEdges_ = uint32_t(mesh.edges.size());

@@ -30,8 +30,11 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building);
 
 class SceneBuffers {
 public:
-    // expandedEdges: also build the pre-expanded edge vertex buffer (benchmark baseline).
-    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges = false);
+    // expandedEdges: also build the pre-expanded edge vertex buffer
+    // (benchmark baseline). Objects larger than a cluster are cut into
+    // parts (render/object_clusters.hpp), culled by partBounds.
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges = false,
+                 PartBounds partBounds = PartBounds::Own);
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
@@ -66,6 +69,9 @@ public:
     }
 
 private:
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, bool expandedEdges,
+                 PartBounds partBounds);
+
     EdgeBuffer edges_;
     ObjectBuffer objects_;
     uint32_t groundFirst_ = 0, groundCount_ = 0;

@@ -80,7 +80,7 @@ TEST_F(CpuCull, DrawsTheGpuDrivenImageWithOneDrawPerVisibleObject) {
         for (const auto& o : objects) {
             render::CullResult r = render::cullObject(o, u);
             borderline += r.borderline;
-            uint32_t word = baselines::cpuObjectLod(o, u, r);
+            uint32_t word = baselines::cpuObjectLod(o, o, u, r);
             faces += r.visible && o.indexCount > 0;
             if (r.visible && (word & OBJECT_LOD_TIER_MASK) != TIER_CULLED) {
                 ++edgeDraws;
@@ -131,7 +131,7 @@ TEST_F(CpuCull, LodWordsMatchTheCullPass) {
         render::CullResult r = render::cullObject(objects[i], u);
         if (r.borderline || !r.visible) continue;
         ++compared;
-        uint32_t cpu = baselines::cpuObjectLod(objects[i], u, r);
+        uint32_t cpu = baselines::cpuObjectLod(objects[i], objects[i], u, r);
         fading += (cpu >> 16) != 0 && (cpu >> 16) != 0xffff;
         EXPECT_EQ(cpu, gpuWords[i]) << "object " << i;
     }
