@@ -14,6 +14,8 @@ namespace vedute::render {
 
 namespace {
 
+constexpr uint32_t kEmptyPyramidLevels = 2;  // see the empty pyramid in the constructor
+
 std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize bytes) {
     vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "cull read-back");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -71,8 +73,14 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     visibility_ = vk::Buffer(ctx, n * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              vk::MemoryUse::DeviceLocal, "object visibility");
     noReceivers_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal, "no receivers");
-    // A 1x1 pyramid at the far plane (reversed Z: 0): nothing occludes.
-    emptyPyramid_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
+    // A pyramid at the far plane (reversed Z: 0): nothing occludes. Two
+    // levels and a sampler like DepthPyramid's: llvmpipe compiles a shader
+    // variant per sampler/view "static state" (one level or several, max LOD
+    // zero or not), so a 1x1 stand-in made the first frame's cull shaders a
+    // variant of their own, compiled again (~1.4 s cold) once the real pyramid came.
+    emptyPyramid_ = vk::Image(ctx,
+                              {2, 2, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                               VK_SAMPLE_COUNT_1_BIT, kEmptyPyramidLevels},
                               "empty depth pyramid");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, visibility_.get(), 0, VK_WHOLE_SIZE, 0);
@@ -80,7 +88,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                          VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
         VkClearColorValue far{};
-        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, kEmptyPyramidLevels, 0, 1};
         vkCmdClearColorImage(cmd, emptyPyramid_.get(), VK_IMAGE_LAYOUT_GENERAL, &far, 1, &range);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -88,7 +96,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     });
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
+    sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sci.maxLod = float(kEmptyPyramidLevels);  // as DepthPyramid's sampler: max LOD above zero, below 14
     VkSampler smp;
     vk::check(vkCreateSampler(ctx.device(), &sci, nullptr, &smp), "vkCreateSampler");
     emptySampler_ = vk::Sampler(ctx.device(), smp);
