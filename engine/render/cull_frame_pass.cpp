@@ -2,6 +2,7 @@
 
 #include "render/camera.hpp"
 #include "render/cull_pass.hpp"
+#include "render/cull_pipelines.hpp"
 #include "render/depth_pyramid.hpp"
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
@@ -54,7 +55,8 @@ void CullFramePass::prepare(FrameContext& f) {
     }
     if (!cull_ || cull_->sceneId() != f.scene.id()) {
         f.retireUnused(std::move(cull_));
-        cull_ = std::make_shared<CullPass>(f.ctx, f.scene);
+        if (!pipelines_) pipelines_ = std::make_shared<const CullPipelines>(f.ctx, true);
+        cull_ = std::make_shared<CullPass>(f.ctx, f.scene, true, pipelines_);
     }
     f.occlusion = f.occlusion && cull_->hasHistory();
     f.gpuCull = cull_;

@@ -21,6 +21,7 @@
 namespace vedute::render {
 
 class CullPass;
+struct CullPipelines;
 
 // Everything, for direct drawing: one draw of all faces and one of all
 // edges (no LOD), in per-slot storage the frame's DrawLists point at.
@@ -43,6 +44,7 @@ public:
 
 private:
     std::shared_ptr<CullPass> cull_;  // for the scene last drawn GPU-driven
+    std::shared_ptr<const CullPipelines> pipelines_;  // every scene's (cull_pipelines.hpp)
     DirectDraws everything_;          // culling off
     std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> ground_{};  // per slot
 };

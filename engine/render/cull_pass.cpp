@@ -1,5 +1,6 @@
 #include "render/cull_pass.hpp"
 
+#include "render/cull_pipelines.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -31,34 +32,24 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 
 }  // namespace
 
-CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter)
-    : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
-    const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-    layout_ = vk::createSetLayout(ctx, {{CULL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_FACE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_EDGE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_OBJECT_LOD, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_GROUPS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
-                                        {CULL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter,
+                   std::shared_ptr<const CullPipelines> pipelines)
+    : ctx_(ctx),
+      sceneId_(scene.id()),
+      objects_(scene.objects().count()),
+      pipelines_(pipelines ? std::move(pipelines) : std::make_shared<const CullPipelines>(ctx, subgroupScatter)),
+      layout_(pipelines_->layout),
+      pipelineLayout_(pipelines_->pipelineLayout),
+      classify_(pipelines_->classify),
+      scan_(pipelines_->scan),
+      scatter_(pipelines_->scatter),
+      clusters_(pipelines_->clusters),
+      clusterScan_(pipelines_->clusterScan),
+      clusterScatter_(pipelines_->clusterScatter) {
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
-    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
-    classify_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull.comp");
-    scan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scan.comp");
-    scatter_ = vk::createComputePipeline(
-        ctx, pipelineLayout_.get(),
-        subgroupScatter && ctx.features().subgroupArithmetic ? "cull_scatter_subgroup.comp" : "cull_scatter.comp");
-    clusters_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_clusters.comp");
-    clusterScan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scan.comp");
-    clusterScatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scatter.comp");
     // At most 65,535 workgroups per dimension (lavapipe): spread over y.
     auto spread = [](uint32_t groups, uint32_t& x, uint32_t& y) {
         x = std::min<uint32_t>(groups, 65535);

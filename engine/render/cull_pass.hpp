@@ -12,12 +12,14 @@
 #include "vk/image.hpp"
 
 #include <array>
+#include <memory>
 
 namespace vedute::vk { class Context; }
 
 namespace vedute::render {
 
 class SceneBuffers;
+struct CullPipelines;
 
 class CullPass {
 public:
@@ -25,7 +27,10 @@ public:
 
     // subgroupScatter: rank commands with subgroup arithmetic where the
     // device has it (false: the shared-memory fallback, for tests).
-    CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter = true);
+    // pipelines: shared with other scenes' passes (cull_pipelines.hpp);
+    // null: its own.
+    CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter = true,
+             std::shared_ptr<const CullPipelines> pipelines = nullptr);
 
     // Records: clear the counters and dispatch; no waits. The barriers
     // toward the passes that draw from the results come from the frame's
@@ -71,16 +76,19 @@ public:
     // command order (early list, then late).
     std::vector<uint32_t> faceCommandOrder(uint32_t slot) const;
     uint64_t sceneId() const { return sceneId_; }
+    const std::shared_ptr<const CullPipelines>& pipelines() const { return pipelines_; }
 
 private:
     vk::Context& ctx_;
     uint64_t sceneId_;
     uint32_t objects_;
-    vk::DescriptorSetLayout layout_;
+    std::shared_ptr<const CullPipelines> pipelines_;
+    // Borrowed from pipelines_.
+    const vk::DescriptorSetLayout& layout_;
+    const vk::PipelineLayout& pipelineLayout_;
+    const vk::Pipeline &classify_, &scan_, &scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
+    const vk::Pipeline &clusters_, &clusterScan_, &clusterScatter_;  // cull_cluster*.comp
     vk::DescriptorPool pool_;
-    vk::PipelineLayout pipelineLayout_;
-    vk::Pipeline classify_, scan_, scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
-    vk::Pipeline clusters_, clusterScan_, clusterScatter_;  // cull_cluster*.comp
     uint32_t groupsX_ = 0, groupsY_ = 0;
     uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
     bool hierarchical_ = true;

@@ -1,6 +1,7 @@
 #include "render/shadow_map_pass.hpp"
 
 #include "render/cull_pass.hpp"
+#include "render/cull_pipelines.hpp"
 #include "render/cull_reference.hpp"
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
@@ -190,7 +191,8 @@ void ShadowMapPass::ensureCulls(FrameContext& f, size_t cascades) {
     }
     while (culls_.size() < cascades) {
         const VkDeviceSize offset = culls_.size() * kReceiverGridBytes;
-        culls_.push_back(std::make_shared<CullPass>(f.ctx, f.scene));
+        if (!cullPipelines_) cullPipelines_ = std::make_shared<const CullPipelines>(f.ctx, true);
+        culls_.push_back(std::make_shared<CullPass>(f.ctx, f.scene, true, cullPipelines_));
         for (uint32_t k = 0; k < kFramesInFlight; ++k) culls_.back()->setReceivers(k, receiverGrids_[k].get(), offset);
     }
 }

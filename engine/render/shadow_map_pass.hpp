@@ -21,6 +21,8 @@
 
 namespace vedute::render {
 
+struct CullPipelines;
+
 class ShadowMapPass final : public FramePass {
 public:
     ShadowMapPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout);
@@ -66,6 +68,7 @@ private:
     std::shared_ptr<Map> emptyMap_;  // 1x1, depth 0 (far): nothing shadowed
     std::shared_ptr<Map> map_;
     std::vector<std::shared_ptr<CullPass>> culls_;  // one per cascade
+    std::shared_ptr<const CullPipelines> cullPipelines_;  // theirs, for every scene (cull_pipelines.hpp)
     std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> direct_{};
     std::vector<LightView> lights_;  // this frame's cascades, from prepare()
     // Receivers (GPU-driven frames): shadow_receivers.comp, and per frame
