@@ -65,6 +65,8 @@ void declareSweepOptions(cli::Parser& p) {
     p.option("workload", "orbit|street|path", "orbit", "bird's-eye orbit, street-level fly-through, or --camera-path");
     p.option("camera-path", "FILE", "", "camera path JSON for --workload path (format: README)");
     p.option("warmup", "N", "2", "untimed warm-up frames per size");
+    p.flag("no-pipeline-warmup", "no throwaway frames of a tiny city before each size's frames (they make\n"
+                                 "                            lavapipe compile every shader up front; without: the first frames do)");
     p.option("frames", "N", "10", "timed frames per size");
     std::string compare = "comma-separated baselines run after each size on the same scene and cameras,\n"
                           "                            reported side by side with their frame-time ratio:";
@@ -177,6 +179,7 @@ Options readOptions(const cli::Parser& p) {
     readWorkload(p, o);
     o.image = cli::readImageOptions(p);
     o.warmup = int(p.integer("warmup", 0, 1000));
+    o.pipelineWarmUp = !p.isSet("no-pipeline-warmup");
     o.frames = int(p.integer("frames", 1, 100000));
     o.calibrate = p.isSet("calibrate");
     o.calibrateBoxes = uint32_t(p.integer("calibrate-boxes", 1, 4000000));

@@ -28,6 +28,7 @@ struct Options {
     std::optional<render::CameraPath> path;
     cli::ImageOptions image{1280, 720, 1};
     int warmup = 2, frames = 10;
+    bool pipelineWarmUp = true;  // render/pipeline_warmup.hpp before each renderer's frames (off: --no-pipeline-warmup)
     bool calibrate = false;
     uint32_t calibrateBoxes = 10000;
     cli::RenderSwitches switches;        // the engine's run

@@ -8,6 +8,7 @@
 // run      size (buildings, or the model's objects), source ("generated" |
 //          "model"), model (file name, "" when generated), generate_s
 //          (generation, or loading the model), mesh_s, upload_s,
+//          pipeline_warmup_s (render/pipeline_warmup.hpp; 0: --no-pipeline-warmup),
 //          gpu_scene_bytes, triangles, edges (whole scene), objects (what a
 //          frame can draw: the buildings and each patch's group of trees, not
 //          the generalized prisms; a model's objects), gpu_memory_bytes
@@ -219,6 +220,7 @@ json runJson(const RunRecord& r) {
             {"generate_s", r.generateS},
             {"mesh_s", r.meshS},
             {"upload_s", r.uploadS},
+            {"pipeline_warmup_s", r.pipelineWarmUpS},
             {"gpu_scene_bytes", r.sceneBytes},
             {"triangles", r.triangles},
             {"edges", r.edges},

@@ -39,6 +39,7 @@ struct RunRecord {
     std::string source;     // "generated" or "model"
     std::string model;      // the model's file name ("" when generated)
     double generateS = 0, meshS = 0, uploadS = 0;
+    double pipelineWarmUpS = 0;  // render/pipeline_warmup.hpp, before the engine's frames (0: off)
     uint64_t sceneBytes = 0, triangles = 0, edges = 0;
     uint64_t objects = 0;   // what a frame can draw: buildings and groups of trees (prisms not), or the model's objects
     uint64_t gpuMemoryBytes = 0, gpuMemoryPeakBytes = 0;

@@ -7,6 +7,7 @@
 
 #include "image/image_io.hpp"
 #include "render/offscreen_target.hpp"
+#include "render/pipeline_warmup.hpp"
 #include "render/renderer.hpp"
 #include "vk/context.hpp"
 
@@ -126,6 +127,10 @@ void Sweep::runFrames(const Scene& scene, const cli::RenderSwitches& switches, s
     render::OffscreenTarget target(ctx_, o_.image.width, o_.image.height, samples_);
     render::Renderer renderer(ctx_, target.formats());
     cli::configure(renderer, switches);
+    if (o_.pipelineWarmUp) {
+        const render::WarmUpResult w = render::warmUpPipelines(renderer, target, o_.style);
+        if (engineRun) engineRun->pipelineWarmUpS = w.seconds;
+    }
     uint64_t gpuPeak = 0;
     for (int k = 0; k < o_.warmup + o_.frames; ++k) {
         const bool timed = k >= o_.warmup;
