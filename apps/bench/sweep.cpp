@@ -2,6 +2,7 @@
 
 #include "workload.hpp"
 
+#include "baselines/baseline.hpp"
 #include "common/cli.hpp"
 #include "common/scene_source.hpp"
 
@@ -128,7 +129,9 @@ void Sweep::runFrames(const Scene& scene, const cli::RenderSwitches& switches, s
     render::Renderer renderer(ctx_, target.formats());
     cli::configure(renderer, switches);
     if (o_.pipelineWarmUp) {
-        const render::WarmUpResult w = render::warmUpPipelines(renderer, target, o_.style);
+        bool expanded = false;  // as makeSceneBuffers() built the scene for these switches
+        for (const auto& name : cli::baselinesOf(switches)) expanded = expanded || baselines::find(name).expandedEdges;
+        const render::WarmUpResult w = render::warmUpPipelines(renderer, target, o_.style, expanded);
         if (engineRun) engineRun->pipelineWarmUpS = w.seconds;
     }
     uint64_t gpuPeak = 0;

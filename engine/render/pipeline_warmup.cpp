@@ -21,13 +21,13 @@ constexpr uint64_t kWarmUpBuildings = 40;
 
 }  // namespace
 
-WarmUpResult warmUpPipelines(Renderer& renderer, OffscreenTarget& target, const Style& style) {
+WarmUpResult warmUpPipelines(Renderer& renderer, OffscreenTarget& target, const Style& style, bool expandedEdges) {
     const auto t0 = std::chrono::steady_clock::now();
     city::GeneratorConfig cfg;
     cfg.buildings = kWarmUpBuildings;
     const city::City c = city::generateCity(cfg);
     const city::CityMesh mesh = city::meshCity(c);
-    const SceneBuffers scene(renderer.context(), mesh);
+    const SceneBuffers scene(renderer.context(), mesh, expandedEdges);
     const Framing framing = framingOf(c);
     Camera cam = presetCamera(CameraPreset::Oblique, framing, float(target.width()) / float(target.height()));
     fitClipPlanes(cam, framing);

@@ -30,7 +30,10 @@ struct WarmUpResult {
     double seconds = 0;   // wall time, the tiny city's generation included
 };
 
-WarmUpResult warmUpPipelines(Renderer& renderer, OffscreenTarget& target, const Style& style);
+// expandedEdges: build the tiny city's buffers with the pre-expanded edge
+// buffer, as the scenes are for a renderer with that baseline installed.
+WarmUpResult warmUpPipelines(Renderer& renderer, OffscreenTarget& target, const Style& style,
+                             bool expandedEdges = false);
 
 // Frames a warm-up renders: the first frame of a scene (one cull phase, no
 // history), then one with history (early and late phases, the real pyramid).

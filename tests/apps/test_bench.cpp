@@ -58,7 +58,8 @@ uint64_t u64(const json& j) { return j.get<uint64_t>(); }
 // Every documented field of one run, and its counts consistent.
 void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool pipelineStats) {
     for (const char* k : {"size", "source", "model", "generate_s", "mesh_s", "upload_s", "gpu_scene_bytes", "triangles",
-                          "edges", "objects", "gpu_memory_bytes", "gpu_memory_peak_bytes", "peak_host_mib", "frames", "summary"})
+                          "edges", "objects", "gpu_memory_bytes", "gpu_memory_peak_bytes", "peak_host_mib", "frames", "summary",
+                          "pipeline_warmup_s"})
         ASSERT_TRUE(run.contains(k)) << k;
     EXPECT_GT(u64(run["gpu_memory_bytes"]), u64(run["gpu_scene_bytes"]));  // the scene, the target, the renderer
     EXPECT_GE(u64(run["objects"]), u64(run["size"]));  // the buildings (or a model's objects), and groups of trees
@@ -140,7 +141,7 @@ void expectHeader(const json& j) {
         EXPECT_TRUE(j["device"].contains(k)) << k;
     for (const char* k : {"workload", "camera_path", "model", "sizes", "width", "height", "msaa", "samples", "style",
                           "warmup", "frames", "seed", "cull_mode", "gpu_driven", "deterministic_cull",
-                          "occlusion_culling", "edge_method"})
+                          "occlusion_culling", "edge_method", "pipeline_warmup"})
         EXPECT_TRUE(j["config"].contains(k)) << k;
 }
 
@@ -257,6 +258,25 @@ TEST(Bench, ModelFileIsBenchmarkedByItsObjects) {
     EXPECT_EQ(u64(run["size"]), objects);
     expectConsistentRun(run, 2, false, j["device"]["pipeline_statistics"].get<bool>());
     EXPECT_NE(readFile(dir / "r.svg").find("city size (objects, log scale)"), std::string::npos);
+}
+
+// The pipeline warm-up (render/pipeline_warmup.hpp) runs before the frames
+// by default, and its time is reported; --no-pipeline-warmup skips it.
+TEST(Bench, PipelineWarmUpIsReportedAndCanBeTurnedOff) {
+    TempDir dir;
+    for (const bool on : {true, false}) {
+        std::string out;
+        const std::string file = dir / (on ? "on.json" : "off.json");
+        int rc = runBench(std::string("--sizes 100 --frames 1 --warmup 0 --width 160 --height 90 --validate --quiet ") +
+                              (on ? "" : "--no-pipeline-warmup ") + "--json " + file,
+                          &out);
+        ASSERT_EQ(rc, 0) << out;
+        const json j = json::parse(std::ifstream(file));
+        EXPECT_EQ(j["config"]["pipeline_warmup"].get<bool>(), on);
+        const double s = j["runs"][0]["pipeline_warmup_s"].get<double>();
+        if (on) EXPECT_GT(s, 0.0);
+        else EXPECT_EQ(s, 0.0);
+    }
 }
 
 TEST(Bench, DirectBaselineDrawsEverythingItSubmits) {
