@@ -76,6 +76,8 @@ cli::Parser makeViewParser() {
              "quit after N frames drawn, those while loading included (a close during a load: it is cancelled)");
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
+    p.flag("no-pipeline-warmup", "no throwaway frames of a tiny city while the first scene loads (they make\n"
+                                 "                            lavapipe compile every shader then; without: the scene's first frames do)");
     p.section("Device");
     cli::addDeviceOptions(p);
     return p;
@@ -205,6 +207,7 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     o.recordPath = p.str("record-path");
     o.style = cli::readStyle(p);
     o.noUi = p.isSet("no-ui");
+    o.pipelineWarmUp = !p.isSet("no-pipeline-warmup");
     o.statsAtStart = p.isSet("stats");
     o.uiScale = float(p.real("ui-scale", 0.0, 4.0));
     if (o.uiScale > 0.0f && o.uiScale < 0.5f) throw Error("--ui-scale: " + std::to_string(o.uiScale) +

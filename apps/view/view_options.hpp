@@ -89,6 +89,9 @@ struct ViewOptions {
     std::vector<ScriptedDrop> drops;              // by frame
     std::vector<ScriptedPan> pans;                // by frame
     uint64_t drawnFrames = 0;  // --drawn-frames: quit after this many frames, loading or not (0: no limit)
+    // After the first frame, throwaway frames of a tiny city while the scene
+    // loads (render/pipeline_warmup.hpp); off: --no-pipeline-warmup.
+    bool pipelineWarmUp = true;
 };
 
 cli::Parser makeViewParser();

@@ -184,6 +184,7 @@ int Viewer::run() {
         if (auto s = renderer_.submitOffscreen(*target_, *current_.buffers, shown_, style_)) latest_ = s;
         presenter_.present(*target_);
         ++(counted ? frames_ : loadingFrames_);
+        if (!warmedUp_) warmUpPipelines();  // once the window shows a first frame
         takePick();
         if (screenshotAsked_) screenshot(nextScreenshotName());
         screenshotAsked_ = false;

@@ -86,6 +86,7 @@ private:
     void cancelLoad();
     void install(LoadResult& r);
     void frameCamera();
+    void warmUpPipelines();  // viewer_loading.cpp
     void handleDrops(const std::vector<std::string>& files);
     void scriptedDrops(Input& in) const;
     void scriptedResize();
@@ -145,6 +146,7 @@ private:
     double clockS_ = 0.0;  // seconds since the loop started
     bool screenshotAsked_ = false, pathUnsaved_ = false;
     bool nothingLoaded_ = false;  // the command line's scene failed to load, and nothing since
+    bool warmedUp_ = false;       // warmUpPipelines() has run (or is off)
     std::optional<LoadRequest> queued_;  // the newest request made while a load ran
     SceneLoader loader_;                 // last: its thread ends before anything else goes
 };

@@ -3,7 +3,9 @@
 // between frames, and the new scene uploaded and put in place.
 #include "viewer.hpp"
 
+#include "baselines/baseline.hpp"
 #include "common/render_switches.hpp"
+#include "render/pipeline_warmup.hpp"
 #include "render/camera_path_file.hpp"
 
 #include <cstdio>
@@ -101,6 +103,21 @@ void Viewer::install(LoadResult& r) {
         fixed(uploadS, 3) + " s (" + fixed(double(current_.buffers->bytes()) / 1048576.0, 1) + " MiB)");
     if (onLoad_) onLoad_({LoadEvent::Kind::Loaded, r.name, {}});
     if (onSelect_) onSelect_(std::nullopt);
+}
+
+// Once, after the first frame and while the first scene loads on its
+// thread: lavapipe compiles the frame's shaders on throwaway frames of a
+// tiny city now, overlapping the load, instead of in the scene's first
+// frames (render/pipeline_warmup.hpp).
+void Viewer::warmUpPipelines() {
+    warmedUp_ = true;
+    if (!o_.pipelineWarmUp) return;
+    if (auto s = renderer_.finish()) latest_ = s;  // the frames in flight first: the warm-up waits for its own
+    bool expanded = false;  // as makeSceneBuffers() builds the scenes for these switches
+    for (const auto& name : cli::baselinesOf(o_.switches)) expanded = expanded || baselines::find(name).expandedEdges;
+    const render::WarmUpResult w = render::warmUpPipelines(renderer_, *target_, style_, expanded);
+    say("shaders compiled up front on " + std::to_string(w.frames) + " frames of a tiny city in " + fixed(w.seconds, 2) +
+        " s" + (loader_.busy() ? " while the scene loads" : ""));
 }
 
 // The command line's camera (an explicit one as given, a preset framed on
