@@ -2,11 +2,13 @@
 
 #include "workload.hpp"
 
+#include "baselines/baseline.hpp"
 #include "common/cli.hpp"
 #include "common/scene_source.hpp"
 
 #include "image/image_io.hpp"
 #include "render/offscreen_target.hpp"
+#include "render/pipeline_warmup.hpp"
 #include "render/renderer.hpp"
 #include "vk/context.hpp"
 
@@ -126,6 +128,12 @@ void Sweep::runFrames(const Scene& scene, const cli::RenderSwitches& switches, s
     render::OffscreenTarget target(ctx_, o_.image.width, o_.image.height, samples_);
     render::Renderer renderer(ctx_, target.formats());
     cli::configure(renderer, switches);
+    if (o_.pipelineWarmUp) {
+        bool expanded = false;  // as makeSceneBuffers() built the scene for these switches
+        for (const auto& name : cli::baselinesOf(switches)) expanded = expanded || baselines::find(name).expandedEdges;
+        const render::WarmUpResult w = render::warmUpPipelines(renderer, target, o_.style, expanded);
+        if (engineRun) engineRun->pipelineWarmUpS = w.seconds;
+    }
     uint64_t gpuPeak = 0;
     for (int k = 0; k < o_.warmup + o_.frames; ++k) {
         const bool timed = k >= o_.warmup;

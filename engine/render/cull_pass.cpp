@@ -1,5 +1,6 @@
 #include "render/cull_pass.hpp"
 
+#include "render/cull_pipelines.hpp"
 #include "render/scene_buffers.hpp"
 #include "vk/check.hpp"
 #include "vk/context.hpp"
@@ -13,6 +14,8 @@
 namespace vedute::render {
 
 namespace {
+
+constexpr uint32_t kEmptyPyramidLevels = 2;  // see the empty pyramid in the constructor
 
 std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize bytes) {
     vk::Buffer rb(ctx, bytes, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "cull read-back");
@@ -29,34 +32,24 @@ std::vector<uint32_t> readWords(vk::Context& ctx, VkBuffer src, VkDeviceSize byt
 
 }  // namespace
 
-CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter)
-    : ctx_(ctx), sceneId_(scene.id()), objects_(scene.objects().count()) {
-    const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
-    layout_ = vk::createSetLayout(ctx, {{CULL_BINDING_UNIFORMS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_OBJECTS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_FACE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_EDGE_COMMANDS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_COUNTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_OBJECT_LOD, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_GROUPS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_PYRAMID, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
-                                        {CULL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                        {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupScatter,
+                   std::shared_ptr<const CullPipelines> pipelines)
+    : ctx_(ctx),
+      sceneId_(scene.id()),
+      objects_(scene.objects().count()),
+      pipelines_(pipelines ? std::move(pipelines) : std::make_shared<const CullPipelines>(ctx, subgroupScatter)),
+      layout_(pipelines_->layout),
+      pipelineLayout_(pipelines_->pipelineLayout),
+      classify_(pipelines_->classify),
+      scan_(pipelines_->scan),
+      scatter_(pipelines_->scatter),
+      clusters_(pipelines_->clusters),
+      clusterScan_(pipelines_->clusterScan),
+      clusterScatter_(pipelines_->clusterScatter) {
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
                             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, kSlots}});
-    pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(uint32_t)}});
-    classify_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull.comp");
-    scan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_scan.comp");
-    scatter_ = vk::createComputePipeline(
-        ctx, pipelineLayout_.get(),
-        subgroupScatter && ctx.features().subgroupArithmetic ? "cull_scatter_subgroup.comp" : "cull_scatter.comp");
-    clusters_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_clusters.comp");
-    clusterScan_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scan.comp");
-    clusterScatter_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "cull_cluster_scatter.comp");
     // At most 65,535 workgroups per dimension (lavapipe): spread over y.
     auto spread = [](uint32_t groups, uint32_t& x, uint32_t& y) {
         x = std::min<uint32_t>(groups, 65535);
@@ -71,8 +64,14 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     visibility_ = vk::Buffer(ctx, n * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              vk::MemoryUse::DeviceLocal, "object visibility");
     noReceivers_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal, "no receivers");
-    // A 1x1 pyramid at the far plane (reversed Z: 0): nothing occludes.
-    emptyPyramid_ = vk::Image(ctx, {1, 1, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT},
+    // A pyramid at the far plane (reversed Z: 0): nothing occludes. Two
+    // levels and a sampler like DepthPyramid's: llvmpipe compiles a shader
+    // variant per sampler/view "static state" (one level or several, max LOD
+    // zero or not), so a 1x1 stand-in made the first frame's cull shaders a
+    // variant of their own, compiled again (~1.4 s cold) once the real pyramid came.
+    emptyPyramid_ = vk::Image(ctx,
+                              {2, 2, VK_FORMAT_R32_SFLOAT, VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT,
+                               VK_SAMPLE_COUNT_1_BIT, kEmptyPyramidLevels},
                               "empty depth pyramid");
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
         vkCmdFillBuffer(cmd, visibility_.get(), 0, VK_WHOLE_SIZE, 0);
@@ -80,7 +79,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                          VK_IMAGE_LAYOUT_GENERAL, VK_PIPELINE_STAGE_2_NONE, 0, VK_PIPELINE_STAGE_2_TRANSFER_BIT,
                          VK_ACCESS_2_TRANSFER_WRITE_BIT);
         VkClearColorValue far{};
-        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, kEmptyPyramidLevels, 0, 1};
         vkCmdClearColorImage(cmd, emptyPyramid_.get(), VK_IMAGE_LAYOUT_GENERAL, &far, 1, &range);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT,
@@ -88,7 +87,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     });
     VkSamplerCreateInfo sci{VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO};
     sci.magFilter = sci.minFilter = VK_FILTER_NEAREST;
+    sci.mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST;
     sci.addressModeU = sci.addressModeV = sci.addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE;
+    sci.maxLod = float(kEmptyPyramidLevels);  // as DepthPyramid's sampler: max LOD above zero, below 14
     VkSampler smp;
     vk::check(vkCreateSampler(ctx.device(), &sci, nullptr, &smp), "vkCreateSampler");
     emptySampler_ = vk::Sampler(ctx.device(), smp);
