@@ -25,6 +25,7 @@ add_executable(vedute-bench bench/main.cpp bench/calibrate.cpp bench/growth_chec
 target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 add_dependencies(vedute-bench vedute_git_revision)
 target_include_directories(vedute-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
+target_sources(vedute-bench PRIVATE bench/device_probes.cpp)  # --calibrate's minimal-shader probes
 install(TARGETS vedute-bench)
 
 # The interactive viewer: the only app with a window (GLFW); capture and

@@ -178,6 +178,7 @@ Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o) {
     measureFill(rig, c);
     measureGrid(rig, c);
     computeRates(c);
+    c.device = runDeviceProbes(ctx, {o.width, o.height, o.samples, o.probeRepeats});
     return c;
 }
 
@@ -187,6 +188,10 @@ double floorMs(const Calibration& c, uint64_t triangles, uint64_t quads, uint64_
     if (c.quadsPerS > 0) s += double(quads) / c.quadsPerS;
     if (c.pixelsPerS > 0) s += double(pixels) / c.pixelsPerS;
     return s * 1e3;
+}
+
+double deviceFloorMs(const Calibration& c, uint64_t triangles, uint64_t quads, uint64_t pixels) {
+    return deviceFloorMs(c.device, triangles, quads, pixels);
 }
 
 nlohmann::json calibrationJson(const Calibration& c) {
@@ -204,7 +209,8 @@ nlohmann::json calibrationJson(const Calibration& c) {
             {"triangles_per_s", c.trianglesPerS},
             {"quads_per_s", c.quadsPerS},
             {"pixels_per_s", c.pixelsPerS},
-            {"net_of_fill", c.netOfFill}};
+            {"net_of_fill", c.netOfFill},
+            {"device_probes", deviceProbesJson(c.device)}};
 }
 
 }  // namespace vedute::bench

@@ -15,7 +15,12 @@
 // kept), so a frame's cost model is linear: floor = triangles / tri rate +
 // quads / quad rate + pixels / fill rate. Without pipeline statistics the
 // counts come from the meshes and the rates stay gross (net_of_fill false).
+// The device probes (device_probes.hpp) measure the same three rates with
+// the least possible shader instead of the engine's: every frame gets both
+// floors, the engine's and the device's.
 #pragma once
+
+#include "device_probes.hpp"
 
 #include "render/style.hpp"
 
@@ -39,6 +44,7 @@ struct CalibrationOptions {
     int warmup = 1, frames = 3;
     // Called after every frame rendered (progress): done, total.
     std::function<void(int, int)> progress;
+    int probeRepeats = 5;  // timed runs of each device probe (the best is kept)
 };
 
 struct Calibration {
@@ -49,12 +55,15 @@ struct Calibration {
     double toneMs = 0, edgesMs = 0, fillMs = 0;     // medians
     double trianglesPerS = 0, quadsPerS = 0, pixelsPerS = 0;
     bool netOfFill = false;
+    DeviceProbes device;  // the device's rates with minimal shaders
 };
 
 Calibration calibrate(vk::Context& ctx, const CalibrationOptions& o);
 
 // The floor of a frame with this work, in milliseconds.
 double floorMs(const Calibration& c, uint64_t triangles, uint64_t quads, uint64_t pixels);
+// The same work at the device probes' rates.
+double deviceFloorMs(const Calibration& c, uint64_t triangles, uint64_t quads, uint64_t pixels);
 
 nlohmann::json calibrationJson(const Calibration& c);
 

@@ -100,9 +100,13 @@ bench::Calibration calibrate(vk::Context& ctx, const Options& o, VkSampleCountFl
         if (show) std::fprintf(stderr, "\rvedute-bench: calibrating, frame %d/%d   ", done, total);
     };
     bench::Calibration c = bench::calibrate(ctx, cal);
-    if (!o.device.quiet)
+    if (!o.device.quiet) {
         std::fprintf(stderr, "\rvedute-bench: calibrated: %.2f M triangles/s, %.2f M stroke quads/s, %.2f G pixels/s%10s\n",
                      c.trianglesPerS * 1e-6, c.quadsPerS * 1e-6, c.pixelsPerS * 1e-9, "");
+        const bench::DeviceProbes& d = c.device;
+        std::fprintf(stderr, "vedute-bench: device probes (best of %d): %.2f M triangles/s, %.2f M stroke quads/s, "
+                     "%.2f G pixels/s\n", d.repeats, d.triangles.perS * 1e-6, d.quads.perS * 1e-6, d.fill.perS * 1e-9);
+    }
     return c;
 }
 

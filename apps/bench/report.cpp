@@ -35,11 +35,13 @@
 //          vertex_invocations, clipping_invocations, clipping_primitives,
 //          fragment_invocations, compute_invocations, and passes {pass:
 //          the same six}), floor_ms and floor_ratio (wall_ms / floor_ms;
-//          both null without --calibrate).
+//          both null without --calibrate), device_floor_ms and
+//          device_floor_ratio (the same at the device probes' rates,
+//          device_probes.hpp; null without --calibrate).
 // summary  {median, p95, p99, min, max} of wall_ms, gpu_ms, cpu_record_ms,
 //          passes_ms {pass}, triangles_drawn (null without statistics),
-//          edges_drawn, quads_drawn, shaded_pixels, floor_ms and floor_ratio
-//          (null without --calibrate).
+//          edges_drawn, quads_drawn, shaded_pixels, floor_ms and floor_ratio,
+//          device_floor_ms and device_floor_ratio (null without --calibrate).
 // scaling  sizes [n], and per quantity {exponent, coefficient, points} of
 //          y = coefficient * n^exponent fitted by least squares on logs (null
 //          where fewer than two sizes have y > 0): frame_ms (median wall),
@@ -151,7 +153,10 @@ json frameJson(const FrameRecord& f) {
               {"shaded_pixels", f.shadedPixels},
               {"pipeline", pipeline},
               {"floor_ms", f.floorMs ? json(*f.floorMs) : json(nullptr)},
-              {"floor_ratio", f.floorMs && *f.floorMs > 0 ? json(s.wallMs / *f.floorMs) : json(nullptr)}};
+              {"floor_ratio", f.floorMs && *f.floorMs > 0 ? json(s.wallMs / *f.floorMs) : json(nullptr)},
+              {"device_floor_ms", f.deviceFloorMs ? json(*f.deviceFloorMs) : json(nullptr)},
+              {"device_floor_ratio",
+               f.deviceFloorMs && *f.deviceFloorMs > 0 ? json(s.wallMs / *f.deviceFloorMs) : json(nullptr)}};
     return j;
 }
 
@@ -185,6 +190,13 @@ json summaryJson(const std::vector<FrameRecord>& fr) {
     const bool floors = !fr.empty() && std::all_of(fr.begin(), fr.end(), [](const FrameRecord& f) { return f.floorMs && *f.floorMs > 0; });
     summary["floor_ms"] = floors ? summaryOf(fr, [](const FrameRecord& f) { return *f.floorMs; }) : json(nullptr);
     summary["floor_ratio"] = floors ? summaryOf(fr, [](const FrameRecord& f) { return f.stats.wallMs / *f.floorMs; }) : json(nullptr);
+    const bool deviceFloors = !fr.empty() && std::all_of(fr.begin(), fr.end(), [](const FrameRecord& f) {
+        return f.deviceFloorMs && *f.deviceFloorMs > 0;
+    });
+    summary["device_floor_ms"] =
+        deviceFloors ? summaryOf(fr, [](const FrameRecord& f) { return *f.deviceFloorMs; }) : json(nullptr);
+    summary["device_floor_ratio"] =
+        deviceFloors ? summaryOf(fr, [](const FrameRecord& f) { return f.stats.wallMs / *f.deviceFloorMs; }) : json(nullptr);
     return summary;
 }
 
@@ -289,7 +301,7 @@ void writeCsv(const std::string& path, const std::vector<RunRecord>& runs) {
     for (const auto& p : passes) out += "," + p + "_ms";
     out += ",triangles_submitted,triangles_drawn,edges_submitted,edges_drawn,edges_full,edges_middle,objects_drawn,"
            "edge_draws_full,edge_draws_middle,prisms_drawn,quads_drawn,shaded_pixels,vertex_invocations,"
-           "fragment_invocations,floor_ms,floor_ratio\n";
+           "fragment_invocations,floor_ms,floor_ratio,device_floor_ms,device_floor_ratio\n";
     char buf[64];
     auto num = [&](double v) {
         std::snprintf(buf, sizeof buf, "%.6g", v);
@@ -317,7 +329,9 @@ void writeCsv(const std::string& path, const std::vector<RunRecord>& runs) {
                    std::to_string(s.cull.prismsDrawn) + "," + std::to_string(f.quadsDrawn) + "," +
                    std::to_string(f.shadedPixels) + "," + (stats ? std::to_string(t.vertexInvocations) : "") + "," +
                    (stats ? std::to_string(t.fragmentInvocations) : "") + "," + (f.floorMs ? num(*f.floorMs) : "") + "," +
-                   (f.floorMs && *f.floorMs > 0 ? num(s.wallMs / *f.floorMs) : "") + "\n";
+                   (f.floorMs && *f.floorMs > 0 ? num(s.wallMs / *f.floorMs) : "") + "," +
+                   (f.deviceFloorMs ? num(*f.deviceFloorMs) : "") + "," +
+                   (f.deviceFloorMs && *f.deviceFloorMs > 0 ? num(s.wallMs / *f.deviceFloorMs) : "") + "\n";
         }
     }
     writeText(path, out);

@@ -26,6 +26,7 @@ struct FrameRecord {
     uint64_t quadsDrawn = 0;                   // stroke quads rasterized (hidden pass counted again)
     uint64_t shadedPixels = 0;                 // fragment invocations, or width x height without statistics
     std::optional<double> floorMs;             // with --calibrate
+    std::optional<double> deviceFloorMs;       // with --calibrate: at the device probes' rates
 };
 
 // A baseline's frames of the same scene and cameras (--compare).

@@ -57,6 +57,15 @@ void printRunSummary(const RunRecord& run, const std::string& label, bool tty) {
     std::fprintf(stderr, "%svedute-bench: %s: median frame %.1f ms (GPU %.1f ms), %.0f MiB GPU memory%20s\n",
                  tty ? "\r" : "", label.c_str(), median, summarize(gpu).median,
                  double(run.gpuMemoryBytes) / 1048576.0, "");
+    std::vector<double> engineFloor, deviceFloor;  // ratios, with --calibrate
+    for (const auto& f : run.frames)
+        if (f.floorMs && f.deviceFloorMs && *f.floorMs > 0 && *f.deviceFloorMs > 0) {
+            engineFloor.push_back(f.stats.wallMs / *f.floorMs);
+            deviceFloor.push_back(f.stats.wallMs / *f.deviceFloorMs);
+        }
+    if (!engineFloor.empty())
+        std::fprintf(stderr, "vedute-bench:   median floor ratio %.2f (engine floor), %.2f (device floor)\n",
+                     summarize(engineFloor).median, summarize(deviceFloor).median);
     for (const auto& b : run.baselines) {
         const double bm = medianWallMs(b.frames);
         std::fprintf(stderr, "vedute-bench:   %-13s median frame %.1f ms (%.2fx the engine's)\n", b.name.c_str(), bm,
@@ -182,9 +191,11 @@ FrameRecord Sweep::frameRecord(const render::FrameStats& s, const Scene& scene) 
     } else {
         f.shadedPixels = uint64_t(o_.image.width) * o_.image.height;
     }
-    if (calibration_)
-        f.floorMs = floorMs(*calibration_, f.trianglesDrawn.value_or(f.trianglesSubmitted), f.quadsDrawn,
-                            f.shadedPixels);
+    if (calibration_) {
+        const uint64_t triangles = f.trianglesDrawn.value_or(f.trianglesSubmitted);
+        f.floorMs = floorMs(*calibration_, triangles, f.quadsDrawn, f.shadedPixels);
+        f.deviceFloorMs = deviceFloorMs(*calibration_, triangles, f.quadsDrawn, f.shadedPixels);
+    }
     return f;
 }
 

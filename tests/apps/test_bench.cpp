@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -115,20 +116,29 @@ void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool p
             ASSERT_TRUE(f["floor_ms"].is_number());
             EXPECT_GT(f["floor_ms"].get<double>(), 0.0);
             EXPECT_NEAR(f["floor_ratio"].get<double>(), f["wall_ms"].get<double>() / f["floor_ms"].get<double>(), 1e-6);
+            ASSERT_TRUE(f["device_floor_ms"].is_number());
+            EXPECT_GT(f["device_floor_ms"].get<double>(), 0.0);
+            EXPECT_NEAR(f["device_floor_ratio"].get<double>(),
+                        f["wall_ms"].get<double>() / f["device_floor_ms"].get<double>(), 1e-6);
         } else {
             EXPECT_TRUE(f["floor_ms"].is_null());
             EXPECT_TRUE(f["floor_ratio"].is_null());
+            EXPECT_TRUE(f["device_floor_ms"].is_null());
+            EXPECT_TRUE(f["device_floor_ratio"].is_null());
         }
     }
     const json& s = run["summary"];
     for (const char* k : {"wall_ms", "gpu_ms", "cpu_record_ms", "edges_drawn", "quads_drawn", "shaded_pixels"})
         expectSummary(s[k], k);
     for (auto& [name, v] : run["frames"][0]["passes_ms"].items()) expectSummary(s["passes_ms"][name], "passes_ms/" + name);
-    for (const char* k : {"triangles_drawn", "floor_ms", "floor_ratio"}) ASSERT_TRUE(s.contains(k)) << k;
+    for (const char* k : {"triangles_drawn", "floor_ms", "floor_ratio", "device_floor_ms", "device_floor_ratio"})
+        ASSERT_TRUE(s.contains(k)) << k;
     if (pipelineStats) expectSummary(s["triangles_drawn"], "triangles_drawn");
     if (calibrated) {
         expectSummary(s["floor_ms"], "floor_ms");
         expectSummary(s["floor_ratio"], "floor_ratio");
+        expectSummary(s["device_floor_ms"], "device_floor_ms");
+        expectSummary(s["device_floor_ratio"], "device_floor_ratio");
     }
 }
 
@@ -159,7 +169,7 @@ TEST(Bench, TinySweepWritesAConsistentReport) {
     ASSERT_TRUE(cal.is_object());
     for (const char* k : {"boxes", "fill_layers", "frames", "triangles", "quads", "pixels", "tone_fragments",
                           "edge_fragments", "tone_ms", "edges_ms", "fill_ms", "triangles_per_s", "quads_per_s",
-                          "pixels_per_s", "net_of_fill"})
+                          "pixels_per_s", "net_of_fill", "device_probes"})
         EXPECT_TRUE(cal.contains(k)) << k;
     EXPECT_EQ(u64(cal["boxes"]), 100u);
     EXPECT_EQ(u64(cal["quads"]), 100u * 12u);  // every edge of every box, LOD off
@@ -211,6 +221,73 @@ TEST(Bench, TinySweepWritesAConsistentReport) {
     for (const auto& p : passes) EXPECT_NE(svg.find("data-pass=\"" + p + "\""), std::string::npos) << p;
     EXPECT_EQ(std::count(svg.begin(), svg.end(), '<'), std::count(svg.begin(), svg.end(), '>'));
     EXPECT_NE(svg.find("city size (buildings, log scale)"), std::string::npos);
+}
+
+bool positiveFinite(const json& v) { return v.is_number() && std::isfinite(v.get<double>()) && v.get<double>() > 0; }
+
+// One device probe: its time, rate and fragments (fragmentsPerWork: what
+// its geometry covers, whole pixels, per pixel, triangle or quad).
+void expectProbe(const json& p, const std::string& name, uint64_t fragmentsPerWork, bool pipelineStats) {
+    for (const char* k : {"work", "layers", "fragments", "counted_fragments", "best_ms", "median_ms", "per_s"})
+        ASSERT_TRUE(p.contains(k)) << name << "/" << k;
+    EXPECT_GT(u64(p["work"]), 0u) << name;
+    EXPECT_GE(u64(p["layers"]), 1u) << name;
+    for (const char* k : {"best_ms", "median_ms", "per_s"}) EXPECT_TRUE(positiveFinite(p[k])) << name << "/" << k;
+    EXPECT_LE(p["best_ms"].get<double>(), p["median_ms"].get<double>()) << name;
+    EXPECT_EQ(u64(p["fragments"]), u64(p["work"]) * fragmentsPerWork) << name;
+    // The probe draws what it says: every fragment it expects. Devices may
+    // count more (lavapipe counts whole 4 x 4 blocks: a 3 px wide stroke's
+    // 90 px count 224), never less, and not more than every block touched.
+    if (pipelineStats) {
+        ASSERT_TRUE(p["counted_fragments"].is_number()) << name;
+        EXPECT_GE(u64(p["counted_fragments"]), u64(p["fragments"])) << name;
+        EXPECT_LE(u64(p["counted_fragments"]), 3 * u64(p["fragments"])) << name;
+    } else {
+        EXPECT_TRUE(p["counted_fragments"].is_null()) << name;
+    }
+}
+
+// --calibrate's device probes (minimal shaders): positive, finite rates of
+// probes that cover exactly the pixels they say, and a device floor no
+// higher than the engine's floor for the same frame (the engine's passes do
+// more per pixel, triangle and quad than the probes; broken probes, too
+// slow or drawing nothing, fail here). No timing thresholds.
+TEST(Bench, DeviceProbesFloorIsBelowTheEngineFloor) {
+    TempDir dir;
+    std::string out;
+    int rc = runBench("--sizes 100 --frames 2 --warmup 1 --width 320 --height 180 --validate --quiet --calibrate "
+                      "--calibrate-boxes 100 --json " + dir / "r.json",
+                      &out);
+    ASSERT_EQ(rc, 0) << out;
+    json j = json::parse(std::ifstream(dir / "r.json"));
+    const bool stats = j["device"]["pipeline_statistics"].get<bool>();
+    ASSERT_TRUE(j["calibration"].contains("device_probes")) << j["calibration"].dump();
+    const json& d = j["calibration"]["device_probes"];
+    EXPECT_EQ(d["statistic"], "best");
+    EXPECT_GE(d["repeats"].get<int>(), 1);
+    expectProbe(d["fill"], "fill", 1, stats);
+    expectProbe(d["triangles"], "triangles", 4, stats);  // 4 x 4 px squares of two triangles, half facing away
+    expectProbe(d["quads"], "quads", 3 * 30, stats);     // 3 x 30 px strokes
+    EXPECT_EQ(u64(d["fill"]["work"]), u64(d["fill"]["layers"]) * 320u * 180u);
+    const json& fill = d["fill"];
+    const double fillFragments = double(stats ? u64(fill["counted_fragments"]) : u64(fill["work"]));
+    EXPECT_NEAR(d["pixels_per_s"].get<double>(), fillFragments / fill["best_ms"].get<double>() * 1e3,
+                d["pixels_per_s"].get<double>() * 1e-9);
+    for (const char* k : {"pixels_per_s", "triangles_per_s", "quads_per_s"}) EXPECT_TRUE(positiveFinite(d[k])) << k;
+    EXPECT_EQ(d["triangles_per_s"], d["triangles"]["per_s"]);
+    EXPECT_EQ(d["quads_per_s"], d["quads"]["per_s"]);
+    // Net of their fill: never slower than their gross rate.
+    for (const char* k : {"triangles", "quads"})
+        EXPECT_GE(d[k]["per_s"].get<double>(), double(u64(d[k]["work"])) / d[k]["best_ms"].get<double>() * 1e3 * (1 - 1e-9))
+            << k;
+
+    ASSERT_EQ(j["runs"].size(), 1u);
+    expectConsistentRun(j["runs"][0], 2, true, stats);
+    for (const auto& f : j["runs"][0]["frames"]) {
+        ASSERT_TRUE(positiveFinite(f["device_floor_ms"]));
+        EXPECT_LE(f["device_floor_ms"].get<double>(), f["floor_ms"].get<double>()) << f.dump();
+        EXPECT_GE(f["device_floor_ratio"].get<double>(), f["floor_ratio"].get<double>()) << f.dump();
+    }
 }
 
 TEST(Bench, CameraPathWorkloadRuns) {
