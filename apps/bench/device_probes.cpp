@@ -151,7 +151,8 @@ uint64_t squareLayers(uint32_t width, uint32_t height, uint32_t s, uint32_t laye
                 const uint32_t base = uint32_t(vertices.size());
                 const float x0 = float(c * s), y0 = float(r * s), x1 = x0 + float(s), y1 = y0 + float(s);
                 const glm::vec3 n = glm::normalize(glm::vec3(std::sin(float(base)), std::cos(float(base)), 2.0f));
-                for (glm::vec2 p : {glm::vec2(x0, y0), glm::vec2(x1, y0), glm::vec2(x1, y1), glm::vec2(x0, y1)})
+                // Counter-clockwise in Vulkan's sense (y down): front-facing.
+                for (glm::vec2 p : {glm::vec2(x0, y0), glm::vec2(x0, y1), glm::vec2(x1, y1), glm::vec2(x1, y0)})
                     vertices.push_back({glm::vec3(p, z), n});
                 const bool away = ((r + c) & 1) != 0;  // the other winding: culled
                 for (uint32_t k : {0u, 1u, 2u, 0u, 2u, 3u}) indices.push_back(base + (away && k ? 4 - k : k));
