@@ -3,6 +3,9 @@
 
 usage: bench_tables.py DIR   (reads DIR/orbit.json, street.json, compare-orbit.json, compare-street.json;
                               any that is missing is skipped)
+       bench_tables.py --peer DIR [--into BENCHMARKS.md]
+                             (the three.js peer table from scripts/bench-peer.sh's DIR; with --into,
+                              written into that file between the bench-peer markers instead of printed)
 """
 import json
 import os
@@ -43,14 +46,19 @@ def header(report):
     if cal:
         print(f"calibrated floor rates: {cal['triangles_per_s'] / 1e6:.2f} M triangles/s, "
               f"{cal['quads_per_s'] / 1e6:.2f} M stroke quads/s, {cal['pixels_per_s'] / 1e6:.0f} M pixels/s")
+        dev = cal.get("device_probes")
+        if dev:
+            print(f"device probe rates (minimal shaders, best of {dev['repeats']}): "
+                  f"{dev['triangles_per_s'] / 1e6:.2f} M triangles/s, {dev['quads_per_s'] / 1e6:.2f} M stroke quads/s, "
+                  f"{dev['pixels_per_s'] / 1e6:.0f} M pixels/s")
     print()
 
 
 def sweep(report):
     header(report)
     print("| buildings | frame median / p95 | GPU | CPU record | cull (early + late) | Hi-Z | tone | edges "
-          "| objects drawn | triangles drawn | edges drawn (full / middle) | floor ratio | GPU memory | host peak "
-          "| generate + mesh | upload |")
+          "| objects drawn | triangles drawn | edges drawn (full / middle) | floor ratio (engine / device) | GPU memory "
+          "| host peak | generate + mesh | upload |")
     print("|" + "---|" * 16)
     for run in report["runs"]:
         s = run["summary"]
@@ -62,7 +70,8 @@ def sweep(report):
         print(f"| {run['size']:,} | {fmt(med(s['wall_ms']))} / {fmt(s['wall_ms']['p95'])} ms | {fmt(med(s['gpu_ms']))} ms "
               f"| {fmt(med(s['cpu_record_ms']), 2)} ms | {fmt(passes(s, 'cull'))} ms | {fmt(passes(s, 'hiz'))} ms "
               f"| {fmt(passes(s, 'tone'))} ms | {fmt(passes(s, 'edges'))} ms | {objects:,} | {fmt(tri, 0)} "
-              f"| {fmt(med(s['edges_drawn']), 0)} ({full:,} / {middle:,}) | {fmt(med(s['floor_ratio']), 2)} "
+              f"| {fmt(med(s['edges_drawn']), 0)} ({full:,} / {middle:,}) "
+              f"| {fmt(med(s['floor_ratio']), 2)} / {fmt(med(s.get('device_floor_ratio')), 2)} "
               f"| {run['gpu_memory_bytes'] / 2**20:,.0f} MiB | {run['peak_host_mib']:,.0f} MiB "
               f"| {run['generate_s'] + run['mesh_s']:.1f} s | {run['upload_s']:.1f} s |")
     sc = report.get("scaling")
@@ -92,7 +101,105 @@ def compare(report):
     print()
 
 
+PEER_BEGIN = "<!-- bench-peer:begin (scripts/bench-peer.sh rewrites what is between these markers) -->"
+PEER_END = "<!-- bench-peer:end -->"
+PEER_LABELS = {"block": "a mesh per block", "building": "a mesh per building", "city": "one mesh for the whole city"}
+
+
+def spread(values, digits=0, unit=" ms"):
+    """median (min–max) of one number per run."""
+    v = sorted(x for x in values if x is not None)
+    if not v:
+        return "–"
+    m = v[len(v) // 2] if len(v) % 2 else (v[len(v) // 2 - 1] + v[len(v) // 2]) / 2
+    if len(v) == 1:
+        return f"{m:,.{digits}f}{unit}"
+    return f"{m:,.{digits}f}{unit} ({v[0]:,.{digits}f}–{v[-1]:,.{digits}f})"
+
+
+def peer_rows(d, info):
+    """Per file: the per-run medians of three.js faces+edges, the engine and the direct baseline."""
+    rows = []
+    for f in info["files"]:
+        three, engine, direct, ratio, objects = [], [], [], [], None
+        for r in range(1, info["runs"] + 1):
+            run = os.path.join(d, f"run{r}")
+            t = load(os.path.join(run, "three.json")) or []
+            tm = next((x.get("medianMs") for x in t if x.get("file") == f and x.get("mode") == "faces+edges"
+                       and not x.get("error")), None)
+            v = load(os.path.join(run, f"vedute_{f[:-4]}.json"))
+            vm = dm = None
+            if v and v.get("runs"):
+                vr = v["runs"][0]
+                objects = vr["size"]
+                vm = vr["summary"]["wall_ms"]["median"]
+                dm = next((b["wall_ms"]["median"] for b in vr["baselines"] if b["name"] == "direct"), None)
+            three.append(tm)
+            engine.append(vm)
+            direct.append(dm)
+            ratio.append(tm / vm if tm and vm else None)
+        rows.append((f, objects, three, engine, direct, ratio))
+    return rows
+
+
+def peer_table(d):
+    info = load(os.path.join(d, "info.json"))
+    out = []
+    out.append(f"Measured by `scripts/bench-peer.sh` on {info['date']} (git {info['git']}): {info['runs']} runs, "
+               f"each three.js on every file, then `vedute-bench --model` on every file; {info['frames']} timed "
+               f"frames a file and run, 1280×720, MSAA off. A cell is the median over the runs of each run's median "
+               f"frame, with the runs' range in brackets; the ratio is three.js / Vedute engine, paired within a run.")
+    out.append("")
+    out.append(f"- machine: {info['machine']}; Vedute on {info['vedute_device']}, `LP_NUM_THREADS=2`; three.js "
+               f"{info['three']} on {info['chromium']} (WebGL2 on SwiftShader)")
+    out.append(f"- load: 1-minute load average {info['load_before']} before, {info['load_after']} after; cores' worth "
+               f"of CPU used by other processes during the three.js frames: {info['others']}")
+    out.append("")
+    out.append("| file | three.js faces + edges | Vedute engine | Vedute direct (everything) | three.js / Vedute |")
+    out.append("|---|---|---|---|---|")
+    for f, objects, three, engine, direct, ratio in peer_rows(d, info):
+        parts = f[:-4].split("_")  # city_<n>_<batch>
+        n, batch = (int(parts[1]), parts[2]) if len(parts) == 3 and parts[1].isdigit() else (None, "")
+        label = f"`{f}`"
+        if n is not None:
+            label += f": {n // 1000}k buildings, {PEER_LABELS.get(batch, batch)}"
+        if objects is not None:
+            label += f" ({objects:,} object{'' if objects == 1 else 's'})"
+        out.append(f"| {label} | {spread(three)} | {spread(engine)} | {spread(direct)} "
+                   f"| {spread(ratio, 1, '×')} |")
+    return "\n".join(out) + "\n"
+
+
+def write_between_markers(path, text):
+    """Replaces what is between the bench-peer markers in path (appends a section with them when absent)."""
+    doc = open(path).read() if os.path.exists(path) else ""
+    begin, end = doc.find(PEER_BEGIN), doc.find(PEER_END)
+    block = PEER_BEGIN + "\n" + text + PEER_END
+    if begin >= 0 and end > begin:
+        doc = doc[:begin] + block + doc[end + len(PEER_END):]
+    else:
+        doc = doc.rstrip("\n") + "\n\n## Peer: three.js on the same files (issue 14)\n\n" + block + "\n"
+    tmp = path + ".tmp"
+    with open(tmp, "w") as f:
+        f.write(doc)
+    os.replace(tmp, path)
+
+
+def peer_main(args):
+    if len(args) not in (1, 3) or (len(args) == 3 and args[1] != "--into"):
+        print(__doc__.strip(), file=sys.stderr)
+        return 1
+    text = peer_table(args[0])
+    if len(args) == 3:
+        write_between_markers(args[2], text)
+    else:
+        print(text, end="")
+    return 0
+
+
 def main():
+    if len(sys.argv) >= 2 and sys.argv[1] == "--peer":
+        return peer_main(sys.argv[2:])
     if len(sys.argv) != 2:
         print(__doc__.strip(), file=sys.stderr)
         return 1

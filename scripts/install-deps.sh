@@ -17,6 +17,15 @@ packages=(
   python3
 )
 
+# Optional, only for scripts/bench-peer.sh (the three.js peer benchmark), not
+# for building, running or testing Vedute: Debian's Chromium, with
+# --peer-bench (or VEDUTE_PEER_BENCH=1). The peer also needs Node 20 or newer
+# with npm (playwright-core asks for it; Debian 12's nodejs is 18), which
+# this script does not install.
+if [ "${1:-}" = "--peer-bench" ] || [ "${VEDUTE_PEER_BENCH:-}" = "1" ]; then
+  packages+=(chromium)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -1,0 +1,119 @@
+#!/usr/bin/env bash
+# The three.js peer (../shared/peers/threejs: three.js on SwiftShader in
+# headless Chromium) and vedute-bench --model (lavapipe) on the same
+# make_city.py files, in one run, several rounds to show the spread, as the
+# peer's compare.sh does; writes the table into BENCHMARKS.md between its
+# bench-peer markers (scripts/bench_tables.py --peer), so a rerun replaces it.
+#
+# usage: scripts/bench-peer.sh [BUILD_DIR]      (default: build)
+# env:   RUNS (3) rounds, FRAMES (10) timed frames a file and round,
+#        PEER_DIR (../shared/peers/threejs), WORK (/tmp/vedute-peer: the
+#        peer's writable copy, its node_modules, the cities and the reports),
+#        CHROMIUM (/usr/bin/chromium), BENCHMARKS (BENCHMARKS.md; "-" prints
+#        the table instead), FILES (the make_city.py files, named
+#        city_<buildings>_<block|building|city>.glb).
+# Skips with one line (exit 0) where node, npm, Chromium or the peer is
+# missing or npm install fails (no network). Chromium:
+# scripts/install-deps.sh --peer-bench.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="$(cd "${1:-$root/build}" && pwd)"
+peer="${PEER_DIR:-$root/../shared/peers/threejs}"
+work="${WORK:-/tmp/vedute-peer}"
+runs="${RUNS:-3}"
+frames="${FRAMES:-10}"
+chromium="${CHROMIUM:-/usr/bin/chromium}"
+benchmarks="${BENCHMARKS:-$root/BENCHMARKS.md}"
+bench="$build/apps/vedute-bench"
+
+skip() { echo "bench-peer: skipped: $*"; exit 0; }
+command -v node >/dev/null 2>&1 || skip "no node (the peer needs Node 20 or newer)"
+command -v npm >/dev/null 2>&1 || skip "no npm"
+[ -x "$chromium" ] || skip "no Chromium at $chromium (scripts/install-deps.sh --peer-bench)"
+[ -f "$peer/bench.mjs" ] || skip "no three.js peer at $peer"
+[ -x "$bench" ] || { echo "bench-peer: $bench: not built" >&2; exit 1; }
+
+# The peer's folder is read-only where it is shared: a writable copy, its
+# packages installed there (playwright-core downloads no browser).
+mkdir -p "$work/peer" "$work/cities"
+cp -r "$peer/." "$work/peer/"
+chmod -R u+w "$work/peer"
+(cd "$work/peer" && npm install --no-audit --no-fund >"$work/npm.log" 2>&1) ||
+  skip "npm install failed in $work/peer (no network?), see $work/npm.log"
+# Only the faces+edges mode is compared: the copy's mode list is cut to it
+# (bench.mjs has no option for it); if its text changed, every mode runs.
+python3 - "$work/peer/bench.mjs" <<'PY'
+import re, sys
+p = sys.argv[1]
+s = open(p).read()
+t = re.sub(r"(const MODES = \[.*?\n\])(;)", r"\1.filter((m) => m.name === 'faces+edges')\2", s, count=1, flags=re.S)
+if t == s:
+    print("bench-peer: bench.mjs's MODES not found: every mode runs", file=sys.stderr)
+open(p, "w").write(t)
+PY
+
+# The issue's files (city_<buildings>_<batch>.glb); FILES="a.glb b.glb" for others.
+read -r -a files <<<"${FILES:-city_1000_block.glb city_10000_block.glb city_10000_building.glb city_10000_city.glb}"
+for f in "${files[@]}"; do
+  [ -f "$work/cities/$f" ] && continue
+  IFS=_ read -r _ n batch <<<"${f%.glb}"
+  python3 "$work/peer/make_city.py" --buildings "$n" --seed 1 --batch "$batch" --out "$work/cities/$f" >/dev/null
+done
+
+out="$work/results"
+rm -rf "$out"
+mkdir -p "$out"
+load() { cut -d' ' -f1 /proc/loadavg; }
+load_before=$(load)
+list=$(IFS=,; echo "${files[*]}")
+for r in $(seq 1 "$runs"); do
+  mkdir -p "$out/run$r"
+  echo "bench-peer: round $r/$runs: three.js"
+  CITY_DIR="$work/cities" SHOT_DIR="$out/run$r/shots" CHROMIUM="$chromium" \
+    node "$work/peer/bench.mjs" --frames "$frames" --aa 0 --cities "$list" --results "$out/run$r/three.md" \
+    >"$out/run$r/three.log" 2>&1 || echo "bench-peer: three.js failed in round $r (see $out/run$r/three.log)"
+  for f in "${files[@]}"; do
+    echo "bench-peer: round $r/$runs: vedute-bench $f"
+    LP_NUM_THREADS=2 "$bench" --model "$work/cities/$f" --warmup 3 --frames "$frames" --quiet --compare direct \
+      --json "$out/run$r/vedute_${f%.glb}.json" >"$out/run$r/vedute_${f%.glb}.log" 2>&1 ||
+      echo "bench-peer: vedute-bench failed on $f in round $r (see $out/run$r/vedute_${f%.glb}.log)"
+  done
+done
+load_after=$(load)
+
+python3 - "$out" "$runs" "$frames" "$load_before" "$load_after" "$chromium" "$root" "${files[@]}" <<'PY'
+import datetime, glob, json, os, subprocess, sys
+out, runs, frames, before, after, chromium, root, *files = sys.argv[1:]
+cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
+mem = next((int(l.split()[1]) for l in open("/proc/meminfo") if l.startswith("MemTotal")), 0)
+dev, others, three = "?", [], "?"
+for p in sorted(glob.glob(f"{out}/run*/vedute_*.json")):
+    d = json.load(open(p))["device"]
+    dev = f"{d['name']}, {d['driver']}"
+for p in sorted(glob.glob(f"{out}/run*/three.json")):
+    for r in json.load(open(p)):
+        if "othersCores" in r:
+            others.append(r["othersCores"])
+try:
+    three = json.load(open(f"{out}/../peer/node_modules/three/package.json"))["version"]
+except OSError:
+    pass
+git = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+info = {
+    "date": datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC"),
+    "git": git or "?", "runs": int(runs), "frames": int(frames), "files": files,
+    "machine": f"{cpu}, {os.cpu_count()} cores, {mem / 2**20:.0f} GiB",
+    "vedute_device": dev, "three": f"r{three.split('.')[1]}" if three.count(".") == 2 else three,
+    "chromium": subprocess.run([chromium, "--version"], capture_output=True, text=True).stdout.strip() or chromium,
+    "load_before": before, "load_after": after,
+    "others": (f"{min(others):.2f}–{max(others):.2f}" if others else "?"),
+}
+json.dump(info, open(f"{out}/info.json", "w"), indent=1)
+PY
+
+if [ "$benchmarks" = "-" ]; then
+  python3 "$root/scripts/bench_tables.py" --peer "$out"
+else
+  python3 "$root/scripts/bench_tables.py" --peer "$out" --into "$benchmarks"
+  echo "bench-peer: wrote the table into $benchmarks (reports in $out)"
+fi
