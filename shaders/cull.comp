@@ -30,6 +30,7 @@ void main() {
     bool faces = false, edges = false;
     uint tier = TIER_CULLED;
     float fade = 0.0;
+    uint perEdge = 0u;  // OBJECT_LOD_PER_EDGE: the edge shader picks each edge's tier
     GpuObject o;
     // The early phase counts nothing: the late one sees every object.
     const bool count = phase != CULL_PHASE_EARLY;
@@ -106,22 +107,16 @@ void main() {
             if (o.edgeCount > 0u && phase != CULL_PHASE_EARLY) {
                 tier = TIER_FULL;
                 fade = 1.0;
-                if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark) {
-                    bool ortho = (flags & CULL_FLAG_ORTHO) != 0u;
-                    float dist = ortho ? 1.0 : max(length(whole.sphere.xyz - cull.eye), 1e-3);
-                    float px = lodPixels(whole, dist, ortho);  // projected diameter
-                    if (cull.maxEdgeDistance > 0.0 && !ortho && dist > cull.maxEdgeDistance) tier = TIER_CULLED;
-                    else if (px >= cull.lodFullPx) tier = TIER_FULL;
-                    else if (px >= cull.lodMiddlePx) tier = TIER_MIDDLE;
-                    else tier = TIER_CULLED;
-                    fade = clamp((px - cull.lodMiddlePx) / max(cull.lodFadePx, 1e-3), 0.0, 1.0);
-                }
+                // Per-object tiers measure a part as its object; per-edge tiers
+                // are bounded by the part's own sphere (its edges lie inside it).
+                if ((flags & CULL_FLAG_EDGE_LOD) != 0u && !landmark)
+                    perEdge = edgeLod((flags & CULL_FLAG_EDGE_TIERS) != 0u ? o : whole, tier, fade);
                 edges = tier != TIER_CULLED;
             }
         }
         bool early = phase == CULL_PHASE_EARLY && faces;
         if (early && hierarchical()) clusterWork[clusterEarlyBase() + o.cluster] = 1u;  // keep its cluster in the late phase
-        objectLod[i] = tier | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
+        objectLod[i] = tier | perEdge | (faces ? OBJECT_LOD_FACES : 0u) | (early ? OBJECT_LOD_EARLY : 0u) |
                        (uint(fade * 65535.0) << OBJECT_LOD_FADE_SHIFT);
         if (edges) {
             atomicAdd(counters[tier == TIER_FULL ? CULL_COUNTER_FULL : CULL_COUNTER_MIDDLE], 1u);

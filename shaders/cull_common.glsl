@@ -58,6 +58,40 @@ float lodPixels(GpuObject o, float dist, bool ortho) {
     return 2.0 * o.sphere.w * cull.pixelsPerMetre / dist;
 }
 
+// The longest projected length (px) an edge inside o's sphere can have: the
+// major axis of the sphere's projected ellipse (2 f r sqrt(l^2 - r^2) /
+// (z^2 - r^2), l its centre's distance, z its depth: larger than the
+// diameter at the nearest distance off the view axis); unbounded when the
+// sphere reaches the eye plane.
+float edgePixelsBound(GpuObject o, bool ortho) {
+    float r = o.sphere.w;
+    if (ortho) return 2.0 * r * cull.pixelsPerMetre;
+    float z = (cull.viewProj * vec4(o.sphere.xyz, 1.0)).w;  // depth along the view axis
+    float l = length(o.sphere.xyz - cull.eye);
+    if (z <= r * 1.001 + 1e-3) return 1e30;
+    return 2.0 * cull.pixelsPerMetre * r * sqrt(max(l * l - r * r, 0.0)) / (z * z - r * r);
+}
+
+// Edge LOD of a drawn object that is no landmark (CULL_FLAG_EDGE_LOD, paper
+// section 5): its tier and fade from its projected size and distance.
+// With CULL_FLAG_EDGE_TIERS the edge shader picks each edge's own tier
+// (returns OBJECT_LOD_PER_EDGE); the tier here is then the best one an edge
+// can reach, from edgePixelsBound() and the sphere's nearest point, so the
+// range is culled only when no edge of it could be drawn.
+uint edgeLod(GpuObject o, out uint tier, out float fade) {
+    bool ortho = (cull.flags & CULL_FLAG_ORTHO) != 0u;
+    bool perEdge = (cull.flags & CULL_FLAG_EDGE_TIERS) != 0u;
+    float dist = ortho ? 1.0 : max(length(o.sphere.xyz - cull.eye), 1e-3);
+    float px = perEdge ? edgePixelsBound(o, ortho) : lodPixels(o, dist, ortho);  // projected diameter
+    if (perEdge && !ortho) dist = max(dist - o.sphere.w, 1e-3);
+    if (cull.maxEdgeDistance > 0.0 && !ortho && dist > cull.maxEdgeDistance) tier = TIER_CULLED;
+    else if (px >= cull.lodFullPx) tier = TIER_FULL;
+    else if (px >= cull.lodMiddlePx) tier = TIER_MIDDLE;
+    else tier = TIER_CULLED;
+    fade = clamp((px - cull.lodMiddlePx) / max(cull.lodFadePx, 1e-3), 0.0, 1.0);
+    return perEdge && tier != TIER_CULLED ? OBJECT_LOD_PER_EDGE : 0u;
+}
+
 bool sphereInside(vec3 c, float r) {
     for (int i = 0; i < 6; ++i)
         if (dot(cull.planes[i].xyz, c) + cull.planes[i].w < -r) return false;

@@ -66,6 +66,8 @@ void scaleEdge(uint building, inout vec3 p0, inout vec3 p1, inout vec3 n0, inout
     n1 = scaleNormal(n1, s);  // a zero normal (boundary edge) stays zero
 }
 
+#include "edge_tier.glsl"
+
 // One edge's stroke quad in screen space (pixels), before corner emission.
 struct StrokeQuad {
     vec2 a0, a1;     // start and end of the stroke's centre line
@@ -84,9 +86,12 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     vec4 color = style.classColor[min(cls, uint(EDGE_CLASS_COUNT - 1))];
     if (color.a <= 0.0) return false;
     uint middleOnly = (style.flags & EDGE_FLAG_MIDDLE_ONLY) != 0u ? 1u : 0u;
+    bool perEdge = false;
     if (pc.useLod != 0u) {
         // The cull pass's tier and fade for this object (edge LOD, paper section 5).
         uint lod = ObjectLodList(pc.lodAddress).lod[object];
+        perEdge = (style.flags & EDGE_FLAG_EDGE_TIERS) != 0u && (lod & OBJECT_LOD_PER_EDGE) != 0u;
+        if (perEdge) lod = TIER_FULL | (0xffffu << OBJECT_LOD_FADE_SHIFT);  // the edge's own below
         if ((lod & OBJECT_LOD_TIER_MASK) == TIER_MIDDLE) middleOnly = 1u;
         color.a *= float(lod >> OBJECT_LOD_FADE_SHIFT) / 65535.0;
         if (color.a <= 0.0) return false;
@@ -96,6 +101,14 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     vec3 p0 = e.p0, p1 = e.p1;
     vec3 n0 = unpackSnorm4x8(e.n0).xyz, n1 = unpackSnorm4x8(e.n1).xyz;
     scaleEdge(e.building, p0, p1, n0, n1);
+    if (perEdge) {
+        float fade;
+        uint tier = edgeTier(p0, p1, fade);
+        if (tier == TIER_CULLED) return false;  // a degenerate quad
+        if (tier == TIER_MIDDLE) middleOnly = 1u;
+        color.a *= fade;
+        if (color.a <= 0.0) return false;
+    }
     bool boundary = dot(n1, n1) < 0.25;
     vec3 mid = 0.5 * (p0 + p1);
     vec3 toEye = frame.orthographic != 0u ? -frame.viewDir : normalize(frame.eye - mid);

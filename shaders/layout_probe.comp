@@ -73,6 +73,7 @@ void putEdgeStyle() {
     put(edgeStyle.capLengthPx); put(edgeStyle.periodPx); put(edgeStyle.firstLayer); put(edgeStyle.pad0);
     put(edgeStyle.depthBias); put(edgeStyle.slopeBias); put(edgeStyle.maxSlope); put(edgeStyle.cosCrease);
     put(edgeStyle.hiddenAlpha); put(edgeStyle.hiddenDashPx); put(edgeStyle.flags); put(edgeStyle.pad1);
+    put(edgeStyle.lod);
 }
 
 // Element 1 of each array: the array stride counts too.

@@ -171,9 +171,10 @@ VEDUTE_STRUCT(GpuEdge) {
 #define EDGE_FLAG_RELATIVE_LENGTH 4u  // overshoot as a fraction of the edge's screen length
 #define EDGE_FLAG_MIDDLE_ONLY 8u      // no start/end caps (the LOD tier "middle only")
 #define EDGE_FLAG_KEEP_BACKFACING 16u // keep edges whose faces both face away (for hidden-edge drawing)
+#define EDGE_FLAG_EDGE_TIERS 32u      // LOD tier per edge from its own projected length (EdgeUniforms::lod)
 
 // Per-style edge constants, one buffer per frame in flight (see FrameUniforms).
-#define EDGE_UNIFORMS_SIZE 400
+#define EDGE_UNIFORMS_SIZE 416
 VEDUTE_STRUCT(EdgeUniforms) {
     vec4 classColor[EDGE_CLASS_COUNT];  // rgb: colour x brightness (linear), a: alpha (0: class not drawn)
     vec4 classWidth[EDGE_CLASS_COUNT];  // x: width (px or m), yzw unused
@@ -197,6 +198,10 @@ VEDUTE_STRUCT(EdgeUniforms) {
     float hiddenDashPx;      // dash period px (0: solid)
     uint flags;              // EDGE_FLAG_*
     float pad1;
+    // Per-edge tiers (EDGE_FLAG_EDGE_TIERS, objects marked OBJECT_LOD_PER_EDGE):
+    // x full px, y middle px, z fade px, w max distance (m; 0: no limit),
+    // the cull pass's thresholds applied to each edge's projected length.
+    vec4 lod;
 };
 
 // One drawable object (a building, or an object of a loaded model): its
@@ -272,6 +277,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_FLAG_HIERARCHICAL 32u  // clusters first; objects only of the visible clusters
 #define CULL_FLAG_HEIGHT_SCALE 64u  // bounds follow the panoramic height scaling (bodyScale, roofScale)
 #define CULL_FLAG_RECEIVERS 128u    // a shadow map cascade: only casters above receivers (SHADOW_RECEIVER_*)
+#define CULL_FLAG_EDGE_TIERS 256u   // with CULL_FLAG_EDGE_LOD: tiers per edge (the edge shader), ranges culled by a bound
 
 // Which dispatch of a frame (push constant of the cull shaders). SINGLE:
 // frustum/LOD only (and records visibility for the next frame's early phase). With occlusion: EARLY draws the faces of the objects
@@ -334,6 +340,9 @@ VEDUTE_STRUCT(CullUniforms) {
 #define OBJECT_LOD_FACES 4u
 #define OBJECT_LOD_EARLY 8u
 #define OBJECT_LOD_FADE_SHIFT 16
+// Bit 4: the edge shader picks each edge's tier and fade (CULL_FLAG_EDGE_TIERS);
+// the word's tier is then the best one the object's edges can reach.
+#define OBJECT_LOD_PER_EDGE 16u
 
 // The cull pass's descriptor set (cull_common.glsl).
 #define CULL_BINDING_UNIFORMS 0

@@ -68,7 +68,8 @@ uint32_t cpuObjectLod(const gpu::GpuObject& o, const gpu::GpuObject& whole, cons
             fade = glm::clamp((px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
         }
     }
-    return tier | (faces ? OBJECT_LOD_FACES : 0u) | (uint32_t(fade * 65535.0f) << OBJECT_LOD_FADE_SHIFT);
+    return tier | (r.perEdge ? OBJECT_LOD_PER_EDGE : 0u) | (faces ? OBJECT_LOD_FACES : 0u) |
+           (uint32_t(fade * 65535.0f) << OBJECT_LOD_FADE_SHIFT);
 }
 
 CpuCuller::CpuCuller(vk::Context& ctx, const SceneBuffers& scene)

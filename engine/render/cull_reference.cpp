@@ -42,6 +42,7 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
     uint32_t flags = 0;
     if (frustum) flags |= CULL_FLAG_FRUSTUM;
     if (lod.enabled) flags |= CULL_FLAG_EDGE_LOD;
+    if (lod.enabled && lod.tierByEdge) flags |= CULL_FLAG_EDGE_TIERS;
     if (cam.orthographic) flags |= CULL_FLAG_ORTHO;
     if (deterministic) flags |= CULL_FLAG_DETERMINISTIC;
     u.objectCount = objectCount;
@@ -183,8 +184,12 @@ CullResult cullWithObject(const gpu::GpuObject& stored, const gpu::GpuObject& st
     r.tier = TIER_FULL;
     if ((flags & CULL_FLAG_EDGE_LOD) && !landmark) {
         const bool ortho = (flags & CULL_FLAG_ORTHO) != 0;
-        float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(w.sphere) - u.eye), 1e-3f);
-        float px = lodPixels(w, u);
+        const bool perEdge = (flags & CULL_FLAG_EDGE_TIERS) != 0;  // the bound any edge can reach (cull_common.glsl)
+        // Per-object tiers measure a part as its object; per-edge ones by its own sphere.
+        const gpu::GpuObject& m = perEdge ? o : w;
+        float dist = ortho ? 1.0f : std::max(glm::length(glm::vec3(m.sphere) - u.eye), 1e-3f);
+        float px = perEdge ? edgePixelsBound(m, u) : lodPixels(m, u);
+        if (perEdge && !ortho) dist = std::max(dist - m.sphere.w, 1e-3f);
         auto near = [&](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
         if (near(px, u.lodFullPx) || near(px, u.lodMiddlePx) ||
             (u.maxEdgeDistance > 0 && near(dist, u.maxEdgeDistance)))
@@ -193,6 +198,7 @@ CullResult cullWithObject(const gpu::GpuObject& stored, const gpu::GpuObject& st
         else if (px >= u.lodFullPx) r.tier = TIER_FULL;
         else if (px >= u.lodMiddlePx) r.tier = TIER_MIDDLE;
         else r.tier = TIER_CULLED;
+        r.perEdge = perEdge && r.tier != TIER_CULLED;
     }
     return r;
 }
@@ -205,6 +211,60 @@ CullResult cullRecord(std::span<const gpu::GpuObject> records, uint32_t i, const
     const gpu::GpuObject& o = records[i];
     const bool part = (o.flags & OBJECT_FLAG_PART) != 0 && o.identity < records.size();
     return cullWithObject(o, part ? records[o.identity] : o, u);
+}
+
+float edgePixelsBound(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
+    const float r = o.sphere.w;
+    if (u.flags & CULL_FLAG_ORTHO) return 2.0f * r * u.pixelsPerMetre;
+    const float z = (u.viewProj * glm::vec4(glm::vec3(o.sphere), 1.0f)).w;  // depth along the view axis
+    const float l = glm::length(glm::vec3(o.sphere) - u.eye);
+    if (z <= r * 1.001f + 1e-3f) return 1e30f;
+    return 2.0f * u.pixelsPerMetre * r * std::sqrt(std::max(l * l - r * r, 0.0f)) / (z * z - r * r);
+}
+
+float projectedLength(glm::vec3 p0, glm::vec3 p1, const glm::mat4& viewProj, glm::vec2 viewport) {
+    glm::vec4 c0 = viewProj * glm::vec4(p0, 1.0f), c1 = viewProj * glm::vec4(p1, 1.0f);
+    const float d0 = c0.w - c0.z, d1 = c1.w - c1.z;  // reversed Z: visible where z <= w
+    if (d0 < 0.0f && d1 < 0.0f) return 0.0f;
+    if (d0 < 0.0f) c0 = glm::mix(c0, c1, d0 / (d0 - d1));
+    if (d1 < 0.0f) c1 = glm::mix(c1, c0, d1 / (d1 - d0));
+    if (c0.w <= 1e-6f || c1.w <= 1e-6f) return 0.0f;
+    return glm::length((glm::vec2(c1) / c1.w - glm::vec2(c0) / c0.w) * 0.5f * viewport);
+}
+
+EdgeTierResult edgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u, glm::vec2 viewport) {
+    glm::vec3 p0 = e.p0, p1 = e.p1;
+    if (u.flags & CULL_FLAG_HEIGHT_SCALE) {  // as scaleEdge() in edge_expand.glsl
+        p0.z = scaleHeight(p0.z, o.ground, o.eave, u.bodyScale, u.roofScale);
+        p1.z = scaleHeight(p1.z, o.ground, o.eave, u.bodyScale, u.roofScale);
+    }
+    auto near = [](float a, float b) { return std::abs(a - b) < 1e-3f * std::max(1.0f, b); };
+    EdgeTierResult r;
+    const bool ortho = (u.flags & CULL_FLAG_ORTHO) != 0;
+    const float dist = std::max(glm::length(0.5f * (p0 + p1) - u.eye), 1e-3f);
+    const float maxDist = u.maxEdgeDistance;
+    if (maxDist > 0.0f && !ortho && near(dist, maxDist)) r.borderline = true;
+    if (maxDist > 0.0f && !ortho && dist > maxDist) return r;
+    r.px = projectedLength(p0, p1, u.viewProj, viewport);
+    r.fade = glm::clamp((r.px - u.lodMiddlePx) / std::max(u.lodFadePx, 1e-3f), 0.0f, 1.0f);
+    if (near(r.px, u.lodFullPx) || near(r.px, u.lodMiddlePx)) r.borderline = true;
+    r.tier = r.px >= u.lodFullPx ? TIER_FULL : r.px >= u.lodMiddlePx ? TIER_MIDDLE : TIER_CULLED;
+    return r;
+}
+
+EdgeTierResult drawnEdgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u,
+                             const CullResult& c, glm::vec2 viewport) {
+    EdgeTierResult r;
+    r.borderline = c.borderline;
+    if (!c.visible || o.edgeCount == 0 || c.tier == TIER_CULLED) return r;
+    if (!c.perEdge) {
+        r.tier = c.tier;
+        return r;
+    }
+    const gpu::GpuObject drawn = (u.flags & CULL_FLAG_HEIGHT_SCALE) ? heightScaledBounds(o, u.bodyScale, u.roofScale) : o;
+    r = edgeTier(e, drawn, u, viewport);
+    r.borderline = r.borderline || c.borderline;
+    return r;
 }
 
 }  // namespace vedute::render

@@ -51,11 +51,37 @@ struct CullResult {
     // True when a bound lies within `eps` of a plane or a tier threshold:
     // float rounding may put the GPU on the other side.
     bool borderline = false;
+    // CULL_FLAG_EDGE_TIERS: the edge shader picks each edge's tier (edgeTier());
+    // `tier` is the best one the object's edges can reach.
+    bool perEdge = false;
 };
 // An object's record on its own (not a part).
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u);
 // Record i of objectRecords(): a split object is never drawn; a part is
 // tested by its own bounds and measured (edge LOD, shadow base) as its object.
 CullResult cullRecord(std::span<const gpu::GpuObject> records, uint32_t i, const gpu::CullUniforms& u);
+
+// cull_common.glsl's edgePixelsBound(): the longest projected length (px) an
+// edge inside o's sphere can have (its projected ellipse's major axis).
+float edgePixelsBound(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+
+// Per-edge LOD (edge_expand.glsl's edgeTier(), paper section 5): the tier
+// and fade of edge e of object o from its projected length (height-scaled
+// as drawn, both endpoints projected, clipped to the near plane) and its
+// midpoint's distance, with u's thresholds, on a viewport of this size.
+// Borderline: within eps of a threshold.
+struct EdgeTierResult {
+    uint32_t tier = TIER_CULLED;
+    float fade = 0.0f;
+    float px = 0.0f;  // its projected length
+    bool borderline = false;
+};
+float projectedLength(glm::vec3 p0, glm::vec3 p1, const glm::mat4& viewProj, glm::vec2 viewport);
+EdgeTierResult edgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u, glm::vec2 viewport);
+// The tier edge e of o is drawn with, all told, given c = cullObject(o, u):
+// none when its object is culled, the object's tier unless it is marked per
+// edge, else edgeTier().
+EdgeTierResult drawnEdgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u,
+                             const CullResult& c, glm::vec2 viewport);
 
 }  // namespace vedute::render

@@ -95,7 +95,7 @@ void parseHidden(const Ctx& c, const json& h, render::EdgeStyle& e) {
 
 void parseLod(const Ctx& c, const json& l, render::EdgeLodStyle& d) {
     allowKeys(c, l, "/edges/lod", {"enabled", "full_px", "middle_px", "fade_px", "max_distance", "landmark_margin",
-                                        "generalize_distance", "occlusion_culling"});
+                                        "generalize_distance", "occlusion_culling", "tier_by"});
     if (l.contains("enabled")) d.enabled = boolean(c, l["enabled"], "/edges/lod/enabled");
     if (l.contains("full_px")) d.fullPx = number(c, l["full_px"], "/edges/lod/full_px", L::kLodPx.lo, L::kLodPx.hi);
     if (l.contains("middle_px")) d.middlePx = number(c, l["middle_px"], "/edges/lod/middle_px", L::kLodPx.lo, L::kLodPx.hi);
@@ -107,6 +107,11 @@ void parseLod(const Ctx& c, const json& l, render::EdgeLodStyle& d) {
         d.generalizeDistance = number(c, l["generalize_distance"], "/edges/lod/generalize_distance", L::kLodDistance.lo, L::kLodDistance.hi);
     if (l.contains("occlusion_culling"))
         d.occlusionCulling = boolean(c, l["occlusion_culling"], "/edges/lod/occlusion_culling");
+    if (l.contains("tier_by")) {
+        const std::string by = string(c, l["tier_by"], "/edges/lod/tier_by");
+        if (by != "edge" && by != "object") c.fail("/edges/lod/tier_by", "must be \"edge\" or \"object\" (got \"" + by + "\")");
+        d.tierByEdge = by == "edge";
+    }
     if (d.middlePx > d.fullPx) c.fail("/edges/lod/middle_px", "must not exceed full_px");
 }
 

@@ -53,6 +53,7 @@ AT(EdgeUniforms, capLengthPx, 32 * EDGE_CLASS_COUNT + 32);
 AT(EdgeUniforms, depthBias, 32 * EDGE_CLASS_COUNT + 48);
 AT(EdgeUniforms, hiddenAlpha, 32 * EDGE_CLASS_COUNT + 64);
 AT(EdgeUniforms, flags, 32 * EDGE_CLASS_COUNT + 72);
+AT(EdgeUniforms, lod, 32 * EDGE_CLASS_COUNT + 80);
 
 static_assert(sizeof(GpuEdge) == GPU_EDGE_SIZE);
 AT(GpuEdge, p0, 0);
@@ -124,6 +125,8 @@ static_assert(CULL_BINDING_RECEIVERS + 1 == CULL_STORAGE_BUFFERS + 2);  // + the
 // The tiers fit their mask, below the flag bits and the fade.
 static_assert(TIER_CULLED <= OBJECT_LOD_TIER_MASK && OBJECT_LOD_TIER_MASK < OBJECT_LOD_FACES &&
               OBJECT_LOD_EARLY < (1u << OBJECT_LOD_FADE_SHIFT));
+// The per-edge mark is a bit of its own, below the fade.
+static_assert(OBJECT_LOD_PER_EDGE > OBJECT_LOD_EARLY && OBJECT_LOD_PER_EDGE < (1u << OBJECT_LOD_FADE_SHIFT));
 
 // Enums copied from city/mesh.hpp, value by value.
 static_assert(uint32_t(city::SurfaceClass::Wall) == SURFACE_WALL);

@@ -99,7 +99,9 @@ gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e) {
     if (e.selectFeatures) flags |= EDGE_FLAG_FEATURES;
     if (e.relativeLength) flags |= EDGE_FLAG_RELATIVE_LENGTH;
     if (e.hiddenEnabled) flags |= EDGE_FLAG_KEEP_BACKFACING;
+    if (e.lod.enabled && e.lod.tierByEdge) flags |= EDGE_FLAG_EDGE_TIERS;
     u.flags = flags;
+    u.lod = glm::vec4(e.lod.fullPx, e.lod.middlePx, e.lod.fadePx, e.lod.maxDistance);
     return u;
 }
 

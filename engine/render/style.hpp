@@ -83,6 +83,11 @@ struct EdgeLodStyle {
     // Two-phase Hi-Z occlusion culling (GPU-driven frames). Never used while
     // hidden edges are drawn: those need the occluded objects.
     bool occlusionCulling = true;
+    // "tier_by": "edge" (the paper's way; the panorama preset): each edge's
+    // tier and fade from its own projected length and distance, chosen in the
+    // edge shader; "object" (the default): every edge of an object gets the
+    // tier of its bounding sphere's size.
+    bool tierByEdge = false;
 };
 
 struct EdgeStyle {

@@ -91,7 +91,8 @@ json edgeLod(const EdgeLodStyle& l) {
             {"max_distance", num(l.maxDistance)},
             {"landmark_margin", num(l.landmarkMargin)},
             {"generalize_distance", num(l.generalizeDistance)},
-            {"occlusion_culling", l.occlusionCulling}};
+            {"occlusion_culling", l.occlusionCulling},
+            {"tier_by", l.tierByEdge ? "edge" : "object"}};
 }
 
 json edges(const EdgeStyle& e) {

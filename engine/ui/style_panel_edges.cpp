@@ -150,6 +150,7 @@ bool StylePanel::edgeLod(render::EdgeLodStyle& l) {
     c |= widgets_.slider("landmark margin##lod", l.landmarkMargin, L::kLandmarkMargin, "%.0f m", true);
     c |= widgets_.slider("generalize beyond##lod", l.generalizeDistance, L::kLodDistance, "%.0f m", true);
     c |= widgets_.checkbox("occlusion culling##lod", l.occlusionCulling);
+    c |= widgets_.checkbox("tier per edge##lod", l.tierByEdge);
     return c;
 }
 

@@ -72,6 +72,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
         render::Camera cam = randomCamera(rng, testCity());
         const uint32_t w = 640, h = 360;
         bool deterministic = (k % 2) == 0;  // both compaction modes
+        lod.tierByEdge = (k / 2) % 2 == 0;  // both tier modes (per edge: the cull pass's bound)
         gpu::CullUniforms u = render::cullUniforms(cam, w, h, lod, scene.objects().count(), true, deterministic);
         ctx.submitAndWait([&](VkCommandBuffer cmd) {
             pass.record(cmd, 0, u);

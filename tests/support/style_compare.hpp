@@ -59,6 +59,7 @@ inline void expectSameEdges(const render::Style& a, const render::Style& b, cons
     VEDUTE_SAME(edges.lod.landmarkMargin);
     VEDUTE_SAME(edges.lod.generalizeDistance);
     VEDUTE_SAME(edges.lod.occlusionCulling);
+    VEDUTE_SAME(edges.lod.tierByEdge);
 }
 
 inline void expectSameCues(const render::Style& a, const render::Style& b, const std::string& who) {
