@@ -4,11 +4,15 @@
 // quads: strokeQuad() does the per-edge work, emitCorner() writes one
 // corner. Included after edge_common.glsl.
 
+// STROKE_QUAD_ONLY (the compute stroke path, stroke_bin.glsl): strokeQuad()
+// and its helpers without the vertex stage's outputs.
+#ifndef STROKE_QUAD_ONLY
 layout(location = 0) noperspective out float outAlong;   // pixels from the stroke's start
 layout(location = 1) noperspective out float outAcross;  // 0..1 across the stroke
 layout(location = 2) flat out float outLength;           // stroke length in pixels
 layout(location = 3) flat out vec4 outColor;             // linear rgb, alpha
 layout(location = 4) flat out uint outMiddleOnly;        // LOD tier "middle only": no caps
+#endif
 
 uint hash(uint x) {
     x ^= x >> 16; x *= 0x7feb352du;
@@ -22,10 +26,12 @@ float rnd(uint seed, uint k) {
     return float(hash(seed ^ (k * 0x9e3779b9u)) >> 8) * (2.0 / 16777216.0) - 1.0;
 }
 
+#ifndef STROKE_QUAD_ONLY
 void cull() {
     gl_Position = vec4(0.0, 0.0, -1.0, 1.0);  // outside the depth range: clipped
     outAlong = 0.0; outAcross = 0.0; outLength = 0.0; outColor = vec4(0.0); outMiddleOnly = 0u;
 }
+#endif
 
 // World size of one pixel at point p.
 float pixelSize(vec3 p) {
@@ -186,6 +192,7 @@ bool strokeQuad(GpuEdge e, uint object, out StrokeQuad q) {
     return true;
 }
 
+#ifndef STROKE_QUAD_ONLY
 // Writes corner `corner` (0..5) of the quad: triangles (0,1,2) and (3,4,5)
 // of start-/end- x side-/side+ (corners 0, 1, 2, 5 as a strip: the same two).
 void emitCorner(StrokeQuad q, uint corner) {
@@ -209,3 +216,4 @@ void expandEdge(GpuEdge e, uint object, uint corner) {
     if (strokeQuad(e, object, q)) emitCorner(q, corner);
     else cull();
 }
+#endif

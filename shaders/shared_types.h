@@ -459,6 +459,35 @@ VEDUTE_STRUCT(ShadowUniforms) {
 #define SHADOW_RECEIVER_FINE_MAX 64
 #define SHADOW_RECEIVER_GROUP 64
 
+// The compute stroke path (render/compute_stroke_pass.hpp, stroke_*.comp):
+// the screen in STROKE_TILE x STROKE_TILE pixel tiles, a workgroup each;
+// its per-frame constants are words of a storage buffer (STROKE_PARAM_*),
+// what it counts words of a control buffer (STROKE_COUNTER_*, the bin
+// passes' indirect dispatch at STROKE_COUNTER_DISPATCH). A stroke record is
+// STROKE_RECORD_VEC4 vec4s (stroke_common.glsl).
+#define STROKE_TILE 16
+#define STROKE_GROUP 64
+#define STROKE_RECORD_VEC4 6
+#define STROKE_PARAM_HOST_COMMANDS 0
+#define STROKE_PARAM_INDIRECT_MAX 1
+#define STROKE_PARAM_INDIRECT_FIRST 2
+#define STROKE_PARAM_INDIRECT_COUNT_WORD 3
+#define STROKE_PARAM_TILES_X 4
+#define STROKE_PARAM_TILES_Y 5
+#define STROKE_PARAM_STROKE_CAPACITY 6
+#define STROKE_PARAM_LIST_CAPACITY 7
+#define STROKE_PARAM_HIDDEN 8
+#define STROKE_PARAM_WIDTH 9
+#define STROKE_PARAM_HEIGHT 10
+#define STROKE_PARAMS 12
+#define STROKE_COUNTER_SUBMITTED 0
+#define STROKE_COUNTER_DRAWN 1
+#define STROKE_COUNTER_ENTRIES 2
+#define STROKE_COUNTER_TILE_MAX 3
+#define STROKE_COUNTER_DISPATCH 4
+#define STROKE_COUNTER_COMMANDS 7
+#define STROKE_COUNTERS 8
+
 #ifdef __cplusplus
 }  // namespace vedute::gpu
 #undef VEDUTE_STRUCT

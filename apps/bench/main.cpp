@@ -57,7 +57,7 @@ json configJson(const Options& o, VkSampleCountFlagBits samples) {
             {"gpu_driven", s.cull == cli::CullMode::GpuDriven}, {"deterministic_cull", s.deterministic},
             {"occlusion_culling", s.occlusion}, {"hierarchical_culling", s.hierarchical},
             {"edge_method", cli::edgeMethodName(s.edgeMethod)}, {"edge_source", cli::edgeSourceName(s.edgeSource)},
-            {"compare", o.baselines}, {"soak", o.soakFrames}};
+            {"compare", o.baselines}, {"soak", o.soakFrames}, {"strokes", cli::strokePathName(s.strokePath)}};
 }
 
 // The report's head: what ran where, before any run.

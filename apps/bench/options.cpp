@@ -183,6 +183,7 @@ Options readOptions(const cli::Parser& p) {
     o.tty = ::isatty(2) != 0;
     o.switches = cli::readRenderSwitches(p);
     o.baselines = parseBaselines(p.str("compare"));
+    for (const cli::RenderSwitches& s : everyRunsSwitches(o)) cli::checkStrokePath(s.strokePath, o.image.msaa);
     readImageDir(p, o);
     o.style = cli::readStyle(p);
     readOutputs(p, o);
@@ -197,6 +198,8 @@ cli::RenderSwitches baselineSwitches(cli::RenderSwitches s, const std::string& n
     else if (name == "expanded") s.edgeSource = cli::EdgeSource::Expanded;
     else if (name == "geometry") s.edgeSource = cli::EdgeSource::Geometry;
     else if (name == "screen-edges") s.edgeMethod = cli::EdgeMethod::ScreenSpace;
+    else if (name == "compute-strokes") s.strokePath = render::StrokePath::Compute;
+    else if (name == "quad-strokes") s.strokePath = render::StrokePath::Quads;
     else throw Error("--compare: no switches for baseline '" + name + "'");  // a new baseline: say how here
     return s;
 }

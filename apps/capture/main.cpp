@@ -81,6 +81,7 @@ Options readOptions(const cli::Parser& args) {
     if (!o.exportPath.empty()) checkExportPath(o.exportPath);
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
+    cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
     o.style = cli::readStyle(args);
     return o;
 }

@@ -24,6 +24,19 @@ json passesJson(const render::FrameStats& s) {
     return passes;
 }
 
+// The compute stroke path's binning (null when the strokes were quads).
+json strokeBinsJson(const render::FrameStats& s) {
+    if (!s.computeStrokes) return nullptr;
+    const render::StrokeBinCounts& b = s.strokeBins;
+    return {{"submitted", b.submitted}, {"drawn", b.drawn}, {"tile_entries", b.tileEntries},
+            {"tile_max", b.tileMax}, {"stroke_capacity", b.strokeCapacity}, {"list_capacity", b.listCapacity},
+            {"overflow", b.overflow}, {"steps_ms", [&] {
+                 json steps = json::object();
+                 for (const auto& t : b.steps) steps[t.name] = t.ms;
+                 return steps;
+             }()}};
+}
+
 json frameJson(const render::FrameStats& s) {
     return {{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs},
             {"passes_ms", passesJson(s)}, {"triangles_submitted", s.trianglesSubmitted},
@@ -32,7 +45,8 @@ json frameJson(const render::FrameStats& s) {
             {"objects_occluded", s.cull.occluded}, {"clusters_visible", s.cull.clustersVisible},
             {"clusters_occluded", s.cull.clustersOccluded},
             {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
-            {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted}};
+            {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted},
+            {"strokes", s.computeStrokes ? "compute" : "quads"}, {"stroke_bins", strokeBinsJson(s)}};
 }
 
 }  // namespace

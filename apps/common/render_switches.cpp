@@ -20,6 +20,9 @@ void addRenderSwitches(Parser& p) {
              "                            buffer, or expanded by a geometry shader");
     p.option("edge-method", "strokes|screen", "strokes",
              "edges as object-space strokes, or detected in screen space by a post-process (a baseline)");
+    p.option("strokes", "quads|compute", "quads",
+             "strokes drawn as quads by the rasterizer, or binned into screen tiles and\n"
+             "                            rasterized in compute (an experiment; needs --msaa 1)");
 }
 
 namespace {
@@ -37,10 +40,17 @@ EdgeMethod readEdgeMethod(const Parser& p) {
     if (s == "screen") return EdgeMethod::ScreenSpace;
     throw Error("--edge-method: must be strokes or screen (got " + s + ")");
 }
+render::StrokePath readStrokePath(const Parser& p) {
+    const std::string s = p.str("strokes");
+    if (s == "quads") return render::StrokePath::Quads;
+    if (s == "compute") return render::StrokePath::Compute;
+    throw Error("--strokes: must be quads or compute (got " + s + ")");
+}
 }  // namespace
 
 RenderSwitches readRenderSwitches(const Parser& p) {
     RenderSwitches s;
+    s.strokePath = readStrokePath(p);
     s.edgeSource = readEdgeSource(p);
     s.edgeMethod = readEdgeMethod(p);
     if (p.isSet("no-cull") && p.isSet("cpu-cull")) throw Error("--no-cull: cannot be combined with --cpu-cull");
@@ -79,6 +89,16 @@ const char* edgeMethodName(EdgeMethod m) {
     return "?";
 }
 
+void checkStrokePath(render::StrokePath p, uint32_t msaa) {
+    if (p == render::StrokePath::Compute && msaa > 1)
+        throw Error("--strokes compute: needs --msaa 1 (the compute stroke path blends into the single-sample "
+                    "colour; got --msaa " + std::to_string(msaa) + ")");
+}
+
+const char* strokePathName(render::StrokePath p) {
+    return p == render::StrokePath::Compute ? "compute" : "quads";
+}
+
 std::vector<std::string> baselinesOf(const RenderSwitches& s) {
     std::vector<std::string> names;
     if (s.cull == CullMode::Direct) names.push_back("direct");
@@ -95,6 +115,7 @@ void configure(render::Renderer& r, const RenderSwitches& s) {
     f.deterministic = s.deterministic;
     f.occlusion = s.occlusion;
     f.hierarchical = s.hierarchical;
+    f.strokes = s.strokePath;
     for (const std::string& name : baselinesOf(s)) baselines::install(name, r);
 }
 

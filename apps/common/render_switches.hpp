@@ -1,5 +1,5 @@
 // The culling and edge switches (--no-cull, --fast-cull, --cpu-cull,
-// --no-occlusion, --no-hierarchy, --edge-source, --edge-method): the engine's
+// --no-occlusion, --no-hierarchy, --edge-source, --edge-method, --strokes): the engine's
 // way by default, a benchmark baseline each otherwise. configure() is the
 // only place the apps set the renderer's modes, and makeSceneBuffers() the
 // only place they build scene buffers, so a change of the renderer's
@@ -31,17 +31,23 @@ struct RenderSwitches {
     bool hierarchical = true;   // clusters (a patch's buildings) tested first
     EdgeSource edgeSource = EdgeSource::Pulled;
     EdgeMethod edgeMethod = EdgeMethod::Strokes;
+    render::StrokePath strokePath = render::StrokePath::Quads;  // --strokes quads|compute
 };
 void addRenderSwitches(Parser& p);
 // Throws vedute::Error for an unknown edge source or method, or --no-cull
 // with --cpu-cull.
 RenderSwitches readRenderSwitches(const Parser& p);
 
+// Throws vedute::Error when the strokes are to be drawn in compute
+// (--strokes compute) into a multisampled target (--msaa above 1).
+void checkStrokePath(render::StrokePath p, uint32_t msaa);
+
 // Names as the reports write them: "gpu", "direct", "cpu"; the edge source
 // and method as spelled on the command line.
 const char* cullModeName(CullMode m);
 const char* edgeSourceName(EdgeSource s);
 const char* edgeMethodName(EdgeMethod m);
+const char* strokePathName(render::StrokePath p);  // "quads", "compute"
 
 // The engine baselines (engine/baselines/baseline.hpp) the switches name,
 // besides the occlusion and hierarchy settings.

@@ -189,6 +189,7 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     o.image = cli::readImageOptions(p);
     o.camera = cli::readCameraOptions(p);
     o.switches = cli::readRenderSwitches(p);
+    cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
     o.present = parsePresentMode(p.str("present"));
     o.frames = uint64_t(p.integer("frames", 0, INT64_MAX));
     o.screenshot = p.str("screenshot");

@@ -33,6 +33,10 @@ const std::vector<Baseline>& all() {
          [](render::Renderer& r) {
              r.replacePass("edges", std::make_unique<ScreenEdgePass>(r.context(), r.formats()));
          }},
+        {"compute-strokes", "strokes binned into screen tiles and rasterized in compute (needs --msaa 1)", false,
+         [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Compute; }},
+        {"quad-strokes", "strokes drawn as quads by the rasterizer", false,
+         [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Quads; }},
     };
     return kAll;
 }

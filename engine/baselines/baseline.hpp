@@ -19,7 +19,8 @@ struct Baseline {
     void (*install)(render::Renderer&);
 };
 
-// direct, cpu-cull, no-occlusion, no-hierarchy, expanded, geometry, screen-edges.
+// direct, cpu-cull, no-occlusion, no-hierarchy, expanded, geometry, screen-edges,
+// compute-strokes, quad-strokes.
 const std::vector<Baseline>& all();
 // The baseline of that name; throws a one-line error naming the known ones.
 const Baseline& find(const std::string& name);

@@ -57,7 +57,7 @@ public:
     // Stroke textures for the style (replaced ones retired until the frames
     // that sample them completed) and the slot's uniforms and descriptors.
     void prepare(FrameContext& f) override;
-    bool active(const FrameContext& f) const override { return f.strokes; }
+    bool active(const FrameContext& f) const override { return f.strokes && !f.computeStrokes; }
     bool rendersToTarget() const override { return true; }
     bool drawsStrokes() const override { return true; }
     std::vector<ResourceUse> uses(const FrameContext& f) const override;

@@ -30,12 +30,18 @@ class CullPass;
 // Frames recorded while earlier ones may still run: per-frame state comes in this many slots.
 inline constexpr uint32_t kFramesInFlight = 2;
 
+// How strokes are drawn: quads through the rasterizer (the edge pass), or
+// binned into screen tiles and rasterized in compute (ComputeStrokePass;
+// needs a single-sample target, else the frame falls back to quads).
+enum class StrokePath : uint8_t { Quads, Compute };
+
 // How the engine draws; benchmark baselines change these or replace passes.
 struct FrameSettings {
     bool culling = true;        // GPU-driven frames (compute culling, indirect draws); off: everything, directly
     bool deterministic = true;  // ordered compaction: bit-identical frames; off: atomics, draw order varies
     bool occlusion = true;      // two-phase Hi-Z occlusion culling (also the style flag edges.lod.occlusion_culling)
     bool hierarchical = true;   // clusters (a patch's buildings) tested before their objects
+    StrokePath strokes = StrokePath::Quads;
 };
 
 // What passes share within one frame.
@@ -76,6 +82,7 @@ struct FrameContext {
     bool occlusion = false;  // wanted (Renderer), then: two phases this frame (the cull pass)
     const DepthPyramid* pyramid = nullptr;  // built by the "hiz" pass when occlusion is on
     std::shared_ptr<CullPass> gpuCull;      // the scene's compute culling (GPU-driven frames)
+    bool computeStrokes = false;  // the strokes are drawn by the compute stroke path, not as quads
 
     // Written while recording, read by later passes.
     gpu::CullUniforms cull{};

@@ -22,6 +22,19 @@ struct CullCounts {
     uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
 };
 
+// The compute stroke path's binning (ComputeStrokePass), read after the frame.
+struct StrokeBinCounts {
+    uint32_t submitted = 0;    // strokes in the frame's edge draw commands
+    uint32_t drawn = 0;        // of those, binned (the rest: culled by the quad's own tests)
+    uint32_t tileEntries = 0;  // (stroke, tile) pairs
+    uint32_t tileMax = 0;      // the most strokes in one tile
+    uint32_t strokeCapacity = 0, listCapacity = 0;  // of the buffers this frame
+    // Strokes or entries past the buffers' capacity were dropped this frame;
+    // the buffers grow for the next one.
+    bool overflow = false;
+    std::vector<vk::PassTime> steps;  // GPU time of each step (commands, count, tiles, scatter, sort, raster)
+};
+
 struct FrameStats {
     uint64_t frame = 0;                 // the frame's number (1, 2, ...)
     double gpuMs = 0.0;                 // sum of the passes' GPU times (read-back included)
@@ -37,6 +50,8 @@ struct FrameStats {
     // Pipeline-statistics counts per pass (cull, tone, edges); empty when the
     // device has no pipeline-statistics queries.
     std::vector<vk::PassPipelineCounts> pipeline;
+    bool computeStrokes = false;  // the strokes were drawn by the compute stroke path
+    StrokeBinCounts strokeBins;   // its binning, when computeStrokes
 };
 
 }  // namespace vedute::render

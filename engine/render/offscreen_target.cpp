@@ -22,8 +22,12 @@ OffscreenTarget::OffscreenTarget(vk::Context& ctx, uint32_t width, uint32_t heig
     static std::atomic<uint64_t> next{1};
     id_ = next++;
     formats_.samples = samples;
+    VkFormatProperties props{};
+    vkGetPhysicalDeviceFormatProperties(ctx.physicalDevice(), formats_.color, &props);
+    storageColor_ = (props.optimalTilingFeatures & VK_FORMAT_FEATURE_STORAGE_IMAGE_BIT) != 0;
     vk::ImageDesc c{width, height, formats_.color,
-                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT};
+                    VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT |
+                        (storageColor_ ? VkImageUsageFlags(VK_IMAGE_USAGE_STORAGE_BIT) : 0u)};
     color_ = vk::Image(ctx, c, "colour target");
     if (samples != VK_SAMPLE_COUNT_1_BIT) {
         vk::ImageDesc m{width, height, formats_.color, VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT | VK_IMAGE_USAGE_TRANSIENT_ATTACHMENT_BIT, samples};

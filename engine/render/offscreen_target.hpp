@@ -20,6 +20,12 @@ public:
     // Depth (reversed Z, possibly multisampled; sampled usage). Between
     // passes it is in DEPTH_ATTACHMENT_OPTIMAL; a reader transitions it and back.
     const vk::Image& depth() const { return depth_; }
+    // The single-sample colour (the resolve target). Between passes it is in
+    // COLOR_ATTACHMENT_OPTIMAL; a compute writer (the compute stroke path)
+    // transitions it to GENERAL and back. Storage usage where the device
+    // allows it for the format (storageColor()).
+    const vk::Image& color() const { return color_; }
+    bool storageColor() const { return storageColor_; }
     uint64_t id() const { return id_; }  // unique per target: what per-target state was built for
 
     // Records the start of one render pass into the target. The first pass
@@ -51,6 +57,7 @@ private:
     vk::Image depth_;
     vk::Buffer readback_;
     uint64_t id_;
+    bool storageColor_ = false;
 };
 
 // Largest supported sample count not above `want` for colour and depth.

@@ -1,6 +1,7 @@
 #include "render/renderer.hpp"
 
 #include "render/camera.hpp"
+#include "render/compute_stroke_pass.hpp"
 #include "render/cull_frame_pass.hpp"
 #include "render/cull_pass.hpp"
 #include "render/edge_pass.hpp"
@@ -83,6 +84,7 @@ Renderer::Renderer(vk::Context& ctx, const TargetFormats& formats) : ctx_(ctx), 
     passes_.add(std::move(toneLate));
     passes_.add(std::make_unique<ShadowPass>(ctx, frame, formats));
     passes_.add(std::make_unique<EdgePass>(ctx, frame, formats));
+    passes_.add(std::make_unique<ComputeStrokePass>(ctx, frame));
     passes_.add(std::make_unique<ReadbackPass>());
 }
 
@@ -181,6 +183,9 @@ Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffe
     f.pending.frame = f.number;
     FrameContext fc{ctx_, f.cmd, slot, f.number, scene, cam, style, target, f.set, deletions_, settings_, f.pending};
     fc.strokes = style.edges.enabled && scene.edges().count() > 0 && passes_.drawsStrokes();
+    // The compute stroke path blends into the single-sample colour: quads otherwise.
+    fc.computeStrokes = fc.strokes && settings_.strokes == StrokePath::Compute &&
+                        target.formats().samples == VK_SAMPLE_COUNT_1_BIT && target.storageColor();
     // Occlusion culling, unless off or the style draws hidden edges (they
     // need the occluded objects); the cull pass may still run one phase.
     fc.occlusion = settings_.occlusion && style.edges.lod.occlusionCulling && !(fc.strokes && style.edges.hiddenEnabled);
@@ -192,6 +197,7 @@ Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffe
     f.uniforms.flush();
     f.pending.gpuDriven = fc.gpuDriven;
     f.pending.occlusion = fc.occlusion;
+    f.pending.computeStrokes = fc.computeStrokes;
 
     VkCommandBufferBeginInfo bi{VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO};
     bi.flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT;
