@@ -3,13 +3,13 @@
 // generated city, with stroke textures and jitter (pencil, charcoal), hidden dashed
 // edges (blueprint) and LOD tiers from the cull pass, from direct draws and
 // from the cull pass's indirect commands, the 8-bit sRGB images agree:
-// per channel |difference| <= 2 on >= 99.5 % of the pixels, and no pixel
-// further apart than 0.5 of full scale (rasterization rules at the quads'
-// edges differ: llvmpipe snaps corners to 1/256 px and uses a top-left
-// rule, the compute path tests pixel centres against the exact corners, so
-// a stroke's outline pixels may be in one image and not the other; a
-// wrong tile size, a missing depth test or strokes out of order differ on
-// far more pixels than that).
+// per channel |difference| <= 2/255 on >= 99.9 % of the pixels, and more
+// than 64/255 on at most 0.01 % (rasterization rules at the quads' edges
+// differ: llvmpipe snaps corners to 1/256 px and uses a top-left rule, the
+// compute path tests pixel centres against the exact corners, and the
+// interpolated depth can differ by an ulp at a tie, so an outline pixel may
+// be in one image only; a wrong tile size, a missing depth test or strokes
+// out of order differ on far more pixels than that).
 #include "test_support.hpp"
 
 #include "city/generator.hpp"
@@ -31,12 +31,14 @@ class ComputeStrokes : public test::GpuTest {};
 struct Difference {
     size_t pixels = 0;   // of the image
     size_t beyond = 0;   // pixels with a channel more than kClose apart
+    size_t far = 0;      // more than kFar apart
     int largest = 0;     // the largest channel difference (0..255)
 };
 
 constexpr int kClose = 2;            // of 255, per channel
-constexpr double kCloseShare = 0.995;  // of the pixels at least
-constexpr int kLargest = 128;        // no pixel further apart
+constexpr double kCloseShare = 0.999;  // of the pixels at least (seen: all but 5 of 76,800)
+constexpr int kFar = 64;             // of 255: a stroke pixel in one image only
+constexpr double kFarShare = 1e-4;   // of the pixels at most (seen: 1, a depth tie seen from above)
 
 Difference compare(const image::Image8& a, const image::Image8& b) {
     Difference d;
@@ -45,6 +47,7 @@ Difference compare(const image::Image8& a, const image::Image8& b) {
         int m = 0;
         for (int c = 0; c < 3; ++c) m = std::max(m, std::abs(int(a.rgb[i * 3 + c]) - int(b.rgb[i * 3 + c])));
         d.beyond += m > kClose;
+        d.far += m > kFar;
         d.largest = std::max(d.largest, m);
     }
     return d;
@@ -103,13 +106,16 @@ TEST_F(ComputeStrokes, MatchesTheQuadPath) {
                 EXPECT_FALSE(sc.strokeBins.overflow) << what;
                 EXPECT_GT(sc.strokeBins.drawn, 0u) << what;
                 EXPECT_LE(sc.strokeBins.drawn, sc.strokeBins.submitted) << what;
-                if (culling) EXPECT_EQ(sq.cull.edgesDrawn, sc.cull.edgesDrawn) << what;
+                if (culling) {
+                    EXPECT_EQ(sq.cull.edgesDrawn, sc.cull.edgesDrawn) << what;
+                }
                 // The strokes are there to compare (so an empty compute output would not pass).
                 EXPECT_GT(differing(byQuads, noStrokes), 300u) << what;
                 const Difference d = compare(byQuads, byCompute);
                 EXPECT_GE(double(d.pixels - d.beyond), kCloseShare * double(d.pixels))
                     << what << ": " << d.beyond << " of " << d.pixels << " pixels differ by more than " << kClose;
-                EXPECT_LE(d.largest, kLargest) << what;
+                EXPECT_LE(double(d.far), kFarShare * double(d.pixels))
+                    << what << ": " << d.far << " pixels differ by more than " << kFar << ", largest " << d.largest;
             }
         }
     }
