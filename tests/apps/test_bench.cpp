@@ -286,7 +286,7 @@ TEST(Bench, BaselinesRunSideBySideWithRatiosAndImages) {
     TempDir dir;
     std::string out;
     const std::vector<std::string> names = {"direct",   "cpu-cull", "no-occlusion", "no-hierarchy",
-                                            "expanded", "geometry", "screen-edges"};
+                                            "expanded", "geometry", "screen-edges", "compute-strokes"};
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ",") + n;
     int rc = runBench("--sizes 300 --frames 2 --warmup 1 --width 160 --height 90 --validate --quiet --compare " + list +
@@ -315,6 +315,8 @@ TEST(Bench, BaselinesRunSideBySideWithRatiosAndImages) {
     };
     EXPECT_TRUE(baseline("screen-edges")["passes_ms"].contains("screen_edges"));
     EXPECT_FALSE(baseline("screen-edges")["passes_ms"].contains("edges"));
+    EXPECT_TRUE(baseline("compute-strokes")["passes_ms"].contains("edges_compute"));
+    EXPECT_FALSE(baseline("compute-strokes")["passes_ms"].contains("edges"));
     EXPECT_FALSE(baseline("no-occlusion")["passes_ms"].contains("hiz"));
     EXPECT_TRUE(run["summary"]["passes_ms"].contains("hiz"));
     EXPECT_FALSE(baseline("direct")["passes_ms"].contains("cull"));
@@ -334,6 +336,9 @@ void expectOneLineError(const std::string& args, const std::string& message) {
 TEST(Bench, BadInputsAreOneLineErrors) {
     TempDir dir;
     expectOneLineError("--sizes 100,abc", "vedute-bench: --sizes: expected comma-separated building counts");
+    expectOneLineError("--strokes compute --msaa 4", "vedute-bench: --strokes compute: needs --msaa 1");
+    expectOneLineError("--msaa 4 --compare compute-strokes", "vedute-bench: --strokes compute: needs --msaa 1");
+    expectOneLineError("--strokes lines", "vedute-bench: --strokes: must be quads or compute (got lines)");
     expectOneLineError("--workload path --camera-path " + dir / "missing.json",
                        "vedute-bench: " + dir / "missing.json" + ": cannot read camera path");
     writeFile(dir / "bad.json", R"({"vedute_camera_path": 1, "keyframes": [{"time": 0, "position": [0, 0, 9],
