@@ -10,8 +10,8 @@
 // scattered into per-tile lists; a thread per tile sorts its list (so
 // strokes blend in draw order, whatever order the atomics gave); a
 // workgroup per tile blends them over its pixels. No step has a barrier
-// in a many-workgroup dispatch nor shared memory: on lavapipe a barrier
-// costs every workgroup a switch through all its SIMD batches.
+// in a many-workgroup dispatch nor shared memory (a shared-memory raster
+// with barriers was measured no faster on lavapipe: BENCHMARKS.md).
 #include "edge_common.glsl"
 
 layout(set = 1, binding = 2, std430) readonly buffer Params { uint params[STROKE_PARAMS]; };

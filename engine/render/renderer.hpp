@@ -1,7 +1,7 @@
 // Records and submits frames: per-frame uniforms and command buffers (a ring
 // of frames in flight, each with its fence), and deferred deletion. What a
 // frame draws is its list of passes (see the constructor: cull, shadow_map,
-// tone, hiz, cull_late, tone_late, shadows, edges, readback), recorded in order over one
+// tone, hiz, cull_late, tone_late, shadows, edges, edges_compute, readback), recorded in order over one
 // FrameContext by PassList; benchmark baselines swap passes by name.
 #pragma once
 
