@@ -272,7 +272,9 @@ TEST_F(ObjectClusters, PartsCulledByTheirObjectsBoundsGiveTheSameImages) {
     render::OffscreenTarget target(ctx, 240, 160, VK_SAMPLE_COUNT_1_BIT);
     const render::Framing fr = render::framingOf(c.city);
     for (const char* styleName : {"panorama", "pencil"}) {
-        const render::Style style = render::loadStyle(styleName);  // edge LOD and occlusion on
+        // Edge LOD and occlusion on, with per-object and per-edge tiers.
+        render::Style style = render::loadStyle(styleName);
+        style.edges.lod.tierByEdge = std::string(styleName) == "pencil";
         for (auto preset : {render::CameraPreset::Street, render::CameraPreset::Oblique, render::CameraPreset::Birdseye}) {
             const render::Camera cam = render::presetCamera(preset, fr, 1.5f);
             std::vector<float> images[2];
