@@ -222,7 +222,15 @@ GpuCluster loadCluster(uint c) {
     float grow = 2.0 * m * k.maxObjectRadius;
     k.boxMin -= vec3(grow);
     k.boxMax += vec3(grow);
-    k.sphere.w += grow;
+    // A part scales about its object's ground, which may lie far below the
+    // part (k.base is below every member's ground): a point at height z
+    // rises by at most (m - 1)(z - base) and sinks by at most the larger of
+    // (1 - the smaller factor)(z - base) and (body - 1)(z - base).
+    float lift = max(k.boxMax.z - k.base, 0.0);
+    float low = max(1.0 - min(min(cull.bodyScale, cull.roofScale), 1.0), max(cull.bodyScale, 1.0) - 1.0);
+    k.boxMax.z += (m - 1.0) * lift;
+    k.boxMin.z -= low * lift;
+    k.sphere = sphereOfBox(k.boxMin, k.boxMax);
     k.maxObjectRadius *= m;
     return k;
 }

@@ -101,8 +101,9 @@ void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
                 passList(m).c_str(), m.wallMs, r.frames.size() > 1 ? " (median)" : "", (size_t)m.trianglesSubmitted,
                 (unsigned long long)m.edgesSubmitted);
     if (m.gpuDriven)
-        std::printf("drawn: %u of %zu objects (%u outside the view, %u occluded); edges: %u drawn (%u objects full "
-                    "strokes, %u middle only)\n",
+        // Counts are of draw records: objects, and the clusters of those cut into them.
+        std::printf("drawn: %u objects or clusters, of %zu objects (%u outside the view, %u occluded); edges: %u "
+                    "drawn (%u full strokes, %u middle only)\n",
                     m.cull.faceDraws, drawableObjects(scene.mesh), m.cull.frustumCulled, m.cull.occluded,
                     m.cull.edgesDrawn, m.cull.fullTier, m.cull.middleTier);
 }

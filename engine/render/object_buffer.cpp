@@ -24,7 +24,7 @@ struct FaceScan {
 FaceScan scanFaces(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t firstIndex, uint32_t indexCount) {
     FaceScan f;
     for (uint32_t k = firstIndex; k < firstIndex + indexCount; ++k) {
-        const city::MeshVertex& v = mesh.vertices[cut.index(mesh, k)];
+        const city::MeshVertex& v = mesh.vertices[cut.index(mesh.indices, k)];
         f.lo = glm::min(f.lo, v.pos);
         f.hi = glm::max(f.hi, v.pos);
         f.landmark |= v.landmark;
@@ -130,6 +130,7 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
     std::vector<gpu::GpuCluster> out;
     gpu::GpuCluster c{};
     auto close = [&] {
+        if (c.boxMin.x > c.boxMax.x) c.boxMin = c.boxMax = glm::vec3(0.0f);  // split objects only: nothing drawn
         glm::vec3 centre = 0.5f * (c.boxMin + c.boxMax);
         c.sphere = glm::vec4(centre, glm::length(c.boxMax - centre));
         out.push_back(c);
@@ -148,6 +149,11 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
             c.base = std::numeric_limits<float>::max();
             c.firstObject = i;
         }
+        if (o.flags & OBJECT_FLAG_SPLIT) {  // never drawn: its parts' clusters hold its bounds
+            ++c.splitObjects;
+            ++c.objectCount;
+            continue;
+        }
         // The box of the object's sphere too: landmarks are tested by their sphere.
         glm::vec3 sc(o.sphere), r(o.sphere.w);
         glm::vec3 lo = glm::min(o.boxMin, sc - r), hi = glm::max(o.boxMax, sc + r);
@@ -155,7 +161,6 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
         c.maxObjectRadius = std::max(c.maxObjectRadius, o.sphere.w);
         c.boxMax = glm::max(c.boxMax, hi);
         if (o.flags & OBJECT_FLAG_LANDMARK) c.hasLandmark = 1u;
-        if (o.flags & OBJECT_FLAG_SPLIT) ++c.splitObjects;
         // Shadows count heights from the object's base, a part's too (cull_common.glsl).
         const gpu::GpuObject& whole = o.identity < objects.size() ? objects[o.identity] : o;
         c.base = std::min(c.base, std::min(whole.boxMin.z, o.boxMin.z));

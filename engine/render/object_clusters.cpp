@@ -43,10 +43,26 @@ struct Splitter {
         const auto before = [axis](const Item& a, const Item& b) {
             return a.at[axis] != b.at[axis] ? a.at[axis] < b.at[axis] : a.id < b.id;
         };
-        const size_t mid = items.size() / 2;
-        std::nth_element(items.begin(), items.begin() + std::ptrdiff_t(mid), items.end(), before);
-        split(items.first(mid));
-        split(items.subspan(mid));
+        if (tris < 2) {  // edges only (or one triangle): their median
+            const size_t mid = items.size() / 2;
+            std::nth_element(items.begin(), items.begin() + std::ptrdiff_t(mid), items.end(), before);
+            split(items.first(mid));
+            split(items.subspan(mid));
+            return;
+        }
+        // The triangles' median, and each edge on its side of it: every part
+        // keeps triangles, so its edges cast ground shadows (the shadow pass
+        // takes casters from drawn faces).
+        const auto edgesBegin = std::partition(items.begin(), items.end(), [&](const Item& i) { return i.id < triangles; });
+        const auto triMid = items.begin() + std::ptrdiff_t(tris / 2);
+        std::nth_element(items.begin(), triMid, edgesBegin, before);
+        const Item pivot = *triMid;
+        const auto edgesRight = std::partition(edgesBegin, items.end(), [&](const Item& e) { return before(e, pivot); });
+        // [left triangles | right triangles | left edges | right edges] -> [left | right]
+        const auto rightBegin = std::rotate(triMid, edgesBegin, edgesRight);
+        const auto left = size_t(rightBegin - items.begin());
+        split(items.first(left));
+        split(items.subspan(left));
     }
 };
 
@@ -92,10 +108,6 @@ void cutObject(const city::CityMesh& mesh, uint32_t b, ClusterLimits limits, Obj
 }
 
 }  // namespace
-
-uint32_t ObjectCut::index(const city::CityMesh& mesh, uint32_t k) const {
-    return indices.empty() ? mesh.indices[k] : indices[k];
-}
 
 ObjectCut cutObjects(const city::CityMesh& mesh, ClusterLimits limits) {
     limits.maxTriangles = std::max(limits.maxTriangles, 1u);

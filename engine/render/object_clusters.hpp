@@ -43,13 +43,18 @@ struct ObjectCut {
 
     bool isSplit(uint32_t object) const { return object < split.size() && split[object] != 0; }
     // Index k of the scene's index buffer, edge k of its edge buffer.
-    uint32_t index(const city::CityMesh& mesh, uint32_t k) const;
+    uint32_t index(const std::vector<uint32_t>& meshIndices, uint32_t k) const {
+        return indices.empty() ? meshIndices[k] : indices[k];
+    }
     uint32_t edge(uint32_t k) const { return edgeOrder.empty() ? k : edgeOrder[k]; }
 };
 
-// Cuts each object above the limits by recursive median splits of its
-// triangle centroids and edge midpoints (together, along the longest axis)
-// until every part is within both limits.
+// Cuts each object above the limits by recursive splits along the longest
+// axis of its items' centroids, at the median triangle, each edge (by its
+// midpoint) going to its side, until every part is within both limits.
+// Every part of an object with triangles has some (its edges' ground
+// shadows come with its drawn faces), unless one triangle meets more edges
+// than the limit.
 ObjectCut cutObjects(const city::CityMesh& mesh, ClusterLimits limits = {});
 
 }  // namespace vedute::render

@@ -4,6 +4,7 @@
 // large share of its triangles and edges, and the picture is the unculled one;
 // culling the parts by their object's bounds instead gives the same image.
 #include "test_support.hpp"
+#include "test_random.hpp"
 #include "small_city.hpp"
 
 #include "city/mesh.hpp"
@@ -81,14 +82,7 @@ std::vector<Triangle> sortedTriangles(const std::vector<uint32_t>& idx, uint32_t
     return t;
 }
 
-struct Rng {  // small deterministic generator for camera sampling
-    uint64_t s;
-    float next() {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return float((s >> 40) & 0xffffff) / 16777216.0f;
-    }
-    float range(float a, float b) { return a + (b - a) * next(); }
-};
+using test::Rng;
 
 float xyArea(glm::vec3 lo, glm::vec3 hi) { return std::max(hi.x - lo.x, 0.0f) * std::max(hi.y - lo.y, 0.0f); }
 
@@ -139,7 +133,9 @@ TEST(ObjectCut, PartsAreBoundedCoherentAndHoldEveryTriangleAndEdgeOnce) {
         partArea += xyArea(records[i].boxMin, records[i].boxMax);
     }
     const double meanShare = partArea / double(cut.parts.size()) / xyArea(records[0].boxMin, records[0].boxMax);
-    EXPECT_LT(meanShare, 0.25) << "parts are not compact";
+    EXPECT_LT(meanShare, 4.0 / double(cut.parts.size())) << "parts are not compact";
+    // Every part has triangles: its edges' ground shadows come with its faces.
+    for (const render::ObjectPart& p : cut.parts) EXPECT_GE(p.indexCount, 3u);
 }
 
 TEST(ObjectCut, GeneratedBuildingsTreesAndPrismsStayWhole) {
@@ -181,6 +177,16 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
         cam.farPlane = rng.range(200.0f, 2000.0f);
         gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, scene.objects().count(), true, k % 2 == 0);
         if (k % 3 == 0) u.flags &= ~CULL_FLAG_HIERARCHICAL;  // flat and hierarchical alike
+        if (k % 4 == 1) {  // height scaling: parts scale about their object's ground, far below some
+            u.flags |= CULL_FLAG_HEIGHT_SCALE;
+            u.bodyScale = k % 8 == 1 ? 2.5f : 0.4f;
+            u.roofScale = k % 8 == 1 ? 0.5f : 3.0f;
+        }
+        if (k % 5 == 2) {  // ground shadows: heights from the object's base, not the part's
+            u.shadows = CULL_SHADOWS_ON;
+            u.shadowOffsetPerMetre = glm::vec2(rng.range(-2.0f, 2.0f), rng.range(-2.0f, 2.0f));
+            u.shadowPenumbraPerMetre = rng.range(0.0f, 0.2f);
+        }
         ctx.submitAndWait([&](VkCommandBuffer cmd) {
             pass.record(cmd, 0, u);
             pass.copyObjectLod(cmd, 0, lodCopy.get());
@@ -253,7 +259,8 @@ TEST_F(ObjectClusters, AStreetViewLeavesOutMostOfTheMeshAndKeepsTheUnculledPictu
     // rest (the generated city drawn building by building keeps 37 % of its
     // objects from the same camera), so this checks what clusters bring:
     // culled by their object's bounds every part of it would be drawn.
-    if (!on.pipeline.empty()) {
+    ASSERT_FALSE(on.pipeline.empty()) << "this test needs pipeline statistics";
+    {
         EXPECT_LT(double(drawn), 0.6 * double(objectTriangles)) << on.cull.faceDraws << " draws, " << on.cull.frustumCulled << " outside, " << on.cull.occluded << " occluded of " << scene.objects().count() << "; " << drawn << " of " << objectTriangles << " triangles";
     }
     EXPECT_GT(on.cull.faceDraws, 0u) << "draws " << on.cull.faceDraws << " frustum " << on.cull.frustumCulled << " occluded " << on.cull.occluded << " of " << scene.objects().count();
