@@ -2,6 +2,7 @@
 // same edge LOD tiers for 1,000 random cameras; culling never changes the
 // picture; landmarks keep their full strokes.
 #include "test_support.hpp"
+#include "test_random.hpp"
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
@@ -22,14 +23,7 @@ using namespace vedute;
 
 namespace {
 
-struct Rng {  // small deterministic generator for camera sampling
-    uint64_t s;
-    float next() {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return float((s >> 40) & 0xffffff) / 16777216.0f;
-    }
-    float range(float a, float b) { return a + (b - a) * next(); }
-};
+using test::Rng;
 
 const city::City& testCity() {
     static city::City c = [] {

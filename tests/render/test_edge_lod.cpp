@@ -5,6 +5,7 @@
 // pixels, the edge pass's tiers equal the reference on random cameras, and
 // "tier_by": "object" draws the per-object images of before, bit for bit.
 #include "edge_test_util.hpp"
+#include "test_random.hpp"
 
 #include "city/generator.hpp"
 #include "city/mesh.hpp"
@@ -119,14 +120,7 @@ const city::City& probeCity() {
     return c;
 }
 
-struct Rng {
-    uint64_t s;
-    float next() {
-        s = s * 6364136223846793005ull + 1442695040888963407ull;
-        return float((s >> 40) & 0xffffff) / 16777216.0f;
-    }
-    float range(float a, float b) { return a + (b - a) * next(); }
-};
+using test::Rng;
 
 render::Camera randomCamera(Rng& r, const city::City& c) {
     glm::vec2 lo = c.bounds.min, hi = c.bounds.max;
