@@ -236,7 +236,7 @@ json runJson(const RunRecord& r) {
             {"gpu_scene_bytes", r.sceneBytes},
             {"triangles", r.triangles},
             {"edges", r.edges},
-            {"objects", r.objects},
+            {"objects", r.objects}, {"parts", r.parts},
             {"gpu_memory_bytes", r.gpuMemoryBytes},
             {"gpu_memory_peak_bytes", r.gpuMemoryPeakBytes},
             {"peak_host_mib", r.peakHostMiB},

@@ -43,6 +43,7 @@ struct RunRecord {
     double pipelineWarmUpS = 0;  // render/pipeline_warmup.hpp, before the engine's frames (0: off)
     uint64_t sceneBytes = 0, triangles = 0, edges = 0;
     uint64_t objects = 0;   // what a frame can draw: buildings and groups of trees (prisms not), or the model's objects
+    uint64_t parts = 0;     // clusters of the objects cut into them (render/object_clusters.hpp)
     uint64_t gpuMemoryBytes = 0, gpuMemoryPeakBytes = 0;
     double peakHostMiB = 0;
     std::vector<FrameRecord> frames;

@@ -122,6 +122,7 @@ Sweep::Scene Sweep::upload(size_t r, RunRecord& run) {
     run.edges = loaded.mesh.edges.size();
     for (const auto& b : loaded.mesh.buildings) scene.directObjects += b.generalized ? 0 : 1;
     run.objects = scene.directObjects;
+    run.parts = scene.buffers->objects().partCount();
     return scene;  // the mesh is freed: the GPU has it now
 }
 

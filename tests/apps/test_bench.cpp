@@ -60,7 +60,7 @@ uint64_t u64(const json& j) { return j.get<uint64_t>(); }
 void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool pipelineStats) {
     for (const char* k : {"size", "source", "model", "generate_s", "mesh_s", "upload_s", "gpu_scene_bytes", "triangles",
                           "edges", "objects", "gpu_memory_bytes", "gpu_memory_peak_bytes", "peak_host_mib", "frames", "summary",
-                          "pipeline_warmup_s"})
+                          "pipeline_warmup_s", "parts"})
         ASSERT_TRUE(run.contains(k)) << k;
     EXPECT_GT(u64(run["gpu_memory_bytes"]), u64(run["gpu_scene_bytes"]));  // the scene, the target, the renderer
     EXPECT_GE(u64(run["objects"]), u64(run["size"]));  // the buildings (or a model's objects), and groups of trees
@@ -76,7 +76,8 @@ void expectConsistentRun(const json& run, size_t frames, bool calibrated, bool p
             ASSERT_TRUE(f.contains(k)) << k;
         // Drawn never exceeds submitted.
         EXPECT_LE(u64(f["edges_drawn"]), u64(f["edges_submitted"]));
-        EXPECT_LE(u64(f["objects_drawn"]), u64(run["objects"]) + u64(f["prisms_drawn"]));
+        // Draws are of objects and of the clusters of objects cut into them.
+        EXPECT_LE(u64(f["objects_drawn"]), u64(run["objects"]) + u64(run["parts"]) + u64(f["prisms_drawn"]));
         EXPECT_LE(u64(f["clusters_occluded"]), u64(f["clusters_visible"]));
         EXPECT_LE(u64(f["triangles_submitted"]), u64(run["triangles"]));
         EXPECT_LE(u64(f["edges_submitted"]), u64(run["edges"]));
