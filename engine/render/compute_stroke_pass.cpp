@@ -1,5 +1,6 @@
 #include "render/compute_stroke_pass.hpp"
 
+#include "render/edge_push_constants.hpp"
 #include "render/edge_buffer.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
@@ -17,16 +18,7 @@ namespace vedute::render {
 
 namespace {
 
-// The edge pass's push constants (edge_common.glsl), as the quad path pushes them.
-struct PushConstants {
-    uint32_t addressLo, addressHi;
-    uint32_t lodLo, lodHi;
-    uint32_t firstEdge;
-    uint32_t hiddenPass;
-    uint32_t useLod;
-    uint32_t objectCount;
-    uint32_t objectLo, objectHi;
-};
+using PushConstants = EdgePushConstants;
 
 enum Binding : uint32_t {
     kEdgeUniforms = 0, kStrokes = 1, kParams = 2, kHostCommands = 3, kIndirectCommands = 4, kIndirectCount = 5,

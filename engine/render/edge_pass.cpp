@@ -1,6 +1,7 @@
 #include "render/edge_pass.hpp"
 
 #include "core/error.hpp"
+#include "render/edge_push_constants.hpp"
 #include "render/edge_buffer.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style.hpp"
@@ -15,15 +16,7 @@
 namespace vedute::render {
 
 namespace {
-struct PushConstants {
-    uint32_t addressLo, addressHi;
-    uint32_t lodLo, lodHi;
-    uint32_t firstEdge;
-    uint32_t hiddenPass;
-    uint32_t useLod;
-    uint32_t objectCount;
-    uint32_t objectLo, objectHi;  // the scene's object records (height scaling)
-};
+using PushConstants = EdgePushConstants;
 
 std::string strokeKey(const EdgeStyle& e) {
     return e.startImage.empty() ? "procedural:" + e.procedural : e.startImage + "|" + e.middleImage + "|" + e.endImage;
