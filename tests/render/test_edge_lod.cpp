@@ -5,6 +5,7 @@
 // pixels, the edge pass's tiers equal the reference on random cameras, and
 // "tier_by": "object" draws the per-object images of before, bit for bit.
 #include "edge_test_util.hpp"
+#include "small_city.hpp"
 #include "test_random.hpp"
 
 #include "city/generator.hpp"
@@ -111,12 +112,7 @@ TEST_F(EdgeLod, ALongAndAShortEdgeOfOneBuildingGetDifferentTiers) {
 }
 
 const city::City& probeCity() {
-    static city::City c = [] {
-        city::GeneratorConfig cfg;
-        cfg.buildings = 1500;
-        cfg.seed = 33;
-        return city::generateCity(cfg);
-    }();
+    static const city::City c = test::generatedCity(1500, 33);
     return c;
 }
 

@@ -165,7 +165,7 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
     vk::Buffer lodCopy(ctx, records.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
     Rng rng{99};
     const glm::vec3 lo = c.mesh.boundsMin, hi = c.mesh.boundsMax;
-    size_t compared = 0, borderline = 0, visible = 0, culled = 0, middle = 0;
+    size_t compared = 0, borderline = 0, visible = 0, culled = 0;
     for (int k = 0; k < 1000; ++k) {
         render::Camera cam;
         cam.orthographic = k % 7 == 0;
@@ -213,7 +213,6 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
             ++expectedDraws;
             ++visible;
             ASSERT_EQ(words[i] & OBJECT_LOD_TIER_MASK, r.tier) << "camera " << k << " record " << i << " tier";
-            middle += r.tier == TIER_MIDDLE;
         }
         if (!anyBorderline) {
             EXPECT_EQ(counts.faceDraws, expectedDraws) << "camera " << k;
@@ -225,7 +224,6 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
     }
     EXPECT_GT(visible, 2000u);  // both outcomes, many times
     EXPECT_GT(culled, 2000u);
-    (void)middle;  // per-object tiers measure the whole city: rarely below full here
     EXPECT_LT(borderline, compared / 200 + 50);
 }
 
