@@ -17,8 +17,11 @@
 #include "common/app_options.hpp"
 #include "common/cli.hpp"
 #include "common/render_switches.hpp"
+#include "common/scene_source.hpp"
 
 #include "core/error.hpp"
+#include "render/cluster_cones.hpp"
+#include "render/object_clusters.hpp"
 #include "render/offscreen_target.hpp"
 #include "vk/context.hpp"
 
@@ -153,11 +156,29 @@ int soakMain(vk::Context& ctx, const Options& o, VkSampleCountFlagBits samples, 
     return 0;
 }
 
+// --cluster-cones: what a back-facing cluster test could save on this
+// scene (the cull pass has none: BENCHMARKS.md says why).
+int coneSurveyMain(const Options& o) {
+    cli::CityOptions city = o.city;
+    if (!o.sizes.empty()) city.buildings = o.sizes.front();
+    const cli::LoadedScene scene = cli::loadScene(city, "vedute-bench", o.device.quiet);
+    const render::ObjectCut cut = render::cutObjects(scene.mesh);
+    const render::ConeSurvey s = render::surveyCones(scene.mesh, render::recordCones(scene.mesh, cut));
+    const json out = {{"scene", o.city.model.empty() ? std::to_string(city.buildings) + " buildings" : o.city.model},
+                      {"records", s.records}, {"parts", cut.parts.size()},
+                      {"median_half_angle_deg", s.medianHalfAngleDeg},
+                      {"triangles_in_cones_under_90deg", s.narrowTriangleShare},
+                      {"culled_from_street", s.streetCulledShare}, {"culled_from_above", s.aboveCulledShare}};
+    std::printf("%s\n", out.dump(2).c_str());
+    return 0;
+}
+
 int benchMain(int argc, char** argv) {
     cli::Parser p = bench::makeParser();
     if (!p.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(p).listDevices) return cli::listDevices();
     const Options o = bench::readOptions(p);
+    if (o.clusterCones) return coneSurveyMain(o);
     if (o.soakFrames > 0) bench::useOneMallocArena();
 
     vk::Context ctx(cli::contextOptions(o.device));

@@ -100,6 +100,10 @@ cli::Parser makeParser() {
              "                            frames into --json/--csv; exits 8 when either grew after the warm-up\n"
              "                            (the most of 20 %, 200 frames and one style cycle; host: 1 MiB allowed)");
     p.option("soak-styles", "LIST", "", "comma-separated style names or files the soak cycles instead");
+    p.flag("cluster-cones", "instead of the sweep: the normal cones of the scene's culled records (a model's\n"
+                            "                            cut parts, the first --sizes city's objects) and the share of triangles\n"
+                            "                            a back-facing cone test would cull from street level and from above;\n"
+                            "                            prints JSON, needs no device");
     p.section("Culling and edges (the engine's run; --compare adds baselines)");
     cli::addRenderSwitches(p);
     p.section("Output");
@@ -182,6 +186,7 @@ Options readOptions(const cli::Parser& p) {
     o.pipelineWarmUp = !p.isSet("no-pipeline-warmup");
     o.frames = int(p.integer("frames", 1, 100000));
     o.calibrate = p.isSet("calibrate");
+    o.clusterCones = p.isSet("cluster-cones");
     o.calibrateBoxes = uint32_t(p.integer("calibrate-boxes", 1, 4000000));
     o.tty = ::isatty(2) != 0;
     o.switches = cli::readRenderSwitches(p);

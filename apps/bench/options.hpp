@@ -30,6 +30,7 @@ struct Options {
     int warmup = 2, frames = 10;
     bool pipelineWarmUp = true;  // render/pipeline_warmup.hpp before each renderer's frames (off: --no-pipeline-warmup)
     bool calibrate = false;
+    bool clusterCones = false;  // --cluster-cones: the cone survey (render/cluster_cones.hpp) instead of the sweep
     uint32_t calibrateBoxes = 10000;
     cli::RenderSwitches switches;        // the engine's run
     std::vector<std::string> baselines;  // --compare, in the order given
