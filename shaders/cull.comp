@@ -93,6 +93,7 @@ void main() {
             bool visible = inside && !occluded(lo - vec3(reach), hi + vec3(reach));
             if (inside && !visible && !drawnEarly) atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
             visibleLastFrame[i] = visible ? 1u : 0u;
+            if (visible && hierarchical()) visibleLastFrame[clusterSeenBase() + o.cluster] = 1u;
             // Drawn early but now hidden: its faces were drawn, its strokes
             // still come (they are depth-tested); next frame it waits for the late test.
             inside = visible || drawnEarly;
@@ -100,6 +101,7 @@ void main() {
             // The next frame's early phase starts from what this one drew: a
             // frame without that history needs no early phase (one face pass).
             visibleLastFrame[i] = inside ? 1u : 0u;
+            if (inside && hierarchical()) visibleLastFrame[clusterSeenBase() + o.cluster] = 1u;
         }
         if (inside && (o.flags & OBJECT_FLAG_GENERALIZED) != 0u && count) atomicAdd(counters[CULL_COUNTER_PRISMS], 1u);
         if (inside) {

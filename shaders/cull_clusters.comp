@@ -6,7 +6,8 @@
 // a landmark), so it never rejects a cluster with a visible object. The
 // object dispatches then run over the objects of visible clusters only.
 // With occlusion culling it runs again before the late phase and drops the
-// clusters hidden behind the depth pyramid.
+// clusters hidden behind the depth pyramid; the early phase lists only the
+// clusters with an object visible last frame (the only ones it can draw).
 #extension GL_GOOGLE_include_directive : require
 #include "cull_common.glsl"
 
@@ -17,6 +18,10 @@ void main() {
     const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
     if (c >= C) return;
     const uint flags = cull.flags;
+    // Whether an object of it was visible at the end of the last frame;
+    // cull.comp records this frame's afresh after the early phase.
+    const bool seen = visibleLastFrame[clusterSeenBase() + c] != 0u;
+    if (cullPush.phase != CULL_PHASE_EARLY) visibleLastFrame[clusterSeenBase() + c] = 0u;
     GpuCluster k = loadCluster(c);  // height-scaled bounds
     vec3 lo = k.boxMin, hi = k.boxMax;  // with ground shadows: grown by its objects' shadows
     if (shadowsOn()) growClusterByShadow(lo, hi, k.base, k.hasLandmark != 0u);
@@ -25,8 +30,10 @@ void main() {
         // those hidden behind the depth pyramid whole, unless one of their
         // objects was drawn early (its strokes still come from the late pass).
         uint n = clusterWork[c];
+        const uint early = clusterWork[clusterEarlyBase() + c];
+        if (early == 2u) n = k.objectCount;  // in the frustum, its objects left to this phase
         if (n == 0u) return;
-        if (clusterWork[clusterEarlyBase() + c] == 0u) {
+        if (early != 1u) {
             float dist = (flags & CULL_FLAG_ORTHO) != 0u ? 1.0 : length(k.sphere.xyz - cull.eye) + k.sphere.w;
             float reach = (cull.strokeReachPx * dist / cull.pixelsPerMetre + k.maxObjectRadius * cull.sinMaxTilt +
                            cull.strokeReachM) * 1.001 + 0.01;
@@ -37,6 +44,7 @@ void main() {
                 return;
             }
         }
+        clusterWork[c] = n;
         atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], n);  // zeroed before the dispatch
         return;
     }
@@ -61,11 +69,12 @@ void main() {
         // A shadow map cascade: a cluster none of whose shadows reach a receiver.
         visible = visible && castsOnReceivers(lo, hi);
     }
-    clusterWork[c] = visible ? k.objectCount : 0u;
-    if (visible) {
-        atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
-        atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before the dispatch
-    } else {
-        atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount - k.splitObjects);
-    }
+    // The early phase draws only objects visible last frame: a cluster with
+    // none of them is kept for the late phase without listing its objects.
+    const bool listed = visible && (seen || cullPush.phase != CULL_PHASE_EARLY);
+    clusterWork[c] = listed ? k.objectCount : 0u;
+    if (visible && !listed) clusterWork[clusterEarlyBase() + c] = 2u;
+    if (listed) atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before
+    if (visible) atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
+    else atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount - k.splitObjects);
 }

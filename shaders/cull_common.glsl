@@ -15,7 +15,8 @@ layout(set = 0, binding = CULL_BINDING_OBJECT_LOD, std430) buffer ObjectLod { ui
 layout(set = 0, binding = CULL_BINDING_GROUPS, std430) buffer Groups { uint groups[]; };
 // Farthest depth per texel (see depth_pyramid.hpp).
 layout(set = 0, binding = CULL_BINDING_PYRAMID) uniform sampler2D depthPyramid;
-// Per object, kept across frames.
+// Per object, kept across frames; then per cluster (clusterSeen), 1 when an
+// object of it was visible at the end of the last frame.
 layout(set = 0, binding = CULL_BINDING_VISIBILITY, std430) buffer Visibility { uint visibleLastFrame[]; };
 layout(push_constant) uniform CullPush { uint phase; } cullPush;  // CULL_PHASE_*
 
@@ -42,7 +43,10 @@ uint objectIndex() {
     if (!hierarchical()) return k;
     return k < counters[CULL_COUNTER_LISTED] ? clusterWork[CLUSTER_WORK_LISTED(cull.clusterCount) + k] : 0xffffffffu;
 }
-// [clusterEarlyBase() + c]: 1 when an object of cluster c was drawn in the early phase.
+// visibleLastFrame[clusterSeenBase() + c]: cluster c had a visible object at the end of the last frame.
+uint clusterSeenBase() { return cull.objectCount; }
+// [clusterEarlyBase() + c]: 1 when an object of cluster c was drawn in the early phase,
+// 2 when the early phase kept it (in the frustum) without listing its objects.
 uint clusterEarlyBase() { return CLUSTER_WORK_EARLY(cull.clusterCount, cull.objectCount); }
 // Workgroups of the object dispatches (the deterministic scan's G).
 uint objectGroups() {

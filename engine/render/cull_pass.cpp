@@ -61,7 +61,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     spread(clusterGroups, clusterGroupsX_, clusterGroupsY_);
 
     const VkDeviceSize n = std::max<uint32_t>(objects_, 1);
-    visibility_ = vk::Buffer(ctx, n * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+    // Per object, then per cluster (cull_common.glsl clusterSeenBase).
+    visibility_ = vk::Buffer(ctx, (n + clusterCount_) * 4, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                              vk::MemoryUse::DeviceLocal, "object visibility");
     noReceivers_ = vk::Buffer(ctx, 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal, "no receivers");
     // A pyramid at the far plane (reversed Z: 0): nothing occludes. Two

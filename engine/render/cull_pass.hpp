@@ -93,7 +93,7 @@ private:
     uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
     bool hierarchical_ = true;
     bool hasHistory_ = false;
-    vk::Buffer visibility_;  // per object: visible at the end of the last frame (occlusion)
+    vk::Buffer visibility_;  // per object, then per cluster: visible at the end of the last frame (occlusion)
     vk::Buffer noReceivers_;  // bound until setReceivers()
     vk::Image emptyPyramid_;
     vk::Sampler emptySampler_;

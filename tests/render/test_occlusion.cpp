@@ -7,8 +7,11 @@
 #include "city/mesh.hpp"
 #include "render/style_file.hpp"
 #include "render/cull_pass.hpp"
+#include "render/object_buffer.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+
+#include "vk/pipeline_stats.hpp"
 
 #include <algorithm>
 
@@ -221,6 +224,37 @@ TEST_F(Occlusion, AFrameWithoutHistoryDrawsTheFacesOnce) {
     EXPECT_GT(third.cull.occluded, 0u) << "street level hides buildings behind others";
     EXPECT_LT(toneCounts(third).inputAssemblyPrimitives, a.inputAssemblyPrimitives);
     EXPECT_EQ(differingPixels(occlusionImage, target.read()), 0u);
+}
+
+// The early phase can only draw objects visible last frame, so it lists the
+// objects of those clusters only: turned round, a street camera's early
+// phase has next to nothing to visit, though the frustum holds as many
+// clusters as before (the late phase finds what is visible in them).
+TEST_F(Occlusion, TheEarlyPhaseVisitsOnlyClustersSeenLastFrame) {
+    CitySetup w(1500, 5, VK_SAMPLE_COUNT_1_BIT);
+    auto& [c, mesh, scene, target, with, without] = w;
+    const render::Style style = edgeStyle();
+    render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
+    std::vector<gpu::GpuCluster> clusters;
+    (void)render::objectRecords(mesh, &clusters);
+    // The cluster stage and its scatter visit every cluster; the scans are one workgroup each.
+    const uint64_t fixed = 2ull * CULL_GROUP_SIZE * CULL_GROUPS(uint32_t(clusters.size())) + 2 * 256;
+    auto earlyInvocations = [](const render::FrameStats& s) {
+        return vk::passCounts(s.pipeline, "cull").computeInvocations;
+    };
+    with.renderOffscreen(target, scene, cam, style);
+    const render::FrameStats still = with.renderOffscreen(target, scene, cam, style);
+    ASSERT_FALSE(still.pipeline.empty()) << "the test needs pipeline-statistics queries";
+    EXPECT_GT(earlyInvocations(still), fixed + 8 * CULL_GROUP_SIZE) << "a still camera: last frame's clusters listed";
+    cam.target = cam.eye - (cam.target - cam.eye);  // turn round where it stands
+    const render::FrameStats turned = with.renderOffscreen(target, scene, cam, style);
+    EXPECT_GT(turned.cull.clustersVisible, 8u);
+    EXPECT_GE(turned.cull.faceDraws + turned.cull.lateFaceDraws, 8u) << "the late phase draws what the turn shows";
+    // Clusters across the eye are in both views; listing every cluster in
+    // the frustum would visit about as many objects as the still frame does.
+    ASSERT_GE(earlyInvocations(turned), fixed);
+    EXPECT_LE(3 * (earlyInvocations(turned) - fixed), earlyInvocations(still) - fixed)
+        << "the turned view's clusters were not seen last frame";
 }
 
 }  // namespace
