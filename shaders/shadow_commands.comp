@@ -7,6 +7,7 @@
 // whose order does not matter (the mask blends with MAX). One thread per
 // command slot of the face lists; it tests only the object's candidates
 // (shadow_candidates.comp, listed once per scene), not all of its edges.
+// Threads stride over the counted commands (a bounded grid: shadow_pass.cpp).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require
@@ -42,13 +43,9 @@ void append(uint edge) {
     if (slot < uint(casters.length())) casters[slot] = edge;  // never more than the edges (one list per object)
 }
 
-void main() {
-    uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * CULL_GROUP_SIZE + gl_GlobalInvocationID.x;
-    uint list = k / pc.listSize;
-    if (list >= pc.lists) return;
-    uint count = counters[list == 0u ? CULL_COUNTER_FACE_DRAWS : CULL_COUNTER_FACE_DRAWS_LATE];
-    if (k - list * pc.listSize >= count) return;
-    uint object = faceCommands[k * FACE_COMMAND_WORDS + FACE_COMMAND_OBJECT];
+// The object of one face command: its casting edges to the caster list.
+void listCasters(uint command) {
+    uint object = faceCommands[command * FACE_COMMAND_WORDS + FACE_COMMAND_OBJECT];
     GpuObject o = objects[object];
     o.boxMin.z = objects[o.identity].boxMin.z;  // a part's heights count from its object's base
     // Only the casting edges: the others would be degenerate triangles, and
@@ -64,5 +61,17 @@ void main() {
         uint e = candidates[o.firstEdge + i];
         CasterEdge c;
         if (castsShadow(edges.edges[e], o, c)) append(e);
+    }
+}
+
+// A fixed grid of threads strides over the commands the cull wrote (its
+// counts), not over every slot: a street view of a million objects draws a
+// few hundred, and empty invocations are what lavapipe would spend here.
+void main() {
+    uint t = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * CULL_GROUP_SIZE + gl_GlobalInvocationID.x;
+    uint stride = gl_NumWorkGroups.x * gl_NumWorkGroups.y * CULL_GROUP_SIZE;
+    for (uint list = 0u; list < pc.lists; ++list) {
+        uint count = min(counters[list == 0u ? CULL_COUNTER_FACE_DRAWS : CULL_COUNTER_FACE_DRAWS_LATE], pc.listSize);
+        for (uint j = t; j < count; j += stride) listCasters(list * pc.listSize + j);
     }
 }

@@ -45,6 +45,8 @@ void drawQuads(VkCommandBuffer cmd, uint32_t first, uint32_t quads, uint32_t ins
                          int32_t((first + done) * kQuadCorners), firstInstance);
 }
 
+static_assert(ShadowPass::kCommandThreads % CULL_GROUP_SIZE == 0);
+
 struct MaskPush {  // shadow.vert
     uint32_t edgeAddressLo, edgeAddressHi;
 };
@@ -269,7 +271,8 @@ void ShadowPass::recordCommands(FrameContext& f, const Slot& s) const {
                       VK_ACCESS_2_SHADER_STORAGE_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
     const VkDeviceAddress edges = f.scene.edges().address();
     const CommandPush pc{listCount(f), listSize(f), uint32_t(edges), uint32_t(edges >> 32)};
-    const VkExtent2D groups = groupsFor(pc.lists * pc.listSize);
+    // A bounded grid striding over the counted commands (shadow_commands.comp).
+    const VkExtent2D groups = groupsFor(std::min(pc.lists * pc.listSize, kCommandThreads));
     vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandStep_.get());
     vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, commandPipelineLayout_.get(), 0, 1, &s.commandSet,
                             0, nullptr);

@@ -38,6 +38,11 @@ namespace vedute::render {
 class ShadowPass final : public FramePass {
 public:
     static constexpr uint32_t kSlots = kFramesInFlight;
+    // Threads of the command step, which stride over the cull's counted
+    // face commands: enough to spread a city's drawn objects over a GPU's
+    // cores, few enough that a street view's few hundred cost little more
+    // than themselves on lavapipe.
+    static constexpr uint32_t kCommandThreads = 256 * 64;
 
     ShadowPass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats);
     ~ShadowPass() override;
