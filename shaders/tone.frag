@@ -6,6 +6,7 @@
 // procedural windows on walls where the style asks for them.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
+#include "tone_features.glsl"
 
 layout(location = 0) in vec3 inNormal;
 layout(location = 1) in vec3 inWorld;
@@ -84,7 +85,8 @@ float windowCover(vec3 p, vec2 fw, vec4 wall) {
 }
 
 void main() {
-    vec2 wallFootprint = fwidth(inWallPos.xy);  // in uniform control flow
+    vec2 wallFootprint = vec2(0.0);
+    if (kWindowCode) wallFootprint = fwidth(inWallPos.xy);  // in uniform control flow
     vec3 n = normalize(inNormal);
     float d = dot(n, frame.lightDir);
     uint tone;
@@ -95,7 +97,7 @@ void main() {
     }
     uint cls = inMaterial & MATERIAL_CLASS_MASK;
     // Buildings shadow each other's faces: the dark tone, no realistic darkening.
-    if (tone > 0u && frame.shadowCascades > 0u && receivesMapShadow(cls) && hiddenFromLight(inWorld, n)) tone = 0u;
+    if (kShadowMapCode && tone > 0u && frame.shadowCascades > 0u && receivesMapShadow(cls) && hiddenFromLight(inWorld, n)) tone = 0u;
     uint row = cls;
     if ((inMaterial & MATERIAL_LANDMARK_BIT) != 0u) {
         if (cls == SURFACE_WALL) row = PALETTE_LANDMARK_WALL;
@@ -103,13 +105,13 @@ void main() {
     }
     vec3 c = frame.palette[row * 3u + tone].rgb;
     // inHint.a is 0 without a hint or at strength 0 (tone.vert): c unchanged.
-    if (inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
-    if (inWall.x > 0.0) {
+    if (kHintCode && inHint.a > 0.0) c = applyHint(c, inHint.rgb, frame.hintStrength);
+    if (kWindowCode && inWall.x > 0.0) {
         // Windows take the palette's "window" row in the wall's own tone.
         float cover = windowCover(inWallPos, wallFootprint, inWall);
         if (cover > 0.0) c = mix(c, frame.palette[SURFACE_WINDOW * 3u + tone].rgb, cover);
     }
-    if (frame.fogStrength > 0.0) {
+    if (kFogCode && frame.fogStrength > 0.0) {
         // Linear aerial perspective: far things fade toward the fog colour.
         float dist = length(inWorld - frame.eye);
         float f = clamp((dist - frame.fogStart) / max(frame.fogEnd - frame.fogStart, 1e-3), 0.0, 1.0);

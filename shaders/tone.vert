@@ -11,6 +11,7 @@
 #extension GL_EXT_buffer_reference_uvec2 : require
 #include "shared_types.h"
 #include "height_scale.glsl"
+#include "tone_features.glsl"
 
 layout(location = 0) in vec3 inPos;
 layout(location = 1) in vec4 inNormal;   // snorm8x4 (w: not a normal component)
@@ -69,13 +70,15 @@ void main() {
     outWall = vec4(0.0);
     outWallPos = vec3(0.0);
     uint object = inMaterial >> MATERIAL_BUILDING_SHIFT;
-    if ((frame.heightScaled != 0u || frame.windowsEnabled != 0u) && object < pc.objectCount) {
+    bool scaled = kHeightScaleCode && frame.heightScaled != 0u;
+    bool windows = kWindowCode && frame.windowsEnabled != 0u;
+    if ((scaled || windows) && object < pc.objectCount) {
         GpuObject o = ObjectList(pc.objectAddress).objects[object];
-        if (frame.heightScaled != 0u) {
+        if (scaled) {
             pos = scalePoint(inPos, o.ground, o.eave, frame.bodyScale, frame.roofScale);
             normal = scaleNormal(normal, cls == SURFACE_ROOF ? frame.roofScale : frame.bodyScale);
         }
-        if (frame.windowsEnabled != 0u) setWindows(o, cls, pos);
+        if (windows) setWindows(o, cls, pos);
     }
     gl_Position = frame.viewProj * vec4(pos, 1.0);
     outNormal = normal;
@@ -83,5 +86,5 @@ void main() {
     outMaterial = inMaterial;
     uint hint = inNormalBytes.w;
     outHint = vec4(0.0);
-    if (hint != 0u && frame.hintStrength > 0.0) outHint = vec4(HintTable(pc.hintAddress).colors[hint].rgb, 1.0);
+    if (kHintCode && hint != 0u && frame.hintStrength > 0.0) outHint = vec4(HintTable(pc.hintAddress).colors[hint].rgb, 1.0);
 }

@@ -119,6 +119,7 @@ void configure(render::Renderer& r, const RenderSwitches& s) {
     f.occlusion = s.occlusion;
     f.hierarchical = s.hierarchical;
     f.strokes = s.strokePath;
+    f.generalFaceShader = s.generalFaceShader;
     for (const std::string& name : baselinesOf(s)) baselines::install(name, r);
 }
 

@@ -33,6 +33,7 @@ struct RenderSwitches {
     EdgeSource edgeSource = EdgeSource::Pulled;
     EdgeMethod edgeMethod = EdgeMethod::Strokes;
     render::StrokePath strokePath = render::StrokePath::Quads;  // --strokes quads|compute
+    bool generalFaceShader = false;  // the general-faces baseline (render::FrameSettings)
 };
 void addRenderSwitches(Parser& p);
 // Throws vedute::Error for an unknown edge source or method, or --no-cull

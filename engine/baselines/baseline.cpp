@@ -37,6 +37,8 @@ const std::vector<Baseline>& all() {
          [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Compute; }},
         {"quad-strokes", "strokes drawn as quads by the rasterizer", false,
          [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Quads; }},
+        {"general-faces", "the face pass's general shader (every feature's code, chosen by uniforms)", false,
+         [](render::Renderer& r) { r.settings().generalFaceShader = true; }},
     };
     return kAll;
 }

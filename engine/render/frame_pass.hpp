@@ -42,6 +42,10 @@ struct FrameSettings {
     bool occlusion = true;      // two-phase Hi-Z occlusion culling (also the style flag edges.lod.occlusion_culling)
     bool hierarchical = true;   // clusters (a patch's buildings) tested before their objects
     StrokePath strokes = StrokePath::Quads;
+    // The face pass's one general shader, every optional feature's code in
+    // it and chosen by the uniforms (off: a variant per style holding only
+    // what the style uses; the same images, faster on lavapipe).
+    bool generalFaceShader = false;
 };
 
 // What passes share within one frame.

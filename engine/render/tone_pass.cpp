@@ -1,9 +1,12 @@
 #include "render/tone_pass.hpp"
 
+#include "render/height_scale.hpp"
 #include "render/scene_buffers.hpp"
+#include "render/style.hpp"
 #include "render/wall_coordinates.hpp"
 #include "vk/pipeline.hpp"
 
+#include <bit>
 #include <cstddef>
 
 namespace vedute::render {
@@ -19,13 +22,39 @@ struct PushConstants {
 constexpr VkShaderStageFlags kPushStages = VK_SHADER_STAGE_VERTEX_BIT;
 }  // namespace
 
+uint32_t toneFeaturesOf(const Style& style, const gpu::FrameUniforms& u) {
+    uint32_t f = 0;
+    if (style.shadowMap.enabled || u.shadowCascades > 0) f |= kToneShadowMap;
+    if (style.windows.enabled || u.windowsEnabled != 0) f |= kToneWindows;
+    // The style's switch, not the uniforms' strength: a plan view (no fog)
+    // of a foggy style draws with the same variant as its perspective views.
+    if (style.fog.enabled || u.fogStrength > 0.0f) f |= kToneFog;
+    if (style.modelColors.strength > 0.0f || u.hintStrength > 0.0f) f |= kToneHints;
+    if (heightScaled(style.heightScale) || u.heightScaled != 0) f |= kToneHeightScale;
+    return f;
+}
+
 TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const TargetFormats& formats)
-    : phase_(Phase::Main) {
-    auto p = std::make_shared<Pipeline>();
+    : phase_(Phase::Main), pipelines_(std::make_shared<Pipelines>()) {
     VkPushConstantRange push{kPushStages, 0, sizeof(PushConstants)};
-    p->layout = vk::createPipelineLayout(ctx, {frameLayout}, {push});
+    pipelines_->formats = formats;
+    pipelines_->layout = vk::createPipelineLayout(ctx, {frameLayout}, {push});
+    (void)pipelines_->variant(ctx, kToneAllFeatures);  // the general one: shader errors show at once
+}
+
+VkPipeline TonePass::Pipelines::variant(vk::Context& ctx, uint32_t features) {
+    vk::Pipeline& p = variants.at(features);
+    if (p) return p.get();
+    // One VkBool32 per feature bit, constant_id = the bit's index.
+    std::array<VkBool32, std::popcount(uint32_t(kToneAllFeatures))> on{};
+    std::array<VkSpecializationMapEntry, on.size()> entries{};
+    for (uint32_t i = 0; i < on.size(); ++i) {
+        on[i] = (features >> i) & 1u;
+        entries[i] = {i, uint32_t(i * sizeof(VkBool32)), sizeof(VkBool32)};
+    }
+    const VkSpecializationInfo spec{uint32_t(entries.size()), entries.data(), sizeof on, on.data()};
     vk::GraphicsPipelineDesc d;
-    d.layout = p->layout.get();
+    d.layout = layout.get();
     d.vertexShader = "tone.vert";
     d.fragmentShader = "tone.frag";
     d.bindings = {{0, sizeof(FaceVertex), VK_VERTEX_INPUT_RATE_VERTEX},
@@ -44,8 +73,9 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     d.colorFormat = formats.color;
     d.depthFormat = formats.depth;
     d.samples = formats.samples;
-    p->pipeline = vk::createGraphicsPipeline(ctx, d);
-    pipeline_ = std::move(p);
+    d.specialization = &spec;
+    p = vk::createGraphicsPipeline(ctx, d);
+    return p.get();
 }
 
 std::vector<ResourceUse> TonePass::uses(const FrameContext&) const {
@@ -63,8 +93,10 @@ void TonePass::record(FrameContext& f) {
     const SceneBuffers& scene = f.scene;
     const DrawList& draws = phase_ == Phase::Late ? f.lateFaces : f.faces;
     if (scene.indexCount() > 0 && draws.hasFaces()) {
-        const VkPipelineLayout layout = pipeline_->layout.get();
-        vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_->pipeline.get());
+        const VkPipelineLayout layout = pipelines_->layout.get();
+        const uint32_t features =
+            f.settings.generalFaceShader || !f.uniforms ? kToneAllFeatures : toneFeaturesOf(f.style, *f.uniforms);
+        vkCmdBindPipeline(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->variant(f.ctx, features));
         vkCmdBindDescriptorSets(f.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout, 0, 1, &f.frameSet, 0, nullptr);
         VkBuffer vbs[2] = {scene.vertexBuffer(), scene.wallBuffer()};
         VkDeviceSize offs[2] = {0, 0};

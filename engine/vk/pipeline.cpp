@@ -43,12 +43,13 @@ struct GraphicsStages {
     ShaderModule modules[3];
     VkPipelineShaderStageCreateInfo infos[3]{};
     uint32_t count = 0;
-    void add(Context& ctx, const char* name, VkShaderStageFlagBits stage) {
+    void add(Context& ctx, const char* name, VkShaderStageFlagBits stage, const VkSpecializationInfo* spec) {
         modules[count] = loadShader(ctx, name);
         infos[count] = {VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO};
         infos[count].stage = stage;
         infos[count].module = modules[count].get();
         infos[count].pName = "main";
+        infos[count].pSpecializationInfo = spec;
         ++count;
     }
 };
@@ -79,9 +80,9 @@ VkPipelineColorBlendAttachmentState blendState(bool blend, bool max) {
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& d) {
     GraphicsStages stages;
-    stages.add(ctx, d.vertexShader, VK_SHADER_STAGE_VERTEX_BIT);
-    if (d.fragmentShader) stages.add(ctx, d.fragmentShader, VK_SHADER_STAGE_FRAGMENT_BIT);
-    if (d.geometryShader) stages.add(ctx, d.geometryShader, VK_SHADER_STAGE_GEOMETRY_BIT);
+    stages.add(ctx, d.vertexShader, VK_SHADER_STAGE_VERTEX_BIT, d.specialization);
+    if (d.fragmentShader) stages.add(ctx, d.fragmentShader, VK_SHADER_STAGE_FRAGMENT_BIT, d.specialization);
+    if (d.geometryShader) stages.add(ctx, d.geometryShader, VK_SHADER_STAGE_GEOMETRY_BIT, d.specialization);
 
     VkPipelineVertexInputStateCreateInfo vi{VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO};
     vi.vertexBindingDescriptionCount = uint32_t(d.bindings.size());

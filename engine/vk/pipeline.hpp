@@ -31,6 +31,9 @@ struct GraphicsPipelineDesc {
     VkFormat depthFormat = VK_FORMAT_D32_SFLOAT;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
     bool blendMax = false;  // colour = max(source, destination) per channel (instead of `blend`): masks
+    // Specialization constants of every stage (the same ids in each); must
+    // outlive createGraphicsPipeline only.
+    const VkSpecializationInfo* specialization = nullptr;
 };
 
 Pipeline createGraphicsPipeline(Context& ctx, const GraphicsPipelineDesc& desc);
