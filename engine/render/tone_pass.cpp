@@ -38,8 +38,7 @@ TonePass::TonePass(vk::Context& ctx, VkDescriptorSetLayout frameLayout, const Ta
     : phase_(Phase::Main), pipelines_(std::make_shared<Pipelines>()) {
     VkPushConstantRange push{kPushStages, 0, sizeof(PushConstants)};
     pipelines_->formats = formats;
-    pipelines_->layout = vk::createPipelineLayout(ctx, {frameLayout}, {push});
-    (void)pipelines_->variant(ctx, kToneAllFeatures);  // the general one: shader errors show at once
+    pipelines_->layout = vk::createPipelineLayout(ctx, {frameLayout}, {push});  // variants: at first use
 }
 
 VkPipeline TonePass::Pipelines::variant(vk::Context& ctx, uint32_t features) {

@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <set>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -384,7 +385,8 @@ TEST(Bench, BaselinesRunSideBySideWithRatiosAndImages) {
     TempDir dir;
     std::string out;
     const std::vector<std::string> names = {"direct",   "cpu-cull", "no-occlusion", "no-hierarchy",
-                                            "expanded", "geometry", "screen-edges", "compute-strokes"};
+                                            "expanded", "geometry", "screen-edges", "compute-strokes",
+                                            "general-faces"};
     std::string list;
     for (const auto& n : names) list += (list.empty() ? "" : ",") + n;
     int rc = runBench("--sizes 300 --frames 2 --warmup 1 --width 160 --height 90 --validate --quiet --compare " + list +
@@ -415,6 +417,13 @@ TEST(Bench, BaselinesRunSideBySideWithRatiosAndImages) {
     EXPECT_FALSE(baseline("screen-edges")["passes_ms"].contains("edges"));
     EXPECT_TRUE(baseline("compute-strokes")["passes_ms"].contains("edges_compute"));
     EXPECT_FALSE(baseline("compute-strokes")["passes_ms"].contains("edges"));
+    // The face pass's general shader draws the engine's (a style's variant's) image.
+    auto bytes = [&](const std::string& file) {
+        std::ifstream in(dir / file, std::ios::binary);
+        return std::string(std::istreambuf_iterator<char>(in), {});
+    };
+    EXPECT_FALSE(bytes("img/300-engine.png").empty());
+    EXPECT_EQ(bytes("img/300-general-faces.png"), bytes("img/300-engine.png"));
     EXPECT_FALSE(baseline("no-occlusion")["passes_ms"].contains("hiz"));
     EXPECT_TRUE(run["summary"]["passes_ms"].contains("hiz"));
     EXPECT_FALSE(baseline("direct")["passes_ms"].contains("cull"));
