@@ -42,11 +42,12 @@ void main() {
         const GpuObject whole = (o.flags & OBJECT_FLAG_PART) != 0u ? loadObject(o.identity) : o;
         bool landmark = (o.flags & OBJECT_FLAG_LANDMARK) != 0u;
         bool inside = phase != CULL_PHASE_EARLY || visibleLastFrame[i] != 0u;
-        // Generalization (paper sections 2 and 3): beyond a distance a patch's
-        // buildings give way to its prism; landmarks are never generalized.
+        // Generalization (paper sections 2 and 3): beyond a distance, or below
+        // a projected size, a patch's buildings give way to its prism;
+        // landmarks are never generalized.
         bool kept = !split;
-        if (cull.generalizeDistance > 0.0 && (o.flags & OBJECT_FLAG_IN_PATCH) != 0u) {
-            bool far = length(o.patchCentre - cull.eye) > cull.generalizeDistance;
+        if (generalizing() && (o.flags & OBJECT_FLAG_IN_PATCH) != 0u) {
+            bool far = patchFar(o);
             bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0u;
             if (prism ? !far : (far && !landmark)) kept = false;
         } else if ((o.flags & OBJECT_FLAG_GENERALIZED) != 0u) {

@@ -139,11 +139,40 @@ vec4 sphereOfBox(vec3 lo, vec3 hi) {
     return vec4(c, length(hi - c));
 }
 
+GpuObject loadObject(uint i);
+
+// Geometry LOD (issue 14): the index range (first, count) record i draws:
+// its coarse range while its whole object (a part's: its object's, as
+// edge LOD measures it; bounds as drawn) is smaller on screen than
+// cull.coarseBelowPx; landmarks always the full one.
+uvec2 faceRange(uint i) {
+    const GpuObject o = objects[i];
+    uvec2 full = uvec2(o.firstIndex, o.indexCount);
+    if (cull.coarseBelowPx <= 0.0 || (o.flags & OBJECT_FLAG_LANDMARK) != 0u) return full;
+    const GpuObject whole = loadObject((o.flags & OBJECT_FLAG_PART) != 0u ? o.identity : i);
+    bool ortho = (cull.flags & CULL_FLAG_ORTHO) != 0u;
+    float dist = ortho ? 1.0 : max(length(whole.sphere.xyz - cull.eye), 1e-3);
+    return lodPixels(whole, dist, ortho) < cull.coarseBelowPx ? uvec2(o.coarseFirstIndex, o.coarseIndexCount) : full;
+}
+
+// Generalization (paper sections 2 and 3): whether o's patch is far enough
+// for its prism, beyond cull.generalizeDistance or, by projected size, with
+// a diameter below cull.generalizeBelowPx (either set; 0 turns it off).
+bool generalizing() { return cull.generalizeDistance > 0.0 || cull.generalizeBelowPx > 0.0; }
+bool patchFar(GpuObject o) {
+    float d = length(o.patchCentre - cull.eye);
+    if (cull.generalizeDistance > 0.0 && d > cull.generalizeDistance) return true;
+    if (cull.generalizeBelowPx <= 0.0) return false;
+    bool ortho = (cull.flags & CULL_FLAG_ORTHO) != 0u;
+    return 2.0 * o.patchRadius * cull.pixelsPerMetre / (ortho ? 1.0 : max(d, 1e-3)) < cull.generalizeBelowPx;
+}
+
 void writeFaceCommand(uint slot, GpuObject o, uint i) {
     uint b = slot * FACE_COMMAND_WORDS;
-    faceCommands[b + 0u] = o.indexCount;
+    uvec2 range = faceRange(i);
+    faceCommands[b + 0u] = range.y;
     faceCommands[b + 1u] = 1u;           // instanceCount
-    faceCommands[b + 2u] = o.firstIndex;
+    faceCommands[b + 2u] = range.x;
     faceCommands[b + 3u] = 0u;           // vertexOffset
     faceCommands[b + FACE_COMMAND_OBJECT] = i;  // firstInstance: the object
 }

@@ -44,6 +44,7 @@ void putCull() {
     put(cull.depthSlack); put(cull.depthSlackM); put(cull.pyramidSize);
     put(cull.bodyScale); put(cull.roofScale); put(cull.pad3); put(cull.pad4);
     put(cull.shadowOffsetPerMetre); put(cull.shadowPenumbraPerMetre); put(cull.shadows);
+    put(cull.coarseBelowPx); put(cull.generalizeBelowPx); put(cull.pad5); put(cull.pad6);
 }
 
 void putFrame() {
@@ -85,6 +86,7 @@ void putObject() {
     put(o.firstIndex); put(o.indexCount); put(o.firstEdge); put(o.edgeCount);
     put(o.flags); put(o.patchIndex); put(o.cluster); put(o.identity);
     put(o.patchCentre); put(o.ground);
+    put(o.coarseFirstIndex); put(o.coarseIndexCount); put(o.patchRadius); put(o.pad0);
 }
 
 void putCluster() {

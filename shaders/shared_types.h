@@ -210,7 +210,7 @@ VEDUTE_STRUCT(EdgeUniforms) {
 // materials and edges name them by that index); an object larger than a
 // cluster (render/object_clusters.hpp) is drawn by part records that follow
 // them all, and its own record (OBJECT_FLAG_SPLIT) only names it.
-#define GPU_OBJECT_SIZE 96
+#define GPU_OBJECT_SIZE 112
 VEDUTE_STRUCT(GpuObject) {
     vec4 sphere;        // xyz centre, w radius
     vec3 boxMin;
@@ -227,6 +227,13 @@ VEDUTE_STRUCT(GpuObject) {
     uint identity;      // the object it draws (its own index; a part's: its object's, OBJECT_FLAG_PART)
     vec3 patchCentre;   // centre of its patch (generalization distance)
     float ground;       // lowest z of its faces: where bodies and floors start
+    // Geometry LOD (issue 14): the cheaper index range drawn when the object is
+    // small on screen (CullUniforms::coarseBelowPx; render/geometry_lod.hpp);
+    // the full range where it has no cheaper form.
+    uint coarseFirstIndex;
+    uint coarseIndexCount;
+    float patchRadius;  // radius of its patch about patchCentre (generalization by projected size)
+    float pad0;
 };
 // A cluster: a run of consecutive objects of one patch (at most
 // CULL_GROUP_SIZE), culled as a whole before its objects are (hierarchical
@@ -293,7 +300,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TIER_MIDDLE 1u   // middle texture only
 #define TIER_CULLED 2u   // not drawn
 
-#define CULL_UNIFORMS_SIZE 304
+#define CULL_UNIFORMS_SIZE 320
 VEDUTE_STRUCT(CullUniforms) {
     vec4 planes[6];          // frustum planes: inside where dot(xyz, p) + w >= 0
     vec3 eye;
@@ -329,6 +336,13 @@ VEDUTE_STRUCT(CullUniforms) {
     vec2 shadowOffsetPerMetre;     // ground offset of a point's shadow per metre of height above its object's base
     float shadowPenumbraPerMetre;  // soft shadows: penumbra width per metre of height
     uint shadows;                  // CULL_SHADOWS_ON or 0
+    // Geometry LOD (issue 14; 0: off): coarse ranges for objects whose
+    // projected size (lodPixels) is below coarseBelowPx, and prisms for
+    // patches whose projected diameter is below generalizeBelowPx.
+    float coarseBelowPx;
+    float generalizeBelowPx;
+    float pad5;
+    float pad6;
 };
 #define CULL_SHADOWS_ON 1u
 #define CULL_GROUP_SIZE 64

@@ -4,6 +4,7 @@
 #include "render/cull_pass.hpp"
 #include "render/cull_pipelines.hpp"
 #include "render/depth_pyramid.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
@@ -74,6 +75,7 @@ void CullFramePass::record(FrameContext& f) {
                           f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
                           strokeReachM(style.edges));
     setHeightScale(f.cull, style.heightScale);
+    setGeometryLod(f.cull, style.geometryLod);
     setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
     if (f.occlusion) {

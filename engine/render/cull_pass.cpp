@@ -330,4 +330,19 @@ std::vector<uint32_t> CullPass::faceCommandOrder(uint32_t slot) const {
     return ids;
 }
 
+std::vector<CullPass::FaceDraw> CullPass::faceDraws(uint32_t slot) const {
+    const Slot& s = slots_[slot % kSlots];
+    CullCounts c = counts(slot);
+    std::vector<uint32_t> words = readWords(ctx_, s.faceCommands.get(), s.faceCommands.size());
+    std::vector<FaceDraw> out;
+    auto add = [&](uint32_t k) {
+        const uint32_t* w = &words[size_t(k) * FACE_COMMAND_WORDS];
+        out.push_back({w[FACE_COMMAND_OBJECT], w[2], w[0]});
+    };
+    const uint32_t lateBase = CULL_LATE_FACE_FIRST(std::max<uint32_t>(objects_, 1));
+    for (uint32_t k = 0; k < c.faceDraws - c.lateFaceDraws; ++k) add(k);
+    for (uint32_t k = 0; k < c.lateFaceDraws; ++k) add(lateBase + k);
+    return out;
+}
+
 }  // namespace vedute::render

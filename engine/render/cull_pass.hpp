@@ -75,6 +75,12 @@ public:
     // After the slot's frame completed: the objects of the face commands in
     // command order (early list, then late).
     std::vector<uint32_t> faceCommandOrder(uint32_t slot) const;
+    // After the slot's frame completed: the face commands' index ranges
+    // by object (object, firstIndex, indexCount), in command order (tests).
+    struct FaceDraw {
+        uint32_t object = 0, firstIndex = 0, indexCount = 0;
+    };
+    std::vector<FaceDraw> faceDraws(uint32_t slot) const;
     uint64_t sceneId() const { return sceneId_; }
     const std::shared_ptr<const CullPipelines>& pipelines() const { return pipelines_; }
 

@@ -117,6 +117,32 @@ bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
            lodPixels(o, u) < float(TREE_MIN_PX);
 }
 
+bool patchFar(const gpu::GpuObject& o, const gpu::CullUniforms& u, bool* borderline) {
+    auto near = [&](float a, float b) {
+        if (borderline && std::abs(a - b) < 1e-3f * std::max(b, 1e-3f)) *borderline = true;
+    };
+    const float d = glm::length(o.patchCentre - u.eye);
+    bool far = false;
+    if (u.generalizeDistance > 0.0f) {
+        near(d, u.generalizeDistance);
+        far = d > u.generalizeDistance;
+    }
+    if (u.generalizeBelowPx > 0.0f) {
+        const bool ortho = (u.flags & CULL_FLAG_ORTHO) != 0;
+        const float px = 2.0f * o.patchRadius * u.pixelsPerMetre / (ortho ? 1.0f : std::max(d, 1e-3f));
+        near(px, u.generalizeBelowPx);
+        far = far || px < u.generalizeBelowPx;
+    }
+    return far;
+}
+
+bool coarseFaces(const gpu::GpuObject& o, const gpu::GpuObject& whole, const gpu::CullUniforms& u, bool* borderline) {
+    if (u.coarseBelowPx <= 0.0f || (o.flags & OBJECT_FLAG_LANDMARK)) return false;
+    const float px = lodPixels(whole, u);
+    if (borderline && std::abs(px - u.coarseBelowPx) < 1e-3f * u.coarseBelowPx) *borderline = true;
+    return px < u.coarseBelowPx;
+}
+
 namespace {
 
 // cull.comp's test of `stored`, whose edge LOD and shadow base are those of
@@ -132,10 +158,8 @@ CullResult cullWithObject(const gpu::GpuObject& stored, const gpu::GpuObject& st
     const glm::vec3 c(o.sphere);
     const float eps = 1e-3f * std::max(1.0f, o.sphere.w);
     const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
-    if (u.generalizeDistance > 0.0f && (o.flags & OBJECT_FLAG_IN_PATCH)) {
-        float d = glm::length(o.patchCentre - u.eye);
-        if (std::abs(d - u.generalizeDistance) < 1e-3f * u.generalizeDistance) r.borderline = true;
-        bool far = d > u.generalizeDistance;
+    if ((u.generalizeDistance > 0.0f || u.generalizeBelowPx > 0.0f) && (o.flags & OBJECT_FLAG_IN_PATCH)) {
+        bool far = patchFar(o, u, &r.borderline);
         if (prism ? !far : (far && !landmark)) return r;
     } else if (prism) {
         return r;
@@ -200,6 +224,7 @@ CullResult cullWithObject(const gpu::GpuObject& stored, const gpu::GpuObject& st
         else r.tier = TIER_CULLED;
         r.perEdge = perEdge && r.tier != TIER_CULLED;
     }
+    r.coarse = coarseFaces(o, w, u, &r.borderline);
     return r;
 }
 

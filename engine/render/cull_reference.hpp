@@ -22,6 +22,14 @@ std::array<glm::vec4, 6> frustumPlanes(const glm::mat4& viewProj);
 // measured by (its sphere's diameter; for a group of trees one tree's size at
 // the group's nearest point).
 float lodPixels(const gpu::GpuObject& o, const gpu::CullUniforms& u);
+// cull_common.glsl's patchFar(): whether o's patch is drawn as its prism
+// (beyond generalizeDistance, or a projected diameter below
+// generalizeBelowPx); borderline: within rounding of either threshold.
+bool patchFar(const gpu::GpuObject& o, const gpu::CullUniforms& u, bool* borderline = nullptr);
+// cull_common.glsl's faceRange() choice for a drawn record whose whole
+// object (a part's: its object's) is `whole`.
+bool coarseFaces(const gpu::GpuObject& o, const gpu::GpuObject& whole, const gpu::CullUniforms& u,
+                 bool* borderline = nullptr);
 // cull.comp's rule that leaves out a group of trees too small to see (with
 // CULL_FLAG_EDGE_LOD: LOD on).
 bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u);
@@ -54,6 +62,9 @@ struct CullResult {
     // CULL_FLAG_EDGE_TIERS: the edge shader picks each edge's tier (edgeTier());
     // `tier` is the best one the object's edges can reach.
     bool perEdge = false;
+    // Geometry LOD (CullUniforms::coarseBelowPx): it draws its coarse index
+    // range (GpuObject::coarseFirstIndex / coarseIndexCount).
+    bool coarse = false;
 };
 // An object's record on its own (not a part).
 CullResult cullObject(const gpu::GpuObject& o, const gpu::CullUniforms& u);

@@ -70,6 +70,9 @@ AT(GpuObject, firstIndex, 48);
 AT(GpuObject, flags, 64);
 AT(GpuObject, patchCentre, 80);
 AT(GpuObject, ground, 92);
+AT(GpuObject, coarseFirstIndex, 96);
+AT(GpuObject, coarseIndexCount, 100);
+AT(GpuObject, patchRadius, 104);
 
 static_assert(sizeof(GpuCluster) == GPU_CLUSTER_SIZE);
 AT(GpuCluster, boxMin, 0);
@@ -103,6 +106,8 @@ AT(CullUniforms, pyramidSize, 264);
 AT(CullUniforms, bodyScale, 272);
 AT(CullUniforms, shadowOffsetPerMetre, 288);
 AT(CullUniforms, shadows, 300);
+AT(CullUniforms, coarseBelowPx, 304);
+AT(CullUniforms, generalizeBelowPx, 308);
 
 static_assert(sizeof(ShadowUniforms) == SHADOW_UNIFORMS_SIZE);
 AT(ShadowUniforms, color, 0);

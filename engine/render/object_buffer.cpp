@@ -105,14 +105,36 @@ gpu::GpuObject partRecord(const city::CityMesh& mesh, const ObjectCut& cut, cons
     return o;
 }
 
+// Each record's coarse range, and its patch's radius about the patch
+// centre: the farthest sphere of the patch's objects (generalization by
+// projected size).
+void setCoarseRanges(std::vector<gpu::GpuObject>& records, const CoarseGeometry& coarse) {
+    std::vector<float> radius;
+    for (const gpu::GpuObject& o : records) {
+        if (!(o.flags & OBJECT_FLAG_IN_PATCH) || (o.flags & OBJECT_FLAG_PART)) continue;
+        if (o.patchIndex >= radius.size()) radius.resize(size_t(o.patchIndex) + 1, 0.0f);
+        const float r = glm::length(glm::vec3(o.sphere) - o.patchCentre) + o.sphere.w;
+        radius[o.patchIndex] = std::max(radius[o.patchIndex], r);
+    }
+    for (size_t i = 0; i < records.size(); ++i) {
+        gpu::GpuObject& o = records[i];
+        const CoarseRange c = i < coarse.ranges.size() ? coarse.ranges[i] : CoarseRange{o.firstIndex, o.indexCount};
+        o.coarseFirstIndex = c.firstIndex;
+        o.coarseIndexCount = c.indexCount;
+        if ((o.flags & OBJECT_FLAG_IN_PATCH) && o.patchIndex < radius.size()) o.patchRadius = radius[o.patchIndex];
+    }
+}
+
 }  // namespace
 
 std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, const ObjectCut& cut,
-                                          std::vector<gpu::GpuCluster>* clustersOut, PartBounds partBounds) {
+                                          std::vector<gpu::GpuCluster>* clustersOut, PartBounds partBounds,
+                                          const CoarseGeometry* coarse) {
     std::vector<gpu::GpuObject> out;
     out.reserve(mesh.buildings.size() + cut.parts.size());
     for (uint32_t b = 0; b < mesh.buildings.size(); ++b) out.push_back(objectRecord(mesh, cut, b));
     for (const ObjectPart& p : cut.parts) out.push_back(partRecord(mesh, cut, p, out[p.object], partBounds));
+    setCoarseRanges(out, coarse ? *coarse : coarseGeometry(mesh, cut));
     // Each object knows its cluster (the cull pass marks clusters with objects drawn early).
     std::vector<gpu::GpuCluster> clusters = clusterRecords(out);
     for (uint32_t c = 0; c < clusters.size(); ++c)
@@ -174,9 +196,10 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
     return out;
 }
 
-ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds) {
+ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds,
+                           const CoarseGeometry* coarse) {
     std::vector<gpu::GpuCluster> clusters;
-    const std::vector<gpu::GpuObject> records = objectRecords(mesh, cut, &clusters, bounds);
+    const std::vector<gpu::GpuObject> records = objectRecords(mesh, cut, &clusters, bounds, coarse);
     objects_ = uint32_t(mesh.buildings.size());
     parts_ = uint32_t(cut.parts.size());
     count_ = uint32_t(records.size());

@@ -2,6 +2,7 @@
 // flag), uploaded once; the cull pass reads them every frame.
 #pragma once
 
+#include "render/geometry_lod.hpp"
 #include "render/object_clusters.hpp"
 #include "vk/buffer.hpp"
 
@@ -22,10 +23,12 @@ enum class PartBounds { Own, Object };
 // One record per object of the mesh (GpuObject::identity its index), then
 // one per part of the objects `cut` split. clusters: when given, also
 // receives the records' clusters (clusterRecords of the result), which set
-// each record's `cluster`.
+// each record's `cluster`. coarse: the records' coarse ranges
+// (coarseGeometry(mesh, cut), computed here when not given).
 std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh, const ObjectCut& cut,
                                           std::vector<gpu::GpuCluster>* clusters = nullptr,
-                                          PartBounds partBounds = PartBounds::Own);
+                                          PartBounds partBounds = PartBounds::Own,
+                                          const CoarseGeometry* coarse = nullptr);
 // The same with the scene's cut (cutObjects(mesh)).
 std::vector<gpu::GpuObject> objectRecords(const city::CityMesh& mesh,
                                           std::vector<gpu::GpuCluster>* clusters = nullptr);
@@ -37,7 +40,8 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
 // The object records and their clusters.
 class ObjectBuffer {
 public:
-    ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds);
+    ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds,
+                 const CoarseGeometry* coarse = nullptr);
     VkBuffer get() const { return buffer_.get(); }
     // The records' device address (the tone and edge passes read floor
     // heights and height-scaling bounds through it).

@@ -25,11 +25,18 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
 }
 
 SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges, PartBounds partBounds)
-    : SceneBuffers(ctx, mesh, cutObjects(mesh), expandedEdges, partBounds) {}
+    : SceneBuffers(ctx, mesh, cutScene(mesh), expandedEdges, partBounds) {}
 
-SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, bool expandedEdges,
+SceneBuffers::Cut SceneBuffers::cutScene(const city::CityMesh& mesh) {
+    Cut c;
+    c.objects = cutObjects(mesh);
+    c.coarse = coarseGeometry(mesh, c.objects);
+    return c;
+}
+
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut, bool expandedEdges,
                            PartBounds partBounds)
-    : edges_(ctx, mesh, cut.edgeOrder, expandedEdges), objects_(ctx, mesh, cut, partBounds),
+    : edges_(ctx, mesh, cut.objects.edgeOrder, expandedEdges), objects_(ctx, mesh, cut.objects, partBounds, &cut.coarse),
       groundFirst_(mesh.groundFirstIndex), groundCount_(mesh.groundIndexCount) {
     static std::atomic<uint64_t> nextId{1};
     id_ = nextId.fetch_add(1);
@@ -41,15 +48,10 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const O
     if (mesh.hintColors.size() > city::kMaxHintColors)
         throw Error("scene: more than " + std::to_string(city::kMaxHintColors) + " colour hints");
     const size_t hints = mesh.hintColors.size();
-    std::vector<FaceVertex> verts(mesh.vertices.size());
-    for (size_t i = 0; i < verts.size(); ++i) {
-        const auto& v = mesh.vertices[i];
-        if (v.hint > hints) throw Error("scene: vertex " + std::to_string(i) + " has colour hint " +
-                                        std::to_string(v.hint) + " but the mesh has " + std::to_string(hints));
-        verts[i] = {{v.pos.x, v.pos.y, v.pos.z},
-                    {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), int8_t(v.hint)},
-                    packMaterial(uint8_t(v.surface), v.landmark, v.building)};
-    }
+    for (size_t i = 0; i < mesh.vertices.size(); ++i)
+        if (mesh.vertices[i].hint > hints)
+            throw Error("scene: vertex " + std::to_string(i) + " has colour hint " +
+                        std::to_string(mesh.vertices[i].hint) + " but the mesh has " + std::to_string(hints));
     // Colour hints: a full table (any 8-bit index reads inside it), entry 0 "none".
     static_assert(city::kMaxHintColors < HINT_TABLE_SIZE);
     std::vector<gpu::vec4> table(HINT_TABLE_SIZE, gpu::vec4(0.0f));
@@ -60,25 +62,7 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const O
                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         vk::MemoryUse::DeviceLocal, "colour hints");
     vk::uploadBuffer(ctx, hints_, table.data(), table.size() * sizeof(gpu::vec4));
-    // Edge-only scenes keep tiny face buffers so bindings stay valid.
-    VkDeviceSize vbytes = std::max<size_t>(verts.size(), 1) * sizeof(FaceVertex);
-    VkDeviceSize ibytes = std::max<size_t>(mesh.indices.size(), 3) * sizeof(uint32_t);
-    vertices_ = vk::Buffer(ctx, vbytes,
-                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                           vk::MemoryUse::DeviceLocal, "vertex buffer");
-    indices_ = vk::Buffer(ctx, ibytes,
-                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
-                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                          vk::MemoryUse::DeviceLocal, "index buffer");
-    vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
-    const std::vector<WallVertex> walls = wallCoordinates(mesh);
-    walls_ = vk::Buffer(ctx, std::max<size_t>(walls.size(), 1) * sizeof(WallVertex),
-                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
-                        vk::MemoryUse::DeviceLocal, "wall coordinates");
-    vk::uploadBuffer(ctx, walls_, walls.data(), walls.size() * sizeof(WallVertex));
-    const std::vector<uint32_t>& indices = cut.indices.empty() ? mesh.indices : cut.indices;
-    vk::uploadBuffer(ctx, indices_, indices.data(), indices.size() * sizeof(uint32_t));
+    uploadFaces(ctx, mesh, cut);
     indexCount_ = uint32_t(mesh.indices.size());
     directIndices_ = indexCount_;
     directEdges_ = uint32_t(mesh.edges.size());
@@ -88,6 +72,44 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const O
             directEdges_ = std::min(directEdges_, r.firstEdge);
         }
     vertexCount_ = uint32_t(mesh.vertices.size());
+}
+
+// Vertices, wall coordinates and indices: the mesh's (in the cut's order),
+// then the coarse forms' (geometry_lod.hpp).
+void SceneBuffers::uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut) {
+    const CoarseGeometry& coarse = cut.coarse;
+    std::vector<FaceVertex> verts;
+    verts.reserve(mesh.vertices.size() + coarse.vertices.size());
+    for (const auto* list : {&mesh.vertices, &coarse.vertices})
+        for (const auto& v : *list)
+            verts.push_back({{v.pos.x, v.pos.y, v.pos.z},
+                             {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), int8_t(v.hint)},
+                             packMaterial(uint8_t(v.surface), v.landmark, v.building)});
+    // Edge-only scenes keep tiny face buffers so bindings stay valid.
+    const size_t indexTotal = mesh.indices.size() + coarse.indices.size();
+    VkDeviceSize vbytes = std::max<size_t>(verts.size(), 1) * sizeof(FaceVertex);
+    VkDeviceSize ibytes = std::max<size_t>(indexTotal, 3) * sizeof(uint32_t);
+    vertices_ = vk::Buffer(ctx, vbytes,
+                           VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::DeviceLocal, "vertex buffer");
+    indices_ = vk::Buffer(ctx, ibytes,
+                          VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
+                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                          vk::MemoryUse::DeviceLocal, "index buffer");
+    vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
+    std::vector<WallVertex> walls = wallCoordinates(mesh);
+    const std::vector<WallVertex> coarseWalls = coarseWallCoordinates(coarse, uint32_t(mesh.vertices.size()));
+    walls.insert(walls.end(), coarseWalls.begin(), coarseWalls.end());
+    walls_ = vk::Buffer(ctx, std::max<size_t>(walls.size(), 1) * sizeof(WallVertex),
+                        VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        vk::MemoryUse::DeviceLocal, "wall coordinates");
+    vk::uploadBuffer(ctx, walls_, walls.data(), walls.size() * sizeof(WallVertex));
+    const std::vector<uint32_t>& indices = cut.objects.indices.empty() ? mesh.indices : cut.objects.indices;
+    vk::uploadBuffer(ctx, indices_, indices.data(), indices.size() * sizeof(uint32_t));
+    if (!coarse.indices.empty())
+        vk::uploadBuffer(ctx, indices_, coarse.indices.data(), coarse.indices.size() * sizeof(uint32_t),
+                         indices.size() * sizeof(uint32_t));
 }
 
 }  // namespace vedute::render

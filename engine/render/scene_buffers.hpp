@@ -69,8 +69,15 @@ public:
     }
 
 private:
-    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, bool expandedEdges,
+    // The scene's order of faces and edges, and the coarse forms of its records.
+    struct Cut {
+        ObjectCut objects;
+        CoarseGeometry coarse;
+    };
+    static Cut cutScene(const city::CityMesh& mesh);
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut, bool expandedEdges,
                  PartBounds partBounds);
+    void uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut);
 
     EdgeBuffer edges_;
     ObjectBuffer objects_;

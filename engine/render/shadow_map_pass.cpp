@@ -3,6 +3,7 @@
 #include "render/cull_pass.hpp"
 #include "render/cull_pipelines.hpp"
 #include "render/cull_reference.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
@@ -274,6 +275,8 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade, bool late
     u.flags = (u.flags & ~CULL_FLAG_ORTHO) | (f.cull.flags & CULL_FLAG_ORTHO);
     // Bounds as drawn: shadow_map.vert scales heights like the tone pass.
     setHeightScale(u, f.style.heightScale);
+    // Coarse casters and prisms where the main view draws them (its eye and pixel scale).
+    setGeometryLod(u, f.style.geometryLod);
     // Only casters whose shadow may fall on a face the main view draws
     // (markReceivers): at street level a few hundred objects, not all in the light's box.
     u.flags |= CULL_FLAG_RECEIVERS;

@@ -171,6 +171,12 @@ struct ShadowStyle {
     HatchStyle hatch;
 };
 
+// Geometry LOD for the far field (issue 14; render/geometry_lod.hpp): 0 turns each off.
+struct GeometryLodStyle {
+    float coarseBelowPx = 0.0f;      // objects smaller on screen (lodPixels) draw their coarse range; landmarks never
+    float generalizeBelowPx = 0.0f;  // patches of a projected diameter below this draw their prism
+};
+
 struct Style {
     std::string name = "default";
     glm::vec3 sky{0.6f, 0.7f, 0.8f};  // linear RGB
@@ -185,6 +191,7 @@ struct Style {
     WindowStyle windows;
     HeightScaleStyle heightScale;
     ShadowStyle shadows;
+    GeometryLodStyle geometryLod;
 };
 
 // The unit vector toward the light for a camera.

@@ -7,6 +7,7 @@
 #include "render/edge_style_file.hpp"
 #include "render/shadow_map_style_file.hpp"
 #include "render/height_scale_file.hpp"
+#include "render/geometry_lod_file.hpp"
 #include "render/light_style_file.hpp"
 #include "render/window_style_file.hpp"
 #include "render/shadow_style_file.hpp"
@@ -109,7 +110,8 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     Ctx c{origin};
     const json j = json_checks::parse(text, origin);
     allowKeys(c, j, "", {"name", "description", "sky", "tone", "light", "fog", "palette", "model_colors", "edges",
-                         "shadow_map", "windows", "height_scale", "shadows"});
+                         "shadow_map", "windows", "height_scale", "shadows",
+                         "geometry_lod"});
     render::Style s;
     // Defaults for rows a style leaves out come from the built-in default look.
     s.palette.fill({glm::vec3(0.5f), glm::vec3(0.7f), glm::vec3(0.9f)});
@@ -128,6 +130,7 @@ render::Style parseStyle(const std::string& text, const std::string& origin) {
     if (j.contains("windows")) parseWindowStyle(c, j["windows"], s.windows);
     if (j.contains("height_scale")) parseHeightScaleStyle(c, j["height_scale"], s.heightScale);
     if (j.contains("shadows")) parseShadowStyle(c, j["shadows"], s.shadows);
+    if (j.contains("geometry_lod")) parseGeometryLodStyle(c, j["geometry_lod"], s.geometryLod);
     return s;
 }
 

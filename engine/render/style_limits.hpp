@@ -62,6 +62,9 @@ inline constexpr Range kHatchAngle{-360.0f, 360.0f};
 inline constexpr Range kHatchSpacing{0.05f, 1000.0f};
 inline constexpr Range kHatchWidth{0.0f, 1000.0f};
 
+// Geometry LOD (issue 14): coarse_below_px, generalize_below_px.
+inline constexpr Range kGeometryLodPx{0.0f, 100000.0f};
+
 // The spread of a jittered value in range r.
 constexpr Range spreadOf(Range r) { return {0.0f, r.hi - r.lo}; }
 

@@ -178,6 +178,8 @@ std::string writeStyle(const Style& s) {
     j["windows"] = windows(s.windows);
     j["height_scale"] = {{"body", num(s.heightScale.body)}, {"roof", num(s.heightScale.roof)}};
     j["shadows"] = shadows(s.shadows);
+    j["geometry_lod"] = {{"coarse_below_px", num(s.geometryLod.coarseBelowPx)},
+                         {"generalize_below_px", num(s.geometryLod.generalizeBelowPx)}};
     return j.dump(2) + "\n";
 }
 

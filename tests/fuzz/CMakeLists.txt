@@ -86,6 +86,7 @@ add_library(vedute_fuzz_render_files STATIC
   ${ENGINE}/render/camera.cpp
   ${ENGINE}/render/camera_path.cpp
   ${ENGINE}/render/camera_path_file.cpp
+  ${ENGINE}/render/geometry_lod_file.cpp
   ${ENGINE}/core/file_read.cpp
   ${VEDUTE_FUZZ_BUILTIN_STYLES})
 target_include_directories(vedute_fuzz_render_files PUBLIC ${VEDUTE_ROOT}/shaders)  # shared_types.h

@@ -1,6 +1,7 @@
 // The cull pass against its CPU reference: the same visible objects and the
-// same edge LOD tiers for 1,000 random cameras; culling never changes the
-// picture; landmarks keep their full strokes.
+// same edge LOD tiers for 1,000 random cameras (half of them with geometry
+// LOD: coarse ranges and generalization by projected size); culling never
+// changes the picture; landmarks keep their full strokes.
 #include "test_support.hpp"
 #include "test_random.hpp"
 
@@ -9,6 +10,7 @@
 #include "render/style_file.hpp"
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/object_buffer.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -61,6 +63,7 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
     const std::vector<gpu::GpuObject> objects = render::objectRecords(mesh);
     Rng rng{12345};
     size_t compared = 0, borderline = 0, visibleTotal = 0, middleTotal = 0;
+    size_t coarseTotal = 0, fullRangeTotal = 0, prismTotal = 0;  // with geometry LOD
     vk::Buffer lodCopy(ctx, objects.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
     for (int k = 0; k < 1000; ++k) {
         render::Camera cam = randomCamera(rng, testCity());
@@ -68,6 +71,8 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
         bool deterministic = (k % 2) == 0;  // both compaction modes
         lod.tierByEdge = (k / 2) % 2 == 0;  // both tier modes (per edge: the cull pass's bound)
         gpu::CullUniforms u = render::cullUniforms(cam, w, h, lod, scene.objects().count(), true, deterministic);
+        const bool geometryLod = k % 4 >= 2;  // coarse ranges below 30 px, prisms below 80 px
+        if (geometryLod) render::setGeometryLod(u, render::GeometryLodStyle{30.0f, 80.0f});
         ctx.submitAndWait([&](VkCommandBuffer cmd) {
             pass.record(cmd, 0, u);
             pass.copyObjectLod(cmd, 0, lodCopy.get());
@@ -79,6 +84,10 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
         std::vector<uint32_t> drawn;
         const bool checkCommands = k % 25 == 0;
         if (checkCommands) drawn = pass.drawnObjects(0);
+        // The index range of each face command (geometry LOD's choice).
+        std::vector<render::CullPass::FaceDraw> ranges(objects.size());
+        if (geometryLod)
+            for (const auto& d : pass.faceDraws(0)) ranges.at(d.object) = d;
         std::vector<uint32_t> expected;
         uint32_t full = 0, middle = 0, fullEdges = 0;
         for (uint32_t i = 0; i < objects.size(); ++i) {
@@ -100,6 +109,15 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
                 full += r.tier == TIER_FULL;
                 middle += r.tier == TIER_MIDDLE;
                 if (r.tier == TIER_FULL) fullEdges += objects[i].edgeCount;
+                if (geometryLod) {
+                    const gpu::GpuObject& o = objects[i];
+                    ASSERT_EQ(ranges[i].firstIndex, r.coarse ? o.coarseFirstIndex : o.firstIndex)
+                        << "camera " << k << " object " << i << " coarse " << r.coarse;
+                    ASSERT_EQ(ranges[i].indexCount, r.coarse ? o.coarseIndexCount : o.indexCount)
+                        << "camera " << k << " object " << i;
+                    (r.coarse ? coarseTotal : fullRangeTotal)++;
+                    prismTotal += (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
+                }
             }
         }
         if (borderline == 0) {
@@ -118,6 +136,9 @@ TEST_F(Cull, GpuMatchesTheCpuReferenceOnAThousandRandomCameras) {
     EXPECT_GT(visibleTotal, 1000u);
     EXPECT_LT(double(visibleTotal), 0.9 * 1000.0 * double(objects.size()));  // and many were culled
     EXPECT_GT(middleTotal, 100u);
+    EXPECT_GT(coarseTotal, 1000u);  // geometry LOD chose both ranges, and prisms by size
+    EXPECT_GT(fullRangeTotal, 1000u);
+    EXPECT_GT(prismTotal, 10u);
     EXPECT_LT(borderline, compared / 200 + 50);  // rounding-sensitive cases stay rare
 }
 
