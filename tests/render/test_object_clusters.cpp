@@ -10,6 +10,7 @@
 #include "city/mesh.hpp"
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/object_buffer.hpp"
 #include "render/object_clusters.hpp"
 #include "render/offscreen_target.hpp"
@@ -165,7 +166,7 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
     vk::Buffer lodCopy(ctx, records.size() * 4, VK_BUFFER_USAGE_TRANSFER_DST_BIT, vk::MemoryUse::Readback, "lod copy");
     Rng rng{99};
     const glm::vec3 lo = c.mesh.boundsMin, hi = c.mesh.boundsMax;
-    size_t compared = 0, borderline = 0, visible = 0, culled = 0;
+    size_t compared = 0, borderline = 0, visible = 0, culled = 0, coarse = 0, fullRange = 0;
     for (int k = 0; k < 1000; ++k) {
         render::Camera cam;
         cam.orthographic = k % 7 == 0;
@@ -187,6 +188,9 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
             u.shadowOffsetPerMetre = glm::vec2(rng.range(-2.0f, 2.0f), rng.range(-2.0f, 2.0f));
             u.shadowPenumbraPerMetre = rng.range(0.0f, 0.2f);
         }
+        // Geometry LOD: parts draw their coarse ranges by their whole object's size.
+        const bool geometryLod = k % 6 >= 3;
+        if (geometryLod) render::setGeometryLod(u, render::GeometryLodStyle{rng.range(20.0f, 400.0f), 0.0f});
         ctx.submitAndWait([&](VkCommandBuffer cmd) {
             pass.record(cmd, 0, u);
             pass.copyObjectLod(cmd, 0, lodCopy.get());
@@ -194,6 +198,9 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
         lodCopy.invalidate();
         const auto* words = static_cast<const uint32_t*>(lodCopy.mapped());
         const render::CullCounts counts = pass.counts(0);
+        std::vector<render::CullPass::FaceDraw> ranges(records.size());
+        if (geometryLod)
+            for (const auto& d : pass.faceDraws(0)) ranges.at(d.object) = d;
         uint32_t expectedDraws = 0;
         bool anyBorderline = false;
         for (uint32_t i = 0; i < records.size(); ++i) {
@@ -213,6 +220,12 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
             ++expectedDraws;
             ++visible;
             ASSERT_EQ(words[i] & OBJECT_LOD_TIER_MASK, r.tier) << "camera " << k << " record " << i << " tier";
+            if (geometryLod) {
+                const gpu::GpuObject& o = records[i];
+                ASSERT_EQ(ranges[i].firstIndex, r.coarse ? o.coarseFirstIndex : o.firstIndex) << "camera " << k << " record " << i;
+                ASSERT_EQ(ranges[i].indexCount, r.coarse ? o.coarseIndexCount : o.indexCount) << "camera " << k << " record " << i;
+                (r.coarse ? coarse : fullRange)++;
+            }
         }
         if (!anyBorderline) {
             EXPECT_EQ(counts.faceDraws, expectedDraws) << "camera " << k;
@@ -224,6 +237,8 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
     }
     EXPECT_GT(visible, 2000u);  // both outcomes, many times
     EXPECT_GT(culled, 2000u);
+    EXPECT_GT(coarse, 500u);  // geometry LOD chose both ranges
+    EXPECT_GT(fullRange, 500u);
     EXPECT_LT(borderline, compared / 200 + 50);
 }
 
