@@ -29,6 +29,8 @@ layout(set = 0, binding = CULL_BINDING_CLUSTER_WORK, std430) buffer ClusterWork 
 
 // With CULL_FLAG_RECEIVERS (a shadow map cascade): see SHADOW_RECEIVER_GRID.
 layout(set = 0, binding = CULL_BINDING_RECEIVERS, std430) readonly buffer Receivers { uint receivers[]; };
+// See CULL_BINDING_FACE_RANGES: what the merge step (cull_merge.glsl) joins.
+layout(set = 0, binding = CULL_BINDING_FACE_RANGES, std430) buffer FaceRanges { uvec2 faceRanges[]; };
 
 bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
 uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
@@ -37,11 +39,11 @@ uint groupIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupI
 // The object of this invocation (>= cull.objectCount: none). Flat: one thread
 // per object. Hierarchical: one thread per listed object (those of the
 // visible clusters), densely packed.
-uint objectIndex() {
-    uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x;
+uint objectAt(uint k) {
     if (!hierarchical()) return k;
     return k < counters[CULL_COUNTER_LISTED] ? clusterWork[CLUSTER_WORK_LISTED(cull.clusterCount) + k] : 0xffffffffu;
 }
+uint objectIndex() { return objectAt(gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x); }
 // [clusterEarlyBase() + c]: 1 when an object of cluster c was drawn in the early phase.
 uint clusterEarlyBase() { return CLUSTER_WORK_EARLY(cull.clusterCount, cull.objectCount); }
 // Workgroups of the object dispatches (the deterministic scan's G).
@@ -146,6 +148,7 @@ void writeFaceCommand(uint slot, GpuObject o, uint i) {
     faceCommands[b + 2u] = o.firstIndex;
     faceCommands[b + 3u] = 0u;           // vertexOffset
     faceCommands[b + FACE_COMMAND_OBJECT] = i;  // firstInstance: the object
+    faceRanges[i] = uvec2(faceCommands[b + 2u], faceCommands[b + 0u]);  // as emitted, for the merge step
 }
 
 void writeEdgeCommand(uint slot, GpuObject o, uint i) {

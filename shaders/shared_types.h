@@ -357,7 +357,8 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_BINDING_CLUSTERS 9
 #define CULL_BINDING_CLUSTER_WORK 10
 #define CULL_BINDING_RECEIVERS 11  // with CULL_FLAG_RECEIVERS (SHADOW_RECEIVER_*)
-#define CULL_STORAGE_BUFFERS 10  // every binding but the uniforms and the pyramid
+#define CULL_BINDING_FACE_RANGES 12  // per object: the (firstIndex, indexCount) its face command of this phase drew
+#define CULL_STORAGE_BUFFERS 11  // every binding but the uniforms and the pyramid
 
 // The indirect commands the cull pass writes, in 4-byte words:
 // VkDrawIndexedIndirectCommand for faces, VkDrawIndirectCommand for edges.
@@ -374,7 +375,7 @@ VEDUTE_STRUCT(CullUniforms) {
 // workgroups): face and edge command counts of workgroup g at
 // CULL_GROUP_SUMS(g) and + 1, then their exclusive prefix sums (the
 // workgroup's first command slots) at CULL_GROUP_BASES(G, g) and + 1.
-#define CULL_GROUP_WORDS 4  // per workgroup
+#define CULL_GROUP_WORDS 6  // per workgroup (with CULL_GROUP_MERGE_*)
 #define CULL_GROUP_SUMS(g) (2u * (g))
 #define CULL_GROUP_BASES(G, g) (2u * (G) + 2u * (g))
 
@@ -414,7 +415,23 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters
 #define CULL_COUNTER_EDGES_FULL 15   // of CULL_COUNTER_EDGES, those of full-tier objects
 #define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
+#define CULL_COUNTER_MERGED_FACE_DRAWS 17       // merged face draws of the single or early phase
+#define CULL_COUNTER_MERGED_FACE_DRAWS_LATE 18  // ... of the late phase
 #define CULL_COUNTERS 20
+
+// Merged face draws (cull_merge*.comp, issue 14): runs of consecutive drawn
+// records of one object workgroup whose emitted index ranges are contiguous
+// become one draw (the face shaders take the object from the vertex, not
+// firstInstance; firstInstance is the run's first record). Their two lists
+// follow the per-record ones in the face command buffer (CULL_FACE_LISTS_MERGED
+// lists of n), from CULL_MERGED_FACE_FIRST(n) and CULL_MERGED_LATE_FACE_FIRST(n).
+// Deterministic placement: workgroup g's run count at CULL_GROUP_MERGE_SUMS(G, g),
+// its first slot at CULL_GROUP_MERGE_BASES(G, g) (binding "groups").
+#define CULL_FACE_LISTS_MERGED 4
+#define CULL_MERGED_FACE_FIRST(n) (2u * (n))
+#define CULL_MERGED_LATE_FACE_FIRST(n) (3u * (n))
+#define CULL_GROUP_MERGE_SUMS(G, g) (4u * (G) + (g))
+#define CULL_GROUP_MERGE_BASES(G, g) (5u * (G) + (g))
 
 // Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
 // dispatch per level, workgroups of PYRAMID_GROUP_SIZE x PYRAMID_GROUP_SIZE texels.

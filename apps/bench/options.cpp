@@ -203,6 +203,7 @@ cli::RenderSwitches baselineSwitches(cli::RenderSwitches s, const std::string& n
     else if (name == "screen-edges") s.edgeMethod = cli::EdgeMethod::ScreenSpace;
     else if (name == "compute-strokes") s.strokePath = render::StrokePath::Compute;
     else if (name == "quad-strokes") s.strokePath = render::StrokePath::Quads;
+    else if (name == "unmerged") s.mergeDraws = false;
     else throw Error("--compare: no switches for baseline '" + name + "'");  // a new baseline: say how here
     return s;
 }

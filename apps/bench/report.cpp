@@ -25,7 +25,8 @@
 //          null without pipeline statistics), edges_drawn, edges_full /
 //          edges_middle (drawn edges by LOD tier, counted where the tiers
 //          are chosen; they sum to edges_drawn),
-//          objects_drawn, objects_frustum_culled, objects_occluded,
+//          objects_drawn, face_draws (the objects' face draw calls: merged
+//          runs when GPU-driven, 1 when direct), objects_frustum_culled, objects_occluded,
 //          objects_generalized_away, clusters_visible, clusters_occluded
 //          (hierarchical culling; 0 when off), edge_draws_full /
 //          edge_draws_middle (objects per tier), prisms_drawn, quads_drawn
@@ -142,6 +143,7 @@ json frameJson(const FrameRecord& f) {
               {"edges_full", f.edgesFull ? json(*f.edgesFull) : json(nullptr)},
               {"edges_middle", f.edgesMiddle ? json(*f.edgesMiddle) : json(nullptr)},
               {"objects_drawn", f.objectsDrawn},
+              {"face_draws", f.faceDraws},
               {"objects_frustum_culled", s.cull.frustumCulled},
               {"objects_occluded", s.cull.occluded},
               {"objects_generalized_away", s.cull.generalizedAway},
@@ -212,6 +214,7 @@ json baselineJson(const BaselineRecord& b, double ownMedian) {
             {"gpu_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.gpuMs; })},
             {"cpu_record_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.cpuRecordMs; })},
             {"objects_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.objectsDrawn); })},
+            {"face_draws", summaryOf(bf, [](const FrameRecord& f) { return double(f.faceDraws); })},
             {"edges_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.edgesDrawn); })},
             {"passes_ms", passesSummaryJson(bf)},
             {"ratio_to_default", ownMedian > 0 ? median / ownMedian : 0.0}};

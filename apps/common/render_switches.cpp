@@ -17,6 +17,8 @@ void addRenderSwitches(Parser& p) {
     p.flag("no-hierarchy", "test every object, not patches (clusters) first");
     p.flag("no-clusters", "cull an object cut into clusters (a model's large meshes) as a whole, by its\n"
                           "                            own bounds: the same image, for comparison");
+    p.flag("no-merge", "one face draw per drawn object or part, not runs of contiguous ones merged into\n"
+                       "                            one draw: the same image, for comparison");
     p.option("edge-source", "pulled|expanded|geometry", "pulled",
              "baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
              "                            buffer, or expanded by a geometry shader");
@@ -63,6 +65,7 @@ RenderSwitches readRenderSwitches(const Parser& p) {
     s.occlusion = !p.isSet("no-occlusion");
     s.hierarchical = !p.isSet("no-hierarchy");
     s.clusters = !p.isSet("no-clusters");
+    s.mergeDraws = !p.isSet("no-merge");
     return s;
 }
 
@@ -119,6 +122,7 @@ void configure(render::Renderer& r, const RenderSwitches& s) {
     f.occlusion = s.occlusion;
     f.hierarchical = s.hierarchical;
     f.strokes = s.strokePath;
+    f.mergeDraws = s.mergeDraws;
     for (const std::string& name : baselinesOf(s)) baselines::install(name, r);
 }
 

@@ -1,5 +1,5 @@
 // The culling and edge switches (--no-cull, --fast-cull, --cpu-cull,
-// --no-occlusion, --no-hierarchy, --no-clusters, --edge-source, --edge-method, --strokes): the engine's
+// --no-occlusion, --no-hierarchy, --no-clusters, --no-merge, --edge-source, --edge-method, --strokes): the engine's
 // way by default, a benchmark baseline each otherwise. configure() is the
 // only place the apps set the renderer's modes, and makeSceneBuffers() the
 // only place they build scene buffers, so a change of the renderer's
@@ -33,6 +33,7 @@ struct RenderSwitches {
     EdgeSource edgeSource = EdgeSource::Pulled;
     EdgeMethod edgeMethod = EdgeMethod::Strokes;
     render::StrokePath strokePath = render::StrokePath::Quads;  // --strokes quads|compute
+    bool mergeDraws = true;     // contiguous face draws merged into one (off: --no-merge)
 };
 void addRenderSwitches(Parser& p);
 // Throws vedute::Error for an unknown edge source or method, or --no-cull

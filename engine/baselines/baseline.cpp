@@ -37,6 +37,8 @@ const std::vector<Baseline>& all() {
          [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Compute; }},
         {"quad-strokes", "strokes drawn as quads by the rasterizer", false,
          [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Quads; }},
+        {"unmerged", "one face draw per drawn object or part (no merged runs of contiguous draws)", false,
+         [](render::Renderer& r) { r.settings().mergeDraws = false; }},
     };
     return kAll;
 }

@@ -20,7 +20,7 @@ struct Baseline {
 };
 
 // direct, cpu-cull, no-occlusion, no-hierarchy, expanded, geometry, screen-edges,
-// compute-strokes, quad-strokes.
+// compute-strokes, quad-strokes, unmerged.
 const std::vector<Baseline>& all();
 // The baseline of that name; throws a one-line error naming the known ones.
 const Baseline& find(const std::string& name);

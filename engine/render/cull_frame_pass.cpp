@@ -76,6 +76,7 @@ void CullFramePass::record(FrameContext& f) {
     setHeightScale(f.cull, style.heightScale);
     setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
+    cull_->setMerge(f.settings.mergeDraws);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;
         setOcclusion(f.cull, f.cam, target.height(), style.edges, p.width(), p.height(), p.levels());
@@ -92,7 +93,7 @@ void CullFramePass::record(FrameContext& f) {
         ground = {scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0};
         f.faces.faces = {&ground, 1};
     }
-    f.faces.indirectFaces = cull_->faceDraws(f.slot, phase);
+    f.faces.indirectFaces = cull_->drawnFaces(f.slot, phase);
     if (!f.occlusion) listEdges(f, cull_);
 }
 
@@ -104,7 +105,7 @@ std::vector<ResourceUse> LateCullFramePass::uses(const FrameContext&) const {
 
 void LateCullFramePass::record(FrameContext& f) {
     f.gpuCull->record(f.cmd, f.slot, f.cull, CULL_PHASE_LATE);
-    f.lateFaces.indirectFaces = f.gpuCull->faceDraws(f.slot, CULL_PHASE_LATE);
+    f.lateFaces.indirectFaces = f.gpuCull->drawnFaces(f.slot, CULL_PHASE_LATE);
     listEdges(f, f.gpuCull);
 }
 

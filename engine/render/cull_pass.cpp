@@ -45,7 +45,10 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
       scatter_(pipelines_->scatter),
       clusters_(pipelines_->clusters),
       clusterScan_(pipelines_->clusterScan),
-      clusterScatter_(pipelines_->clusterScatter) {
+      clusterScatter_(pipelines_->clusterScatter),
+      mergeCount_(pipelines_->mergeCount),
+      mergeScan_(pipelines_->mergeScan),
+      merge_(pipelines_->merge) {
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
@@ -98,8 +101,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
     for (Slot& s : slots_) {
         s.uniforms = vk::Buffer(ctx, sizeof(gpu::CullUniforms), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                                 vk::MemoryUse::Upload, "cull uniforms");
-        // Two lists: early (or single) phase, then late phase, n commands each.
-        s.faceCommands = vk::Buffer(ctx, CULL_FACE_LISTS * n * FACE_COMMAND_WORDS * 4, indirect,
+        // Two lists: early (or single) phase, then late phase, n commands
+        // each; then the same two merged (CULL_MERGED_FACE_FIRST).
+        s.faceCommands = vk::Buffer(ctx, CULL_FACE_LISTS_MERGED * n * FACE_COMMAND_WORDS * 4, indirect,
                                     vk::MemoryUse::DeviceLocal, "face draw commands");
         s.edgeCommands = vk::Buffer(ctx, n * EDGE_COMMAND_WORDS * 4, indirect, vk::MemoryUse::DeviceLocal,
                                     "edge draw commands");
@@ -118,6 +122,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         s.clusterWork = vk::Buffer(ctx, CLUSTER_WORK_WORDS(VkDeviceSize(clusterCount_), n) * 4,
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
+        s.faceRanges = vk::Buffer(ctx, n * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
+                                  "face ranges");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECTS, scene.objects().get());
@@ -132,6 +138,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTERS, scene.objects().clusters());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTER_WORK, s.clusterWork.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_RECEIVERS, noReceivers_.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_FACE_RANGES, s.faceRanges.get());
     }
 }
 
@@ -173,13 +180,16 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
         u.clusterCount = clusterCount_;
     }
     beginPhase(cmd, s, u, phase);
+    if (phase != CULL_PHASE_LATE) s.merged = mergeDraws_ && groupsX_ > 0;  // both phases of a frame alike
     if (groupsX_ == 0) return;
     if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
     const bool relist = phase == CULL_PHASE_LATE && (u.flags & CULL_FLAG_OCCLUSION);
     if (hierarchical && (phase != CULL_PHASE_LATE || relist)) recordClusters(cmd, s, phase);
-    recordObjects(cmd, s, hierarchical, (u.flags & CULL_FLAG_DETERMINISTIC) != 0);
+    const bool deterministic = (u.flags & CULL_FLAG_DETERMINISTIC) != 0;
+    recordObjects(cmd, s, hierarchical, deterministic);
+    if (s.merged) recordMerge(cmd, deterministic);
     if (phase != CULL_PHASE_EARLY) copyCounts(cmd, s);
 }
 
@@ -248,6 +258,23 @@ void CullPass::recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchic
     dispatchObjects();
 }
 
+void CullPass::recordMerge(VkCommandBuffer cmd, bool deterministic) const {
+    // One thread per object workgroup (cull_merge.glsl); those past this
+    // phase's workgroups (hierarchical: fewer listed objects) return at once.
+    const uint32_t threads = CULL_GROUPS(groupsX_ * groupsY_);
+    computeToCompute(cmd);
+    if (deterministic) {
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mergeCount_.get());
+        vkCmdDispatch(cmd, threads, 1, 1);
+        computeToCompute(cmd);
+        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, mergeScan_.get());
+        vkCmdDispatch(cmd, 1, 1, 1);
+        computeToCompute(cmd);
+    }
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, merge_.get());
+    vkCmdDispatch(cmd, threads, 1, 1);
+}
+
 void CullPass::copyCounts(VkCommandBuffer cmd, const Slot& s) const {
     // Final counts: to host-visible memory (the counters themselves stay
     // device-local: every object thread adds to them).
@@ -278,6 +305,16 @@ IndirectDraws CullPass::faceDraws(uint32_t slot, uint32_t phase) const {
             4 * VkDeviceSize(late ? CULL_COUNTER_FACE_DRAWS_LATE : CULL_COUNTER_FACE_DRAWS), objects_};
 }
 
+IndirectDraws CullPass::drawnFaces(uint32_t slot, uint32_t phase) const {
+    const Slot& s = slots_[slot % kSlots];
+    if (!s.merged) return faceDraws(slot, phase);
+    const bool late = phase == CULL_PHASE_LATE;
+    const uint32_t n = std::max<uint32_t>(objects_, 1);
+    const VkDeviceSize first = late ? CULL_MERGED_LATE_FACE_FIRST(n) : CULL_MERGED_FACE_FIRST(n);
+    return {s.faceCommands.get(), first * FACE_COMMAND_WORDS * 4, s.counters.get(),
+            4 * VkDeviceSize(late ? CULL_COUNTER_MERGED_FACE_DRAWS_LATE : CULL_COUNTER_MERGED_FACE_DRAWS), objects_};
+}
+
 IndirectDraws CullPass::edgeDraws(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
     return {s.edgeCommands.get(), 0, s.counters.get(), 4 * VkDeviceSize(CULL_COUNTER_EDGE_DRAWS), objects_};
@@ -303,12 +340,39 @@ CullCounts CullPass::counts(uint32_t slot) const {
     k.clustersVisible = c[CULL_COUNTER_CLUSTERS];
     k.edgesFull = c[CULL_COUNTER_EDGES_FULL];
     k.clustersOccluded = c[CULL_COUNTER_CLUSTERS_OCCLUDED];
+    k.mergedFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS] + c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.faceDraws;
+    k.mergedLateFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.lateFaceDraws;
     return k;
 }
 
 std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {
     const Slot& s = slots_[slot % kSlots];
     return readWords(ctx_, s.objectLod.get(), s.objectLod.size());
+}
+
+std::vector<VkDrawIndexedIndirectCommand> CullPass::faceCommands(uint32_t slot, bool merged) const {
+    const Slot& s = slots_[slot % kSlots];
+    CullCounts c = counts(slot);
+    merged = merged && s.merged;
+    if (!merged) {
+        c.mergedFaceDraws = c.faceDraws;
+        c.mergedLateFaceDraws = c.lateFaceDraws;
+    }
+    const std::vector<uint32_t> words = readWords(ctx_, s.faceCommands.get(), s.faceCommands.size());
+    const uint32_t n = std::max<uint32_t>(objects_, 1);
+    const uint32_t early = merged ? CULL_MERGED_FACE_FIRST(n) : 0;
+    const uint32_t late = merged ? CULL_MERGED_LATE_FACE_FIRST(n) : CULL_LATE_FACE_FIRST(n);
+    std::vector<VkDrawIndexedIndirectCommand> out;
+    auto take = [&](uint32_t first, uint32_t count) {
+        for (uint32_t k = 0; k < count; ++k) {
+            VkDrawIndexedIndirectCommand d;
+            std::memcpy(&d, &words[(first + k) * FACE_COMMAND_WORDS], sizeof d);
+            out.push_back(d);
+        }
+    };
+    take(early, c.mergedFaceDraws - c.mergedLateFaceDraws);
+    take(late, c.mergedLateFaceDraws);
+    return out;
 }
 
 std::vector<uint32_t> CullPass::drawnObjects(uint32_t slot) const {

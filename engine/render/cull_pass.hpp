@@ -56,6 +56,17 @@ public:
     // per-object LOD words the edge shader reads.
     IndirectDraws faceDraws(uint32_t slot, uint32_t phase) const;
     IndirectDraws edgeDraws(uint32_t slot) const;
+    // The face commands the tone pass draws in that phase: the merged list
+    // when the slot's frame merged its draws (setMerge), else faceDraws().
+    // faceDraws() stays one command per drawn record (firstInstance = the
+    // record), for the passes that read the object from it (shadows).
+    IndirectDraws drawnFaces(uint32_t slot, uint32_t phase) const;
+    // Merged face draws (off by default; the main view's CullFramePass
+    // turns them on from FrameSettings::mergeDraws): after the commands, runs of
+    // consecutive drawn records whose index ranges are contiguous become one
+    // draw of drawnFaces(); a few microseconds a draw on lavapipe. Takes
+    // effect from the next SINGLE or EARLY record().
+    void setMerge(bool on) { mergeDraws_ = on; }
     VkDeviceAddress objectLodAddress(uint32_t slot) const;
     // Whether a SINGLE or LATE dispatch has recorded which objects are
     // visible (the early phase's guess); without it a frame needs no early phase.
@@ -75,6 +86,10 @@ public:
     // After the slot's frame completed: the objects of the face commands in
     // command order (early list, then late).
     std::vector<uint32_t> faceCommandOrder(uint32_t slot) const;
+    // After the slot's frame completed: the face commands of both phases
+    // (early list, then late; tests): the merged ones the tone pass drew
+    // (drawnFaces()) or, with merged false, the per-record ones (faceDraws()).
+    std::vector<VkDrawIndexedIndirectCommand> faceCommands(uint32_t slot, bool merged) const;
     uint64_t sceneId() const { return sceneId_; }
     const std::shared_ptr<const CullPipelines>& pipelines() const { return pipelines_; }
 
@@ -88,17 +103,21 @@ private:
     const vk::PipelineLayout& pipelineLayout_;
     const vk::Pipeline &classify_, &scan_, &scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
     const vk::Pipeline &clusters_, &clusterScan_, &clusterScatter_;  // cull_cluster*.comp
+    const vk::Pipeline &mergeCount_, &mergeScan_, &merge_;  // cull_merge*.comp
     vk::DescriptorPool pool_;
     uint32_t groupsX_ = 0, groupsY_ = 0;
     uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
     bool hierarchical_ = true;
     bool hasHistory_ = false;
+    bool mergeDraws_ = false;
     vk::Buffer visibility_;  // per object: visible at the end of the last frame (occlusion)
     vk::Buffer noReceivers_;  // bound until setReceivers()
     vk::Image emptyPyramid_;
     vk::Sampler emptySampler_;
     struct Slot {
         vk::Buffer uniforms, faceCommands, edgeCommands, counters, countersHost, objectLod, groups, clusterWork;
+        vk::Buffer faceRanges;  // CULL_BINDING_FACE_RANGES
+        bool merged = false;    // this slot's frame merged its face draws
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
     std::array<Slot, kSlots> slots_;
@@ -109,6 +128,7 @@ private:
     void beginPhase(VkCommandBuffer cmd, Slot& s, const gpu::CullUniforms& u, uint32_t phase) const;
     void recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase) const;
     void recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchical, bool deterministic) const;
+    void recordMerge(VkCommandBuffer cmd, bool deterministic) const;
     void copyCounts(VkCommandBuffer cmd, const Slot& s) const;
 };
 

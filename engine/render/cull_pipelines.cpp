@@ -21,7 +21,8 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
                                        {CULL_BINDING_VISIBILITY, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                       {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                       {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                       {CULL_BINDING_FACE_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pipelineLayout = vk::createPipelineLayout(ctx, {layout.get()}, {{cs, 0, sizeof(uint32_t)}});
     const VkPipelineLayout pl = pipelineLayout.get();
     classify = vk::createComputePipeline(ctx, pl, "cull.comp");
@@ -31,6 +32,9 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
     clusters = vk::createComputePipeline(ctx, pl, "cull_clusters.comp");
     clusterScan = vk::createComputePipeline(ctx, pl, "cull_cluster_scan.comp");
     clusterScatter = vk::createComputePipeline(ctx, pl, "cull_cluster_scatter.comp");
+    mergeCount = vk::createComputePipeline(ctx, pl, "cull_merge_count.comp");
+    mergeScan = vk::createComputePipeline(ctx, pl, "cull_merge_scan.comp");
+    merge = vk::createComputePipeline(ctx, pl, "cull_merge.comp");
 }
 
 }  // namespace vedute::render

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 namespace vedute::render {
@@ -83,5 +84,16 @@ EdgeTierResult edgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gp
 // edge, else edgeTier().
 EdgeTierResult drawnEdgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u,
                              const CullResult& c, glm::vec2 viewport);
+
+// Merged face draws (cull_merge.glsl): a drawn record's index range as its
+// face command emitted it, and its position in the phase's object dispatch
+// (the object index; hierarchical: its place among the listed objects).
+struct DrawnRange {
+    uint32_t position = 0, firstIndex = 0, indexCount = 0;
+};
+// The (firstIndex, indexCount) draws the merge step makes of `drawn` (in
+// position order): a record joins the run before it when its range starts
+// where the run's ends and both lie in one workgroup of CULL_GROUP_SIZE positions.
+std::vector<std::pair<uint32_t, uint32_t>> mergedFaceRuns(std::span<const DrawnRange> drawn);
 
 }  // namespace vedute::render

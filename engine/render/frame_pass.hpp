@@ -42,6 +42,7 @@ struct FrameSettings {
     bool occlusion = true;      // two-phase Hi-Z occlusion culling (also the style flag edges.lod.occlusion_culling)
     bool hierarchical = true;   // clusters (a patch's buildings) tested before their objects
     StrokePath strokes = StrokePath::Quads;
+    bool mergeDraws = true;     // consecutive contiguous face draws merged into one (off: one draw per record)
 };
 
 // What passes share within one frame.

@@ -20,6 +20,10 @@ struct CullCounts {
     uint32_t clustersVisible = 0;  // hierarchical culling: clusters whose objects were tested
     uint32_t edgesFull = 0;        // of edgesDrawn, those drawn with full strokes (the rest: middle only)
     uint32_t clustersOccluded = 0; // clusters dropped whole by the occlusion test (their objects: in occluded)
+    // Face draw calls the tone pass made from the cull pass's lists (both
+    // phases): runs of faceDraws merged (CullPass::setMerge), else faceDraws.
+    uint32_t mergedFaceDraws = 0;
+    uint32_t mergedLateFaceDraws = 0;  // of mergedFaceDraws, the late phase's
 };
 
 // The compute stroke path's binning (ComputeStrokePass), read after the frame.
