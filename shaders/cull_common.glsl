@@ -29,8 +29,8 @@ layout(set = 0, binding = CULL_BINDING_CLUSTER_WORK, std430) buffer ClusterWork 
 
 // With CULL_FLAG_RECEIVERS (a shadow map cascade): see SHADOW_RECEIVER_GRID.
 layout(set = 0, binding = CULL_BINDING_RECEIVERS, std430) readonly buffer Receivers { uint receivers[]; };
-// See CULL_BINDING_FACE_RANGES: what the merge step (cull_merge.glsl) joins.
-layout(set = 0, binding = CULL_BINDING_FACE_RANGES, std430) buffer FaceRanges { uvec2 faceRanges[]; };
+// See CULL_BINDING_DRAW_RANGES: what the merge step (cull_merge.glsl) joins.
+layout(set = 0, binding = CULL_BINDING_DRAW_RANGES, std430) buffer DrawRanges { uvec4 drawRanges[]; };
 
 bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
 uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
@@ -148,7 +148,7 @@ void writeFaceCommand(uint slot, GpuObject o, uint i) {
     faceCommands[b + 2u] = o.firstIndex;
     faceCommands[b + 3u] = 0u;           // vertexOffset
     faceCommands[b + FACE_COMMAND_OBJECT] = i;  // firstInstance: the object
-    faceRanges[i] = uvec2(faceCommands[b + 2u], faceCommands[b + 0u]);  // as emitted, for the merge step
+    drawRanges[i].xy = uvec2(faceCommands[b + 2u], faceCommands[b + 0u]);  // as emitted, for the merge step
 }
 
 void writeEdgeCommand(uint slot, GpuObject o, uint i) {
@@ -157,6 +157,7 @@ void writeEdgeCommand(uint slot, GpuObject o, uint i) {
     edgeCommands[b + 1u] = 1u;
     edgeCommands[b + 2u] = o.firstEdge * EDGE_QUAD_VERTICES;  // firstVertex: edge = gl_VertexIndex / EDGE_QUAD_VERTICES
     edgeCommands[b + 3u] = i;                                 // firstInstance: the object
+    drawRanges[i].zw = uvec2(edgeCommands[b + 2u], edgeCommands[b + 0u]);  // as emitted, for the merge step
 }
 
 // Hi-Z test: true when the box is certainly behind what the pyramid holds.

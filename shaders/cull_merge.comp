@@ -1,4 +1,4 @@
 #version 460
-// Merged face draws: the runs' commands (see cull_merge.glsl).
+// Merged draws: the runs' commands (see cull_merge.glsl).
 #extension GL_GOOGLE_include_directive : require
 #include "cull_merge.glsl"

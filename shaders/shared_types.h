@@ -357,7 +357,7 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_BINDING_CLUSTERS 9
 #define CULL_BINDING_CLUSTER_WORK 10
 #define CULL_BINDING_RECEIVERS 11  // with CULL_FLAG_RECEIVERS (SHADOW_RECEIVER_*)
-#define CULL_BINDING_FACE_RANGES 12  // per object: the (firstIndex, indexCount) its face command of this phase drew
+#define CULL_BINDING_DRAW_RANGES 12  // per object: (firstIndex, indexCount, firstVertex, vertexCount) its commands drew
 #define CULL_STORAGE_BUFFERS 11  // every binding but the uniforms and the pyramid
 
 // The indirect commands the cull pass writes, in 4-byte words:
@@ -375,7 +375,7 @@ VEDUTE_STRUCT(CullUniforms) {
 // workgroups): face and edge command counts of workgroup g at
 // CULL_GROUP_SUMS(g) and + 1, then their exclusive prefix sums (the
 // workgroup's first command slots) at CULL_GROUP_BASES(G, g) and + 1.
-#define CULL_GROUP_WORDS 6  // per workgroup (with CULL_GROUP_MERGE_*)
+#define CULL_GROUP_WORDS 8  // per workgroup (with CULL_GROUP_MERGE_*)
 #define CULL_GROUP_SUMS(g) (2u * (g))
 #define CULL_GROUP_BASES(G, g) (2u * (G) + 2u * (g))
 
@@ -417,21 +417,32 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS 17       // merged face draws of the single or early phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS_LATE 18  // ... of the late phase
+#define CULL_COUNTER_MERGED_EDGE_DRAWS 19       // merged edge draws (single or late phase)
 #define CULL_COUNTERS 20
 
-// Merged face draws (cull_merge*.comp, issue 14): runs of consecutive drawn
-// records of one object workgroup whose emitted index ranges are contiguous
-// become one draw (the face shaders take the object from the vertex, not
-// firstInstance; firstInstance is the run's first record). Their two lists
-// follow the per-record ones in the face command buffer (CULL_FACE_LISTS_MERGED
-// lists of n), from CULL_MERGED_FACE_FIRST(n) and CULL_MERGED_LATE_FACE_FIRST(n).
-// Deterministic placement: workgroup g's run count at CULL_GROUP_MERGE_SUMS(G, g),
-// its first slot at CULL_GROUP_MERGE_BASES(G, g) (binding "groups").
+// Merged draws (cull_merge*.comp, issue 14): runs of consecutive drawn
+// records of one object workgroup whose emitted ranges are contiguous become
+// one draw. Faces: the face shaders take the object from the vertex, not
+// firstInstance (the run's first record). Edges: the stroke shaders read the
+// LOD word of firstInstance, so a run holds only records whose words draw
+// alike (CULL_MERGE_EDGE_KEY). The face lists follow the per-record ones in
+// the face command buffer (CULL_FACE_LISTS_MERGED lists of n), from
+// CULL_MERGED_FACE_FIRST(n) and CULL_MERGED_LATE_FACE_FIRST(n); the edge list
+// the per-record one, from CULL_MERGED_EDGE_FIRST(n) (CULL_EDGE_LISTS_MERGED
+// lists of n). Deterministic placement: workgroup g's face and edge run counts
+// at CULL_GROUP_MERGE_SUMS(G, g) and + 1, its first slots at
+// CULL_GROUP_MERGE_BASES(G, g) and + 1 (binding "groups").
 #define CULL_FACE_LISTS_MERGED 4
 #define CULL_MERGED_FACE_FIRST(n) (2u * (n))
 #define CULL_MERGED_LATE_FACE_FIRST(n) (3u * (n))
-#define CULL_GROUP_MERGE_SUMS(G, g) (4u * (G) + (g))
-#define CULL_GROUP_MERGE_BASES(G, g) (5u * (G) + (g))
+#define CULL_EDGE_LISTS_MERGED 2
+#define CULL_MERGED_EDGE_FIRST(n) (n)
+#define CULL_GROUP_MERGE_SUMS(G, g) (4u * (G) + 2u * (g))
+#define CULL_GROUP_MERGE_BASES(G, g) (6u * (G) + 2u * (g))
+// What the edge shaders make of an objectLod word: per-edge tiers (their own
+// tier and fade), else the word's tier and fade.
+#define CULL_MERGE_EDGE_KEY(lod) \
+    (((lod) & OBJECT_LOD_PER_EDGE) != 0u ? OBJECT_LOD_PER_EDGE : ((lod) & (OBJECT_LOD_TIER_MASK | 0xffff0000u)))
 
 // Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
 // dispatch per level, workgroups of PYRAMID_GROUP_SIZE x PYRAMID_GROUP_SIZE texels.

@@ -25,8 +25,8 @@
 //          null without pipeline statistics), edges_drawn, edges_full /
 //          edges_middle (drawn edges by LOD tier, counted where the tiers
 //          are chosen; they sum to edges_drawn),
-//          objects_drawn, face_draws (the objects' face draw calls: merged
-//          runs when GPU-driven, 1 when direct), objects_frustum_culled, objects_occluded,
+//          objects_drawn, face_draws / edge_draws (the objects' draw calls:
+//          merged runs when GPU-driven, 1 when direct), objects_frustum_culled, objects_occluded,
 //          objects_generalized_away, clusters_visible, clusters_occluded
 //          (hierarchical culling; 0 when off), edge_draws_full /
 //          edge_draws_middle (objects per tier), prisms_drawn, quads_drawn
@@ -144,6 +144,7 @@ json frameJson(const FrameRecord& f) {
               {"edges_middle", f.edgesMiddle ? json(*f.edgesMiddle) : json(nullptr)},
               {"objects_drawn", f.objectsDrawn},
               {"face_draws", f.faceDraws},
+              {"edge_draws", f.edgeDraws},
               {"objects_frustum_culled", s.cull.frustumCulled},
               {"objects_occluded", s.cull.occluded},
               {"objects_generalized_away", s.cull.generalizedAway},
@@ -215,6 +216,7 @@ json baselineJson(const BaselineRecord& b, double ownMedian) {
             {"cpu_record_ms", summaryOf(bf, [](const FrameRecord& f) { return f.stats.cpuRecordMs; })},
             {"objects_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.objectsDrawn); })},
             {"face_draws", summaryOf(bf, [](const FrameRecord& f) { return double(f.faceDraws); })},
+            {"edge_draws", summaryOf(bf, [](const FrameRecord& f) { return double(f.edgeDraws); })},
             {"edges_drawn", summaryOf(bf, [](const FrameRecord& f) { return double(f.edgesDrawn); })},
             {"passes_ms", passesSummaryJson(bf)},
             {"ratio_to_default", ownMedian > 0 ? median / ownMedian : 0.0}};

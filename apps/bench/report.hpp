@@ -22,6 +22,7 @@ struct FrameRecord {
     uint64_t trianglesSubmitted = 0, edgesSubmitted = 0;  // handed to the frame (before culling)
     uint64_t objectsDrawn = 0, edgesDrawn = 0;
     uint64_t faceDraws = 0;  // the objects' face draw calls (merged runs, one per object, or 1 when direct)
+    uint64_t edgeDraws = 0;  // likewise for the edges
     std::optional<uint64_t> edgesFull, edgesMiddle;  // drawn edges by LOD tier (unknown when culled on the host)
     std::optional<uint64_t> trianglesDrawn;   // tone pass primitives (pipeline statistics)
     uint64_t quadsDrawn = 0;                   // stroke quads rasterized (hidden pass counted again)

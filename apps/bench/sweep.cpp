@@ -182,6 +182,7 @@ FrameRecord Sweep::frameRecord(const render::FrameStats& s, const Scene& scene) 
     f.edgesSubmitted = !strokes ? 0 : culled ? b.edges().count() : s.edgesSubmitted;
     f.objectsDrawn = culled ? s.cull.faceDraws : scene.directObjects;
     f.faceDraws = s.gpuDriven ? s.cull.mergedFaceDraws : s.cpuCulled ? s.cull.faceDraws : 1;
+    f.edgeDraws = !strokes ? 0 : s.gpuDriven ? s.cull.mergedEdgeDraws : s.cpuCulled ? s.cull.edgeDraws : 1;
     f.edgesDrawn = !strokes ? 0 : culled ? s.cull.edgesDrawn : s.edgesSubmitted;
     if (!strokes || !culled) {
         f.edgesFull = f.edgesDrawn;  // no LOD: every drawn edge is full

@@ -42,6 +42,7 @@ json frameJson(const render::FrameStats& s) {
             {"passes_ms", passesJson(s)}, {"triangles_submitted", s.trianglesSubmitted},
             {"edges_submitted", s.edgesSubmitted}, {"gpu_driven", s.gpuDriven},
             {"objects_drawn", s.cull.faceDraws}, {"face_draws", s.cull.mergedFaceDraws},
+            {"edge_draws", s.cull.mergedEdgeDraws},
             {"objects_frustum_culled", s.cull.frustumCulled},
             {"objects_occluded", s.cull.occluded}, {"clusters_visible", s.cull.clustersVisible},
             {"clusters_occluded", s.cull.clustersOccluded},

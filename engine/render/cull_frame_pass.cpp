@@ -28,7 +28,7 @@ std::vector<ResourceUse> cullUses() {
 
 // The cull pass's edge list and LOD words, and its counts once the frame completed.
 void listEdges(FrameContext& f, const std::shared_ptr<CullPass>& cull) {
-    f.edges.indirectEdges = cull->edgeDraws(f.slot);
+    f.edges.indirectEdges = cull->drawnEdges(f.slot);
     f.edges.objectLod = cull->objectLodAddress(f.slot);
     f.onComplete.push_back([cull, slot = f.slot](FrameStats& s) { s.cull = cull->counts(slot); });
 }

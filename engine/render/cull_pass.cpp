@@ -105,7 +105,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         // each; then the same two merged (CULL_MERGED_FACE_FIRST).
         s.faceCommands = vk::Buffer(ctx, CULL_FACE_LISTS_MERGED * n * FACE_COMMAND_WORDS * 4, indirect,
                                     vk::MemoryUse::DeviceLocal, "face draw commands");
-        s.edgeCommands = vk::Buffer(ctx, n * EDGE_COMMAND_WORDS * 4, indirect, vk::MemoryUse::DeviceLocal,
+        // One list, then the same merged (CULL_MERGED_EDGE_FIRST).
+        s.edgeCommands = vk::Buffer(ctx, CULL_EDGE_LISTS_MERGED * n * EDGE_COMMAND_WORDS * 4, indirect, vk::MemoryUse::DeviceLocal,
                                     "edge draw commands");
         // Counters are read on the host after the frame (stats): host-visible.
         s.counters = vk::Buffer(ctx, CULL_COUNTERS * 4, indirect | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
@@ -122,8 +123,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         s.clusterWork = vk::Buffer(ctx, CLUSTER_WORK_WORDS(VkDeviceSize(clusterCount_), n) * 4,
                                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                    vk::MemoryUse::DeviceLocal, "cluster work");
-        s.faceRanges = vk::Buffer(ctx, n * 8, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
-                                  "face ranges");
+        s.drawRanges = vk::Buffer(ctx, n * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
+                                  "draw ranges");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECTS, scene.objects().get());
@@ -138,7 +139,7 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTERS, scene.objects().clusters());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTER_WORK, s.clusterWork.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_RECEIVERS, noReceivers_.get());
-        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_FACE_RANGES, s.faceRanges.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_DRAW_RANGES, s.drawRanges.get());
     }
 }
 
@@ -320,6 +321,14 @@ IndirectDraws CullPass::edgeDraws(uint32_t slot) const {
     return {s.edgeCommands.get(), 0, s.counters.get(), 4 * VkDeviceSize(CULL_COUNTER_EDGE_DRAWS), objects_};
 }
 
+IndirectDraws CullPass::drawnEdges(uint32_t slot) const {
+    const Slot& s = slots_[slot % kSlots];
+    if (!s.merged) return edgeDraws(slot);
+    const VkDeviceSize first = CULL_MERGED_EDGE_FIRST(std::max<uint32_t>(objects_, 1));
+    return {s.edgeCommands.get(), first * EDGE_COMMAND_WORDS * 4, s.counters.get(),
+            4 * VkDeviceSize(CULL_COUNTER_MERGED_EDGE_DRAWS), objects_};
+}
+
 VkDeviceAddress CullPass::objectLodAddress(uint32_t slot) const { return slots_[slot % kSlots].objectLod.address(); }
 
 CullCounts CullPass::counts(uint32_t slot) const {
@@ -342,6 +351,7 @@ CullCounts CullPass::counts(uint32_t slot) const {
     k.clustersOccluded = c[CULL_COUNTER_CLUSTERS_OCCLUDED];
     k.mergedFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS] + c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.faceDraws;
     k.mergedLateFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.lateFaceDraws;
+    k.mergedEdgeDraws = s.merged ? c[CULL_COUNTER_MERGED_EDGE_DRAWS] : k.edgeDraws;
     return k;
 }
 
@@ -372,6 +382,18 @@ std::vector<VkDrawIndexedIndirectCommand> CullPass::faceCommands(uint32_t slot, 
     };
     take(early, c.mergedFaceDraws - c.mergedLateFaceDraws);
     take(late, c.mergedLateFaceDraws);
+    return out;
+}
+
+std::vector<VkDrawIndirectCommand> CullPass::edgeCommands(uint32_t slot, bool merged) const {
+    const Slot& s = slots_[slot % kSlots];
+    const CullCounts c = counts(slot);
+    merged = merged && s.merged;
+    const std::vector<uint32_t> words = readWords(ctx_, s.edgeCommands.get(), s.edgeCommands.size());
+    const uint32_t first = merged ? CULL_MERGED_EDGE_FIRST(std::max<uint32_t>(objects_, 1)) : 0;
+    std::vector<VkDrawIndirectCommand> out(merged ? c.mergedEdgeDraws : c.edgeDraws);
+    for (size_t k = 0; k < out.size(); ++k)
+        std::memcpy(&out[k], &words[(first + k) * EDGE_COMMAND_WORDS], sizeof out[k]);
     return out;
 }
 

@@ -61,11 +61,15 @@ public:
     // faceDraws() stays one command per drawn record (firstInstance = the
     // record), for the passes that read the object from it (shadows).
     IndirectDraws drawnFaces(uint32_t slot, uint32_t phase) const;
-    // Merged face draws (off by default; the main view's CullFramePass
-    // turns them on from FrameSettings::mergeDraws): after the commands, runs of
-    // consecutive drawn records whose index ranges are contiguous become one
-    // draw of drawnFaces(); a few microseconds a draw on lavapipe. Takes
-    // effect from the next SINGLE or EARLY record().
+    // The same for edges: merged runs (firstInstance: a record whose LOD
+    // word draws as every record's of the run), else edgeDraws().
+    IndirectDraws drawnEdges(uint32_t slot) const;
+    // Merged draws (off by default; the main view's CullFramePass turns
+    // them on from FrameSettings::mergeDraws): after the commands, runs of
+    // consecutive drawn records whose ranges are contiguous (edges: and
+    // whose LOD words draw alike) become one draw of drawnFaces() and
+    // drawnEdges(); a few microseconds a draw on lavapipe. Takes effect
+    // from the next SINGLE or EARLY record().
     void setMerge(bool on) { mergeDraws_ = on; }
     VkDeviceAddress objectLodAddress(uint32_t slot) const;
     // Whether a SINGLE or LATE dispatch has recorded which objects are
@@ -90,6 +94,7 @@ public:
     // (early list, then late; tests): the merged ones the tone pass drew
     // (drawnFaces()) or, with merged false, the per-record ones (faceDraws()).
     std::vector<VkDrawIndexedIndirectCommand> faceCommands(uint32_t slot, bool merged) const;
+    std::vector<VkDrawIndirectCommand> edgeCommands(uint32_t slot, bool merged) const;  // likewise
     uint64_t sceneId() const { return sceneId_; }
     const std::shared_ptr<const CullPipelines>& pipelines() const { return pipelines_; }
 
@@ -116,7 +121,7 @@ private:
     vk::Sampler emptySampler_;
     struct Slot {
         vk::Buffer uniforms, faceCommands, edgeCommands, counters, countersHost, objectLod, groups, clusterWork;
-        vk::Buffer faceRanges;  // CULL_BINDING_FACE_RANGES
+        vk::Buffer drawRanges;  // CULL_BINDING_DRAW_RANGES
         bool merged = false;    // this slot's frame merged its face draws
         VkDescriptorSet set = VK_NULL_HANDLE;
     };

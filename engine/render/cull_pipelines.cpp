@@ -22,7 +22,7 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                       {CULL_BINDING_FACE_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                       {CULL_BINDING_DRAW_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pipelineLayout = vk::createPipelineLayout(ctx, {layout.get()}, {{cs, 0, sizeof(uint32_t)}});
     const VkPipelineLayout pl = pipelineLayout.get();
     classify = vk::createComputePipeline(ctx, pl, "cull.comp");

@@ -25,7 +25,7 @@ struct CullPipelines {
     vk::Pipeline classify, scan, scatter;  // cull.comp, cull_scan.comp, cull_scatter*.comp
     vk::Pipeline clusters, clusterScan, clusterScatter;  // cull_cluster*.comp
     bool subgroupScatter;
-    vk::Pipeline mergeCount, mergeScan, merge;  // cull_merge*.comp (merged face draws)
+    vk::Pipeline mergeCount, mergeScan, merge;  // cull_merge*.comp (merged draws)
 };
 
 }  // namespace vedute::render

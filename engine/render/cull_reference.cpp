@@ -267,16 +267,17 @@ EdgeTierResult drawnEdgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, con
     return r;
 }
 
-std::vector<std::pair<uint32_t, uint32_t>> mergedFaceRuns(std::span<const DrawnRange> drawn) {
+std::vector<std::pair<uint32_t, uint32_t>> mergedRuns(std::span<const DrawnRange> drawn) {
     std::vector<std::pair<uint32_t, uint32_t>> runs;
-    uint32_t group = 0;
+    uint32_t group = 0, key = 0;
     for (const DrawnRange& d : drawn) {
         const uint32_t g = d.position / CULL_GROUP_SIZE;
-        if (!runs.empty() && g == group && runs.back().first + runs.back().second == d.firstIndex)
-            runs.back().second += d.indexCount;
+        if (!runs.empty() && g == group && key == d.key && runs.back().first + runs.back().second == d.first)
+            runs.back().second += d.count;
         else
-            runs.emplace_back(d.firstIndex, d.indexCount);
+            runs.emplace_back(d.first, d.count);
         group = g;
+        key = d.key;
     }
     return runs;
 }

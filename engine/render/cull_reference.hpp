@@ -85,15 +85,18 @@ EdgeTierResult edgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gp
 EdgeTierResult drawnEdgeTier(const gpu::GpuEdge& e, const gpu::GpuObject& o, const gpu::CullUniforms& u,
                              const CullResult& c, glm::vec2 viewport);
 
-// Merged face draws (cull_merge.glsl): a drawn record's index range as its
-// face command emitted it, and its position in the phase's object dispatch
-// (the object index; hierarchical: its place among the listed objects).
+// Merged draws (cull_merge.glsl): a drawn record's range as its command
+// emitted it (faces: firstIndex, indexCount; edges: firstVertex,
+// vertexCount), its position in the phase's object dispatch (the object
+// index; hierarchical: its place among the listed objects), and for edges
+// CULL_MERGE_EDGE_KEY of its LOD word (faces: 0).
 struct DrawnRange {
-    uint32_t position = 0, firstIndex = 0, indexCount = 0;
+    uint32_t position = 0, first = 0, count = 0, key = 0;
 };
-// The (firstIndex, indexCount) draws the merge step makes of `drawn` (in
-// position order): a record joins the run before it when its range starts
-// where the run's ends and both lie in one workgroup of CULL_GROUP_SIZE positions.
-std::vector<std::pair<uint32_t, uint32_t>> mergedFaceRuns(std::span<const DrawnRange> drawn);
+// The (first, count) draws the merge step makes of `drawn` (in position
+// order): a record joins the run before it when its range starts where the
+// run's ends, its key is the run's, and both lie in one workgroup of
+// CULL_GROUP_SIZE positions.
+std::vector<std::pair<uint32_t, uint32_t>> mergedRuns(std::span<const DrawnRange> drawn);
 
 }  // namespace vedute::render

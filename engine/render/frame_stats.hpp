@@ -24,6 +24,7 @@ struct CullCounts {
     // phases): runs of faceDraws merged (CullPass::setMerge), else faceDraws.
     uint32_t mergedFaceDraws = 0;
     uint32_t mergedLateFaceDraws = 0;  // of mergedFaceDraws, the late phase's
+    uint32_t mergedEdgeDraws = 0;      // edge draw calls from the cull pass: runs of edgeDraws merged, else edgeDraws
 };
 
 // The compute stroke path's binning (ComputeStrokePass), read after the frame.

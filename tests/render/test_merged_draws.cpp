@@ -1,10 +1,10 @@
-// Merged face draws (issue 14): runs of consecutive drawn records whose
-// emitted index ranges are contiguous are drawn as one command (on lavapipe
-// every indirect draw costs a fixed few microseconds). The merged commands
-// equal a CPU count of the runs (broken at workgroup boundaries), cover the
-// same triangles in the same order as the per-record ones, and the images
-// equal the unmerged ones exactly, on a generated city and on a one-mesh
-// model cut into clusters.
+// Merged draws (issue 14): runs of consecutive drawn records whose emitted
+// ranges are contiguous (edges: and whose LOD words draw alike) are drawn
+// as one command (on lavapipe every indirect draw costs a fixed few
+// microseconds). The merged commands equal a CPU count of the runs (broken
+// at workgroup boundaries), cover the same primitives in the same order as
+// the per-record ones, and the images equal the unmerged ones exactly, on a
+// generated city and on a one-mesh model cut into clusters.
 #include "test_support.hpp"
 #include "test_random.hpp"
 #include "one_mesh_city.hpp"
@@ -34,6 +34,11 @@ Ranges rangesOf(const std::vector<VkDrawIndexedIndirectCommand>& commands) {
     for (const VkDrawIndexedIndirectCommand& c : commands) r.emplace_back(c.firstIndex, c.indexCount);
     return r;
 }
+Ranges rangesOf(const std::vector<VkDrawIndirectCommand>& commands) {
+    Ranges r;
+    for (const VkDrawIndirectCommand& c : commands) r.emplace_back(c.firstVertex, c.vertexCount);
+    return r;
+}
 
 // Neighbours whose ranges touch joined, without bounds: the indices drawn, in order.
 Ranges joined(const Ranges& in) {
@@ -57,8 +62,40 @@ std::vector<render::DrawnRange> drawnInOrder(std::vector<VkDrawIndexedIndirectCo
               [](const auto& a, const auto& b) { return a.firstInstance < b.firstInstance; });
     std::vector<render::DrawnRange> d;
     for (const VkDrawIndexedIndirectCommand& c : perRecord)
-        d.push_back({positions ? c.firstInstance : 0u, c.firstIndex, c.indexCount});
+        d.push_back({positions ? c.firstInstance : 0u, c.firstIndex, c.indexCount, 0u});
     return d;
+}
+// Edge commands likewise, keyed by what the stroke shaders make of the record's LOD word.
+std::vector<render::DrawnRange> drawnInOrder(std::vector<VkDrawIndirectCommand> perRecord, bool positions,
+                                             const std::vector<uint32_t>& lod) {
+    std::sort(perRecord.begin(), perRecord.end(),
+              [](const auto& a, const auto& b) { return a.firstInstance < b.firstInstance; });
+    std::vector<render::DrawnRange> d;
+    for (const VkDrawIndirectCommand& c : perRecord)
+        d.push_back({positions ? c.firstInstance : 0u, c.firstVertex, c.vertexCount,
+                     CULL_MERGE_EDGE_KEY(lod[c.firstInstance])});
+    return d;
+}
+
+// Merged commands against the per-record ones: the same primitives (in the
+// same order when deterministic); flat, the CPU's runs exactly; hierarchical
+// (workgroups of listed objects), between the unbounded runs and one per record.
+void expectRuns(const Ranges& got, const Ranges& each, const std::vector<render::DrawnRange>& drawn,
+                bool deterministic, bool flat, const std::string& at) {
+    if (deterministic) {
+        EXPECT_EQ(joined(got), joined(each)) << at;
+    } else {
+        EXPECT_EQ(joined(sorted(got)), joined(sorted(each))) << at;
+    }
+    if (flat) {
+        const Ranges want = render::mergedRuns(drawn);
+        EXPECT_EQ(deterministic ? got : sorted(got), deterministic ? want : sorted(want)) << at;
+    } else {
+        std::vector<render::DrawnRange> unbounded = drawn;
+        for (render::DrawnRange& d : unbounded) d.position = 0;
+        EXPECT_GE(got.size(), render::mergedRuns(unbounded).size()) << at;
+        EXPECT_LE(got.size(), each.size()) << at;
+    }
 }
 
 struct TestScenes {
@@ -75,15 +112,16 @@ class MergedDraws : public test::GpuTest {};
 
 }  // namespace
 
-TEST(MergedFaceRuns, JoinTouchingRangesWithinAWorkgroupOnly) {
+TEST(MergedRuns, JoinTouchingRangesOfOneKeyWithinAWorkgroupOnly) {
     const std::vector<render::DrawnRange> d = {
         {0, 0, 30}, {1, 30, 6}, {3, 36, 9},  // a gap in records, none in indices: one run
         {4, 60, 3},                          // a gap in indices
         {63, 64, 3}, {64, 67, 3},            // touching, but across a workgroup boundary
-        {65, 70, 3}};
-    const Ranges want = {{0, 45}, {60, 3}, {64, 3}, {67, 6}};
-    EXPECT_EQ(render::mergedFaceRuns(d), want);
-    EXPECT_TRUE(render::mergedFaceRuns({}).empty());
+        {65, 70, 3},
+        {66, 73, 3, 1}};                     // touching, but another LOD key
+    const Ranges want = {{0, 45}, {60, 3}, {64, 3}, {67, 6}, {73, 3}};
+    EXPECT_EQ(render::mergedRuns(d), want);
+    EXPECT_TRUE(render::mergedRuns({}).empty());
 }
 
 TEST_F(MergedDraws, CommandsEqualTheCpuRunsOnRandomCameras) {
@@ -99,7 +137,7 @@ TEST_F(MergedDraws, CommandsEqualTheCpuRunsOnRandomCameras) {
         lod.generalizeDistance = 600.0f;
         test::Rng rng{31};
         const glm::vec3 lo = mesh->boundsMin, hi = mesh->boundsMax;
-        size_t records = 0, merged = 0;
+        size_t records = 0, merged = 0, edgeRecordsAll = 0, edgeMerged = 0;
         for (int k = 0; k < 160; ++k) {
             render::Camera cam;
             cam.eye = {rng.range(lo.x - 100, hi.x + 100), rng.range(lo.y - 100, hi.y + 100), rng.range(1.5f, 400.0f)};
@@ -112,32 +150,35 @@ TEST_F(MergedDraws, CommandsEqualTheCpuRunsOnRandomCameras) {
             const gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, n, true, deterministic);
             ctx.submitAndWait([&](VkCommandBuffer cmd) { pass.record(cmd, 0, u); });
             const auto perRecord = pass.faceCommands(0, false), runs = pass.faceCommands(0, true);
+            const auto edgeRecords = pass.edgeCommands(0, false), edgeRuns = pass.edgeCommands(0, true);
+            const std::vector<uint32_t> lodWords = pass.objectLod(0);
             const render::CullCounts c = pass.counts(0);
             const std::string at = std::string(name) + ", camera " + std::to_string(k);
             ASSERT_EQ(perRecord.size(), c.faceDraws) << at;
             ASSERT_EQ(runs.size(), c.mergedFaceDraws) << at;
-            // The same indices, in the same order when deterministic.
-            const Ranges got = rangesOf(runs), each = rangesOf(perRecord);
-            if (deterministic) {
-                EXPECT_EQ(joined(got), joined(each)) << at;
-            } else {
-                EXPECT_EQ(joined(sorted(got)), joined(sorted(each))) << at;
-            }
-            // Flat: the runs of the CPU count exactly; hierarchical (workgroups
-            // of listed objects): between the unbounded runs and one per record.
-            if (flat) {
-                const Ranges want = render::mergedFaceRuns(drawnInOrder(perRecord, true));
-                EXPECT_EQ(deterministic ? got : sorted(got), deterministic ? want : sorted(want)) << at;
-            } else {
-                EXPECT_GE(got.size(), render::mergedFaceRuns(drawnInOrder(perRecord, false)).size()) << at;
-                EXPECT_LE(got.size(), perRecord.size()) << at;
-            }
+            ASSERT_EQ(edgeRecords.size(), c.edgeDraws) << at;
+            ASSERT_EQ(edgeRuns.size(), c.mergedEdgeDraws) << at;
+            expectRuns(rangesOf(runs), rangesOf(perRecord), drawnInOrder(perRecord, flat), deterministic, flat,
+                       at + " faces");
+            expectRuns(rangesOf(edgeRuns), rangesOf(edgeRecords), drawnInOrder(edgeRecords, flat, lodWords),
+                       deterministic, flat, at + " edges");
+            // A run's first record stands for all: its LOD word draws as theirs.
+            for (const VkDrawIndirectCommand& r : edgeRuns)
+                for (const VkDrawIndirectCommand& e : edgeRecords)
+                    if (e.firstVertex >= r.firstVertex && e.firstVertex < r.firstVertex + r.vertexCount) {
+                        ASSERT_EQ(CULL_MERGE_EDGE_KEY(lodWords[e.firstInstance]),
+                                  CULL_MERGE_EDGE_KEY(lodWords[r.firstInstance])) << at;
+                    }
             records += perRecord.size();
             merged += runs.size();
+            edgeRecordsAll += edgeRecords.size();
+            edgeMerged += edgeRuns.size();
         }
         EXPECT_GT(records, 1000u) << name;
         // Consecutive buildings (and a model's parts) lie one after the other in the index buffer.
         EXPECT_LT(merged * 3, records) << name << ": " << merged << " draws for " << records << " records";
+        EXPECT_GT(edgeRecordsAll, 500u) << name;
+        EXPECT_LT(edgeMerged, edgeRecordsAll) << name << ": " << edgeMerged << " edge draws for " << edgeRecordsAll;
     }
 }
 
@@ -166,10 +207,14 @@ TEST_F(MergedDraws, EachPhaseOfAFrameDrawsTheCpuRuns) {
         ASSERT_EQ(perRecord.size(), c.faceDraws) << name;
         ASSERT_EQ(runs.size(), c.mergedFaceDraws) << name;
         const uint32_t early = c.faceDraws - c.lateFaceDraws;
+        const std::vector<uint32_t> lodWords = pass.objectLod(renderer.lastSlot());
+        EXPECT_EQ(rangesOf(pass.edgeCommands(renderer.lastSlot(), true)),
+                  render::mergedRuns(drawnInOrder(pass.edgeCommands(renderer.lastSlot(), false), true, lodWords)))
+            << name << " edges";
         const std::vector<VkDrawIndexedIndirectCommand> earlyRecords(perRecord.begin(), perRecord.begin() + early),
             lateRecords(perRecord.begin() + early, perRecord.end());
-        Ranges want = render::mergedFaceRuns(drawnInOrder(earlyRecords, true));
-        const Ranges late = render::mergedFaceRuns(drawnInOrder(lateRecords, true));
+        Ranges want = render::mergedRuns(drawnInOrder(earlyRecords, true));
+        const Ranges late = render::mergedRuns(drawnInOrder(lateRecords, true));
         EXPECT_EQ(c.mergedLateFaceDraws, late.size()) << name;
         want.insert(want.end(), late.begin(), late.end());
         EXPECT_EQ(rangesOf(runs), want) << name;
@@ -209,6 +254,8 @@ TEST_F(MergedDraws, ImagesEqualTheUnmergedOnes) {
                 EXPECT_EQ(images[0], images[1]) << at;
                 EXPECT_EQ(st[0].cull.faceDraws, st[1].cull.faceDraws) << at;
                 EXPECT_EQ(st[1].cull.mergedFaceDraws, st[1].cull.faceDraws) << at;
+                EXPECT_EQ(st[1].cull.mergedEdgeDraws, st[1].cull.edgeDraws) << at;
+                EXPECT_LE(st[0].cull.mergedEdgeDraws, st[0].cull.edgeDraws) << at;
                 if (st[0].cull.faceDraws > 2) {
                     EXPECT_LT(st[0].cull.mergedFaceDraws, st[0].cull.faceDraws) << at;
                 }
