@@ -30,6 +30,8 @@ layout(set = 0, binding = CULL_BINDING_CLUSTER_WORK, std430) buffer ClusterWork 
 
 // With CULL_FLAG_RECEIVERS (a shadow map cascade): see SHADOW_RECEIVER_GRID.
 layout(set = 0, binding = CULL_BINDING_RECEIVERS, std430) readonly buffer Receivers { uint receivers[]; };
+// See CULL_BINDING_DRAW_RANGES: what the merge step (cull_merge.glsl) joins.
+layout(set = 0, binding = CULL_BINDING_DRAW_RANGES, std430) buffer DrawRanges { uvec4 drawRanges[]; };
 
 bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
 uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
@@ -38,11 +40,11 @@ uint groupIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupI
 // The object of this invocation (>= cull.objectCount: none). Flat: one thread
 // per object. Hierarchical: one thread per listed object (those of the
 // visible clusters), densely packed.
-uint objectIndex() {
-    uint k = gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x;
+uint objectAt(uint k) {
     if (!hierarchical()) return k;
     return k < counters[CULL_COUNTER_LISTED] ? clusterWork[CLUSTER_WORK_LISTED(cull.clusterCount) + k] : 0xffffffffu;
 }
+uint objectIndex() { return objectAt(gl_GlobalInvocationID.y * gl_NumWorkGroups.x * gl_WorkGroupSize.x + gl_GlobalInvocationID.x); }
 // visibleLastFrame[clusterSeenBase() + c]: cluster c had a visible object at the end of the last frame.
 uint clusterSeenBase() { return cull.objectCount; }
 // [clusterEarlyBase() + c]: 1 when an object of cluster c was drawn in the early phase,
@@ -179,6 +181,7 @@ void writeFaceCommand(uint slot, GpuObject o, uint i) {
     faceCommands[b + 2u] = range.x;
     faceCommands[b + 3u] = 0u;           // vertexOffset
     faceCommands[b + FACE_COMMAND_OBJECT] = i;  // firstInstance: the object
+    drawRanges[i].xy = range;  // as emitted (first, count), for the merge step
 }
 
 void writeEdgeCommand(uint slot, GpuObject o, uint i) {
@@ -187,6 +190,7 @@ void writeEdgeCommand(uint slot, GpuObject o, uint i) {
     edgeCommands[b + 1u] = 1u;
     edgeCommands[b + 2u] = o.firstEdge * EDGE_QUAD_VERTICES;  // firstVertex: edge = gl_VertexIndex / EDGE_QUAD_VERTICES
     edgeCommands[b + 3u] = i;                                 // firstInstance: the object
+    drawRanges[i].zw = uvec2(edgeCommands[b + 2u], edgeCommands[b + 0u]);  // as emitted, for the merge step
 }
 
 // Hi-Z test: true when the box is certainly behind what the pyramid holds.

@@ -39,6 +39,8 @@ const std::vector<Baseline>& all() {
          [](render::Renderer& r) { r.settings().strokes = render::StrokePath::Quads; }},
         {"general-faces", "the face pass's general shader (every feature's code, chosen by uniforms)", false,
          [](render::Renderer& r) { r.settings().generalFaceShader = true; }},
+        {"unmerged", "one face draw per drawn object or part (no merged runs of contiguous draws)", false,
+         [](render::Renderer& r) { r.settings().mergeDraws = false; }},
     };
     return kAll;
 }

@@ -29,7 +29,7 @@ std::vector<ResourceUse> cullUses() {
 
 // The cull pass's edge list and LOD words, and its counts once the frame completed.
 void listEdges(FrameContext& f, const std::shared_ptr<CullPass>& cull) {
-    f.edges.indirectEdges = cull->edgeDraws(f.slot);
+    f.edges.indirectEdges = cull->drawnEdges(f.slot);
     f.edges.objectLod = cull->objectLodAddress(f.slot);
     f.onComplete.push_back([cull, slot = f.slot](FrameStats& s) { s.cull = cull->counts(slot); });
 }
@@ -78,6 +78,7 @@ void CullFramePass::record(FrameContext& f) {
     setGeometryLod(f.cull, style.geometryLod);
     setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
+    cull_->setMerge(f.settings.mergeDraws);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;
         setOcclusion(f.cull, f.cam, target.height(), style.edges, p.width(), p.height(), p.levels());
@@ -94,7 +95,7 @@ void CullFramePass::record(FrameContext& f) {
         ground = {scene.groundIndexCount(), 1, scene.groundFirstIndex(), 0, 0};
         f.faces.faces = {&ground, 1};
     }
-    f.faces.indirectFaces = cull_->faceDraws(f.slot, phase);
+    f.faces.indirectFaces = cull_->drawnFaces(f.slot, phase);
     if (!f.occlusion) listEdges(f, cull_);
 }
 
@@ -106,7 +107,7 @@ std::vector<ResourceUse> LateCullFramePass::uses(const FrameContext&) const {
 
 void LateCullFramePass::record(FrameContext& f) {
     f.gpuCull->record(f.cmd, f.slot, f.cull, CULL_PHASE_LATE);
-    f.lateFaces.indirectFaces = f.gpuCull->faceDraws(f.slot, CULL_PHASE_LATE);
+    f.lateFaces.indirectFaces = f.gpuCull->drawnFaces(f.slot, CULL_PHASE_LATE);
     listEdges(f, f.gpuCull);
 }
 

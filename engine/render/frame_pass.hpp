@@ -46,6 +46,7 @@ struct FrameSettings {
     // it and chosen by the uniforms (off: a variant per style holding only
     // what the style uses; the same images, faster on lavapipe).
     bool generalFaceShader = false;
+    bool mergeDraws = true;     // consecutive contiguous face draws merged into one (off: one draw per record)
 };
 
 // What passes share within one frame.
