@@ -183,8 +183,13 @@ bool occluded(vec3 lo, vec3 hi) {
     uvMax = clamp(uvMax, 0.0, 1.0);
     vec2 base = cull.pyramidSize;
     vec2 size = (uvMax - uvMin) * base;
-    // The level where the footprint spans at most 2x2 texels.
+    // The level where the footprint spans at most 2x2 texels. The pyramid
+    // stops at PYRAMID_MAX_LEVELS (depth_pyramid.hpp): a box that would
+    // need a level past its deepest is tested there while it spans at
+    // most 3x3 texels, and beyond that not at all (a box that large on
+    // screen is rarely hidden whole, and never wrongly culled).
     int level = int(ceil(log2(max(max(size.x, size.y), 1.0))));
+    if (level > int(cull.pyramidLevels)) return false;
     level = clamp(level, 0, int(cull.pyramidLevels) - 1);
     // Level size from the base, not textureSize(): llvmpipe (Mesa 22.3)
     // answers textureSize(sampler, lod) with the base size for every lod.

@@ -1,5 +1,5 @@
 #version 460
-// Depth pyramid level 0 from a single-sample depth buffer.
+// Depth pyramid (every level) from a single-sample depth buffer.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(set = 0, binding = 0) uniform sampler2D depthImage;

@@ -1,5 +1,5 @@
 #version 460
-// Depth pyramid level 0 from a multisampled depth buffer: the farthest sample.
+// Depth pyramid (every level) from a multisampled depth buffer: level 0 takes the farthest sample.
 #extension GL_GOOGLE_include_directive : require
 #include "shared_types.h"
 layout(set = 0, binding = 0) uniform sampler2DMS depthImage;

@@ -417,8 +417,13 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTERS 20
 
 // Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
-// dispatch per level, workgroups of PYRAMID_GROUP_SIZE x PYRAMID_GROUP_SIZE texels.
-#define PYRAMID_GROUP_SIZE 8
+// dispatch for every level, workgroups of PYRAMID_GROUP_SIZE x
+// PYRAMID_GROUP_SIZE threads, each a tile of PYRAMID_TILE base texels a
+// side; at most PYRAMID_MAX_LEVELS levels (the shader's tile depth: 4x4
+// texels a thread, then four halvings in shared memory).
+#define PYRAMID_GROUP_SIZE 16
+#define PYRAMID_TILE (4u * PYRAMID_GROUP_SIZE)
+#define PYRAMID_MAX_LEVELS 7u
 #define PYRAMID_PUSH_SIZE 16
 VEDUTE_STRUCT(PyramidPush) {  // push constants
     uvec2 srcSize;  // texels of the level below (level 0: pixels of the depth buffer)

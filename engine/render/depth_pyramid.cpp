@@ -18,7 +18,7 @@ uint32_t floorPow2(uint32_t v) {
     return p;
 }
 
-constexpr uint32_t kGroup = PYRAMID_GROUP_SIZE;  // local size of the depth_pyramid shaders
+constexpr uint32_t kTile = PYRAMID_TILE;  // base texels a side per workgroup of the pyramid shader
 
 }  // namespace
 
@@ -34,8 +34,9 @@ DepthPyramid::DepthPyramid(vk::Context& ctx, const vk::Image& depth)
       width_(std::max(floorPow2(srcWidth_) / 2, 1u)),
       height_(std::max(floorPow2(srcHeight_) / 2, 1u)),
       multisampled_(depth.desc().samples != VK_SAMPLE_COUNT_1_BIT) {
+    // As deep as the late cull tests (see PYRAMID_MAX_LEVELS), at most down to 1x1.
     levels_ = 1;
-    while ((std::max(width_, height_) >> levels_) > 0) ++levels_;
+    while ((std::max(width_, height_) >> levels_) > 0 && levels_ < PYRAMID_MAX_LEVELS) ++levels_;
     image_ = vk::Image(ctx, {width_, height_, VK_FORMAT_R32_SFLOAT,
                              VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
                              VK_SAMPLE_COUNT_1_BIT, levels_},
@@ -63,20 +64,27 @@ DepthPyramid::DepthPyramid(vk::Context& ctx, const vk::Image& depth)
 
     const VkShaderStageFlags cs = VK_SHADER_STAGE_COMPUTE_BIT;
     layout_ = vk::createSetLayout(ctx, {{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1, cs, nullptr},
-                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1, cs, nullptr}});
-    pool_ = vk::createPool(ctx, levels_,
-                           {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, levels_}, {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, levels_}});
+                                        {1, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, PYRAMID_MAX_LEVELS, cs, nullptr}});
+    pool_ = vk::createPool(ctx, 1,
+                           {{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1},
+                            {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, PYRAMID_MAX_LEVELS}});
     pipelineLayout_ = vk::createPipelineLayout(ctx, {layout_.get()}, {{cs, 0, sizeof(gpu::PyramidPush)}});
-    base_ = vk::createComputePipeline(ctx, pipelineLayout_.get(),
-                                      multisampled_ ? "depth_pyramid_base_ms.comp" : "depth_pyramid_base.comp");
-    reduce_ = vk::createComputePipeline(ctx, pipelineLayout_.get(), "depth_pyramid_reduce.comp");
-    for (uint32_t l = 0; l < levels_; ++l) {
-        VkDescriptorSet set = vk::allocateSet(ctx, pool_.get(), layout_.get());
-        if (l == 0) vk::writeSampledImage(ctx, set, 0, sampler_.get(), depthView_);
-        else vk::writeSampledImage(ctx, set, 0, sampler_.get(), levelViews_[l - 1].get(), VK_IMAGE_LAYOUT_GENERAL);
-        vk::writeStorageImage(ctx, set, 1, levelViews_[l].get());
-        sets_.push_back(set);
-    }
+    build_ = vk::createComputePipeline(ctx, pipelineLayout_.get(),
+                                       multisampled_ ? "depth_pyramid_base_ms.comp" : "depth_pyramid_base.comp");
+    set_ = vk::allocateSet(ctx, pool_.get(), layout_.get());
+    vk::writeSampledImage(ctx, set_, 0, sampler_.get(), depthView_);
+    // Every element written: levels past the last (a small target) repeat
+    // it, and the shader never stores to them.
+    std::vector<VkDescriptorImageInfo> images;
+    for (uint32_t l = 0; l < PYRAMID_MAX_LEVELS; ++l)
+        images.push_back({VK_NULL_HANDLE, levelViews_[std::min(l, levels_ - 1)].get(), VK_IMAGE_LAYOUT_GENERAL});
+    VkWriteDescriptorSet w{VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET};
+    w.dstSet = set_;
+    w.dstBinding = 1;
+    w.descriptorCount = uint32_t(images.size());
+    w.descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_IMAGE;
+    w.pImageInfo = images.data();
+    vkUpdateDescriptorSets(dev, 1, &w, 0, nullptr);
     // GENERAL from the start and for good: the cull pass's descriptor
     // points at it in every dispatch, before and after this frame's build.
     ctx.submitAndWait([&](VkCommandBuffer cmd) {
@@ -95,21 +103,16 @@ void DepthPyramid::build(VkCommandBuffer cmd) const {
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT);
     // The whole chain is rewritten, once last frame's late cull has read it.
     vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT);
-    uint32_t sw = srcWidth_, sh = srcHeight_;
-    for (uint32_t l = 0; l < levels_; ++l) {
-        uint32_t dw = std::max(width_ >> l, 1u), dh = std::max(height_ >> l, 1u);
-        gpu::PyramidPush push{{sw, sh}, {dw, dh}};
-        vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, l == 0 ? base_.get() : reduce_.get());
-        vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &sets_[l], 0,
-                                nullptr);
-        vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
-        vkCmdDispatch(cmd, (dw + kGroup - 1) / kGroup, (dh + kGroup - 1) / kGroup, 1);
-        // Each level is read by the next one and, at the end, by the cull pass.
-        vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute,
-                          VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
-        sw = dw;
-        sh = dh;
-    }
+    // One dispatch for every level (depth_pyramid_base.glsl): a thread-pool
+    // hand-off on llvmpipe per dispatch, so not one per level.
+    gpu::PyramidPush push{{srcWidth_, srcHeight_}, {width_, height_}};
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, build_.get());
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &set_, 0, nullptr);
+    vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof push, &push);
+    vkCmdDispatch(cmd, (width_ + kTile - 1) / kTile, (height_ + kTile - 1) / kTile, 1);
+    // Read by the cull pass.
+    vk::memoryBarrier(cmd, compute, VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, compute,
+                      VK_ACCESS_2_SHADER_SAMPLED_READ_BIT | VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     vk::imageBarrier(cmd, depth_, VK_IMAGE_ASPECT_DEPTH_BIT, VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL,
                      VK_IMAGE_LAYOUT_DEPTH_ATTACHMENT_OPTIMAL, compute, VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, depthStages,
                      VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT | VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT);

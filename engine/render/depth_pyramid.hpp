@@ -3,7 +3,9 @@
 // pixels it covers, built in compute from a target's depth buffer. The base
 // is half the largest power of two not above the target size in each axis,
 // so every level halves exactly; a base texel takes the minimum over every
-// pixel (and sample) it touches, which keeps the test conservative.
+// pixel (and sample) it touches, which keeps the test conservative. At most
+// PYRAMID_MAX_LEVELS levels, built in one dispatch: the late cull leaves
+// boxes wider than the deepest level's texels untested (visible).
 #pragma once
 
 #include "vk/handle.hpp"
@@ -44,8 +46,8 @@ private:
     vk::DescriptorSetLayout layout_;
     vk::DescriptorPool pool_;
     vk::PipelineLayout pipelineLayout_;
-    vk::Pipeline base_, reduce_;
-    std::vector<VkDescriptorSet> sets_;  // one per level
+    vk::Pipeline build_;
+    VkDescriptorSet set_ = VK_NULL_HANDLE;
 };
 
 }  // namespace vedute::render

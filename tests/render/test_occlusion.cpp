@@ -67,14 +67,15 @@ render::Style edgeStyle() {
 // A synthetic city, and two renderers over one target: occlusion culling on
 // ("with") and off ("without").
 struct CitySetup {
-    CitySetup(uint64_t buildings, uint64_t seed, VkSampleCountFlagBits samples)
+    CitySetup(uint64_t buildings, uint64_t seed, VkSampleCountFlagBits samples, uint32_t width = 256,
+              uint32_t height = 160)
         : city([&] {
               city::GeneratorConfig cfg;
               cfg.buildings = buildings;
               cfg.seed = seed;
               return city::generateCity(cfg);
           }()),
-          mesh(city::meshCity(city)), scene(test::gpu(), mesh), target(test::gpu(), 256, 160, samples),
+          mesh(city::meshCity(city)), scene(test::gpu(), mesh), target(test::gpu(), width, height, samples),
           with(test::gpu(), target.formats()), without(test::gpu(), target.formats()) {
         without.settings().occlusion = false;
     }
@@ -221,6 +222,30 @@ TEST_F(Occlusion, AFrameWithoutHistoryDrawsTheFacesOnce) {
     EXPECT_GT(third.cull.occluded, 0u) << "street level hides buildings behind others";
     EXPECT_LT(toneCounts(third).inputAssemblyPrimitives, a.inputAssemblyPrimitives);
     EXPECT_EQ(differingPixels(occlusionImage, target.read()), 0u);
+}
+
+// At 1024x576 the pyramid stops short of 1x1 (PYRAMID_MAX_LEVELS of a full
+// 10): boxes wider than the deepest level allows are left untested. Over a
+// moving street camera nothing visible is culled (every picture equals the
+// one without occlusion culling), and the shallower pyramid still hides
+// buildings.
+TEST_F(Occlusion, TheShallowPyramidNeverCullsAVisibleObject) {
+    CitySetup w(1500, 7, VK_SAMPLE_COUNT_1_BIT, 1024, 576);
+    auto& [c, mesh, scene, target, with, without] = w;
+    render::Style style = edgeStyle();
+    render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
+    const glm::vec3 step = (cam.target - cam.eye) * 0.05f;
+    uint32_t occludedTotal = 0;
+    for (int frame = 0; frame < 5; ++frame) {
+        render::FrameStats s = with.renderOffscreen(target, scene, cam, style);
+        auto a = target.read();
+        without.renderOffscreen(target, scene, cam, style);
+        EXPECT_EQ(differingPixels(a, target.read()), 0u) << "frame " << frame;
+        if (frame > 0) occludedTotal += s.cull.occluded;
+        cam.eye += step;
+        cam.target += step;
+    }
+    EXPECT_GT(occludedTotal, 0u) << "the shallow pyramid still hides buildings";
 }
 
 }  // namespace
