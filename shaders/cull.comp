@@ -14,7 +14,8 @@
 // then CULL_PHASE_LATE after the depth pyramid of the early faces is
 // built; see shared_types.h). Edge commands are written only by the late
 // (or single) dispatch, for every object drawn in either phase, so strokes
-// stay in object order whatever the phases.
+// stay in object order whatever the phases. A still frame
+// (CULL_PHASE_STILL) runs once, from the last frame's visibility.
 #extension GL_GOOGLE_include_directive : require
 #include "cull_common.glsl"
 
@@ -96,6 +97,12 @@ void main() {
             // Drawn early but now hidden: its faces were drawn, its strokes
             // still come (they are depth-tested); next frame it waits for the late test.
             inside = visible || drawnEarly;
+        } else if (phase == CULL_PHASE_STILL) {
+            // Nothing moved since the late test left it out: still hidden.
+            if (inside && visibleLastFrame[i] == 0u) {
+                inside = false;
+                atomicAdd(counters[CULL_COUNTER_OCCLUDED], 1u);
+            }
         } else if (phase == CULL_PHASE_SINGLE) {
             // The next frame's early phase starts from what this one drew: a
             // frame without that history needs no early phase (one face pass).

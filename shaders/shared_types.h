@@ -287,6 +287,10 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_PHASE_SINGLE 0u
 #define CULL_PHASE_EARLY 1u
 #define CULL_PHASE_LATE 2u
+// A still frame (camera, scene and culling as last frame, whose visibility
+// the late phase refined): like SINGLE, but only objects visible last frame
+// are drawn (the others count as occluded); visibility is kept as it is.
+#define CULL_PHASE_STILL 3u
 
 // Edge LOD tiers (paper section 5).
 #define TIER_FULL 0u     // start + middle + end textures

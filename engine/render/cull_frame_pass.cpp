@@ -13,6 +13,7 @@
 #include "vk/deletion_queue.hpp"
 
 #include <algorithm>
+#include <cstring>
 
 namespace vedute::render {
 
@@ -45,6 +46,31 @@ void DirectDraws::list(FrameContext& f) {
     if (edges > 0) f.edges.edges = {&edges_[k], 1};
 }
 
+bool CullFramePass::Inputs::operator==(const Inputs& o) const {
+    return scene == o.scene && target == o.target && hierarchical == o.hierarchical &&
+           std::memcmp(&cull, &o.cull, sizeof cull) == 0;
+}
+
+bool CullFramePass::stillFrame(const FrameContext& f, const Inputs& now) const {
+    return f.occlusion && f.settings.stillReuse && refined_ && cull_->hasHistory() && now == last_;
+}
+
+namespace {
+
+// The cull uniforms of the frame, before the pyramid's (set once it exists).
+gpu::CullUniforms frameCullUniforms(const FrameContext& f) {
+    const Style& style = f.style;
+    gpu::CullUniforms u =
+        cullUniforms(f.cam, f.target.width(), f.target.height(), style.edges.lod, f.scene.objects().count(), true,
+                     f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
+                     strokeReachM(style.edges));
+    setHeightScale(u, style.heightScale);
+    setShadowReach(u, style.shadows, lightDirection(style.light, f.cam));
+    return u;
+}
+
+}  // namespace
+
 void CullFramePass::prepare(FrameContext& f) {
     const vk::EnabledFeatures& dev = f.ctx.features();
     f.gpuDriven = f.settings.culling && f.scene.objects().count() > 0 && dev.drawIndirectCount &&
@@ -58,7 +84,13 @@ void CullFramePass::prepare(FrameContext& f) {
         if (!pipelines_) pipelines_ = std::make_shared<const CullPipelines>(f.ctx, true);
         cull_ = std::make_shared<CullPass>(f.ctx, f.scene, true, pipelines_);
     }
-    f.occlusion = f.occlusion && cull_->hasHistory();
+    f.cull = frameCullUniforms(f);
+    const Inputs now{f.scene.id(), f.target.id(), f.settings.hierarchical, f.cull};
+    still_ = stillFrame(f, now);
+    f.occlusion = f.occlusion && cull_->hasHistory() && !still_;
+    refined_ = f.occlusion || still_;
+    last_ = now;
+    f.stats.stillFrame = still_;
     f.gpuCull = cull_;
 }
 
@@ -68,22 +100,16 @@ std::vector<ResourceUse> CullFramePass::uses(const FrameContext& f) const {
 
 void CullFramePass::record(FrameContext& f) {
     if (!f.gpuDriven) return everything_.list(f);
-    const Style& style = f.style;
     const OffscreenTarget& target = f.target;
-    f.cull = cullUniforms(f.cam, target.width(), target.height(), style.edges.lod, f.scene.objects().count(), true,
-                          f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
-                          strokeReachM(style.edges));
-    setHeightScale(f.cull, style.heightScale);
-    setShadowReach(f.cull, style.shadows, lightDirection(style.light, f.cam));
     cull_->setHierarchical(f.settings.hierarchical);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;
-        setOcclusion(f.cull, f.cam, target.height(), style.edges, p.width(), p.height(), p.levels());
+        setOcclusion(f.cull, f.cam, target.height(), f.style.edges, p.width(), p.height(), p.levels());
         cull_->setPyramid(f.slot, p.view(), p.sampler());
     } else {
         cull_->setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);
     }
-    const uint32_t phase = f.occlusion ? CULL_PHASE_EARLY : CULL_PHASE_SINGLE;
+    const uint32_t phase = f.occlusion ? CULL_PHASE_EARLY : still_ ? CULL_PHASE_STILL : CULL_PHASE_SINGLE;
     cull_->record(f.cmd, f.slot, f.cull, phase);
     // The ground is drawn directly, once a frame, before the objects.
     const SceneBuffers& scene = f.scene;

@@ -11,6 +11,14 @@
 // phase would draw only the ground and the late phase every face, at the
 // cost of two face passes. The single phase records what it drew for the
 // next frame.
+//
+// A still frame (camera, target, scene and every culling input equal to the
+// last frame's, and that frame's visibility refined by a late phase, or by
+// a still frame after one) needs neither the pyramid nor the late phase:
+// what was hidden stays hidden, so one phase draws last frame's visible
+// objects, faces and edges (CULL_PHASE_STILL). The test is on the host:
+// the cull uniforms, which hold the view and the style's culling values,
+// compared byte for byte.
 #pragma once
 
 #include "render/frame_pass.hpp"
@@ -43,10 +51,22 @@ public:
     void record(FrameContext& f) override;
 
 private:
+    // What a frame's visibility depends on (see the still frame above).
+    struct Inputs {
+        uint64_t scene = 0, target = 0;
+        bool hierarchical = false;
+        gpu::CullUniforms cull{};
+        bool operator==(const Inputs& o) const;
+    };
+    bool stillFrame(const FrameContext& f, const Inputs& now) const;
+
     std::shared_ptr<CullPass> cull_;  // for the scene last drawn GPU-driven
     std::shared_ptr<const CullPipelines> pipelines_;  // every scene's (cull_pipelines.hpp)
     DirectDraws everything_;          // culling off
     std::array<VkDrawIndexedIndirectCommand, kFramesInFlight> ground_{};  // per slot
+    Inputs last_;          // the last GPU-driven frame's
+    bool refined_ = false;  // its visibility came from a late phase (or a still frame after one)
+    bool still_ = false;    // this frame is a still frame
 };
 
 class LateCullFramePass final : public FramePass {

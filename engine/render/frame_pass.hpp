@@ -42,6 +42,9 @@ struct FrameSettings {
     bool occlusion = true;      // two-phase Hi-Z occlusion culling (also the style flag edges.lod.occlusion_culling)
     bool hierarchical = true;   // clusters (a patch's buildings) tested before their objects
     StrokePath strokes = StrokePath::Quads;
+    // With occlusion: a frame whose camera, scene and culling equal the last
+    // one's reuses its visibility (one phase, no pyramid); off: two phases always.
+    bool stillReuse = true;
 };
 
 // What passes share within one frame.

@@ -52,6 +52,10 @@ struct FrameStats {
     std::vector<vk::PassPipelineCounts> pipeline;
     bool computeStrokes = false;  // the strokes were drawn by the compute stroke path
     StrokeBinCounts strokeBins;   // its binning, when computeStrokes
+    // Camera, scene and culling unchanged since a frame whose visibility the
+    // late phase refined: one phase drew last frame's visible objects, no
+    // pyramid, no late phase (CULL_PHASE_STILL).
+    bool stillFrame = false;
 };
 
 }  // namespace vedute::render

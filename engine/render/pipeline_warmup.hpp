@@ -36,7 +36,9 @@ WarmUpResult warmUpPipelines(Renderer& renderer, OffscreenTarget& target, const 
                              bool expandedEdges = false);
 
 // Frames a warm-up renders: the first frame of a scene (one cull phase, no
-// history), then one with history (early and late phases, the real pyramid).
-inline constexpr uint32_t kWarmUpFrames = 2;
+// history), then one with history (early and late phases, the real pyramid),
+// then a still frame (one phase from that visibility: the cull shaders'
+// phase is a push constant, which llvmpipe compiles into a variant of its own).
+inline constexpr uint32_t kWarmUpFrames = 3;
 
 }  // namespace vedute::render

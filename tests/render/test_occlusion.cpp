@@ -248,4 +248,57 @@ TEST_F(Occlusion, TheShallowPyramidNeverCullsAVisibleObject) {
     EXPECT_GT(occludedTotal, 0u) << "the shallow pyramid still hides buildings";
 }
 
+// A still camera (issue 14, fixed cost): once a late phase has refined
+// what is visible, the next frames with the same camera, scene and style
+// run one phase from that visibility, with no pyramid and no late phase,
+// and every picture, strokes included (LOD on), equals the first frame's.
+// The camera moving again brings both phases back.
+TEST_F(Occlusion, AStillCameraKeepsTheFirstPictureWithoutThePyramid) {
+    CitySetup w(1500, 5, VK_SAMPLE_COUNT_1_BIT);
+    auto& [c, mesh, scene, target, with, without] = w;
+    const render::Style style = render::loadStyle("panorama");
+    render::Camera cam = render::presetCamera(render::CameraPreset::Street, render::framingOf(c), 1.6f);
+    auto ran = [](const render::FrameStats& s, const std::string& pass) {
+        for (const auto& p : s.passes)
+            if (p.name == pass) return true;
+        return false;
+    };
+    const render::FrameStats first = with.renderOffscreen(target, scene, cam, style);
+    const auto firstImage = target.read();
+    EXPECT_FALSE(first.stillFrame) << "no history yet";
+    render::FrameStats refined, still;
+    for (int frame = 1; frame < 5; ++frame) {
+        const render::FrameStats s = with.renderOffscreen(target, scene, cam, style);
+        EXPECT_EQ(differingPixels(firstImage, target.read()), 0u) << "frame " << frame;
+        EXPECT_EQ(s.cull.faceDraws + s.cull.frustumCulled + s.cull.occluded + s.cull.generalizedAway,
+                  scene.objects().count());
+        if (frame == 1) {
+            EXPECT_FALSE(s.stillFrame) << "the first frame's visibility is not refined by a late phase";
+            EXPECT_TRUE(ran(s, "hiz"));
+            refined = s;
+            continue;
+        }
+        EXPECT_TRUE(s.stillFrame) << "frame " << frame;
+        EXPECT_FALSE(ran(s, "hiz")) << "frame " << frame;
+        EXPECT_FALSE(ran(s, "cull_late")) << "frame " << frame;
+        EXPECT_GT(s.cull.occluded, 0u) << "what was hidden stays hidden";
+        EXPECT_LE(s.cull.faceDraws, refined.cull.faceDraws) << "the refined set, not the early guess";
+        EXPECT_LE(s.cull.edgeDraws, refined.cull.edgeDraws);
+        if (frame == 2) still = s;
+        EXPECT_EQ(s.cull.faceDraws, still.cull.faceDraws) << "every still frame draws the same";
+        EXPECT_EQ(s.cull.edgesDrawn, still.cull.edgesDrawn);
+    }
+    // Moving on: both phases again, and the picture the unculled renderer draws.
+    cam.eye += (cam.target - cam.eye) * 0.05f;
+    const render::FrameStats moved = with.renderOffscreen(target, scene, cam, style);
+    EXPECT_FALSE(moved.stillFrame);
+    EXPECT_TRUE(ran(moved, "hiz"));
+    const auto movedImage = target.read();
+    without.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(differingPixels(movedImage, target.read()), 0u);
+    // Turned off, a still camera runs both phases every frame.
+    with.settings().stillReuse = false;
+    for (int frame = 0; frame < 2; ++frame) EXPECT_FALSE(with.renderOffscreen(target, scene, cam, style).stillFrame);
+}
+
 }  // namespace

@@ -60,14 +60,15 @@ TEST_F(Renderer, TimestampsReportTheTonePassAndFramesRepeatExactly) {
         render::FrameStats s = renderer.renderOffscreen(target, scene, cam, style);
         // The first frame has no history of what was visible: one cull and
         // one face pass. Then two-phase occlusion culling: early cull and
-        // faces, depth pyramid, late cull and faces. Then the read-back (no
+        // faces, depth pyramid, late cull and faces. Then, the camera still,
+        // one phase again from that visibility. Then the read-back (no
         // edges in this style).
         const std::vector<std::string> names =
-            i == 0 ? std::vector<std::string>{"cull", "tone", "readback"}
+            i != 1 ? std::vector<std::string>{"cull", "tone", "readback"}
                    : std::vector<std::string>{"cull", "tone", "hiz", "cull_late", "tone_late", "readback"};
         ASSERT_EQ(s.passes.size(), names.size());
         for (size_t k = 0; k < names.size(); ++k) EXPECT_EQ(s.passes[k].name, names[k]);
-        EXPECT_GT(s.passes[1].ms + (i == 0 ? 0.0 : s.passes[4].ms), 0.0);
+        EXPECT_GT(s.passes[1].ms + (i != 1 ? 0.0 : s.passes[4].ms), 0.0);
         double sum = 0;
         for (const auto& p : s.passes) sum += p.ms;
         EXPECT_LE(sum, s.wallMs * 1.01 + 0.05);  // GPU passes fit in the frame
@@ -137,10 +138,11 @@ TEST_F(Renderer, PipelinedFramesReportStatisticsAFrameLate) {
         EXPECT_GT(s->frame, lastSeen) << "newer every time";
         lastSeen = s->frame;
         EXPECT_EQ(s->cull.faceDraws, want.cull.faceDraws);
-        // The reference is a first frame (one face pass); later frames have
-        // history and two phases.
-        if (s->frame == 1) EXPECT_EQ(s->passes.size(), want.passes.size());
-        else EXPECT_EQ(s->passes.size(), want.passes.size() + 3);
+        // The reference is a first frame (one face pass); the second has
+        // history and two phases; the later ones, the camera still, one
+        // phase from the second's visibility.
+        if (s->frame == 2) EXPECT_EQ(s->passes.size(), want.passes.size() + 3);
+        else EXPECT_EQ(s->passes.size(), want.passes.size());
         EXPECT_GT(s->gpuMs, 0.0);
     }
     EXPECT_GE(reports, 2);  // the slot reused two frames later was waited for, at the latest

@@ -49,17 +49,22 @@ TEST_F(ShadowCulling, ABuildingOutOfViewCastsItsShadowIntoIt) {
         EXPECT_TRUE(render::cullObject(objects[0], u).visible) << "kept for its shadow";
         EXPECT_FALSE(render::cullObject(objects[1], u).visible) << "a shadow that misses the view is still culled";
 
-        const Frame on = render1(mesh, cam, style, W, H, true, 3);  // frames 2-3: both occlusion phases
         const Frame off = render1(mesh, cam, style, W, H, false);
-        EXPECT_TRUE(on.stats.gpuDriven);
-        EXPECT_TRUE(on.stats.occlusion);
-        EXPECT_EQ(on.stats.cull.faceDraws, 1u) << "the caster only";
-        EXPECT_EQ(differingPixels(on.img, off.img), 0u) << "culling on and off";
-        const glm::vec3 lit = rgb(off.img, int(W) - 2, 2);
-        size_t shadowed = 0;
-        for (uint32_t y = 0; y < H; ++y)
-            for (uint32_t x = 0; x < W; ++x) shadowed += difference(rgb(on.img, int(x), int(y)), lit) > 0.05f;
-        EXPECT_GT(shadowed, 500u) << "the shadow is drawn inside the view";
+        // Frame 2: both occlusion phases; frame 3: a still frame after them (last frame's visibility).
+        for (int frames : {2, 3}) {
+            SCOPED_TRACE(frames);
+            const Frame on = render1(mesh, cam, style, W, H, true, frames);
+            EXPECT_TRUE(on.stats.gpuDriven);
+            EXPECT_EQ(on.stats.occlusion, frames == 2);
+            EXPECT_EQ(on.stats.stillFrame, frames == 3);
+            EXPECT_EQ(on.stats.cull.faceDraws, 1u) << "the caster only";
+            EXPECT_EQ(differingPixels(on.img, off.img), 0u) << "culling on and off";
+            const glm::vec3 lit = rgb(off.img, int(W) - 2, 2);
+            size_t shadowed = 0;
+            for (uint32_t y = 0; y < H; ++y)
+                for (uint32_t x = 0; x < W; ++x) shadowed += difference(rgb(on.img, int(x), int(y)), lit) > 0.05f;
+            EXPECT_GT(shadowed, 500u) << "the shadow is drawn inside the view";
+        }
     }
 }
 
