@@ -418,6 +418,10 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters
 #define CULL_COUNTER_EDGES_FULL 15   // of CULL_COUNTER_EDGES, those of full-tier objects
 #define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
+// Tickets (cull_common.glsl's lastInvocation()): the cluster test's and the
+// deterministic classify step's last invocation runs the scan; back to 0 after.
+#define CULL_COUNTER_CLUSTER_TICKET 17
+#define CULL_COUNTER_OBJECT_TICKET 18
 #define CULL_COUNTERS 20
 
 // Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
