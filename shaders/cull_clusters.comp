@@ -13,15 +13,15 @@
 
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
-void main() {
+void testCluster(uint c) {
     const uint C = cull.clusterCount;
-    const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
-    if (c >= C) return;
     const uint flags = cull.flags;
-    // Whether an object of it was visible at the end of the last frame;
-    // cull.comp records this frame's afresh after the early phase.
+    // Whether an object of it was visible at the end of the last frame. The
+    // early and still phases draw only from that visibility; the late and
+    // single ones record this frame's afresh (cull.comp sets the word).
     const bool seen = visibleLastFrame[clusterSeenBase() + c] != 0u;
-    if (cullPush.phase != CULL_PHASE_EARLY) visibleLastFrame[clusterSeenBase() + c] = 0u;
+    const bool reuses = cullPush.phase == CULL_PHASE_EARLY || cullPush.phase == CULL_PHASE_STILL;
+    if (!reuses) visibleLastFrame[clusterSeenBase() + c] = 0u;
     GpuCluster k = loadCluster(c);  // height-scaled bounds
     vec3 lo = k.boxMin, hi = k.boxMax;  // with ground shadows: grown by its objects' shadows
     if (shadowsOn()) growClusterByShadow(lo, hi, k.base, k.hasLandmark != 0u);
@@ -69,12 +69,41 @@ void main() {
         // A shadow map cascade: a cluster none of whose shadows reach a receiver.
         visible = visible && castsOnReceivers(lo, hi);
     }
-    // The early phase draws only objects visible last frame: a cluster with
-    // none of them is kept for the late phase without listing its objects.
-    const bool listed = visible && (seen || cullPush.phase != CULL_PHASE_EARLY);
+    // The early (and still) phase draws only objects visible last frame: a
+    // cluster with none of them is not listed; the late phase takes it up
+    // (early), or its objects stay hidden (still: nothing moved).
+    const bool listed = visible && (seen || !reuses);
     clusterWork[c] = listed ? k.objectCount : 0u;
-    if (visible && !listed) clusterWork[clusterEarlyBase() + c] = 2u;
+    if (visible && !listed && cullPush.phase == CULL_PHASE_EARLY) clusterWork[clusterEarlyBase() + c] = 2u;
+    if (visible && !listed && cullPush.phase == CULL_PHASE_STILL)
+        atomicAdd(counters[CULL_COUNTER_OCCLUDED], k.objectCount - k.splitObjects);
     if (listed) atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before
     if (visible) atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
     else atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount - k.splitObjects);
+}
+
+// Step 2, folded in (it was a dispatch of its own, one workgroup: a
+// thread-pool hand-off on llvmpipe): the last invocation to finish turns
+// the listed objects per cluster group into exclusive prefix sums, and
+// writes the total and the indirect dispatch of the object passes (64
+// listed objects a workgroup, spread over y past 65,535 workgroups).
+void scanClusterGroups() {
+    const uint C = cull.clusterCount, G = clusterGroups();
+    uint run = 0u;
+    for (uint g = 0u; g < G; ++g) {
+        clusterWork[CLUSTER_WORK_BASES(C) + g] = run;
+        run += atomicOr(clusterWork[CLUSTER_WORK_SUMS(C) + g], 0u);  // others' atomics: read as one
+    }
+    counters[CULL_COUNTER_LISTED] = run;
+    uint groups = CULL_GROUPS(run);
+    uint x = min(groups, 65535u);
+    counters[CULL_COUNTER_DISPATCH] = x;
+    counters[CULL_COUNTER_DISPATCH + 1] = x == 0u ? 1u : (groups + x - 1u) / x;
+    counters[CULL_COUNTER_DISPATCH + 2] = 1u;
+}
+
+void main() {
+    const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
+    if (c < cull.clusterCount) testCluster(c);
+    if (lastInvocation(CULL_COUNTER_CLUSTER_TICKET)) scanClusterGroups();
 }

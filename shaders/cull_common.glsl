@@ -1,5 +1,5 @@
-// Shared by the cull pass's shaders (cull.comp, cull_scan.comp,
-// cull_scatter.comp, cull_cluster*.comp): bindings and the per-object decision.
+// Shared by the cull pass's shaders (cull.comp, cull_scatter.comp,
+// cull_cluster*.comp): bindings and the per-object decision.
 #include "shared_types.h"
 #include "height_scale.glsl"
 
@@ -157,6 +157,8 @@ uvec2 faceRange(uint i) {
     if (cull.coarseBelowPx <= 0.0 || (o.flags & OBJECT_FLAG_LANDMARK) != 0u) return full;
     const GpuObject whole = loadObject((o.flags & OBJECT_FLAG_PART) != 0u ? o.identity : i);
     bool ortho = (cull.flags & CULL_FLAG_ORTHO) != 0u;
+    // Coarse forms leave out faces looking down at the object's ground: not from below it.
+    if (!ortho && cull.eye.z <= whole.ground) return full;
     float dist = ortho ? 1.0 : max(length(whole.sphere.xyz - cull.eye), 1e-3);
     return lodPixels(whole, dist, ortho) < cull.coarseBelowPx ? uvec2(o.coarseFirstIndex, o.coarseIndexCount) : full;
 }
@@ -186,11 +188,12 @@ void writeFaceCommand(uint slot, GpuObject o, uint i) {
 
 void writeEdgeCommand(uint slot, GpuObject o, uint i) {
     uint b = slot * EDGE_COMMAND_WORDS;
-    edgeCommands[b + 0u] = o.edgeCount * EDGE_QUAD_VERTICES;  // vertexCount
+    const uvec2 range = uvec2(o.firstEdge, o.edgeCount) * EDGE_QUAD_VERTICES;  // (first, count) vertices
+    edgeCommands[b + 0u] = range.y;  // vertexCount
     edgeCommands[b + 1u] = 1u;
-    edgeCommands[b + 2u] = o.firstEdge * EDGE_QUAD_VERTICES;  // firstVertex: edge = gl_VertexIndex / EDGE_QUAD_VERTICES
-    edgeCommands[b + 3u] = i;                                 // firstInstance: the object
-    drawRanges[i].zw = uvec2(edgeCommands[b + 2u], edgeCommands[b + 0u]);  // as emitted, for the merge step
+    edgeCommands[b + 2u] = range.x;  // firstVertex: edge = gl_VertexIndex / EDGE_QUAD_VERTICES
+    edgeCommands[b + 3u] = i;        // firstInstance: the object
+    drawRanges[i].zw = range;        // as emitted, for the merge step
 }
 
 // Hi-Z test: true when the box is certainly behind what the pyramid holds.
@@ -220,8 +223,13 @@ bool occluded(vec3 lo, vec3 hi) {
     uvMax = clamp(uvMax, 0.0, 1.0);
     vec2 base = cull.pyramidSize;
     vec2 size = (uvMax - uvMin) * base;
-    // The level where the footprint spans at most 2x2 texels.
+    // The level where the footprint spans at most 2x2 texels. The pyramid
+    // stops at PYRAMID_MAX_LEVELS (depth_pyramid.hpp): a box that would
+    // need a level past its deepest is tested there while it spans at
+    // most 3x3 texels, and beyond that not at all (a box that large on
+    // screen is rarely hidden whole, and never wrongly culled).
     int level = int(ceil(log2(max(max(size.x, size.y), 1.0))));
+    if (level > int(cull.pyramidLevels)) return false;
     level = clamp(level, 0, int(cull.pyramidLevels) - 1);
     // Level size from the base, not textureSize(): llvmpipe (Mesa 22.3)
     // answers textureSize(sampler, lod) with the base size for every lod.
@@ -302,4 +310,18 @@ bool castsOnReceivers(vec3 lo, vec3 hi) {
         for (int x = ca.x; x <= cb.x; ++x)
             if (uintBitsToFloat(receivers[base + y * stride + x]) >= need) return true;
     return false;
+}
+
+// Whether this invocation is the last of its dispatch to get here: every
+// invocation takes a ticket (counters[ticket], zero before the dispatch)
+// after its writes, and the last one, which sees all of them, resets it
+// for the next dispatch. The fences order the others' writes before its
+// reads. No barrier() (llvmpipe runs workgroup barriers slowly): a ticket each.
+bool lastInvocation(uint ticket) {
+    const uint total = gl_NumWorkGroups.x * gl_NumWorkGroups.y * gl_NumWorkGroups.z * gl_WorkGroupSize.x;
+    memoryBarrierBuffer();
+    if (atomicAdd(counters[ticket], 1u) != total - 1u) return false;
+    memoryBarrierBuffer();
+    counters[ticket] = 0u;
+    return true;
 }

@@ -4,10 +4,10 @@
 // object); each one's casting edges (a tree: one per tree) are appended to
 // ONE caster list, counted (shadow_draws.comp then writes its indexed
 // draws, a few for the whole frame: lavapipe pays for every draw),
-// whose order does not matter (the mask blends with MAX). One thread per
-// command slot of the face lists; it tests only the object's candidates
+// whose order does not matter (the mask blends with MAX). A bounded grid
+// of threads strides over the counted commands of the face lists
+// (shadow_pass.cpp); each tests only its object's candidates
 // (shadow_candidates.comp, listed once per scene), not all of its edges.
-// Threads stride over the counted commands (a bounded grid: shadow_pass.cpp).
 #extension GL_GOOGLE_include_directive : require
 #extension GL_EXT_buffer_reference : require
 #extension GL_EXT_buffer_reference_uvec2 : require

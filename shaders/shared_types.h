@@ -294,6 +294,10 @@ VEDUTE_STRUCT(GpuCluster) {
 #define CULL_PHASE_SINGLE 0u
 #define CULL_PHASE_EARLY 1u
 #define CULL_PHASE_LATE 2u
+// A still frame (camera, scene and culling as last frame, whose visibility
+// the late phase refined): like SINGLE, but only objects visible last frame
+// are drawn (the others count as occluded); visibility is kept as it is.
+#define CULL_PHASE_STILL 3u
 
 // Edge LOD tiers (paper section 5).
 #define TIER_FULL 0u     // start + middle + end textures
@@ -394,13 +398,16 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_GROUP_BASES(G, g) (2u * (G) + 2u * (g))
 
 // Hierarchical culling's work area (binding "clusterWork"; C clusters in
-// CULL_GROUPS(C) groups, n objects): [0, C) the objects of each cluster when
-// visible (else 0); from CLUSTER_WORK_SUMS(C) the listed objects per group;
+// CULL_GROUPS(C) groups, n objects): [0, C) the objects of each cluster
+// listed in this phase (else 0; the early and still phases list only the
+// clusters with an object visible last frame); from CLUSTER_WORK_SUMS(C) the listed objects per group;
 // from CLUSTER_WORK_BASES(C) their exclusive prefix sums; from
 // CLUSTER_WORK_LISTED(C) the objects of the visible clusters in object order
 // (counters[CULL_COUNTER_LISTED] of them, at most n); from
-// CLUSTER_WORK_EARLY(C, n) per cluster 1 when an object of it was drawn in
-// the early phase.
+// CLUSTER_WORK_EARLY(C, n) per cluster: 1 when an object of it was drawn in
+// the early phase (cull.comp), 2 when the early cluster test kept it in the
+// frustum without listing it (none seen last frame: the late phase lists
+// it), else 0.
 #define CLUSTER_WORK_SUMS(C) (C)
 #define CLUSTER_WORK_BASES(C) ((C) + CULL_GROUPS(C))
 #define CLUSTER_WORK_LISTED(C) ((C) + 2u * CULL_GROUPS(C))
@@ -425,14 +432,18 @@ VEDUTE_STRUCT(CullUniforms) {
                                      // and every object of a cluster dropped whole (some of them may
                                      // lie outside the frustum or be generalized away)
 #define CULL_COUNTER_CLUSTERS 10     // visible clusters (hierarchical)
-#define CULL_COUNTER_LISTED 11       // objects of the visible clusters, tested one by one
+#define CULL_COUNTER_LISTED 11       // objects of the listed clusters, tested one by one
 #define CULL_COUNTER_DISPATCH 12     // [12..14]: indirect dispatch over the visible clusters
 #define CULL_COUNTER_EDGES_FULL 15   // of CULL_COUNTER_EDGES, those of full-tier objects
 #define CULL_COUNTER_CLUSTERS_OCCLUDED 16  // clusters dropped whole before the late phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS 17       // merged face draws of the single or early phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS_LATE 18  // ... of the late phase
 #define CULL_COUNTER_MERGED_EDGE_DRAWS 19       // merged edge draws (single or late phase)
-#define CULL_COUNTERS 20
+// Tickets (cull_common.glsl's lastInvocation()): the cluster test's and the
+// deterministic classify step's last invocation runs the scan; back to 0 after.
+#define CULL_COUNTER_CLUSTER_TICKET 20
+#define CULL_COUNTER_OBJECT_TICKET 21
+#define CULL_COUNTERS 22
 
 // Merged draws (cull_merge*.comp, issue 14): runs of consecutive drawn
 // records of one object workgroup whose emitted ranges are contiguous become
@@ -459,8 +470,13 @@ VEDUTE_STRUCT(CullUniforms) {
     (((lod) & OBJECT_LOD_PER_EDGE) != 0u ? OBJECT_LOD_PER_EDGE : ((lod) & (OBJECT_LOD_TIER_MASK | 0xffff0000u)))
 
 // Depth pyramid (depth_pyramid_*.comp, read by the late cull phase): one
-// dispatch per level, workgroups of PYRAMID_GROUP_SIZE x PYRAMID_GROUP_SIZE texels.
-#define PYRAMID_GROUP_SIZE 8
+// dispatch for every level, workgroups of PYRAMID_GROUP_SIZE x
+// PYRAMID_GROUP_SIZE threads, each a tile of PYRAMID_TILE base texels a
+// side; at most PYRAMID_MAX_LEVELS levels (the shader's tile depth: 4x4
+// texels a thread, then four halvings in shared memory).
+#define PYRAMID_GROUP_SIZE 16
+#define PYRAMID_TILE (4u * PYRAMID_GROUP_SIZE)
+#define PYRAMID_MAX_LEVELS 7u
 #define PYRAMID_PUSH_SIZE 16
 VEDUTE_STRUCT(PyramidPush) {  // push constants
     uvec2 srcSize;  // texels of the level below (level 0: pixels of the depth buffer)

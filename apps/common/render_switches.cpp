@@ -17,8 +17,8 @@ void addRenderSwitches(Parser& p) {
     p.flag("no-hierarchy", "test every object, not patches (clusters) first");
     p.flag("no-clusters", "cull an object cut into clusters (a model's large meshes) as a whole, by its\n"
                           "                            own bounds: the same image, for comparison");
-    p.flag("no-merge", "one face draw per drawn object or part, not runs of contiguous ones merged into\n"
-                       "                            one draw: the same image, for comparison");
+    p.flag("no-merge", "one face and one stroke draw per drawn object or part, not runs of contiguous\n"
+                       "                            ones merged into one draw: the same image, for comparison");
     p.option("edge-source", "pulled|expanded|geometry", "pulled",
              "baseline: stroke quads pulled from the edge buffer, from a pre-expanded vertex\n"
              "                            buffer, or expanded by a geometry shader");

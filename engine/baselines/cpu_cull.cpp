@@ -1,6 +1,8 @@
 #include "baselines/cpu_cull.hpp"
 
 #include "render/camera.hpp"
+#include "render/cull_reference.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/height_scale.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/scene_buffers.hpp"
@@ -44,8 +46,8 @@ std::vector<gpu::GpuObject> readObjects(vk::Context& ctx, const ObjectBuffer& ob
 bool generalizedAway(const gpu::GpuObject& o, const gpu::CullUniforms& u) {
     const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0;
     if (render::treesTooSmall(o, u)) return true;
-    if (u.generalizeDistance > 0.0f && (o.flags & OBJECT_FLAG_IN_PATCH)) {
-        const bool far = glm::length(o.patchCentre - u.eye) > u.generalizeDistance;
+    if ((u.generalizeDistance > 0.0f || u.generalizeBelowPx > 0.0f) && (o.flags & OBJECT_FLAG_IN_PATCH)) {
+        const bool far = render::patchFar(o, u);
         return prism ? !far : (far && !(o.flags & OBJECT_FLAG_LANDMARK));
     }
     return prism;
@@ -110,7 +112,11 @@ const CpuDrawList& CpuCuller::cull(uint32_t slot, const gpu::CullUniforms& u) {
         if (o.flags & OBJECT_FLAG_GENERALIZED) ++list.counts.prismsDrawn;
         const uint32_t word = cpuObjectLod(o, objects_[o.identity < objects_.size() ? o.identity : i], u, r);
         lod[i] = word;  // only drawn objects' words are ever read
-        if (o.indexCount > 0) list.faces.push_back({o.indexCount, 1, o.firstIndex, 0, i});
+        if (o.indexCount > 0) {
+            const bool coarse = render::coarseFaces(o, objects_[o.identity < objects_.size() ? o.identity : i], u);
+            list.faces.push_back({coarse ? o.coarseIndexCount : o.indexCount, 1,
+                                  coarse ? o.coarseFirstIndex : o.firstIndex, 0, i});
+        }
         if (o.indexCount > 0 && o.edgeCount > 0)  // as the shadow pass's command step does for the GPU's faces
             list.casters.push_back({o.edgeCount * EDGE_QUAD_VERTICES, 1, o.firstEdge * EDGE_QUAD_VERTICES, i});
         if ((word & OBJECT_LOD_TIER_MASK) != TIER_CULLED) {
@@ -144,6 +150,7 @@ void HostCullPass::record(render::FrameContext& f) {
                                                scene.objects().count(), true, true, render::strokeReachPx(e),
                                                render::maxTiltDeg(e), render::strokeReachM(e));
     render::setHeightScale(u, f.style.heightScale);  // the bounds as drawn
+    render::setGeometryLod(u, f.style.geometryLod);
     render::setShadowReach(u, f.style.shadows, render::lightDirection(f.style.light, f.cam));
     const CpuDrawList& list = culler_->cull(f.slot, u);
     std::vector<VkDrawIndexedIndirectCommand>& faces = faces_[f.slot % CpuCuller::kSlots];

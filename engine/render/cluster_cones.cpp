@@ -13,11 +13,20 @@ namespace vedute::render {
 
 namespace {
 
+// A face's normal from its corners (a model's vertex normals may be smoothed).
+glm::vec3 faceNormal(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t k) {
+    const glm::vec3 a = mesh.vertices[cut.index(mesh.indices, k)].pos;
+    const glm::vec3 b = mesh.vertices[cut.index(mesh.indices, k + 1)].pos;
+    const glm::vec3 c = mesh.vertices[cut.index(mesh.indices, k + 2)].pos;
+    const glm::vec3 n = glm::cross(b - a, c - a);
+    return glm::length(n) > 0.0f ? glm::normalize(n) : glm::vec3(0.0f);
+}
+
 NormalCone coneOf(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t first, uint32_t count) {
     NormalCone c;
     glm::vec3 sum(0.0f), lo(1e30f), hi(-1e30f);
     for (uint32_t k = first; k + 2 < first + count; k += 3) {
-        sum += mesh.vertices[cut.index(mesh.indices, k)].normal;
+        sum += faceNormal(mesh, cut, k);
         for (uint32_t v = 0; v < 3; ++v) {
             const glm::vec3 p = mesh.vertices[cut.index(mesh.indices, k + v)].pos;
             lo = glm::min(lo, p);
@@ -28,8 +37,8 @@ NormalCone coneOf(const city::CityMesh& mesh, const ObjectCut& cut, uint32_t fir
     c.triangles = count / 3;
     if (glm::length(sum) > 1e-6f) c.axis = glm::normalize(sum);
     for (uint32_t k = first; k + 2 < first + count; k += 3) {
-        const glm::vec3 n = mesh.vertices[cut.index(mesh.indices, k)].normal;
-        const float d = glm::length(n) > 0.0f ? glm::dot(glm::normalize(n), c.axis) : -1.0f;
+        const glm::vec3 n = faceNormal(mesh, cut, k);
+        const float d = glm::length(n) > 0.0f ? glm::dot(n, c.axis) : -1.0f;  // degenerate: counts as the widest
         c.halfAngle = std::max(c.halfAngle, std::acos(std::clamp(d, -1.0f, 1.0f)));
     }
     c.centre = (lo + hi) * 0.5f;

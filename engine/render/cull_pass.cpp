@@ -41,10 +41,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
       layout_(pipelines_->layout),
       pipelineLayout_(pipelines_->pipelineLayout),
       classify_(pipelines_->classify),
-      scan_(pipelines_->scan),
       scatter_(pipelines_->scatter),
       clusters_(pipelines_->clusters),
-      clusterScan_(pipelines_->clusterScan),
       clusterScatter_(pipelines_->clusterScatter),
       mergeCount_(pipelines_->mergeCount),
       mergeScan_(pipelines_->mergeScan),
@@ -187,8 +185,9 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
-    const bool relist = phase == CULL_PHASE_LATE && (u.flags & CULL_FLAG_OCCLUSION);
-    if (hierarchical && (phase != CULL_PHASE_LATE || relist)) recordClusters(cmd, s, phase);
+    // The late phase lists its clusters anew: the early one listed only
+    // those seen last frame (the others wait in clusterWork's early region).
+    if (hierarchical) recordClusters(cmd, s, phase);
     const bool deterministic = (u.flags & CULL_FLAG_DETERMINISTIC) != 0;
     recordObjects(cmd, s, hierarchical, deterministic);
     if (s.merged) recordMerge(cmd, deterministic);
@@ -226,11 +225,10 @@ void CullPass::recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase
                         4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
                         4 * clusters, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
+    // The cluster test; its last invocation also adds up the listed objects
+    // (cull_clusters.comp: no scan dispatch of its own).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
     vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
-    computeToCompute(cmd);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScan_.get());
-    vkCmdDispatch(cmd, 1, 1, 1);
     computeToCompute(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScatter_.get());
     vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
@@ -249,12 +247,11 @@ void CullPass::recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchic
         vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
     }
+    // Deterministic: the classify step's last invocation also turns the
+    // workgroup sums into first slots (cull.comp: no scan dispatch of its own).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     dispatchObjects();
     if (!deterministic) return;
-    computeToCompute(cmd);
-    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
-    vkCmdDispatch(cmd, 1, 1, 1);
     computeToCompute(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
     dispatchObjects();

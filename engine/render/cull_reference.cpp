@@ -138,6 +138,10 @@ bool patchFar(const gpu::GpuObject& o, const gpu::CullUniforms& u, bool* borderl
 
 bool coarseFaces(const gpu::GpuObject& o, const gpu::GpuObject& whole, const gpu::CullUniforms& u, bool* borderline) {
     if (u.coarseBelowPx <= 0.0f || (o.flags & OBJECT_FLAG_LANDMARK)) return false;
+    // Coarse forms leave out faces looking down at the object's ground: not from below it.
+    const bool ortho = (u.flags & CULL_FLAG_ORTHO) != 0;
+    if (borderline && !ortho && std::abs(u.eye.z - whole.ground) < 1e-3f) *borderline = true;
+    if (!ortho && u.eye.z <= whole.ground) return false;
     const float px = lodPixels(whole, u);
     if (borderline && std::abs(px - u.coarseBelowPx) < 1e-3f * u.coarseBelowPx) *borderline = true;
     return px < u.coarseBelowPx;

@@ -47,6 +47,9 @@ struct FrameSettings {
     // what the style uses; the same images, faster on lavapipe).
     bool generalFaceShader = false;
     bool mergeDraws = true;     // consecutive contiguous face draws merged into one (off: one draw per record)
+    // With occlusion: a frame whose camera, scene and culling equal the last
+    // one's reuses its visibility (one phase, no pyramid); off: two phases always.
+    bool stillReuse = true;
 };
 
 // What passes share within one frame.

@@ -42,9 +42,12 @@ city::CityMesh tiltedQuads(uint32_t count, float tiltDeg, test::Rng& rng) {
 
 // Every face of the record turns away from the eye (the brute-force truth).
 bool everyFaceAway(const city::CityMesh& m, const render::ObjectCut& cut, const render::NormalCone& c, glm::vec3 eye) {
-    for (uint32_t k = c.firstIndex; k < c.firstIndex + 3 * c.triangles; ++k) {
-        const city::MeshVertex& v = m.vertices[cut.index(m.indices, k)];
-        if (glm::dot(v.normal, eye - v.pos) >= 0.0f) return false;
+    for (uint32_t k = c.firstIndex; k < c.firstIndex + 3 * c.triangles; k += 3) {
+        const glm::vec3 a = m.vertices[cut.index(m.indices, k)].pos, b = m.vertices[cut.index(m.indices, k + 1)].pos,
+                        d = m.vertices[cut.index(m.indices, k + 2)].pos;
+        const glm::vec3 n = glm::cross(b - a, d - a);  // the face's own normal, from its winding
+        for (const glm::vec3 p : {a, b, d})
+            if (glm::dot(n, eye - p) >= 0.0f) return false;
     }
     return true;
 }
