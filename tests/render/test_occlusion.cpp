@@ -239,8 +239,9 @@ TEST_F(Occlusion, TheEarlyPhaseVisitsOnlyClustersSeenLastFrame) {
     with.settings().mergeDraws = false;  // the cull pass's invocations are the cull's alone
     std::vector<gpu::GpuCluster> clusters;
     (void)render::objectRecords(mesh, &clusters);
-    // The cluster stage and its scatter visit every cluster; the scans are one workgroup each.
-    const uint64_t fixed = 2ull * CULL_GROUP_SIZE * CULL_GROUPS(uint32_t(clusters.size())) + 2 * 256;
+    // The cluster test and its scatter visit every cluster (the scans run
+    // in their last invocations); the rest are the listed objects' threads.
+    const uint64_t fixed = 2ull * CULL_GROUP_SIZE * CULL_GROUPS(uint32_t(clusters.size()));
     auto earlyInvocations = [](const render::FrameStats& s) {
         return vk::passCounts(s.pipeline, "cull").computeInvocations;
     };
@@ -257,6 +258,7 @@ TEST_F(Occlusion, TheEarlyPhaseVisitsOnlyClustersSeenLastFrame) {
     ASSERT_GE(earlyInvocations(turned), fixed);
     EXPECT_LE(3 * (earlyInvocations(turned) - fixed), earlyInvocations(still) - fixed)
         << "the turned view's clusters were not seen last frame";
+}
 
 // At 1024x576 the pyramid stops short of 1x1 (PYRAMID_MAX_LEVELS of a full
 // 10): boxes wider than the deepest level allows are left untested. Over a
