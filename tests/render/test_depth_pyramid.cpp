@@ -17,6 +17,17 @@ namespace {
 
 class DepthPyramid : public test::GpuTest {};
 
+// Looking at the box at the origin from its front left, with sky around it.
+render::Camera boxCamera() {
+    render::Camera cam;
+    cam.eye = {25, -60, 10};
+    cam.target = {-5, 0, 10};
+    cam.fovYDeg = 40.0f;
+    cam.nearPlane = 1.0f;
+    cam.farPlane = 500.0f;
+    return cam;
+}
+
 TEST_F(DepthPyramid, EachTexelIsTheFarthestDepthBelowIt) {
     vk::Context& ctx = test::gpu();
     // A box filling the left part of a 200x120 view; sky (depth 0) elsewhere.
@@ -27,13 +38,7 @@ TEST_F(DepthPyramid, EachTexelIsTheFarthestDepthBelowIt) {
         render::OffscreenTarget target(ctx, 200, 120, samples);
         render::Renderer renderer(ctx, target.formats());
         renderer.settings().occlusion = false;
-        render::Camera cam;
-        cam.eye = {25, -60, 10};
-        cam.target = {-5, 0, 10};
-        cam.fovYDeg = 40.0f;
-        cam.nearPlane = 1.0f;
-        cam.farPlane = 500.0f;
-        renderer.renderOffscreen(target, scene, cam, test::testStyle());
+        renderer.renderOffscreen(target, scene, boxCamera(), test::testStyle());
 
         render::DepthPyramid pyramid(ctx, target.depth());
         EXPECT_EQ(pyramid.width(), 64u);   // half of 128, the largest power of two in 200
@@ -106,13 +111,7 @@ TEST_F(DepthPyramid, A720pPyramidStopsAtItsDeepestTestedLevelAndStaysExact) {
     render::OffscreenTarget target(ctx, 1280, 720, VK_SAMPLE_COUNT_1_BIT);
     render::Renderer renderer(ctx, target.formats());
     renderer.settings().occlusion = false;
-    render::Camera cam;
-    cam.eye = {25, -60, 10};
-    cam.target = {-5, 0, 10};
-    cam.fovYDeg = 40.0f;
-    cam.nearPlane = 1.0f;
-    cam.farPlane = 500.0f;
-    renderer.renderOffscreen(target, scene, cam, test::testStyle());
+    renderer.renderOffscreen(target, scene, boxCamera(), test::testStyle());
 
     render::DepthPyramid pyramid(ctx, target.depth());
     ASSERT_EQ(pyramid.width(), 512u);

@@ -1,7 +1,7 @@
 // A generated city's buildings as one object without patches or landmarks,
 // as a glTF file with a single mesh and no feature IDs loads (the ground
 // stays separate: it only keeps the frame readable). The scene build cuts
-// it into parts (clusters). The same as test_object_clusters.cpp's.
+// it into parts (clusters).
 #pragma once
 
 #include "small_city.hpp"
