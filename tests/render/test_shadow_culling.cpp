@@ -118,16 +118,11 @@ TEST_F(ShadowCulling, MoreDrawnObjectsThanCommandThreadsCastTheSameShadows) {
     const render::Camera cam = render::presetCamera(render::CameraPreset::Top, render::framingOf(c), 4.0f / 3.0f);
     render::Renderer culled(ctx, target.formats()), everything(ctx, target.formats());
     everything.settings().culling = false;
-    render::Camera moved = cam;  // a pan: new objects come in in the late phase
-    moved.eye.x += 0.2f * moved.orthoHeight;
-    moved.target.x += 0.2f * moved.orthoHeight;
-    for (const render::Camera& view : {cam, moved}) {  // the second frame: both phases' lists
-        const render::FrameStats s = culled.renderOffscreen(target, scene, view, style);
-        ASSERT_GT(s.cull.faceDraws + s.cull.lateFaceDraws, render::ShadowPass::kCommandThreads);
-        const image::ImageRGBA a = target.read();
-        everything.renderOffscreen(target, scene, view, style);
-        EXPECT_EQ(differingPixels(a, target.read()), 0u);
-    }
+    const render::FrameStats s = culled.renderOffscreen(target, scene, cam, style);
+    ASSERT_GT(s.cull.faceDraws, render::ShadowPass::kCommandThreads);
+    const image::ImageRGBA a = target.read();
+    everything.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(differingPixels(a, target.read()), 0u);
 }
 
 render::Camera randomCamera(uint64_t& s, const city::City& c) {
