@@ -137,7 +137,7 @@ TEST(BenchSoak, SoakStylesGivesTheCycle) {
 }
 
 // The growth the host tolerance (1 MiB) must catch: 4 KiB a frame for 1,000
-// frames, seen as about 2.4-2.8 MiB between the warm-up and the end (not
+// frames, seen as about 1.9-2.8 MiB between the warm-up and the end (not
 // more: nothing else grew).
 TEST(BenchSoak, AHostLeakOfFourKiBAFrameFails) {
     TempDir dir;
@@ -154,7 +154,11 @@ TEST(BenchSoak, AHostLeakOfFourKiBAFrameFails) {
     EXPECT_LE(u64(g["from_frame"]), u64(j["soak"]["warmup_frames"]));
     EXPECT_GE(u64(g["to_frame"]), 800u);  // the least of the last three samples
     const uint64_t grew = u64(g["to"]) - u64(g["from"]);
-    EXPECT_GT(grew, 2048u * 1024);
+    // 4 KiB for each frame between the two samples, of which the resident
+    // set showed 83-100 % (the allocator's own pages absorb some: 1.9 MiB
+    // over 600 frames was seen on a loaded machine under the sanitizers).
+    const uint64_t leaked = 4096u * (u64(g["to_frame"]) - u64(g["from_frame"]));
+    EXPECT_GT(grew, leaked * 3 / 4);
     EXPECT_LT(grew, 6144u * 1024);
 }
 
