@@ -6,10 +6,9 @@
 // per-object work per frame.
 //
 // Fast mode appends with atomics (draw order varies run to run). The
-// deterministic mode only classifies here and sums per workgroup; the last
-// invocation turns the sums into each workgroup's first slots
-// (scanObjectGroups), and cull_scatter.comp then places the commands in
-// object order, so frames are bit-identical (blending is order-dependent).
+// deterministic mode only classifies here and sums per workgroup;
+// cull_scan.comp and cull_scatter.comp then place the commands in object
+// order, so frames are bit-identical (blending is order-dependent).
 //
 // With occlusion culling the shader runs twice a frame (CULL_PHASE_EARLY,
 // then CULL_PHASE_LATE after the depth pyramid of the early faces is
@@ -21,23 +20,6 @@
 #include "cull_common.glsl"
 
 layout(local_size_x = CULL_GROUP_SIZE) in;
-
-// Deterministic cull, step 2 (once a dispatch its own, on one workgroup: a
-// thread-pool hand-off on llvmpipe), by the last invocation: the
-// per-workgroup face and edge counts become exclusive prefix sums (each
-// group's first command slot), and the totals the draw counts.
-void scanObjectGroups() {
-    const uint G = objectGroups();
-    uvec2 run = uvec2(0u);
-    for (uint g = 0u; g < G; ++g) {
-        groups[CULL_GROUP_BASES(G, g)] = run.x;
-        groups[CULL_GROUP_BASES(G, g) + 1u] = run.y;
-        // Written by the other invocations' atomics: read as one.
-        run += uvec2(atomicOr(groups[CULL_GROUP_SUMS(g)], 0u), atomicOr(groups[CULL_GROUP_SUMS(g) + 1u], 0u));
-    }
-    counters[faceCounter()] = run.x;
-    if (cullPush.phase != CULL_PHASE_EARLY) counters[CULL_COUNTER_EDGE_DRAWS] = run.y;
-}
 
 void main() {
     const uint flags = cull.flags;
@@ -160,7 +142,6 @@ void main() {
         uint g = groupIndex();
         if (faces) atomicAdd(groups[CULL_GROUP_SUMS(g)], 1u);
         if (edges) atomicAdd(groups[CULL_GROUP_SUMS(g) + 1u], 1u);
-        if (lastInvocation(CULL_COUNTER_OBJECT_TICKET)) scanObjectGroups();
         return;
     }
     if (faces) writeFaceCommand(faceCommandBase() + atomicAdd(counters[faceCounter()], 1u), o, i);

@@ -13,8 +13,10 @@
 
 layout(local_size_x = CULL_GROUP_SIZE) in;
 
-void testCluster(uint c) {
+void main() {
     const uint C = cull.clusterCount;
+    const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
+    if (c >= C) return;
     const uint flags = cull.flags;
     // Whether an object of it was visible at the end of the last frame. The
     // early and still phases draw only from that visibility; the late and
@@ -80,30 +82,4 @@ void testCluster(uint c) {
     if (listed) atomicAdd(clusterWork[CLUSTER_WORK_SUMS(C) + c / CULL_GROUP_SIZE], k.objectCount);  // zeroed before
     if (visible) atomicAdd(counters[CULL_COUNTER_CLUSTERS], 1u);
     else atomicAdd(counters[CULL_COUNTER_FRUSTUM_CULLED], k.objectCount - k.splitObjects);
-}
-
-// Step 2, folded in (it was a dispatch of its own, one workgroup: a
-// thread-pool hand-off on llvmpipe): the last invocation to finish turns
-// the listed objects per cluster group into exclusive prefix sums, and
-// writes the total and the indirect dispatch of the object passes (64
-// listed objects a workgroup, spread over y past 65,535 workgroups).
-void scanClusterGroups() {
-    const uint C = cull.clusterCount, G = clusterGroups();
-    uint run = 0u;
-    for (uint g = 0u; g < G; ++g) {
-        clusterWork[CLUSTER_WORK_BASES(C) + g] = run;
-        run += atomicOr(clusterWork[CLUSTER_WORK_SUMS(C) + g], 0u);  // others' atomics: read as one
-    }
-    counters[CULL_COUNTER_LISTED] = run;
-    uint groups = CULL_GROUPS(run);
-    uint x = min(groups, 65535u);
-    counters[CULL_COUNTER_DISPATCH] = x;
-    counters[CULL_COUNTER_DISPATCH + 1] = x == 0u ? 1u : (groups + x - 1u) / x;
-    counters[CULL_COUNTER_DISPATCH + 2] = 1u;
-}
-
-void main() {
-    const uint c = groupIndex() * CULL_GROUP_SIZE + gl_LocalInvocationIndex;
-    if (c < cull.clusterCount) testCluster(c);
-    if (lastInvocation(CULL_COUNTER_CLUSTER_TICKET)) scanClusterGroups();
 }

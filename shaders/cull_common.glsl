@@ -1,5 +1,5 @@
-// Shared by the cull pass's shaders (cull.comp, cull_scatter.comp,
-// cull_cluster*.comp): bindings and the per-object decision.
+// Shared by the cull pass's shaders (cull.comp, cull_scan.comp,
+// cull_scatter.comp, cull_cluster*.comp): bindings and the per-object decision.
 #include "shared_types.h"
 #include "height_scale.glsl"
 
@@ -310,18 +310,4 @@ bool castsOnReceivers(vec3 lo, vec3 hi) {
         for (int x = ca.x; x <= cb.x; ++x)
             if (uintBitsToFloat(receivers[base + y * stride + x]) >= need) return true;
     return false;
-}
-
-// Whether this invocation is the last of its dispatch to get here: every
-// invocation takes a ticket (counters[ticket], zero before the dispatch)
-// after its writes, and the last one, which sees all of them, resets it
-// for the next dispatch. The fences order the others' writes before its
-// reads. No barrier() (llvmpipe runs workgroup barriers slowly): a ticket each.
-bool lastInvocation(uint ticket) {
-    const uint total = gl_NumWorkGroups.x * gl_NumWorkGroups.y * gl_NumWorkGroups.z * gl_WorkGroupSize.x;
-    memoryBarrierBuffer();
-    if (atomicAdd(counters[ticket], 1u) != total - 1u) return false;
-    memoryBarrierBuffer();
-    counters[ticket] = 0u;
-    return true;
 }

@@ -439,11 +439,7 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_MERGED_FACE_DRAWS 17       // merged face draws of the single or early phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS_LATE 18  // ... of the late phase
 #define CULL_COUNTER_MERGED_EDGE_DRAWS 19       // merged edge draws (single or late phase)
-// Tickets (cull_common.glsl's lastInvocation()): the cluster test's and the
-// deterministic classify step's last invocation runs the scan; back to 0 after.
-#define CULL_COUNTER_CLUSTER_TICKET 20
-#define CULL_COUNTER_OBJECT_TICKET 21
-#define CULL_COUNTERS 22
+#define CULL_COUNTERS 20
 
 // Merged draws (cull_merge*.comp, issue 14): runs of consecutive drawn
 // records of one object workgroup whose emitted ranges are contiguous become

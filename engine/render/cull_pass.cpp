@@ -41,8 +41,10 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
       layout_(pipelines_->layout),
       pipelineLayout_(pipelines_->pipelineLayout),
       classify_(pipelines_->classify),
+      scan_(pipelines_->scan),
       scatter_(pipelines_->scatter),
       clusters_(pipelines_->clusters),
+      clusterScan_(pipelines_->clusterScan),
       clusterScatter_(pipelines_->clusterScatter),
       mergeCount_(pipelines_->mergeCount),
       mergeScan_(pipelines_->mergeScan),
@@ -225,10 +227,11 @@ void CullPass::recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase
                         4 * CLUSTER_WORK_EARLY(clusters, VkDeviceSize(std::max<uint32_t>(objects_, 1))),
                         4 * clusters, 0);
     vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
-    // The cluster test; its last invocation also adds up the listed objects
-    // (cull_clusters.comp: no scan dispatch of its own).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusters_.get());
     vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScan_.get());
+    vkCmdDispatch(cmd, 1, 1, 1);
     computeToCompute(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, clusterScatter_.get());
     vkCmdDispatch(cmd, clusterGroupsX_, clusterGroupsY_, 1);
@@ -247,11 +250,12 @@ void CullPass::recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchic
         vkCmdFillBuffer(cmd, s.groups.get(), 0, VK_WHOLE_SIZE, 0);
         vk::memoryBarrier(cmd, VK_PIPELINE_STAGE_2_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, kCompute, kRw);
     }
-    // Deterministic: the classify step's last invocation also turns the
-    // workgroup sums into first slots (cull.comp: no scan dispatch of its own).
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, classify_.get());
     dispatchObjects();
     if (!deterministic) return;
+    computeToCompute(cmd);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scan_.get());
+    vkCmdDispatch(cmd, 1, 1, 1);
     computeToCompute(cmd);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, scatter_.get());
     dispatchObjects();

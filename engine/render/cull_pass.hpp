@@ -37,8 +37,7 @@ public:
     // pass list (their declared uses); only the copy of the counters for the
     // host (SINGLE and LATE) is ordered here. With
     // CULL_FLAG_DETERMINISTIC in u, commands are placed in object order by
-    // prefix sums (the classify dispatch's last invocation) and one more
-    // dispatch instead of atomics.
+    // two more dispatches (prefix sums) instead of atomics.
     // phase: CULL_PHASE_SINGLE, or EARLY then (after the depth pyramid is
     // built from the early faces) LATE, with CULL_FLAG_OCCLUSION in u. The
     // early call clears the counters and writes the uniforms; the late one
@@ -113,8 +112,8 @@ private:
     // Borrowed from pipelines_.
     const vk::DescriptorSetLayout& layout_;
     const vk::PipelineLayout& pipelineLayout_;
-    const vk::Pipeline &classify_, &scatter_;  // cull.comp, cull_scatter.comp
-    const vk::Pipeline &clusters_, &clusterScatter_;  // cull_cluster*.comp
+    const vk::Pipeline &classify_, &scan_, &scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
+    const vk::Pipeline &clusters_, &clusterScan_, &clusterScatter_;  // cull_cluster*.comp
     const vk::Pipeline &mergeCount_, &mergeScan_, &merge_;  // cull_merge*.comp
     vk::DescriptorPool pool_;
     uint32_t groupsX_ = 0, groupsY_ = 0;

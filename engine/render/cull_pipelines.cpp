@@ -26,9 +26,11 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
     pipelineLayout = vk::createPipelineLayout(ctx, {layout.get()}, {{cs, 0, sizeof(uint32_t)}});
     const VkPipelineLayout pl = pipelineLayout.get();
     classify = vk::createComputePipeline(ctx, pl, "cull.comp");
+    scan = vk::createComputePipeline(ctx, pl, "cull_scan.comp");
     scatter = vk::createComputePipeline(
         ctx, pl, subgroup && ctx.features().subgroupArithmetic ? "cull_scatter_subgroup.comp" : "cull_scatter.comp");
     clusters = vk::createComputePipeline(ctx, pl, "cull_clusters.comp");
+    clusterScan = vk::createComputePipeline(ctx, pl, "cull_cluster_scan.comp");
     clusterScatter = vk::createComputePipeline(ctx, pl, "cull_cluster_scatter.comp");
     mergeCount = vk::createComputePipeline(ctx, pl, "cull_merge_count.comp");
     mergeScan = vk::createComputePipeline(ctx, pl, "cull_merge_scan.comp");

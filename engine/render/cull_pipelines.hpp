@@ -22,8 +22,8 @@ struct CullPipelines {
 
     vk::DescriptorSetLayout layout;   // CULL_BINDING_*
     vk::PipelineLayout pipelineLayout;  // the set, and the phase as a push constant
-    vk::Pipeline classify, scatter;  // cull.comp, cull_scatter*.comp
-    vk::Pipeline clusters, clusterScatter;  // cull_cluster*.comp
+    vk::Pipeline classify, scan, scatter;  // cull.comp, cull_scan.comp, cull_scatter*.comp
+    vk::Pipeline clusters, clusterScan, clusterScatter;  // cull_cluster*.comp
     bool subgroupScatter;
     vk::Pipeline mergeCount, mergeScan, merge;  // cull_merge*.comp (merged draws)
 };

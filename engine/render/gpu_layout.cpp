@@ -127,8 +127,6 @@ static_assert(sizeof(VkDrawIndirectCommand) == 4 * EDGE_COMMAND_WORDS);
 // The indirect dispatch over the visible clusters (three words) and every counter fit the counters.
 static_assert(CULL_COUNTER_DISPATCH + 3 <= CULL_COUNTERS && CULL_COUNTER_CLUSTERS_OCCLUDED < CULL_COUNTERS);
 static_assert(CULL_BINDING_DRAW_RANGES + 1 == CULL_STORAGE_BUFFERS + 2);  // + the uniforms and the pyramid
-static_assert(CULL_COUNTER_CLUSTERS_OCCLUDED < CULL_COUNTER_CLUSTER_TICKET &&
-              CULL_COUNTER_CLUSTER_TICKET < CULL_COUNTER_OBJECT_TICKET && CULL_COUNTER_OBJECT_TICKET < CULL_COUNTERS);
 // The tiers fit their mask, below the flag bits and the fade.
 static_assert(TIER_CULLED <= OBJECT_LOD_TIER_MASK && OBJECT_LOD_TIER_MASK < OBJECT_LOD_FACES &&
               OBJECT_LOD_EARLY < (1u << OBJECT_LOD_FADE_SHIFT));

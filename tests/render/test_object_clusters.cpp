@@ -145,7 +145,7 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
         cam.nearPlane = cam.orthographic ? -1000.0f : 0.5f;
         cam.farPlane = rng.range(200.0f, 2000.0f);
         gpu::CullUniforms u = render::cullUniforms(cam, 640, 360, lod, scene.objects().count(), true, k % 2 == 0);
-        if (k % 3 == 0) u.flags &= ~CULL_FLAG_HIERARCHICAL;  // flat and hierarchical alike
+        pass.setHierarchical(k % 3 != 0);  // flat and hierarchical alike (the pass sets the flag)
         if (k % 4 == 1) {  // height scaling: parts scale about their object's ground, far below some
             u.flags |= CULL_FLAG_HEIGHT_SCALE;
             u.bodyScale = k % 8 == 1 ? 2.5f : 0.4f;
@@ -198,6 +198,12 @@ TEST_F(ObjectClusters, GpuCullMatchesTheCpuReferenceOnAThousandCameras) {
         if (!anyBorderline) {
             EXPECT_EQ(counts.faceDraws, expectedDraws) << "camera " << k;
         }
+        // Whatever the reference says: the draw count is the number of records
+        // whose word draws faces (a scan that ran before every workgroup had
+        // added its sums gave fewer, 1 camera in ~3,000).
+        uint32_t drawnWords = 0;
+        for (uint32_t i = 0; i < records.size(); ++i) drawnWords += (words[i] & OBJECT_LOD_FACES) != 0u;
+        EXPECT_EQ(counts.faceDraws, drawnWords) << "camera " << k;
         // The split object's own record is never drawn and never counted.
         EXPECT_EQ(words[0] & OBJECT_LOD_FACES, 0u);
         EXPECT_EQ(counts.faceDraws + counts.frustumCulled + counts.generalizedAway, records.size() - 1)

@@ -239,9 +239,11 @@ TEST_F(Occlusion, TheEarlyPhaseVisitsOnlyClustersSeenLastFrame) {
     with.settings().mergeDraws = false;  // the cull pass's invocations are the cull's alone
     std::vector<gpu::GpuCluster> clusters;
     (void)render::objectRecords(mesh, &clusters);
-    // The cluster test and its scatter visit every cluster (the scans run
-    // in their last invocations); the rest are the listed objects' threads.
-    const uint64_t fixed = 2ull * CULL_GROUP_SIZE * CULL_GROUPS(uint32_t(clusters.size()));
+    // The cluster test and its scatter visit every cluster, and the two
+    // scans (clusters, objects: frames are deterministic) are a workgroup of
+    // 256 each; the rest are the listed objects' threads.
+    ASSERT_TRUE(with.settings().deterministic);
+    const uint64_t fixed = 2ull * CULL_GROUP_SIZE * CULL_GROUPS(uint32_t(clusters.size())) + 2 * 256;
     auto earlyInvocations = [](const render::FrameStats& s) {
         return vk::passCounts(s.pipeline, "cull").computeInvocations;
     };

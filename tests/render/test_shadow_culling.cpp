@@ -10,6 +10,7 @@
 #include "render/cull_pass.hpp"
 #include "render/cull_reference.hpp"
 #include "render/object_buffer.hpp"
+#include "render/shadow_pass.hpp"
 #include "render/style_file.hpp"
 #include "vk/buffer.hpp"
 
@@ -97,6 +98,31 @@ TEST_F(ShadowCulling, CullingOnAndOffGiveTheSameImage) {
             }
         }
     }
+}
+
+// From above every object is drawn: more face commands than the command
+// step has threads, so each thread lists several objects' casters.
+TEST_F(ShadowCulling, MoreDrawnObjectsThanCommandThreadsCastTheSameShadows) {
+    city::GeneratorConfig cfg;
+    cfg.buildings = 20000;
+    cfg.seed = 9;
+    const city::City c = city::generateCity(cfg);
+    const city::CityMesh mesh = city::meshCity(c);
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, 320, 240, VK_SAMPLE_COUNT_1_BIT);
+    render::Style style = render::loadStyle("panorama");
+    style.edges.enabled = false;
+    style.fog.enabled = false;
+    style.edges.lod.enabled = false;  // every building and tree drawn as itself (no LOD, no prisms)
+    const render::Camera cam = render::presetCamera(render::CameraPreset::Top, render::framingOf(c), 4.0f / 3.0f);
+    render::Renderer culled(ctx, target.formats()), everything(ctx, target.formats());
+    everything.settings().culling = false;
+    const render::FrameStats s = culled.renderOffscreen(target, scene, cam, style);
+    ASSERT_GT(s.cull.faceDraws, render::ShadowPass::kCommandThreads);
+    const image::ImageRGBA a = target.read();
+    everything.renderOffscreen(target, scene, cam, style);
+    EXPECT_EQ(differingPixels(a, target.read()), 0u);
 }
 
 render::Camera randomCamera(uint64_t& s, const city::City& c) {
