@@ -5,6 +5,7 @@
 #pragma once
 
 #include "city/mesh.hpp"
+#include "models/geo_frame.hpp"
 #include "models/object_attributes.hpp"
 
 #include <glm/vec3.hpp>
@@ -45,6 +46,9 @@ struct LoadedModel {
     std::string format;                    // "glTF", "CityJSON", "OSM"
     // What the file says of each object (per BuildingRange; see object_attributes.hpp).
     ObjectAttributes attributes;
+    // Earth-centred models: the east-north-up frame they were placed in
+    // (origin above is then (0, 0, 0) of it); else geocentric is false.
+    GeoFrame geoFrame;
 };
 
 // By extension. Throws vedute::Error (one line: "<file>: <what> (<where>)")
