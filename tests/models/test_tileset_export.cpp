@@ -1,0 +1,159 @@
+// A city written as a 3D Tiles 1.1 tileset (issue 15): a tree whose leaves
+// hold every object exactly once, inner tiles the generalized prisms, the
+// ground in an ADD root, boxes that hold what they bound, errors that shrink
+// down the tree, the frame in the root transform; bad paths are one-line
+// errors and leave no tileset.json.
+#include "core/error.hpp"
+#include "models/model.hpp"
+#include "models/tileset_export.hpp"
+#include "small_city.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+namespace fs = std::filesystem;
+using namespace vedute;
+using json = nlohmann::json;
+
+namespace {
+
+fs::path freshDir(const std::string& name) {
+    const fs::path d = fs::temp_directory_path() / ("vedute_tileset_export_" + name);
+    fs::remove_all(d);
+    return d;
+}
+
+json readJson(const fs::path& p) {
+    std::ifstream in(p);
+    return json::parse(in);
+}
+
+struct Walk {
+    const fs::path dir;
+    std::multiset<std::string> leafNames, prismNames;
+    uint32_t tiles = 0;
+    void tile(const json& t, double parentError, const glm::vec3& parentLo, const glm::vec3& parentHi) {
+        ++tiles;
+        const double error = t.at("geometricError").get<double>();
+        EXPECT_LE(error, parentError) << "errors shrink down the tree";
+        const auto& box = t.at("boundingVolume").at("box");
+        const glm::vec3 c(box[0].get<float>(), box[1].get<float>(), box[2].get<float>());
+        const glm::vec3 h(box[3].get<float>(), box[7].get<float>(), box[11].get<float>());
+        EXPECT_TRUE(glm::all(glm::greaterThanEqual(c - h, parentLo - 0.01f)) &&
+                    glm::all(glm::lessThanEqual(c + h, parentHi + 0.01f)))
+            << "a child's box lies inside its parent's";
+        const bool leaf = !t.contains("children");
+        if (t.contains("content")) {
+            const std::string uri = t["content"]["uri"];
+            const models::LoadedModel m = models::loadModel((dir / uri).string(), [] {
+                models::LoadOptions o;
+                o.zUp = false;  // 3D Tiles content is Y-up
+                return o;
+            }());
+            for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
+                (leaf ? leafNames : prismNames).insert(m.objectNames[i]);
+                // Every vertex inside the tile's box (content coordinates are the tileset's).
+                const auto& r = m.mesh.buildings[i];
+                for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
+                    const glm::vec3 p = glm::vec3(m.origin) + m.mesh.vertices[m.mesh.indices[k]].pos;
+                    ASSERT_TRUE(glm::all(glm::lessThanEqual(glm::abs(p - c), h + 0.02f))) << uri << " object " << i;
+                }
+            }
+        }
+        if (leaf) {
+            EXPECT_EQ(error, 0.0);
+            return;
+        }
+        EXPECT_EQ(t.value("refine", std::string()), "REPLACE");
+        for (const auto& ch : t["children"]) tile(ch, error, c - h, c + h);
+    }
+};
+
+}  // namespace
+
+TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
+    const city::City c = test::generatedCity(600, 3);
+    const city::CityMesh mesh = city::meshCity(c);
+    std::multiset<std::string> objects, prisms;
+    for (uint32_t i = 0; i < mesh.buildings.size(); ++i) {
+        const auto& b = mesh.buildings[i];
+        const std::string name = std::string(b.generalized ? "block " : b.trees ? "trees " : "building ") + std::to_string(i);
+        (b.generalized ? prisms : objects).insert(name);
+    }
+    ASSERT_GT(prisms.size(), 4u);
+    const fs::path dir = freshDir("city");
+    models::TilesetExportOptions opts;
+    opts.maxObjectsPerTile = 60;
+    const glm::dvec3 origin(1000.0, -2000.0, 3.0);
+    const models::TilesetExportSummary s = models::writeTileset((dir / "tileset.json").string(), mesh, origin, {}, {}, opts);
+    EXPECT_GE(s.depth, 2);
+    EXPECT_EQ(s.leafObjects, objects.size());
+    EXPECT_EQ(s.prisms, prisms.size());
+
+    const json ts = readJson(dir / "tileset.json");
+    EXPECT_EQ(ts["asset"]["version"], "1.1");
+    const json& root = ts["root"];
+    EXPECT_EQ(root["refine"], "ADD");
+    // The root transform is the origin's translation (no geocentric frame).
+    const auto& m = root["transform"];
+    ASSERT_EQ(m.size(), 16u);
+    EXPECT_EQ(m[12].get<double>(), origin.x);
+    EXPECT_EQ(m[13].get<double>(), origin.y);
+    EXPECT_EQ(m[14].get<double>(), origin.z);
+    EXPECT_EQ(m[0].get<double>(), 1.0);
+    // The ground in the root's own content, one object of its own.
+    const models::LoadedModel ground = models::loadModel((dir / root["content"]["uri"].get<std::string>()).string());
+    ASSERT_EQ(ground.mesh.buildings.size(), 1u);
+    EXPECT_EQ(ground.objectNames[0], "ground");
+    EXPECT_EQ(ground.mesh.indices.size(), mesh.groundIndexCount);
+
+    Walk w{dir, {}, {}, 0};
+    ASSERT_EQ(root["children"].size(), 1u);
+    const auto& box = root["boundingVolume"]["box"];
+    const glm::vec3 c0(box[0].get<float>(), box[1].get<float>(), box[2].get<float>());
+    const glm::vec3 h0(box[3].get<float>(), box[7].get<float>(), box[11].get<float>());
+    w.tile(root["children"][0], root["geometricError"].get<double>(), c0 - h0, c0 + h0);
+    EXPECT_EQ(w.leafNames, objects) << "every building and tree group in exactly one leaf";
+    EXPECT_EQ(w.prismNames, prisms) << "every prism in exactly one inner tile";
+    EXPECT_EQ(w.tiles + 1, s.tiles);
+}
+
+TEST(TilesetExport, AGeocentricModelKeepsItsFrameInTheRootTransform) {
+    const city::City c = test::generatedCity(40, 5);
+    const city::CityMesh mesh = city::meshCity(c);
+    const models::GeoFrame f = models::enuFrameAt(models::geodeticToEcef(35.68, 139.77, 40.0));
+    const fs::path dir = freshDir("geo");
+    const glm::dvec3 origin(5.0, 6.0, 0.0);
+    models::writeTileset((dir / "tileset.json").string(), mesh, origin, f);
+    const json m = readJson(dir / "tileset.json")["root"]["transform"];
+    glm::dmat4 t;
+    for (int k = 0; k < 16; ++k) t[k / 4][k % 4] = m[size_t(k)].get<double>();
+    // The model's local point p is ECEF localToEcef * (origin + p).
+    const glm::dvec3 p(12.0, -3.0, 7.5);
+    const glm::dvec3 want(f.localToEcef * glm::dvec4(origin + p, 1.0));
+    const glm::dvec3 got(t * glm::dvec4(p, 1.0));
+    EXPECT_LT(glm::length(got - want), 1e-6);
+}
+
+TEST(TilesetExport, BadPathsAreOneLineErrorsAndLeaveNoTileset) {
+    const city::CityMesh mesh = city::meshCity(test::generatedCity(20, 1));
+    const fs::path dir = freshDir("bad");
+    const std::string notJson = (dir / "city.glb").string();
+    const std::string e1 = test::errorOf([&] { models::writeTileset(notJson, mesh, {}, {}); });
+    EXPECT_NE(e1.find(notJson), std::string::npos) << e1;
+    EXPECT_EQ(e1.find('\n'), std::string::npos);
+    // A folder where the content folder should be a file: cannot create it.
+    fs::create_directories(dir);
+    std::ofstream(dir / "content") << "a file";
+    const std::string target = (dir / "tileset.json").string();
+    const std::string e2 = test::errorOf([&] { models::writeTileset(target, mesh, {}, {}); });
+    EXPECT_NE(e2.find("cannot write"), std::string::npos) << e2;
+    EXPECT_FALSE(fs::exists(target));
+}
