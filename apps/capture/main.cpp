@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "models/gltf_export.hpp"
+#include "models/tileset_export.hpp"
 #include "image/image_io.hpp"
 #include "render/camera.hpp"
 #include "render/offscreen_target.hpp"
@@ -43,7 +44,8 @@ cli::Parser makeParser() {
     p.section("City");
     cli::addBuildingsOption(p);
     cli::addCityOptions(p);
-    p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building");
+    p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building,\n"
+             "                            or as a 3D Tiles 1.1 tileset (DIR/tileset.json: GLB tiles in DIR/content)");
     p.section("Camera");
     cli::addCameraOptions(p);
     p.section("Image");
@@ -64,7 +66,8 @@ void checkExportPath(const std::string& path) {
     auto endsWith = [&](const std::string& e) {
         return path.size() > e.size() && path.compare(path.size() - e.size(), e.size(), e) == 0;
     };
-    if (!endsWith(".glb") && !endsWith(".gltf")) throw Error(path + ": --export writes .glb or .gltf", kExitOutput);
+    if (!endsWith(".glb") && !endsWith(".gltf") && !endsWith(".json"))
+        throw Error(path + ": --export writes .glb, .gltf or a tileset's .json", kExitOutput);
 }
 
 // Everything cheap is checked here, before any expensive work.
@@ -101,6 +104,13 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
     cli::writeFrame(o.out, target);
 }
 
+void exportScene(const std::string& path, const cli::LoadedScene& scene) {
+    if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
+        models::writeTileset(path, scene.mesh, scene.origin, models::GeoFrame{}, scene.objectNames);
+    else
+        models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
+}
+
 capture::CaptureRecord recordOf(const Options& o) {
     capture::CaptureRecord r;
     r.out = o.out;
@@ -123,7 +133,7 @@ int captureMain(int argc, char** argv) {
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
-    if (!o.exportPath.empty()) models::writeGltf(o.exportPath, scene.mesh, scene.origin, scene.objectNames);
+    if (!o.exportPath.empty()) exportScene(o.exportPath, scene);
 
     vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);
