@@ -167,6 +167,23 @@ TEST(CaptureCli, RendersRealModelsAndExportsGltf) {
     EXPECT_EQ(lines(bad.output), 1u);
 }
 
+TEST(CaptureCli, ExportsATileset) {
+    const fs::path dir = tempDir() / "tileset-export";
+    fs::remove_all(dir);
+    const fs::path out = tempDir() / "tileset-export.png";
+    CliResult r = capture("--buildings 300 --width 96 --height 64 --validate --out " + out.string() + " --export " +
+                          (dir / "tileset.json").string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("exported " + (dir / "tileset.json").string()), std::string::npos) << r.output;
+    EXPECT_GT(fs::file_size(dir / "tileset.json"), 200u);
+    EXPECT_TRUE(fs::exists(dir / "content" / "ground.glb"));
+    CliResult bad = capture("--buildings 30 --quiet --out " + out.string() + " --export " + (dir / "city.txt").string());
+    EXPECT_EQ(bad.exitCode, 3) << bad.output;
+    EXPECT_EQ(lines(bad.output), 1u) << bad.output;
+    EXPECT_NE(bad.output.find("city.txt: --export writes .glb, .gltf or a tileset's .json"), std::string::npos)
+        << bad.output;
+}
+
 TEST(CaptureCli, ALostDeviceIsOneLineWithExitCode5AndWritesNothing) {
     const fs::path out = tempDir() / "lost.png";
     for (const char* wait : {"1", "2"}) {  // the first wait, and a later one
