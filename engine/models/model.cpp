@@ -1,6 +1,7 @@
 #include "models/model.hpp"
 
 #include "core/error.hpp"
+#include "models/tileset_loader.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -24,6 +25,7 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
     if (std::filesystem::is_directory(path)) throw Error(path + ": is a directory, not a model file");
     auto load = [&] {
         if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
+        if (ends(".json") && isTileset(path)) return loadTileset(path, opts);  // 3D Tiles (tileset_loader.hpp)
         if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
         if (ends(".osm")) return loadOsm(path, opts);
         throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");

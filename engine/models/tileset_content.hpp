@@ -1,0 +1,35 @@
+// The content of 3D Tiles tiles: one file loaded (glTF/GLB now; the legacy
+// b3dm/i3dm/cmpt containers and point clouds reported), and all loaded
+// contents merged into one model in one frame.
+#pragma once
+
+#include "models/model.hpp"
+
+#include <glm/mat4x4.hpp>
+
+#include <string>
+#include <vector>
+
+namespace vedute::models::tiles {
+
+// One content file as a model in the 3D Tiles Z-up frame (glTF's Y-up
+// converted, as the 3D Tiles spec says). Throws vedute::Error "<file>: <why>"
+// for a missing, broken or unsupported file (b3dm for now, point clouds).
+LoadedModel loadTileContent(const std::string& file, const LoadOptions& opts);
+
+struct TileContent {
+    LoadedModel model;
+    glm::dmat4 tileTransform{1.0};  // the tile's composed transform
+    std::string file;               // for warnings and the objects' attributes
+};
+
+// All contents in one model: positions taken (content origin + float
+// position, mapped back to its own ECEF first when its loader placed it in
+// an ENU frame), through its tile's transform, into one frame for the whole
+// tileset: the east-north-up frame at its centre when that centre is
+// earth-centred (LoadedModel::geoFrame), else the tileset's own frame
+// around the centre of its bounding box (bottom in z). All in double until
+// relative to that origin. Warnings are prefixed with their content's file.
+LoadedModel mergeTileContents(std::vector<TileContent>& contents);
+
+}  // namespace vedute::models::tiles

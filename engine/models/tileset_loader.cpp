@@ -1,0 +1,76 @@
+// loadTileset: the tile tree read (tileset_reader, tileset_implicit), its
+// finest available tiles chosen and their contents loaded
+// (tileset_content), merged into one model.
+#include "models/tileset_loader.hpp"
+
+#include "core/error.hpp"
+#include "models/tileset_content.hpp"
+#include "models/tileset_tree.hpp"
+
+namespace vedute::models {
+
+namespace {
+
+using tiles::Tile;
+using tiles::TileContent;
+
+size_t countContents(const Tile& t) {
+    size_t n = t.contents.size();
+    for (const auto& c : t.children) n += countContents(c);
+    return n;
+}
+
+struct Selector {
+    const LoadOptions& opts;
+    std::vector<TileContent>& loaded;
+    std::vector<std::string>& warnings;
+    size_t total, tried = 0;
+
+    // The tile's own contents; whether any loaded.
+    bool loadOwn(const Tile& t) {
+        bool any = false;
+        for (const auto& file : t.contents) {
+            reportProgress(opts, 0.9f * float(++tried) / float(std::max<size_t>(total, 1)));
+            try {
+                loaded.push_back(TileContent{tiles::loadTileContent(file, opts), t.transform, file});
+                any = true;
+            } catch (const Error& e) {
+                warnings.push_back(t.name + ": " + e.what());
+            }
+        }
+        return any;
+    }
+
+    // The finest available content under t (see loadTileset); whether any loaded.
+    bool select(const Tile& t) {
+        bool any = t.add && loadOwn(t);
+        bool below = false;
+        for (const auto& c : t.children) below |= select(c);
+        if (!t.add && !below) any = loadOwn(t);
+        return any || below;
+    }
+};
+
+}  // namespace
+
+bool isTileset(const std::string& path) { return tiles::looksLikeTileset(path); }
+
+LoadedModel loadTileset(const std::string& path, const LoadOptions& opts) {
+    std::vector<std::string> warnings;
+    const Tile root = tiles::readTileset(path, warnings);
+    std::vector<TileContent> loaded;
+    Selector s{opts, loaded, warnings, countContents(root)};
+    s.select(root);
+    if (loaded.empty()) {
+        const std::string first = warnings.empty() ? std::string() : " (first: " + warnings.front() + ")";
+        if (s.total == 0) throw Error(path + ": no tile has content, nothing to draw" + first);
+        throw Error(path + ": none of the " + std::to_string(s.total) + " content files could be loaded" + first);
+    }
+    LoadedModel model = tiles::mergeTileContents(loaded);
+    warnings.insert(warnings.end(), model.warnings.begin(), model.warnings.end());
+    model.warnings = std::move(warnings);
+    if (model.mesh.indices.empty()) throw Error(path + ": the tiles hold no triangles, nothing to draw");
+    return model;
+}
+
+}  // namespace vedute::models
