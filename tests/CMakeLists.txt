@@ -84,6 +84,12 @@ foreach(name gltf cityjson osm style camera_path)
   set_tests_properties(FuzzReplay.${name} PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
 endforeach()
 
+# 3D Tiles tileset.json, replayed as the loaders above.
+add_executable(vedute_fuzz_replay_tileset ${VEDUTE_FUZZ_DIR}/fuzz_tileset.cpp)
+target_link_libraries(vedute_fuzz_replay_tileset PRIVATE vedute_fuzz_replay_common vedute_warnings)
+add_test(NAME FuzzReplay.tileset COMMAND vedute_fuzz_replay_tileset ${VEDUTE_FUZZ_DIR}/seeds/tileset)
+set_tests_properties(FuzzReplay.tileset PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
+
 # The viewer's UI (engine/ui): its own test binary, linked to vedute_ui.
 file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)
 add_executable(vedute_ui_tests ${ui_test_sources})

@@ -101,3 +101,9 @@ foreach(name gltf cityjson osm style camera_path)
 endforeach()
 target_link_libraries(fuzz_style PRIVATE vedute_fuzz_render_files)
 target_link_libraries(fuzz_camera_path PRIVATE vedute_fuzz_render_files)
+
+# 3D Tiles tileset.json (models/tileset_*.cpp, in the model sources above).
+add_executable(fuzz_tileset fuzz_tileset.cpp)
+target_compile_options(fuzz_tileset PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_options(fuzz_tileset PRIVATE -fsanitize=fuzzer,address,undefined)
+target_link_libraries(fuzz_tileset PRIVATE vedute_fuzz_common)
