@@ -135,7 +135,7 @@ ImplicitTiling readImplicitTiling(const json_checks::Ctx& c, const json& j, cons
 void expandImplicit(const ImplicitTiling& t, Tile& root, TreeBudget& budget, std::vector<std::string>& warnings) {
     Expander e{t, budget, warnings, t.octree ? 8u : 4u};
     const std::string name = root.name;
-    if (!e.subtree(0, 0, 0, 0, root)) root.name = name;
+    e.subtree(0, 0, 0, 0, root);  // an unreadable root subtree leaves the tile empty (and warned of)
     root.name = name + " (" + root.name + ")";
 }
 
