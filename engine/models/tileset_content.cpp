@@ -124,7 +124,8 @@ void shiftAndBound(city::CityMesh& mesh, float dz) {
 }  // namespace
 
 LoadedModel loadTileContent(const std::string& file, const LoadOptions& opts) {
-    if (!fs::exists(file)) throw Error(file + ": no such file (content missing)");
+    std::error_code ec;  // a name the system refuses (too long) is just missing
+    if (!fs::exists(file, ec)) throw Error(file + ": no such file (content missing)");
     const std::string ext = extension(file);
     if (ext == ".glb" || ext == ".gltf") {
         LoadOptions o = opts;

@@ -7,6 +7,8 @@
 #include "models/tileset_content.hpp"
 #include "models/tileset_tree.hpp"
 
+#include <new>
+
 namespace vedute::models {
 
 namespace {
@@ -55,7 +57,9 @@ struct Selector {
 
 bool isTileset(const std::string& path) { return tiles::looksLikeTileset(path); }
 
-LoadedModel loadTileset(const std::string& path, const LoadOptions& opts) {
+namespace {
+
+LoadedModel loadWhole(const std::string& path, const LoadOptions& opts) {
     std::vector<std::string> warnings;
     const Tile root = tiles::readTileset(path, warnings);
     std::vector<TileContent> loaded;
@@ -71,6 +75,20 @@ LoadedModel loadTileset(const std::string& path, const LoadOptions& opts) {
     model.warnings = std::move(warnings);
     if (model.mesh.indices.empty()) throw Error(path + ": the tiles hold no triangles, nothing to draw");
     return model;
+}
+
+}  // namespace
+
+LoadedModel loadTileset(const std::string& path, const LoadOptions& opts) {
+    try {
+        return loadWhole(path, opts);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw Error(path + ": out of memory while loading the tileset");
+    } catch (const std::exception& e) {  // filesystem and JSON library errors; a cancellation passes through
+        throw Error(path + ": cannot load the tileset: " + e.what());
+    }
 }
 
 }  // namespace vedute::models

@@ -169,7 +169,7 @@ Tile readFile(Reader& r, const std::string& file, const glm::dmat4& parent, bool
         throw Error(file + ": external tilesets form a cycle (it includes itself)");
     if (int(r.chain.size()) > kMaxExternalDepth)
         throw Error(file + ": external tilesets nested deeper than " + std::to_string(kMaxExternalDepth));
-    if (!fs::exists(file)) throw Error(file + ": no such file");
+    if (!fs::exists(file, ec)) throw Error(file + ": no such file");
     const json doc = json_checks::parse(readSmallFile(file, "tileset", kMaxTilesetBytes), file);
     const json_checks::Ctx c{file};
     checkAsset(c, doc);

@@ -115,7 +115,8 @@ struct SubtreeParser {
 };
 
 Subtree::Subtree(const std::string& file, const ImplicitTiling& t) {
-    if (!fs::exists(file)) throw Error(file + ": no such file");
+    std::error_code ec;  // a name the system refuses (too long) is just missing
+    if (!fs::exists(file, ec)) throw Error(file + ": no such file");
     const std::string bytes = readSmallFile(file, "subtree", kMaxSubtreeBytes);
     SubtreeParser p{json_checks::Ctx{file}, {}, {}};
     std::string jsonText = bytes, binary;
