@@ -127,6 +127,38 @@ TEST(TilesetImplicit, TruncatedBitstreamIsAWarningTheRestLoads) {
     EXPECT_EQ(err.find('\n'), std::string::npos) << err;
 }
 
+TEST(TilesetImplicit, OctreeChildSubtreeInMortonOrder) {
+    TempDir d;
+    std::filesystem::create_directories(d.path() / "c");
+    std::filesystem::create_directories(d.path() / "s");
+    for (int k = 0; k < 8; ++k)  // a content file for every octant; only Morton 5 (x 1, y 0, z 1) is available
+        d.file("c/1_" + std::to_string(k & 1) + "_" + std::to_string((k >> 1) & 1) + "_" + std::to_string(k >> 2) + ".gltf",
+               boxGltf(10.0f * float(k & 1), 10.0f * float(k & 1) + 8, 10.0f * float((k >> 1) & 1),
+                       10.0f * float((k >> 1) & 1) + 8));
+    const json root = {{"buffers", {{{"byteLength", 8}}}},
+                       {"bufferViews", {{{"buffer", 0}, {"byteLength", 1}}}},
+                       {"tileAvailability", {{"constant", 1}}},
+                       {"contentAvailability", {{{"constant", 0}}}},
+                       {"childSubtreeAvailability", {{"bitstream", 0}}}};
+    d.file("s/0.0.0.0.subtree", binarySubtree(root, std::string(1, char(1 << 5)) + std::string(7, '\0')));
+    const json leaf = {{"tileAvailability", {{"constant", 1}}},
+                       {"contentAvailability", {{{"constant", 1}}}},
+                       {"childSubtreeAvailability", {{"constant", 0}}}};
+    d.file("s/1.1.0.1.subtree", binarySubtree(leaf, ""));
+    json t = implicitTileset(1, 2, "REPLACE");
+    t["root"]["implicitTiling"]["subdivisionScheme"] = "OCTREE";
+    t["root"]["implicitTiling"]["subtrees"]["uri"] = "s/{level}.{x}.{y}.{z}.subtree";
+    t["root"]["content"]["uri"] = "c/{level}_{x}_{y}_{z}.gltf";
+    const auto file = d.file("tileset.json", t.dump());
+    const LoadedModel m = loadModel(file.string());
+    const auto boxes = contentBoxes(m);
+    ASSERT_EQ(boxes.size(), 1u);
+    ASSERT_TRUE(boxes.count("1_1_0_1.gltf"));
+    EXPECT_NEAR(boxes.at("1_1_0_1.gltf").centre().x, 14.0, 1e-3);
+    EXPECT_NEAR(boxes.at("1_1_0_1.gltf").centre().y, 4.0, 1e-3);
+    EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
+}
+
 json explicitTileset(const json& root) { return {{"asset", {{"version", "1.0"}}}, {"geometricError", 10}, {"root", root}}; }
 
 TEST(TilesetMalformed, TransformOfFifteenNumbersIsOneLine) {
