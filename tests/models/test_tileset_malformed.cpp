@@ -159,6 +159,45 @@ TEST(TilesetImplicit, OctreeChildSubtreeInMortonOrder) {
     EXPECT_TRUE(m.warnings.empty()) << m.warnings.front();
 }
 
+json explicitTileset(const json& root);
+
+TEST(TilesetMerge, ObjectsRangesAndHintColoursOfManyContents) {
+    TempDir d;
+    // 300 tiles, each a box with its own colour: more colours than a mesh's hint table holds.
+    json children = json::array();
+    for (int k = 0; k < 300; ++k) {
+        json doc = json::parse(boxGltf(float(k) * 2, float(k) * 2 + 1, 0, 1));
+        doc["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {float(k) / 300.0f, 0.5, 1.0 - float(k) / 300.0f, 1}}}}}};
+        doc["meshes"][0]["primitives"][0]["material"] = 0;
+        d.file("b" + std::to_string(k) + ".gltf", doc.dump());
+        children.push_back({{"geometricError", 0}, {"content", {{"uri", "b" + std::to_string(k) + ".gltf"}}}});
+    }
+    const auto file = d.file("tileset.json", explicitTileset({{"geometricError", 1}, {"refine", "ADD"}, {"children", children}}).dump());
+    const LoadedModel m = loadModel(file.string());
+    ASSERT_EQ(m.mesh.buildings.size(), 300u);
+    EXPECT_EQ(m.objectNames.size(), 300u);
+    EXPECT_EQ(m.attributes.objects(), 300u);
+    EXPECT_EQ(m.mesh.hintColors.size(), vedute::city::kMaxHintColors);
+    for (size_t k = 0; k < m.mesh.buildings.size(); ++k) {
+        const auto& r = m.mesh.buildings[k];
+        ASSERT_EQ(r.indexCount, 36u);
+        EXPECT_EQ(contentOf(m, k), "b" + std::to_string(k) + ".gltf");
+        for (uint32_t i = r.firstIndex; i < r.firstIndex + r.indexCount; ++i) {
+            const auto& v = m.mesh.vertices[m.mesh.indices[i]];
+            ASSERT_EQ(v.building, k);
+            ASSERT_GE(v.hint, 1u);
+            // Its own colour, or past the table's end the nearest one there.
+            const glm::vec3 want(float(k) / 300.0f, 0.5f, 1.0f - float(k) / 300.0f);
+            float nearest = 1e30f;
+            for (const auto& c : m.mesh.hintColors) nearest = std::min(nearest, glm::length(c - want));
+            const float got = glm::length(m.mesh.hintColors[v.hint - 1u] - want);
+            if (k < vedute::city::kMaxHintColors) EXPECT_LT(got, 1e-6f) << k;
+            else EXPECT_LE(got, nearest) << k;
+            EXPECT_NEAR(m.origin.x + v.pos.x, double(k) * 2 + 0.5, 0.5 + 1e-4);
+        }
+    }
+}
+
 json explicitTileset(const json& root) { return {{"asset", {{"version", "1.0"}}}, {"geometricError", 10}, {"root", root}}; }
 
 TEST(TilesetMalformed, TransformOfFifteenNumbersIsOneLine) {
