@@ -9,6 +9,9 @@
 #include "small_city.hpp"
 #include "test_support.hpp"
 
+#include "render/camera.hpp"
+#include "render/style_file.hpp"
+
 #include <gtest/gtest.h>
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -156,4 +159,55 @@ TEST(TilesetExport, BadPathsAreOneLineErrorsAndLeaveNoTileset) {
     const std::string e2 = test::errorOf([&] { models::writeTileset(target, mesh, {}, {}); });
     EXPECT_NE(e2.find("cannot write"), std::string::npos) << e2;
     EXPECT_FALSE(fs::exists(target));
+}
+
+namespace {
+class TilesetRoundTrip : public vedute::test::GpuTest {};
+}  // namespace
+
+// Written and read back, the city covers the same pixels as rendered
+// directly: the tileset reader takes the finest tiles (every building and
+// tree group once, no prisms) and places them in the tileset's frame.
+// Tolerance: 0.3 % of the pixels differ in coverage (rounding of the
+// re-based float positions at silhouettes). Tones are not compared: glTF
+// carries no surface classes, so the loader guesses them from normals (the
+// ground comes back as flat roofs).
+TEST_F(TilesetRoundTrip, TheTilesetReadBackCoversTheSamePixels) {
+    const city::City c = test::generatedCity(300, 8);
+    const city::CityMesh mesh = city::meshCity(c);
+    const fs::path dir = freshDir("roundtrip");
+    models::TilesetExportOptions opts;
+    opts.maxObjectsPerTile = 40;
+    const glm::dvec3 origin(250.0, -120.0, 0.0);
+    const models::TilesetExportSummary s = models::writeTileset((dir / "tileset.json").string(), mesh, origin, {}, {}, opts);
+    ASSERT_GE(s.depth, 2);
+    const models::LoadedModel back = models::loadModel((dir / "tileset.json").string());
+    EXPECT_EQ(back.mesh.buildings.size(), s.leafObjects + 1) << "every object once, and the ground";
+    EXPECT_FALSE(back.geoFrame.geocentric);
+    size_t objectIndices = 0;  // the buildings' and trees' triangles, not the prisms'
+    for (const auto& b : mesh.buildings) objectIndices += b.generalized ? 0 : b.indexCount;
+    EXPECT_EQ(back.mesh.indices.size(), objectIndices + mesh.groundIndexCount);
+
+    const render::Style style = test::testStyle();
+    const uint32_t w = 240, h = 160;
+    const render::Framing f = render::framingOfBox(mesh.boundsMin, mesh.boundsMax);
+    const render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, f, float(w) / float(h));
+    // The read-back model's local coordinates are relative to its own origin.
+    render::Camera camBack = cam;
+    const glm::vec3 shift = glm::vec3(origin - back.origin);
+    camBack.eye += shift;
+    camBack.target += shift;
+    const image::ImageRGBA a = test::renderMesh(mesh, cam, style, w, h);
+    const image::ImageRGBA b = test::renderMesh(back.mesh, camBack, style, w, h);
+    auto covered = [&](const image::ImageRGBA& img, size_t i) {
+        const float* p = &img.pixels[i * 4];
+        return std::abs(p[0] - style.sky.r) + std::abs(p[1] - style.sky.g) + std::abs(p[2] - style.sky.b) > 0.01f;
+    };
+    size_t differ = 0, any = 0;
+    for (size_t i = 0; i < size_t(w) * h; ++i) {
+        differ += covered(a, i) != covered(b, i);
+        any += covered(a, i);
+    }
+    EXPECT_GT(any, size_t(w) * h / 4) << "the city fills the view";
+    EXPECT_LE(differ, size_t(w) * h * 3 / 1000) << differ << " pixels differ in coverage";
 }
