@@ -1,6 +1,8 @@
 #include "models/gltf_frame.hpp"
 
+#include <glm/geometric.hpp>
 #include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat3x3.hpp>
 
 #include <cmath>
 
@@ -43,10 +45,31 @@ void applyRtc(const Ctx& c, const tinygltf::Model& m, glm::dmat4& frame) {
     frame = glm::translate(glm::dmat4(1.0), centre) * frame;
 }
 
+// The shortest rotation taking the unit vector `u` to +Z (Rodrigues, with
+// no trigonometry: u = +Y gives exactly the Y-up to Z-up matrix below).
+glm::dmat4 rotationToZ(const glm::dvec3& u) {
+    const glm::dvec3 z(0.0, 0.0, 1.0);
+    const double c = glm::dot(u, z);
+    if (c < -1.0 + 1e-12)  // upside down: half a turn about x
+        return glm::dmat4(glm::dvec4(1, 0, 0, 0), glm::dvec4(0, -1, 0, 0), glm::dvec4(0, 0, -1, 0), glm::dvec4(0, 0, 0, 1));
+    const glm::dvec3 v = glm::cross(u, z);
+    // R = I + [v]x + [v]x^2 / (1 + c); glm matrices are column-major.
+    const glm::dmat3 k(glm::dvec3(0.0, v.z, -v.y), glm::dvec3(-v.z, 0.0, v.x), glm::dvec3(v.y, -v.x, 0.0));
+    return glm::dmat4(glm::dmat3(1.0) + k + k * k * (1.0 / (1.0 + c)));
+}
+
 }  // namespace
 
 glm::dmat4 outputFrame(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
                        std::vector<std::string>& warnings) {
+    if (opts.up) {
+        const glm::dvec3 u = *opts.up;
+        const double len = glm::length(u);
+        if (!std::isfinite(len) || len < 1e-12) c.fail("the up direction must be a non-zero vector", "LoadOptions::up");
+        glm::dmat4 frame = rotationToZ(u / len);
+        applyRtc(c, m, frame);
+        return frame;
+    }
     bool zUp = opts.zUp.value_or(false);
     if (!opts.zUp) {
         std::string why;

@@ -40,7 +40,8 @@
 // CESIUM_RTC centre is added after the conversion (it is given in the Z-up
 // 3D Tiles frame). LoadedModel::origin is the centre of the bounding box in
 // x and y and its bottom in z, in that Z-up frame; positions are stored as
-// floats relative to it.
+// floats relative to it. Earth-centred models are first placed upright in
+// an east-north-up frame (gltf_geocentric.hpp).
 //
 // The steps live in files of their own: gltf_container (the file and the
 // GLB container), gltf_parse and gltf_diagnose (tinygltf and naming why it
@@ -56,6 +57,7 @@
 #include "models/gltf_diagnose.hpp"
 #include "models/gltf_features.hpp"
 #include "models/gltf_frame.hpp"
+#include "models/gltf_geocentric.hpp"
 #include "models/gltf_materials.hpp"
 #include "models/gltf_meshes.hpp"
 #include "models/gltf_objects.hpp"
@@ -124,8 +126,9 @@ void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
     const glm::dmat4 frame = outputFrame(c, m, opts, out.warnings);
     // Every used mesh decoded once, and the output counted, as the instances are collected.
     TriangleBudget budget{[&](int mesh) { return meshes.get(mesh).triangles; }, triangleLimit(m)};
-    const std::vector<Instance> inst = collectInstances(c, m, acc, roots, frame, budget);
+    std::vector<Instance> inst = collectInstances(c, m, acc, roots, frame, budget);
     if (inst.empty()) c.fail("no node of the scene has a mesh, nothing to draw", "nodes");
+    out.geoFrame = placeGeocentric(opts, meshes, inst);
 
     const uint64_t total = budget.total;
     reportSkipped(c, meshes.skipped(), total, out.warnings);

@@ -27,6 +27,11 @@ struct LoadOptions {
     // from std::exception passes through unchanged (the glTF loader turns
     // std::exceptions into its own errors). Empty: none.
     std::function<void(float)> progress;
+    // The file's up direction (glTF), any length but zero: the model is
+    // rotated so that it points to +Z; it overrides zUp. Either given, an
+    // earth-centred model is not placed upright in its east-north-up frame
+    // (the caller knows better).
+    std::optional<glm::dvec3> up;
 };
 
 // Calls opts.progress, when set.
