@@ -37,6 +37,13 @@ json strokeBinsJson(const render::FrameStats& s) {
              }()}};
 }
 
+// The frame a model was placed in: earth-centred ones at their location.
+json geoFrameJson(const models::GeoFrame& f) {
+    if (!f.geocentric) return {{"geocentric", false}};
+    return {{"geocentric", true}, {"latitude_deg", f.latitudeDeg}, {"longitude_deg", f.longitudeDeg},
+            {"height_m", f.heightM}, {"origin_ecef", {f.originEcef.x, f.originEcef.y, f.originEcef.z}}};
+}
+
 json frameJson(const render::FrameStats& s) {
     return {{"gpu_ms", s.gpuMs}, {"wall_ms", s.wallMs}, {"cpu_record_ms", s.cpuRecordMs},
             {"passes_ms", passesJson(s)}, {"triangles_submitted", s.trianglesSubmitted},
@@ -61,6 +68,7 @@ json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::
     j["city"] = {{"buildings", scene.objects}, {"patches", scene.patches}, {"trees", scene.trees}, {"seed", r.seed},
                  {"model", r.modelPath},
                  {"triangles", scene.mesh.indices.size() / 3}, {"edges", scene.mesh.edges.size()}};
+    if (scene.isModel) j["city"]["frame"] = geoFrameJson(scene.geoFrame);
     j["edge_source"] = r.edgeSource;
     j["times_s"] = {{"generate", scene.generateS}, {"mesh", scene.meshS}, {"upload", r.uploadS}};
     j["style"] = r.style;
@@ -122,8 +130,8 @@ void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const v
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", scene.generateS, scene.meshS,
                     r.uploadS);
     else
-        std::printf("model: %s (%s) loaded in %.3f s, uploaded in %.3f s\n", r.modelPath.c_str(), scene.format.c_str(),
-                    scene.generateS, r.uploadS);
+        std::printf("model: %s (%s) loaded in %.3f s, uploaded in %.3f s; frame: %s\n", r.modelPath.c_str(),
+                    scene.format.c_str(), scene.generateS, r.uploadS, scene.geoFrame.describe().c_str());
 }
 
 }  // namespace vedute::capture

@@ -5,8 +5,10 @@
 #include "render/style_file.hpp"
 #include "render/stroke_atlas.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 
 namespace vedute::cli {
 
@@ -48,17 +50,36 @@ void addCityOptions(Parser& p) {
     p.option("model", "FILE", "",
              "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
-    p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
+    p.option("up", "y|z|X,Y,Z", "", "the model's up axis or, for glTF, its up direction as a vector (default: glTF Y, "
+             "CityJSON/OSM Z; an earth-centred glTF is placed upright at its location unless --up is given)");
 }
 
 namespace {
+// "X,Y,Z": three finite numbers, not all zero; nullopt otherwise.
+std::optional<glm::dvec3> upVector(const std::string& text) {
+    glm::dvec3 v;
+    const char* s = text.c_str();
+    for (int k = 0; k < 3; ++k) {
+        char* end = nullptr;
+        v[k] = std::strtod(s, &end);
+        if (end == s || !std::isfinite(v[k]) || *end != (k < 2 ? ',' : '\0')) return std::nullopt;
+        s = end + 1;
+    }
+    if (v == glm::dvec3(0.0)) return std::nullopt;
+    return v;
+}
+
 models::LoadOptions readLoadOptions(const Parser& p) {
     models::LoadOptions o;
     if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
     if (p.given("up")) {
         const std::string up = p.str("up");
-        if (up != "y" && up != "z") throw Error("--up: must be y or z (got " + up + ")");
-        o.zUp = up == "z";
+        if (up == "y" || up == "z") {
+            o.zUp = up == "z";
+        } else {
+            o.up = upVector(up);
+            if (!o.up) throw Error("--up: must be y, z or a non-zero vector X,Y,Z of finite numbers (got " + up + ")");
+        }
     }
     return o;
 }

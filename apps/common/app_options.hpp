@@ -37,7 +37,7 @@ struct CityOptions {
 };
 // --buildings N: the one synthetic city's size (vedute-bench sweeps --sizes instead).
 void addBuildingsOption(Parser& p);
-// --seed S, --park-trees N, --street-trees M, --model FILE, --lod N, --up y|z.
+// --seed S, --park-trees N, --street-trees M, --model FILE, --lod N, --up y|z|X,Y,Z.
 void addCityOptions(Parser& p);
 CityOptions readCityOptions(const Parser& p);
 

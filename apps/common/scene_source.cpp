@@ -51,6 +51,8 @@ LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet
     if (!quiet)
         for (const auto& w : model.warnings)
             std::fprintf(stderr, "%s: %s: warning: %s\n", program, o.model.c_str(), w.c_str());
+    if (!quiet && model.geoFrame.geocentric)
+        std::fprintf(stderr, "%s: %s: placed upright: %s\n", program, o.model.c_str(), model.geoFrame.describe().c_str());
     s.mesh = std::move(model.mesh);
     s.framing = render::framingOfBox(s.mesh.boundsMin, s.mesh.boundsMax);
     s.objects = model.objectNames.size();
@@ -59,6 +61,7 @@ LoadedScene loadModelScene(const CityOptions& o, const char* program, bool quiet
     s.origin = model.origin;
     s.objectNames = std::move(model.objectNames);
     s.attributes = std::move(model.attributes);
+    s.geoFrame = model.geoFrame;
     return s;
 }
 

@@ -5,6 +5,7 @@
 #include "common/app_options.hpp"
 
 #include "city/mesh.hpp"
+#include "models/geo_frame.hpp"
 #include "models/object_attributes.hpp"
 #include "render/camera.hpp"
 
@@ -40,6 +41,7 @@ struct LoadedScene {
     double generateS = 0, meshS = 0;  // generating (or loading) and meshing, seconds
     std::vector<BuildingFacts> buildings;  // the synthetic city's, by building index (empty for a model)
     models::ObjectAttributes attributes;   // a model's, per object: what its file says (models::LoadedModel)
+    models::GeoFrame geoFrame;             // a model's: the east-north-up frame an earth-centred one was placed in
 };
 
 // The share of a load done, 0..1 (the viewer's progress bar); it may throw
@@ -48,7 +50,8 @@ using LoadProgress = std::function<void(float)>;
 
 // Generates o.buildings buildings (with a progress line unless quiet), or
 // loads o.model; warnings go to stderr as "program: file: warning: ..."
-// unless quiet. Throws vedute::Error for an unreadable model. `progress`
+// unless quiet, and so does the frame an earth-centred model was placed in
+// ("program: file: placed upright: east-north-up at ..."). Throws vedute::Error for an unreadable model. `progress`
 // (optional) hears how far it got: generating to 0.3, meshing to 1; a model's loader all the way.
 LoadedScene loadScene(const CityOptions& o, const char* program, bool quiet, const LoadProgress& progress = {});
 

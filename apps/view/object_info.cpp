@@ -44,6 +44,7 @@ ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object) {
     } else if (scene.isModel) {
         out.rows = {{"id", object < scene.objectNames.size() ? scene.objectNames[object] : ""},
                     {"format", scene.format}};
+        if (scene.geoFrame.geocentric) out.rows.emplace_back("placed", scene.geoFrame.describe());
         for (const models::ObjectAttributes::Entry& e : scene.attributes.of(object))
             out.rows.emplace_back(std::string(e.key), std::string(e.value));
     } else if (object < scene.buildings.size()) {

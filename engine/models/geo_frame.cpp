@@ -20,8 +20,9 @@ constexpr double kSemiMinorM = kWgs84SemiMajorM * (1.0 - kWgs84Flattening);
 std::string GeoFrame::describe() const {
     if (!geocentric) return "the model's own (not geocentric)";
     char buf[160];
+    const double height = std::fabs(heightM) < 0.05 ? 0.0 : heightM;  // "0.0 m", not "-0.0 m"
     std::snprintf(buf, sizeof buf, "east-north-up at %.5f %c, %.5f %c, %.1f m (WGS84)", std::fabs(latitudeDeg),
-                  latitudeDeg < 0 ? 'S' : 'N', std::fabs(longitudeDeg), longitudeDeg < 0 ? 'W' : 'E', heightM);
+                  latitudeDeg < 0 ? 'S' : 'N', std::fabs(longitudeDeg), longitudeDeg < 0 ? 'W' : 'E', height);
     return buf;
 }
 

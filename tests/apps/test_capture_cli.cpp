@@ -2,6 +2,7 @@
 // input, --help, and a real small capture (with validation on).
 #include "test_support.hpp"
 #include "app_run.hpp"
+#include "geo_test_city.hpp"
 
 #include "image/image_io.hpp"
 
@@ -202,3 +203,41 @@ TEST(CaptureCli, WhatDoesNotFitInDeviceMemoryIsOneLineAndWritesNothing) {
 
 }  // namespace
 
+
+namespace {
+
+// An earth-centred GLB (issue 15): placed upright at its location, which the
+// capture says in one line on stderr, in its summary and in --stats; an
+// explicit --up turns that off; a bad --up vector is one line and exit 1.
+TEST(CaptureCli, AnEarthCentredModelIsPlacedUprightAndSaysWhere) {
+    const fs::path glb = tempDir() / "tokyo.glb", out = tempDir() / "tokyo.png", stats = tempDir() / "tokyo.json";
+    std::ofstream(glb, std::ios::binary)
+        << geo_test::cityGlb(geo_test::Placement::NodeTranslation, 35.681236, 139.767125, 40.0);
+    CliResult r = capture("--model " + glb.string() + " --width 64 --height 48 --validate --out " + out.string() +
+                          " --stats " + stats.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    const std::string placed = "vedute-capture: " + glb.string() + ": placed upright: east-north-up at 35.68124 N, 139.7671";
+    EXPECT_NE(r.output.find(placed), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("; frame: east-north-up at 35.68124 N"), std::string::npos) << r.output;
+    const nlohmann::json j = nlohmann::json::parse(std::ifstream(stats));
+    const nlohmann::json& frame = j["city"]["frame"];
+    EXPECT_EQ(frame["geocentric"], true);
+    EXPECT_NEAR(frame["latitude_deg"].get<double>(), 35.681236, 1e-6);
+    EXPECT_NEAR(frame["longitude_deg"].get<double>(), 139.767125, 1e-6);
+    EXPECT_NEAR(frame["height_m"].get<double>(), 40.0, 0.01);
+
+    r = capture("--model " + glb.string() + " --up 0,1,0 --width 64 --height 48 --out " + out.string() +
+                " --stats " + stats.string());
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(r.output.find("placed upright"), std::string::npos) << r.output;
+    EXPECT_EQ(nlohmann::json::parse(std::ifstream(stats))["city"]["frame"]["geocentric"], false);
+
+    for (const std::string bad : {"0,0,0", "nan,1,0"}) {
+        r = capture("--model " + glb.string() + " --up " + bad + " --out " + out.string());
+        EXPECT_EQ(r.exitCode, 1) << r.output;
+        EXPECT_EQ(r.output, "vedute-capture: --up: must be y, z or a non-zero vector X,Y,Z of finite numbers (got " +
+                                bad + ")\n");
+    }
+}
+
+}  // namespace

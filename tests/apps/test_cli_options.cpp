@@ -175,7 +175,15 @@ TEST(CliOptions, ImageCityAndDeviceGroups) {
     EXPECT_EQ(c.load.lod, 2);
     EXPECT_EQ(city({}, false).buildings, 5000u);  // without --buildings (bench sweeps --sizes)
     EXPECT_EQ(errorOf([&] { city({"--buildings", "10"}, false); }), "--buildings: unknown option (see --help)");
-    EXPECT_EQ(errorOf([&] { city({"--up", "x"}, false); }), "--up: must be y or z (got x)");
+    const std::string upError = "--up: must be y, z or a non-zero vector X,Y,Z of finite numbers (got ";
+    EXPECT_EQ(errorOf([&] { city({"--up", "x"}, false); }), upError + "x)");
+    // A vector: the file's up direction, any length.
+    EXPECT_EQ(city({"--up", "0,0,1"}, false).load.up, std::optional<glm::dvec3>(glm::dvec3(0, 0, 1)));
+    EXPECT_EQ(city({"--up", "-2.5,1e1,0"}, false).load.up, std::optional<glm::dvec3>(glm::dvec3(-2.5, 10, 0)));
+    EXPECT_FALSE(city({"--up", "0,0,1"}, false).load.zUp);
+    EXPECT_FALSE(city({"--up", "z"}, false).load.up);
+    for (const char* bad : {"0,0,0", "nan,1,0", "inf,0,0", "1,2", "1,2,3,4", "1,,2", "1,2,3x", ",1,2,3", "1, 2, 3 "})
+        EXPECT_EQ(errorOf([&] { city({"--up", bad}, false); }), upError + bad + ")") << bad;
 
     const cli::DeviceOptions d = cli::readDeviceOptions(parsed({"--device", "1", "--quiet"}, cli::addDeviceOptions));
     const vk::ContextOptions co = cli::contextOptions(d);
@@ -191,7 +199,8 @@ std::pair<int, std::string> runApp(const char* exe, const std::string& args) {
 }
 
 TEST(CliOptions, CaptureAndBenchGiveTheSameErrors) {
-    for (const char* args : {"--width 0", "--height 99999", "--msaa 3", "--seed -1", "--lod 9", "--up x",
+    for (const char* args : {"--width 0", "--height 99999", "--msaa 3", "--seed -1", "--lod 9", "--up x", "--up 0,0,0",
+                             "--up nan,1,0",
                              "--edge-source pushed", "--edge-method lines", "--no-cull --cpu-cull", "--style nope",
                              "--fast-cull=1"}) {
         const auto [captureCode, captureOut] = runApp(VEDUTE_CAPTURE_EXE, args);

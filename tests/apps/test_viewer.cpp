@@ -9,6 +9,7 @@
 #include "image/image_io.hpp"
 #include "models/model.hpp"
 #include "test_support.hpp"
+#include "geo_test_city.hpp"
 #include "render/camera_path_file.hpp"
 
 #include "../../apps/view/glfw_ui_input.hpp"
@@ -221,7 +222,7 @@ TEST(Viewer, BadOptionsAreOneLineErrors) {
                              "--screenshot-scale 9", "--play", "--camera-path /no/such.json", "--keys-at 3:PGUP",
                              "--keys-at 5:K,4:P", "--style-replace-at 3:b.json", "--click-at 3:10",
                              "--click-at 5:1:1,4:2:2", "--click-at 3:-1:4", "--no-ui --screenshot-ui",
-                             "--screenshot-ui --screenshot-scale 2"}) {
+                             "--screenshot-ui --screenshot-scale 2", "--up 0,0,0", "--up nan,1,0"}) {
         const CliResult r = viewWithoutDisplay(args);
         EXPECT_EQ(r.exitCode, 1) << args << ": " << r.output;
         EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << args << ": " << r.output;
@@ -829,6 +830,34 @@ TEST(SceneLoader, LoadsOnItsThreadAndSaysWhyNot) {
     EXPECT_FALSE(loader.cancel());  // nothing runs
     EXPECT_THROW(vedute::view::checkModelReadable(dir / "missing.glb"), vedute::Error);
     EXPECT_NO_THROW(vedute::view::checkModelReadable(dir / "bad.json"));
+}
+
+}  // namespace
+
+namespace {
+
+// An earth-centred GLB (issue 15): the viewer says where it placed it, once,
+// and the selection window of its objects says so too.
+TEST(Viewer, SaysWhereItPlacedAnEarthCentredModel) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_");
+    const std::string file = dir / "delft.glb";
+    std::ofstream(file, std::ios::binary) << geo_test::cityGlb(geo_test::Placement::Rtc, 52.011577, 4.357068, 0.0);
+    const CliResult v = view("--model " + file + " --width 160 --height 100 --frames 2 --validate");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    const std::string placed = "vedute-view: " + file + ": placed upright: east-north-up at 52.01158 N, 4.35707 E, 0.0 m (WGS84)\n";
+    const size_t at = v.output.find(placed);
+    EXPECT_NE(at, std::string::npos) << v.output;
+    EXPECT_EQ(v.output.find("placed upright", at + placed.size()), std::string::npos) << "once: " << v.output;
+
+    vedute::cli::CityOptions o;
+    o.model = file;
+    const vedute::cli::LoadedScene scene = vedute::cli::loadScene(o, "test", true);
+    ASSERT_TRUE(scene.geoFrame.geocentric);
+    const vedute::ui::ObjectInfo info = vedute::view::describeObject(scene, 0);
+    const auto placedRow = std::find_if(info.rows.begin(), info.rows.end(), [](const auto& r) { return r.first == "placed"; });
+    ASSERT_NE(placedRow, info.rows.end());
+    EXPECT_EQ(placedRow->second, scene.geoFrame.describe());
 }
 
 }  // namespace

@@ -82,6 +82,7 @@ TEST_P(Geocentric, BoxCityStandsUprightWhereItIs) {
     EXPECT_NEAR(m.geoFrame.latitudeDeg, place.lat, 1e-6);
     EXPECT_NEAR(m.geoFrame.longitudeDeg, place.lon, 1e-6);
     EXPECT_NEAR(m.geoFrame.heightM, place.height, kCm);
+    EXPECT_EQ(m.geoFrame.describe().find("-0.0 m"), std::string::npos) << m.geoFrame.describe();
     EXPECT_LT(glm::length(m.origin), kCm) << "the origin is the frame's";
     EXPECT_GE(uprightShare(m), 0.75);
 
