@@ -180,10 +180,21 @@ TEST(GltfLoader, CesiumRtcCentreIsAddedInTheZUpFrame) {
     doc["extensions"] = {{"CESIUM_RTC", {{"center", {3.9e6, 3.0e5, 5.0e6}}}}};
     doc["extensionsUsed"] = {"CESIUM_RTC"};
     doc["extensionsRequired"] = {"CESIUM_RTC"};
-    LoadedModel m = loadGltf(tmp.file("rtc.gltf", doc.dump()).string(), {});
+    // The up axis given: not placed upright in its east-north-up frame (issue 15), left in ECEF.
+    LoadOptions yUp;
+    yUp.zUp = false;
+    LoadedModel m = loadGltf(tmp.file("rtc.gltf", doc.dump()).string(), yUp);
     EXPECT_NEAR(m.origin.x, 3.9e6 + 1.0, 1e-6);
     EXPECT_NEAR(m.origin.y, 3.0e5 - 3.0, 1e-6);  // glTF z in [0, 6] -> y in [-6, 0]
     EXPECT_NEAR(m.origin.z, 5.0e6, 1e-6);
+    // By default it is placed upright, and its centre lies where the Z-up RTC centre puts it.
+    LoadedModel placed = loadGltf(tmp.file("rtc.gltf", doc.dump()).string(), {});
+    ASSERT_TRUE(placed.geoFrame.geocentric);
+    const glm::dvec3 centre = glm::dvec3(placed.mesh.boundsMin + placed.mesh.boundsMax) * 0.5 + placed.origin;
+    const glm::dvec3 ecef(placed.geoFrame.localToEcef * glm::dvec4(centre, 1.0));
+    EXPECT_NEAR(ecef.x, 3.9e6 + 1.0, 1e-3);
+    EXPECT_NEAR(ecef.y, 3.0e5 - 3.0, 1e-3);
+    EXPECT_NEAR(ecef.z, 5.0e6 + 2.0, 1e-3);
 }
 
 TEST(GltfLoader, QuantizedPositionsAndSmallIndexTypes) {
