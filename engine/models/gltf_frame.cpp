@@ -62,7 +62,7 @@ glm::dmat4 rotationToZ(const glm::dvec3& u) {
 
 glm::dmat4 outputFrame(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
                        std::vector<std::string>& warnings) {
-    if (opts.up) {
+    if (opts.up && !opts.zUp) {  // zUp wins: a caller that knows the convention (3D Tiles content) sets it
         const glm::dvec3 u = *opts.up;
         const double len = glm::length(u);
         if (!std::isfinite(len) || len < 1e-12) c.fail("the up direction must be a non-zero vector", "LoadOptions::up");

@@ -5,8 +5,8 @@
 // generator known to write Z-up coordinates (TU Delft's CityJSON2glTF); that
 // guess is reported as a warning. A root-level CESIUM_RTC centre is added
 // after the conversion (it is given in the Z-up 3D Tiles frame).
-// LoadOptions::up (a vector) overrides all that: the shortest rotation
-// taking it to +Z.
+// LoadOptions::up (a vector), when zUp is unset, replaces all that: the
+// shortest rotation taking it to +Z.
 // Internal to engine/models.
 #pragma once
 

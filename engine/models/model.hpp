@@ -28,9 +28,9 @@ struct LoadOptions {
     // std::exceptions into its own errors). Empty: none.
     std::function<void(float)> progress;
     // The file's up direction (glTF), any length but zero: the model is
-    // rotated so that it points to +Z; it overrides zUp. Either given, an
-    // earth-centred model is not placed upright in its east-north-up frame
-    // (the caller knows better).
+    // rotated so that it points to +Z (used when zUp is unset). Either
+    // given, an earth-centred model is not placed upright in its
+    // east-north-up frame (the caller knows better).
     std::optional<glm::dvec3> up;
 };
 

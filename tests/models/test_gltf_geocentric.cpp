@@ -197,6 +197,18 @@ TEST(UpVector, TurnsTheFileSoItsUpIsZ) {
     EXPECT_GT(std::fabs(asYUp[2].hi.z - asYUp[2].lo.z - 60.0), 1.0) << "read as Y-up it lies on its side";
 }
 
+// A caller that sets zUp (the tileset loader: 3D Tiles content is Y-up)
+// keeps its convention whatever up vector its options carry.
+TEST(UpVector, ZUpWins) {
+    TempDir tmp;
+    const std::string glb = geo_test::cityGlb(Placement::Local);
+    LoadOptions yUp;
+    yUp.zUp = false;
+    LoadOptions both = yUp;
+    both.up = glm::dvec3(1, 0, 0);
+    expectSameVertices(loadCity(tmp, glb, yUp), loadCity(tmp, glb, both));
+}
+
 TEST(UpVector, ZeroOrNotFiniteIsAnError) {
     TempDir tmp;
     const std::string glb = geo_test::cityGlb(Placement::Local);
