@@ -106,7 +106,7 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
 
 void exportScene(const std::string& path, const cli::LoadedScene& scene) {
     if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-        models::writeTileset(path, scene.mesh, scene.origin, models::GeoFrame{}, scene.objectNames);
+        models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames);
     else
         models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
 }
