@@ -128,4 +128,25 @@ std::string PropertyTables::featureName(const std::string& instance, const PrimD
     return !id.empty() ? id : instance + " feature " + std::to_string(feature);
 }
 
+size_t batchIdsAsFeatureIds(tinygltf::Model& m) {
+    size_t converted = 0;
+    for (auto& mesh : m.meshes)
+        for (auto& prim : mesh.primitives) {
+            if (prim.extensions.count("EXT_mesh_features")) continue;
+            auto at = prim.attributes.find("_BATCHID");
+            if (at == prim.attributes.end()) at = prim.attributes.find("BATCHID");
+            if (at == prim.attributes.end()) continue;
+            int n = 0;
+            while (prim.attributes.count("_FEATURE_ID_" + std::to_string(n))) ++n;
+            prim.attributes["_FEATURE_ID_" + std::to_string(n)] = at->second;
+            tinygltf::Value::Object set;
+            set["attribute"] = tinygltf::Value(n);
+            tinygltf::Value::Object ext;
+            ext["featureIds"] = tinygltf::Value(tinygltf::Value::Array{tinygltf::Value(set)});
+            prim.extensions["EXT_mesh_features"] = tinygltf::Value(ext);
+            ++converted;
+        }
+    return converted;
+}
+
 }  // namespace vedute::models::gltf

@@ -59,4 +59,11 @@ private:
     std::map<int, StringTable> tables_;
 };
 
+// 3D Tiles 1.0 batch ids (b3dm/i3dm content, LoadOptions::batchIdObjects):
+// each primitive without EXT_mesh_features but with a _BATCHID (or BATCHID)
+// vertex attribute gets a feature ID set by that attribute (as
+// _FEATURE_ID_n, n unused), so it is split like 3D Tiles 1.1 features.
+// Returns how many primitives got one.
+size_t batchIdsAsFeatureIds(tinygltf::Model& m);
+
 }  // namespace vedute::models::gltf

@@ -53,6 +53,7 @@
 #include "core/error.hpp"
 #include "models/gltf_accessors.hpp"
 #include "models/gltf_common.hpp"
+#include "models/gltf_content.hpp"
 #include "models/gltf_diagnose.hpp"
 #include "models/gltf_features.hpp"
 #include "models/gltf_frame.hpp"
@@ -169,6 +170,32 @@ LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
         c.fail(std::string("cannot load: ") + e.what());
     }
     return out;
+}
+
+// From memory (b3dm/i3dm content, loadGltfBytes): the same steps as loadGltf.
+LoadedModel gltf::loadGltfContent(const Ctx& c, std::vector<uint8_t> bytes, const std::string& baseDir,
+                                  const LoadOptions& opts, const ModelAdjust& adjust) {
+    LoadedModel out;
+    out.format = "glTF";
+    try {
+        tinygltf::Model model;
+        gltf::parseGltfBytes(c, std::move(bytes), baseDir, model, out.warnings);
+        if (opts.batchIdObjects) gltf::batchIdsAsFeatureIds(model);
+        if (adjust) adjust(model, out.warnings);
+        reportProgress(opts, 0.3f);
+        gltf::buildModel(c, model, opts, out);
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        c.fail("out of memory while loading");
+    } catch (const std::exception& e) {
+        c.fail(std::string("cannot load: ") + e.what());
+    }
+    return out;
+}
+
+LoadedModel loadGltfBytes(const std::vector<uint8_t>& bytes, const std::string& name, const LoadOptions& opts) {
+    return gltf::loadGltfContent(gltf::Ctx{name}, bytes, ".", opts, {});
 }
 
 }  // namespace vedute::models

@@ -62,13 +62,13 @@ struct Source {
     std::string base;  // folder for relative buffer files
 };
 
-Source readSource(const Ctx& c, const std::string& path, std::vector<std::string>& warnings) {
+// `bytes` split: a GLB (by `binary`, or its magic) or a .gltf's JSON text.
+Source sourceFrom(const Ctx& c, std::vector<uint8_t> bytes, bool binary, const std::string& baseDir,
+                  std::vector<std::string>& warnings) {
     Source s;
-    s.bytes = readFile(c, path);
-    fs::path baseDir = fs::path(path).parent_path();
-    std::string ext = lower(fs::path(path).extension().string());
-    s.binary = ext == ".glb" || (s.bytes.size() >= 4 && std::memcmp(s.bytes.data(), "glTF", 4) == 0);
-    s.base = baseDir.empty() ? std::string(".") : baseDir.string();
+    s.bytes = std::move(bytes);
+    s.binary = binary || (s.bytes.size() >= 4 && std::memcmp(s.bytes.data(), "glTF", 4) == 0);
+    s.base = baseDir.empty() ? std::string(".") : baseDir;
     if (s.binary) {
         s.parts = splitGlb(c, s.bytes, warnings);
         s.jsonText = s.parts.json;
@@ -79,6 +79,11 @@ Source readSource(const Ctx& c, const std::string& path, std::vector<std::string
         if (s.jsonText.find_first_not_of(" \t\r\n") == std::string::npos) c.fail("empty file");
     }
     return s;
+}
+
+Source readSource(const Ctx& c, const std::string& path, std::vector<std::string>& warnings) {
+    std::string ext = lower(fs::path(path).extension().string());
+    return sourceFrom(c, readFile(c, path), ext == ".glb", fs::path(path).parent_path().string(), warnings);
 }
 
 // One tinygltf run over `json` (with the source's BIN chunk for a GLB).
@@ -95,17 +100,14 @@ bool runTinygltf(const Source& s, const std::string& json, tinygltf::Model& mode
     return loader.LoadBinaryFromMemory(&model, &err, &warn, glb.data(), unsigned(glb.size()), s.base);
 }
 
-}  // namespace
-
-void parseGltf(const Ctx& c, const std::string& path, tinygltf::Model& model, std::vector<std::string>& warnings) {
-    const Source s = readSource(c, path, warnings);
+// The source parsed into `model` (see parseGltf).
+void parseSource(const Ctx& c, const Source& s, tinygltf::Model& model, std::vector<std::string>& warnings) {
     // tinygltf's JSON parser recurses once per level: a few KB of nested
     // arrays overflow the stack, so refuse deep nesting before it runs.
     json_checks::checkJsonDepth(s.jsonText, c.file, json_checks::kMaxJsonDepth, s.binary ? "GLB JSON chunk" : "");
     std::string err;
     if (runTinygltf(s, s.jsonText, model, err)) return;
-    nlohmann::json j =
-        diagnoseParseFailure(c, s.jsonText, fs::path(path).parent_path(), s.binary ? &s.parts : nullptr);
+    nlohmann::json j = diagnoseParseFailure(c, s.jsonText, fs::path(s.base), s.binary ? &s.parts : nullptr);
     // Sections we never use may be what tinygltf refused: retry without them.
     std::string dropped;
     for (const char* key : {"animations", "skins", "cameras", "images", "textures", "samplers", "materials"})
@@ -113,6 +115,18 @@ void parseGltf(const Ctx& c, const std::string& path, tinygltf::Model& model, st
     std::string err2;
     if (dropped.empty() || !runTinygltf(s, j.dump(), model, err2)) c.fail(tinyError(err), "glTF parser");
     warnings.push_back("ignored " + dropped + " (not used here), which did not parse: " + tinyError(err));
+}
+
+}  // namespace
+
+void parseGltf(const Ctx& c, const std::string& path, tinygltf::Model& model, std::vector<std::string>& warnings) {
+    parseSource(c, readSource(c, path, warnings), model, warnings);
+}
+
+void parseGltfBytes(const Ctx& c, std::vector<uint8_t> bytes, const std::string& baseDir, tinygltf::Model& model,
+                    std::vector<std::string>& warnings) {
+    if (bytes.empty()) c.fail("empty glTF content");
+    parseSource(c, sourceFrom(c, std::move(bytes), false, baseDir, warnings), model, warnings);
 }
 
 }  // namespace vedute::models::gltf

@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -27,6 +28,11 @@ struct LoadOptions {
     // from std::exception passes through unchanged (the glTF loader turns
     // std::exceptions into its own errors). Empty: none.
     std::function<void(float)> progress;
+    // glTF: a primitive without EXT_mesh_features but with a _BATCHID (or
+    // BATCHID) vertex attribute is split into one object per batch id, as
+    // for feature IDs (3D Tiles 1.0 b3dm/i3dm content, which sets it); off,
+    // plain glTFs load as always.
+    bool batchIdObjects = false;
 };
 
 // Calls opts.progress, when set.
@@ -62,5 +68,9 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts);
 // Semantic class of a face from its normal when a format gives none:
 // up-facing is roof, down-facing ground, the rest walls.
 city::SurfaceClass guessSurface(glm::vec3 normal);
+
+// A glTF already in memory (GLB bytes, or a .gltf's JSON text whose buffers
+// are embedded), loaded as loadGltf loads a file; errors name `name`.
+LoadedModel loadGltfBytes(const std::vector<uint8_t>& bytes, const std::string& name, const LoadOptions& opts);
 
 }  // namespace vedute::models
