@@ -30,6 +30,7 @@ fi
 build="${VEDUTE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 data="${VEDUTE_TEST_DATA:-$root/../shared/data}"
 targets=(gltf cityjson osm style camera_path)
+targets+=(b3dm)
 max_seed=$((1024 * 1024))  # the targets ignore larger inputs
 
 # clang++ and a libFuzzer runtime that links (Debian: libclang-rt-14-dev).
@@ -85,6 +86,8 @@ for t in "${targets[@]}"; do
   esac
   seed "$t" "${files[@]}"
 done
+mapfile -d '' -t files < <(from_data -name '*.b3dm')
+seed b3dm "${files[@]}"
 if [ ! -d "$data" ]; then
   echo "fuzz: no test data at $data; seeding from tests/fuzz/seeds only"
 fi

@@ -1,6 +1,7 @@
 #include "models/model.hpp"
 
 #include "core/error.hpp"
+#include "models/b3dm.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -26,7 +27,8 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
         if (ends(".gltf") || ends(".glb")) return loadGltf(path, opts);
         if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
         if (ends(".osm")) return loadOsm(path, opts);
-        throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl or .osm)");
+        if (ends(".b3dm")) return loadB3dm(path, opts);
+        throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl, .osm or .b3dm)");
     };
     reportProgress(opts, 0.0f);
     LoadedModel model = load();

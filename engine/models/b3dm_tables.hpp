@@ -1,0 +1,51 @@
+// The feature and batch tables of the 3D Tiles 1.0 containers (b3dm, i3dm):
+// JSON headers with binary bodies, every reference checked against its
+// body, and the batch table turned into object names and attributes.
+// Internal to engine/models.
+#pragma once
+
+#include "models/b3dm.hpp"
+#include "models/gltf_common.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace vedute::models::tiles10 {
+
+// A table's binary body within the file's bytes.
+struct Body {
+    const uint8_t* data = nullptr;
+    uint64_t size = 0;
+};
+
+// One little-endian uint32 at `p`.
+uint32_t readU32(const uint8_t* p);
+
+// `text` (padding of spaces or zero bytes trimmed) parsed as a JSON object;
+// empty text is an empty object. `where`: "feature table JSON", ...
+nlohmann::ordered_json parseTableJson(const gltf::Ctx& c, const std::string& text, const std::string& where);
+
+// A feature table global: JSON value or {"byteOffset"} into `body`.
+// uint32 (BATCH_LENGTH, INSTANCES_LENGTH); nullopt when absent.
+std::optional<uint32_t> globalU32(const gltf::Ctx& c, const nlohmann::ordered_json& table, const Body& body,
+                                  const char* key, uint32_t max);
+// float32[3] (RTC_CENTER), finite and within the loader's coordinate range.
+std::optional<glm::dvec3> globalVec3(const gltf::Ctx& c, const nlohmann::ordered_json& table, const Body& body,
+                                     const char* key);
+
+// The batch table's properties for `batchLength` batch ids.
+std::vector<BatchProperty> batchProperties(const gltf::Ctx& c, const nlohmann::ordered_json& table, const Body& body,
+                                           uint32_t batchLength, std::vector<std::string>& warnings);
+
+// Objects with a "feature id" attribute (the batch id, as the glTF loader
+// writes it) get "batch id" instead, their batch table row, and a name from
+// the table's name- or id-like property, else "batch N".
+void applyBatchTable(const std::vector<BatchProperty>& props, uint32_t batchLength, LoadedModel& model);
+
+}  // namespace vedute::models::tiles10
