@@ -313,7 +313,9 @@ TEST(B3dm, EveryCutOfTheFileFailsInOneLine) {
     TempDir dir;
     const std::string good = b3dm(twoBoxGlb(), {{"BATCH_LENGTH", 2}}, json{{"name", {"a", "b"}}});
     ASSERT_NO_THROW(loadModel(dir.file("good.b3dm", good).string()));
-    for (size_t n = 28; n < good.size(); ++n) {
+    const size_t glbAt = good.size() - twoBoxGlb().size();
+    // Every byte of the tables, then every 16th of the GLB (its own container checks are the glTF loader's).
+    for (size_t n = 28; n < good.size(); n += n < glbAt + 32 ? 1 : 16) {
         // byteLength left as it is: a mismatch; made to agree: the tables or the GLB run past the end.
         expectError(dir, good.substr(0, n), "byteLength", "cut at " + std::to_string(n));
         std::string cut = good.substr(0, n);
