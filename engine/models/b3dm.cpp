@@ -5,7 +5,6 @@
 #include "models/gltf_container.hpp"
 #include "models/gltf_content.hpp"
 
-#include <cmath>
 #include <cstring>
 #include <filesystem>
 
@@ -73,23 +72,9 @@ void readHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b, B3dmParts& pa
     }
 }
 
-// The next `len` bytes from `at`, checked to end within the file.
-tiles10::Body section(const gltf::Ctx& c, const std::vector<uint8_t>& b, uint64_t& at, uint32_t len,
-                      const char* what, const char* field) {
-    if (len > b.size() - at)
-        c.fail(std::string(what) + " of " + std::to_string(len) + " bytes at byte " + std::to_string(at) +
-                   " runs past the end of the file (" + std::to_string(b.size()) + " bytes)",
-               std::string("header, ") + field);
-    tiles10::Body body{b.data() + at, len};
-    at += len;
-    return body;
-}
-
-std::string text(const tiles10::Body& body) { return std::string(reinterpret_cast<const char*>(body.data), body.size); }
-
 // Feature table: BATCH_LENGTH (required unless a legacy header gave it) and RTC_CENTER.
 void readFeatureTable(const gltf::Ctx& c, const tiles10::Body& json, const tiles10::Body& bin, B3dmParts& parts) {
-    parts.featureTableJson = text(json);
+    parts.featureTableJson = tiles10::bodyText(json);
     const auto table = tiles10::parseTableJson(c, parts.featureTableJson, "feature table JSON");
     if (parts.layout == B3dmParts::Layout::Current) {
         auto n = tiles10::globalU32(c, table, bin, "BATCH_LENGTH", kMaxBatchLength);
@@ -99,30 +84,6 @@ void readFeatureTable(const gltf::Ctx& c, const tiles10::Body& json, const tiles
     parts.rtcCenter = tiles10::globalVec3(c, table, bin, "RTC_CENTER");
 }
 
-// The RTC centre as the glTF's CESIUM_RTC (added to one it has already).
-void addRtc(tinygltf::Model& m, glm::dvec3 centre, std::vector<std::string>& warnings) {
-    auto old = m.extensions.find("CESIUM_RTC");
-    if (old != m.extensions.end() && old->second.IsObject() && old->second.Get("center").IsArray() &&
-        old->second.Get("center").ArrayLen() == 3) {
-        bool numbers = true;
-        glm::dvec3 own;
-        for (int k = 0; k < 3; ++k) {
-            const auto& v = old->second.Get("center").Get(k);
-            numbers = numbers && v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
-            own[k] = numbers ? v.GetNumberAsDouble() : 0.0;
-        }
-        if (numbers) {
-            centre += own;
-            warnings.push_back("the GLB's CESIUM_RTC and the feature table's RTC_CENTER both applied");
-        }
-    }
-    tinygltf::Value::Array c;
-    for (int k = 0; k < 3; ++k) c.push_back(tinygltf::Value(centre[k]));
-    tinygltf::Value::Object ext;
-    ext["center"] = tinygltf::Value(c);
-    m.extensions["CESIUM_RTC"] = tinygltf::Value(ext);
-}
-
 }  // namespace
 
 B3dmParts parseB3dm(const std::vector<uint8_t>& b, const std::string& name) {
@@ -130,16 +91,16 @@ B3dmParts parseB3dm(const std::vector<uint8_t>& b, const std::string& name) {
     B3dmParts parts;
     readHeader(c, b, parts);
     uint64_t at = parts.headerBytes;
-    auto ftJson = section(c, b, at, parts.featureTableJsonBytes, "feature table JSON", kFields[3]);
-    auto ftBin = section(c, b, at, parts.featureTableBinaryBytes, "feature table binary", kFields[4]);
-    auto btJson = section(c, b, at, parts.batchTableJsonBytes, "batch table JSON", kFields[5]);
-    auto btBin = section(c, b, at, parts.batchTableBinaryBytes, "batch table binary", kFields[6]);
+    auto ftJson = tiles10::section(c, b, at, parts.featureTableJsonBytes, "feature table JSON", kFields[3]);
+    auto ftBin = tiles10::section(c, b, at, parts.featureTableBinaryBytes, "feature table binary", kFields[4]);
+    auto btJson = tiles10::section(c, b, at, parts.batchTableJsonBytes, "batch table JSON", kFields[5]);
+    auto btBin = tiles10::section(c, b, at, parts.batchTableBinaryBytes, "batch table binary", kFields[6]);
     if (at == b.size())
         c.fail("no embedded GLB (the tables end at byte " + std::to_string(at) + ", the end of the file)", "GLB");
     if (b.size() - at < 4 || std::memcmp(b.data() + at, "glTF", 4) != 0)
         c.fail("the content after the tables (byte " + std::to_string(at) + ") is not a GLB (no 'glTF' magic)", "GLB");
     readFeatureTable(c, ftJson, ftBin, parts);
-    parts.batchTableJson = text(btJson);
+    parts.batchTableJson = tiles10::bodyText(btJson);
     const auto batchTable = tiles10::parseTableJson(c, parts.batchTableJson, "batch table JSON");
     parts.batchTable = tiles10::batchProperties(c, batchTable, btBin, parts.batchLength, parts.warnings);
     parts.glb.assign(b.begin() + ptrdiff_t(at), b.end());
@@ -153,7 +114,7 @@ LoadedModel loadB3dm(const std::string& path, const LoadOptions& opts) {
     content.batchIdObjects = true;
     const auto rtc = parts.rtcCenter;
     auto adjust = [&](tinygltf::Model& m, std::vector<std::string>& warnings) {
-        if (rtc) addRtc(m, *rtc, warnings);
+        if (rtc) tiles10::addRtcCenter(m, *rtc, warnings);
     };
     const std::string base = std::filesystem::path(path).parent_path().string();
     LoadedModel out;

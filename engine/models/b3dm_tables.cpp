@@ -29,18 +29,6 @@ std::optional<uint64_t> integerIn(const ojson& j, uint64_t max) {
     return uint64_t(v);
 }
 
-// The start of `bytes` bytes at ref["byteOffset"] within `body`, checked.
-const uint8_t* referenced(const gltf::Ctx& c, const ojson& ref, const Body& body, uint64_t bytes,
-                          const std::string& where) {
-    auto off = integerIn(ref.at("byteOffset"), UINT32_MAX);
-    if (!off) c.fail("byteOffset must be a non-negative integer", where);
-    if (*off > body.size || bytes > body.size - *off)
-        c.fail(std::to_string(bytes) + " bytes at byteOffset " + std::to_string(*off) +
-                   " run past the end of the binary body (" + std::to_string(body.size) + " bytes)",
-               where);
-    return body.data + *off;
-}
-
 bool isReference(const ojson& j) { return j.is_object() && j.contains("byteOffset"); }
 
 // ref[key] when it is a string; else empty.
@@ -121,6 +109,19 @@ BatchProperty arrayProperty(const std::string& name, const ojson& values, uint32
     return prop;
 }
 
+}  // namespace
+
+const uint8_t* referenced(const gltf::Ctx& c, const ojson& ref, const Body& body, uint64_t bytes,
+                          const std::string& where) {
+    auto off = integerIn(ref.at("byteOffset"), UINT32_MAX);
+    if (!off) c.fail("byteOffset must be a non-negative integer", where);
+    if (*off > body.size || bytes > body.size - *off)
+        c.fail(std::to_string(bytes) + " bytes at byteOffset " + std::to_string(*off) +
+                   " run past the end of the binary body (" + std::to_string(body.size) + " bytes)",
+               where);
+    return body.data + *off;
+}
+
 // The name-like property to name objects by, or -1.
 int nameProperty(const std::vector<BatchProperty>& props) {
     for (const char* pref : {"name", "id", "identificatie", "gml_id", "objectid", "identifier", "building_id"})
@@ -129,7 +130,14 @@ int nameProperty(const std::vector<BatchProperty>& props) {
     return -1;
 }
 
-}  // namespace
+std::string batchName(const std::vector<BatchProperty>& props, int named, uint32_t batch, const std::string& fallback) {
+    std::string name;
+    if (named >= 0 && batch < props[size_t(named)].values.size()) {
+        const BatchProperty& p = props[size_t(named)];
+        name = p.strings ? p.values[batch] : p.name + " " + p.values[batch];
+    }
+    return name.empty() ? fallback : name;
+}
 
 uint32_t readU32(const uint8_t* p) {
     return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
@@ -239,18 +247,51 @@ void applyBatchTable(const std::vector<BatchProperty>& props, uint32_t batchLeng
         if (*batch >= batchLength) ++beyond;
         for (const auto& p : props)
             if (*batch < p.values.size()) fresh.add(p.name, p.values[*batch]);
-        std::string name;
-        if (named >= 0 && *batch < props[size_t(named)].values.size()) {
-            const BatchProperty& p = props[size_t(named)];
-            name = p.strings ? p.values[*batch] : p.name + " " + p.values[*batch];
-        }
-        model.objectNames[o] = name.empty() ? "batch " + std::to_string(*batch) : name;
+        model.objectNames[o] = batchName(props, named, *batch, "batch " + std::to_string(*batch));
     }
     fresh.shrink();
     model.attributes = std::move(fresh);
     if (beyond)
         model.warnings.push_back(std::to_string(beyond) + " objects with a batch id beyond BATCH_LENGTH " +
                                  std::to_string(batchLength) + " (no batch table row)");
+}
+
+// The next `len` bytes from `at`, checked to end within the file.
+Body section(const gltf::Ctx& c, const std::vector<uint8_t>& b, uint64_t& at, uint32_t len,
+                      const char* what, const char* field) {
+    if (len > b.size() - at)
+        c.fail(std::string(what) + " of " + std::to_string(len) + " bytes at byte " + std::to_string(at) +
+                   " runs past the end of the file (" + std::to_string(b.size()) + " bytes)",
+               std::string("header, ") + field);
+    Body body{b.data() + at, len};
+    at += len;
+    return body;
+}
+
+std::string bodyText(const Body& body) { return std::string(reinterpret_cast<const char*>(body.data), body.size); }
+
+// The RTC centre as the glTF's CESIUM_RTC (added to one it has already).
+void addRtcCenter(tinygltf::Model& m, glm::dvec3 centre, std::vector<std::string>& warnings) {
+    auto old = m.extensions.find("CESIUM_RTC");
+    if (old != m.extensions.end() && old->second.IsObject() && old->second.Get("center").IsArray() &&
+        old->second.Get("center").ArrayLen() == 3) {
+        bool numbers = true;
+        glm::dvec3 own;
+        for (int k = 0; k < 3; ++k) {
+            const auto& v = old->second.Get("center").Get(k);
+            numbers = numbers && v.IsNumber() && std::isfinite(v.GetNumberAsDouble());
+            own[k] = numbers ? v.GetNumberAsDouble() : 0.0;
+        }
+        if (numbers) {
+            centre += own;
+            warnings.push_back("the GLB's CESIUM_RTC and the feature table's RTC_CENTER both applied");
+        }
+    }
+    tinygltf::Value::Array c;
+    for (int k = 0; k < 3; ++k) c.push_back(tinygltf::Value(centre[k]));
+    tinygltf::Value::Object ext;
+    ext["center"] = tinygltf::Value(c);
+    m.extensions["CESIUM_RTC"] = tinygltf::Value(ext);
 }
 
 }  // namespace vedute::models::tiles10

@@ -8,6 +8,7 @@
 #include "models/gltf_common.hpp"
 
 #include <nlohmann/json.hpp>
+#include <tiny_gltf.h>
 
 #include <glm/vec3.hpp>
 
@@ -23,6 +24,20 @@ struct Body {
     const uint8_t* data = nullptr;
     uint64_t size = 0;
 };
+
+// The next `len` bytes of the file from `at` (advanced past them), checked
+// to end within it; `field` names the header field that gave `len`.
+Body section(const gltf::Ctx& c, const std::vector<uint8_t>& b, uint64_t& at, uint32_t len, const char* what,
+             const char* field);
+std::string bodyText(const Body& body);
+
+// The container's RTC_CENTER as the glTF's CESIUM_RTC (added to one it has
+// already), so the glTF loader adds it after the Y-up conversion.
+void addRtcCenter(tinygltf::Model& m, glm::dvec3 centre, std::vector<std::string>& warnings);
+
+// The start of `bytes` bytes at ref["byteOffset"] within `body`, checked.
+const uint8_t* referenced(const gltf::Ctx& c, const nlohmann::ordered_json& ref, const Body& body, uint64_t bytes,
+                          const std::string& where);
 
 // One little-endian uint32 at `p`.
 uint32_t readU32(const uint8_t* p);
@@ -42,6 +57,12 @@ std::optional<glm::dvec3> globalVec3(const gltf::Ctx& c, const nlohmann::ordered
 // The batch table's properties for `batchLength` batch ids.
 std::vector<BatchProperty> batchProperties(const gltf::Ctx& c, const nlohmann::ordered_json& table, const Body& body,
                                            uint32_t batchLength, std::vector<std::string>& warnings);
+
+// The property to name objects by (name- or id-like), or -1.
+int nameProperty(const std::vector<BatchProperty>& props);
+// The name of batch `batch` by property `named`: a string as it is, a
+// number as "<property> <value>"; `fallback` without one.
+std::string batchName(const std::vector<BatchProperty>& props, int named, uint32_t batch, const std::string& fallback);
 
 // Objects with a "feature id" attribute (the batch id, as the glTF loader
 // writes it) get "batch id" instead, their batch table row, and a name from

@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "models/b3dm.hpp"
+#include "models/i3dm.hpp"
 
 #include <algorithm>
 #include <filesystem>
@@ -28,7 +29,8 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
         if (ends(".json") || ends(".jsonl") || ends(".city.jsonl")) return loadCityJson(path, opts);
         if (ends(".osm")) return loadOsm(path, opts);
         if (ends(".b3dm")) return loadB3dm(path, opts);
-        throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl, .osm or .b3dm)");
+        if (ends(".i3dm")) return loadI3dm(path, opts);
+        throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl, .osm, .b3dm or .i3dm)");
     };
     reportProgress(opts, 0.0f);
     LoadedModel model = load();
