@@ -30,7 +30,7 @@ fi
 build="${VEDUTE_FUZZ_BUILD_DIR:-$root/build-fuzz}"
 data="${VEDUTE_TEST_DATA:-$root/../shared/data}"
 targets=(gltf cityjson osm style camera_path)
-targets+=(b3dm)
+targets+=(b3dm i3dm)
 max_seed=$((1024 * 1024))  # the targets ignore larger inputs
 
 # clang++ and a libFuzzer runtime that links (Debian: libclang-rt-14-dev).

@@ -83,11 +83,15 @@ foreach(name gltf cityjson osm style camera_path)
   add_test(NAME FuzzReplay.${name} COMMAND vedute_fuzz_replay_${name} ${inputs})
   set_tests_properties(FuzzReplay.${name} PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
 endforeach()
-# b3dm (3D Tiles 1.0 content), replayed as the others are.
+# b3dm and i3dm (3D Tiles 1.0 content), replayed as the others are.
 add_executable(vedute_fuzz_replay_b3dm ${VEDUTE_FUZZ_DIR}/fuzz_b3dm.cpp)
 target_link_libraries(vedute_fuzz_replay_b3dm PRIVATE vedute_fuzz_replay_common vedute_warnings)
 add_test(NAME FuzzReplay.b3dm COMMAND vedute_fuzz_replay_b3dm ${VEDUTE_FUZZ_DIR}/seeds/b3dm)
 set_tests_properties(FuzzReplay.b3dm PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
+add_executable(vedute_fuzz_replay_i3dm ${VEDUTE_FUZZ_DIR}/fuzz_i3dm.cpp)
+target_link_libraries(vedute_fuzz_replay_i3dm PRIVATE vedute_fuzz_replay_common vedute_warnings)
+add_test(NAME FuzzReplay.i3dm COMMAND vedute_fuzz_replay_i3dm ${VEDUTE_FUZZ_DIR}/seeds/i3dm)
+set_tests_properties(FuzzReplay.i3dm PROPERTIES ENVIRONMENT "VEDUTE_FUZZ_TMP=${CMAKE_CURRENT_BINARY_DIR}/fuzz-tmp")
 
 # The viewer's UI (engine/ui): its own test binary, linked to vedute_ui.
 file(GLOB ui_test_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/ui/*.cpp)

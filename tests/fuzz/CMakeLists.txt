@@ -102,8 +102,10 @@ endforeach()
 target_link_libraries(fuzz_style PRIVATE vedute_fuzz_render_files)
 target_link_libraries(fuzz_camera_path PRIVATE vedute_fuzz_render_files)
 
-# b3dm (3D Tiles 1.0 content): the model loaders' sources above include it.
-add_executable(fuzz_b3dm fuzz_b3dm.cpp)
-target_compile_options(fuzz_b3dm PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_options(fuzz_b3dm PRIVATE -fsanitize=fuzzer,address,undefined)
-target_link_libraries(fuzz_b3dm PRIVATE vedute_fuzz_common)
+# b3dm and i3dm (3D Tiles 1.0 content): the model loaders' sources above include them.
+foreach(name b3dm i3dm)
+  add_executable(fuzz_${name} fuzz_${name}.cpp)
+  target_compile_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer,address,undefined)
+  target_link_libraries(fuzz_${name} PRIVATE vedute_fuzz_common)
+endforeach()

@@ -180,3 +180,20 @@ TEST(I3dm, GltfByUri) {
 }
 
 }  // namespace
+
+namespace {
+
+// The fuzz seeds are valid files (so fuzzing starts from inputs that load).
+TEST(I3dm, FuzzSeedsOfBothContainersLoad) {
+    int files = 0;
+    for (const char* kind : {"b3dm", "i3dm"})
+        for (const auto& e : fs::directory_iterator(fs::path(vedute::test::sourceDir()) / "tests/fuzz/seeds" / kind)) {
+            SCOPED_TRACE(e.path().string());
+            LoadedModel m = loadModel(e.path().string());
+            EXPECT_GE(m.objectNames.size(), 2u);
+            ++files;
+        }
+    EXPECT_EQ(files, 5);
+}
+
+}  // namespace
