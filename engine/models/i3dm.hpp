@@ -13,7 +13,8 @@
 // WGS84 east-north-up frame at the instance), else no rotation; SCALE,
 // SCALE_NON_UNIFORM; BATCH_ID; RTC_CENTER. As in CesiumJS, an instance's
 // transform is translation * [right, up, right x up] * scale, applied in
-// the Z-up frame after the glTF's Y-up conversion, RTC_CENTER last.
+// the Z-up frame after the glTF's Y-up conversion (none with
+// LoadOptions::zUp set), RTC_CENTER last.
 #pragma once
 
 #include "models/b3dm.hpp"

@@ -28,10 +28,10 @@ struct LoadOptions {
     // from std::exception passes through unchanged (the glTF loader turns
     // std::exceptions into its own errors). Empty: none.
     std::function<void(float)> progress;
-    // glTF: a primitive without EXT_mesh_features but with a _BATCHID (or
+    // glTF from memory (loadGltfBytes; the b3dm loader sets it for its
+    // GLB): a primitive without EXT_mesh_features but with a _BATCHID (or
     // BATCHID) vertex attribute is split into one object per batch id, as
-    // for feature IDs (3D Tiles 1.0 b3dm/i3dm content, which sets it); off,
-    // plain glTFs load as always.
+    // for feature IDs. Off, glTFs load as always (loadGltf ignores it).
     bool batchIdObjects = false;
 };
 
