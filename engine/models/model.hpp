@@ -10,6 +10,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -32,6 +33,11 @@ struct LoadOptions {
     // given, an earth-centred model is not placed upright in its
     // east-north-up frame (the caller knows better).
     std::optional<glm::dvec3> up;
+    // glTF from memory (loadGltfBytes; the b3dm loader sets it for its
+    // GLB): a primitive without EXT_mesh_features but with a _BATCHID (or
+    // BATCHID) vertex attribute is split into one object per batch id, as
+    // for feature IDs. Off, glTFs load as always (loadGltf ignores it).
+    bool batchIdObjects = false;
 };
 
 // Calls opts.progress, when set.
@@ -67,5 +73,9 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts);
 // Semantic class of a face from its normal when a format gives none:
 // up-facing is roof, down-facing ground, the rest walls.
 city::SurfaceClass guessSurface(glm::vec3 normal);
+
+// A glTF already in memory (GLB bytes, or a .gltf's JSON text whose buffers
+// are embedded), loaded as loadGltf loads a file; errors name `name`.
+LoadedModel loadGltfBytes(const std::vector<uint8_t>& bytes, const std::string& name, const LoadOptions& opts);
 
 }  // namespace vedute::models

@@ -2,6 +2,8 @@
 #include "models/tileset_content.hpp"
 
 #include "core/error.hpp"
+#include "models/b3dm.hpp"
+#include "models/i3dm.hpp"
 
 #include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -127,17 +129,15 @@ LoadedModel loadTileContent(const std::string& file, const LoadOptions& opts) {
     std::error_code ec;  // a name the system refuses (too long) is just missing
     if (!fs::exists(file, ec)) throw Error(file + ": no such file (content missing)");
     const std::string ext = extension(file);
-    if (ext == ".glb" || ext == ".gltf") {
-        LoadOptions o = opts;
-        o.zUp = false;  // 3D Tiles: glTF content is Y-up, turned Z-up before the tile transform
-        o.progress = {};
-        return loadGltf(file, o);
-    }
-    if (ext == ".b3dm") throw Error(file + ": b3dm content not supported yet");
-    if (ext == ".i3dm") throw Error(file + ": i3dm content not supported yet");
+    LoadOptions o = opts;
+    o.zUp = false;  // 3D Tiles: glTF content is Y-up, turned Z-up before the tile transform
+    o.progress = {};
+    if (ext == ".glb" || ext == ".gltf") return loadGltf(file, o);
+    if (ext == ".b3dm") return loadB3dm(file, o);  // one object per batch id, RTC_CENTER applied
+    if (ext == ".i3dm") return loadI3dm(file, o);
     if (ext == ".cmpt") throw Error(file + ": cmpt content not supported yet");
     if (ext == ".pnts") throw Error(file + ": point cloud content (.pnts) skipped");
-    throw Error(file + ": unknown tile content format \"" + ext + "\" (expected .glb, .gltf or .b3dm)");
+    throw Error(file + ": unknown tile content format \"" + ext + "\" (expected .glb, .gltf, .b3dm or .i3dm)");
 }
 
 LoadedModel mergeTileContents(std::vector<TileContent>& contents) {

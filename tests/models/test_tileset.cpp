@@ -119,18 +119,30 @@ TEST(Tileset, MultipleContentsPointContentSkippedWithWarning) {
     EXPECT_EQ(warningsMentioning(m, "point"), 1u);
 }
 
-TEST(Tileset, DiscreteLodWithMissingFinestLevelNeverCrashes) {
+TEST(Tileset, DiscreteLodWithMissingFinestLevelFallsBackToTheNextOne) {
     VEDUTE_REQUIRE_DATA("3dtiles-samples/1.0/TilesetWithDiscreteLOD/tileset.json");
-    // REPLACE with dragon_high.b3dm absent: the next level stands in. Its
-    // b3dm content needs the b3dm reader; without it the load fails in one line.
-    try {
-        const LoadedModel m = loadModel(file);
-        EXPECT_EQ(warningsMentioning(m, "dragon_high.b3dm"), 1u);
-    } catch (const vedute::Error& e) {
-        const std::string err = e.what();
-        EXPECT_NE(err.find("dragon_high.b3dm"), std::string::npos) << err;
-        EXPECT_EQ(err.find('\n'), std::string::npos) << err;
-    }
+    // REPLACE with dragon_high.b3dm absent: the medium dragon stands in, the low one is replaced.
+    const LoadedModel m = loadModel(file);
+    EXPECT_EQ(warningsMentioning(m, "dragon_high.b3dm"), 1u);
+    const auto boxes = tileset_test::contentBoxes(m);
+    ASSERT_EQ(boxes.size(), 1u);
+    EXPECT_NE(boxes.begin()->first.find("dragon_medium.b3dm"), std::string::npos) << boxes.begin()->first;
+    const LoadedModel medium = loadModel(file.substr(0, file.rfind('/')) + "/dragon_medium.b3dm");
+    EXPECT_EQ(m.mesh.indices.size(), medium.mesh.indices.size());
+}
+
+// b3dm contents through the tileset: one object per batch id of each tile.
+TEST(Tileset, B3dmTilesGiveOneObjectPerBatchId) {
+    VEDUTE_REQUIRE_DATA("3dtiles-samples/1.0/TilesetWithRequestVolume/city/tileset.json");
+    const LoadedModel m = loadModel(file);
+    const std::string dir = file.substr(0, file.rfind('/'));
+    size_t objects = 0;
+    for (const char* tile : {"ll", "lr", "ul", "ur"})
+        objects += loadModel(dir + "/" + tile + ".b3dm").mesh.buildings.size();
+    EXPECT_GT(objects, 4u);
+    EXPECT_EQ(m.mesh.buildings.size(), objects);
+    EXPECT_EQ(tileset_test::contentBoxes(m).size(), 4u);
+    EXPECT_TRUE(m.geoFrame.geocentric) << "the city sits on the Earth (RTC_CENTER in ECEF)";
 }
 
 }  // namespace
