@@ -20,6 +20,7 @@ bool supportedRequiredExtension(const std::string& e) {
         "EXT_structural_metadata", "EXT_instance_features", "CESIUM_primitive_outline", "KHR_lights_punctual",
         "KHR_animation_pointer", "KHR_xmp_json_ld", "KHR_xmp", "KHR_implicit_shapes"};
     if (kKnown.count(e)) return true;
+    if (e == "EXT_mesh_primitive_edge_visibility") return true;  // edges the file names (gltf_outline)
     for (const char* prefix : {"KHR_materials_", "KHR_texture_", "EXT_texture_", "EXT_lights_"})
         if (e.rfind(prefix, 0) == 0) return true;
     return false;

@@ -94,6 +94,7 @@ bool Meshes::readPrimitive(int mi, size_t pi, PrimData& pd, bool& hasFeatures) {
     }
     pd.tris = triangleList(mode, idx);
     if (readFeatureIds(acc_, m_, prim, where, nv, pd.tris, pd.features, pd.propertyTable)) hasFeatures = true;
+    pd.fileEdges = readFileEdges(c_, acc_, m_, prim, where, nv, pd.tris.size() / 3);
     return true;
 }
 

@@ -8,6 +8,7 @@
 #include "models/gltf_accessors.hpp"
 #include "models/gltf_common.hpp"
 #include "models/gltf_materials.hpp"
+#include "models/gltf_outline.hpp"
 
 #include <tiny_gltf.h>
 
@@ -26,6 +27,7 @@ struct PrimData {
     std::vector<uint32_t> features;  // per triangle (empty: no feature IDs)
     int propertyTable = -1;          // EXT_structural_metadata table of the feature IDs
     uint8_t hint = 0;                // colour hint (CityMesh::hintColors), 0: none
+    FileEdges fileEdges;             // the edges the file names (gltf_outline), if any
 };
 
 struct MeshData {

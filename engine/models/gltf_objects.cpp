@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 namespace vedute::models::gltf {
 
@@ -51,6 +52,7 @@ ObjectWriter::ObjectWriter(const LoadOptions& opts, PropertyTables& tables, Feat
                            LoadedModel& out, glm::dvec3 origin)
     : tables_(tables), properties_(properties), out_(out), origin_(origin) {
     feo_.creaseAngleDeg = opts.creaseAngleDeg;
+    useFileEdges_ = !opts.guessEdges;
 }
 
 void ObjectWriter::reserve(uint64_t triangles) {
@@ -61,6 +63,12 @@ void ObjectWriter::reserve(uint64_t triangles) {
 void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
     city::CityMesh& mesh = out_.mesh;
     triangleRefs(md, refs_);
+    std::optional<InstanceFileEdges> fileEdges;
+    if (useFileEdges_) {
+        reportUnusableFileEdges(md);
+        if (std::any_of(md.prims.begin(), md.prims.end(), [](const PrimData& p) { return p.fileEdges.present(); }))
+            fileEdges.emplace(md, in.flip);
+    }
     size_t g = 0;
     while (g < refs_.size()) {
         size_t gEnd = g;
@@ -70,16 +78,34 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         if (md.hasFeatures && feature != kNoFeature) name = tables_.featureName(in.name, md.prims[refs_[g].prim], feature);
         objPos_.clear();
         objIdx_.clear();
+        objTris_.clear();
         const uint32_t object = uint32_t(mesh.buildings.size());
         city::BuildingRange range;
         range.firstIndex = uint32_t(mesh.indices.size());
-        for (size_t k = g; k < gEnd; ++k)
-            if (!addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) ++degenerate_;
+        for (size_t k = g; k < gEnd; ++k) {
+            if (addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) objTris_.push_back(refs_[k]);
+            else ++degenerate_;
+        }
         g = gEnd;
         if (objIdx_.empty()) continue;
-        finishObject(range, object, std::move(name));
+        finishObject(range, object, std::move(name), fileEdges ? &*fileEdges : nullptr);
         const int table = feature == kNoFeature ? -1 : md.prims[refs_[g - 1].prim].propertyTable;
         properties_.append(in, md.hasFeatures ? feature : kNoFeature, table, out_.attributes);
+    }
+    if (fileEdges && fileEdges->unmatchedSegments() > 0) {
+        unmatchedSegments_ += fileEdges->unmatchedSegments();
+        setWarning(out_.warnings, unmatchedWarning_,
+                   std::to_string(unmatchedSegments_) + " outline segments match no drawn triangle edge (dropped)");
+    }
+}
+
+void ObjectWriter::reportUnusableFileEdges(const MeshData& md) {
+    for (const PrimData& p : md.prims) {
+        if (p.fileEdges.problem.empty() || !unusableReported_.insert(&p).second) continue;
+        if (++unusable_ == 1) firstUnusable_ = p.fileEdges.problem;
+        setWarning(out_.warnings, unusableWarning_,
+                   std::to_string(unusable_) + " primitives' edge extensions unusable, their edges guessed from " +
+                       "crease angles (first: " + firstUnusable_ + ")");
     }
 }
 
@@ -110,7 +136,8 @@ bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t 
     return true;
 }
 
-void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std::string name) {
+void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std::string name,
+                                InstanceFileEdges* fileEdges) {
     city::CityMesh& mesh = out_.mesh;
     range.indexCount = uint32_t(mesh.indices.size()) - range.firstIndex;
     range.firstEdge = uint32_t(mesh.edges.size());
@@ -124,7 +151,7 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
     }
     const glm::vec3 centre = (olo + ohi) * 0.5f;
     for (glm::vec3& p : objPos_) p -= centre;
-    city::appendFeatureEdges(objPos_, objIdx_, object, feo_, mesh.edges);
+    appendEdges(object, fileEdges);
     for (size_t e = range.firstEdge; e < mesh.edges.size(); ++e) {
         mesh.edges[e].p0 += centre;
         mesh.edges[e].p1 += centre;
@@ -132,6 +159,17 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
     range.edgeCount = uint32_t(mesh.edges.size()) - range.firstEdge;
     mesh.buildings.push_back(range);
     out_.objectNames.push_back(std::move(name));
+}
+
+void ObjectWriter::appendEdges(uint32_t object, InstanceFileEdges* fileEdges) {
+    if (!fileEdges || !fileEdges->any(objTris_)) {
+        city::appendFeatureEdges(objPos_, objIdx_, object, feo_, out_.mesh.edges);
+        return;
+    }
+    const city::NamedEdges named = fileEdges->named(objTris_);
+    std::vector<uint8_t> matched;
+    city::appendNamedEdges(objPos_, objIdx_, named, object, feo_, out_.mesh.edges, &matched);
+    fileEdges->markMatched(matched);
 }
 
 }  // namespace vedute::models::gltf

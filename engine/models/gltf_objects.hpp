@@ -3,13 +3,15 @@
 // triangle gets three own vertices with the flat face normal of the stored
 // (float) triangle; degenerate ones are dropped and counted; a
 // negative-determinant transform reverses the winding. Feature edges are
-// found per object. Internal to engine/models.
+// found per object, or taken from the file where it names them
+// (gltf_outline). Internal to engine/models.
 #pragma once
 
 #include "city/feature_edges.hpp"
 #include "models/gltf_common.hpp"
 #include "models/gltf_features.hpp"
 #include "models/gltf_meshes.hpp"
+#include "models/gltf_outline.hpp"
 #include "models/gltf_properties.hpp"
 #include "models/gltf_scene.hpp"
 #include "models/model.hpp"
@@ -17,6 +19,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,8 +44,13 @@ public:
 private:
     // Triangle `tri` of `pd` for object `object`; false when degenerate.
     bool addTriangle(const Instance& in, const PrimData& pd, uint32_t tri, uint32_t object);
-    // The object's feature edges (found around its own centre) and range.
-    void finishObject(city::BuildingRange range, uint32_t object, std::string name);
+    // The object's feature edges (found around its own centre; named by the
+    // file where `fileEdges` has them) and range.
+    void finishObject(city::BuildingRange range, uint32_t object, std::string name, InstanceFileEdges* fileEdges);
+    // The object's edges into out_.mesh.edges, positions relative to its centre.
+    void appendEdges(uint32_t object, InstanceFileEdges* fileEdges);
+    // Warnings for the unusable edge extensions of `md` not reported yet.
+    void reportUnusableFileEdges(const MeshData& md);
 
     PropertyTables& tables_;
     FeatureProperties& properties_;
@@ -52,8 +60,16 @@ private:
     std::vector<glm::vec3> objPos_;  // the current object's vertices
     std::vector<uint32_t> objIdx_;
     std::vector<TriRef> refs_;
+    std::vector<TriRef> objTris_;  // the current object's stored triangles, in order
     bool haveBounds_ = false;
     uint64_t degenerate_ = 0;
+    // The file's edges (gltf_outline): used unless LoadOptions::guessEdges;
+    // what could not be used, counted into one warning each.
+    bool useFileEdges_ = true;
+    std::set<const PrimData*> unusableReported_;
+    uint64_t unusable_ = 0, unmatchedSegments_ = 0;
+    size_t unusableWarning_ = std::string::npos, unmatchedWarning_ = std::string::npos;
+    std::string firstUnusable_;
 };
 
 }  // namespace vedute::models::gltf

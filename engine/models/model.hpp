@@ -27,6 +27,9 @@ struct LoadOptions {
     // from std::exception passes through unchanged (the glTF loader turns
     // std::exceptions into its own errors). Empty: none.
     std::function<void(float)> progress;
+    // glTF: ignore the edges a file names (CESIUM_primitive_outline,
+    // EXT_mesh_primitive_edge_visibility) and guess them from crease angles.
+    bool guessEdges = false;
 };
 
 // Calls opts.progress, when set.
