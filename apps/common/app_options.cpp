@@ -47,6 +47,8 @@ void addCityOptions(Parser& p) {
     addTreeOptions(p);
     p.option("model", "FILE", "",
              "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
+    p.flag("guess-edges", "glTF: guess the edges from crease angles, not from the file's CESIUM_primitive_outline or "
+                          "EXT_mesh_primitive_edge_visibility");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
     p.option("up", "y|z", "", "the model's up axis (default: glTF Y, CityJSON/OSM Z)");
 }
@@ -54,6 +56,7 @@ void addCityOptions(Parser& p) {
 namespace {
 models::LoadOptions readLoadOptions(const Parser& p) {
     models::LoadOptions o;
+    o.guessEdges = p.isSet("guess-edges");
     if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
     if (p.given("up")) {
         const std::string up = p.str("up");
