@@ -92,8 +92,8 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         const int table = feature == kNoFeature ? -1 : md.prims[refs_[g - 1].prim].propertyTable;
         properties_.append(in, md.hasFeatures ? feature : kNoFeature, table, out_.attributes);
     }
-    if (fileEdges && fileEdges->unmatchedSegments() > 0) {
-        unmatchedSegments_ += fileEdges->unmatchedSegments();
+    if (const uint64_t unmatched = fileEdges ? fileEdges->unmatchedSegments() : 0; unmatched > 0) {
+        unmatchedSegments_ += unmatched;
         setWarning(out_.warnings, unmatchedWarning_,
                    std::to_string(unmatchedSegments_) + " outline segments match no drawn triangle edge (dropped)");
     }
