@@ -49,6 +49,8 @@ void addCityOptions(Parser& p) {
     addTreeOptions(p);
     p.option("model", "FILE", "",
              "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
+    p.flag("guess-edges", "glTF: guess the edges from crease angles, not from the file's CESIUM_primitive_outline or "
+                          "EXT_mesh_primitive_edge_visibility");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
     p.option("up", "y|z|X,Y,Z", "", "the model's up axis or, for glTF, its up direction as a vector (default: glTF Y, "
              "CityJSON/OSM Z; an earth-centred glTF is placed upright at its location unless --up is given)");
@@ -71,6 +73,7 @@ std::optional<glm::dvec3> upVector(const std::string& text) {
 
 models::LoadOptions readLoadOptions(const Parser& p) {
     models::LoadOptions o;
+    o.guessEdges = p.isSet("guess-edges");
     if (p.given("lod")) o.lod = int(p.integer("lod", 0, 4));
     if (p.given("up")) {
         const std::string up = p.str("up");

@@ -38,6 +38,9 @@ struct LoadOptions {
     // BATCHID) vertex attribute is split into one object per batch id, as
     // for feature IDs. Off, glTFs load as always (loadGltf ignores it).
     bool batchIdObjects = false;
+    // glTF: ignore the edges a file names (CESIUM_primitive_outline,
+    // EXT_mesh_primitive_edge_visibility) and guess them from crease angles.
+    bool guessEdges = false;
 };
 
 // Calls opts.progress, when set.
