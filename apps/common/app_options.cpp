@@ -48,7 +48,8 @@ void addCityOptions(Parser& p) {
     p.option("seed", "S", "1", "seed of the synthetic city (same seed, same city)");
     addTreeOptions(p);
     p.option("model", "FILE", "",
-             "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl) or OSM (.osm)");
+             "a real model instead of the synthetic city: .gltf/.glb, CityJSON (.json, .jsonl), OSM (.osm),\n"
+             "                            a 3D Tiles tileset (tileset.json) or a b3dm/i3dm tile");
     p.flag("guess-edges", "glTF: guess the edges from crease angles, not from the file's CESIUM_primitive_outline or "
                           "EXT_mesh_primitive_edge_visibility");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");

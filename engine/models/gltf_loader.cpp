@@ -48,7 +48,8 @@
 // refused a file), gltf_accessors (buffer data), gltf_meshes and
 // gltf_materials (primitives, colour hints), gltf_features (feature IDs and
 // their names), gltf_scene and gltf_frame (instances, up axis, RTC) and
-// gltf_objects (the output mesh).
+// gltf_objects (the output mesh), gltf_outline (the edges a file names: CESIUM_primitive_outline,
+// EXT_mesh_primitive_edge_visibility), gltf_geocentric (earth-centred models upright).
 #include "models/model.hpp"
 
 #include "core/error.hpp"
