@@ -157,15 +157,20 @@ void buildModel(const Ctx& c, const tinygltf::Model& m, const LoadOptions& opts,
 }  // namespace
 }  // namespace gltf
 
-LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
-    gltf::Ctx c{path};
+namespace gltf {
+namespace {
+
+// Runs `parse` (tinygltf and what comes before building) and builds the
+// model; library exceptions become one-line errors naming the file.
+template <class Parse>
+LoadedModel parseAndBuild(const Ctx& c, const LoadOptions& opts, Parse&& parse) {
     LoadedModel out;
     out.format = "glTF";
     try {
         tinygltf::Model model;
-        gltf::parseGltf(c, path, model, out.warnings);
+        parse(model, out.warnings);
         reportProgress(opts, 0.3f);
-        gltf::buildModel(c, model, opts, out);
+        buildModel(c, model, opts, out);
     } catch (const Error&) {
         throw;
     } catch (const std::bad_alloc&) {
@@ -176,26 +181,24 @@ LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
     return out;
 }
 
+}  // namespace
+}  // namespace gltf
+
+LoadedModel loadGltf(const std::string& path, const LoadOptions& opts) {
+    const gltf::Ctx c{path};
+    return gltf::parseAndBuild(c, opts, [&](tinygltf::Model& model, std::vector<std::string>& warnings) {
+        gltf::parseGltf(c, path, model, warnings);
+    });
+}
+
 // From memory (b3dm/i3dm content, loadGltfBytes): the same steps as loadGltf.
 LoadedModel gltf::loadGltfContent(const Ctx& c, std::vector<uint8_t> bytes, const std::string& baseDir,
                                   const LoadOptions& opts, const ModelAdjust& adjust) {
-    LoadedModel out;
-    out.format = "glTF";
-    try {
-        tinygltf::Model model;
-        gltf::parseGltfBytes(c, std::move(bytes), baseDir, model, out.warnings);
+    return gltf::parseAndBuild(c, opts, [&](tinygltf::Model& model, std::vector<std::string>& warnings) {
+        gltf::parseGltfBytes(c, std::move(bytes), baseDir, model, warnings);
         if (opts.batchIdObjects) gltf::batchIdsAsFeatureIds(model);
-        if (adjust) adjust(model, out.warnings);
-        reportProgress(opts, 0.3f);
-        gltf::buildModel(c, model, opts, out);
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        c.fail("out of memory while loading");
-    } catch (const std::exception& e) {
-        c.fail(std::string("cannot load: ") + e.what());
-    }
-    return out;
+        if (adjust) adjust(model, warnings);
+    });
 }
 
 LoadedModel loadGltfBytes(const std::vector<uint8_t>& bytes, const std::string& name, const LoadOptions& opts) {

@@ -261,6 +261,23 @@ private:
     fs::path path_;
 };
 
+// Loading `bytes`, written to `dir` as `name`, fails with one line that
+// starts with the file's path and contains `what`.
+inline void expectLoadError(const TempDir& dir, const std::string& name, const std::string& bytes,
+                            const std::string& what, const std::string& label) {
+    SCOPED_TRACE(label);
+    const fs::path f = dir.file(name, bytes);
+    try {
+        vedute::models::loadModel(f.string());
+        ADD_FAILURE() << "loaded, expected an error containing: " << what;
+    } catch (const vedute::Error& e) {
+        const std::string msg = e.what();
+        EXPECT_EQ(msg.rfind(f.string() + ": ", 0), 0u) << msg;
+        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+        EXPECT_NE(msg.find(what), std::string::npos) << msg;
+    }
+}
+
 inline size_t countClass(const LoadedModel& m, vedute::city::EdgeClass c) {
     return size_t(std::count_if(m.mesh.edges.begin(), m.mesh.edges.end(), [&](const auto& e) { return e.cls == c; }));
 }

@@ -106,19 +106,8 @@ void checkModel(const LoadedModel& m) {
     checkInvariants(copy);
 }
 
-// Loading `bytes` as a .b3dm fails with one line naming the file that contains `what`.
 void expectError(const TempDir& dir, const std::string& bytes, const std::string& what, const std::string& label) {
-    SCOPED_TRACE(label);
-    fs::path f = dir.file("bad.b3dm", bytes);
-    try {
-        loadModel(f.string());
-        ADD_FAILURE() << "loaded, expected an error containing: " << what;
-    } catch (const Error& e) {
-        std::string msg = e.what();
-        EXPECT_EQ(msg.rfind(f.string() + ": ", 0), 0u) << msg;
-        EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
-        EXPECT_NE(msg.find(what), std::string::npos) << msg;
-    }
+    gltf_test::expectLoadError(dir, "bad.b3dm", bytes, what, label);
 }
 
 TEST(B3dm, CityTilesGiveOneObjectPerBatchId) {
