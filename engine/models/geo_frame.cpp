@@ -34,7 +34,13 @@ bool looksGeocentric(const glm::dvec3& p) {
     // can lie that far out too: easting under 1,000 km, height under 10 km.
     // The ECEF points that look like that are within 0.1 degrees of the
     // equator near 90 E or 90 W: open ocean, Galapagos excepted.
-    return !(std::fabs(p.x) < 1.0e6 && std::fabs(p.z) < 1.0e4);
+    if (std::fabs(p.x) < 1.0e6 && std::fabs(p.z) < 1.0e4) return false;
+    // And it lies near the ellipsoid: Web Mercator or Gauss-Krueger metres
+    // can reach 6,000 km out too, but 90 km or more below the ground. The
+    // centre of a model 1,400 km across lies 40 km below it (the chord).
+    double lat = 0, lon = 0, h = 0;
+    ecefToGeodetic(p, lat, lon, h);
+    return h > -40000.0 && h < 12000.0;
 }
 
 glm::dvec3 geodeticToEcef(double latitudeDeg, double longitudeDeg, double heightM) {

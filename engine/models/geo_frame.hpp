@@ -37,7 +37,10 @@ struct GeoFrame {
 // i.e. is ECEF rather than local coordinates. A local model's coordinates
 // in metres never get there; projected ones mostly do not, and those that
 // do (UTM south of the equator: northing up to 10,000 km) have an easting
-// under 1,000 km and z near the ground, which is left out.
+// under 1,000 km and z near the ground, which is left out; and the point
+// must lie between 40 km below the ellipsoid (the centre of a model up to
+// 1,400 km across) and 12 km above it, which Web Mercator and Gauss-Krueger
+// coordinates 6,000 km out do not.
 bool looksGeocentric(const glm::dvec3& p);
 
 glm::dvec3 geodeticToEcef(double latitudeDeg, double longitudeDeg, double heightM);

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <new>
 
 namespace vedute::models {
 
@@ -35,7 +36,12 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
         throw Error(path + ": unknown model format (use .gltf, .glb, .json/.city.json, .jsonl, .osm, .b3dm or .i3dm)");
     };
     reportProgress(opts, 0.0f);
-    LoadedModel model = load();
+    LoadedModel model;
+    try {
+        model = load();
+    } catch (const std::bad_alloc&) {  // any loader: a file's sizes asked for more than there is
+        throw Error(path + ": out of memory while loading");
+    }
     reportProgress(opts, 1.0f);
     model.mesh.closedShells = false;  // a model's surfaces may be open (a wall alone, a gap)
     return model;

@@ -118,7 +118,8 @@ ImplicitTiling readImplicitTiling(const json_checks::Ctx& c, const json& j, cons
     // Tile coordinates up to 2^31 (and the draft's "maximumLevel" = availableLevels - 1).
     if (!j.contains("availableLevels") && j.contains("maximumLevel") && j["maximumLevel"].is_number_integer()) {
         json copy = j;
-        copy["availableLevels"] = j["maximumLevel"].get<int64_t>() + 1;
+        const int64_t maximum = j["maximumLevel"].get<int64_t>();  // -1 for an absurd one: the range check reports it
+        copy["availableLevels"] = maximum < 0 || maximum > 1000 ? int64_t(-1) : maximum + 1;
         t.availableLevels = levels(c, copy, "availableLevels", path, 31);
     } else {
         t.availableLevels = levels(c, j, "availableLevels", path, 31);

@@ -4,6 +4,7 @@
 #include "models/tileset_loader.hpp"
 
 #include "core/error.hpp"
+#include "models/gltf_common.hpp"
 #include "models/tileset_content.hpp"
 #include "models/tileset_tree.hpp"
 
@@ -27,14 +28,25 @@ struct Selector {
     std::vector<TileContent>& loaded;
     std::vector<std::string>& warnings;
     size_t total, tried = 0;
+    uint64_t triangles = 0;  // of the contents loaded so far: the merge's 32-bit indices and memory
+    bool overBudget = false;
 
     // The tile's own contents; whether any loaded.
     bool loadOwn(const Tile& t) {
         bool any = false;
         for (const auto& file : t.contents) {
             reportProgress(opts, 0.9f * float(++tried) / float(std::max<size_t>(total, 1)));
+            if (overBudget) return any;
             try {
-                loaded.push_back(TileContent{tiles::loadTileContent(file, opts), t.transform, file});
+                LoadedModel m = tiles::loadTileContent(file, opts);
+                if (triangles + m.mesh.indices.size() / 3 > gltf::kMaxTriangles) {
+                    overBudget = true;
+                    warnings.push_back(t.name + ": " + file + ": and the contents after it left out: the tileset has more than " +
+                                       std::to_string(gltf::kMaxTriangles) + " triangles");
+                    return any;
+                }
+                triangles += m.mesh.indices.size() / 3;
+                loaded.push_back(TileContent{std::move(m), t.transform, file});
                 any = true;
             } catch (const Error& e) {
                 warnings.push_back(t.name + ": " + e.what());

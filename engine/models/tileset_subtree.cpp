@@ -142,7 +142,7 @@ Subtree::Subtree(const std::string& file, const ImplicitTiling& t) {
     if (doc.contains("contentAvailability")) {
         const json& ca = doc["contentAvailability"];
         if (ca.is_array()) {
-            for (size_t k = 0; k < ca.size(); ++k)
+            for (size_t k = 0; k < std::min(ca.size(), t.contentUris.size()); ++k)  // the rest name no content
                 content_.push_back(p.availability(ca[k], "/contentAvailability/" + std::to_string(k), tilesInSubtree));
         } else {  // the draft's single object
             content_.push_back(p.availability(ca, "/contentAvailability", tilesInSubtree));

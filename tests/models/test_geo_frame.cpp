@@ -81,6 +81,9 @@ TEST(GeoFrame, OnlyCoordinatesAboutAnEarthRadiusOutAreGeocentric) {
     EXPECT_FALSE(looksGeocentric({85000.0, 446000.0, 10.0}));    // RD New (Dutch national grid)
     EXPECT_FALSE(looksGeocentric({500000.0, 5800000.0, 30.0}));  // UTM: 5.82e6 m, below an Earth radius
     EXPECT_FALSE(looksGeocentric({261000.0, 6243000.0, 20.0}));  // UTM 34S (Cape Town): 6.25e6 m out
+    EXPECT_FALSE(looksGeocentric({1.29e6, 6.13e6, 520.0}));   // Web Mercator (Munich): 6.27e6 m out
+    EXPECT_FALSE(looksGeocentric({2.55e6, 5.65e6, 100.0}));   // Gauss-Krueger zone 2: 6.2e6 m out
+    EXPECT_TRUE(looksGeocentric(geodeticToEcef(27.99, 86.93, 8849.0)));  // the top of Everest
     EXPECT_FALSE(looksGeocentric({NAN, 6.4e6, 0.0}));
     EXPECT_FALSE(enuFrameAt({0.0, 0.0, 0.0}).describe().empty());
     EXPECT_EQ(GeoFrame{}.describe(), "the model's own (not geocentric)");

@@ -10,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace {
 
 using gltf_test::json;
@@ -257,6 +259,13 @@ TEST(TilesetMalformed, BadInputIsOneLineNeverACrash) {
                            {{"subdivisionScheme", "OCTREE"}, {"subtreeLevels", 2}, {"availableLevels", 3},
                             {"subtrees", {{"uri", "none/{level}.subtree"}}}}}}),
          "none/0.subtree"},
+        // The draft's maximumLevel at the largest int64: no overflow, the range check names it.
+        {explicitTileset({{"content", {{"uri", "x.glb"}}},
+                          {"implicitTiling",
+                           {{"subdivisionScheme", "QUADTREE"}, {"subtreeLevels", 2},
+                            {"maximumLevel", std::numeric_limits<int64_t>::max()},
+                            {"subtrees", {{"uri", "{level}.subtree"}}}}}}),
+         "availableLevels"},
     };
     for (const auto& [doc, expected] : cases) {
         const auto file = d.file("tileset.json", doc.dump());
