@@ -2,6 +2,7 @@
 #include "models/tileset_content.hpp"
 
 #include "core/error.hpp"
+#include "models/gltf_common.hpp"
 #include "models/b3dm.hpp"
 #include "models/i3dm.hpp"
 
@@ -19,11 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string extension(const std::string& file) {
-    std::string e = fs::path(file).extension().string();
-    std::transform(e.begin(), e.end(), e.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return e;
-}
+std::string extension(const std::string& file) { return gltf::lower(fs::path(file).extension().string()); }
 
 // Content's own coordinates (local to its origin) -> the tileset's.
 glm::dmat4 contentToTileset(const TileContent& c) {

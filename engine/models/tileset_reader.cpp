@@ -8,6 +8,7 @@
 #include "core/error.hpp"
 #include "core/file_read.hpp"
 #include "core/json_checks.hpp"
+#include "models/gltf_common.hpp"
 #include "models/tileset_implicit.hpp"
 
 #include <algorithm>
@@ -39,11 +40,6 @@ struct Reader {
     TreeBudget budget;
     std::vector<std::string> chain;  // canonical paths of the tilesets being read (cycle check)
 };
-
-std::string lower(std::string s) {
-    std::transform(s.begin(), s.end(), s.begin(), [](unsigned char ch) { return char(std::tolower(ch)); });
-    return s;
-}
 
 glm::dmat4 readTransform(const json_checks::Ctx& c, const json& j, const std::string& path) {
     if (!j.is_array() || j.size() != 16)
@@ -105,7 +101,7 @@ std::vector<std::pair<std::string, std::string>> contentUris(const json_checks::
 }
 
 bool isJsonUri(const std::string& uri) {
-    const std::string p = lower(uriPath(uri));
+    const std::string p = gltf::lower(uriPath(uri));
     return p.size() >= 5 && p.compare(p.size() - 5, 5, ".json") == 0;
 }
 
@@ -182,7 +178,7 @@ Tile readFile(Reader& r, const std::string& file, const glm::dmat4& parent, bool
 }  // namespace
 
 bool looksLikeTileset(const std::string& path) {
-    const std::string name = lower(fs::path(path).filename().string());
+    const std::string name = gltf::lower(fs::path(path).filename().string());
     if (name.size() < 5 || name.compare(name.size() - 5, 5, ".json") != 0) return false;
     if (name.find("tileset") != std::string::npos) return true;
     // The top level's keys: a tileset's "asset" and "root" come early; CityJSON has neither "root" nor an asset object.
