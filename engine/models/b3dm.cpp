@@ -25,27 +25,11 @@ constexpr const char* kFields[] = {"magic", "version", "byteLength", "featureTab
                                    "featureTableBinaryByteLength", "batchTableJSONByteLength",
                                    "batchTableBinaryByteLength"};
 
-std::string printableMagic(const uint8_t* p) {
-    std::string s;
-    for (int i = 0; i < 4; ++i) s += p[i] >= 0x20 && p[i] < 0x7f ? char(p[i]) : '?';
-    return s;
-}
-
 // Magic, version and byteLength checked; the layout and four lengths read.
 void readHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b, B3dmParts& parts) {
-    if (b.size() < kHeaderBytes)
-        c.fail("truncated b3dm: " + std::to_string(b.size()) + " bytes, the header needs 28",
-               std::string("header, ") + kFields[b.size() / 4]);
-    if (std::memcmp(b.data(), "b3dm", 4) != 0)
-        c.fail("not a b3dm file (magic '" + printableMagic(b.data()) + "', expected 'b3dm')", "header, magic");
-    parts.version = readU32(b.data() + 4);
-    if (parts.version != 1)
-        c.fail("unsupported b3dm version " + std::to_string(parts.version) + " (only 1)", "header, version");
-    parts.byteLength = readU32(b.data() + 8);
-    if (parts.byteLength != b.size())
-        c.fail("the header says " + std::to_string(parts.byteLength) + " bytes but the file has " +
-                   std::to_string(b.size()),
-               "header, byteLength");
+    const tiles10::CommonHeader h = tiles10::checkCommonHeader(c, b, "b3dm", kHeaderBytes, kFields);
+    parts.version = h.version;
+    parts.byteLength = h.byteLength;
     uint32_t f[4];
     for (int k = 0; k < 4; ++k) f[k] = readU32(b.data() + 12 + 4 * k);
     if (f[2] >= kLegacyLength) {  // [batchLength] [batchTableByteLength]

@@ -143,6 +143,34 @@ uint32_t readU32(const uint8_t* p) {
     return uint32_t(p[0]) | uint32_t(p[1]) << 8 | uint32_t(p[2]) << 16 | uint32_t(p[3]) << 24;
 }
 
+namespace {
+std::string printableMagic(const uint8_t* p) {
+    std::string s;
+    for (int i = 0; i < 4; ++i) s += p[i] >= 0x20 && p[i] < 0x7f ? char(p[i]) : '?';
+    return s;
+}
+}  // namespace
+
+CommonHeader checkCommonHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b, const char* magic,
+                               uint32_t headerBytes, const char* const* fields) {
+    if (b.size() < headerBytes)
+        c.fail("truncated " + std::string(magic) + ": " + std::to_string(b.size()) + " bytes, the header needs " +
+                   std::to_string(headerBytes),
+               std::string("header, ") + fields[b.size() / 4]);
+    if (std::memcmp(b.data(), magic, 4) != 0)
+        c.fail(std::string(magic[0] == 'i' ? "not an " : "not a ") + magic + " file (magic '" + printableMagic(b.data()) + "', expected '" + magic +
+                   "')",
+               "header, magic");
+    CommonHeader h{readU32(b.data() + 4), readU32(b.data() + 8)};
+    if (h.version != 1)
+        c.fail("unsupported " + std::string(magic) + " version " + std::to_string(h.version) + " (only 1)",
+               "header, version");
+    if (h.byteLength != b.size())
+        c.fail("the header says " + std::to_string(h.byteLength) + " bytes but the file has " + std::to_string(b.size()),
+               "header, byteLength");
+    return h;
+}
+
 ojson parseTableJson(const gltf::Ctx& c, const std::string& text, const std::string& where) {
     size_t end = text.size();
     while (end > 0 && (text[end - 1] == ' ' || text[end - 1] == '\0' || text[end - 1] == '\n' || text[end - 1] == '\r' ||

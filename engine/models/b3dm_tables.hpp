@@ -42,6 +42,16 @@ const uint8_t* referenced(const gltf::Ctx& c, const nlohmann::ordered_json& ref,
 // One little-endian uint32 at `p`.
 uint32_t readU32(const uint8_t* p);
 
+// The start every 3D Tiles 1.0 container shares, checked: at least
+// `headerBytes` bytes (else the first missing field of `fields` is named),
+// the 4-byte `magic` ("b3dm", "i3dm"), version 1, and a byteLength equal to
+// the file's size. Returns the version and byteLength read.
+struct CommonHeader {
+    uint32_t version = 0, byteLength = 0;
+};
+CommonHeader checkCommonHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b, const char* magic,
+                               uint32_t headerBytes, const char* const* fields);
+
 // `text` (padding of spaces or zero bytes trimmed) parsed as a JSON object;
 // empty text is an empty object. `where`: "feature table JSON", ...
 nlohmann::ordered_json parseTableJson(const gltf::Ctx& c, const std::string& text, const std::string& where);

@@ -32,18 +32,9 @@ constexpr const char* kFields[] = {"magic", "version", "byteLength", "featureTab
 constexpr const char* kInstanceTag = "vedute_i3dm_instance";  // node extras: which instance a copy belongs to
 
 void readHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b, I3dmParts& parts, uint32_t lengths[4]) {
-    if (b.size() < kHeaderBytes)
-        c.fail("truncated i3dm: " + std::to_string(b.size()) + " bytes, the header needs 32",
-               std::string("header, ") + kFields[b.size() / 4]);
-    if (std::memcmp(b.data(), "i3dm", 4) != 0) c.fail("not an i3dm file (no 'i3dm' magic)", "header, magic");
-    parts.version = readU32(b.data() + 4);
-    if (parts.version != 1)
-        c.fail("unsupported i3dm version " + std::to_string(parts.version) + " (only 1)", "header, version");
-    parts.byteLength = readU32(b.data() + 8);
-    if (parts.byteLength != b.size())
-        c.fail("the header says " + std::to_string(parts.byteLength) + " bytes but the file has " +
-                   std::to_string(b.size()),
-               "header, byteLength");
+    const tiles10::CommonHeader h = tiles10::checkCommonHeader(c, b, "i3dm", kHeaderBytes, kFields);
+    parts.version = h.version;
+    parts.byteLength = h.byteLength;
     for (int k = 0; k < 4; ++k) lengths[k] = readU32(b.data() + 12 + 4 * k);
     parts.gltfFormat = readU32(b.data() + 28);
     if (parts.gltfFormat > 1)
