@@ -157,10 +157,11 @@ CommonHeader checkCommonHeader(const gltf::Ctx& c, const std::vector<uint8_t>& b
         c.fail("truncated " + std::string(magic) + ": " + std::to_string(b.size()) + " bytes, the header needs " +
                    std::to_string(headerBytes),
                std::string("header, ") + fields[b.size() / 4]);
-    if (std::memcmp(b.data(), magic, 4) != 0)
-        c.fail(std::string(magic[0] == 'i' ? "not an " : "not a ") + magic + " file (magic '" + printableMagic(b.data()) + "', expected '" + magic +
-                   "')",
+    if (std::memcmp(b.data(), magic, 4) != 0) {
+        const std::string article = magic[0] == 'i' ? "an " : "a ";
+        c.fail("not " + article + magic + " file (magic '" + printableMagic(b.data()) + "', expected '" + magic + "')",
                "header, magic");
+    }
     CommonHeader h{readU32(b.data() + 4), readU32(b.data() + 8)};
     if (h.version != 1)
         c.fail("unsupported " + std::string(magic) + " version " + std::to_string(h.version) + " (only 1)",
