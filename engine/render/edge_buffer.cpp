@@ -1,6 +1,7 @@
 #include "render/edge_buffer.hpp"
 
 #include "city/mesh.hpp"
+#include "core/error.hpp"
 #include "vk/context.hpp"
 
 #include <algorithm>
@@ -21,53 +22,78 @@ uint32_t packSnorm8(float x, float y, float z) {
     return q(x) | q(y) << 8 | q(z) << 16;
 }
 
-std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh, const std::vector<uint32_t>& order) {
-    std::vector<gpu::GpuEdge> out(mesh.edges.size());
-    uint32_t lastBuilding = city::kNoBuilding, local = 0;
+std::vector<uint32_t> edgeRunIndices(const city::CityMesh& mesh) {
+    std::vector<uint32_t> local(mesh.edges.size());
+    uint32_t lastBuilding = city::kNoBuilding, k = 0;
     for (size_t i = 0; i < mesh.edges.size(); ++i) {
-        const city::MeshEdge& e = mesh.edges[i];
-        local = e.building == lastBuilding ? local + 1 : 0;
-        lastBuilding = e.building;
-        bool landmark = false;
-        if (e.building != city::kNoBuilding && e.building < mesh.buildings.size()) {
-            const auto& r = mesh.buildings[e.building];
-            if (r.indexCount > 0) landmark = mesh.vertices[mesh.indices[r.firstIndex]].landmark;
-        }
-        gpu::GpuEdge& g = out[i];
-        g.p0 = e.p0;
-        g.importance = e.importance;
-        g.p1 = e.p1;
-        g.building = e.building;
-        g.n0 = packSnorm8(e.n0.x, e.n0.y, e.n0.z);
-        g.n1 = packSnorm8(e.n1.x, e.n1.y, e.n1.z);
-        g.classFlags = uint32_t(e.cls) | (landmark ? EDGE_LANDMARK_BIT : 0u);
-        g.seed = edgeSeed(e.building, local);
+        k = mesh.edges[i].building == lastBuilding ? k + 1 : 0;
+        lastBuilding = mesh.edges[i].building;
+        local[i] = k;
     }
-    if (order.empty()) return out;
-    std::vector<gpu::GpuEdge> ordered(out.size());
-    for (size_t k = 0; k < out.size(); ++k) ordered[k] = out[order[k]];
-    return ordered;
+    return local;
+}
+
+gpu::GpuEdge packEdge(const city::CityMesh& mesh, size_t i, uint32_t indexInBuilding) {
+    const city::MeshEdge& e = mesh.edges[i];
+    bool landmark = false;
+    if (e.building != city::kNoBuilding && e.building < mesh.buildings.size()) {
+        const auto& r = mesh.buildings[e.building];
+        if (r.indexCount > 0) landmark = mesh.vertices[mesh.indices[r.firstIndex]].landmark;
+    }
+    gpu::GpuEdge g{};
+    g.p0 = e.p0;
+    g.importance = e.importance;
+    g.p1 = e.p1;
+    g.building = e.building;
+    g.n0 = packSnorm8(e.n0.x, e.n0.y, e.n0.z);
+    g.n1 = packSnorm8(e.n1.x, e.n1.y, e.n1.z);
+    g.classFlags = uint32_t(e.cls) | (landmark ? EDGE_LANDMARK_BIT : 0u);
+    g.seed = edgeSeed(e.building, indexInBuilding);
+    return g;
+}
+
+std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh, const std::vector<uint32_t>& order) {
+    const std::vector<uint32_t> local = edgeRunIndices(mesh);
+    std::vector<gpu::GpuEdge> out(mesh.edges.size());
+    for (size_t k = 0; k < out.size(); ++k) {
+        const size_t i = order.empty() ? k : order[k];
+        out[k] = packEdge(mesh, i, local[i]);
+    }
+    return out;
 }
 
 EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, const std::vector<uint32_t>& order,
                        bool withExpanded) {
-    std::vector<gpu::GpuEdge> edges = packEdges(mesh, order);
-    count_ = uint32_t(edges.size());
+    // Packed on the way into the staging memory, in the cut's order: no host
+    // copy of the packed edges (the seeds count edges per building in the
+    // mesh's order, kept as 4 bytes an edge).
+    const size_t count = mesh.edges.size();
+    if (!order.empty() && order.size() != count) throw Error("edge buffer: the edge order has the wrong size");
+    const std::vector<uint32_t> local = edgeRunIndices(mesh);
+    auto at = [&](size_t k) {
+        const size_t i = order.empty() ? k : order[k];
+        return packEdge(mesh, i, local[i]);
+    };
+    count_ = uint32_t(count);
     // Keep a valid (tiny) buffer even without edges so the pass can bind it.
-    VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(gpu::GpuEdge), edges.size() * sizeof(gpu::GpuEdge));
+    VkDeviceSize bytes = std::max<VkDeviceSize>(sizeof(gpu::GpuEdge), count * sizeof(gpu::GpuEdge));
     buffer_ = vk::Buffer(ctx, bytes,
                          VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
                              VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                          vk::MemoryUse::DeviceLocal, "edge buffer");
-    if (!edges.empty()) vk::uploadBuffer(ctx, buffer_, edges.data(), edges.size() * sizeof(gpu::GpuEdge));
-    if (withExpanded && !edges.empty()) {
-        std::vector<gpu::GpuEdge> six;
-        six.reserve(edges.size() * 6);
-        for (const auto& e : edges) six.insert(six.end(), 6, e);
-        expanded_ = vk::Buffer(ctx, six.size() * sizeof(gpu::GpuEdge),
+    vk::uploadGenerated(ctx, buffer_, count, sizeof(gpu::GpuEdge), [&](size_t first, size_t n, void* out) {
+        auto* dst = static_cast<gpu::GpuEdge*>(out);
+        for (size_t k = first; k < first + n; ++k) *dst++ = at(k);
+    });
+    if (withExpanded && count > 0) {
+        expanded_ = vk::Buffer(ctx, count * 6 * sizeof(gpu::GpuEdge),
                                VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                                vk::MemoryUse::DeviceLocal, "pre-expanded edge vertices");
-        vk::uploadBuffer(ctx, expanded_, six.data(), six.size() * sizeof(gpu::GpuEdge));
+        vk::uploadGenerated(ctx, expanded_, count * 6, sizeof(gpu::GpuEdge),
+                            [&](size_t first, size_t n, void* out) {
+                                auto* dst = static_cast<gpu::GpuEdge*>(out);
+                                for (size_t v = first; v < first + n; ++v) *dst++ = at(v / 6);
+                            });
     }
 }
 

@@ -21,6 +21,10 @@ uint32_t packSnorm8(float x, float y, float z);
 // In the mesh's order, or with `order` (not empty) edge k = mesh.edges[order[k]]
 // (ObjectCut::edgeOrder); seeds are the mesh order's either way.
 std::vector<gpu::GpuEdge> packEdges(const city::CityMesh& mesh, const std::vector<uint32_t>& order = {});
+// Each edge's index within its run of edges of one building (its seed's input).
+std::vector<uint32_t> edgeRunIndices(const city::CityMesh& mesh);
+// Edge i of the mesh as the GPU reads it.
+gpu::GpuEdge packEdge(const city::CityMesh& mesh, size_t i, uint32_t indexInBuilding);
 
 class EdgeBuffer {
 public:

@@ -16,6 +16,12 @@ namespace vedute::render {
 
 namespace {
 int8_t snorm8(float v) { return int8_t(std::lround(std::fmax(-1.0f, std::fmin(1.0f, v)) * 127.0f)); }
+}  // namespace
+
+FaceVertex faceVertex(const city::MeshVertex& v) {
+    return {{v.pos.x, v.pos.y, v.pos.z},
+            {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), int8_t(v.hint)},
+            packMaterial(uint8_t(v.surface), v.landmark, v.building)};
 }
 
 uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
@@ -78,16 +84,10 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const C
 // then the coarse forms' (geometry_lod.hpp).
 void SceneBuffers::uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut) {
     const CoarseGeometry& coarse = cut.coarse;
-    std::vector<FaceVertex> verts;
-    verts.reserve(mesh.vertices.size() + coarse.vertices.size());
-    for (const auto* list : {&mesh.vertices, &coarse.vertices})
-        for (const auto& v : *list)
-            verts.push_back({{v.pos.x, v.pos.y, v.pos.z},
-                             {snorm8(v.normal.x), snorm8(v.normal.y), snorm8(v.normal.z), int8_t(v.hint)},
-                             packMaterial(uint8_t(v.surface), v.landmark, v.building)});
+    const size_t meshVerts = mesh.vertices.size(), vertexTotal = meshVerts + coarse.vertices.size();
     // Edge-only scenes keep tiny face buffers so bindings stay valid.
     const size_t indexTotal = mesh.indices.size() + coarse.indices.size();
-    VkDeviceSize vbytes = std::max<size_t>(verts.size(), 1) * sizeof(FaceVertex);
+    VkDeviceSize vbytes = std::max<size_t>(vertexTotal, 1) * sizeof(FaceVertex);
     VkDeviceSize ibytes = std::max<size_t>(indexTotal, 3) * sizeof(uint32_t);
     vertices_ = vk::Buffer(ctx, vbytes,
                            VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
@@ -97,14 +97,20 @@ void SceneBuffers::uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, con
                           VK_BUFFER_USAGE_INDEX_BUFFER_BIT | VK_BUFFER_USAGE_STORAGE_BUFFER_BIT |
                               VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                           vk::MemoryUse::DeviceLocal, "index buffer");
-    vk::uploadBuffer(ctx, vertices_, verts.data(), verts.size() * sizeof(FaceVertex));
-    std::vector<WallVertex> walls = wallCoordinates(mesh);
-    const std::vector<WallVertex> coarseWalls = coarseWallCoordinates(coarse, uint32_t(mesh.vertices.size()));
-    walls.insert(walls.end(), coarseWalls.begin(), coarseWalls.end());
-    walls_ = vk::Buffer(ctx, std::max<size_t>(walls.size(), 1) * sizeof(WallVertex),
+    // Converted chunk by chunk into the staging memory: no host copy of every vertex.
+    vk::uploadGenerated(ctx, vertices_, vertexTotal, sizeof(FaceVertex), [&](size_t first, size_t n, void* out) {
+        auto* dst = static_cast<FaceVertex*>(out);
+        for (size_t i = first; i < first + n; ++i)
+            *dst++ = faceVertex(i < meshVerts ? mesh.vertices[i] : coarse.vertices[i - meshVerts]);
+    });
+    const std::vector<WallVertex> walls = wallCoordinates(mesh);
+    const std::vector<WallVertex> coarseWalls = coarseWallCoordinates(coarse, uint32_t(meshVerts));
+    walls_ = vk::Buffer(ctx, std::max<size_t>(walls.size() + coarseWalls.size(), 1) * sizeof(WallVertex),
                         VK_BUFFER_USAGE_VERTEX_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         vk::MemoryUse::DeviceLocal, "wall coordinates");
     vk::uploadBuffer(ctx, walls_, walls.data(), walls.size() * sizeof(WallVertex));
+    vk::uploadBuffer(ctx, walls_, coarseWalls.data(), coarseWalls.size() * sizeof(WallVertex),
+                     walls.size() * sizeof(WallVertex));
     const std::vector<uint32_t>& indices = cut.objects.indices.empty() ? mesh.indices : cut.objects.indices;
     vk::uploadBuffer(ctx, indices_, indices.data(), indices.size() * sizeof(uint32_t));
     if (!coarse.indices.empty())

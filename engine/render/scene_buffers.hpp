@@ -10,7 +10,10 @@
 
 #include <cstdint>
 
-namespace vedute::city { struct CityMesh; }
+namespace vedute::city {
+struct CityMesh;
+struct MeshVertex;
+}  // namespace vedute::city
 namespace vedute::vk { class Context; }
 
 namespace vedute::render {
@@ -27,6 +30,8 @@ struct FaceVertex {
 static_assert(sizeof(FaceVertex) == 20);
 
 uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building);
+// A mesh vertex as the face passes read it.
+FaceVertex faceVertex(const city::MeshVertex& v);
 
 class SceneBuffers {
 public:

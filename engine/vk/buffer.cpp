@@ -96,25 +96,35 @@ void Buffer::invalidate() const {
     vkInvalidateMappedMemoryRanges(device_, 1, &range);
 }
 
-void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size, VkDeviceSize offset) {
+void uploadGenerated(Context& ctx, Buffer& dst, size_t count, size_t elemSize, ElementFill fill, const void* user,
+                     VkDeviceSize offset) {
+    const VkDeviceSize size = VkDeviceSize(count) * elemSize;
     if (size == 0) return;
     if (offset + size > dst.size()) throw Error("uploadBuffer: write past the end of the buffer");
     if (dst.mapped()) {
-        std::memcpy(static_cast<char*>(dst.mapped()) + offset, data, size);
+        fill(user, 0, count, static_cast<char*>(dst.mapped()) + offset);
         dst.flush();
         return;
     }
-    constexpr VkDeviceSize kChunk = VkDeviceSize(64) << 20;
-    Buffer staging(ctx, std::min(size, kChunk), VK_BUFFER_USAGE_TRANSFER_SRC_BIT, MemoryUse::Upload, "staging buffer");
-    for (VkDeviceSize done = 0; done < size; done += kChunk) {
-        VkDeviceSize n = std::min(kChunk, size - done);
-        std::memcpy(staging.mapped(), static_cast<const char*>(data) + done, n);
+    // Whole elements per chunk, about 64 MiB each.
+    const size_t perChunk = std::max<size_t>(1, (size_t(64) << 20) / elemSize);
+    Buffer staging(ctx, VkDeviceSize(std::min(count, perChunk)) * elemSize, VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                   MemoryUse::Upload, "staging buffer");
+    for (size_t first = 0; first < count; first += perChunk) {
+        const size_t n = std::min(perChunk, count - first);
+        fill(user, first, n, staging.mapped());
         staging.flush();
         ctx.submitAndWait([&](VkCommandBuffer cmd) {
-            VkBufferCopy region{0, offset + done, n};
+            VkBufferCopy region{0, offset + VkDeviceSize(first) * elemSize, VkDeviceSize(n) * elemSize};
             vkCmdCopyBuffer(cmd, staging.get(), dst.get(), 1, &region);
         });
     }
+}
+
+void uploadBuffer(Context& ctx, Buffer& dst, const void* data, VkDeviceSize size, VkDeviceSize offset) {
+    uploadGenerated(ctx, dst, size_t(size), 1, [&](size_t first, size_t n, void* out) {
+        std::memcpy(out, static_cast<const char*>(data) + first, n);
+    }, offset);
 }
 
 }  // namespace vedute::vk
