@@ -7,6 +7,7 @@
 #include "common/scene_source.hpp"
 
 #include "image/image_io.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/pipeline_warmup.hpp"
 #include "render/renderer.hpp"
@@ -115,7 +116,8 @@ Sweep::Scene Sweep::upload(size_t r, RunRecord& run) {
     Scene scene;
     scene.framing = loaded.framing;
     const auto t0 = std::chrono::steady_clock::now();
-    scene.buffers = cli::makeSceneBuffers(ctx_, loaded.mesh, everyRunsSwitches(o_));
+    scene.buffers = cli::makeSceneBuffers(ctx_, loaded.mesh, everyRunsSwitches(o_),
+                                           render::usesCoarseForms(o_.style.geometryLod));
     run.uploadS = cli::secondsSince(t0);
     run.sceneBytes = scene.buffers->bytes();
     run.triangles = loaded.mesh.indices.size() / 3;

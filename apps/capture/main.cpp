@@ -14,6 +14,7 @@
 #include "models/tileset_export.hpp"
 #include "image/image_io.hpp"
 #include "render/camera.hpp"
+#include "render/geometry_lod.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
@@ -138,7 +139,7 @@ int captureMain(int argc, char** argv) {
     vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches});
+    const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches}, render::usesCoarseForms(o.style.geometryLod));
     r.uploadS = cli::secondsSince(t0);
     const render::Camera cam = cli::makeCamera(o.camera, scene.framing, o.image.aspect());
     renderFrames(ctx, *buffers, cam, o, r);

@@ -128,7 +128,8 @@ void configure(render::Renderer& r, const RenderSwitches& s) {
 }
 
 std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const city::CityMesh& mesh,
-                                                       const std::vector<RenderSwitches>& drawnWith) {
+                                                       const std::vector<RenderSwitches>& drawnWith,
+                                                       bool coarseForms) {
     bool expanded = false;
     for (const RenderSwitches& s : drawnWith)
         for (const std::string& name : baselinesOf(s)) expanded = expanded || baselines::find(name).expandedEdges;
@@ -136,8 +137,11 @@ std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const c
     const bool clusters = drawnWith.empty() || drawnWith.front().clusters;
     for (const RenderSwitches& s : drawnWith)
         if (s.clusters != clusters) throw Error("--no-clusters: cannot be compared with clusters in one run");
-    return std::make_unique<render::SceneBuffers>(ctx, mesh, expanded,
-                                                  clusters ? render::PartBounds::Own : render::PartBounds::Object);
+    render::SceneOptions options;
+    options.expandedEdges = expanded;
+    options.partBounds = clusters ? render::PartBounds::Own : render::PartBounds::Object;
+    options.coarseForms = coarseForms;
+    return std::make_unique<render::SceneBuffers>(ctx, mesh, options);
 }
 
 }  // namespace vedute::cli

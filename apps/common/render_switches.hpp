@@ -60,8 +60,11 @@ std::vector<std::string> baselinesOf(const RenderSwitches& s);
 void configure(render::Renderer& r, const RenderSwitches& s);
 
 // The scene on the GPU, with what each of the configurations it will be
-// drawn with needs (the pre-expanded edge buffer for EdgeSource::Expanded).
+// drawn with needs (the pre-expanded edge buffer for EdgeSource::Expanded);
+// coarseForms: geometry LOD's cheaper forms, for styles that use them
+// (render::usesCoarseForms).
 std::unique_ptr<render::SceneBuffers> makeSceneBuffers(vk::Context& ctx, const city::CityMesh& mesh,
-                                                       const std::vector<RenderSwitches>& drawnWith);
+                                                       const std::vector<RenderSwitches>& drawnWith,
+                                                       bool coarseForms = true);
 
 }  // namespace vedute::cli

@@ -50,6 +50,9 @@ CoarseGeometry coarseGeometry(const city::CityMesh& mesh, const ObjectCut& cut);
 // scene's vertex count.
 std::vector<WallVertex> coarseWallCoordinates(const CoarseGeometry& g, uint32_t vertexBase);
 
+// Whether a style draws coarse forms at all (else a scene need not build them).
+inline bool usesCoarseForms(const GeometryLodStyle& g) { return g.coarseBelowPx > 0.0f; }
+
 // The style's geometry LOD thresholds into the cull uniforms.
 void setGeometryLod(gpu::CullUniforms& u, const GeometryLodStyle& g);
 

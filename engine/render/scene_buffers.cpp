@@ -30,13 +30,13 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building) {
            (b << MATERIAL_BUILDING_SHIFT);
 }
 
-SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges, PartBounds partBounds)
-    : SceneBuffers(ctx, mesh, cutScene(mesh), expandedEdges, partBounds) {}
+SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const SceneOptions& options)
+    : SceneBuffers(ctx, mesh, cutScene(mesh, options.coarseForms), options.expandedEdges, options.partBounds) {}
 
-SceneBuffers::Cut SceneBuffers::cutScene(const city::CityMesh& mesh) {
+SceneBuffers::Cut SceneBuffers::cutScene(const city::CityMesh& mesh, bool coarseForms) {
     Cut c;
     c.objects = cutObjects(mesh);
-    c.coarse = coarseGeometry(mesh, c.objects);
+    if (coarseForms) c.coarse = coarseGeometry(mesh, c.objects);
     return c;
 }
 

@@ -33,13 +33,25 @@ uint32_t packMaterial(uint8_t surfaceClass, bool landmark, uint32_t building);
 // A mesh vertex as the face passes read it.
 FaceVertex faceVertex(const city::MeshVertex& v);
 
+struct SceneOptions {
+    // Also build the pre-expanded edge vertex buffer (benchmark baseline).
+    bool expandedEdges = false;
+    // Objects larger than a cluster are cut into parts
+    // (render/object_clusters.hpp), culled by these bounds.
+    PartBounds partBounds = PartBounds::Own;
+    // Build geometry LOD's cheaper forms (geometry_lod.hpp). Without them
+    // every record's coarse range is its full one: styles with geometry
+    // LOD draw the same image at full cost, and the scene saves the forms'
+    // vertices and indices (up to a second copy of the index buffer).
+    bool coarseForms = true;
+};
+
 class SceneBuffers {
 public:
-    // expandedEdges: also build the pre-expanded edge vertex buffer
-    // (benchmark baseline). Objects larger than a cluster are cut into
-    // parts (render/object_clusters.hpp), culled by partBounds.
+    SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const SceneOptions& options);
     SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges = false,
-                 PartBounds partBounds = PartBounds::Own);
+                 PartBounds partBounds = PartBounds::Own)
+        : SceneBuffers(ctx, mesh, SceneOptions{expandedEdges, partBounds, true}) {}
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
@@ -79,7 +91,7 @@ private:
         ObjectCut objects;
         CoarseGeometry coarse;
     };
-    static Cut cutScene(const city::CityMesh& mesh);
+    static Cut cutScene(const city::CityMesh& mesh, bool coarseForms);
     SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut, bool expandedEdges,
                  PartBounds partBounds);
     void uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut);

@@ -176,6 +176,38 @@ TEST_F(GeometryLodGpu, AFarViewDrawsFewerTrianglesAndLooksTheSame) {
     EXPECT_GT(sum, 0.0);  // the coarse forms were drawn
 }
 
+// A scene built without the coarse forms (for styles without geometry LOD)
+// is smaller, and a geometry-LOD style drawn from it is exactly the
+// full-detail image: every record's coarse range is its full one.
+TEST_F(GeometryLodGpu, WithoutCoarseFormsTheSceneIsSmallerAndAGeometryLodStyleDrawsFullDetail) {
+    vk::Context& ctx = test::gpu();
+    city::GeneratorConfig cfg;
+    cfg.buildings = 1500;
+    cfg.seed = 8;
+    const city::City c = city::generateCity(cfg);
+    const city::CityMesh mesh = city::meshCity(c);
+    const render::Camera cam = render::presetCamera(render::CameraPreset::Birdseye, render::framingOf(c), 1.6f);
+    render::SceneOptions leanOptions;
+    leanOptions.coarseForms = false;
+    const render::SceneBuffers withForms(ctx, mesh), lean(ctx, mesh, leanOptions);
+    EXPECT_LT(lean.bytes(), withForms.bytes());
+    std::printf("scene bytes: %llu with coarse forms, %llu without\n", (unsigned long long)withForms.bytes(),
+                (unsigned long long)lean.bytes());
+    render::OffscreenTarget target(ctx, 320, 200, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    const render::Style plain = test::testStyle();
+    render::Style coarse = plain;
+    coarse.geometryLod.coarseBelowPx = 16.0f;
+    auto draw = [&](const render::SceneBuffers& scene, const render::Style& style) {
+        renderer.renderOffscreen(target, scene, cam, style);
+        renderer.renderOffscreen(target, scene, cam, style);
+        return target.read().pixels;
+    };
+    const auto fullDetail = draw(lean, plain);
+    EXPECT_EQ(draw(lean, coarse), fullDetail) << "no coarse forms: the full image";
+    EXPECT_NE(draw(withForms, coarse), fullDetail) << "with them the far buildings turn coarse";
+}
+
 TEST_F(GeometryLodGpu, LandmarksAreNeverCoarse) {
     vk::Context& ctx = test::gpu();
     city::CityMesh mesh;
