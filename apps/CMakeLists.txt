@@ -6,6 +6,8 @@ target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
 add_executable(vedute-capture capture/main.cpp capture/report.cpp)
+target_sources(vedute-capture PRIVATE capture/assemble.cpp capture/job_key.cpp capture/sequence.cpp
+                                      capture/sequence_options.cpp capture/video_encoder.cpp)  # sequences, shards
 target_link_libraries(vedute-capture PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-capture)
 

@@ -15,6 +15,7 @@ packages=(
   libimgui-dev
   xvfb xauth x11-utils libx11-dev
   python3
+  ffmpeg
 )
 
 # Optional, only for scripts/bench-peer.sh (the three.js peer benchmark), not

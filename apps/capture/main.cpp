@@ -1,6 +1,10 @@
 // vedute-capture: renders a city offscreen and writes the frame to an image
-// file (PNG, JPEG, TIFF or EXR, by extension).
+// file (PNG, JPEG, TIFF or EXR, by extension), or a camera path's frames to
+// numbered images or a video (sequence.hpp), sharded across processes.
+#include "assemble.hpp"
+#include "job_key.hpp"
 #include "report.hpp"
+#include "sequence.hpp"
 
 #include "common/app_options.hpp"
 #include "common/camera_options.hpp"
@@ -21,6 +25,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <optional>
 
 using namespace vedute;
 
@@ -35,6 +40,8 @@ struct Options {
     render::Style style;
     std::string out, exportPath, statsPath;
     int frames = 1;
+    std::optional<capture::SequenceOptions> sequence;  // --camera-path
+    std::string jobKey;                                 // a sequence's (job_key.hpp)
 };
 
 cli::Parser makeParser() {
@@ -53,8 +60,11 @@ cli::Parser makeParser() {
     cli::addImageOptions(p, {1920, 1080, 4});
     cli::addStyleOption(p);
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
-             "                            frame (shader compilation, first-touch costs) is rendered first (1..1000)");
+             "                            frame (shader compilation, first-touch costs) is rendered first (1..1000);\n"
+             "                            with --camera-path a range A:B: frames A to B, B not included (from 0)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
+    p.section("Sequences and shards");
+    capture::addSequenceOptions(p);
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -71,21 +81,26 @@ void checkExportPath(const std::string& path) {
 }
 
 // Everything cheap is checked here, before any expensive work.
-Options readOptions(const cli::Parser& args) {
+Options readOptions(const cli::Parser& args, int argc, char** argv) {
     Options o;
     o.device = cli::readDeviceOptions(args);
     o.city = cli::readCityOptions(args);
     o.image = cli::readImageOptions(args);
-    o.frames = int(args.integer("frames", 1, 1000));
+    const bool sequence = args.given("camera-path");
+    if (!sequence) o.frames = int(args.integer("frames", 1, 1000));
     o.camera = cli::readCameraOptions(args);
     o.out = args.str("out");
-    image::checkImageOutput(o.out);
+    if (!sequence) image::checkImageOutput(o.out);
     o.exportPath = args.str("export");
     if (!o.exportPath.empty()) checkExportPath(o.exportPath);
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
     o.style = cli::readStyle(args);
+    if (sequence) {  // last: it makes the frames' folder
+        o.sequence = capture::readSequenceOptions(args);
+        o.jobKey = capture::jobKeyOf(argc, argv, capture::outputOnlyOptions());
+    }
     return o;
 }
 
@@ -111,6 +126,20 @@ void exportScene(const std::string& path, const cli::LoadedScene& scene) {
         models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
 }
 
+void checkValidation(const vk::Context& ctx) {
+    if (ctx.validationErrors() > 0)
+        throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
+}
+
+int runSequence(vk::Context& ctx, const render::SceneBuffers& buffers, const cli::LoadedScene& scene,
+                const Options& o) {
+    const capture::FrameSetup setup{o.image, o.switches, o.style, scene.framing, o.device.quiet};
+    const capture::SequenceResult r = capture::renderSequence(ctx, buffers, setup, *o.sequence, o.jobKey);
+    checkValidation(ctx);
+    if (!o.device.quiet) capture::printSequenceSummary(*o.sequence, r);
+    return 0;
+}
+
 capture::CaptureRecord recordOf(const Options& o) {
     capture::CaptureRecord r;
     r.out = o.out;
@@ -130,7 +159,11 @@ int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(args).listDevices) return cli::listDevices();
-    const Options o = readOptions(args);
+    if (args.given("assemble")) {
+        if (!args.given("out")) throw Error("--assemble: needs --out FILE (a .mp4 or .webm video)", kExitUsage);
+        return capture::assemble(args.str("assemble"), args.str("out"), cli::readDeviceOptions(args).quiet);
+    }
+    const Options o = readOptions(args, argc, argv);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
     if (!o.exportPath.empty()) exportScene(o.exportPath, scene);
@@ -140,10 +173,10 @@ int captureMain(int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches});
     r.uploadS = cli::secondsSince(t0);
+    if (o.sequence) return runSequence(ctx, *buffers, scene, o);
     const render::Camera cam = cli::makeCamera(o.camera, scene.framing, o.image.aspect());
     renderFrames(ctx, *buffers, cam, o, r);
-    if (ctx.validationErrors() > 0)
-        throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
+    checkValidation(ctx);
 
     if (!o.statsPath.empty()) capture::writeStats(o.statsPath, capture::statsJson(r, scene, ctx));
     if (!o.device.quiet) capture::printSummary(r, scene, ctx);
