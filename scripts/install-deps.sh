@@ -27,6 +27,16 @@ if [ "${1:-}" = "--peer-bench" ] || [ "${VEDUTE_PEER_BENCH:-}" = "1" ]; then
   packages+=(chromium)
 fi
 
+# Optional, only for scripts/test-slurm-local.sh (the Slurm example run as a
+# real job array on a single-node cluster here): Debian's Slurm daemons and
+# clients, with --slurm (or VEDUTE_SLURM=1).
+for arg in "$@"; do
+  if [ "$arg" = "--slurm" ]; then VEDUTE_SLURM=1; fi
+done
+if [ "${VEDUTE_SLURM:-}" = "1" ]; then
+  packages+=(slurmctld slurmd slurm-client)
+fi
+
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
