@@ -164,6 +164,12 @@ int captureMain(int argc, char** argv) {
         return capture::assemble(args.str("assemble"), args.str("out"), cli::readDeviceOptions(args).quiet);
     }
     const Options o = readOptions(args, argc, argv);
+    if (o.sequence && o.exportPath.empty()) {
+        if (const auto done = capture::alreadyComplete(*o.sequence, o.jobKey)) {
+            if (!o.device.quiet) capture::printSequenceSummary(*o.sequence, *done);
+            return 0;
+        }
+    }
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
     if (!o.exportPath.empty()) exportScene(o.exportPath, scene);

@@ -147,6 +147,20 @@ SequenceResult renderSequence(vk::Context& ctx, const render::SceneBuffers& scen
     return r;
 }
 
+std::optional<SequenceResult> alreadyComplete(const SequenceOptions& s, const std::string& jobKey) {
+    if (s.video) return std::nullopt;
+    const cli::WorkManifest manifest(s.folder(), jobKey);
+    SequenceResult r;
+    for (int64_t k = s.range.first; k < s.range.end; ++k) {
+        if (!s.shard.owns(k, s.range.end)) continue;
+        if (!manifest.complete(frameName(s.pattern(), k))) return std::nullopt;
+        ++r.owned;
+    }
+    r.skipped = r.owned;
+    r.cleaned = manifest.cleanStaleTemporaries();
+    return r;
+}
+
 void printSequenceSummary(const SequenceOptions& s, const SequenceResult& r) {
     std::printf("vedute-capture: %lld frame(s) rendered, %lld skipped (already complete)", (long long)r.rendered,
                 (long long)r.skipped);

@@ -15,6 +15,7 @@
 #include "vk/context.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <string>
 
 namespace vedute::capture {
@@ -41,6 +42,12 @@ struct SequenceResult {
 // halfway through writing frame k+1 of this run, as a preemption would.
 SequenceResult renderSequence(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
                               const SequenceOptions& s, const std::string& jobKey);
+
+// When every frame this shard owns is complete already (numbered images
+// only): the result of a run that skips them all, so that a rerun of a
+// finished shard (a scheduler's retry) loads no scene and starts no device.
+// It stops reading at the first incomplete frame.
+std::optional<SequenceResult> alreadyComplete(const SequenceOptions& s, const std::string& jobKey);
 
 // The summary line on stdout.
 void printSequenceSummary(const SequenceOptions& s, const SequenceResult& r);

@@ -2,7 +2,7 @@
 # pod: each pod gets JOB_COMPLETION_INDEX (0..completions-1) from
 # Kubernetes and passes --shard-count, which must equal `completions`.
 #
-#   kubectl create configmap vedute-path --from-file=fly.json
+#   kubectl create configmap vedute-path --from-file=fly.json=scripts/cluster/fly-through.json
 #   kubectl apply -f scripts/cluster/vedute-sequence-job.yaml
 #   kubectl wait --for=condition=complete job/vedute-sequence --timeout=2h
 #   # then, in a pod that mounts the same volume (or where it is mounted):
@@ -12,7 +12,9 @@
 # cluster pulls from; set `image:` below). The frames go to a
 # ReadWriteMany volume every pod mounts (the claim `vedute-frames`, created
 # by you). A pod that fails or is evicted is retried (backoffLimitPerIndex)
-# and skips the frames already complete. On CPU-only nodes the image renders
+# and skips the frames already complete (backoffLimitPerIndex needs
+# Kubernetes 1.29, or 1.28 with its feature gate; on older clusters drop it
+# and set backoffLimit). On CPU-only nodes the image renders
 # with lavapipe; on GPU nodes give the pods a GPU and the Vulkan ICD.
 apiVersion: batch/v1
 kind: Job

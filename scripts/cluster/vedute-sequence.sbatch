@@ -9,7 +9,9 @@
 # reads SLURM_ARRAY_TASK_ID, _MIN, _STEP and _COUNT itself), into a folder
 # every node sees (a shared file system). Tasks are idempotent: a preempted
 # or failed task resubmitted (scontrol requeue, or the same sbatch again)
-# skips the frames already complete and finishes the rest.
+# skips the frames already complete and finishes the rest. Give the array
+# as a range (0-3, or 0-15:4 with a step); a list such as 1,5,7 numbers no
+# shards and is refused.
 #
 # The options after the output pattern go to vedute-capture unchanged
 # (--buildings, --model, --style, --width, --height, --fps ...); they must be

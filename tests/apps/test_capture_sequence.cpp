@@ -167,6 +167,11 @@ TEST(CaptureSequence, AShardKilledMidWriteResumesWithoutRedoingFinishedFrames) {
             EXPECT_TRUE(readBytes(frame(out, k)) == readBytes(frame(dir / "reference", k))) << k;
         }
     }
+    // A finished shard rerun renders nothing and touches nothing.
+    r = capture(args);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_NE(r.output.find("0 frame(s) rendered, 6 skipped (already complete)"), std::string::npos) << r.output;
+    EXPECT_EQ(idOf(frame(out, 1)).inode, before1.inode);
     // Other options: other pixels, so nothing counts as complete.
     r = capture(args + " --style pencil --frames 0:4");
     ASSERT_EQ(r.exitCode, 0) << r.output;
