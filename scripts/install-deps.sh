@@ -15,6 +15,7 @@ packages=(
   libimgui-dev
   xvfb xauth x11-utils libx11-dev
   python3
+  ffmpeg
 )
 
 # Optional, only for scripts/bench-peer.sh (the three.js peer benchmark), not
@@ -24,6 +25,16 @@ packages=(
 # this script does not install.
 if [ "${1:-}" = "--peer-bench" ] || [ "${VEDUTE_PEER_BENCH:-}" = "1" ]; then
   packages+=(chromium)
+fi
+
+# Optional, only for scripts/test-slurm-local.sh (the Slurm example run as a
+# real job array on a single-node cluster here): Debian's Slurm daemons and
+# clients, with --slurm (or VEDUTE_SLURM=1).
+for arg in "$@"; do
+  if [ "$arg" = "--slurm" ]; then VEDUTE_SLURM=1; fi
+done
+if [ "${VEDUTE_SLURM:-}" = "1" ]; then
+  packages+=(slurmctld slurmd slurm-client)
 fi
 
 missing=()
