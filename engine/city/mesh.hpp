@@ -81,6 +81,22 @@ struct BuildingRange {
     bool generalized = false;   // a patch's stand-in prism, not a building
     bool trees = false;         // a patch's trees (depth cues), not a building
     float floorHeight = 0.0f;   // storey height (m; 0: unknown, the style's default)
+    uint32_t tile = 0xffffffffu;  // a tileset's tile (CityMesh::tiles index; kNoTile: none, always drawn)
+};
+inline constexpr uint32_t kNoTile = 0xffffffffu;
+
+// One tile of a 3D Tiles tileset loaded with every level (models::LoadOptions::tileLod):
+// what the renderer selects it by (screen-space error, render/tile_selection.hpp).
+struct MeshTile {
+    glm::vec3 centre{0.0f};     // bounding sphere, in the mesh's frame
+    float radius = 0.0f;
+    float geometricError = 0.0f;  // m
+    uint32_t parent = kNoTile;
+    uint32_t firstChild = 0, childCount = 0;  // tiles are stored breadth first: children consecutive
+    uint32_t depth = 0;
+    uint32_t firstObject = 0, objectCount = 0;  // its objects (BuildingRange::tile), consecutive
+    bool add = false;           // refine ADD (its content stays under its children's); else REPLACE
+    bool resident = true;       // its content is loaded (streaming clears it)
 };
 
 struct CityMesh {
@@ -105,6 +121,9 @@ struct CityMesh {
     // them out. Loaded models may have open surfaces (models::loadModel
     // clears it).
     bool closedShells = true;
+    // A tileset's tiles (empty for everything else), breadth first: tile 0 is
+    // the root; objects name theirs in BuildingRange::tile.
+    std::vector<MeshTile> tiles;
 };
 
 // Appends one building's faces (walls, roof, bottom) and feature edges, and

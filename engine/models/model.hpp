@@ -41,6 +41,11 @@ struct LoadOptions {
     // glTF: ignore the edges a file names (CESIUM_primitive_outline,
     // EXT_mesh_primitive_edge_visibility) and guess them from crease angles.
     bool guessEdges = false;
+    // 3D Tiles tilesets: load the content of every level, not only the
+    // finest, each object tagged with its tile (BuildingRange::tile), and
+    // the tile tree in CityMesh::tiles, for the renderer to select tiles by
+    // screen-space error. Off: the finest available level, merged.
+    bool tileLod = false;
 };
 
 // Calls opts.progress, when set.

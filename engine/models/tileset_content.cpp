@@ -99,6 +99,7 @@ void append(TileContent& c, const glm::dmat4& toOut, LoadedModel& out) {
         city::BuildingRange r = src.buildings[k];
         r.firstIndex += indexBase;
         r.firstEdge += edgeBase;
+        r.tile = c.tile;
         dst.buildings.push_back(r);
         out.objectNames.push_back(k < c.model.objectNames.size() ? c.model.objectNames[k] : c.file);
         out.attributes.beginObject();
@@ -137,7 +138,7 @@ LoadedModel loadTileContent(const std::string& file, const LoadOptions& opts) {
     throw Error(file + ": unknown tile content format \"" + ext + "\" (expected .glb, .gltf, .b3dm or .i3dm)");
 }
 
-LoadedModel mergeTileContents(std::vector<TileContent>& contents) {
+LoadedModel mergeTileContents(std::vector<TileContent>& contents, glm::dmat4* tilesetToModel) {
     LoadedModel out;
     out.format = "3D Tiles";
     glm::dvec3 lo, hi;
@@ -163,6 +164,7 @@ LoadedModel mergeTileContents(std::vector<TileContent>& contents) {
         out.geoFrame = enuFrameAt(glm::dvec3(out.geoFrame.localToEcef * glm::dvec4(0.0, 0.0, double(bottom), 1.0)));
     }
     shiftAndBound(out.mesh, -bottom);
+    if (tilesetToModel) *tilesetToModel = glm::translate(glm::dmat4(1.0), glm::dvec3(0.0, 0.0, -double(bottom))) * toOut;
     out.mesh.groundFirstIndex = uint32_t(out.mesh.indices.size());
     out.mesh.groundIndexCount = 0;
     out.attributes.shrink();

@@ -21,6 +21,7 @@ struct TileContent {
     LoadedModel model;
     glm::dmat4 tileTransform{1.0};  // the tile's composed transform
     std::string file;               // for warnings and the objects' attributes
+    uint32_t tile = city::kNoTile;  // its objects' BuildingRange::tile
 };
 
 // All contents in one model: positions taken (content origin + float
@@ -30,6 +31,8 @@ struct TileContent {
 // earth-centred (LoadedModel::geoFrame), else the tileset's own frame
 // around the centre of its bounding box (bottom in z). All in double until
 // relative to that origin. Warnings are prefixed with their content's file.
-LoadedModel mergeTileContents(std::vector<TileContent>& contents);
+// tilesetToModel (when given): the tileset's coordinates -> the model's
+// (a rigid motion), for the tiles' bounding volumes.
+LoadedModel mergeTileContents(std::vector<TileContent>& contents, glm::dmat4* tilesetToModel = nullptr);
 
 }  // namespace vedute::models::tiles

@@ -71,6 +71,8 @@ struct Expander {
             Tile child;
             child.transform = tile.transform;
             child.add = tile.add;
+            child.geometricError = 0.5 * tile.geometricError;
+            child.volume = subdivide(tile.volume, int(c & 1), int((c >> 1) & 1), int((c >> 2) & 1), t.octree);
             if (rel + 1 < t.subtreeLevels) {
                 const uint64_t childFirst = first * n + 1;  // first index of level rel + 1
                 if (!s.tile(childFirst + childMorton) || !budget.take(warnings)) continue;

@@ -6,6 +6,7 @@
 #include "core/error.hpp"
 #include "models/gltf_common.hpp"
 #include "models/tileset_content.hpp"
+#include "models/tileset_levels.hpp"
 #include "models/tileset_tree.hpp"
 
 #include <new>
@@ -71,9 +72,21 @@ bool isTileset(const std::string& path) { return tiles::looksLikeTileset(path); 
 
 namespace {
 
+// The merged model with the reader's warnings before its own.
+LoadedModel finish(const std::string& path, LoadedModel model, std::vector<std::string>& warnings) {
+    warnings.insert(warnings.end(), model.warnings.begin(), model.warnings.end());
+    model.warnings = std::move(warnings);
+    if (model.mesh.indices.empty()) throw Error(path + ": the tiles hold no triangles, nothing to draw");
+    return model;
+}
+
 LoadedModel loadWhole(const std::string& path, const LoadOptions& opts) {
     std::vector<std::string> warnings;
     const Tile root = tiles::readTileset(path, warnings);
+    if (opts.tileLod) {
+        LoadedModel model = tiles::loadTileLevels(root, path, opts, warnings);
+        return finish(path, std::move(model), warnings);
+    }
     std::vector<TileContent> loaded;
     Selector s{opts, loaded, warnings, countContents(root)};
     s.select(root);
@@ -82,11 +95,7 @@ LoadedModel loadWhole(const std::string& path, const LoadOptions& opts) {
         if (s.total == 0) throw Error(path + ": no tile has content, nothing to draw" + first);
         throw Error(path + ": none of the " + std::to_string(s.total) + " content files could be loaded" + first);
     }
-    LoadedModel model = tiles::mergeTileContents(loaded);
-    warnings.insert(warnings.end(), model.warnings.begin(), model.warnings.end());
-    model.warnings = std::move(warnings);
-    if (model.mesh.indices.empty()) throw Error(path + ": the tiles hold no triangles, nothing to draw");
-    return model;
+    return finish(path, tiles::mergeTileContents(loaded), warnings);
 }
 
 }  // namespace

@@ -1,5 +1,7 @@
 // A 3D Tiles 1.0 / 1.1 tileset.json as one model, loaded whole at its
-// finest available level (no screen-space-error refinement, no streaming).
+// finest available level, or with every level for the renderer to refine
+// by screen-space error (LoadOptions::tileLod, tileset_levels.hpp; no
+// streaming yet).
 #pragma once
 
 #include "models/model.hpp"

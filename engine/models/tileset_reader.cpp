@@ -63,6 +63,15 @@ bool readRefine(const json_checks::Ctx& c, const json& tile, const std::string& 
     c.fail(path + "/refine", "must be \"ADD\" or \"REPLACE\", got \"" + r + "\"");
 }
 
+// A tile's geometricError (0 when missing, as for a leaf).
+double readGeometricError(const json_checks::Ctx& c, const json& tile, const std::string& path) {
+    if (!tile.contains("geometricError")) return 0.0;
+    const json& v = tile["geometricError"];
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0)
+        c.fail(path + "/geometricError", "must be a finite number, at least 0");
+    return v.get<double>();
+}
+
 // A URI relative to the tileset as a file path: %XX decoded, query and
 // fragment dropped.
 std::string uriPath(const std::string& uri) {
@@ -114,6 +123,8 @@ Tile readTile(Reader& r, const json_checks::Ctx& c, const json& j, const std::st
     t.name = prefix + path;
     t.transform = j.contains("transform") ? parent * readTransform(c, j["transform"], path + "/transform") : parent;
     t.add = readRefine(c, j, path, parentAdd);
+    t.geometricError = readGeometricError(c, j, path);
+    if (j.contains("boundingVolume")) t.volume = readBoundingVolume(c, j["boundingVolume"], path + "/boundingVolume");
     const fs::path dir = fs::path(c.origin).parent_path();
     const auto uris = contentUris(c, j, path);
     if (j.contains("implicitTiling")) {

@@ -5,6 +5,8 @@
 // is tileset_loader's choice (the finest level available).
 #pragma once
 
+#include "models/tileset_volume.hpp"
+
 #include <glm/mat4x4.hpp>
 
 #include <cstddef>
@@ -21,6 +23,11 @@ struct Tile {
     bool add = false;                   // refine ADD; else REPLACE
     std::vector<std::string> contents;  // content files (paths resolved), in order
     std::vector<Tile> children;
+    // Level of detail (LoadOptions::tileLod): the error (m) of drawing this
+    // tile instead of its children, and its bounding volume (implicit: the
+    // root's subdivided, the error halved each level).
+    double geometricError = 0.0;
+    BoundingVolume volume;
 };
 
 // What a whole tree may hold: real city tilesets have thousands of tiles; a
