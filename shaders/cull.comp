@@ -62,7 +62,8 @@ void main() {
             kept = lodPixels(o, dist, ortho) >= TREE_MIN_PX;
         }
         if (!kept && count && !split) atomicAdd(counters[CULL_COUNTER_GENERALIZED], 1u);
-        inside = inside && kept;
+        // A tileset's objects: only those of the tiles selected by screen-space error.
+        inside = inside && kept && tileDrawn(o);
         float reach = 0.0;
         // With ground shadows the bounds hold the object's shadow: a building
         // outside the view whose shadow falls inside stays, and so does an

@@ -33,6 +33,13 @@ layout(set = 0, binding = CULL_BINDING_RECEIVERS, std430) readonly buffer Receiv
 // See CULL_BINDING_DRAW_RANGES: what the merge step (cull_merge.glsl) joins.
 layout(set = 0, binding = CULL_BINDING_DRAW_RANGES, std430) buffer DrawRanges { uvec4 drawRanges[]; };
 
+// Tileset level of detail (GpuTile, render/tile_selection.hpp): the table,
+// and per tile whether cull_tiles.comp selected it this frame.
+layout(set = 0, binding = CULL_BINDING_TILES, std430) readonly buffer Tiles { GpuTile tiles[]; };
+layout(set = 0, binding = CULL_BINDING_TILE_SELECTION, std430) buffer TileSelection { uint tileSelected[]; };
+// Whether object o is drawn as far as its tile goes: objects of no tile always are.
+bool tileDrawn(GpuObject o) { return cull.tileCount == 0u || o.tile >= cull.tileCount || tileSelected[o.tile] != 0u; }
+
 bool hierarchical() { return (cull.flags & CULL_FLAG_HIERARCHICAL) != 0u; }
 uint clusterGroups() { return CULL_GROUPS(cull.clusterCount); }
 uint groupIndex() { return gl_WorkGroupID.y * gl_NumWorkGroups.x + gl_WorkGroupID.x; }

@@ -17,9 +17,10 @@ layout(set = 0, binding = 4, std430) readonly buffer Clusters { GpuCluster clust
 layout(set = 0, binding = 5, std430) readonly buffer Edges430 { GpuEdge edges[]; };
 layout(set = 0, binding = 6, std430) readonly buffer Pushes { PyramidPush pyramidPushes[]; };
 layout(set = 0, binding = 7, std140) readonly buffer Shadow { ShadowUniforms shadow; };
+layout(set = 0, binding = 8, std430) readonly buffer Tiles { GpuTile tiles[]; };
 // Struct s's words from s * LAYOUT_PROBE_STRIDE; count[s]: how many.
 #define LAYOUT_PROBE_STRIDE 512
-layout(set = 0, binding = 8, std430) writeonly buffer Probe { uint count[8]; uint words[]; } probe;
+layout(set = 0, binding = 9, std430) writeonly buffer Probe { uint count[9]; uint words[]; } probe;
 
 uint section = 0u, at = 0u;
 void begin(uint s) { section = s; at = 0u; }
@@ -45,6 +46,7 @@ void putCull() {
     put(cull.bodyScale); put(cull.roofScale); put(cull.pad3); put(cull.pad4);
     put(cull.shadowOffsetPerMetre); put(cull.shadowPenumbraPerMetre); put(cull.shadows);
     put(cull.coarseBelowPx); put(cull.generalizeBelowPx); put(cull.pad5); put(cull.pad6);
+    put(cull.maxScreenSpaceError); put(cull.tileCount); put(cull.pad7); put(cull.pad8);
 }
 
 void putFrame() {
@@ -86,7 +88,7 @@ void putObject() {
     put(o.firstIndex); put(o.indexCount); put(o.firstEdge); put(o.edgeCount);
     put(o.flags); put(o.patchIndex); put(o.cluster); put(o.identity);
     put(o.patchCentre); put(o.ground);
-    put(o.coarseFirstIndex); put(o.coarseIndexCount); put(o.patchRadius); put(o.pad0);
+    put(o.coarseFirstIndex); put(o.coarseIndexCount); put(o.patchRadius); put(o.tile);
 }
 
 void putCluster() {
@@ -118,6 +120,13 @@ void putShadow() {
     put(shadow.bodyScale); put(shadow.roofScale); put(shadow.heightScaled); put(shadow.closedShells);
 }
 
+void putTile() {
+    GpuTile t = tiles[1];
+    put(t.sphere);
+    put(t.geometricError); put(t.parent); put(t.firstChild); put(t.childCount);
+    put(t.flags); put(t.depth); put(t.firstObject); put(t.objectCount);
+}
+
 void main() {
     begin(0u); putCull(); end();
     begin(1u); putFrame(); end();
@@ -127,4 +136,5 @@ void main() {
     begin(5u); putEdge(); end();
     begin(6u); putPyramidPush(); end();
     begin(7u); putShadow(); end();
+    begin(8u); putTile(); end();
 }

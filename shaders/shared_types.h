@@ -233,7 +233,7 @@ VEDUTE_STRUCT(GpuObject) {
     uint coarseFirstIndex;
     uint coarseIndexCount;
     float patchRadius;  // radius of its patch about patchCentre (generalization by projected size)
-    float pad0;
+    uint tile;          // a tileset's tile it belongs to (GpuTile index; GPU_NO_TILE: none, always drawn)
 };
 // A cluster: a run of consecutive objects of one patch (at most
 // CULL_GROUP_SIZE), culled as a whole before its objects are (hierarchical
@@ -304,7 +304,7 @@ VEDUTE_STRUCT(GpuCluster) {
 #define TIER_MIDDLE 1u   // middle texture only
 #define TIER_CULLED 2u   // not drawn
 
-#define CULL_UNIFORMS_SIZE 320
+#define CULL_UNIFORMS_SIZE 336
 VEDUTE_STRUCT(CullUniforms) {
     vec4 planes[6];          // frustum planes: inside where dot(xyz, p) + w >= 0
     vec3 eye;
@@ -347,6 +347,13 @@ VEDUTE_STRUCT(CullUniforms) {
     float generalizeBelowPx;
     float pad5;
     float pad6;
+    // Tileset level of detail (issue 15; GpuTile): a tile refines while its
+    // screen-space error, measured from eye with pixelsPerMetre (the main
+    // view's, in shadow map cascades too), exceeds maxScreenSpaceError px.
+    float maxScreenSpaceError;
+    uint tileCount;  // tiles of the scene (0: none, every object drawn)
+    float pad7;
+    float pad8;
 };
 #define CULL_SHADOWS_ON 1u
 #define CULL_GROUP_SIZE 64
@@ -376,7 +383,9 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_BINDING_CLUSTER_WORK 10
 #define CULL_BINDING_RECEIVERS 11  // with CULL_FLAG_RECEIVERS (SHADOW_RECEIVER_*)
 #define CULL_BINDING_DRAW_RANGES 12  // per object: (firstIndex, indexCount, firstVertex, vertexCount) its commands drew
-#define CULL_STORAGE_BUFFERS 11  // every binding but the uniforms and the pyramid
+#define CULL_BINDING_TILES 13           // the scene's GpuTile table (read only)
+#define CULL_BINDING_TILE_SELECTION 14  // per tile: 1 when selected this frame (cull_tiles.comp), else 0
+#define CULL_STORAGE_BUFFERS 13  // every binding but the uniforms and the pyramid
 
 // The indirect commands the cull pass writes, in 4-byte words:
 // VkDrawIndexedIndirectCommand for faces, VkDrawIndirectCommand for edges.
@@ -439,7 +448,8 @@ VEDUTE_STRUCT(CullUniforms) {
 #define CULL_COUNTER_MERGED_FACE_DRAWS 17       // merged face draws of the single or early phase
 #define CULL_COUNTER_MERGED_FACE_DRAWS_LATE 18  // ... of the late phase
 #define CULL_COUNTER_MERGED_EDGE_DRAWS 19       // merged edge draws (single or late phase)
-#define CULL_COUNTERS 20
+#define CULL_COUNTER_TILES_SELECTED 20          // tileset tiles selected by screen-space error (GpuTile)
+#define CULL_COUNTERS 21
 
 // Merged draws (cull_merge*.comp, issue 14): runs of consecutive drawn
 // records of one object workgroup whose emitted ranges are contiguous become
@@ -557,6 +567,35 @@ VEDUTE_STRUCT(ShadowUniforms) {
 #define STROKE_COUNTER_DISPATCH 4
 #define STROKE_COUNTER_COMMANDS 7
 #define STROKE_COUNTERS 8
+
+// Tileset level of detail (issue 15, render/tile_selection.hpp): one record
+// per tile of a 3D Tiles tileset, in breadth-first order (a tile's children
+// are consecutive), uploaded once; GpuObject::tile names an object's tile.
+// Per frame cull_tiles.comp selects tiles by screen-space error
+// sse = geometricError * pixelsPerMetre / distance (orthographic:
+// geometricError * pixelsPerMetre): a tile refines when it has children,
+// every child with content is resident, and its sse exceeds
+// CullUniforms::maxScreenSpaceError (a tile without content always
+// refines); it is selected when it has content, is resident, every
+// ancestor refines, and it is ADD or does not refine itself (REPLACE).
+// Streaming clears TILE_FLAG_RESIDENT while a tile's content is not loaded:
+// its parent then stands in for it.
+#define GPU_NO_TILE 0xffffffffu
+#define TILE_FLAG_ADD 1u       // its content stays when its children are drawn (else REPLACE)
+#define TILE_FLAG_CONTENT 2u   // it has content (objects)
+#define TILE_FLAG_RESIDENT 4u  // its content is loaded (always, until streaming)
+#define GPU_TILE_SIZE 48
+VEDUTE_STRUCT(GpuTile) {
+    vec4 sphere;           // bounding sphere in the scene's frame: xyz centre, w radius (m)
+    float geometricError;  // m
+    uint parent;           // GPU_NO_TILE at the root
+    uint firstChild;       // its children: [firstChild, firstChild + childCount)
+    uint childCount;
+    uint flags;            // TILE_FLAG_*
+    uint depth;            // 0 at the root
+    uint firstObject;      // its objects (consecutive): [firstObject, firstObject + objectCount)
+    uint objectCount;
+};
 
 #ifdef __cplusplus
 }  // namespace vedute::gpu

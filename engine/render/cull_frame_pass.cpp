@@ -48,7 +48,7 @@ void DirectDraws::list(FrameContext& f) {
 }
 
 bool CullFramePass::Inputs::operator==(const Inputs& o) const {
-    return scene == o.scene && target == o.target && hierarchical == o.hierarchical &&
+    return scene == o.scene && target == o.target && hierarchical == o.hierarchical && tiles == o.tiles &&
            std::memcmp(&cull, &o.cull, sizeof cull) == 0;
 }
 
@@ -68,6 +68,7 @@ gpu::CullUniforms frameCullUniforms(const FrameContext& f) {
     setHeightScale(u, style.heightScale);
     setGeometryLod(u, style.geometryLod);
     setShadowReach(u, style.shadows, lightDirection(style.light, f.cam));
+    u.maxScreenSpaceError = f.settings.maxScreenSpaceError;
     return u;
 }
 
@@ -87,7 +88,7 @@ void CullFramePass::prepare(FrameContext& f) {
         cull_ = std::make_shared<CullPass>(f.ctx, f.scene, true, pipelines_);
     }
     f.cull = frameCullUniforms(f);
-    const Inputs now{f.scene.id(), f.target.id(), f.settings.hierarchical, f.cull};
+    const Inputs now{f.scene.id(), f.target.id(), f.settings.hierarchical, f.cull, f.scene.tileVersion()};
     still_ = stillFrame(f, now);
     f.occlusion = f.occlusion && cull_->hasHistory() && !still_;
     refined_ = f.occlusion || still_;

@@ -56,6 +56,7 @@ private:
         uint64_t scene = 0, target = 0;
         bool hierarchical = false;
         gpu::CullUniforms cull{};
+        uint64_t tiles = 0;  // SceneBuffers::tileVersion (residency)
         bool operator==(const Inputs& o) const;
     };
     bool stillFrame(const FrameContext& f, const Inputs& now) const;

@@ -48,7 +48,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
       clusterScatter_(pipelines_->clusterScatter),
       mergeCount_(pipelines_->mergeCount),
       mergeScan_(pipelines_->mergeScan),
-      merge_(pipelines_->merge) {
+      merge_(pipelines_->merge),
+      tiles_(pipelines_->tiles),
+      tileCount_(scene.tileCount()) {
     pool_ = vk::createPool(ctx, kSlots,
                            {{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, kSlots},
                             {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, CULL_STORAGE_BUFFERS * kSlots},
@@ -126,6 +128,9 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
                                    vk::MemoryUse::DeviceLocal, "cluster work");
         s.drawRanges = vk::Buffer(ctx, n * 16, VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, vk::MemoryUse::DeviceLocal,
                                   "draw ranges");
+        s.tileSelection = vk::Buffer(ctx, VkDeviceSize(std::max<uint32_t>(tileCount_, 1)) * 4,
+                                     VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                                     vk::MemoryUse::DeviceLocal, "tile selection");
         s.set = vk::allocateSet(ctx, pool_.get(), layout_.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_UNIFORMS, s.uniforms.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_OBJECTS, scene.objects().get());
@@ -141,6 +146,8 @@ CullPass::CullPass(vk::Context& ctx, const SceneBuffers& scene, bool subgroupSca
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_CLUSTER_WORK, s.clusterWork.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_RECEIVERS, noReceivers_.get());
         vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_DRAW_RANGES, s.drawRanges.get());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_TILES, scene.tiles());
+        vk::writeStorageBuffer(ctx, s.set, CULL_BINDING_TILE_SELECTION, s.tileSelection.get());
     }
 }
 
@@ -176,6 +183,7 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     Slot& s = slots_[slot % kSlots];
     gpu::CullUniforms u = uniforms;
     u.workgroups = groupsX_ * groupsY_;
+    u.tileCount = tileCount_;
     const bool hierarchical = hierarchical_ && clusterCount_ > 0;
     if (hierarchical) {
         u.flags |= CULL_FLAG_HIERARCHICAL;
@@ -187,6 +195,8 @@ void CullPass::record(VkCommandBuffer cmd, uint32_t slot, const gpu::CullUniform
     if (phase != CULL_PHASE_EARLY) hasHistory_ = true;  // these dispatches write visibility
     vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelineLayout_.get(), 0, 1, &s.set, 0, nullptr);
     vkCmdPushConstants(cmd, pipelineLayout_.get(), VK_SHADER_STAGE_COMPUTE_BIT, 0, sizeof phase, &phase);
+    // Tiles first (a tileset's): the object dispatches read which are selected; the late phase keeps the early one's.
+    if (tileCount_ > 0 && phase != CULL_PHASE_LATE) recordTiles(cmd);
     // The late phase lists its clusters anew: the early one listed only
     // those seen last frame (the others wait in clusterWork's early region).
     if (hierarchical) recordClusters(cmd, s, phase);
@@ -278,6 +288,12 @@ void CullPass::recordMerge(VkCommandBuffer cmd, bool deterministic) const {
     vkCmdDispatch(cmd, threads, 1, 1);
 }
 
+void CullPass::recordTiles(VkCommandBuffer cmd) const {
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_.get());
+    vkCmdDispatch(cmd, CULL_GROUPS(tileCount_), 1, 1);  // kMaxTiles / CULL_GROUP_SIZE groups at most: within 65,535
+    computeToCompute(cmd);
+}
+
 void CullPass::copyCounts(VkCommandBuffer cmd, const Slot& s) const {
     // Final counts: to host-visible memory (the counters themselves stay
     // device-local: every object thread adds to them).
@@ -354,7 +370,16 @@ CullCounts CullPass::counts(uint32_t slot) const {
     k.mergedFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS] + c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.faceDraws;
     k.mergedLateFaceDraws = s.merged ? c[CULL_COUNTER_MERGED_FACE_DRAWS_LATE] : k.lateFaceDraws;
     k.mergedEdgeDraws = s.merged ? c[CULL_COUNTER_MERGED_EDGE_DRAWS] : k.edgeDraws;
+    k.tilesSelected = c[CULL_COUNTER_TILES_SELECTED];
+    k.tiles = tileCount_;
     return k;
+}
+
+std::vector<uint32_t> CullPass::tileSelection(uint32_t slot) const {
+    const Slot& s = slots_[slot % kSlots];
+    std::vector<uint32_t> words = readWords(ctx_, s.tileSelection.get(), s.tileSelection.size());
+    words.resize(tileCount_);
+    return words;
 }
 
 std::vector<uint32_t> CullPass::objectLod(uint32_t slot) const {

@@ -83,6 +83,9 @@ public:
     CullCounts counts(uint32_t slot) const;
     // Records a copy of the slot's per-object LOD words into dst (after record()).
     void copyObjectLod(VkCommandBuffer cmd, uint32_t slot, VkBuffer dst) const;
+    // After the slot's frame completed: per tile, 1 when selected (tests).
+    std::vector<uint32_t> tileSelection(uint32_t slot) const;
+    uint32_t tileCount() const { return tileCount_; }
     // After the slot's frame completed: per-object LOD words (tests).
     std::vector<uint32_t> objectLod(uint32_t slot) const;
     // After the slot's frame completed: the objects whose faces were drawn (tests).
@@ -115,6 +118,8 @@ private:
     const vk::Pipeline &classify_, &scan_, &scatter_;  // cull.comp, cull_scan.comp, cull_scatter.comp
     const vk::Pipeline &clusters_, &clusterScan_, &clusterScatter_;  // cull_cluster*.comp
     const vk::Pipeline &mergeCount_, &mergeScan_, &merge_;  // cull_merge*.comp
+    const vk::Pipeline& tiles_;  // cull_tiles.comp
+    uint32_t tileCount_ = 0;
     vk::DescriptorPool pool_;
     uint32_t groupsX_ = 0, groupsY_ = 0;
     uint32_t clusterCount_ = 0, clusterGroupsX_ = 0, clusterGroupsY_ = 0;
@@ -128,6 +133,7 @@ private:
     struct Slot {
         vk::Buffer uniforms, faceCommands, edgeCommands, counters, countersHost, objectLod, groups, clusterWork;
         vk::Buffer drawRanges;  // CULL_BINDING_DRAW_RANGES
+        vk::Buffer tileSelection;  // CULL_BINDING_TILE_SELECTION
         bool merged = false;    // this slot's frame merged its face draws
         VkDescriptorSet set = VK_NULL_HANDLE;
     };
@@ -140,6 +146,7 @@ private:
     void recordClusters(VkCommandBuffer cmd, const Slot& s, uint32_t phase) const;
     void recordObjects(VkCommandBuffer cmd, const Slot& s, bool hierarchical, bool deterministic) const;
     void recordMerge(VkCommandBuffer cmd, bool deterministic) const;
+    void recordTiles(VkCommandBuffer cmd) const;
     void copyCounts(VkCommandBuffer cmd, const Slot& s) const;
 };
 

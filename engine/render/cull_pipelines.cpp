@@ -22,7 +22,9 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
                                        {CULL_BINDING_CLUSTERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_CLUSTER_WORK, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
                                        {CULL_BINDING_RECEIVERS, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
-                                       {CULL_BINDING_DRAW_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
+                                       {CULL_BINDING_DRAW_RANGES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                       {CULL_BINDING_TILES, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr},
+                                       {CULL_BINDING_TILE_SELECTION, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1, cs, nullptr}});
     pipelineLayout = vk::createPipelineLayout(ctx, {layout.get()}, {{cs, 0, sizeof(uint32_t)}});
     const VkPipelineLayout pl = pipelineLayout.get();
     classify = vk::createComputePipeline(ctx, pl, "cull.comp");
@@ -35,6 +37,7 @@ CullPipelines::CullPipelines(vk::Context& ctx, bool subgroup) : subgroupScatter(
     mergeCount = vk::createComputePipeline(ctx, pl, "cull_merge_count.comp");
     mergeScan = vk::createComputePipeline(ctx, pl, "cull_merge_scan.comp");
     merge = vk::createComputePipeline(ctx, pl, "cull_merge.comp");
+    tiles = vk::createComputePipeline(ctx, pl, "cull_tiles.comp");
 }
 
 }  // namespace vedute::render

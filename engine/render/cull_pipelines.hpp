@@ -26,6 +26,7 @@ struct CullPipelines {
     vk::Pipeline clusters, clusterScan, clusterScatter;  // cull_cluster*.comp
     bool subgroupScatter;
     vk::Pipeline mergeCount, mergeScan, merge;  // cull_merge*.comp (merged draws)
+    vk::Pipeline tiles;  // cull_tiles.comp (tileset level of detail)
 };
 
 }  // namespace vedute::render

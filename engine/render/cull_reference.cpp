@@ -1,5 +1,7 @@
 #include "render/cull_reference.hpp"
 
+#include "render/tile_selection.hpp"
+
 #include "render/camera.hpp"
 #include "render/height_scale.hpp"
 
@@ -39,6 +41,7 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
     u.strokeReachPx = strokeReach;
     u.sinMaxTilt = std::sin(glm::radians(std::min(maxTilt, 89.0f)));
     u.strokeReachM = strokeReachMetres;
+    u.maxScreenSpaceError = kDefaultMaxScreenSpaceError;
     uint32_t flags = 0;
     if (frustum) flags |= CULL_FLAG_FRUSTUM;
     if (lod.enabled) flags |= CULL_FLAG_EDGE_LOD;

@@ -8,6 +8,7 @@
 
 #include "render/draw_list.hpp"
 #include "render/frame_stats.hpp"
+#include "render/tile_selection.hpp"
 #include "vk/deletion_queue.hpp"
 
 #include "shared_types.h"
@@ -50,6 +51,10 @@ struct FrameSettings {
     // With occlusion: a frame whose camera, scene and culling equal the last
     // one's reuses its visibility (one phase, no pyramid); off: two phases always.
     bool stillReuse = true;
+    // Tilesets loaded by level (CityMesh::tiles): a tile refines while its
+    // screen-space error exceeds this many pixels (3D Tiles'
+    // maximumScreenSpaceError; render/tile_selection.hpp).
+    float maxScreenSpaceError = kDefaultMaxScreenSpaceError;
 };
 
 // What passes share within one frame.

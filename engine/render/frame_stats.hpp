@@ -25,6 +25,8 @@ struct CullCounts {
     uint32_t mergedFaceDraws = 0;
     uint32_t mergedLateFaceDraws = 0;  // of mergedFaceDraws, the late phase's
     uint32_t mergedEdgeDraws = 0;      // edge draw calls from the cull pass: runs of edgeDraws merged, else edgeDraws
+    uint32_t tilesSelected = 0;        // a tileset's tiles selected by screen-space error (GpuTile)
+    uint32_t tiles = 0;                // of the scene's tiles (0: not a tileset loaded by level)
 };
 
 // The compute stroke path's binning (ComputeStrokePass), read after the frame.

@@ -73,6 +73,7 @@ AT(GpuObject, ground, 92);
 AT(GpuObject, coarseFirstIndex, 96);
 AT(GpuObject, coarseIndexCount, 100);
 AT(GpuObject, patchRadius, 104);
+AT(GpuObject, tile, 108);
 
 static_assert(sizeof(GpuCluster) == GPU_CLUSTER_SIZE);
 AT(GpuCluster, boxMin, 0);
@@ -108,6 +109,15 @@ AT(CullUniforms, shadowOffsetPerMetre, 288);
 AT(CullUniforms, shadows, 300);
 AT(CullUniforms, coarseBelowPx, 304);
 AT(CullUniforms, generalizeBelowPx, 308);
+AT(CullUniforms, maxScreenSpaceError, 320);
+AT(CullUniforms, tileCount, 324);
+
+static_assert(sizeof(GpuTile) == GPU_TILE_SIZE);
+AT(GpuTile, sphere, 0);
+AT(GpuTile, geometricError, 16);
+AT(GpuTile, childCount, 28);
+AT(GpuTile, flags, 32);
+AT(GpuTile, objectCount, 44);
 
 static_assert(sizeof(ShadowUniforms) == SHADOW_UNIFORMS_SIZE);
 AT(ShadowUniforms, color, 0);
@@ -126,7 +136,7 @@ static_assert(offsetof(VkDrawIndexedIndirectCommand, firstInstance) == 4 * FACE_
 static_assert(sizeof(VkDrawIndirectCommand) == 4 * EDGE_COMMAND_WORDS);
 // The indirect dispatch over the visible clusters (three words) and every counter fit the counters.
 static_assert(CULL_COUNTER_DISPATCH + 3 <= CULL_COUNTERS && CULL_COUNTER_CLUSTERS_OCCLUDED < CULL_COUNTERS);
-static_assert(CULL_BINDING_DRAW_RANGES + 1 == CULL_STORAGE_BUFFERS + 2);  // + the uniforms and the pyramid
+static_assert(CULL_BINDING_TILE_SELECTION + 1 == CULL_STORAGE_BUFFERS + 2);  // + the uniforms and the pyramid
 // The tiers fit their mask, below the flag bits and the fade.
 static_assert(TIER_CULLED <= OBJECT_LOD_TIER_MASK && OBJECT_LOD_TIER_MASK < OBJECT_LOD_FACES &&
               OBJECT_LOD_EARLY < (1u << OBJECT_LOD_FADE_SHIFT));

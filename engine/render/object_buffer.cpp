@@ -83,6 +83,7 @@ gpu::GpuObject objectRecord(const city::CityMesh& mesh, const ObjectCut& cut, ui
     o.patchIndex = r.patch;
     o.patchCentre = patchCentre;
     o.identity = b;
+    o.tile = r.tile < mesh.tiles.size() ? r.tile : GPU_NO_TILE;
     return o;
 }
 
@@ -161,8 +162,10 @@ std::vector<gpu::GpuCluster> clusterRecords(const std::vector<gpu::GpuObject>& o
         const gpu::GpuObject& o = objects[i];
         // Prisms (one per patch, stored after all buildings) group by position in the list.
         const bool prism = (o.flags & OBJECT_FLAG_GENERALIZED) != 0u;
+        // A tileset's tiles too (their objects come and go together).
         const bool samePatch = i > 0 && (prism || objects[i - 1].patchIndex == o.patchIndex) &&
-                               ((objects[i - 1].flags & OBJECT_FLAG_GENERALIZED) != 0u) == prism;
+                               ((objects[i - 1].flags & OBJECT_FLAG_GENERALIZED) != 0u) == prism &&
+                               objects[i - 1].tile == o.tile;
         if (i == 0 || c.objectCount == CULL_GROUP_SIZE || !samePatch) {
             if (i > 0) close();
             c = gpu::GpuCluster{};

@@ -2,6 +2,7 @@
 
 #include "city/mesh.hpp"
 #include "core/error.hpp"
+#include "render/tile_selection.hpp"
 #include "render/wall_coordinates.hpp"
 #include "shared_types.h"
 #include "vk/context.hpp"
@@ -72,6 +73,29 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const C
             directEdges_ = std::min(directEdges_, r.firstEdge);
         }
     vertexCount_ = uint32_t(mesh.vertices.size());
+    uploadTiles(ctx, mesh);
+}
+
+void SceneBuffers::uploadTiles(vk::Context& ctx, const city::CityMesh& mesh) {
+    // One workgroup row of the tile dispatch (cull_pass.cpp): 65,535 groups.
+    constexpr size_t kMaxSceneTiles = size_t(65535) * CULL_GROUP_SIZE;
+    if (mesh.tiles.size() > kMaxSceneTiles) throw Error("scene: more than " + std::to_string(kMaxSceneTiles) + " tiles");
+    tileRecords_ = tileRecords(mesh);
+    tiles_ = vk::Buffer(ctx, std::max<size_t>(tileRecords_.size(), 1) * sizeof(gpu::GpuTile),
+                        VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                        vk::MemoryUse::DeviceLocal, "tiles");
+    if (!tileRecords_.empty())
+        vk::uploadBuffer(ctx, tiles_, tileRecords_.data(), tileRecords_.size() * sizeof(gpu::GpuTile));
+}
+
+void SceneBuffers::setTileResident(vk::Context& ctx, uint32_t tile, bool resident) {
+    if (tile >= tileRecords_.size()) throw Error("scene: no tile " + std::to_string(tile));
+    gpu::GpuTile& t = tileRecords_[tile];
+    const uint32_t flags = resident ? (t.flags | TILE_FLAG_RESIDENT) : (t.flags & ~TILE_FLAG_RESIDENT);
+    if (flags == t.flags) return;
+    t.flags = flags;
+    ++tileVersion_;
+    vk::uploadBuffer(ctx, tiles_, &t, sizeof t, VkDeviceSize(tile) * sizeof(gpu::GpuTile));
 }
 
 // Vertices, wall coordinates and indices: the mesh's (in the cut's order),

@@ -4,11 +4,13 @@
 
 #include "render/edge_buffer.hpp"
 #include "render/object_buffer.hpp"
+#include "shared_types.h"
 #include "vk/buffer.hpp"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <vector>
 
 namespace vedute::city { struct CityMesh; }
 namespace vedute::vk { class Context; }
@@ -64,8 +66,19 @@ public:
     glm::vec3 boundsMax() const { return boundsMax_; }
     // CityMesh::closedShells.
     bool closedShells() const { return closedShells_; }
+    // A tileset's tiles (CityMesh::tiles as GpuTile records, tile_selection.hpp;
+    // a one-record placeholder when none): the cull pass selects them.
+    VkBuffer tiles() const { return tiles_.get(); }
+    uint32_t tileCount() const { return uint32_t(tileRecords_.size()); }
+    // Marks a tile's content loaded or not (streaming; TILE_FLAG_RESIDENT):
+    // its parent stands in while it is not. Uploads the record at once
+    // (waits for the device); frames recorded after it see it.
+    void setTileResident(vk::Context& ctx, uint32_t tile, bool resident);
+    // Changes with every setTileResident that changed a flag (a still frame is one without).
+    uint64_t tileVersion() const { return tileVersion_; }
     uint64_t bytes() const {
-        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size() + walls_.size();
+        return vertices_.size() + indices_.size() + edges_.bytes() + objects_.bytes() + hints_.size() + walls_.size() +
+               tiles_.size();
     }
 
 private:
@@ -78,6 +91,7 @@ private:
     SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut, bool expandedEdges,
                  PartBounds partBounds);
     void uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut);
+    void uploadTiles(vk::Context& ctx, const city::CityMesh& mesh);
 
     EdgeBuffer edges_;
     ObjectBuffer objects_;
@@ -88,6 +102,9 @@ private:
     vk::Buffer indices_;
     vk::Buffer hints_;
     vk::Buffer walls_;
+    vk::Buffer tiles_;
+    std::vector<gpu::GpuTile> tileRecords_;
+    uint64_t tileVersion_ = 0;
     uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;
     uint32_t vertexCount_ = 0;

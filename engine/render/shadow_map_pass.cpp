@@ -273,6 +273,8 @@ DrawList ShadowMapPass::cullCascade(FrameContext& f, uint32_t cascade, bool late
     // pixel. (The edge tiers it also picks are never drawn.)
     u.pixelsPerMetre = f.cull.pixelsPerMetre;
     u.flags = (u.flags & ~CULL_FLAG_ORTHO) | (f.cull.flags & CULL_FLAG_ORTHO);
+    // A tileset's tiles as the main view selects them (its eye, pixel scale and threshold).
+    u.maxScreenSpaceError = f.cull.maxScreenSpaceError;
     // Bounds as drawn: shadow_map.vert scales heights like the tone pass.
     setHeightScale(u, f.style.heightScale);
     // Coarse casters and prisms where the main view draws them (its eye and pixel scale).

@@ -34,9 +34,10 @@ PixelBox project(const glm::mat4& vp, glm::vec3 lo, glm::vec3 hi, int w, int h) 
     return b;
 }
 
-void expectTilesWhereTheyProject(const std::string& file, size_t contents, render::CameraPreset preset) {
+void expectTilesWhereTheyProject(const std::string& file, size_t contents, render::CameraPreset preset,
+                                 const models::LoadOptions& opts = {}) {
     SCOPED_TRACE(file);
-    const models::LoadedModel m = models::loadModel(file);
+    const models::LoadedModel m = models::loadModel(file, opts);
     const int w = 160, h = 120;
     const render::Framing f = render::framingOfBox(m.mesh.boundsMin, m.mesh.boundsMax);
     const render::Camera cam = render::presetCamera(preset, f, float(w) / float(h));
@@ -71,6 +72,14 @@ TEST_F(TilesetRender, SparseImplicitQuadtreeEveryTileWhereItProjects) {
 TEST_F(TilesetRender, Sibbe3dBagBothTilesWhereTheyProject) {
     VEDUTE_REQUIRE_DATA("city-gltf-3dbag-sibbe/tileset.json");
     expectTilesWhereTheyProject(file, 2, render::CameraPreset::Birdseye);
+}
+
+// Loaded by level (issue 15, tile_selection.hpp): both ADD levels selected from the bird's eye, upright as before.
+TEST_F(TilesetRender, Sibbe3dBagByLevelBothTilesWhereTheyProject) {
+    VEDUTE_REQUIRE_DATA("city-gltf-3dbag-sibbe/tileset.json");
+    models::LoadOptions o;
+    o.tileLod = true;
+    expectTilesWhereTheyProject(file, 2, render::CameraPreset::Birdseye, o);
 }
 
 }  // namespace

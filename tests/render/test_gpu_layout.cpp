@@ -21,7 +21,7 @@ namespace {
 using namespace vedute;
 
 constexpr uint32_t kStride = 512;      // LAYOUT_PROBE_STRIDE in layout_probe.comp
-constexpr uint32_t kMaxStructs = 8;    // Probe::count in layout_probe.comp
+constexpr uint32_t kMaxStructs = 9;    // Probe::count in layout_probe.comp
 constexpr uint32_t kUniformBlocks = 3;  // bindings 0-2; then storage buffers; the output last
 
 // Distinct words, each a normal float (1 <= x < 2) so no float path can
@@ -100,6 +100,7 @@ TEST_F(GpuLayout, GlslReadsEveryMemberWhereCppWritesIt) {
     inputs.push_back(input<gpu::GpuEdge>(ctx, "GpuEdge", 5));
     inputs.push_back(input<gpu::PyramidPush>(ctx, "PyramidPush", 6));  // push constants are std430 too
     inputs.push_back(input<gpu::ShadowUniforms>(ctx, "ShadowUniforms", 7, /*block=*/true));
+    inputs.push_back(input<gpu::GpuTile>(ctx, "GpuTile", 8));
     const std::vector<uint32_t> got = runProbe(ctx, inputs);
     for (uint32_t s = 0; s < inputs.size(); ++s) {
         const std::vector<uint32_t>& expected = inputs[s].words;
