@@ -153,6 +153,8 @@ json frameJson(const FrameRecord& f) {
               {"edge_draws_full", s.cull.fullTier},
               {"edge_draws_middle", s.cull.middleTier},
               {"prisms_drawn", s.cull.prismsDrawn},
+              {"tiles_selected", s.cull.tilesSelected},
+              {"tiles", s.cull.tiles},
               {"quads_drawn", f.quadsDrawn},
               {"shaded_pixels", f.shadedPixels},
               {"pipeline", pipeline},

@@ -55,7 +55,8 @@ json frameJson(const render::FrameStats& s) {
             {"clusters_occluded", s.cull.clustersOccluded},
             {"edge_draws_full", s.cull.fullTier}, {"edge_draws_middle", s.cull.middleTier},
             {"edges_drawn", s.gpuDriven ? uint64_t(s.cull.edgesDrawn) : s.edgesSubmitted},
-            {"strokes", s.computeStrokes ? "compute" : "quads"}, {"stroke_bins", strokeBinsJson(s)}};
+            {"strokes", s.computeStrokes ? "compute" : "quads"}, {"stroke_bins", strokeBinsJson(s)},
+            {"tiles_selected", s.cull.tilesSelected}, {"tiles", s.cull.tiles}};
 }
 
 }  // namespace
@@ -116,6 +117,8 @@ void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
                     "drawn (%u full strokes, %u middle only)\n",
                     m.cull.faceDraws, drawableObjects(scene.mesh), m.cull.frustumCulled, m.cull.occluded,
                     m.cull.edgesDrawn, m.cull.fullTier, m.cull.middleTier);
+    if (m.gpuDriven && m.cull.tiles > 0)
+        std::printf("tiles: %u selected of %u (screen-space error)\n", m.cull.tilesSelected, m.cull.tiles);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include "city/generator.hpp"
 #include "core/error.hpp"
 #include "render/style_file.hpp"
+#include "render/tile_selection.hpp"
 #include "render/stroke_atlas.hpp"
 
 #include <cmath>
@@ -53,6 +54,9 @@ void addCityOptions(Parser& p) {
     p.flag("guess-edges", "glTF: guess the edges from crease angles, not from the file's CESIUM_primitive_outline or "
                           "EXT_mesh_primitive_edge_visibility");
     p.option("lod", "N", "", "CityJSON level of detail to use (default: the highest present)");
+    p.option("max-sse", "PX", numberText(render::kDefaultMaxScreenSpaceError),
+             "3D Tiles tilesets: load every level and refine a tile while its screen-space error exceeds PX\n"
+             "                            pixels (0: load only the finest level, as without level of detail)");
     p.option("up", "y|z|X,Y,Z", "", "the model's up axis or, for glTF, its up direction as a vector (default: glTF Y, "
              "CityJSON/OSM Z; an earth-centred glTF is placed upright at its location unless --up is given)");
 }
@@ -89,6 +93,11 @@ models::LoadOptions readLoadOptions(const Parser& p) {
 }
 }  // namespace
 
+float maxScreenSpaceError(const Parser& p) {
+    if (!p.declares("max-sse")) return render::kDefaultMaxScreenSpaceError;
+    return float(p.real("max-sse", 0.0, 10000.0));
+}
+
 CityOptions readCityOptions(const Parser& p) {
     CityOptions o;
     if (p.declares("buildings")) o.buildings = uint64_t(p.integer("buildings", 1, int64_t(city::kMaxBuildings)));
@@ -96,6 +105,9 @@ CityOptions readCityOptions(const Parser& p) {
     o.trees = readTreeOptions(p);
     o.model = p.str("model");
     o.load = readLoadOptions(p);
+    // Levels are selected by the GPU-driven cull pass: the direct and host-culling baselines draw the finest only.
+    const bool gpuCulled = !(p.declares("no-cull") && (p.isSet("no-cull") || p.isSet("cpu-cull")));
+    o.load.tileLod = maxScreenSpaceError(p) > 0.0f && gpuCulled;
     return o;
 }
 

@@ -37,9 +37,13 @@ struct CityOptions {
 };
 // --buildings N: the one synthetic city's size (vedute-bench sweeps --sizes instead).
 void addBuildingsOption(Parser& p);
-// --seed S, --park-trees N, --street-trees M, --model FILE, --lod N, --up y|z|X,Y,Z.
+// --seed S, --park-trees N, --street-trees M, --model FILE, --lod N, --max-sse PX, --up y|z|X,Y,Z.
+// A tileset is loaded by level (LoadOptions::tileLod) unless --max-sse is 0
+// or culling is not GPU-driven (--no-cull, --cpu-cull).
 void addCityOptions(Parser& p);
 CityOptions readCityOptions(const Parser& p);
+// --max-sse (the default where the app does not declare it): FrameSettings::maxScreenSpaceError.
+float maxScreenSpaceError(const Parser& p);
 
 // --width PX, --height PX, --msaa N: the defaults are the app's.
 struct ImageOptions {

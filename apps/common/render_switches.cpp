@@ -1,5 +1,7 @@
 #include "common/render_switches.hpp"
 
+#include "common/app_options.hpp"
+
 #include "baselines/baseline.hpp"
 #include "core/error.hpp"
 
@@ -66,6 +68,7 @@ RenderSwitches readRenderSwitches(const Parser& p) {
     s.hierarchical = !p.isSet("no-hierarchy");
     s.clusters = !p.isSet("no-clusters");
     s.mergeDraws = !p.isSet("no-merge");
+    s.maxScreenSpaceError = maxScreenSpaceError(p);
     return s;
 }
 
@@ -124,6 +127,7 @@ void configure(render::Renderer& r, const RenderSwitches& s) {
     f.strokes = s.strokePath;
     f.generalFaceShader = s.generalFaceShader;
     f.mergeDraws = s.mergeDraws;
+    f.maxScreenSpaceError = s.maxScreenSpaceError;
     for (const std::string& name : baselinesOf(s)) baselines::install(name, r);
 }
 

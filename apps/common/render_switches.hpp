@@ -35,6 +35,7 @@ struct RenderSwitches {
     render::StrokePath strokePath = render::StrokePath::Quads;  // --strokes quads|compute
     bool generalFaceShader = false;  // the general-faces baseline (render::FrameSettings)
     bool mergeDraws = true;     // contiguous face draws merged into one (off: --no-merge)
+    float maxScreenSpaceError = render::kDefaultMaxScreenSpaceError;  // --max-sse (tilesets by level)
 };
 void addRenderSwitches(Parser& p);
 // Throws vedute::Error for an unknown edge source or method, or --no-cull

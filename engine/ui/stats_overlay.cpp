@@ -33,6 +33,7 @@ void StatsOverlay::drawCulling(const render::FrameStats& s) const {
     ImGui::Text("generalized: %u prisms for %u objects", c.prismsDrawn, c.generalizedAway);
     ImGui::Text("edge LOD: %u full, %u middle objects", c.fullTier, c.middleTier);
     ImGui::Text("edges drawn %u: %u full, %u middle", c.edgesDrawn, c.edgesFull, c.edgesDrawn - std::min(c.edgesFull, c.edgesDrawn));
+    if (c.tiles > 0) ImGui::Text("tiles selected %u of %u", c.tilesSelected, c.tiles);
 }
 
 void StatsOverlay::draw(const vk::Context& ctx) {
