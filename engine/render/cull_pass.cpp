@@ -290,7 +290,7 @@ void CullPass::recordMerge(VkCommandBuffer cmd, bool deterministic) const {
 
 void CullPass::recordTiles(VkCommandBuffer cmd) const {
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_COMPUTE, tiles_.get());
-    vkCmdDispatch(cmd, CULL_GROUPS(tileCount_), 1, 1);  // kMaxTiles / CULL_GROUP_SIZE groups at most: within 65,535
+    vkCmdDispatch(cmd, CULL_GROUPS(tileCount_), 1, 1);  // at most 65,535 groups (SceneBuffers holds no more tiles)
     computeToCompute(cmd);
 }
 
