@@ -266,6 +266,11 @@ TEST(TilesetMalformed, BadInputIsOneLineNeverACrash) {
                             {"maximumLevel", std::numeric_limits<int64_t>::max()},
                             {"subtrees", {{"uri", "{level}.subtree"}}}}}}),
          "availableLevels"},
+        // What the level of detail reads (tileset_volume.hpp).
+        {explicitTileset({{"geometricError", -1}}), "/root/geometricError: must be a finite number, at least 0"},
+        {explicitTileset({{"boundingVolume", {{"box", {1, 2}}}}}), "/root/boundingVolume/box: must be an array of 12 numbers"},
+        {explicitTileset({{"boundingVolume", {{"sphere", {0, 0, 0, -5}}}}}), "/root/boundingVolume/sphere/3"},
+        {explicitTileset({{"boundingVolume", {{"region", {0, 0, 1, 1, 0, "high"}}}}}), "/root/boundingVolume/region/5"},
     };
     for (const auto& [doc, expected] : cases) {
         const auto file = d.file("tileset.json", doc.dump());
