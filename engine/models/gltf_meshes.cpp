@@ -1,6 +1,9 @@
 #include "models/gltf_meshes.hpp"
 
+#include "models/gltf_export.hpp"
 #include "models/gltf_features.hpp"
+
+#include "city/mesh.hpp"
 
 #include <numeric>
 
@@ -37,6 +40,27 @@ std::vector<uint32_t> triangleList(int mode, const std::vector<uint32_t>& idx) {
         }
     }
     return tris;
+}
+
+// The _VEDUTE_SURFACE classes of a primitive's triangles (see PrimData);
+// empty unless it is a SCALAR of one value per vertex, each a known class.
+std::vector<uint8_t> readSurfaces(const Accessors& acc, const tinygltf::Model& m, const tinygltf::Primitive& prim,
+                                  const std::string& where, size_t nv, const std::vector<uint32_t>& tris) {
+    auto at = prim.attributes.find(kSurfaceAttribute);
+    if (at == prim.attributes.end()) return {};
+    const std::string sw = where + ", " + kSurfaceAttribute;
+    const int sa = acc.checkIndex(at->second, kSurfaceAttribute, sw);
+    const auto& a = m.accessors[size_t(sa)];
+    if (a.type != TINYGLTF_TYPE_SCALAR || a.count != nv || a.normalized) return {};
+    const std::vector<double> values = acc.decode<double>(sa, sw);
+    std::vector<uint8_t> out(tris.size() / 3);
+    for (size_t t = 0; t < out.size(); ++t) {
+        const double v = values[tris[3 * t]];
+        const int cls = int(v) & ~int(kSurfaceLandmarkBit);
+        if (!(v >= 0 && v < 256 && v == double(int(v))) || cls >= city::kSurfaceClassCount) return {};
+        out[t] = uint8_t(v);
+    }
+    return out;
 }
 
 }  // namespace
@@ -94,6 +118,7 @@ bool Meshes::readPrimitive(int mi, size_t pi, PrimData& pd, bool& hasFeatures) {
     }
     pd.tris = triangleList(mode, idx);
     if (readFeatureIds(acc_, m_, prim, where, nv, pd.tris, pd.features, pd.propertyTable)) hasFeatures = true;
+    pd.surfaces = readSurfaces(acc_, m_, prim, where, nv, pd.tris);
     pd.fileEdges = readFileEdges(c_, acc_, m_, prim, where, nv, pd.tris.size() / 3);
     return true;
 }

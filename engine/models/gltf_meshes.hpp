@@ -28,6 +28,10 @@ struct PrimData {
     int propertyTable = -1;          // EXT_structural_metadata table of the feature IDs
     uint8_t hint = 0;                // colour hint (CityMesh::hintColors), 0: none
     FileEdges fileEdges;             // the edges the file names (gltf_outline), if any
+    // Per triangle, Vedute's own _VEDUTE_SURFACE attribute (gltf_export.hpp:
+    // city::SurfaceClass, landmark in bit 7) of its first vertex; empty when
+    // the primitive has none (or an unusable one): classes are guessed.
+    std::vector<uint8_t> surfaces;
 };
 
 struct MeshData {

@@ -1,5 +1,7 @@
 #include "models/gltf_objects.hpp"
 
+#include "models/gltf_export.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -118,11 +120,14 @@ bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t 
     if (in.flip) std::swap(b, cc);
     glm::vec3 fa(a), fb(b), fc(cc), fn;
     if (!faceNormal(fa, fb, fc, fn)) return false;
-    city::SurfaceClass sc = guessSurface(fn);
+    // The class the file says (Vedute's own _VEDUTE_SURFACE), else guessed from the normal.
+    const uint8_t stored = pd.surfaces.empty() ? 0 : pd.surfaces[tri];
+    city::SurfaceClass sc = pd.surfaces.empty() ? guessSurface(fn) : city::SurfaceClass(stored & ~kSurfaceLandmarkBit);
+    const bool landmark = (stored & kSurfaceLandmarkBit) != 0;
     uint32_t base = uint32_t(mesh.vertices.size());
     uint32_t local = uint32_t(objPos_.size());
     for (const glm::vec3& p : {fa, fb, fc}) {
-        mesh.vertices.push_back({p, fn, sc, false, object, pd.hint});
+        mesh.vertices.push_back({p, fn, sc, landmark, object, pd.hint});
         objPos_.push_back(p);
         if (!haveBounds_) {
             mesh.boundsMin = mesh.boundsMax = p;

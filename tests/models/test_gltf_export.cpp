@@ -150,6 +150,21 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
             glm::vec3 b = m.mesh.vertices[m.mesh.indices[m.mesh.buildings[0].firstIndex + k]].normal;
             EXPECT_GT(glm::dot(a, b), 0.999f);
         }
+        // Surface classes and landmark flags come back as written (_VEDUTE_SURFACE), not guessed from normals.
+        size_t wrong = 0, landmarks = 0;
+        auto sameSurfaces = [&](uint32_t first, uint32_t count, uint32_t backFirst) {
+            for (uint32_t k = 0; k < count; ++k) {
+                const auto& a = mesh.vertices[mesh.indices[first + k]];
+                const auto& b = m.mesh.vertices[m.mesh.indices[backFirst + k]];
+                wrong += a.surface != b.surface || a.landmark != b.landmark;
+                landmarks += b.landmark;
+            }
+        };
+        for (size_t i = 0; i < exported; ++i)
+            sameSurfaces(mesh.buildings[i].firstIndex, mesh.buildings[i].indexCount, m.mesh.buildings[i].firstIndex);
+        sameSurfaces(mesh.groundFirstIndex, mesh.groundIndexCount, m.mesh.buildings.back().firstIndex);
+        EXPECT_EQ(wrong, 0u);
+        EXPECT_GT(landmarks, 0u) << "the city has a landmark";
     }
     // Nothing temporary left behind.
     for (const auto& e : fs::directory_iterator(tmp.path()))
