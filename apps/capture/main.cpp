@@ -4,6 +4,7 @@
 
 #include "common/app_options.hpp"
 #include "common/camera_options.hpp"
+#include "common/export_facts.hpp"
 #include "common/cli.hpp"
 #include "common/frame_output.hpp"
 #include "common/render_switches.hpp"
@@ -35,6 +36,7 @@ struct Options {
     render::Style style;
     std::string out, exportPath, statsPath;
     int frames = 1;
+    bool implicitTiling = false;  // --export-tiling implicit
 };
 
 cli::Parser makeParser() {
@@ -46,6 +48,8 @@ cli::Parser makeParser() {
     cli::addCityOptions(p);
     p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building,\n"
              "                            or as a 3D Tiles 1.1 tileset (DIR/tileset.json: GLB tiles in DIR/content)");
+    p.option("export-tiling", "T", "explicit", "a tileset's tree: explicit (tiles in tileset.json) or implicit\n"
+             "                            (3D Tiles 1.1 implicit tiling: a subtree file, content/{level}/{x}/{y}.glb)");
     p.section("Camera");
     cli::addCameraOptions(p);
     p.section("Image");
@@ -82,6 +86,10 @@ Options readOptions(const cli::Parser& args) {
     image::checkImageOutput(o.out);
     o.exportPath = args.str("export");
     if (!o.exportPath.empty()) checkExportPath(o.exportPath);
+    const std::string tiling = args.str("export-tiling");
+    if (tiling != "explicit" && tiling != "implicit")
+        throw Error("--export-tiling: \"" + tiling + "\" is not explicit or implicit", kExitUsage);
+    o.implicitTiling = tiling == "implicit";
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
@@ -104,9 +112,12 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
     cli::writeFrame(o.out, target);
 }
 
-void exportScene(const std::string& path, const cli::LoadedScene& scene) {
+void exportScene(const std::string& path, const cli::LoadedScene& scene, bool implicitTiling) {
+    models::TilesetExportOptions opts;
+    opts.facts = cli::exportFacts(scene);
+    opts.implicitTiling = implicitTiling;
     if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-        models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames);
+        models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames, opts);
     else
         models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
 }
@@ -133,7 +144,7 @@ int captureMain(int argc, char** argv) {
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
-    if (!o.exportPath.empty()) exportScene(o.exportPath, scene);
+    if (!o.exportPath.empty()) exportScene(o.exportPath, scene, o.implicitTiling);
 
     vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);

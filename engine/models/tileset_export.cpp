@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "models/gltf_export.hpp"
+#include "models/tileset_export_tree.hpp"
 
 #include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -23,34 +24,10 @@ namespace {
 
 namespace fs = std::filesystem;
 using ojson = nlohmann::ordered_json;
-
-struct Box {
-    glm::vec3 lo{std::numeric_limits<float>::max()}, hi{-std::numeric_limits<float>::max()};
-    void grow(glm::vec3 p) {
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-    }
-    void grow(const Box& b) {
-        lo = glm::min(lo, b.lo);
-        hi = glm::max(hi, b.hi);
-    }
-    bool empty() const { return lo.x > hi.x; }
-    glm::vec3 centre() const { return 0.5f * (lo + hi); }
-};
-
-// The quadtree: a node covers an xy square; leaves hold objects, the
-// deepest inner nodes the prisms whose centres they cover.
-struct Node {
-    int level = 0;
-    uint32_t x = 0, y = 0;
-    std::vector<uint32_t> objects, prisms;
-    std::vector<Node> children;
-    Box bounds;        // of what it and its children hold
-    float tallest = 0; // the tallest object under it (m)
-};
+using tileset_export::Box;
+using tileset_export::Node;
 
 struct Builder {
-    const city::CityMesh& mesh;
     const TilesetExportOptions& opts;
     std::vector<Box> objectBox;
 
@@ -103,11 +80,6 @@ Box rangeBox(const city::CityMesh& m, const city::BuildingRange& r) {
     return b;
 }
 
-ojson boxVolume(const Box& b) {
-    const glm::vec3 c = b.centre(), h = glm::max(0.5f * (b.hi - b.lo), glm::vec3(0.01f));
-    return {{"box", {c.x, c.y, c.z, h.x, 0, 0, 0, h.y, 0, 0, 0, h.z}}};
-}
-
 ojson matrixJson(const glm::dmat4& m) {
     ojson a = ojson::array();
     for (int c = 0; c < 4; ++c)
@@ -115,43 +87,70 @@ ojson matrixJson(const glm::dmat4& m) {
     return a;
 }
 
+size_t countContents(const Node& n) {
+    size_t k = n.objects.empty() && n.prisms.empty() ? 0 : 1;
+    for (const Node& c : n.children) k += countContents(c);
+    return k;
+}
+
 struct Writer {
-    const city::CityMesh& mesh;
-    const std::vector<std::string>& names;
+    const TilesetSource& source;
+    const TilesetExportOptions& opts;
     fs::path dir;
+    size_t totalContents = 0;
     TilesetExportSummary summary;
 
-    // Names stay unique across tiles: the source's, else by the object's own index.
     std::string nameOf(uint32_t r) const {
-        if (r < names.size() && !names[r].empty()) return names[r];
-        const city::BuildingRange& b = mesh.buildings[r];
-        return std::string(b.generalized ? "block " : b.trees ? "trees " : "building ") + std::to_string(r);
+        std::string name = source.name(r);
+        if (!name.empty()) return name;
+        glm::vec3 lo, hi;
+        bool prism = false;
+        source.box(r, lo, hi, prism);
+        return std::string(prism ? "block " : "building ") + std::to_string(r);
     }
 
-    std::string writeContent(const std::string& stem, const std::vector<uint32_t>& ranges, bool ground) {
-        const city::CityMesh part = subMesh(mesh, ranges, ground);
+    // The objects (and the ground) as the GLB `uri`, their features named.
+    void writeContent(const std::string& uri, const std::vector<uint32_t>& ranges, bool ground) {
+        const city::CityMesh part = source.mesh(ranges, ground);
         std::vector<std::string> partNames;
-        for (uint32_t r : ranges) partNames.push_back(nameOf(r));
-        const std::string uri = "content/" + stem + ".glb";
-        writeGltf((dir / uri).string(), part, glm::dvec3(0.0), partNames);
+        GltfExportOptions go;
+        go.features = true;
+        for (uint32_t r : ranges) {
+            partNames.push_back(nameOf(r));
+            go.facts.push_back(source.facts(r));
+        }
+        const fs::path file = dir / uri;
+        std::error_code ec;
+        fs::create_directories(file.parent_path(), ec);
+        if (ec) throw Error(file.string() + ": cannot write: " + ec.message(), kExitOutput);
+        writeGltf(file.string(), part, glm::dvec3(0.0), partNames, go);
         ++summary.contentFiles;
-        return uri;
+        if (opts.progress) opts.progress(summary.contentFiles, totalContents);
+    }
+
+    // The node's own content (leaf objects or inner prisms) as `uri`; whether it has one.
+    bool nodeContent(const Node& n, const std::string& uri) {
+        summary.depth = std::max(summary.depth, n.level);
+        if (!n.objects.empty()) {
+            writeContent(uri, n.objects, false);
+            summary.leafObjects += uint32_t(n.objects.size());
+        } else if (!n.prisms.empty()) {
+            writeContent(uri, n.prisms, false);
+            summary.prisms += uint32_t(n.prisms.size());
+        } else {
+            return false;
+        }
+        return true;
     }
 
     ojson tile(const Node& n) {
         ++summary.tiles;
-        summary.depth = std::max(summary.depth, n.level);
         ojson t;
-        t["boundingVolume"] = boxVolume(n.bounds);
+        t["boundingVolume"] = tileset_export::boxVolume(n.bounds);
         t["geometricError"] = n.children.empty() ? 0.0 : double(n.tallest);
-        const std::string stem = std::to_string(n.level) + "_" + std::to_string(n.x) + "_" + std::to_string(n.y);
-        if (!n.objects.empty()) {
-            t["content"] = {{"uri", writeContent(stem, n.objects, false)}};
-            summary.leafObjects += uint32_t(n.objects.size());
-        } else if (!n.prisms.empty()) {
-            t["content"] = {{"uri", writeContent(stem, n.prisms, false)}};
-            summary.prisms += uint32_t(n.prisms.size());
-        }
+        const std::string uri =
+            "content/" + std::to_string(n.level) + "_" + std::to_string(n.x) + "_" + std::to_string(n.y) + ".glb";
+        if (nodeContent(n, uri)) t["content"] = {{"uri", uri}};
         if (!n.children.empty()) {
             t["refine"] = "REPLACE";
             t["children"] = ojson::array();
@@ -159,6 +158,46 @@ struct Writer {
         }
         return t;
     }
+
+    // Every node's content by the implicit template; the tiles counted.
+    void implicitContents(const Node& n) {
+        ++summary.tiles;
+        nodeContent(n, tileset_export::fillContentTemplate(n.level, n.x, n.y));
+        for (const Node& c : n.children) implicitContents(c);
+    }
+};
+
+// A source over a mesh already in memory (writeTileset of a CityMesh).
+class MeshSource : public TilesetSource {
+public:
+    MeshSource(const city::CityMesh& mesh, const std::vector<std::string>& names, const std::vector<ObjectFacts>& facts)
+        : mesh_(mesh), names_(names), facts_(facts) {}
+    size_t objects() const override { return mesh_.buildings.size(); }
+    void box(uint32_t i, glm::vec3& lo, glm::vec3& hi, bool& prism) const override {
+        const Box b = rangeBox(mesh_, mesh_.buildings[i]);
+        lo = b.lo;
+        hi = b.hi;
+        prism = mesh_.buildings[i].generalized;
+    }
+    city::CityMesh mesh(const std::vector<uint32_t>& objects, bool ground) const override {
+        return subMesh(mesh_, objects, ground);
+    }
+    std::string name(uint32_t r) const override {
+        if (r < names_.size() && !names_[r].empty()) return names_[r];
+        const city::BuildingRange& b = mesh_.buildings[r];
+        return std::string(b.generalized ? "block " : b.trees ? "trees " : "building ") + std::to_string(r);
+    }
+    ObjectFacts facts(uint32_t r) const override {
+        ObjectFacts f = r < facts_.size() ? facts_[r] : ObjectFacts{};
+        const city::BuildingRange& b = mesh_.buildings[r];
+        if (f.cls.empty()) f.cls = b.generalized ? "block" : b.trees ? "trees" : "building";
+        return f;
+    }
+
+private:
+    const city::CityMesh& mesh_;
+    const std::vector<std::string>& names_;
+    const std::vector<ObjectFacts>& facts_;
 };
 
 void writeJsonAtomically(const fs::path& path, const std::string& text) {
@@ -239,6 +278,12 @@ city::CityMesh subMesh(const city::CityMesh& mesh, const std::vector<uint32_t>& 
 TilesetExportSummary writeTileset(const std::string& tilesetPath, const city::CityMesh& mesh, glm::dvec3 origin,
                                   const GeoFrame& frame, const std::vector<std::string>& names,
                                   const TilesetExportOptions& opts) {
+    const MeshSource source(mesh, names, opts.facts);
+    return writeTileset(tilesetPath, source, origin, frame, opts);
+}
+
+TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetSource& source, glm::dvec3 origin,
+                                  const GeoFrame& frame, const TilesetExportOptions& opts) {
     const fs::path path(tilesetPath);
     if (path.extension() != ".json") throw Error(tilesetPath + ": a tileset is written as a .json file", kExitOutput);
     if (opts.maxObjectsPerTile == 0) throw Error(tilesetPath + ": at least one object a tile", kExitUsage);
@@ -247,15 +292,18 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const city::Ci
     fs::create_directories(dir / "content", ec);
     if (ec) throw Error(tilesetPath + ": cannot write: " + (dir / "content").string() + ": " + ec.message(), kExitOutput);
 
-    Builder b{mesh, opts, {}};
+    TilesetExportOptions treeOpts = opts;
+    if (opts.implicitTiling) treeOpts.maxDepth = std::min(opts.maxDepth, tileset_export::kMaxImplicitDepth);
+    Builder b{treeOpts, {}};
     Node root;
     std::vector<uint32_t> prisms;
     glm::vec2 lo(std::numeric_limits<float>::max()), hi(-std::numeric_limits<float>::max());
-    b.objectBox.resize(mesh.buildings.size());
-    for (uint32_t i = 0; i < mesh.buildings.size(); ++i) {
-        b.objectBox[i] = rangeBox(mesh, mesh.buildings[i]);
+    b.objectBox.resize(source.objects());
+    for (uint32_t i = 0; i < b.objectBox.size(); ++i) {
+        bool prism = false;
+        source.box(i, b.objectBox[i].lo, b.objectBox[i].hi, prism);
         if (b.objectBox[i].empty()) continue;
-        (mesh.buildings[i].generalized ? prisms : root.objects).push_back(i);
+        (prism ? prisms : root.objects).push_back(i);
         lo = glm::min(lo, glm::vec2(b.objectBox[i].centre()));
         hi = glm::max(hi, glm::vec2(b.objectBox[i].centre()));
     }
@@ -264,23 +312,39 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const city::Ci
     hi = lo + glm::vec2(side);
     b.split(root, lo, hi);
     for (uint32_t p : prisms) Builder::placePrism(root, p, b.objectBox[p], lo, hi);
+    std::vector<Box>().swap(b.objectBox);
 
-    Writer w{mesh, names, dir, {}};
-    ojson objects = w.tile(root);
     // The ground under everything: an ADD root, always drawn.
     Box ground;
-    for (uint32_t k = mesh.groundFirstIndex; k < mesh.groundFirstIndex + mesh.groundIndexCount; ++k)
-        ground.grow(mesh.vertices[mesh.indices[k]].pos);
+    {  // its bounds only: it is meshed again when written, last (not held while the tiles are)
+        const city::CityMesh g = source.mesh({}, true);
+        for (uint32_t k = g.groundFirstIndex; k < g.groundFirstIndex + g.groundIndexCount; ++k)
+            ground.grow(g.vertices[g.indices[k]].pos);
+    }
+    Writer w{source, opts, dir, countContents(root) + (ground.empty() ? 0 : 1), {}};
+    ojson objects;
+    if (opts.implicitTiling) {
+        Box square;  // the root square, as tall as what it holds
+        square.lo = glm::vec3(lo, root.bounds.lo.z);
+        square.hi = glm::vec3(hi, root.bounds.hi.z);
+        objects = tileset_export::implicitRoot(root, square, dir, tilesetPath);
+        w.implicitContents(root);
+    } else {
+        objects = w.tile(root);
+    }
     Box all = root.bounds;
     if (!ground.empty()) all.grow(ground);
     ojson top;
-    top["boundingVolume"] = boxVolume(all);
+    top["boundingVolume"] = tileset_export::boxVolume(all);
     top["geometricError"] = std::max(double(root.tallest), double(glm::length(all.hi - all.lo)) / 16.0);
     top["refine"] = "ADD";
     glm::dmat4 transform = glm::translate(glm::dmat4(1.0), origin);
     if (frame.geocentric) transform = frame.localToEcef * transform;
     top["transform"] = matrixJson(transform);
-    if (!ground.empty()) top["content"] = {{"uri", w.writeContent("ground", {}, true)}};
+    if (!ground.empty()) {
+        w.writeContent("content/ground.glb", {}, true);
+        top["content"] = {{"uri", "content/ground.glb"}};
+    }
     top["children"] = ojson::array({objects});
     ++w.summary.tiles;
 

@@ -185,6 +185,22 @@ TEST(CaptureCli, ExportsATileset) {
         << bad.output;
 }
 
+TEST(CaptureCli, ExportsAnImplicitTileset) {
+    const fs::path dir = tempDir() / "tileset-export-implicit";
+    fs::remove_all(dir);
+    const fs::path out = tempDir() / "tileset-export-implicit.png";
+    CliResult r = capture("--buildings 300 --width 96 --height 64 --quiet --out " + out.string() + " --export " +
+                          (dir / "tileset.json").string() + " --export-tiling implicit");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(dir / "subtrees" / "0" / "0" / "0.subtree"));
+    EXPECT_TRUE(fs::exists(dir / "content" / "0" / "0" / "0.glb"));
+    CliResult bad = capture("--buildings 30 --quiet --out " + out.string() + " --export " + (dir / "tileset.json").string() +
+                            " --export-tiling octree");
+    EXPECT_EQ(bad.exitCode, 1) << bad.output;
+    EXPECT_EQ(lines(bad.output), 1u) << bad.output;
+    EXPECT_NE(bad.output.find("--export-tiling: \"octree\" is not explicit or implicit"), std::string::npos) << bad.output;
+}
+
 TEST(CaptureCli, ALostDeviceIsOneLineWithExitCode5AndWritesNothing) {
     const fs::path out = tempDir() / "lost.png";
     for (const char* wait : {"1", "2"}) {  // the first wait, and a later one

@@ -17,8 +17,10 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <nlohmann/json.hpp>
 
+#include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <set>
 
 namespace fs = std::filesystem;
@@ -38,9 +40,40 @@ json readJson(const fs::path& p) {
     return json::parse(in);
 }
 
+// The GLB's JSON chunk.
+json glbJson(const fs::path& p) {
+    std::ifstream in(p, std::ios::binary);
+    const std::string s((std::istreambuf_iterator<char>(in)), {});
+    uint32_t len = 0;
+    std::memcpy(&len, s.data() + 12, 4);
+    return json::parse(s.substr(20, len));
+}
+
 struct Walk {
     const fs::path dir;
+    // Each content is one primitive whose objects are features
+    // (EXT_mesh_features, a property table naming them): read back as one
+    // object per feature, the names and classes from the table.
+    void checkFeatures(const std::string& uri, const models::LoadedModel& m) const {
+        const json j = glbJson(dir / uri);
+        ASSERT_EQ(j["extensionsUsed"], json({"EXT_mesh_features", "EXT_structural_metadata"})) << uri;
+        ASSERT_EQ(j["meshes"].size(), 1u) << uri;
+        const json& prim = j["meshes"][0]["primitives"][0];
+        const json& ids = prim["extensions"]["EXT_mesh_features"]["featureIds"][0];
+        EXPECT_EQ(ids["attribute"], 0);
+        EXPECT_TRUE(prim["attributes"].contains("_FEATURE_ID_0"));
+        const json& table = j["extensions"]["EXT_structural_metadata"]["propertyTables"][0];
+        EXPECT_EQ(ids["featureCount"], table["count"]);
+        EXPECT_EQ(ids["featureCount"].get<size_t>(), m.mesh.buildings.size()) << uri << ": one object per feature";
+        for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
+            EXPECT_EQ(m.attributes.find(i, "name"), m.objectNames[i]);
+            const std::string_view cls = m.attributes.find(i, "class");
+            EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block") << uri << " object " << i << ": " << cls;
+            EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
+        }
+    }
     std::multiset<std::string> leafNames, prismNames;
+    std::map<std::string, std::string> roofs;  // by object name: the property table's
     uint32_t tiles = 0;
     void tile(const json& t, double parentError, const glm::vec3& parentLo, const glm::vec3& parentHi) {
         ++tiles;
@@ -60,8 +93,10 @@ struct Walk {
                 o.zUp = false;  // 3D Tiles content is Y-up
                 return o;
             }());
+            checkFeatures(uri, m);
             for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
                 (leaf ? leafNames : prismNames).insert(m.objectNames[i]);
+                roofs[m.objectNames[i]] = std::string(m.attributes.find(i, "roof"));
                 // Every vertex inside the tile's box (content coordinates are the tileset's).
                 const auto& r = m.mesh.buildings[i];
                 for (uint32_t k = r.firstIndex; k < r.firstIndex + r.indexCount; ++k) {
@@ -94,6 +129,7 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     const fs::path dir = freshDir("city");
     models::TilesetExportOptions opts;
     opts.maxObjectsPerTile = 60;
+    for (const auto& b : c.buildings) opts.facts.push_back({"building", b.height, city::roofStyleName(b.roof)});
     const glm::dvec3 origin(1000.0, -2000.0, 3.0);
     const models::TilesetExportSummary s = models::writeTileset((dir / "tileset.json").string(), mesh, origin, {}, {}, opts);
     EXPECT_GE(s.depth, 2);
@@ -117,7 +153,7 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     EXPECT_EQ(ground.objectNames[0], "ground");
     EXPECT_EQ(ground.mesh.indices.size(), mesh.groundIndexCount);
 
-    Walk w{dir, {}, {}, 0};
+    Walk w{dir, {}, {}, {}, 0};
     ASSERT_EQ(root["children"].size(), 1u);
     const auto& box = root["boundingVolume"]["box"];
     const glm::vec3 c0(box[0].get<float>(), box[1].get<float>(), box[2].get<float>());
@@ -125,6 +161,8 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     w.tile(root["children"][0], root["geometricError"].get<double>(), c0 - h0, c0 + h0);
     EXPECT_EQ(w.leafNames, objects) << "every building and tree group in exactly one leaf";
     EXPECT_EQ(w.prismNames, prisms) << "every prism in exactly one inner tile";
+    for (size_t i = 0; i < c.buildings.size(); ++i)
+        EXPECT_EQ(w.roofs["building " + std::to_string(i)], city::roofStyleName(c.buildings[i].roof)) << i;
     EXPECT_EQ(w.tiles + 1, s.tiles);
 }
 
@@ -161,6 +199,42 @@ TEST(TilesetExport, BadPathsAreOneLineErrorsAndLeaveNoTileset) {
     EXPECT_FALSE(fs::exists(target));
 }
 
+// Implicit tiling: one subtree whose availability marks the quadtree's
+// nodes (some quadrants are empty), contents by the URI template; read
+// back through our loader, the same objects as the explicit tileset.
+TEST(TilesetExport, ImplicitTilingReadsBackToTheSameObjects) {
+    const city::CityMesh mesh = city::meshCity(test::generatedCity(500, 4));
+    models::TilesetExportOptions opts;
+    opts.maxObjectsPerTile = 30;
+    const fs::path ex = freshDir("explicit"), im = freshDir("implicit");
+    const auto se = models::writeTileset((ex / "tileset.json").string(), mesh, {}, {}, {}, opts);
+    opts.implicitTiling = true;
+    const auto si = models::writeTileset((im / "tileset.json").string(), mesh, {}, {}, {}, opts);
+    EXPECT_EQ(si.tiles, se.tiles);
+    EXPECT_EQ(si.contentFiles, se.contentFiles);
+    ASSERT_GE(si.depth, 2);
+
+    const json ts = readJson(im / "tileset.json");
+    const json& tile = ts["root"]["children"][0];
+    ASSERT_TRUE(tile.contains("implicitTiling"));
+    EXPECT_EQ(tile["implicitTiling"]["subdivisionScheme"], "QUADTREE");
+    EXPECT_EQ(tile["implicitTiling"]["availableLevels"], si.depth + 1);
+    EXPECT_EQ(tile["content"]["uri"], "content/{level}/{x}/{y}.glb");
+    EXPECT_TRUE(fs::exists(im / "subtrees/0/0/0.subtree"));
+    // Not every tile of the full quadtree is available (leaves stop early, empty quadrants are left out).
+    uint64_t full = 0;
+    for (int l = 0; l <= si.depth; ++l) full += uint64_t(1) << (2 * l);
+    EXPECT_LT(si.tiles - 1, full);
+
+    const models::LoadedModel a = models::loadModel((ex / "tileset.json").string());
+    const models::LoadedModel b = models::loadModel((im / "tileset.json").string());
+    EXPECT_EQ(b.mesh.buildings.size(), si.leafObjects + 1) << "every object once, and the ground";
+    EXPECT_EQ(std::multiset<std::string>(a.objectNames.begin(), a.objectNames.end()),
+              std::multiset<std::string>(b.objectNames.begin(), b.objectNames.end()));
+    EXPECT_EQ(a.mesh.indices.size(), b.mesh.indices.size());
+    for (const auto& w : b.warnings) ADD_FAILURE() << "warning: " << w;
+}
+
 namespace {
 class TilesetRoundTrip : public vedute::test::GpuTest {};
 }  // namespace
@@ -168,10 +242,12 @@ class TilesetRoundTrip : public vedute::test::GpuTest {};
 // Written and read back, the city covers the same pixels as rendered
 // directly: the tileset reader takes the finest tiles (every building and
 // tree group once, no prisms) and places them in the tileset's frame.
-// Tolerance: 0.3 % of the pixels differ in coverage (rounding of the
-// re-based float positions at silhouettes). Tones are not compared: glTF
-// carries no surface classes, so the loader guesses them from normals (the
-// ground comes back as flat roofs).
+// Tolerance: 0.3 % of the pixels differ in coverage, 0.05 % in colour (a
+// channel off by more than 0.02; room for rounding of the re-based float
+// positions at silhouettes; measured on lavapipe: no pixel differs at all):
+// the contents carry each vertex's surface class (_VEDUTE_SURFACE), so
+// ground, parks and squares come back as what they are, not guessed from
+// normals as flat roofs (before: only coverage could be compared).
 TEST_F(TilesetRoundTrip, TheTilesetReadBackCoversTheSamePixels) {
     const city::City c = test::generatedCity(300, 8);
     const city::CityMesh mesh = city::meshCity(c);
@@ -203,11 +279,18 @@ TEST_F(TilesetRoundTrip, TheTilesetReadBackCoversTheSamePixels) {
         const float* p = &img.pixels[i * 4];
         return std::abs(p[0] - style.sky.r) + std::abs(p[1] - style.sky.g) + std::abs(p[2] - style.sky.b) > 0.01f;
     };
-    size_t differ = 0, any = 0;
+    auto colourDiffers = [&](size_t i) {
+        float d = 0.0f;
+        for (int k = 0; k < 3; ++k) d = std::max(d, std::abs(a.pixels[i * 4 + size_t(k)] - b.pixels[i * 4 + size_t(k)]));
+        return d > 0.02f;
+    };
+    size_t differ = 0, any = 0, colour = 0;
     for (size_t i = 0; i < size_t(w) * h; ++i) {
         differ += covered(a, i) != covered(b, i);
         any += covered(a, i);
+        colour += colourDiffers(i);
     }
     EXPECT_GT(any, size_t(w) * h / 4) << "the city fills the view";
     EXPECT_LE(differ, size_t(w) * h * 3 / 1000) << differ << " pixels differ in coverage";
+    EXPECT_LE(colour, size_t(w) * h / 2000) << colour << " pixels differ in colour";
 }
