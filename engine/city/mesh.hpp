@@ -131,6 +131,14 @@ void meshTrees(std::span<const Tree> trees, uint32_t objectIndex, uint32_t patch
 inline constexpr size_t kTreeVertices = 72, kTreeIndices = 78, kTreeEdges = 30;  // what meshTrees appends per tree
 inline constexpr float kTreeTrunkRadius = 0.3f;  // m
 
+// The ground meshCity lays (the street plane under the city, each patch's
+// block surface on it) appended to `out` as its ground range
+// (groundFirstIndex, groundIndexCount).
+void meshGround(const City& c, CityMesh& out);
+// The height of a patch's generalized prism: its buildings' mean eave
+// height plus half their roof rise (0 without buildings).
+float patchPrismHeight(const City& c, const Patch& patch);
+
 // The generalized prism of one patch (a convex counter-clockwise block ring).
 void meshPatchPrism(const std::vector<glm::vec2>& block, float height, uint32_t objectIndex, uint32_t patch,
                     CityMesh& out);

@@ -176,6 +176,8 @@ SurfaceClass groundClass(PatchKind k) {
     return SurfaceClass::Block;
 }
 
+}  // namespace
+
 // The street plane under the whole city, then each patch's block on top.
 void meshGround(const City& c, CityMesh& m) {
     const size_t firstVertex = m.vertices.size();
@@ -196,7 +198,13 @@ void meshGround(const City& c, CityMesh& m) {
     extendBounds(m, firstVertex);
 }
 
-}  // namespace
+float patchPrismHeight(const City& c, const Patch& patch) {
+    double sum = 0.0;
+    for (uint32_t b = patch.firstBuilding; b < patch.firstBuilding + patch.buildingCount; ++b)
+        sum += c.buildings[b].height + 0.5 * roofRise(c.buildings[b]);
+    return patch.buildingCount ? float(sum / patch.buildingCount) : 0.0f;
+}
+
 
 const char* surfaceClassName(SurfaceClass c) {
     switch (c) {
@@ -314,10 +322,7 @@ CityMesh meshCity(const City& c, const std::function<void(float)>& progress) {
         if (!patch.block.empty()) centre /= float(patch.block.size());
         m.patchCentres[p] = glm::vec3(centre, 0.0f);
         if (patch.buildingCount == 0 || patch.block.size() < 3) continue;
-        double sum = 0.0;
-        for (uint32_t b = patch.firstBuilding; b < patch.firstBuilding + patch.buildingCount; ++b)
-            sum += c.buildings[b].height + 0.5 * roofRise(c.buildings[b]);
-        meshPatchPrism(patch.block, float(sum / patch.buildingCount), static_cast<uint32_t>(m.buildings.size()),
+        meshPatchPrism(patch.block, patchPrismHeight(c, patch), static_cast<uint32_t>(m.buildings.size()),
                        static_cast<uint32_t>(p), m);
     }
     if (progress) progress(1.0f);

@@ -84,6 +84,7 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         const uint32_t object = uint32_t(mesh.buildings.size());
         city::BuildingRange range;
         range.firstIndex = uint32_t(mesh.indices.size());
+        objAllTrees_ = true;
         for (size_t k = g; k < gEnd; ++k) {
             if (addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) objTris_.push_back(refs_[k]);
             else ++degenerate_;
@@ -124,6 +125,7 @@ bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t 
     const uint8_t stored = pd.surfaces.empty() ? 0 : pd.surfaces[tri];
     city::SurfaceClass sc = pd.surfaces.empty() ? guessSurface(fn) : city::SurfaceClass(stored & ~kSurfaceLandmarkBit);
     const bool landmark = (stored & kSurfaceLandmarkBit) != 0;
+    objAllTrees_ = objAllTrees_ && !pd.surfaces.empty() && sc == city::SurfaceClass::Tree;
     uint32_t base = uint32_t(mesh.vertices.size());
     uint32_t local = uint32_t(objPos_.size());
     for (const glm::vec3& p : {fa, fb, fc}) {
@@ -162,6 +164,7 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
         mesh.edges[e].p1 += centre;
     }
     range.edgeCount = uint32_t(mesh.edges.size()) - range.firstEdge;
+    range.trees = objAllTrees_;
     mesh.buildings.push_back(range);
     out_.objectNames.push_back(std::move(name));
 }

@@ -62,6 +62,10 @@ private:
     std::vector<TriRef> refs_;
     std::vector<TriRef> objTris_;  // the current object's stored triangles, in order
     bool haveBounds_ = false;
+    // Every triangle of the current object so far is a tree's by the file's
+    // own classes (_VEDUTE_SURFACE): a group of trees as Vedute wrote it,
+    // read back as one (BuildingRange::trees: drawn as trees are).
+    bool objAllTrees_ = false;
     uint64_t degenerate_ = 0;
     // The file's edges (gltf_outline): used unless LoadOptions::guessEdges;
     // what could not be used, counted into one warning each.

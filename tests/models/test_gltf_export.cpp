@@ -136,6 +136,7 @@ TEST(GltfExport, RoundTripGlbAndGltf) {
         for (size_t i = 0; i < exported; ++i) {
             EXPECT_EQ(m.mesh.buildings[i].indexCount, mesh.buildings[i].indexCount);
             EXPECT_EQ(m.objectNames[i], names[i]);
+            EXPECT_EQ(m.mesh.buildings[i].trees, mesh.buildings[i].trees) << "a group of trees comes back as one";
         }
         EXPECT_EQ(m.mesh.buildings.back().indexCount, mesh.groundIndexCount);
         EXPECT_EQ(m.objectNames.back(), "ground");
