@@ -117,3 +117,9 @@ endif()
 if(TARGET vedute_apps_tests)
   target_sources(vedute_apps_tests PRIVATE ${PROJECT_SOURCE_DIR}/apps/view/pick_pivot.cpp)
 endif()
+
+# vedute-citygen --tileset (issue 15) is run by the apps tests.
+if(TARGET vedute_apps_tests)
+  add_dependencies(vedute_apps_tests vedute-citygen)
+  target_compile_definitions(vedute_apps_tests PRIVATE VEDUTE_CITYGEN_EXE="$<TARGET_FILE:vedute-citygen>")
+endif()

@@ -19,7 +19,8 @@ struct TilesetExportOptions {
     uint32_t maxObjectsPerTile = 1000;  // a quadtree node with more objects is split
     int maxDepth = 10;                  // below it a node stays a leaf whatever it holds
     // What the property tables say of each object (by BuildingRange index;
-    // optional, see ObjectFacts).
+    // optional, see ObjectFacts; writeTileset of a CityMesh only: a
+    // TilesetSource says its own).
     std::vector<ObjectFacts> facts;
     // 3D Tiles 1.1 implicit tiling instead of an explicit tree (see
     // tileset_export_implicit.cpp); maxDepth is then at most 14 (one subtree).
