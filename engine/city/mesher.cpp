@@ -205,7 +205,6 @@ float patchPrismHeight(const City& c, const Patch& patch) {
     return patch.buildingCount ? float(sum / patch.buildingCount) : 0.0f;
 }
 
-
 const char* surfaceClassName(SurfaceClass c) {
     switch (c) {
         case SurfaceClass::Wall: return "wall";
