@@ -6,7 +6,6 @@
 #include "small_city.hpp"
 #include "test_support.hpp"
 
-#include "image/image_io.hpp"
 #include "render/camera.hpp"
 
 #include <gtest/gtest.h>
@@ -96,10 +95,6 @@ TEST_F(CityTilesetRender, TheStreamedTilesetLooksLikeTheCity) {
     camBack.target += shift;
     const image::ImageRGBA a = test::renderMesh(mesh, cam, style, w, h);
     const image::ImageRGBA b = test::renderMesh(back.mesh, camBack, style, w, h);
-    if (std::getenv("VEDUTE_DUMP")) {
-        image::writeImage("/tmp/ct_a.png", a);
-        image::writeImage("/tmp/ct_b.png", b);
-    }
     size_t differ = 0, sky = 0;
     for (size_t i = 0; i < size_t(w) * h; ++i) {
         float d = 0.0f;
