@@ -8,6 +8,7 @@
 
 #include "common/app_options.hpp"
 #include "common/camera_options.hpp"
+#include "common/export_facts.hpp"
 #include "common/cli.hpp"
 #include "common/frame_output.hpp"
 #include "common/render_switches.hpp"
@@ -43,6 +44,7 @@ struct Options {
     int frames = 1;
     std::optional<capture::SequenceOptions> sequence;  // --camera-path
     std::string jobKey;                                 // a sequence's (job_key.hpp)
+    bool implicitTiling = false;                        // --export-tiling implicit
 };
 
 cli::Parser makeParser() {
@@ -54,6 +56,8 @@ cli::Parser makeParser() {
     cli::addCityOptions(p);
     p.option("export", "FILE", "", "also write the city or model as glTF 2.0 (.glb or .gltf), one node per building,\n"
              "                            or as a 3D Tiles 1.1 tileset (DIR/tileset.json: GLB tiles in DIR/content)");
+    p.option("export-tiling", "T", "explicit", "a tileset's tree: explicit (tiles in tileset.json) or implicit\n"
+             "                            (3D Tiles 1.1 implicit tiling: a subtree file, content/{level}/{x}/{y}.glb)");
     p.section("Camera");
     cli::addCameraOptions(p);
     p.section("Image");
@@ -94,6 +98,10 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     if (!sequence) image::checkImageOutput(o.out);
     o.exportPath = args.str("export");
     if (!o.exportPath.empty()) checkExportPath(o.exportPath);
+    const std::string tiling = args.str("export-tiling");
+    if (tiling != "explicit" && tiling != "implicit")
+        throw Error("--export-tiling: \"" + tiling + "\" is not explicit or implicit", kExitUsage);
+    o.implicitTiling = tiling == "implicit";
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
@@ -120,9 +128,12 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const ren
     cli::writeFrame(o.out, target);
 }
 
-void exportScene(const std::string& path, const cli::LoadedScene& scene) {
+void exportScene(const std::string& path, const cli::LoadedScene& scene, bool implicitTiling) {
+    models::TilesetExportOptions opts;
+    opts.facts = cli::exportFacts(scene);
+    opts.implicitTiling = implicitTiling;
     if (path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0)
-        models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames);
+        models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames, opts);
     else
         models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
 }
@@ -173,7 +184,7 @@ int captureMain(int argc, char** argv) {
     }
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
-    if (!o.exportPath.empty()) exportScene(o.exportPath, scene);
+    if (!o.exportPath.empty()) exportScene(o.exportPath, scene, o.implicitTiling);
 
     vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);

@@ -1,5 +1,7 @@
 #include "models/gltf_objects.hpp"
 
+#include "models/gltf_export.hpp"
+
 #include <glm/geometric.hpp>
 
 #include <algorithm>
@@ -82,6 +84,7 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         const uint32_t object = uint32_t(mesh.buildings.size());
         city::BuildingRange range;
         range.firstIndex = uint32_t(mesh.indices.size());
+        objAllTrees_ = true;
         for (size_t k = g; k < gEnd; ++k) {
             if (addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) objTris_.push_back(refs_[k]);
             else ++degenerate_;
@@ -118,11 +121,15 @@ bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t 
     if (in.flip) std::swap(b, cc);
     glm::vec3 fa(a), fb(b), fc(cc), fn;
     if (!faceNormal(fa, fb, fc, fn)) return false;
-    city::SurfaceClass sc = guessSurface(fn);
+    // The class the file says (Vedute's own _VEDUTE_SURFACE), else guessed from the normal.
+    const uint8_t stored = pd.surfaces.empty() ? 0 : pd.surfaces[tri];
+    city::SurfaceClass sc = pd.surfaces.empty() ? guessSurface(fn) : city::SurfaceClass(stored & ~kSurfaceLandmarkBit);
+    const bool landmark = (stored & kSurfaceLandmarkBit) != 0;
+    objAllTrees_ = objAllTrees_ && !pd.surfaces.empty() && sc == city::SurfaceClass::Tree;
     uint32_t base = uint32_t(mesh.vertices.size());
     uint32_t local = uint32_t(objPos_.size());
     for (const glm::vec3& p : {fa, fb, fc}) {
-        mesh.vertices.push_back({p, fn, sc, false, object, pd.hint});
+        mesh.vertices.push_back({p, fn, sc, landmark, object, pd.hint});
         objPos_.push_back(p);
         if (!haveBounds_) {
             mesh.boundsMin = mesh.boundsMax = p;
@@ -157,6 +164,7 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
         mesh.edges[e].p1 += centre;
     }
     range.edgeCount = uint32_t(mesh.edges.size()) - range.firstEdge;
+    range.trees = objAllTrees_;
     mesh.buildings.push_back(range);
     out_.objectNames.push_back(std::move(name));
 }
