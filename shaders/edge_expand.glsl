@@ -46,7 +46,7 @@ float pixelSize(vec3 p) {
 vec3 pullTowardEye(vec3 p, float halfWidthPx, float slope) {
     float px = pixelSize(p);
     if (frame.orthographic != 0u) {
-        float bias = style.depthBias * frame.unitPixelSize * frame.viewportSize.y +
+        float bias = style.depthBias * frame.unitPixelSize * frame.imageSize.y +
                      (halfWidthPx + 1.0) * px * slope * style.slopeBias;
         return p - frame.viewDir * bias;
     }

@@ -64,6 +64,7 @@ void putFrame() {
     put(frame.windowShape);
     put(frame.windowFloorHeight); put(frame.windowsPx); put(frame.windowBandsPx); put(frame.windowFadePx);
     put(frame.windowsEnabled); put(frame.bodyScale); put(frame.roofScale); put(frame.heightScaled);
+    put(frame.imageSize); put(frame.imageOffset);
 }
 
 void putEdgeStyle() {

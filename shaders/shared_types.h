@@ -77,7 +77,7 @@ using uvec4 = glm::uvec4;
 // push-constant values that steer branches and loops into the shader and
 // compiles it again whenever they change, which a moving camera does every
 // frame (~0.7 s a frame at 1k buildings with an empty shader cache).
-#define FRAME_UNIFORMS_SIZE 1136
+#define FRAME_UNIFORMS_SIZE 1152
 VEDUTE_STRUCT(FrameUniforms) {
     mat4 viewProj;
     vec3 eye;             // camera position
@@ -124,6 +124,10 @@ VEDUTE_STRUCT(FrameUniforms) {
     float bodyScale;         // height factor of bodies (ground to eave)
     float roofScale;         // of roofs (above the eave)
     uint heightScaled;       // 1 when a factor is not 1 (else no position is touched)
+    // The whole image a target is a window of (a poster's tile; render::ImageWindow):
+    // its size and the target's top-left pixel in it. Equal to viewportSize and 0 for a whole frame.
+    vec2 imageSize;
+    vec2 imageOffset;
 };
 #define SELECTED_NONE 0xffffffffu  // FrameUniforms::selectedObject: nothing selected
 // The frame descriptor set: FrameUniforms, and the shadow map (a depth

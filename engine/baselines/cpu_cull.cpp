@@ -146,9 +146,10 @@ void HostCullPass::record(render::FrameContext& f) {
     const SceneBuffers& scene = f.scene;
     if (scene.objects().count() == 0) return everything_.list(f);  // nothing to cull
     const render::EdgeStyle& e = f.style.edges;
-    gpu::CullUniforms u = render::cullUniforms(f.cam, f.target.width(), f.target.height(), e.lod,
+    gpu::CullUniforms u = render::cullUniforms(f.cam, f.window.imageWidth, f.window.imageHeight, e.lod,
                                                scene.objects().count(), true, true, render::strokeReachPx(e),
                                                render::maxTiltDeg(e), render::strokeReachM(e));
+    render::cropToWindow(u, f.cam, f.window);  // a poster's tile
     render::setHeightScale(u, f.style.heightScale);  // the bounds as drawn
     render::setGeometryLod(u, f.style.geometryLod);
     render::setShadowReach(u, f.style.shadows, render::lightDirection(f.style.light, f.cam));

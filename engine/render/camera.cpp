@@ -39,6 +39,31 @@ glm::mat4 Camera::projection(float aspect) const {
     return p;
 }
 
+namespace {
+
+// Pixel px of the image is at ndc (px / W) 2 - 1, and of the window at
+// ((px - x0) / w) 2 - 1 = ndc W / w + (W - 2 x0 - w) / w; in clip space the
+// offset is scaled by clip w (x' = sx x + tx w). In double: a poster's
+// offsets reach a million pixels.
+glm::dmat4 cropOf(const ImageWindow& w) {
+    glm::dmat4 c(1.0);  // column-major: c[column][row]
+    c[0][0] = double(w.imageWidth) / double(w.width);
+    c[1][1] = double(w.imageHeight) / double(w.height);
+    c[3][0] = (double(w.imageWidth) - 2.0 * double(w.x) - double(w.width)) / double(w.width);
+    c[3][1] = (double(w.imageHeight) - 2.0 * double(w.y) - double(w.height)) / double(w.height);
+    return c;
+}
+
+}  // namespace
+
+glm::mat4 windowCrop(const ImageWindow& w) { return glm::mat4(cropOf(w)); }
+
+glm::mat4 windowViewProjection(const Camera& cam, const ImageWindow& w) {
+    const glm::mat4 vp = cam.viewProjection(w.aspect());
+    if (w.whole()) return vp;
+    return glm::mat4(cropOf(w) * glm::dmat4(vp));
+}
+
 std::optional<CameraPreset> parseCameraPreset(const std::string& s) {
     if (s == "birdseye") return CameraPreset::Birdseye;
     if (s == "oblique") return CameraPreset::Oblique;

@@ -2,6 +2,8 @@
 // reversed Z (near -> 1, far -> 0) for depth precision across a whole city.
 #pragma once
 
+#include "render/image_window.hpp"
+
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
@@ -28,6 +30,13 @@ struct Camera {
     glm::mat4 viewProjection(float aspect) const { return projection(aspect) * view(); }
     glm::vec3 forward() const;
 };
+
+// Clip space of a whole image to a window's of it (render/image_window.hpp) to the window's (x and y only; z and w are
+// kept, so depth and reversed Z are untouched).
+glm::mat4 windowCrop(const ImageWindow& w);
+// The camera's view-projection for the window: crop x camera.viewProjection
+// (the whole image's aspect); exactly camera.viewProjection for the whole image.
+glm::mat4 windowViewProjection(const Camera& cam, const ImageWindow& w);
 
 enum class CameraPreset { Birdseye, Oblique, Street, Top };
 inline constexpr const char* kCameraPresetNames = "birdseye, oblique, street, top";

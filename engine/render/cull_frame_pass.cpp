@@ -62,9 +62,10 @@ namespace {
 gpu::CullUniforms frameCullUniforms(const FrameContext& f) {
     const Style& style = f.style;
     gpu::CullUniforms u =
-        cullUniforms(f.cam, f.target.width(), f.target.height(), style.edges.lod, f.scene.objects().count(), true,
-                     f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
+        cullUniforms(f.cam, f.window.imageWidth, f.window.imageHeight, style.edges.lod, f.scene.objects().count(),
+                     true, f.settings.deterministic, strokeReachPx(style.edges), maxTiltDeg(style.edges),
                      strokeReachM(style.edges));
+    cropToWindow(u, f.cam, f.window);
     setHeightScale(u, style.heightScale);
     setGeometryLod(u, style.geometryLod);
     setShadowReach(u, style.shadows, lightDirection(style.light, f.cam));
@@ -102,12 +103,11 @@ std::vector<ResourceUse> CullFramePass::uses(const FrameContext& f) const {
 
 void CullFramePass::record(FrameContext& f) {
     if (!f.gpuDriven) return everything_.list(f);
-    const OffscreenTarget& target = f.target;
     cull_->setHierarchical(f.settings.hierarchical);
     cull_->setMerge(f.settings.mergeDraws);
     if (f.occlusion) {
         const DepthPyramid& p = *f.pyramid;
-        setOcclusion(f.cull, f.cam, target.height(), f.style.edges, p.width(), p.height(), p.levels());
+        setOcclusion(f.cull, f.cam, f.window.imageHeight, f.style.edges, p.width(), p.height(), p.levels());
         cull_->setPyramid(f.slot, p.view(), p.sampler());
     } else {
         cull_->setPyramid(f.slot, VK_NULL_HANDLE, VK_NULL_HANDLE);

@@ -51,6 +51,13 @@ gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t heigh
     return u;
 }
 
+void cropToWindow(gpu::CullUniforms& u, const Camera& cam, const ImageWindow& window) {
+    if (window.whole()) return;
+    u.viewProj = windowViewProjection(cam, window);
+    auto planes = frustumPlanes(u.viewProj);
+    for (int i = 0; i < 6; ++i) u.planes[i] = planes[i];
+}
+
 void setOcclusion(gpu::CullUniforms& u, const Camera& cam, uint32_t height, const EdgeStyle& e, uint32_t pyramidWidth,
                   uint32_t pyramidHeight, uint32_t pyramidLevels) {
     u.flags |= CULL_FLAG_OCCLUSION;

@@ -14,6 +14,7 @@
 namespace vedute::render {
 
 struct Camera;
+struct ImageWindow;
 
 // Planes (xyz normal pointing inside, w offset) of a Vulkan clip volume
 // (0 <= z <= w), normalized.
@@ -40,6 +41,10 @@ bool treesTooSmall(const gpu::GpuObject& o, const gpu::CullUniforms& u);
 gpu::CullUniforms cullUniforms(const Camera& cam, uint32_t width, uint32_t height, const EdgeLodStyle& lod,
                                uint32_t objectCount, bool frustum, bool deterministic = true,
                                float strokeReachPx = 0.0f, float maxTiltDeg = 0.0f, float strokeReachM = 0.0f);
+// For a window of a larger image (render/image_window.hpp; u made for the
+// whole image): the window's frustum and view-projection. Pixel scale and LOD
+// stay the whole image's. Nothing changes for the whole image.
+void cropToWindow(gpu::CullUniforms& u, const Camera& cam, const ImageWindow& window);
 // Pixels a stroke of this style can extend beyond its edge's endpoints and
 // line: half its width plus the largest overshoot, plus one for rounding.
 float strokeReachPx(const EdgeStyle& e);

@@ -7,6 +7,7 @@
 #pragma once
 
 #include "render/draw_list.hpp"
+#include "render/image_window.hpp"
 #include "render/frame_stats.hpp"
 #include "vk/deletion_queue.hpp"
 
@@ -79,6 +80,10 @@ struct FrameContext {
     vk::DeletionQueue& deletions;
     const FrameSettings& settings;
     FrameStats& stats;  // what the host knows at submit
+    // The target as a window of the image (a poster's tile; whole by
+    // default): what is chosen by the image size (pixel scale, aspect,
+    // shadow cascades) takes the window's image, not the target.
+    ImageWindow window{};
 
     // This frame's uniforms, written to the GPU after every pass's prepare(),
     // which may amend them (the shadow map's light view).

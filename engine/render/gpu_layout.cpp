@@ -43,6 +43,8 @@ AT(FrameUniforms, selectionColor, 192 + PALETTE_ROWS * 3 * 16 + SHADOW_CASCADES_
 AT(FrameUniforms, windowShape, 1088);
 AT(FrameUniforms, windowFloorHeight, 1104);
 AT(FrameUniforms, windowsEnabled, 1120);
+AT(FrameUniforms, imageSize, 1136);
+AT(FrameUniforms, imageOffset, 1144);
 
 static_assert(sizeof(EdgeUniforms) == EDGE_UNIFORMS_SIZE);
 AT(EdgeUniforms, classColor, 0);

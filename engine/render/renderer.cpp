@@ -122,7 +122,17 @@ void Renderer::waitFence(VkFence fence) const {
 
 FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
                                      const Style& style) {
-    Frame& f = recordFrame(target, scene, cam, style);
+    return renderOffscreen(target, scene, cam, style, wholeImage(target.width(), target.height()));
+}
+
+FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
+                                     const Style& style, const ImageWindow& window) {
+    if (window.width != target.width() || window.height != target.height() || window.imageWidth == 0 ||
+        window.imageHeight == 0)
+        throw Error("render: a window of " + std::to_string(window.width) + " x " + std::to_string(window.height) +
+                    " px does not fit a target of " + std::to_string(target.width()) + " x " +
+                    std::to_string(target.height()));
+    Frame& f = recordFrame(target, scene, cam, style, window);
     waitFence(f.fence.get());
     FrameStats stats = collect(f);
     for (Frame& g : frames_)  // older pipelined frames are done too
@@ -134,7 +144,7 @@ FrameStats Renderer::renderOffscreen(OffscreenTarget& target, const SceneBuffers
 
 std::optional<FrameStats> Renderer::submitOffscreen(OffscreenTarget& target, const SceneBuffers& scene,
                                                     const Camera& cam, const Style& style) {
-    recordFrame(target, scene, cam, style);
+    recordFrame(target, scene, cam, style, wholeImage(target.width(), target.height()));
     // Whatever has completed by now, without waiting; the newest wins.
     for (Frame& g : frames_)
         if (g.pendingValid && vkGetFenceStatus(ctx_.device(), g.fence.get()) == VK_SUCCESS) keepNewest(collect(g));
@@ -173,15 +183,16 @@ FrameStats Renderer::collect(Frame& f) {
 }
 
 Renderer::Frame& Renderer::recordFrame(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
-                                       const Style& style) {
+                                       const Style& style, const ImageWindow& window) {
     auto t0 = std::chrono::steady_clock::now();
     Frame& f = beginFrame();
     const uint32_t slot = uint32_t(&f - frames_.data());  // its previous frame has completed
-    gpu::FrameUniforms u = frameUniforms(style, cam, target.width(), target.height());
+    gpu::FrameUniforms u = frameUniforms(style, cam, window);
 
     f.pending = FrameStats{};
     f.pending.frame = f.number;
     FrameContext fc{ctx_, f.cmd, slot, f.number, scene, cam, style, target, f.set, deletions_, settings_, f.pending};
+    fc.window = window;
     fc.strokes = style.edges.enabled && scene.edges().count() > 0 && passes_.drawsStrokes();
     // The compute stroke path blends into the single-sample colour: quads otherwise.
     fc.computeStrokes = fc.strokes && settings_.strokes == StrokePath::Compute &&

@@ -34,6 +34,11 @@ public:
     // in the target's read-back buffer.
     FrameStats renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
                                const Style& style);
+    // The same for a window of a larger image (a poster's tile, the
+    // target's size): the pixels the whole image, rendered with `cam`, has
+    // there. Throws vedute::Error when the window's size is not the target's.
+    FrameStats renderOffscreen(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam,
+                               const Style& style, const ImageWindow& window);
     // Pipelined frames (a viewer): records and submits one frame without
     // waiting for the GPU (only, when both slots are busy, for the older
     // frame), and returns the statistics of the newest frame completed since
@@ -85,7 +90,8 @@ private:
     };
     Frame& beginFrame();  // waits for the slot's previous use, collects deletions
     // Records and submits one frame; its statistics wait in the frame's `pending`.
-    Frame& recordFrame(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam, const Style& style);
+    Frame& recordFrame(OffscreenTarget& target, const SceneBuffers& scene, const Camera& cam, const Style& style,
+                       const ImageWindow& window);
     void submit(Frame& f);
     FrameStats collect(Frame& f);  // after its fence: GPU times, pipeline counts, the passes' read-backs
     void keepNewest(FrameStats s);

@@ -146,11 +146,12 @@ void ShadowMapPass::prepare(FrameContext& f) {
     const ShadowMapStyle& s = f.style.shadowMap;
     const bool on = active(f);
     std::vector<float> ends;
-    const float aspect = float(f.target.width()) / float(f.target.height());
+    // The whole image's view (a poster's tiles share one shadow map).
+    const float aspect = f.window.aspect();
     const glm::vec3 L = lightDirection(f.style.light, f.cam);
     if (on) {
         // As many cascades as the view needs (the style's count at most).
-        const int count = cascadesNeeded(f.cam, aspect, f.target.height(), L, f.scene.boundsMin(),
+        const int count = cascadesNeeded(f.cam, aspect, f.window.imageHeight, L, f.scene.boundsMin(),
                                          f.scene.boundsMax(), s.distance, s.resolution,
                                          std::clamp(s.cascades, 1, SHADOW_CASCADES_MAX));
         ends = cascadeEnds(f.cam, f.scene.boundsMin(), f.scene.boundsMax(), s.distance, count);

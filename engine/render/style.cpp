@@ -64,8 +64,20 @@ gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t wid
     u.unitPixelSize = cam.orthographic ? cam.orthoHeight / float(height)
                                        : 2.0f * std::tan(glm::radians(cam.fovYDeg) * 0.5f) / float(height);
     u.viewportSize = glm::vec2(float(width), float(height));
+    u.imageSize = u.viewportSize;
     setWindowsAndHeightScale(u, s.windows, s.heightScale);
     u.selectedObject = SELECTED_NONE;  // the viewer's picker sets it (render/pick_pass.hpp)
+    return u;
+}
+
+gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, const ImageWindow& window) {
+    gpu::FrameUniforms u = frameUniforms(s, cam, window.imageWidth, window.imageHeight);
+    if (window.whole()) return u;
+    // Pixel math on NDC (stroke widths, edge tiers) stays right in the
+    // window's NDC with the window's size: both scale by the crop alike.
+    u.viewProj = windowViewProjection(cam, window);
+    u.viewportSize = glm::vec2(float(window.width), float(window.height));
+    u.imageOffset = glm::vec2(float(window.x), float(window.y));
     return u;
 }
 

@@ -12,6 +12,7 @@
 namespace vedute::render {
 
 struct Camera;
+struct ImageWindow;
 
 enum class LightSpace { World, Camera };
 
@@ -199,6 +200,9 @@ glm::vec3 lightDirection(const LightStyle& l, const Camera& cam);
 
 // Fills the per-frame uniforms from a style and camera for a target size.
 gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, uint32_t width, uint32_t height);
+// The same for a window of a larger image (a poster's tile): the whole
+// image's pixel scale and aspect, the window's cropped projection and size.
+gpu::FrameUniforms frameUniforms(const Style& s, const Camera& cam, const ImageWindow& window);
 // Fills the edge pass's uniforms (the stroke atlas holds one set: layers 0-2).
 gpu::EdgeUniforms edgeUniforms(const EdgeStyle& e);
 
