@@ -4,7 +4,7 @@ add_library(vedute_cli STATIC common/cli.cpp common/app_options.cpp common/camer
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
-add_executable(vedute-capture capture/main.cpp capture/report.cpp)
+add_executable(vedute-capture capture/main.cpp capture/report.cpp capture/poster.cpp capture/poster_options.cpp)
 target_link_libraries(vedute-capture PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-capture)
 

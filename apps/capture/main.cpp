@@ -1,5 +1,8 @@
 // vedute-capture: renders a city offscreen and writes the frame to an image
-// file (PNG, JPEG, TIFF or EXR, by extension).
+// file (PNG, JPEG, TIFF or EXR, by extension); images larger than a tile as
+// posters, tile by tile (poster.hpp).
+#include "poster.hpp"
+#include "poster_options.hpp"
 #include "report.hpp"
 
 #include "common/app_options.hpp"
@@ -19,6 +22,7 @@
 #include "render/scene_buffers.hpp"
 #include "vk/context.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 
@@ -33,6 +37,7 @@ struct Options {
     cli::RenderSwitches switches;
     cli::DeviceOptions device;
     render::Style style;
+    capture::PosterOptions poster;
     std::string out, exportPath, statsPath;
     int frames = 1;
 };
@@ -50,11 +55,13 @@ cli::Parser makeParser() {
     cli::addCameraOptions(p);
     p.section("Image");
     p.option("out", "FILE", "vedute.png", "output image: .png, .jpg, .tif or .exr");
-    cli::addImageOptions(p, {1920, 1080, 4});
+    cli::addImageOptions(p, {1920, 1080, 4}, capture::kMaxImageSide);
     cli::addStyleOption(p);
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
              "                            frame (shader compilation, first-touch costs) is rendered first (1..1000)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
+    p.section("Posters (images larger than the device renders at once)");
+    capture::addPosterOptions(p);
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -75,8 +82,11 @@ Options readOptions(const cli::Parser& args) {
     Options o;
     o.device = cli::readDeviceOptions(args);
     o.city = cli::readCityOptions(args);
-    o.image = cli::readImageOptions(args);
+    o.image = cli::readImageOptions(args, capture::kMaxImageSide);
+    o.poster = capture::readPosterOptions(args, o.image.width, o.image.height);
     o.frames = int(args.integer("frames", 1, 1000));
+    if (o.frames > 1 && (o.poster.tile || o.poster.paper))
+        throw Error("--frames: a poster renders each tile once: not with --tile or --paper");
     o.camera = cli::readCameraOptions(args);
     o.out = args.str("out");
     image::checkImageOutput(o.out);
@@ -126,6 +136,22 @@ capture::CaptureRecord recordOf(const Options& o) {
     return r;
 }
 
+// Whether the image is rendered as a poster, in tiles of `tile` px.
+bool isPoster(const Options& o, uint32_t tile) {
+    return o.poster.tile || o.poster.paper || std::max(o.image.width, o.image.height) > tile;
+}
+
+void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const render::Camera& cam, const Options& o,
+                    uint32_t tile, capture::CaptureRecord& r) {
+    if (o.frames > 1)
+        throw Error("--frames: a poster renders each tile once: not with an image larger than a tile (" +
+                    std::to_string(tile) + " px)");
+    const capture::PosterJob job{scene, cam, o.style, o.switches, o.image.msaa,
+                                 {o.image.width, o.image.height, tile}, o.device.quiet};
+    const auto sink = capture::streamSink(o.out, job.grid);
+    capture::renderPoster(ctx, job, *sink, r);
+}
+
 int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
@@ -133,15 +159,21 @@ int captureMain(int argc, char** argv) {
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
+    vk::Context ctx(cli::contextOptions(o.device));
+    // A tile beyond the device is an error before anything is written.
+    const uint32_t tile =
+        capture::tileSizeFor(o.poster, ctx.properties().limits.maxImageDimension2D, ctx.deviceName());
     if (!o.exportPath.empty()) exportScene(o.exportPath, scene);
 
-    vk::Context ctx(cli::contextOptions(o.device));
     capture::CaptureRecord r = recordOf(o);
     const auto t0 = std::chrono::steady_clock::now();
     const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches});
     r.uploadS = cli::secondsSince(t0);
     const render::Camera cam = cli::makeCamera(o.camera, scene.framing, o.image.aspect());
-    renderFrames(ctx, *buffers, cam, o, r);
+    if (isPoster(o, tile))
+        renderPosterTo(ctx, *buffers, cam, o, tile, r);
+    else
+        renderFrames(ctx, *buffers, cam, o, r);
     if (ctx.validationErrors() > 0)
         throw Error("validation: " + std::to_string(ctx.validationErrors()) + " Vulkan validation error(s) (see above)");
 

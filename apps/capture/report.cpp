@@ -58,6 +58,14 @@ json frameJson(const render::FrameStats& s) {
             {"strokes", s.computeStrokes ? "compute" : "quads"}, {"stroke_bins", strokeBinsJson(s)}};
 }
 
+json posterJson(const PosterRecord& p) {
+    return {{"tile", p.tile}, {"columns", p.columns}, {"rows", p.rows}, {"tiles", p.tiles},
+            {"tiles_rendered", p.rendered}, {"tiles_skipped", p.skipped},
+            {"shard", p.shard.empty() ? json(nullptr) : json(p.shard)},
+            {"tiles_dir", p.tilesDir.empty() ? json(nullptr) : json(p.tilesDir)}, {"render_s", p.renderS},
+            {"peak_host_mib", p.peakHostMiB}, {"peak_gpu_mib", p.peakGpuMiB}, {"band_buffer_mib", p.bandMiB}};
+}
+
 }  // namespace
 
 json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
@@ -77,6 +85,7 @@ json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::
     for (const auto& s : r.frames) frames.push_back(frameJson(s));
     j["frames"] = frames;
     j["median"] = {{"gpu_ms", r.median.gpuMs}, {"wall_ms", r.median.wallMs}, {"passes_ms", passesJson(r.median)}};
+    if (r.poster) j["poster"] = posterJson(*r.poster);
     return j;
 }
 
@@ -118,6 +127,15 @@ void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
                     m.cull.edgesDrawn, m.cull.fullTier, m.cull.middleTier);
 }
 
+void printPosterLine(const PosterRecord& p) {
+    std::printf("poster: %llu tiles of %u px (%u x %u)%s%s: %llu rendered, %llu skipped, in %.1f s; peak memory: "
+                "host %.0f MiB, GPU %.0f MiB%s\n",
+                (unsigned long long)p.tiles, p.tile, p.columns, p.rows, p.shard.empty() ? "" : ", shard ",
+                p.shard.c_str(), (unsigned long long)p.rendered, (unsigned long long)p.skipped, p.renderS,
+                p.peakHostMiB, p.peakGpuMiB,
+                p.bandMiB > 0 ? (", a band of tiles " + std::to_string(int(p.bandMiB + 0.5)) + " MiB").c_str() : "");
+}
+
 }  // namespace
 
 void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
@@ -125,7 +143,8 @@ void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const v
                 size_t(scene.objects), scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
     if (!r.exportPath.empty()) std::printf("exported %s\n", r.exportPath.c_str());
     std::printf("device: %s\n", ctx.describe().c_str());
-    printFrameLines(r, scene);
+    if (!r.frames.empty()) printFrameLines(r, scene);
+    if (r.poster) printPosterLine(*r.poster);
     if (!scene.isModel)
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", scene.generateS, scene.meshS,
                     r.uploadS);

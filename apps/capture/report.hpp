@@ -9,10 +9,23 @@
 
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace vedute::capture {
+
+// A poster (tiled image): its grid, what this run rendered, and what it cost.
+struct PosterRecord {
+    uint32_t tile = 0, columns = 0, rows = 0;
+    uint64_t tiles = 0, rendered = 0, skipped = 0;  // skipped: another shard's, or already complete
+    std::string shard;        // "i/n" when sharded, else ""
+    std::string tilesDir;     // a sharded poster's tile folder
+    double renderS = 0;       // rendering and writing the tiles
+    double peakHostMiB = 0;   // the process's high-water mark (VmHWM)
+    double peakGpuMiB = 0;    // device memory allocated at most
+    double bandMiB = 0;       // a scanline file's band of tiles (0 for tiled TIFF or EXR)
+};
 
 // The capture as run: what was asked for and what it measured.
 struct CaptureRecord {
@@ -24,6 +37,7 @@ struct CaptureRecord {
     double uploadS = 0;
     std::vector<render::FrameStats> frames;  // timed frames, in order
     render::FrameStats median;               // by wall time
+    std::optional<PosterRecord> poster;      // a tiled image
 };
 
 // The frame with the median wall time.

@@ -99,16 +99,17 @@ CityOptions readCityOptions(const Parser& p) {
     return o;
 }
 
-void addImageOptions(Parser& p, const ImageOptions& d) {
-    p.option("width", "PX", std::to_string(d.width), "image width in pixels (1..16384)");
-    p.option("height", "PX", std::to_string(d.height), "image height in pixels (1..16384)");
+void addImageOptions(Parser& p, const ImageOptions& d, uint32_t maxSide) {
+    const std::string range = " (1.." + std::to_string(maxSide) + ")";
+    p.option("width", "PX", std::to_string(d.width), "image width in pixels" + range);
+    p.option("height", "PX", std::to_string(d.height), "image height in pixels" + range);
     p.option("msaa", "N", std::to_string(d.msaa), "multisample anti-aliasing samples: 1, 2, 4 or 8");
 }
 
-ImageOptions readImageOptions(const Parser& p) {
+ImageOptions readImageOptions(const Parser& p, uint32_t maxSide) {
     ImageOptions o;
-    o.width = uint32_t(p.integer("width", 1, 16384));
-    o.height = uint32_t(p.integer("height", 1, 16384));
+    o.width = uint32_t(p.integer("width", 1, maxSide));
+    o.height = uint32_t(p.integer("height", 1, maxSide));
     const int64_t msaa = p.integer("msaa", 1, 8);
     if (msaa != 1 && msaa != 2 && msaa != 4 && msaa != 8)
         throw Error("--msaa: must be 1, 2, 4 or 8 (got " + std::to_string(msaa) + ")");

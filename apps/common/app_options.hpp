@@ -47,8 +47,9 @@ struct ImageOptions {
     uint32_t msaa = 4;
     float aspect() const { return float(width) / float(height); }
 };
-void addImageOptions(Parser& p, const ImageOptions& defaults);
-ImageOptions readImageOptions(const Parser& p);
+// maxSide: the largest --width and --height (an app that renders in tiles takes more).
+void addImageOptions(Parser& p, const ImageOptions& defaults, uint32_t maxSide = 16384);
+ImageOptions readImageOptions(const Parser& p, uint32_t maxSide = 16384);
 
 // --style NAME|FILE.
 void addStyleOption(Parser& p);

@@ -9,6 +9,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <string>
 
 namespace {
@@ -104,7 +105,83 @@ void closeImage(VeduteOiioReader* r) {
     delete r;
 }
 
-const VeduteOiioApi kApi = {VEDUTE_OIIO_ABI_VERSION, libraryVersion, writeImage, openImage, readRows, closeImage};
+}  // namespace
+
+struct VeduteOiioWriter {
+    std::unique_ptr<OIIO::ImageOutput> out;
+    int channels = 0;
+    bool tiled = false, failed = false;
+};
+
+namespace {
+
+VeduteOiioWriter* openWriter(const char* path, int width, int height, int channels, int fileType,
+                             const char* colorSpace, int tileSize, int* tiled, char* err, size_t errSize,
+                             int* errnoOut) try {
+    *errnoOut = 0;
+    auto out = OIIO::ImageOutput::create(path);
+    if (!out) {
+        *errnoOut = errno;
+        say(err, errSize, OIIO::geterror());
+        return nullptr;
+    }
+    OIIO::ImageSpec spec(width, height, channels, typeOf(fileType));
+    spec.attribute("oiio:ColorSpace", colorSpace);
+    const bool tiles = tileSize > 0 && out->supports("tiles");
+    if (tiles) {
+        spec.tile_width = tileSize;
+        spec.tile_height = tileSize;
+        spec.tile_depth = 1;
+    }
+    if (!out->open(path, spec)) {
+        *errnoOut = errno;
+        say(err, errSize, out->geterror());
+        return nullptr;
+    }
+    *tiled = tiles ? 1 : 0;
+    auto* w = new VeduteOiioWriter{std::move(out), channels, tiles, false};
+    return w;
+} catch (const std::exception& e) {
+    say(err, errSize, e.what());
+    return nullptr;
+}
+
+int writeRegion(VeduteOiioWriter* w, int x0, int x1, int y0, int y1, int dataType, const void* pixels, char* err,
+                size_t errSize, int* errnoOut) try {
+    *errnoOut = 0;
+    const OIIO::TypeDesc type = typeOf(dataType);
+    const bool ok = w->tiled ? w->out->write_tiles(x0, x1, y0, y1, 0, 1, type, pixels)
+                             : x0 == 0 && x1 == w->out->spec().width && w->out->write_scanlines(y0, y1, 0, type, pixels);
+    if (!ok) {
+        w->failed = true;
+        *errnoOut = errno;
+        say(err, errSize, w->out->has_error() ? w->out->geterror() : std::string("a region not on the file's grid"));
+    }
+    return ok ? 1 : 0;
+} catch (const std::exception& e) {
+    w->failed = true;
+    say(err, errSize, e.what());
+    return 0;
+}
+
+int closeWriter(VeduteOiioWriter* w, char* err, size_t errSize, int* errnoOut) try {
+    *errnoOut = 0;
+    if (!w) return 0;
+    bool ok = w->out->close() && !w->failed;
+    if (!ok && w->out->has_error()) {
+        *errnoOut = errno;
+        say(err, errSize, w->out->geterror());
+    }
+    delete w;
+    return ok ? 1 : 0;
+} catch (const std::exception& e) {
+    delete w;
+    say(err, errSize, e.what());
+    return 0;
+}
+
+const VeduteOiioApi kApi = {VEDUTE_OIIO_ABI_VERSION, libraryVersion, writeImage, openImage, readRows, closeImage,
+                            openWriter, writeRegion, closeWriter};
 
 }  // namespace
 

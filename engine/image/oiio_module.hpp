@@ -13,7 +13,7 @@
 extern "C" {
 
 // Bumped whenever the table below changes, so a stale module is refused.
-enum { VEDUTE_OIIO_ABI_VERSION = 1 };
+enum { VEDUTE_OIIO_ABI_VERSION = 2 };
 
 // Pixel sample types, in memory and in the file.
 enum VeduteOiioType { VEDUTE_OIIO_UINT8 = 1, VEDUTE_OIIO_UINT16 = 2, VEDUTE_OIIO_HALF = 3, VEDUTE_OIIO_FLOAT = 4 };
@@ -26,6 +26,7 @@ struct VeduteOiioLayout {
 };
 
 struct VeduteOiioReader;  // an open image file (opaque)
+struct VeduteOiioWriter;  // an image file being written in parts (opaque)
 
 struct VeduteOiioApi {
     int abiVersion;  // VEDUTE_OIIO_ABI_VERSION
@@ -47,6 +48,22 @@ struct VeduteOiioApi {
     // (all rows for a tiled file). Returns 1 on success.
     int (*readRows)(VeduteOiioReader* reader, int y0, int y1, int dataType, void* out, char* err, size_t errSize);
     void (*close)(VeduteOiioReader* reader);
+
+    // Streaming writes (posters larger than memory): opens `path` for a
+    // width x height image of `channels` samples of `fileType`, in tiles of
+    // tileSize (a multiple of 16) where the format has tiles (TIFF, EXR;
+    // *tiled set to 1), else in scanlines (*tiled 0). Null on failure.
+    VeduteOiioWriter* (*openWriter)(const char* path, int width, int height, int channels, int fileType,
+                                    const char* colorSpace, int tileSize, int* tiled, char* err, size_t errSize,
+                                    int* errnoOut);
+    // Pixels [x0, x1) x [y0, y1) as `channels` samples of `dataType`, rows
+    // packed. Tiled: the bounds fall on tile borders (or the image's end);
+    // scanlines: whole rows (x0 = 0, x1 = width), top to bottom, each once.
+    int (*writeRegion)(VeduteOiioWriter* writer, int x0, int x1, int y0, int y1, int dataType, const void* pixels,
+                       char* err, size_t errSize, int* errnoOut);
+    // Closes the file and frees the writer (also after a failure); 1 when
+    // the file was completed.
+    int (*closeWriter)(VeduteOiioWriter* writer, char* err, size_t errSize, int* errnoOut);
 };
 
 // The module's one exported symbol.

@@ -45,7 +45,7 @@ TEST(CaptureCli, HelpListsEveryOptionWithDefaults) {
 TEST(CaptureCli, BadNumbersAreOneLineErrors) {
     CliResult r = capture("--width 0");
     EXPECT_EQ(r.exitCode, 1);
-    EXPECT_NE(r.output.find("--width: must be a whole number between 1 and 16384 (got 0)"), std::string::npos) << r.output;
+    EXPECT_NE(r.output.find("--width: must be a whole number between 1 and 1000000 (got 0)"), std::string::npos) << r.output;
     EXPECT_EQ(lines(r.output), 1u) << r.output;
     r = capture("--buildings -1");
     EXPECT_EQ(r.exitCode, 1);
