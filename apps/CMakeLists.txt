@@ -1,6 +1,7 @@
 add_library(vedute_cli STATIC common/cli.cpp common/app_options.cpp common/camera_options.cpp
                               common/render_switches.cpp common/scene_source.cpp
                               common/frame_output.cpp)
+target_sources(vedute_cli PRIVATE common/shard.cpp common/work_manifest.cpp)  # sharded, resumable jobs
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
