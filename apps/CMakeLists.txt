@@ -5,7 +5,8 @@ target_sources(vedute_cli PRIVATE common/shard.cpp common/work_manifest.cpp)  # 
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
-add_executable(vedute-capture capture/main.cpp capture/report.cpp capture/poster.cpp capture/poster_options.cpp)
+add_executable(vedute-capture capture/main.cpp capture/report.cpp capture/poster.cpp capture/poster_options.cpp
+                               capture/poster_tiles.cpp)
 target_link_libraries(vedute-capture PRIVATE vedute_cli vedute_engine nlohmann_json::nlohmann_json vedute_warnings)
 install(TARGETS vedute-capture)
 

@@ -3,6 +3,7 @@
 // posters, tile by tile (poster.hpp).
 #include "poster.hpp"
 #include "poster_options.hpp"
+#include "poster_tiles.hpp"
 #include "report.hpp"
 
 #include "common/app_options.hpp"
@@ -138,17 +139,26 @@ capture::CaptureRecord recordOf(const Options& o) {
 
 // Whether the image is rendered as a poster, in tiles of `tile` px.
 bool isPoster(const Options& o, uint32_t tile) {
-    return o.poster.tile || o.poster.paper || std::max(o.image.width, o.image.height) > tile;
+    return o.poster.tile || o.poster.paper || o.poster.sharded || std::max(o.image.width, o.image.height) > tile;
 }
 
+// Into --out, or a shard's tiles into the tile folder (jobKey: posterJobKey).
 void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const render::Camera& cam, const Options& o,
-                    uint32_t tile, capture::CaptureRecord& r) {
+                    uint32_t tile, const std::string& jobKey, capture::CaptureRecord& r) {
     if (o.frames > 1)
         throw Error("--frames: a poster renders each tile once: not with an image larger than a tile (" +
                     std::to_string(tile) + " px)");
     const capture::PosterJob job{scene, cam, o.style, o.switches, o.image.msaa,
                                  {o.image.width, o.image.height, tile}, o.device.quiet};
-    const auto sink = capture::streamSink(o.out, job.grid);
+    std::unique_ptr<capture::TileSink> sink;
+    if (o.poster.sharded) {
+        capture::PosterRecord& p = r.poster.emplace();
+        p.shard = o.poster.shard.name();
+        p.tilesDir = o.poster.tilesDir.empty() ? capture::defaultTilesDir(o.out) : o.poster.tilesDir;
+        sink = capture::shardSink(p.tilesDir, job.grid, o.poster.shard, jobKey, o.out);
+    } else {
+        sink = capture::streamSink(o.out, job.grid);
+    }
     capture::renderPoster(ctx, job, *sink, r);
 }
 
@@ -156,6 +166,9 @@ int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(args).listDevices) return cli::listDevices();
+    if (args.given("assemble"))
+        return capture::assembleFolder(args.str("assemble"), args.given("out") ? args.str("out") : "",
+                                       cli::readDeviceOptions(args).quiet);
     const Options o = readOptions(args);
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
@@ -171,7 +184,7 @@ int captureMain(int argc, char** argv) {
     r.uploadS = cli::secondsSince(t0);
     const render::Camera cam = cli::makeCamera(o.camera, scene.framing, o.image.aspect());
     if (isPoster(o, tile))
-        renderPosterTo(ctx, *buffers, cam, o, tile, r);
+        renderPosterTo(ctx, *buffers, cam, o, tile, capture::posterJobKey(argc, argv, cam), r);
     else
         renderFrames(ctx, *buffers, cam, o, r);
     if (ctx.validationErrors() > 0)

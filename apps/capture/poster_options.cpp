@@ -53,6 +53,15 @@ void addPosterOptions(cli::Parser& p) {
              "                            default 2048): images larger than a tile always are, streamed to --out");
     p.option("tiles-dir", "DIR", "", "with --shard: the folder this shard's tiles go to (default: OUT.tiles),\n"
              "                            stitched into one image with --assemble DIR");
+    if (!p.declares("shard")) {
+        p.option("shard", "I/N", "", "render only shard I (from 0) of N: tiles I, I+N, I+2N, ... into the tile folder\n"
+                 "                            (default: from SLURM_ARRAY_TASK_ID/_COUNT or JOB_COMPLETION_INDEX with\n"
+                 "                            --shard-count, else all, into --out)");
+        p.option("shard-count", "N", "", "the number of shards of a Kubernetes Indexed Job (its completions)");
+    }
+    if (!p.declares("assemble"))
+        p.option("assemble", "DIR", "", "stitch the tiles a sharded poster wrote to DIR into one image (--out, default:\n"
+                 "                            the poster's own --out)");
 }
 
 PosterOptions readPosterOptions(const cli::Parser& p, uint32_t& width, uint32_t& height) {
@@ -63,6 +72,8 @@ PosterOptions readPosterOptions(const cli::Parser& p, uint32_t& width, uint32_t&
         o.tile = uint32_t(t);
     }
     o.tilesDir = p.str("tiles-dir");
+    o.shard = cli::shardFrom(p.str("shard"), p.str("shard-count"));
+    o.sharded = p.given("shard") || !o.tilesDir.empty() || o.shard.count > 1;
     const bool paper = !p.str("paper").empty();
     if (!paper) {
         if (p.given("dpi")) throw Error("--dpi: only with --paper");

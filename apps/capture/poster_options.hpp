@@ -4,6 +4,7 @@
 #pragma once
 
 #include "common/cli.hpp"
+#include "common/shard.hpp"
 
 #include <cstdint>
 #include <optional>
@@ -20,6 +21,10 @@ struct PosterOptions {
     std::optional<uint32_t> tile;  // --tile (a multiple of 16)
     bool paper = false;            // --paper gave the image size
     std::string tilesDir;          // --tiles-dir (sharded posters; default OUT.tiles)
+    cli::Shard shard;              // --shard, or a scheduler's index (common/shard.hpp)
+    // Tiles go to the tile folder, not the image: --shard or --tiles-dir
+    // given, or a scheduler's index of more than one shard.
+    bool sharded = false;
 };
 
 // A paper size in pixels: name A0..A6, letter or tabloid (case-insensitive),
@@ -29,6 +34,7 @@ struct PaperPixels {
 };
 PaperPixels paperPixels(const std::string& name, double dpi, bool landscape);
 
+// Also --shard, --shard-count and --assemble, unless the parser has them (the sequences declare them too).
 void addPosterOptions(cli::Parser& p);
 // Reads --tile and --tiles-dir, and with --paper sets width x height from
 // the paper and --dpi (an error with --width or --height, or --dpi or

@@ -139,8 +139,10 @@ void printPosterLine(const PosterRecord& p) {
 }  // namespace
 
 void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
-    std::printf("wrote %s (%ux%u, %zu %s, style %s, %s camera)\n", r.out.c_str(), r.width, r.height,
-                size_t(scene.objects), scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
+    const bool shard = r.poster && !r.poster->shard.empty();  // tiles into a folder, for --assemble
+    std::printf("wrote %s%s (%ux%u, %zu %s, style %s, %s camera)\n", shard ? "the tiles of " : "",
+                shard ? r.poster->tilesDir.c_str() : r.out.c_str(), r.width, r.height, size_t(scene.objects),
+                scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
     if (!r.exportPath.empty()) std::printf("exported %s\n", r.exportPath.c_str());
     std::printf("device: %s\n", ctx.describe().c_str());
     if (!r.frames.empty()) printFrameLines(r, scene);
