@@ -148,6 +148,9 @@ void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const r
     if (o.frames > 1)
         throw Error("--frames: a poster renders each tile once: not with an image larger than a tile (" +
                     std::to_string(tile) + " px)");
+    // The default tile no larger than the image needs (a small --paper).
+    const uint32_t side = std::max(o.image.width, o.image.height);
+    if (!o.poster.tile) tile = std::min(tile, (side + 15) / 16 * 16);
     const capture::PosterJob job{scene, cam, o.style, o.switches, o.image.msaa,
                                  {o.image.width, o.image.height, tile}, o.device.quiet};
     std::unique_ptr<capture::TileSink> sink;

@@ -111,6 +111,7 @@ void renderPoster(vk::Context& ctx, const PosterJob& job, TileSink& sink, Captur
         progress.rendered(++p.rendered);
     }
     p.bandMiB = double(sink.bufferedBytes()) / (1024.0 * 1024.0);
+    p.tileBuffersMiB = double(g.tile) * g.tile * 40.0 / (1024.0 * 1024.0) + p.bandMiB;
     sink.finish();
     if (!r.frames.empty()) r.median = medianFrame(r.frames);
     p.renderS = cli::secondsSince(t0);

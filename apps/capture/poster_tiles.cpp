@@ -56,7 +56,7 @@ namespace {
 
 std::string jobJsonOf(const TileGrid& g, const std::string& out, const std::string& key) {
     const nlohmann::json j = {{"kind", "poster"}, {"width", g.width}, {"height", g.height}, {"tile", g.tile},
-                              {"columns", g.columns()}, {"rows", g.rows()}, {"out", out}, {"key", key}};
+                              {"columns", g.columns()}, {"rows", g.rows()}, {"out", out}, {"job_key", key}};
     return j.dump(2) + "\n";
 }
 
@@ -127,7 +127,7 @@ void assemblePoster(const std::string& dir, const std::string& jobJson, std::str
     const TileGrid g = gridOf(dir, j);
     if (out.empty()) out = j.value("out", std::string());
     if (out.empty()) throw Error(dir + ": job.json names no output: give --out FILE");
-    const cli::WorkManifest m(dir, j.value("key", std::string()));
+    const cli::WorkManifest m(dir, j.value("job_key", std::string()));
     checkComplete(dir, g, m);
     image::ImageStreamWriter writer(out, g.width, g.height, g.tile);
     for (uint64_t i = 0; i < g.count(); ++i) {

@@ -7,7 +7,7 @@
 //
 // The folder: tile_rROW_cCOLUMN.exr per tile, .vedute-manifest/ with the
 // records and job.json: {"kind": "poster", "width", "height", "tile",
-// "columns", "rows", "out", "key"}.
+// "columns", "rows", "out", "job_key"}.
 #pragma once
 
 #include "poster.hpp"

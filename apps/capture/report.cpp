@@ -63,7 +63,8 @@ json posterJson(const PosterRecord& p) {
             {"tiles_rendered", p.rendered}, {"tiles_skipped", p.skipped},
             {"shard", p.shard.empty() ? json(nullptr) : json(p.shard)},
             {"tiles_dir", p.tilesDir.empty() ? json(nullptr) : json(p.tilesDir)}, {"render_s", p.renderS},
-            {"peak_host_mib", p.peakHostMiB}, {"peak_gpu_mib", p.peakGpuMiB}, {"band_buffer_mib", p.bandMiB}};
+            {"peak_host_mib", p.peakHostMiB}, {"peak_gpu_mib", p.peakGpuMiB}, {"band_buffer_mib", p.bandMiB},
+            {"tile_buffers_mib", p.tileBuffersMiB}};
 }
 
 }  // namespace

@@ -25,6 +25,10 @@ struct PosterRecord {
     double peakHostMiB = 0;   // the process's high-water mark (VmHWM)
     double peakGpuMiB = 0;    // device memory allocated at most
     double bandMiB = 0;       // a scanline file's band of tiles (0 for tiled TIFF or EXR)
+    // The host memory the tiles need, the bound that does not grow with the
+    // poster's height: one tile's read-back (8 bytes a pixel), its floats
+    // (16) and file samples (at most 16), plus the band.
+    double tileBuffersMiB = 0;
 };
 
 // The capture as run: what was asked for and what it measured.

@@ -3,6 +3,7 @@
 #include "core/error.hpp"
 #include "image/image_io.hpp"
 #include "image/oiio_loader.hpp"
+#include "image/png_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -36,6 +37,16 @@ ImageStreamWriter::ImageStreamWriter(const std::string& path, uint32_t width, ui
     : path_(path), tmp_(temporaryBeside(path)), width_(width), height_(height), tile_(tileSize) {
     checkImageOutput(path);
     const std::string format = formatOf(path);
+    if (format == "PNG") {
+        png_ = std::make_unique<png::PngRowWriter>(tmp_, width, height, 3);
+        band_.resize(size_t(std::min(tile_, height_)) * width_ * 3);
+        if (png_->ok()) return;
+        const std::string why = png_->error();
+        png_.reset();
+        std::error_code ec;
+        fs::remove(tmp_, ec);
+        fail(why, 0);
+    }
     api_ = &oiioModule(path + ": cannot write " + format, kExitOutput);
     int fileType = VEDUTE_OIIO_UINT8;
     dataType_ = VEDUTE_OIIO_UINT8;
@@ -65,6 +76,7 @@ ImageStreamWriter::ImageStreamWriter(const std::string& path, uint32_t width, ui
 
 ImageStreamWriter::~ImageStreamWriter() {
     if (finished_) return;
+    png_.reset();
     char why[512] = {};
     int err = 0;
     if (out_) api_->closeWriter(out_, why, sizeof why, &err);
@@ -100,6 +112,10 @@ std::vector<uint8_t> ImageStreamWriter::samplesOf(const ImageRGBA& tile, uint32_
 }
 
 void ImageStreamWriter::writeRegion(uint32_t x0, uint32_t x1, uint32_t y0, uint32_t y1, const void* samples) {
+    if (png_) {
+        if (!png_->writeRows(static_cast<const uint8_t*>(samples), y1 - y0)) fail(png_->error(), 0);
+        return;
+    }
     char why[512] = {};
     int err = 0;
     if (!api_->writeRegion(out_, int(x0), int(x1), int(y0), int(y1), dataType_, samples, why, sizeof why, &err))
@@ -126,11 +142,15 @@ void ImageStreamWriter::writeTile(uint32_t column, uint32_t row, const ImageRGBA
 }
 
 void ImageStreamWriter::finish() {
-    char why[512] = {};
-    int err = 0;
-    VeduteOiioWriter* out = out_;
-    out_ = nullptr;
-    if (!api_->closeWriter(out, why, sizeof why, &err)) fail(why, err);
+    if (png_) {
+        if (!png_->finish()) fail(png_->error(), 0);
+    } else {
+        char why[512] = {};
+        int err = 0;
+        VeduteOiioWriter* out = out_;
+        out_ = nullptr;
+        if (!api_->closeWriter(out, why, sizeof why, &err)) fail(why, err);
+    }
     std::error_code ec;
     fs::rename(tmp_, path_, ec);
     if (ec) fail(ec.message(), 0);

@@ -6,7 +6,8 @@
 // 16-bit sRGB, EXR half-float linear RGBA. TIFF and EXR are stored tiled
 // (each tile goes to the file as it comes); PNG and JPEG are scanline
 // formats: one band of tiles (tile height x image width) is buffered and its
-// rows written once its last tile came. The file is written under a
+// rows written once its last tile came. PNG is written through libpng
+// (png::PngRowWriter), the others through the OpenImageIO module. The file is written under a
 // temporary name beside the output and renamed at finish(), so a failed or
 // interrupted poster leaves nothing half-written.
 #pragma once
@@ -15,6 +16,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -22,6 +24,8 @@ struct VeduteOiioWriter;
 struct VeduteOiioApi;
 
 namespace vedute::image {
+
+namespace png { class PngRowWriter; }
 
 class ImageStreamWriter {
 public:
@@ -52,6 +56,7 @@ private:
     std::string path_, tmp_;
     const VeduteOiioApi* api_ = nullptr;
     VeduteOiioWriter* out_ = nullptr;
+    std::unique_ptr<png::PngRowWriter> png_;  // PNG: libpng, not the module
     uint32_t width_, height_, tile_;
     int channels_ = 3, dataType_ = 0;
     size_t sampleBytes_ = 1;

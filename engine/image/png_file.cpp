@@ -221,6 +221,99 @@ bool PngReader::readRows(int y0, int y1, void* out) {
     return true;
 }
 
+namespace {
+
+void writeHeaderStep(void* p) {
+    auto* job = static_cast<WriteJob*>(p);
+    static const int kColourType[] = {PNG_COLOR_TYPE_GRAY, PNG_COLOR_TYPE_GRAY_ALPHA, PNG_COLOR_TYPE_RGB,
+                                      PNG_COLOR_TYPE_RGB_ALPHA};
+    png_set_IHDR(job->png, job->info, job->width, job->height, 8, kColourType[job->channels - 1], PNG_INTERLACE_NONE,
+                 PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+    png_set_sRGB_gAMA_and_cHRM(job->png, job->info, PNG_sRGB_INTENT_ABSOLUTE);  // as writePng8
+    png_write_info(job->png, job->info);
+}
+
+void writeRowsStep(void* p) {
+    auto* job = static_cast<WriteJob*>(p);  // height: the rows to write
+    const size_t stride = size_t(job->width) * size_t(job->channels);
+    for (uint32_t y = 0; y < job->height; ++y) png_write_row(job->png, job->pixels + size_t(y) * stride);
+}
+
+void writeEndStep(void* p) {
+    auto* job = static_cast<WriteJob*>(p);
+    png_write_end(job->png, job->info);
+}
+
+}  // namespace
+
+struct PngRowWriter::State {
+    FILE* file = nullptr;
+    png_structp png = nullptr;
+    png_infop info = nullptr;
+    char message[kMessageSize] = {};
+};
+
+PngRowWriter::PngRowWriter(const std::string& path, uint32_t width, uint32_t height, int channels)
+    : width_(width), height_(height), channels_(channels) {
+    if (channels < 1 || channels > 4) {
+        fail("PNG holds 1 to 4 channels, not " + std::to_string(channels));
+        return;
+    }
+    state_ = new State;
+    state_->file = std::fopen(path.c_str(), "wb");
+    if (!state_->file) {
+        fail(std::strerror(errno));
+        return;
+    }
+    state_->png = png_create_write_struct(PNG_LIBPNG_VER_STRING, state_->message, onError, onWarning);
+    if (state_->png) state_->info = png_create_info_struct(state_->png);
+    if (!state_->info) {
+        fail("out of memory");
+        return;
+    }
+    png_set_write_fn(state_->png, state_->file, writeToFile, flushFile);
+    WriteJob job{state_->png, state_->info, width, height, channels, nullptr};
+    if (!guarded(state_->png, writeHeaderStep, &job)) fail(state_->message);
+}
+
+PngRowWriter::~PngRowWriter() { release(); }
+
+void PngRowWriter::release() {
+    if (!state_) return;
+    if (state_->png) png_destroy_write_struct(&state_->png, state_->info ? &state_->info : nullptr);
+    if (state_->file) std::fclose(state_->file);
+    delete state_;
+    state_ = nullptr;
+}
+
+bool PngRowWriter::fail(const std::string& why) {
+    if (error_.empty()) error_ = why;
+    release();
+    return false;
+}
+
+bool PngRowWriter::writeRows(const uint8_t* rows, uint32_t count) {
+    if (!state_) return false;
+    if (written_ + count > height_) return fail("more rows than the image's " + std::to_string(height_));
+    WriteJob job{state_->png, state_->info, width_, count, channels_, rows};
+    if (!guarded(state_->png, writeRowsStep, &job)) return fail(state_->message);
+    written_ += count;
+    return true;
+}
+
+bool PngRowWriter::finish() {
+    if (!state_) return false;
+    if (written_ != height_) return fail(std::to_string(written_) + " of " + std::to_string(height_) + " rows written");
+    WriteJob job{state_->png, state_->info, width_, height_, channels_, nullptr};
+    if (!guarded(state_->png, writeEndStep, &job)) return fail(state_->message);
+    png_destroy_write_struct(&state_->png, &state_->info);
+    const int closeError = std::fclose(state_->file) != 0 ? errno : 0;
+    state_->file = nullptr;
+    release();
+    if (closeError) return fail(std::strerror(closeError));
+    return true;
+}
+
 std::string writePng8(const std::string& path, uint32_t width, uint32_t height, int channels, const uint8_t* pixels) {
     if (channels < 1 || channels > 4) return "PNG holds 1 to 4 channels, not " + std::to_string(channels);
     WriteState s;

@@ -66,4 +66,33 @@ private:
 // else the reason (the caller names the file).
 std::string writePng8(const std::string& path, uint32_t width, uint32_t height, int channels, const uint8_t* pixels);
 
+// The same written a few rows at a time (a poster's bands of tiles), so the
+// image is never whole in memory. ok() false and error() say why after a
+// failure; destroyed unfinished, the file is left incomplete for the caller
+// to remove (and libpng says nothing).
+class PngRowWriter {
+public:
+    PngRowWriter(const std::string& path, uint32_t width, uint32_t height, int channels);
+    ~PngRowWriter();
+    PngRowWriter(const PngRowWriter&) = delete;
+    PngRowWriter& operator=(const PngRowWriter&) = delete;
+
+    bool ok() const { return error_.empty(); }
+    const std::string& error() const { return error_; }
+    // `count` rows of width x channels bytes, following the rows written before.
+    bool writeRows(const uint8_t* rows, uint32_t count);
+    // After the last row: the file completed and closed.
+    bool finish();
+
+    struct State;  // libpng's structures and the file
+
+private:
+    bool fail(const std::string& why);
+    void release();
+    State* state_ = nullptr;
+    uint32_t width_, height_, written_ = 0;
+    int channels_;
+    std::string error_;
+};
+
 }  // namespace vedute::image::png
