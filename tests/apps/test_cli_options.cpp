@@ -199,7 +199,7 @@ std::pair<int, std::string> runApp(const char* exe, const std::string& args) {
 }
 
 TEST(CliOptions, CaptureAndBenchGiveTheSameErrors) {
-    for (const char* args : {"--width 0", "--height 99999", "--msaa 3", "--seed -1", "--lod 9", "--up x", "--up 0,0,0",
+    for (const char* args : {"--msaa 3", "--seed -1", "--lod 9", "--up x", "--up 0,0,0",
                              "--up nan,1,0",
                              "--edge-source pushed", "--edge-method lines", "--no-cull --cpu-cull", "--style nope",
                              "--fast-cull=1"}) {
@@ -211,6 +211,23 @@ TEST(CliOptions, CaptureAndBenchGiveTheSameErrors) {
         ASSERT_EQ(benchOut.rfind("vedute-bench: ", 0), 0u) << benchOut;
         EXPECT_EQ(captureOut.substr(16), benchOut.substr(14)) << args;
     }
+    // The image size: the same message, each app's own range (vedute-capture
+    // renders posters in tiles, vedute-bench whole frames).
+    for (const char* opt : {"width", "height"}) {
+        const std::string zero = std::string("--") + opt + " 0";
+        EXPECT_EQ(runApp(VEDUTE_CAPTURE_EXE, zero),
+                  std::make_pair(1, "vedute-capture: " + zero.substr(0, zero.size() - 2) +
+                                        ": must be a whole number between 1 and 1000000 (got 0)\n"));
+        EXPECT_EQ(runApp(VEDUTE_BENCH_EXE, zero),
+                  std::make_pair(1, "vedute-bench: " + zero.substr(0, zero.size() - 2) +
+                                        ": must be a whole number between 1 and 16384 (got 0)\n"));
+    }
+    EXPECT_EQ(runApp(VEDUTE_CAPTURE_EXE, "--height 1000001"),
+              std::make_pair(1, std::string("vedute-capture: --height: must be a whole number between 1 and 1000000 "
+                                            "(got 1000001)\n")));
+    EXPECT_EQ(runApp(VEDUTE_BENCH_EXE, "--height 99999"),
+              std::make_pair(1, std::string("vedute-bench: --height: must be a whole number between 1 and 16384 "
+                                            "(got 99999)\n")));
 }
 
 // The help lines of the shared options, option by option (defaults aside).
