@@ -1,5 +1,6 @@
 #include "assemble.hpp"
 
+#include "poster_tiles.hpp"
 #include "sequence_options.hpp"
 #include "video_encoder.hpp"
 
@@ -39,6 +40,7 @@ T field(const nlohmann::json& job, const char* name, const std::string& dir) {
 
 // Encodes a sharded sequence's frames once all of them are complete.
 int assembleSequence(const std::string& dir, const nlohmann::json& job, const std::string& out, bool quiet) {
+    if (out.empty()) throw Error("--assemble: a sequence needs --out FILE (a .mp4 or .webm video)", kExitUsage);
     if (!isVideoPath(out))
         throw Error("--out: --assemble of a sequence encodes a .mp4 or .webm video (got " + out + ")", kExitUsage);
     checkVideoOutput(out);
@@ -66,13 +68,18 @@ int assembleSequence(const std::string& dir, const nlohmann::json& job, const st
 
 int assemble(const std::string& dir, const std::string& out, bool quiet) {
     nlohmann::json job;
+    const std::string jobText = cli::WorkManifest::readJob(dir);
     try {
-        job = nlohmann::json::parse(cli::WorkManifest::readJob(dir));
+        job = nlohmann::json::parse(jobText);
     } catch (const nlohmann::json::exception&) {
         throw Error(dir + ": " + cli::WorkManifest::manifestFolder(dir) + "/job.json: not JSON", kExitUsage);
     }
     const auto kind = job.is_object() ? job.value("kind", std::string()) : std::string();
     if (kind == "sequence") return assembleSequence(dir, job, out, quiet);
+    if (kind == "poster") {
+        assemblePoster(dir, jobText, out, quiet);  // out empty: the poster's own --out
+        return 0;
+    }
     throw Error(dir + ": job.json: /kind: unknown job kind '" + kind + "'", kExitUsage);
 }
 

@@ -8,7 +8,8 @@
 
 namespace vedute::capture {
 
-// Throws vedute::Error (one line) when DIR holds no job, an item of the job
+// out: a sequence's video (required); a poster's image (empty: the
+// poster's own --out). Throws vedute::Error (one line) when DIR holds no job, an item of the job
 // is missing or incomplete (naming them), or the output cannot be written.
 int assemble(const std::string& dir, const std::string& out, bool quiet);
 

@@ -67,7 +67,7 @@ std::string jobKeyOf(int argc, const char* const* argv, const std::set<std::stri
 const std::set<std::string>& outputOnlyOptions() {
     static const std::set<std::string> names = {"out",      "quiet",  "shard",         "shard-count", "frames",
                                                 "stats",    "device", "validate",      "export",      "assemble",
-                                                "list-devices", "device-memory"};
+                                                "list-devices", "device-memory", "tiles-dir"};
     return names;
 }
 

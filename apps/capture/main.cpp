@@ -1,8 +1,13 @@
 // vedute-capture: renders a city offscreen and writes the frame to an image
-// file (PNG, JPEG, TIFF or EXR, by extension), or a camera path's frames to
-// numbered images or a video (sequence.hpp), sharded across processes.
+// file (PNG, JPEG, TIFF or EXR, by extension); images larger than a tile as
+// posters, tile by tile (poster.hpp); a camera path's frames to numbered
+// images or a video (sequence.hpp); posters and sequences sharded across
+// processes and assembled (assemble.hpp).
 #include "assemble.hpp"
 #include "job_key.hpp"
+#include "poster.hpp"
+#include "poster_options.hpp"
+#include "poster_tiles.hpp"
 #include "report.hpp"
 #include "sequence.hpp"
 
@@ -25,6 +30,7 @@
 #include "render/scene_buffers.hpp"
 #include "vk/context.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <optional>
@@ -40,6 +46,7 @@ struct Options {
     cli::RenderSwitches switches;
     cli::DeviceOptions device;
     render::Style style;
+    capture::PosterOptions poster;
     std::string out, exportPath, statsPath;
     int frames = 1;
     std::optional<capture::SequenceOptions> sequence;  // --camera-path
@@ -62,14 +69,16 @@ cli::Parser makeParser() {
     cli::addCameraOptions(p);
     p.section("Image");
     p.option("out", "FILE", "vedute.png", "output image: .png, .jpg, .tif or .exr");
-    cli::addImageOptions(p, {1920, 1080, 4});
+    cli::addImageOptions(p, {1920, 1080, 4}, capture::kMaxImageSide);
     cli::addStyleOption(p);
     p.option("frames", "N", "1", "render N timed frames and report the median; with N > 1 one extra warm-up\n"
              "                            frame (shader compilation, first-touch costs) is rendered first (1..1000);\n"
              "                            with --camera-path a range A:B: frames A to B, B not included (from 0)");
     p.option("stats", "FILE", "", "write frame statistics as JSON to FILE");
     p.section("Sequences and shards");
-    capture::addSequenceOptions(p);
+    capture::addSequenceOptions(p);  // first: its --shard and --assemble serve posters too
+    p.section("Posters (images larger than the device renders at once)");
+    capture::addPosterOptions(p);
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -90,9 +99,18 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     Options o;
     o.device = cli::readDeviceOptions(args);
     o.city = cli::readCityOptions(args);
-    o.image = cli::readImageOptions(args);
     const bool sequence = args.given("camera-path");
-    if (!sequence) o.frames = int(args.integer("frames", 1, 1000));
+    // A sequence's frames are single renders: the device's size limit.
+    o.image = sequence ? cli::readImageOptions(args) : cli::readImageOptions(args, capture::kMaxImageSide);
+    if (sequence && (args.given("tile") || args.given("paper") || args.given("tiles-dir")))
+        throw Error("--camera-path: a sequence's frames are not posters: not with --tile, --paper or --tiles-dir",
+                    kExitUsage);
+    if (!sequence) {
+        o.poster = capture::readPosterOptions(args, o.image.width, o.image.height);
+        o.frames = int(args.integer("frames", 1, 1000));
+        if (o.frames > 1 && (o.poster.tile || o.poster.paper))
+            throw Error("--frames: a poster renders each tile once: not with --tile or --paper");
+    }
     o.camera = cli::readCameraOptions(args);
     o.out = args.str("out");
     if (!sequence) image::checkImageOutput(o.out);
@@ -167,14 +185,41 @@ capture::CaptureRecord recordOf(const Options& o) {
     return r;
 }
 
+// Whether the image is rendered as a poster, in tiles of `tile` px.
+bool isPoster(const Options& o, uint32_t tile) {
+    return o.poster.tile || o.poster.paper || o.poster.sharded || std::max(o.image.width, o.image.height) > tile;
+}
+
+// Into --out, or a shard's tiles into the tile folder (jobKey: posterJobKey).
+void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const render::Camera& cam, const Options& o,
+                    uint32_t tile, const std::string& jobKey, capture::CaptureRecord& r) {
+    if (o.frames > 1)
+        throw Error("--frames: a poster renders each tile once: not with an image larger than a tile (" +
+                    std::to_string(tile) + " px)");
+    // The default tile no larger than the image needs (a small --paper).
+    const uint32_t side = std::max(o.image.width, o.image.height);
+    if (!o.poster.tile) tile = std::min(tile, (side + 15) / 16 * 16);
+    const capture::PosterJob job{scene, cam, o.style, o.switches, o.image.msaa,
+                                 {o.image.width, o.image.height, tile}, o.device.quiet};
+    std::unique_ptr<capture::TileSink> sink;
+    if (o.poster.sharded) {
+        capture::PosterRecord& p = r.poster.emplace();
+        p.shard = o.poster.shard.name();
+        p.tilesDir = o.poster.tilesDir.empty() ? capture::defaultTilesDir(o.out) : o.poster.tilesDir;
+        sink = capture::shardSink(p.tilesDir, job.grid, o.poster.shard, jobKey, o.out);
+    } else {
+        sink = capture::streamSink(o.out, job.grid);
+    }
+    capture::renderPoster(ctx, job, *sink, r);
+}
+
 int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
     if (cli::readDeviceOptions(args).listDevices) return cli::listDevices();
-    if (args.given("assemble")) {
-        if (!args.given("out")) throw Error("--assemble: needs --out FILE (a .mp4 or .webm video)", kExitUsage);
-        return capture::assemble(args.str("assemble"), args.str("out"), cli::readDeviceOptions(args).quiet);
-    }
+    if (args.given("assemble"))
+        return capture::assemble(args.str("assemble"), args.given("out") ? args.str("out") : "",
+                                 cli::readDeviceOptions(args).quiet);
     const Options o = readOptions(args, argc, argv);
     if (o.sequence && o.exportPath.empty()) {
         if (const auto done = capture::alreadyComplete(*o.sequence, o.jobKey)) {
@@ -184,16 +229,22 @@ int captureMain(int argc, char** argv) {
     }
 
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
-    if (!o.exportPath.empty()) exportScene(o.exportPath, scene, o.implicitTiling);
-
     vk::Context ctx(cli::contextOptions(o.device));
+    // A tile beyond the device is an error before anything is written.
+    const uint32_t tile =
+        o.sequence ? 0 : capture::tileSizeFor(o.poster, ctx.properties().limits.maxImageDimension2D, ctx.deviceName());
+    if (!o.exportPath.empty()) exportScene(o.exportPath, scene, o.implicitTiling);
     capture::CaptureRecord r = recordOf(o);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto buffers = cli::makeSceneBuffers(ctx, scene.mesh, {o.switches}, render::usesCoarseForms(o.style.geometryLod));
+    const auto buffers =
+        cli::makeSceneBuffers(ctx, scene.mesh, {o.switches}, render::usesCoarseForms(o.style.geometryLod));
     r.uploadS = cli::secondsSince(t0);
     if (o.sequence) return runSequence(ctx, *buffers, scene, o);
     const render::Camera cam = cli::makeCamera(o.camera, scene.framing, o.image.aspect());
-    renderFrames(ctx, *buffers, cam, o, r);
+    if (isPoster(o, tile))
+        renderPosterTo(ctx, *buffers, cam, o, tile, capture::posterJobKey(argc, argv, cam), r);
+    else
+        renderFrames(ctx, *buffers, cam, o, r);
     checkValidation(ctx);
 
     if (!o.statsPath.empty()) capture::writeStats(o.statsPath, capture::statsJson(r, scene, ctx));

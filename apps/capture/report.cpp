@@ -59,6 +59,15 @@ json frameJson(const render::FrameStats& s) {
             {"tiles_selected", s.cull.tilesSelected}, {"tiles", s.cull.tiles}};
 }
 
+json posterJson(const PosterRecord& p) {
+    return {{"tile", p.tile}, {"columns", p.columns}, {"rows", p.rows}, {"tiles", p.tiles},
+            {"tiles_rendered", p.rendered}, {"tiles_skipped", p.skipped},
+            {"shard", p.shard.empty() ? json(nullptr) : json(p.shard)},
+            {"tiles_dir", p.tilesDir.empty() ? json(nullptr) : json(p.tilesDir)}, {"render_s", p.renderS},
+            {"peak_host_mib", p.peakHostMiB}, {"peak_gpu_mib", p.peakGpuMiB}, {"band_buffer_mib", p.bandMiB},
+            {"tile_buffers_mib", p.tileBuffersMiB}};
+}
+
 }  // namespace
 
 json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
@@ -78,6 +87,7 @@ json statsJson(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::
     for (const auto& s : r.frames) frames.push_back(frameJson(s));
     j["frames"] = frames;
     j["median"] = {{"gpu_ms", r.median.gpuMs}, {"wall_ms", r.median.wallMs}, {"passes_ms", passesJson(r.median)}};
+    if (r.poster) j["poster"] = posterJson(*r.poster);
     return j;
 }
 
@@ -121,14 +131,26 @@ void printFrameLines(const CaptureRecord& r, const cli::LoadedScene& scene) {
         std::printf("tiles: %u selected of %u (screen-space error)\n", m.cull.tilesSelected, m.cull.tiles);
 }
 
+void printPosterLine(const PosterRecord& p) {
+    std::printf("poster: %llu tiles of %u px (%u x %u)%s%s: %llu rendered, %llu skipped, in %.1f s; peak memory: "
+                "host %.0f MiB, GPU %.0f MiB%s\n",
+                (unsigned long long)p.tiles, p.tile, p.columns, p.rows, p.shard.empty() ? "" : ", shard ",
+                p.shard.c_str(), (unsigned long long)p.rendered, (unsigned long long)p.skipped, p.renderS,
+                p.peakHostMiB, p.peakGpuMiB,
+                p.bandMiB > 0 ? (", a band of tiles " + std::to_string(int(p.bandMiB + 0.5)) + " MiB").c_str() : "");
+}
+
 }  // namespace
 
 void printSummary(const CaptureRecord& r, const cli::LoadedScene& scene, const vk::Context& ctx) {
-    std::printf("wrote %s (%ux%u, %zu %s, style %s, %s camera)\n", r.out.c_str(), r.width, r.height,
-                size_t(scene.objects), scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
+    const bool shard = r.poster && !r.poster->shard.empty();  // tiles into a folder, for --assemble
+    std::printf("wrote %s%s (%ux%u, %zu %s, style %s, %s camera)\n", shard ? "the tiles of " : "",
+                shard ? r.poster->tilesDir.c_str() : r.out.c_str(), r.width, r.height, size_t(scene.objects),
+                scene.isModel ? "objects" : "buildings", r.style.c_str(), r.cameraShown.c_str());
     if (!r.exportPath.empty()) std::printf("exported %s\n", r.exportPath.c_str());
     std::printf("device: %s\n", ctx.describe().c_str());
-    printFrameLines(r, scene);
+    if (!r.frames.empty()) printFrameLines(r, scene);
+    if (r.poster) printPosterLine(*r.poster);
     if (!scene.isModel)
         std::printf("city: generated in %.3f s, meshed in %.3f s, uploaded in %.3f s\n", scene.generateS, scene.meshS,
                     r.uploadS);

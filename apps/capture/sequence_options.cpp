@@ -126,10 +126,12 @@ void addSequenceOptions(cli::Parser& p) {
     p.option("camera-path", "FILE", "", "render a sequence: every frame of this camera path (README \"Camera path files\")\n"
              "                            to numbered images (--out frames/city_%05d.png) or a video (--out city.mp4, .webm)");
     p.option("fps", "N", "30", "frames per second of the path's time (1..240)");
-    p.option("shard", "I/N", "", "render only shard I (from 0) of N: frames I, I+N, I+2N, ... (default: from\n"
-             "                            SLURM_ARRAY_TASK_ID/_COUNT or JOB_COMPLETION_INDEX with --shard-count, else all)");
+    p.option("shard", "I/N", "", "render only shard I (from 0) of N: a sequence's frames or a poster's tiles I, I+N,\n"
+             "                            I+2N, ... (default: from SLURM_ARRAY_TASK_ID/_COUNT or JOB_COMPLETION_INDEX\n"
+             "                            with --shard-count, else all)");
     p.option("shard-count", "N", "", "the number of shards of a Kubernetes Indexed Job (its completions)");
-    p.option("assemble", "DIR", "", "encode the frames a sharded sequence wrote to DIR into --out (.mp4, .webm)");
+    p.option("assemble", "DIR", "", "finish the sharded job in DIR: encode a sequence's frames into --out (.mp4,\n"
+             "                            .webm), or stitch a poster's tiles into one image (--out, default: the poster's)");
 }
 
 namespace {
