@@ -108,8 +108,11 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     if (!sequence) {
         o.poster = capture::readPosterOptions(args, o.image.width, o.image.height);
         o.frames = int(args.integer("frames", 1, 1000));
-        if (o.frames > 1 && (o.poster.tile || o.poster.paper))
-            throw Error("--frames: a poster renders each tile once: not with --tile or --paper");
+        const bool poster = o.poster.tile || o.poster.paper || o.poster.sharded ||
+                            std::max(o.image.width, o.image.height) > capture::kDefaultTile;
+        if (o.frames > 1 && poster)
+            throw Error("--frames: a poster renders each tile once: not with --tile, --paper, --shard or an image "
+                        "larger than " + std::to_string(capture::kDefaultTile) + " px");
     }
     o.camera = cli::readCameraOptions(args);
     o.out = args.str("out");
@@ -154,6 +157,15 @@ void exportScene(const std::string& path, const cli::LoadedScene& scene, bool im
         models::writeTileset(path, scene.mesh, scene.origin, scene.geoFrame, scene.objectNames, opts);
     else
         models::writeGltf(path, scene.mesh, scene.origin, scene.objectNames);
+}
+
+// A sequence's frames are rendered whole: no larger than the device's images.
+void checkFrameSize(const cli::ImageOptions& image, const vk::Context& ctx) {
+    const uint32_t deviceMax = ctx.properties().limits.maxImageDimension2D;
+    if (std::max(image.width, image.height) > deviceMax)
+        throw Error("--width/--height: a sequence's frames are at most " + std::to_string(deviceMax) + " px a side on " +
+                        ctx.deviceName() + " (posters are tiled; sequences are not)",
+                    kExitUsage);
 }
 
 void checkValidation(const vk::Context& ctx) {
@@ -233,7 +245,11 @@ int captureMain(int argc, char** argv) {
     // A tile beyond the device is an error before anything is written.
     const uint32_t tile =
         o.sequence ? 0 : capture::tileSizeFor(o.poster, ctx.properties().limits.maxImageDimension2D, ctx.deviceName());
-    if (!o.exportPath.empty()) exportScene(o.exportPath, scene, o.implicitTiling);
+    if (o.sequence) checkFrameSize(o.image, ctx);
+    // Shards of one job export the same scene: the first one writes it, so
+    // shards never write one file at once.
+    const cli::Shard shard = o.sequence ? o.sequence->shard : o.poster.sharded ? o.poster.shard : cli::Shard{};
+    if (!o.exportPath.empty() && shard.index == 0) exportScene(o.exportPath, scene, o.implicitTiling);
     capture::CaptureRecord r = recordOf(o);
     const auto t0 = std::chrono::steady_clock::now();
     const auto buffers =

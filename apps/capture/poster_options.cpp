@@ -73,11 +73,18 @@ PosterOptions readPosterOptions(const cli::Parser& p, uint32_t& width, uint32_t&
     }
     o.tilesDir = p.str("tiles-dir");
     o.shard = cli::shardFrom(p.str("shard"), p.str("shard-count"));
-    o.sharded = p.given("shard") || !o.tilesDir.empty() || o.shard.count > 1;
+    // A scheduler's index alone shards only what is a poster anyway: a
+    // screen-sized still in a Slurm array (a sweep of seeds or styles) is
+    // each task's own image, not a share of one.
+    auto sharded = [&] {
+        const bool poster = o.tile || o.paper || std::max(width, height) > kDefaultTile;
+        return p.given("shard") || !o.tilesDir.empty() || (o.shard.count > 1 && poster);
+    };
     const bool paper = !p.str("paper").empty();
     if (!paper) {
         if (p.given("dpi")) throw Error("--dpi: only with --paper");
         if (p.isSet("landscape")) throw Error("--landscape: only with --paper");
+        o.sharded = sharded();
         return o;
     }
     if (p.given("width") || p.given("height")) throw Error("--paper: gives the image size: not with --width or --height");
@@ -87,6 +94,7 @@ PosterOptions readPosterOptions(const cli::Parser& p, uint32_t& width, uint32_t&
     width = px.width;
     height = px.height;
     o.paper = true;
+    o.sharded = sharded();
     return o;
 }
 

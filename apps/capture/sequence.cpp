@@ -10,6 +10,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -105,11 +106,36 @@ void renderVideo(vk::Context& ctx, const render::SceneBuffers& scene, const Fram
     });
 }
 
+// Runs of one job with different --frames (a split by hand: 0:100 on one
+// machine, 100:200 on another) share the folder's job.json: it keeps the
+// union of their ranges, so --assemble encodes every one of them (and names
+// the frames of a gap). Runs that start at the same moment can still each
+// write only their own range; --assemble then names nothing missing but
+// encodes the last one's: rerun either, or split with --shard.
+nlohmann::json jobWithEarlierRanges(const std::string& folder, nlohmann::json job) {
+    nlohmann::json earlier;
+    try {
+        earlier = nlohmann::json::parse(cli::WorkManifest::readJob(folder));
+    } catch (const std::exception&) {
+        return job;  // none yet, or unreadable: this run's alone
+    }
+    if (!earlier.is_object() || earlier.value("job_key", std::string()) != job["job_key"].get<std::string>() ||
+        earlier.value("pattern", std::string()) != job["pattern"].get<std::string>() ||
+        !earlier.contains("first") || !earlier.contains("end") || !earlier["first"].is_number_integer() ||
+        !earlier["end"].is_number_integer())
+        return job;
+    job["first"] = std::min(job["first"].get<int64_t>(), earlier["first"].get<int64_t>());
+    job["end"] = std::max(job["end"].get<int64_t>(), earlier["end"].get<int64_t>());
+    return job;
+}
+
 void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
                   const SequenceOptions& s, const std::string& jobKey, SequenceResult& r) {
     cli::WorkManifest manifest(s.folder(), jobKey);
     r.cleaned = manifest.cleanStaleTemporaries();
-    manifest.writeJob(sequenceJob(s, setup.image.width, setup.image.height, jobKey).dump(2) + "\n");
+    manifest.writeJob(jobWithEarlierRanges(s.folder(), sequenceJob(s, setup.image.width, setup.image.height, jobKey))
+                          .dump(2) +
+                      "\n");
     const int64_t killAfter = killAfterFrames();
     SequenceProgress progress(r.owned, s.shard, !setup.quiet);
     std::unique_ptr<Drawing> d;  // made at the first frame to render: a finished shard makes none

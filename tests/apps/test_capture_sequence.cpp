@@ -260,4 +260,21 @@ TEST(CaptureSequence, EncodesMp4DirectlyAndAssemblesShardedFrames) {
     EXPECT_EQ(hiddenFiles(dir / ""), 0);
 }
 
+// A sequence split by hand (--frames 0:5 here, 5:12 later, into one
+// folder): --assemble encodes the union of the runs' ranges, not only the
+// last run's.
+TEST(CaptureSequence, RangesSplitByHandAssembleTogether) {
+    if (!haveFfmpeg()) GTEST_SKIP() << "ffmpeg/ffprobe not installed: no video test";
+    TempDir dir("vedute_seq_");
+    const std::string path = writePath(dir);
+    const std::string frames = kCity + " --camera-path " + path + " --out " + (dir / "frames/f_%03d.png");
+    for (const char* range : {"5:12", "0:5"}) {
+        const CliResult r = capture(frames + " --frames " + range);
+        ASSERT_EQ(r.exitCode, 0) << range << ": " << r.output;
+    }
+    const CliResult r = capture("--assemble " + (dir / "frames") + " --out " + (dir / "all.mp4"));
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_EQ(videoFrames(dir / "all.mp4"), kFrames);
+}
+
 }  // namespace

@@ -189,4 +189,31 @@ TEST(PosterCli, PaperSizesAtTheirDpi) {
     EXPECT_EQ(img.height, 207u);
 }
 
+// A screen-sized still in a Slurm array (a sweep of seeds) is each task's
+// own image: the scheduler's index shards only posters. Given --shard, a
+// still is a one-tile poster whose tile shard 0 owns; the other shards write
+// no tile and no --export (shard 0 writes it).
+TEST(PosterCli, AStillInASlurmArrayIsItsOwnImageAndOnlyShardZeroExports) {
+    TempDir dir("vedute_poster_");
+    const std::string out = dir / "still.png";
+    CliResult r = vedute::test::runCommand("SLURM_ARRAY_TASK_ID=2 SLURM_ARRAY_TASK_COUNT=3 " +
+                                           std::string(VEDUTE_CAPTURE_EXE) + " " + kCity +
+                                           "--width 160 --height 90 --out " + out);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(out)) << "the task's own still";
+    EXPECT_FALSE(fs::exists(out + ".tiles"));
+    const std::string exported = dir / "city.glb";
+    r = capture(kCity + "--width 160 --height 90 --out " + (dir / "p.png") + " --shard 1/2 --export " + exported);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_FALSE(fs::exists(exported)) << "shard 1 leaves the export to shard 0";
+    r = capture(kCity + "--width 160 --height 90 --out " + (dir / "p.png") + " --shard 0/2 --export " + exported);
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    EXPECT_TRUE(fs::exists(exported));
+    // Timed frames are for stills: a sharded poster is refused before any work.
+    r = capture(kCity + "--width 160 --height 90 --out " + (dir / "q.png") + " --shard 0/2 --frames 3");
+    EXPECT_NE(r.exitCode, 0);
+    EXPECT_NE(r.output.find("--frames: a poster renders each tile once"), std::string::npos) << r.output;
+    EXPECT_FALSE(fs::exists(dir / "q.png.tiles"));
+}
+
 }  // namespace
