@@ -58,8 +58,13 @@ std::string jobKeyOf(int argc, const char* const* argv, const std::set<std::stri
         // A camera path or style file counts by its bytes, not by how its name
         // is spelled (shards may name it relative to other folders).
         const bool byContents = name == "camera-path" || (name == "style" && fileFacts(value, true) != "missing");
-        key += " --" + name + " " + (byContents ? fileFacts(value, true) : value);
-        if (name == "model") key += " [" + fileFacts(value, false) + "]";
+        // A model by its file name, size and time (hashing a city is slow):
+        // spelled relative or absolute, or copied with its time kept (rsync,
+        // cp -p) to each node, it is the same model.
+        if (name == "model")
+            key += " --model " + std::filesystem::path(value).filename().string() + " [" + fileFacts(value, false) + "]";
+        else
+            key += " --" + name + " " + (byContents ? fileFacts(value, true) : value);
     }
     return key;
 }

@@ -16,8 +16,8 @@ namespace vedute::capture {
 // order does not matter; "--a=b" as "--a b"), less those in `ignored`
 // (names without "--": where the output goes, how many shards, what is
 // printed), plus what the files named by --camera-path, --style and
-// --model hold: the camera path's and a style file's bytes hashed, a
-// model's size and modification time (hashing a city model on every shard
+// --model hold: the camera path's and a style file's bytes hashed, a model's
+// file name (not its folder), size and modification time (hashing a city model on every shard
 // start would cost seconds).
 std::string jobKeyOf(int argc, const char* const* argv, const std::set<std::string>& ignored);
 
