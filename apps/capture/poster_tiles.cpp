@@ -12,9 +12,7 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <cstring>
 #include <filesystem>
-#include <set>
 #include <vector>
 
 namespace vedute::capture {

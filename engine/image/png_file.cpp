@@ -17,12 +17,16 @@ constexpr size_t kMessageSize = 256;
 
 }  // namespace
 
-struct PngReader::State {
+// What a libpng read or write holds: the file, libpng's structs and the
+// error buffer its error handler writes to.
+struct PngHandles {
     FILE* file = nullptr;
     png_structp png = nullptr;
     png_infop info = nullptr;
     char message[kMessageSize] = {};
 };
+
+struct PngReader::State : PngHandles {};
 
 namespace {
 
@@ -246,12 +250,7 @@ void writeEndStep(void* p) {
 
 }  // namespace
 
-struct PngRowWriter::State {
-    FILE* file = nullptr;
-    png_structp png = nullptr;
-    png_infop info = nullptr;
-    char message[kMessageSize] = {};
-};
+struct PngRowWriter::State : PngHandles {};
 
 PngRowWriter::PngRowWriter(const std::string& path, uint32_t width, uint32_t height, int channels)
     : width_(width), height_(height), channels_(channels) {
