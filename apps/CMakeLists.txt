@@ -1,7 +1,8 @@
 add_library(vedute_cli STATIC common/cli.cpp common/app_options.cpp common/camera_options.cpp
                               common/render_switches.cpp common/scene_source.cpp
                               common/frame_output.cpp common/export_facts.cpp)
-target_sources(vedute_cli PRIVATE common/shard.cpp common/work_manifest.cpp)  # sharded, resumable jobs
+target_sources(vedute_cli PRIVATE common/shard.cpp common/work_manifest.cpp)
+target_sources(vedute_cli PRIVATE common/stream_options.cpp)  # --stream and its budgets  # sharded, resumable jobs
 target_include_directories(vedute_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(vedute_cli PUBLIC vedute_baselines vedute_engine PRIVATE vedute_warnings)
 
@@ -30,6 +31,7 @@ target_link_libraries(vedute-bench PRIVATE vedute_cli vedute_engine nlohmann_jso
 add_dependencies(vedute-bench vedute_git_revision)
 target_include_directories(vedute-bench PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)
 target_sources(vedute-bench PRIVATE bench/device_probes.cpp)  # --calibrate's minimal-shader probes
+target_sources(vedute-bench PRIVATE bench/stream_bench.cpp)  # --stream: a tileset streamed along the workload
 install(TARGETS vedute-bench)
 
 # The interactive viewer: the only app with a window (GLFW); capture and

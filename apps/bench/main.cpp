@@ -10,6 +10,7 @@
 #include "plot_svg.hpp"
 #include "report.hpp"
 #include "soak.hpp"
+#include "stream_bench.hpp"
 #include "sweep.hpp"
 #include "workload.hpp"
 #include "git_revision.hpp"  // generated at build time (cmake/GitRevision.cmake)
@@ -156,6 +157,26 @@ int soakMain(vk::Context& ctx, const Options& o, VkSampleCountFlagBits samples, 
     return 0;
 }
 
+// --stream: the report's stream object (runs empty).
+int streamMain(vk::Context& ctx, const Options& o, VkSampleCountFlagBits samples, json report) {
+    report["stream"] = bench::runStreamBench(ctx, o, samples);
+    checkValidation(ctx);
+    report["runs"] = json::array();
+    report["scaling"] = nullptr;
+    if (!o.jsonPath.empty()) bench::writeText(o.jsonPath, report.dump(2) + "\n");
+    else std::printf("%s\n", report.dump(2).c_str());
+    const json& s = report["stream"];
+    if (!o.device.quiet)
+        std::fprintf(stderr,
+                     "vedute-bench: streamed %d frames: median %.1f ms, max %.1f ms; first complete frame after %.2f s; "
+                     "%.1f tiles placed/s; %d frames waited; GPU peak %.1f of %.1f MiB\n",
+                     s["frames"].get<int>(), s["median_wall_ms"].get<double>(), s["max_wall_ms"].get<double>(),
+                     s["first_complete_ms"].get<double>() * 1e-3, s["tiles_placed_per_s"].get<double>(),
+                     s["frames_waited"].get<int>(), s["gpu_bytes_peak"].get<double>() / 1048576.0,
+                     s["gpu_budget_bytes"].get<double>() / 1048576.0);
+    return 0;
+}
+
 // --cluster-cones: what a back-facing cluster test could save on this
 // scene (the cull pass has none: BENCHMARKS.md says why).
 int coneSurveyMain(const Options& o) {
@@ -186,6 +207,7 @@ int benchMain(int argc, char** argv) {
     checkDeviceCanDraw(ctx, o);
     json report = reportHead(ctx, o, samples);
     if (o.soakFrames > 0) return soakMain(ctx, o, samples, std::move(report));
+    if (o.stream.enabled) return streamMain(ctx, o, samples, std::move(report));
     std::optional<bench::Calibration> calibration;
     if (o.calibrate) {
         calibration = calibrate(ctx, o, samples);

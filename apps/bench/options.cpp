@@ -104,6 +104,8 @@ cli::Parser makeParser() {
                             "                            cut parts, the first --sizes city's objects) and the share of triangles\n"
                             "                            a back-facing cone test would cull from street level and from above;\n"
                             "                            prints JSON, needs no device");
+    p.section("Streaming (instead of the sweep: the --model tileset along the workload)");
+    cli::addStreamOptions(p);
     p.section("Culling and edges (the engine's run; --compare adds baselines)");
     cli::addRenderSwitches(p);
     p.section("Output");
@@ -173,6 +175,15 @@ void readSoak(const cli::Parser& p, Options& o) {
         if (p.given(other)) throw Error(std::string("--") + other + ": cannot be combined with --soak");
 }
 
+// --stream: one tileset, the engine's switches, no sweep of sizes.
+void readStream(const cli::Parser& p, Options& o) {
+    o.stream = cli::readStreamOptions(p, o.city.model);
+    if (!o.stream.enabled) return;
+    for (const char* other : {"compare", "calibrate", "soak", "images", "plot", "csv"})
+        if (p.given(other)) throw Error(std::string("--") + other + ": cannot be combined with --stream");
+    if (o.switches.cull != cli::CullMode::GpuDriven) throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)");
+}
+
 }  // namespace
 
 Options readOptions(const cli::Parser& p) {
@@ -190,6 +201,7 @@ Options readOptions(const cli::Parser& p) {
     o.calibrateBoxes = uint32_t(p.integer("calibrate-boxes", 1, 4000000));
     o.tty = ::isatty(2) != 0;
     o.switches = cli::readRenderSwitches(p);
+    readStream(p, o);
     o.baselines = parseBaselines(p.str("compare"));
     for (const cli::RenderSwitches& s : everyRunsSwitches(o)) cli::checkStrokePath(s.strokePath, o.image.msaa);
     readImageDir(p, o);

@@ -9,6 +9,7 @@
 #include "common/app_options.hpp"
 #include "common/cli.hpp"
 #include "common/render_switches.hpp"
+#include "common/stream_options.hpp"
 
 #include "render/camera_path.hpp"
 #include "render/style.hpp"
@@ -38,6 +39,7 @@ struct Options {
     render::Style style;
     std::string imageDir, jsonPath, csvPath, plotPath;
     bool tty = false;  // stderr is a terminal: a progress line rewritten in place
+    cli::StreamOptions stream;  // --stream: the tileset streamed along the workload (stream_bench.hpp) instead of the sweep
     uint64_t soakFrames = 0;  // --soak N: one scene, N frames, memory checked (soak.hpp); 0: the sweep
     std::vector<render::Style> soakStyles;  // --soak-styles, loaded; empty: --style, then every other preset
 };

@@ -18,16 +18,19 @@
 #include "common/frame_output.hpp"
 #include "common/render_switches.hpp"
 #include "common/scene_source.hpp"
+#include "common/stream_options.hpp"
 
 #include "core/error.hpp"
 #include "models/gltf_export.hpp"
 #include "models/tileset_export.hpp"
+#include "models/tileset_stream.hpp"
 #include "image/image_io.hpp"
 #include "render/camera.hpp"
 #include "render/geometry_lod.hpp"
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+#include "stream/tile_streamer.hpp"
 #include "vk/context.hpp"
 
 #include <algorithm>
@@ -52,6 +55,7 @@ struct Options {
     std::optional<capture::SequenceOptions> sequence;  // --camera-path
     std::string jobKey;                                 // a sequence's (job_key.hpp)
     bool implicitTiling = false;                        // --export-tiling implicit
+    cli::StreamOptions stream;                          // --stream: a tileset streamed, settled, then rendered
 };
 
 cli::Parser makeParser() {
@@ -79,6 +83,8 @@ cli::Parser makeParser() {
     capture::addSequenceOptions(p);  // first: its --shard and --assemble serve posters too
     p.section("Posters (images larger than the device renders at once)");
     capture::addPosterOptions(p);
+    p.section("Streaming (a tileset larger than memory)");
+    cli::addStreamOptions(p);
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.section("Device");
@@ -125,6 +131,12 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     o.implicitTiling = tiling == "implicit";
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
+    o.stream = cli::readStreamOptions(args, o.city.model);
+    if (o.stream.enabled && (sequence || args.given("tile") || args.given("paper") || args.given("shard") ||
+                             !o.exportPath.empty() || std::max(o.image.width, o.image.height) > capture::kDefaultTile))
+        throw Error("--stream: stills only for now (not with --camera-path, posters, --shard or --export)", kExitUsage);
+    if (o.stream.enabled && o.switches.cull != cli::CullMode::GpuDriven)
+        throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)", kExitUsage);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
     o.style = cli::readStyle(args);
     if (sequence) {  // last: it makes the frames' folder
@@ -225,6 +237,40 @@ void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const r
     capture::renderPoster(ctx, job, *sink, r);
 }
 
+// --stream: the tileset's tiles this view wants streamed in within the
+// budgets (coarser ones where the GPU budget holds no more), then the frames.
+int captureStreamed(const Options& o) {
+    const auto t0 = std::chrono::steady_clock::now();
+    vk::Context ctx(cli::contextOptions(o.device));
+    stream::TileStreamer streamer(ctx, models::openStreamedTileset(o.city.model, {}), o.stream.budgets, {});
+    const models::StreamedTileset& ts = streamer.tileset();
+    const render::Camera cam =
+        cli::makeCamera(o.camera, render::framingOfBox(ts.boundsMin, ts.boundsMax), o.image.aspect());
+    const VkSampleCountFlagBits samples = render::supportedSamples(ctx, o.image.msaa);
+    render::OffscreenTarget target(ctx, o.image.width, o.image.height, samples);
+    render::Renderer renderer(ctx, target.formats());
+    cli::configure(renderer, o.switches);
+    const bool settled = streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError,
+                                         [&] { renderer.finish(); }, 3600.0);
+    for (const std::string& w : streamer.takeWarnings())
+        if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
+    if (!settled) throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
+    std::vector<render::FrameStats> frames;
+    if (o.frames > 1) renderer.renderOffscreen(target, streamer.scene(), cam, o.style);  // warm-up, not counted
+    for (int i = 0; i < o.frames; ++i) frames.push_back(renderer.renderOffscreen(target, streamer.scene(), cam, o.style));
+    cli::writeFrame(o.out, target);
+    checkValidation(ctx);
+    const stream::StreamStats s = streamer.stats();
+    if (!o.device.quiet)
+        std::fprintf(stderr,
+                     "vedute-capture: %s: %u of %u tiles streamed in %.2f s (%u held coarser by the GPU budget, %u "
+                     "failed), GPU %.1f of %.1f MiB; frame %.1f ms GPU\n",
+                     o.out.c_str(), s.resident, s.tiles, cli::secondsSince(t0), s.refused, s.failed,
+                     double(s.gpuBytesUsed) / 1048576.0, double(o.stream.budgets.gpuBytes) / 1048576.0,
+                     capture::medianFrame(frames).gpuMs);
+    return 0;
+}
+
 int captureMain(int argc, char** argv) {
     cli::Parser args = makeParser();
     if (!args.parse(argc, argv)) return 0;
@@ -240,6 +286,7 @@ int captureMain(int argc, char** argv) {
         }
     }
 
+    if (o.stream.enabled) return captureStreamed(o);
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
     vk::Context ctx(cli::contextOptions(o.device));
     // A tile beyond the device is an error before anything is written.

@@ -97,4 +97,13 @@ EdgeBuffer::EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, const std::
     }
 }
 
+EdgeBuffer::EdgeBuffer(vk::Context& ctx, uint64_t capacity) {
+    if (capacity > UINT32_MAX) throw Error("edge buffer: more than 2^32 edges");
+    count_ = uint32_t(capacity);
+    buffer_ = vk::Buffer(ctx, std::max<VkDeviceSize>(1, capacity) * sizeof(gpu::GpuEdge),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT |
+                             VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                         vk::MemoryUse::DeviceLocal, "edge pool");
+}
+
 }  // namespace vedute::render

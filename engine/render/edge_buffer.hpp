@@ -33,6 +33,9 @@ public:
     // order: see packEdges.
     EdgeBuffer(vk::Context& ctx, const city::CityMesh& mesh, const std::vector<uint32_t>& order,
                bool withExpanded = false);
+    // An empty pool of `capacity` edges (a streamed scene's; SceneBuffers::placeTile fills ranges of it).
+    EdgeBuffer(vk::Context& ctx, uint64_t capacity);
+    vk::Buffer& pool() { return buffer_; }
 
     VkDeviceAddress address() const { return buffer_.address(); }
     uint32_t count() const { return count_; }

@@ -219,4 +219,21 @@ ObjectBuffer::ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const O
     vk::uploadBuffer(ctx, clusters_, clusters.data(), clusters.size() * sizeof(gpu::GpuCluster));
 }
 
+ObjectBuffer::ObjectBuffer(vk::Context& ctx, uint32_t records, uint32_t clusters, const gpu::GpuObject& vacant)
+    : count_(records), clusterCount_(clusters), objects_(records) {
+    buffer_ = vk::Buffer(ctx, std::max<VkDeviceSize>(records, 1) * sizeof(gpu::GpuObject),
+                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT |
+                             VK_BUFFER_USAGE_SHADER_DEVICE_ADDRESS_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
+                         vk::MemoryUse::DeviceLocal, "object pool");
+    vk::uploadGenerated(ctx, buffer_, records, sizeof(gpu::GpuObject), [&](size_t, size_t n, void* out) {
+        std::fill_n(static_cast<gpu::GpuObject*>(out), n, vacant);
+    });
+    clusters_ = vk::Buffer(ctx, std::max<VkDeviceSize>(clusters, 1) * sizeof(gpu::GpuCluster),
+                           VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
+                           vk::MemoryUse::DeviceLocal, "cluster pool");
+    vk::uploadGenerated(ctx, clusters_, clusters, sizeof(gpu::GpuCluster), [&](size_t, size_t n, void* out) {
+        std::fill_n(static_cast<gpu::GpuCluster*>(out), n, gpu::GpuCluster{});
+    });
+}
+
 }  // namespace vedute::render

@@ -42,6 +42,12 @@ class ObjectBuffer {
 public:
     ObjectBuffer(vk::Context& ctx, const city::CityMesh& mesh, const ObjectCut& cut, PartBounds bounds,
                  const CoarseGeometry* coarse = nullptr);
+    // Pools of `records` object and `clusters` cluster records, every
+    // record `vacant` and every cluster empty (a streamed scene's;
+    // SceneBuffers::placeTile fills ranges of them).
+    ObjectBuffer(vk::Context& ctx, uint32_t records, uint32_t clusters, const gpu::GpuObject& vacant);
+    vk::Buffer& recordPool() { return buffer_; }
+    vk::Buffer& clusterPool() { return clusters_; }
     VkBuffer get() const { return buffer_.get(); }
     // The records' device address (the tone and edge passes read floor
     // heights and height-scaling bounds through it).

@@ -83,10 +83,14 @@ SceneBuffers::SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const C
 }
 
 void SceneBuffers::uploadTiles(vk::Context& ctx, const city::CityMesh& mesh) {
+    tileRecords_ = tileRecords(mesh);
+    createTileTable(ctx);
+}
+
+void SceneBuffers::createTileTable(vk::Context& ctx) {
     // One workgroup row of the tile dispatch (cull_pass.cpp): 65,535 groups.
     constexpr size_t kMaxSceneTiles = size_t(65535) * CULL_GROUP_SIZE;
-    if (mesh.tiles.size() > kMaxSceneTiles) throw Error("scene: more than " + std::to_string(kMaxSceneTiles) + " tiles");
-    tileRecords_ = tileRecords(mesh);
+    if (tileRecords_.size() > kMaxSceneTiles) throw Error("scene: more than " + std::to_string(kMaxSceneTiles) + " tiles");
     tiles_ = vk::Buffer(ctx, std::max<size_t>(tileRecords_.size(), 1) * sizeof(gpu::GpuTile),
                         VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_DST_BIT,
                         vk::MemoryUse::DeviceLocal, "tiles");

@@ -4,12 +4,14 @@
 
 #include "render/edge_buffer.hpp"
 #include "render/object_buffer.hpp"
+#include "render/scene_pools.hpp"
 #include "shared_types.h"
 #include "vk/buffer.hpp"
 
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace vedute::city {
@@ -48,12 +50,26 @@ struct SceneOptions {
     bool coarseForms = true;
 };
 
+// A streamed scene (issue 15): the tileset's tiles, none of their content
+// resident, and pools for their content of a fixed size (the GPU budget).
+struct StreamedSceneLayout {
+    std::vector<gpu::GpuTile> tiles;  // tile_selection.hpp's records; TILE_FLAG_RESIDENT clear where content is to come
+    PoolCapacity capacity;
+    glm::vec3 boundsMin{0.0f}, boundsMax{0.0f};
+};
+
+struct PreparedTile;
+
 class SceneBuffers {
 public:
     SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, const SceneOptions& options);
     SceneBuffers(vk::Context& ctx, const city::CityMesh& mesh, bool expandedEdges = false,
                  PartBounds partBounds = PartBounds::Own)
         : SceneBuffers(ctx, mesh, SceneOptions{expandedEdges, partBounds, true}) {}
+
+    // Empty pools: tiles come with placeTile. Throws vedute::Error for more
+    // records than a vertex's 24-bit object index names, or no tiles.
+    SceneBuffers(vk::Context& ctx, const StreamedSceneLayout& layout);
 
     VkBuffer vertexBuffer() const { return vertices_.get(); }
     VkBuffer indexBuffer() const { return indices_.get(); }
@@ -91,6 +107,24 @@ public:
     // its parent stands in while it is not. Uploads the record at once
     // (waits for the device); frames recorded after it see it.
     void setTileResident(vk::Context& ctx, uint32_t tile, bool resident);
+    // A streamed scene's tiles (nothing is drawn of a scene without culling:
+    // its pools hold only what is resident). placeTile writes a tile's
+    // content into free ranges of every pool and marks it resident; false,
+    // and nothing written, when some pool has no free range that long.
+    // removeTile marks it not resident, vacates its records and frees its
+    // ranges. Both write the buffers in place: no frame that reads this
+    // scene may be in flight (Renderer::finish first). Throws vedute::Error
+    // on a scene that is not streamed, a tile out of range, or a tile
+    // placed twice.
+    bool streamed() const { return pools_ != nullptr; }
+    bool placeTile(vk::Context& ctx, const PreparedTile& tile);
+    bool removeTile(vk::Context& ctx, uint32_t tile);
+    const ScenePools* pools() const { return pools_.get(); }
+    // A tile whose content could not be loaded: it counts as having none
+    // (its parent refines past it, as the whole load leaves it out).
+    void markTileEmpty(vk::Context& ctx, uint32_t tile);
+    // The tile records as the GPU has them (the vacant tile last in a streamed scene).
+    const std::vector<gpu::GpuTile>& tileTable() const { return tileRecords_; }
     // Changes with every setTileResident that changed a flag (a still frame is one without).
     uint64_t tileVersion() const { return tileVersion_; }
     uint64_t bytes() const {
@@ -109,6 +143,9 @@ private:
                  PartBounds partBounds);
     void uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut);
     void uploadTiles(vk::Context& ctx, const city::CityMesh& mesh);
+    void createTileTable(vk::Context& ctx);
+    void uploadTile(vk::Context& ctx, uint32_t tile);
+    std::vector<uint8_t> mergeHints(vk::Context& ctx, const std::vector<glm::vec3>& colours);
 
     EdgeBuffer edges_;
     ObjectBuffer objects_;
@@ -121,6 +158,8 @@ private:
     vk::Buffer walls_;
     vk::Buffer tiles_;
     std::vector<gpu::GpuTile> tileRecords_;
+    std::unique_ptr<ScenePools> pools_;     // streamed scenes only
+    std::vector<glm::vec3> hintColors_;     // streamed scenes: the hint table's colours so far
     uint64_t tileVersion_ = 0;
     uint32_t hintCount_ = 0;
     uint32_t indexCount_ = 0;

@@ -1,0 +1,109 @@
+// Streaming beyond memory (issue 15): a tileset's tiles loaded on a
+// background thread, placed in a streamed scene's fixed GPU pools (the GPU
+// budget), evicted least-recently-wanted first, while the host holds only
+// the tile table and the tiles loaded but not yet placed (the host budget).
+// The frame never waits for I/O: update() takes what has arrived and asks
+// for what the camera wants next; what is not resident yet is drawn from
+// its resident parent (the GPU's tile selection refines a tile only when
+// all its children are in).
+#pragma once
+
+#include "models/tileset_stream.hpp"
+#include "render/camera.hpp"
+#include "render/scene_buffers.hpp"
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace vedute::vk { class Context; }
+
+namespace vedute::stream {
+
+struct StreamBudgets {
+    uint64_t gpuBytes = 1ull << 30;    // the scene: pools, tile table, colour hints
+    uint64_t hostBytes = 2ull << 30;   // the tile table and the tiles loaded, not yet placed
+    uint64_t uploadBytesPerFrame = 32ull << 20;  // bounds the time a frame spends placing tiles
+    unsigned loaderThreads = 1;
+};
+
+// What one update() did.
+struct StreamUpdate {
+    uint32_t placed = 0;        // tiles written into the pools
+    uint32_t evicted = 0;       // tiles taken out to make room
+    uint32_t refused = 0;       // tiles that did not fit even after evicting (held coarser)
+    uint64_t uploadedBytes = 0;
+    double seconds = 0.0;       // the whole update, on the render thread
+    bool waited = false;        // it blocked on the loader (I/O) for more than a millisecond: never by design
+};
+
+struct StreamStats {
+    uint32_t tiles = 0;         // of the tileset
+    uint32_t resident = 0;      // with content, placed
+    uint32_t wanted = 0;        // wanted by the last update's camera (with content)
+    uint32_t missing = 0;       // of them not resident (loading, queued, refused or failed)
+    uint32_t failed = 0;        // content that could not be loaded (warned once each)
+    uint32_t refused = 0;       // wanted but held coarser by the GPU budget
+    uint64_t loadedTotal = 0, evictedTotal = 0, placedTotal = 0;
+    uint64_t gpuBytes = 0;      // the scene's buffers (never above the budget)
+    uint64_t gpuBytesUsed = 0;  // of the pools, by resident tiles
+    uint64_t hostBytes = 0;     // the tile table and the tiles waiting (never above the budget)
+    uint64_t hostPeakBytes = 0;
+    bool settled = false;       // everything wanted is resident, refused or failed
+};
+
+class TileStreamer {
+public:
+    // Throws vedute::Error when the budgets cannot hold the tile table (and
+    // on the GPU a first tile), naming the budget and what it must hold.
+    TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, const StreamBudgets& budgets,
+                 const models::LoadOptions& opts);
+    ~TileStreamer();
+    TileStreamer(const TileStreamer&) = delete;
+    TileStreamer& operator=(const TileStreamer&) = delete;
+
+    const render::SceneBuffers& scene() const { return *scene_; }
+    const models::StreamedTileset& tileset() const { return tileset_; }
+
+    // Before each frame of `cam` (for an image width x height, a poster's
+    // whole image): places the tiles that arrived (within the per-frame
+    // upload bound, evicting where the pools are full), then asks the
+    // loader for what this view wants, coarse levels first. idle() is
+    // called once before the first write into the scene (the frames in
+    // flight must finish: Renderer::finish).
+    StreamUpdate update(const render::Camera& cam, uint32_t width, uint32_t height, float maxScreenSpaceError,
+                        const std::function<void()>& idle);
+    // update() until settled (or `timeoutSeconds` pass): stills and tests.
+    // Returns whether it settled.
+    bool settle(const render::Camera& cam, uint32_t width, uint32_t height, float maxScreenSpaceError,
+                const std::function<void()>& idle, double timeoutSeconds);
+    StreamStats stats() const;
+    // Warnings since the last call ("tile 3/1/2: content/x.glb: no such file").
+    std::vector<std::string> takeWarnings();
+
+private:
+    struct Loader;
+    struct TileState;
+    void wantTiles(const render::Camera& cam, uint32_t width, uint32_t height, float maxSse);
+    void takeArrivals(StreamUpdate& u);
+    void placeReady(StreamUpdate& u, const std::function<void()>& idle);
+    bool makeRoom(const render::PreparedTile& t, StreamUpdate& u);
+    void requestWanted();
+
+    vk::Context& ctx_;
+    models::StreamedTileset tileset_;
+    StreamBudgets budgets_;
+    std::unique_ptr<render::SceneBuffers> scene_;
+    std::vector<TileState> state_;
+    std::vector<uint32_t> wantedOrder_;  // this frame's wanted tiles, coarse and large first
+    std::vector<render::PreparedTile> ready_;
+    std::vector<uint32_t> failedTiles_;  // arrived failed, not yet marked empty in the scene
+    std::vector<std::string> warnings_;
+    uint64_t frame_ = 0;
+    StreamStats totals_;
+    std::unique_ptr<Loader> loader_;  // last: its threads stop first
+};
+
+}  // namespace vedute::stream

@@ -1,0 +1,241 @@
+// Streaming beyond memory (issue 15; stream/tile_streamer.hpp; validation
+// on): a synthetic city written as a tileset and streamed tile by tile
+// into fixed GPU pools. Settled, a view renders as the whole load of the
+// same tileset does; under a quarter of the city's size as the GPU budget
+// the scene never exceeds it, tiles are evicted and loaded again along a
+// camera path, no frame waits for the loader, and once the camera stops
+// the frame equals the one a budget for everything settles to. Missing
+// content is a warning naming the tile, and budgets too small to start
+// are one-line errors.
+#include "city/generator.hpp"
+#include "core/error.hpp"
+#include "models/city_tileset.hpp"
+#include "models/model.hpp"
+#include "models/tileset_export.hpp"
+#include "models/tileset_stream.hpp"
+#include "render/camera.hpp"
+#include "render/offscreen_target.hpp"
+#include "render/renderer.hpp"
+#include "render/scene_buffers.hpp"
+#include "render/style_file.hpp"
+#include "small_city.hpp"
+#include "stream/tile_streamer.hpp"
+#include "test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <iostream>
+#include <filesystem>
+
+namespace fs = std::filesystem;
+using namespace vedute;
+
+namespace {
+
+constexpr uint32_t kW = 320, kH = 240;
+
+class TileStreaming : public test::GpuTest {};
+
+// A city written as a tileset once per test process.
+std::string writtenTileset(const char* name, uint32_t buildings, uint32_t perTile) {
+    const fs::path dir = fs::temp_directory_path() / name;
+    if (!fs::exists(dir / "tileset.json")) {
+        fs::remove_all(dir);
+        const city::City c = test::generatedCity(buildings, 5);
+        models::TilesetExportOptions opts;
+        opts.maxObjectsPerTile = perTile;
+        models::writeCityTileset((dir / "tileset.json").string(), c, opts);
+    }
+    return (dir / "tileset.json").string();
+}
+
+// How many of two images' pixels differ by more than `levels` (of 255, linear) in some channel.
+size_t pixelsDiffering(const image::ImageRGBA& a, const image::ImageRGBA& b, int levels) {
+    EXPECT_EQ(a.pixels.size(), b.pixels.size());
+    size_t n = 0;
+    for (size_t i = 0; i + 3 < std::min(a.pixels.size(), b.pixels.size()); i += 4) {
+        bool differs = false;
+        for (size_t c = 0; c < 3; ++c)
+            differs |= std::abs(std::lround(a.pixels[i + c] * 255.0f) - std::lround(b.pixels[i + c] * 255.0f)) > levels;
+        n += differs;
+    }
+    return n;
+}
+
+render::Style streamingStyle() {
+    render::Style s = render::loadStyle(render::kDefaultStyle);
+    s.fog.enabled = false;
+    return s;
+}
+
+render::Camera obliqueOf(glm::vec3 lo, glm::vec3 hi) {
+    render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, render::framingOfBox(lo, hi),
+                                              float(kW) / float(kH));
+    render::fitClipPlanes(cam, render::framingOfBox(lo, hi));
+    return cam;
+}
+
+struct Streamed {
+    std::unique_ptr<stream::TileStreamer> streamer;
+    render::OffscreenTarget target;
+    render::Renderer renderer;
+    Streamed(vk::Context& ctx, const std::string& path, const stream::StreamBudgets& b)
+        : streamer(std::make_unique<stream::TileStreamer>(ctx, models::openStreamedTileset(path, {}), b,
+                                                           models::LoadOptions{})),
+          target(ctx, kW, kH, VK_SAMPLE_COUNT_1_BIT), renderer(ctx, target.formats()) {}
+    bool settle(const render::Camera& cam) {
+        return streamer->settle(cam, kW, kH, render::kDefaultMaxScreenSpaceError, [&] { renderer.finish(); }, 120.0);
+    }
+    image::ImageRGBA render(const render::Camera& cam, const render::Style& style) {
+        renderer.renderOffscreen(target, streamer->scene(), cam, style);
+        return target.read();
+    }
+};
+
+}  // namespace
+
+TEST_F(TileStreaming, SettledItRendersAsTheWholeLoadOfTheTileset) {
+    vk::Context& ctx = test::gpu();
+    const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
+    models::LoadOptions lod;
+    lod.tileLod = true;
+    const models::LoadedModel whole = models::loadModel(path, lod);
+    stream::StreamBudgets budgets;
+    budgets.gpuBytes = 256ull << 20;
+    Streamed s(ctx, path, budgets);
+    // The two frames' origins (both in the tileset's own coordinates here).
+    const glm::vec3 shift = glm::vec3(whole.origin - s.streamer->tileset().origin);
+    const render::Style style = streamingStyle();
+    for (render::CameraPreset preset : {render::CameraPreset::Oblique, render::CameraPreset::Street}) {
+        render::Camera cam = render::presetCamera(preset, render::framingOfBox(whole.mesh.boundsMin, whole.mesh.boundsMax),
+                                                  float(kW) / float(kH));
+        render::fitClipPlanes(cam, render::framingOfBox(whole.mesh.boundsMin, whole.mesh.boundsMax));
+        render::Camera streamedCam = cam;
+        streamedCam.eye += shift, streamedCam.target += shift;
+        ASSERT_TRUE(s.settle(streamedCam)) << "settles within two minutes";
+        const stream::StreamStats st = s.streamer->stats();
+        EXPECT_EQ(st.refused, 0u);
+        EXPECT_EQ(st.failed, 0u);
+        EXPECT_GT(st.resident, 1u);
+        const image::ImageRGBA streamed = s.render(streamedCam, style);
+        const image::ImageRGBA reference = test::renderMesh(whole.mesh, cam, style, kW, kH);
+        // The frames' origins differ by float rounding of the same double
+        // positions, and stroke jitter is seeded per tile when streamed: a
+        // few stroke pixels move.
+        const size_t differ = pixelsDiffering(streamed, reference, 24);
+        EXPECT_LE(differ, size_t(kW) * kH * 3 / 100) << render::cameraPresetName(preset) << ": " << differ << " pixels";
+        render::Style noStrokes = style;
+        noStrokes.edges.enabled = false;
+        const size_t facesDiffer = pixelsDiffering(s.render(streamedCam, noStrokes),
+                                                   test::renderMesh(whole.mesh, cam, noStrokes, kW, kH), 8);
+        EXPECT_LE(facesDiffer, size_t(kW) * kH / 200) << "faces and shadows: " << facesDiffer << " pixels";
+    }
+}
+
+TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTheFullBudget) {
+    vk::Context& ctx = test::gpu();
+    const char* env = std::getenv("VEDUTE_STREAM_TEST_BUILDINGS");  // the issue's 200k by default
+    const uint32_t buildings = env ? uint32_t(std::strtoul(env, nullptr, 10)) : 200000u;
+    const std::string path = writtenTileset(("vedute_stream_" + std::to_string(buildings)).c_str(), buildings, 1000);
+    // The whole city's size in the pools: every tile placed under a budget that holds them all.
+    const models::StreamedTileset ts = models::openStreamedTileset(path, {});
+    stream::StreamBudgets everything;
+    everything.gpuBytes = 8ull << 30;
+    Streamed full(ctx, path, everything);
+    render::Camera top = render::presetCamera(render::CameraPreset::Top, render::framingOfBox(ts.boundsMin, ts.boundsMax),
+                                              float(kW) / float(kH));
+    render::fitClipPlanes(top, render::framingOfBox(ts.boundsMin, ts.boundsMax));
+    // Every tile wanted: no screen-space error is small enough to stop refining.
+    ASSERT_TRUE(full.streamer->settle(top, kW, kH, 0.0f, [&] { full.renderer.finish(); }, 600.0));
+    const uint64_t cityBytes = full.streamer->stats().gpuBytesUsed;
+    ASSERT_GT(cityBytes, 0u);
+
+    stream::StreamBudgets quarter;
+    quarter.gpuBytes = cityBytes / 4;
+    quarter.hostBytes = 512ull << 20;
+    Streamed s(ctx, path, quarter);
+    const render::Style style = streamingStyle();
+    // Along the city at street level and back up: tiles come and go.
+    const glm::vec3 lo = ts.boundsMin, hi = ts.boundsMax;
+    uint32_t waited = 0, frames = 0;
+    uint64_t evicted = 0;
+    for (int k = 0; k <= 48; ++k) {
+        const float f = float(k) / 48.0f;
+        render::Camera cam;
+        cam.eye = {lo.x + (hi.x - lo.x) * (0.1f + 0.8f * f), lo.y + (hi.y - lo.y) * 0.3f, 40.0f};
+        cam.target = cam.eye + glm::vec3(60.0f, 200.0f, -25.0f);
+        cam.fovYDeg = 60.0f;
+        cam.nearPlane = 1.0f;
+        cam.farPlane = 20000.0f;
+        const stream::StreamUpdate u =
+            s.streamer->update(cam, kW, kH, render::kDefaultMaxScreenSpaceError, [&] { s.renderer.finish(); });
+        waited += u.waited;
+        evicted += u.evicted;
+        EXPECT_LE(s.streamer->scene().bytes(), quarter.gpuBytes) << "frame " << k;
+        EXPECT_LE(s.streamer->stats().hostBytes, quarter.hostBytes) << "frame " << k;
+        s.render(cam, style);
+        ++frames;
+    }
+    EXPECT_EQ(waited, 0u) << "frames that waited on the loader";
+    const stream::StreamStats st = s.streamer->stats();
+    EXPECT_GT(st.placedTotal, 4u);
+    EXPECT_GT(evicted, 0u) << "a quarter of the city cannot hold the whole path";
+
+    // Stopped: it settles, and renders as the scene that holds everything does.
+    render::Camera stop;
+    stop.eye = {lo.x + (hi.x - lo.x) * 0.5f, lo.y + (hi.y - lo.y) * 0.3f, 40.0f};
+    stop.target = stop.eye + glm::vec3(60.0f, 200.0f, -25.0f);
+    stop.fovYDeg = 60.0f;
+    stop.farPlane = 20000.0f;
+    ASSERT_TRUE(s.settle(stop));
+    ASSERT_TRUE(full.settle(stop));
+    const uint32_t refused = s.streamer->stats().refused;
+    const size_t differ = pixelsDiffering(s.render(stop, style), full.render(stop, style), 0);
+    if (refused == 0) EXPECT_EQ(differ, 0u) << "same tiles, same pixels";
+    std::cout << "[ stream   ] " << buildings << " buildings, budget " << (quarter.gpuBytes >> 20) << " of "
+              << (cityBytes >> 20) << " MiB: " << frames << " frames, " << st.placedTotal << " placed, " << evicted
+              << " evicted, " << refused << " refused at the stop, " << differ << " pixels differ\n";
+    EXPECT_LE(s.streamer->scene().bytes(), quarter.gpuBytes);
+}
+
+TEST_F(TileStreaming, MissingContentIsAWarningNamingTheTileAndTheRestDraws) {
+    vk::Context& ctx = test::gpu();
+    const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
+    const fs::path dir = fs::temp_directory_path() / "vedute_stream_missing";
+    fs::remove_all(dir);
+    fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
+    const models::StreamedTileset ts = models::openStreamedTileset((dir / "tileset.json").string(), {});
+    uint32_t leaf = 0;
+    for (uint32_t t = 0; t < ts.tiles.size(); ++t)
+        if (ts.tiles[t].childCount == 0 && !ts.contents[t].empty()) leaf = t;
+    ASSERT_GT(leaf, 0u);
+    fs::remove(ts.contents[leaf][0]);
+    Streamed s(ctx, (dir / "tileset.json").string(), {});
+    const render::Camera cam = obliqueOf(ts.boundsMin, ts.boundsMax);
+    ASSERT_TRUE(s.streamer->settle(cam, kW, kH, 0.0f, [&] { s.renderer.finish(); }, 120.0));
+    const stream::StreamStats st = s.streamer->stats();
+    EXPECT_EQ(st.failed, 1u);
+    EXPECT_EQ(st.resident + 1, st.wanted) << "every other wanted tile is in";
+    bool named = false;
+    for (const std::string& w : s.streamer->takeWarnings()) named |= w.find(ts.names[leaf]) != std::string::npos;
+    EXPECT_TRUE(named) << "the warning names the tile";
+}
+
+TEST_F(TileStreaming, BudgetsTooSmallToStartAreOneLineErrors) {
+    vk::Context& ctx = test::gpu();
+    const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
+    stream::StreamBudgets tiny;
+    tiny.gpuBytes = 4096;
+    try {
+        stream::TileStreamer s(ctx, models::openStreamedTileset(path, {}), tiny, {});
+        FAIL() << "no error";
+    } catch (const Error& e) {
+        EXPECT_NE(std::string(e.what()).find("GPU budget"), std::string::npos) << e.what();
+        EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    }
+    stream::StreamBudgets noHost;
+    noHost.hostBytes = 16;
+    EXPECT_THROW(stream::TileStreamer(ctx, models::openStreamedTileset(path, {}), noHost, {}), Error);
+}
