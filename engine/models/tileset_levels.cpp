@@ -4,36 +4,18 @@
 #include "core/error.hpp"
 #include "models/gltf_common.hpp"
 #include "models/tileset_content.hpp"
-
-#include <glm/geometric.hpp>
+#include "models/tileset_table.hpp"
 
 namespace vedute::models::tiles {
 
 namespace {
 
-// The tree flattened breadth first: a node's children are consecutive.
-struct Node {
-    const Tile* tile;
-    uint32_t parent;  // city::kNoTile at the root
-    uint32_t depth;
-    bool loaded = false;   // some content of its own loaded
-    bool keep = false;     // it, or a descendant, loaded some
-    uint32_t index = city::kNoTile;  // in the table kept
-};
-
-std::vector<Node> flatten(const Tile& root) {
-    std::vector<Node> nodes{{&root, city::kNoTile, 0}};
-    for (size_t k = 0; k < nodes.size(); ++k)
-        for (const Tile& c : nodes[k].tile->children) nodes.push_back({&c, uint32_t(k), nodes[k].depth + 1});
-    return nodes;
-}
-
 // Each node's contents, in node order; the triangle cap as the finest-level load has it.
-std::vector<TileContent> loadContents(std::vector<Node>& nodes, const LoadOptions& opts,
+std::vector<TileContent> loadContents(std::vector<TileNode>& nodes, const LoadOptions& opts,
                                       std::vector<std::string>& warnings, size_t& total) {
     std::vector<TileContent> loaded;
     total = 0;
-    for (const Node& n : nodes) total += n.tile->contents.size();
+    for (const TileNode& n : nodes) total += n.tile->contents.size();
     size_t tried = 0;
     uint64_t triangles = 0;
     bool overBudget = false;
@@ -62,37 +44,15 @@ std::vector<TileContent> loadContents(std::vector<Node>& nodes, const LoadOption
 
 // Keeps the nodes with loaded content in or below them, numbered breadth
 // first, and renumbers the contents' tiles to match.
-void keepLoaded(std::vector<Node>& nodes, std::vector<TileContent>& contents) {
+void keepLoaded(std::vector<TileNode>& nodes, std::vector<TileContent>& contents) {
     for (size_t k = nodes.size(); k-- > 0;)
         if ((nodes[k].loaded || nodes[k].keep) && nodes[k].parent != city::kNoTile) nodes[nodes[k].parent].keep = true;
     uint32_t next = 0;
-    for (Node& n : nodes) {
+    for (TileNode& n : nodes) {
         n.keep = n.keep || n.loaded;
         if (n.keep) n.index = next++;
     }
     for (TileContent& c : contents) c.tile = nodes[c.tile].index;
-}
-
-// The kept nodes' table, bounding spheres taken to the model's frame.
-std::vector<city::MeshTile> tileTable(const std::vector<Node>& nodes, const glm::dmat4& toModel) {
-    std::vector<city::MeshTile> table;
-    for (const Node& n : nodes) {
-        if (!n.keep) continue;
-        city::MeshTile t;
-        t.parent = n.parent == city::kNoTile ? city::kNoTile : nodes[n.parent].index;
-        t.depth = n.depth;
-        t.add = n.tile->add;
-        t.geometricError = float(n.tile->geometricError);
-        const Sphere s = boundingSphere(n.tile->volume, n.tile->transform);
-        t.centre = glm::vec3(toModel * glm::dvec4(s.centre, 1.0));
-        t.radius = float(s.radius);  // < 0: no volume (always refined)
-        if (t.parent != city::kNoTile) {
-            city::MeshTile& p = table[t.parent];
-            if (p.childCount++ == 0) p.firstChild = n.index;
-        }
-        table.push_back(t);
-    }
-    return table;
 }
 
 // Each tile's objects (consecutive: contents are merged in tile order).
@@ -109,7 +69,7 @@ void countObjects(LoadedModel& m) {
 
 LoadedModel loadTileLevels(const Tile& root, const std::string& path, const LoadOptions& opts,
                            std::vector<std::string>& warnings) {
-    std::vector<Node> nodes = flatten(root);
+    std::vector<TileNode> nodes = flattenTiles(root);
     size_t total = 0;
     std::vector<TileContent> contents = loadContents(nodes, opts, warnings, total);
     if (contents.empty()) {
