@@ -62,8 +62,17 @@ void tilesetBounds(const std::vector<TileContent>& contents, glm::dvec3& lo, glm
     }
 }
 
-// Appends content c (taken to the output by `toOut`) to `out`.
-void append(TileContent& c, const glm::dmat4& toOut, LoadedModel& out) {
+// Moves everything up by `dz` (the ground to z = 0) and sets the bounds.
+void shiftAndBound(city::CityMesh& mesh, float dz) {
+    for (auto& v : mesh.vertices) v.pos.z += dz;
+    for (auto& e : mesh.edges) e.p0.z += dz, e.p1.z += dz;
+    boundVertices(mesh);
+}
+
+}  // namespace
+
+void appendTileContent(const TileContent& c, const glm::dmat4& tilesetToOut, LoadedModel& out) {
+    const glm::dmat4 toOut = tilesetToOut * contentToTileset(c);
     city::CityMesh& dst = out.mesh;
     const city::CityMesh& src = c.model.mesh;
     const glm::dmat3 normalMatrix = glm::inverseTranspose(glm::dmat3(toOut));
@@ -109,19 +118,14 @@ void append(TileContent& c, const glm::dmat4& toOut, LoadedModel& out) {
     for (const auto& w : c.model.warnings) out.warnings.push_back(c.file + ": " + w);
 }
 
-// Moves everything up by `dz` (the ground to z = 0) and sets the bounds.
-void shiftAndBound(city::CityMesh& mesh, float dz) {
+void boundVertices(city::CityMesh& mesh) {
     bool first = true;
-    for (auto& v : mesh.vertices) {
-        v.pos.z += dz;
+    for (const auto& v : mesh.vertices) {
         mesh.boundsMin = first ? v.pos : glm::min(mesh.boundsMin, v.pos);
         mesh.boundsMax = first ? v.pos : glm::max(mesh.boundsMax, v.pos);
         first = false;
     }
-    for (auto& e : mesh.edges) e.p0.z += dz, e.p1.z += dz;
 }
-
-}  // namespace
 
 LoadedModel loadTileContent(const std::string& file, const LoadOptions& opts) {
     std::error_code ec;  // a name the system refuses (too long) is just missing
@@ -153,7 +157,7 @@ LoadedModel mergeTileContents(std::vector<TileContent>& contents, glm::dmat4* ti
         toOut = glm::translate(glm::dmat4(1.0), -out.origin);
     }
     for (auto& c : contents) {
-        append(c, toOut * contentToTileset(c), out);
+        appendTileContent(c, toOut, out);
         c.model = LoadedModel{};  // its memory back as soon as it is merged
     }
     float bottom = 0.0f;

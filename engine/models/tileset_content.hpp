@@ -35,4 +35,16 @@ struct TileContent {
 // (a rigid motion), for the tiles' bounding volumes.
 LoadedModel mergeTileContents(std::vector<TileContent>& contents, glm::dmat4* tilesetToModel = nullptr);
 
+// One content appended to `out` (what mergeTileContents does with each, and
+// tileset_stream with a tile's): its positions (as above) through
+// tilesetToOut (the tileset's coordinates -> out's frame), normals turned
+// with them, triangles rewound when that mirrors, hint colours merged into
+// out's table, its objects tagged with c.tile, named (the file when
+// unnamed), their attributes and "3D Tiles content" = c.file added, its
+// warnings prefixed with c.file. c.model is left as it was.
+void appendTileContent(const TileContent& c, const glm::dmat4& tilesetToOut, LoadedModel& out);
+
+// The mesh's bounds from its vertices (left as they are when it has none).
+void boundVertices(city::CityMesh& mesh);
+
 }  // namespace vedute::models::tiles

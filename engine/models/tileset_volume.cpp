@@ -59,6 +59,27 @@ BoundingVolume subdivide(const BoundingVolume& b, int cx, int cy, int cz, bool o
     return out;
 }
 
+std::array<glm::dvec3, 8> boxCorners(const BoundingVolume& b, const glm::dmat4& m) {
+    std::array<glm::dvec3, 8> corners;
+    const glm::dvec3 c(b.v[0], b.v[1], b.v[2]), x(b.v[3], b.v[4], b.v[5]), y(b.v[6], b.v[7], b.v[8]),
+        z(b.v[9], b.v[10], b.v[11]);
+    for (int k = 0; k < 8; ++k)
+        corners[size_t(k)] = glm::dvec3(m * glm::dvec4(c + (k & 1 ? x : -x) + (k & 2 ? y : -y) + (k & 4 ? z : -z), 1.0));
+    return corners;
+}
+
+std::array<glm::dvec3, 50> regionPoints(const std::array<double, 12>& r) {
+    std::array<glm::dvec3, 50> pts;
+    size_t n = 0;
+    for (int i = 0; i < 5; ++i)
+        for (int k = 0; k < 5; ++k)
+            for (int h = 0; h < 2; ++h) {
+                const double lon = r[0] + (r[2] - r[0]) * i / 4.0, lat = r[1] + (r[3] - r[1]) * k / 4.0;
+                pts[n++] = geodeticToEcef(glm::degrees(lat), glm::degrees(lon), h ? r[5] : r[4]);
+            }
+    return pts;
+}
+
 namespace {
 
 // The sphere about the middle of a set of points holding them all.
@@ -75,15 +96,7 @@ Sphere sphereOf(const Points& pts) {
 // heights: its bulge between the corners is held, within centimetres for
 // city-sized tiles (the sphere is grown by the sagitta that is left).
 Sphere regionSphere(const std::array<double, 12>& r) {
-    std::array<glm::dvec3, 50> pts;
-    size_t n = 0;
-    for (int i = 0; i < 5; ++i)
-        for (int k = 0; k < 5; ++k)
-            for (int h = 0; h < 2; ++h) {
-                const double lon = r[0] + (r[2] - r[0]) * i / 4.0, lat = r[1] + (r[3] - r[1]) * k / 4.0;
-                pts[n++] = geodeticToEcef(glm::degrees(lat), glm::degrees(lon), h ? r[5] : r[4]);
-            }
-    Sphere s = sphereOf(pts);
+    Sphere s = sphereOf(regionPoints(r));
     const double span = std::max(std::abs(r[2] - r[0]), std::abs(r[3] - r[1])) / 4.0;  // radians between samples
     s.radius += kWgs84SemiMajorM * (1.0 - std::cos(0.5 * span)) + 1e-3;
     return s;
@@ -95,13 +108,8 @@ Sphere boundingSphere(const BoundingVolume& b, const glm::dmat4& m) {
     auto at = [&](glm::dvec3 p) { return glm::dvec3(m * glm::dvec4(p, 1.0)); };
     switch (b.kind) {
     case BoundingVolume::Kind::Box: {
-        std::array<glm::dvec3, 8> corners;
-        const glm::dvec3 c(b.v[0], b.v[1], b.v[2]), x(b.v[3], b.v[4], b.v[5]), y(b.v[6], b.v[7], b.v[8]),
-            z(b.v[9], b.v[10], b.v[11]);
-        for (int k = 0; k < 8; ++k)
-            corners[size_t(k)] = at(c + (k & 1 ? x : -x) + (k & 2 ? y : -y) + (k & 4 ? z : -z));
-        Sphere s{at(c), 0.0};
-        for (const auto& p : corners) s.radius = std::max(s.radius, glm::length(p - s.centre));
+        Sphere s{at(glm::dvec3(b.v[0], b.v[1], b.v[2])), 0.0};
+        for (const auto& p : boxCorners(b, m)) s.radius = std::max(s.radius, glm::length(p - s.centre));
         return s;
     }
     case BoundingVolume::Kind::Sphere: {

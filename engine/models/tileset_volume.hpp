@@ -32,6 +32,13 @@ BoundingVolume readBoundingVolume(const json_checks::Ctx& c, const json_checks::
 // stays as it is.
 BoundingVolume subdivide(const BoundingVolume& b, int cx, int cy, int cz, bool octree);
 
+// A box volume's eight corners through `tileTransform`.
+std::array<glm::dvec3, 8> boxCorners(const BoundingVolume& box, const glm::dmat4& tileTransform);
+// A region's points (ECEF) on a 5 x 5 grid of longitudes and latitudes at
+// both heights: its corners and the middles of its edges and faces, what
+// bounds it within centimetres for a city-sized region.
+std::array<glm::dvec3, 50> regionPoints(const std::array<double, 12>& region);
+
 struct Sphere {
     glm::dvec3 centre{0.0};
     double radius = -1.0;  // < 0: none (no volume given)
