@@ -14,13 +14,15 @@ namespace {
 
 constexpr uint64_t kVertexBytes = sizeof(FaceVertex) + sizeof(WallVertex);
 
-// Elements per building of a synthetic city's tileset, measured on the
-// 10k city (vedute-citygen --tileset, every level): about 31 vertices, 51
-// indices, 18 edges and 1.1 records (the generalized parents' prisms) per
-// building; clusters at most one per eight records (runs of up to
-// CULL_GROUP_SIZE records, cut at every tile).
+// Elements per building of a synthetic city's tileset, every level
+// (measured on the 20k city written by vedute-citygen --tileset and
+// streamed whole, TileStreaming test): 78.5 vertices (glTF content: a
+// triangle's corners each their own), 78.5 indices, 40.5 edges (trees'
+// crowns included), 1.1 records (the inner tiles' prisms) and 0.02
+// clusters per building; clusters get seven times that (tiles of other
+// models cut runs shorter).
 struct PerBuilding {
-    double vertices = 31, indices = 51, edges = 18, records = 1.1, clusters = 1.1 / 8.0;
+    double vertices = 78.5, indices = 78.5, edges = 40.5, records = 1.1, clusters = 0.14;
 };
 
 }  // namespace
@@ -85,6 +87,13 @@ std::optional<TileRanges> ScenePools::remove(uint32_t tile) {
 const TileRanges* ScenePools::find(uint32_t tile) const {
     auto it = placed_.find(tile);
     return it == placed_.end() ? nullptr : &it->second;
+}
+
+PoolCapacity ScenePools::used() const {
+    PoolCapacity u;
+    u.vertices = vertices_.used(), u.indices = indices_.used(), u.edges = edges_.used();
+    u.records = records_.used(), u.clusters = clusters_.used();
+    return u;
 }
 
 uint64_t ScenePools::usedBytes() const {

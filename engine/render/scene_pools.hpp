@@ -48,6 +48,8 @@ public:
 
     const PoolCapacity& capacity() const { return capacity_; }
     uint64_t usedBytes() const;  // of the ranges in use
+    // Elements in use per pool (the report's "which pool filled first").
+    PoolCapacity used() const;
     size_t tiles() const { return placed_.size(); }
 
 private:

@@ -178,8 +178,10 @@ void ShadowPass::createQuadIndices() {
 }
 
 void ShadowPass::prepareCandidates(FrameContext& f) {
-    // Once per scene, before any frame that reads them (so no frame waits on another).
-    if (candidates_ && candidateScene_ == f.scene.id()) return;
+    // Once per scene (and per change of a streamed scene's tiles), before any
+    // frame that reads them (so no frame waits on another); frames in flight
+    // keep the ones they were recorded with.
+    if (candidates_ && candidateScene_ == f.scene.id() && candidateTiles_ == f.scene.tileVersion()) return;
     f.retireUnused(std::move(candidates_));
     f.retireUnused(std::move(candidateCounts_));
     const VkBufferUsageFlags storage = VK_BUFFER_USAGE_STORAGE_BUFFER_BIT;
@@ -204,6 +206,8 @@ void ShadowPass::prepareCandidates(FrameContext& f) {
                           VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT);
     });
     candidateScene_ = f.scene.id();
+    candidateTiles_ = f.scene.tileVersion();
+    ++candidateVersion_;
 }
 
 void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
@@ -224,9 +228,12 @@ void ShadowPass::prepareSlot(FrameContext& f, Slot& s) {
         vk::writeStorageBuffer(ctx_, s.commandSet, 2, objects);
         vk::writeStorageBuffer(ctx_, s.commandSet, 3, s.commands->get());
         vk::writeStorageBuffer(ctx_, s.commandSet, 5, s.casters->get());
+        s.sceneId = f.scene.id();
+    }
+    if (s.candidateVersion != candidateVersion_) {
         vk::writeStorageBuffer(ctx_, s.commandSet, 6, candidates_->get());
         vk::writeStorageBuffer(ctx_, s.commandSet, 7, candidateCounts_->get());
-        s.sceneId = f.scene.id();
+        s.candidateVersion = candidateVersion_;
     }
     if (s.maskVersion != maskVersion_) {
         vk::writeSampledImage(ctx_, s.set, 2, sampler_.get(), maskImage_->view());

@@ -65,6 +65,7 @@ private:
         std::unique_ptr<vk::Buffer> casters;           // the command step's caster list (edge indices)
         uint64_t sceneId = 0;       // the scene `commands` and `casters` are sized for
         uint64_t maskVersion = 0;   // of the mask bound in `set`
+        uint64_t candidateVersion = 0;  // of the candidates bound in `commandSet`
     };
     void prepareSlot(FrameContext& f, Slot& s);
     void createQuadIndices();
@@ -85,10 +86,12 @@ private:
     std::array<Slot, kSlots> slots_;
     // The mask's index buffer: SHADOW_QUAD_INDICES indices for each of kDrawQuads quads.
     vk::Buffer quadIndices_;
-    // Each object's candidate casters and their counts, for the scene candidateScene_.
+    // Each object's candidate casters and their counts, for the scene
+    // candidateScene_ as its tiles were at candidateTiles_ (a streamed
+    // scene's content changes with its tile version).
     VkDescriptorSet candidateSet_ = VK_NULL_HANDLE;
     std::unique_ptr<vk::Buffer> candidates_, candidateCounts_;
-    uint64_t candidateScene_ = 0;
+    uint64_t candidateScene_ = 0, candidateTiles_ = 0, candidateVersion_ = 0;
 };
 
 }  // namespace vedute::render

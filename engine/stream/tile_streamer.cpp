@@ -5,6 +5,7 @@
 #include "render/style.hpp"
 #include "render/tile_content.hpp"
 #include "render/tile_selection.hpp"
+#include "vk/context.hpp"
 
 #include <glm/geometric.hpp>
 
@@ -24,9 +25,14 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 std::string mib(uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20) + " MiB"; }
 
-// After a tile did not fit, it is asked for again only this many frames
-// later (the view may have moved on, freeing room), not every frame.
-constexpr uint64_t kRefusedFrames = 30;
+// FNV-1a over the wanted tiles: a tile that did not fit is asked for again
+// only once the view wants something else (room may have come free), not
+// every frame, so a still view settles.
+uint64_t hashTiles(const std::vector<uint32_t>& tiles) {
+    uint64_t h = 1469598103934665603ull;
+    for (uint32_t t : tiles) h = (h ^ t) * 1099511628211ull;
+    return h;
+}
 
 }  // namespace
 
@@ -37,7 +43,8 @@ struct TileStreamer::TileState {
     bool wanted = false;    // by the last update
     bool failed = false;
     uint64_t lastWanted = 0;
-    uint64_t refusedUntil = 0;
+    bool refused = false;   // did not fit while the view wanted wantedHash_
+    uint64_t refusedFor = 0;
 };
 
 // The background loaders: a queue the render thread replaces each update,
@@ -113,7 +120,42 @@ struct TileStreamer::Loader {
 
 namespace {
 
-render::StreamedSceneLayout layoutFor(const models::StreamedTileset& ts, uint64_t gpuBytes) {
+// What one device allows: its largest device-local heap, one allocation,
+// and one storage buffer binding (object, cluster and tile records).
+struct DeviceLimits {
+    uint64_t heapBytes = 0, allocationBytes = 0, storageRange = 0;
+};
+
+DeviceLimits deviceLimits(const vk::Context& ctx) {
+    DeviceLimits d;
+    const VkPhysicalDeviceMemoryProperties& m = ctx.memoryProperties();
+    for (uint32_t h = 0; h < m.memoryHeapCount; ++h)
+        if (m.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) d.heapBytes = std::max(d.heapBytes, m.memoryHeaps[h].size);
+    VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
+    VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
+    vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &p);
+    d.allocationBytes = m3.maxMemoryAllocationSize;
+    d.storageRange = p.properties.limits.maxStorageBufferRange;
+    return d;
+}
+
+// Each pool within what the device allows of one buffer (the rest of the
+// budget then goes unused: the report's GPU bytes say how much).
+void clampToDevice(render::PoolCapacity& c, const DeviceLimits& d) {
+    auto clamp = [](uint64_t& n, uint64_t bytesEach, uint64_t limit) { n = std::min(n, limit / bytesEach); };
+    clamp(c.vertices, sizeof(render::FaceVertex), d.allocationBytes);
+    clamp(c.indices, sizeof(uint32_t), d.allocationBytes);
+    c.indices -= c.indices % 3;
+    clamp(c.edges, sizeof(gpu::GpuEdge), d.allocationBytes);
+    clamp(c.records, sizeof(gpu::GpuObject), std::min(d.allocationBytes, d.storageRange));
+    clamp(c.clusters, sizeof(gpu::GpuCluster), std::min(d.allocationBytes, d.storageRange));
+}
+
+render::StreamedSceneLayout layoutFor(const models::StreamedTileset& ts, uint64_t gpuBytes, const DeviceLimits& device,
+                                      const std::string& deviceName) {
+    if (gpuBytes > device.heapBytes)
+        throw Error("GPU budget " + mib(gpuBytes) + " is more than " + deviceName + "'s device memory (" +
+                    mib(device.heapBytes) + ")");
     render::StreamedSceneLayout l;
     city::CityMesh skeleton;
     skeleton.tiles = ts.tiles;
@@ -129,6 +171,7 @@ render::StreamedSceneLayout layoutFor(const models::StreamedTileset& ts, uint64_
         throw Error("GPU budget " + mib(gpuBytes) + " cannot hold the tile table of " +
                     std::to_string(ts.tiles.size()) + " tiles and a first tile (at least " + mib(fixed + (2u << 20)) + ")");
     l.capacity = render::poolCapacityFor(gpuBytes - fixed);
+    clampToDevice(l.capacity, device);
     l.boundsMin = ts.boundsMin;
     l.boundsMax = ts.boundsMax;
     return l;
@@ -142,7 +185,7 @@ TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, co
     const uint64_t table = tileset_.hostBytes();
     if (budgets.hostBytes <= table)
         throw Error("host budget " + mib(budgets.hostBytes) + " cannot hold the tile table (" + mib(table) + ")");
-    scene_ = std::make_unique<render::SceneBuffers>(ctx, layoutFor(tileset_, budgets.gpuBytes));
+    scene_ = std::make_shared<render::SceneBuffers>(ctx, layoutFor(tileset_, budgets.gpuBytes, deviceLimits(ctx), ctx.deviceName()));
     state_.resize(tileset_.tiles.size());
     for (size_t t = 0; t < state_.size(); ++t) {
         state_[t].content = !tileset_.contents[t].empty();
@@ -190,7 +233,10 @@ void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t
         for (const auto& [e, t] : order) wantedOrder_.push_back(t);
         level = std::move(next);
     }
+    wantedHash_ = hashTiles(wantedOrder_);
 }
+
+bool TileStreamer::refusedNow(const TileState& s) const { return s.refused && s.refusedFor == wantedHash_; }
 
 void TileStreamer::takeArrivals(StreamUpdate& u) {
     const auto t0 = Clock::now();
@@ -270,11 +316,13 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         if (!idled && idle) idle();
         idled = true;
         if (!makeRoom(t, u) || !scene_->placeTile(ctx_, t)) {
-            s.refusedUntil = frame_ + kRefusedFrames;
+            s.refused = true;
+            s.refusedFor = wantedHash_;
             ++u.refused;
             continue;
         }
         s.resident = true;
+        s.refused = false;
         ++u.placed;
         ++totals_.placedTotal;
         u.uploadedBytes += t.gpuBytes();
@@ -297,7 +345,7 @@ void TileStreamer::requestWanted() {
     loader_->queue.clear();
     for (uint32_t t : wantedOrder_) {
         TileState& s = state_[t];
-        if (!s.content || s.resident || s.pending || s.failed || readyTile[t] || s.refusedUntil > frame_) continue;
+        if (!s.content || s.resident || s.pending || s.failed || readyTile[t] || refusedNow(s)) continue;
         s.pending = true;
         loader_->queue.push_back(t);
     }
@@ -342,7 +390,7 @@ StreamStats TileStreamer::stats() const {
         ++s.wanted;
         if (t.resident) continue;
         ++s.missing;
-        const bool refused = t.refusedUntil > frame_;
+        const bool refused = refusedNow(t);
         s.refused += refused;
         busy |= t.pending || (!t.failed && !refused);
     }

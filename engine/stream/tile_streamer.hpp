@@ -57,7 +57,9 @@ struct StreamStats {
 class TileStreamer {
 public:
     // Throws vedute::Error when the budgets cannot hold the tile table (and
-    // on the GPU a first tile), naming the budget and what it must hold.
+    // on the GPU a first tile), naming the budget and what it must hold, or
+    // when the GPU budget is more than the device's memory. Pools larger
+    // than the device allows in one buffer are cut to its limit.
     TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, const StreamBudgets& budgets,
                  const models::LoadOptions& opts);
     ~TileStreamer();
@@ -65,6 +67,8 @@ public:
     TileStreamer& operator=(const TileStreamer&) = delete;
 
     const render::SceneBuffers& scene() const { return *scene_; }
+    // The scene as a shared handle (the viewer retires scenes through the renderer's deletion queue).
+    std::shared_ptr<render::SceneBuffers> sharedScene() const { return scene_; }
     const models::StreamedTileset& tileset() const { return tileset_; }
 
     // Before each frame of `cam` (for an image width x height, a poster's
@@ -91,17 +95,19 @@ private:
     void placeReady(StreamUpdate& u, const std::function<void()>& idle);
     bool makeRoom(const render::PreparedTile& t, StreamUpdate& u);
     void requestWanted();
+    bool refusedNow(const TileState& s) const;
 
     vk::Context& ctx_;
     models::StreamedTileset tileset_;
     StreamBudgets budgets_;
-    std::unique_ptr<render::SceneBuffers> scene_;
+    std::shared_ptr<render::SceneBuffers> scene_;
     std::vector<TileState> state_;
     std::vector<uint32_t> wantedOrder_;  // this frame's wanted tiles, coarse and large first
     std::vector<render::PreparedTile> ready_;
     std::vector<uint32_t> failedTiles_;  // arrived failed, not yet marked empty in the scene
     std::vector<std::string> warnings_;
     uint64_t frame_ = 0;
+    uint64_t wantedHash_ = 0;  // of wantedOrder_
     StreamStats totals_;
     std::unique_ptr<Loader> loader_;  // last: its threads stop first
 };

@@ -142,7 +142,7 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     // The whole city's size in the pools: every tile placed under a budget that holds them all.
     const models::StreamedTileset ts = models::openStreamedTileset(path, {});
     stream::StreamBudgets everything;
-    everything.gpuBytes = 8ull << 30;
+    everything.gpuBytes = 1536ull << 20;  // within lavapipe's 2 GiB heap
     Streamed full(ctx, path, everything);
     render::Camera top = render::presetCamera(render::CameraPreset::Top, render::framingOfBox(ts.boundsMin, ts.boundsMax),
                                               float(kW) / float(kH));
@@ -157,15 +157,16 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     quarter.hostBytes = 512ull << 20;
     Streamed s(ctx, path, quarter);
     const render::Style style = streamingStyle();
-    // Along the city at street level and back up: tiles come and go.
+    // Along the city at street level, then across it: tiles come and go.
     const glm::vec3 lo = ts.boundsMin, hi = ts.boundsMax;
     uint32_t waited = 0, frames = 0;
     uint64_t evicted = 0;
-    for (int k = 0; k <= 48; ++k) {
-        const float f = float(k) / 48.0f;
+    for (int k = 0; k <= 64; ++k) {
+        // Along x at 30 % of y, then along y at 90 % of x.
+        const float f = std::min(float(k) / 32.0f, 1.0f), g = std::max(float(k) / 32.0f - 1.0f, 0.0f);
         render::Camera cam;
-        cam.eye = {lo.x + (hi.x - lo.x) * (0.1f + 0.8f * f), lo.y + (hi.y - lo.y) * 0.3f, 40.0f};
-        cam.target = cam.eye + glm::vec3(60.0f, 200.0f, -25.0f);
+        cam.eye = {lo.x + (hi.x - lo.x) * (0.1f + 0.8f * f), lo.y + (hi.y - lo.y) * (0.3f + 0.6f * g), 40.0f};
+        cam.target = cam.eye + (k < 32 ? glm::vec3(60.0f, 200.0f, -25.0f) : glm::vec3(-200.0f, 60.0f, -25.0f));
         cam.fovYDeg = 60.0f;
         cam.nearPlane = 1.0f;
         cam.farPlane = 20000.0f;
@@ -183,20 +184,37 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     EXPECT_GT(st.placedTotal, 4u);
     EXPECT_GT(evicted, 0u) << "a quarter of the city cannot hold the whole path";
 
-    // Stopped: it settles, and renders as the scene that holds everything does.
+    // Stopped where the view's tiles fit (a 1.5 km far plane, as fog would
+    // have it): it settles, and renders as the scene that holds everything does.
     render::Camera stop;
     stop.eye = {lo.x + (hi.x - lo.x) * 0.5f, lo.y + (hi.y - lo.y) * 0.3f, 40.0f};
     stop.target = stop.eye + glm::vec3(60.0f, 200.0f, -25.0f);
     stop.fovYDeg = 60.0f;
-    stop.farPlane = 20000.0f;
+    stop.farPlane = 1500.0f;
     ASSERT_TRUE(s.settle(stop));
     ASSERT_TRUE(full.settle(stop));
+    EXPECT_EQ(s.streamer->stats().refused, 0u) << "the stopped view fits the budget";
+    const image::ImageRGBA stopped = s.render(stop, style), whole = full.render(stop, style);
+    // The same tiles, drawn in their pools' order: blended strokes where
+    // they overlap may differ by a few levels, nothing more.
+    const size_t differ = pixelsDiffering(stopped, whole, 0);
+    EXPECT_EQ(pixelsDiffering(stopped, whole, 8), 0u) << "same tiles, same pixels";
+    EXPECT_LE(differ, size_t(kW) * kH / 1000);
+    // Where the view wants more than the budget holds (20 km of it), the
+    // frame keeps coarser tiles: counted, and reported.
+    render::Camera wide = stop;
+    wide.farPlane = 20000.0f;
+    ASSERT_TRUE(s.settle(wide));
+    ASSERT_TRUE(full.settle(wide));
     const uint32_t refused = s.streamer->stats().refused;
-    const size_t differ = pixelsDiffering(s.render(stop, style), full.render(stop, style), 0);
-    if (refused == 0) EXPECT_EQ(differ, 0u) << "same tiles, same pixels";
+    const size_t coarser = pixelsDiffering(s.render(wide, style), full.render(wide, style), 8);
+    if (refused == 0) {
+        EXPECT_EQ(coarser, 0u);
+    }
     std::cout << "[ stream   ] " << buildings << " buildings, budget " << (quarter.gpuBytes >> 20) << " of "
               << (cityBytes >> 20) << " MiB: " << frames << " frames, " << st.placedTotal << " placed, " << evicted
-              << " evicted, " << refused << " refused at the stop, " << differ << " pixels differ\n";
+              << " evicted, " << differ << " pixels differ (none by more than 8 levels) at the stop; the 20 km view: "
+              << refused << " tiles held coarser, " << coarser << " of " << kW * kH << " pixels differ by more than 8 levels\n";
     EXPECT_LE(s.streamer->scene().bytes(), quarter.gpuBytes);
 }
 
@@ -217,7 +235,8 @@ TEST_F(TileStreaming, MissingContentIsAWarningNamingTheTileAndTheRestDraws) {
     ASSERT_TRUE(s.streamer->settle(cam, kW, kH, 0.0f, [&] { s.renderer.finish(); }, 120.0));
     const stream::StreamStats st = s.streamer->stats();
     EXPECT_EQ(st.failed, 1u);
-    EXPECT_EQ(st.resident + 1, st.wanted) << "every other wanted tile is in";
+    EXPECT_EQ(st.resident, st.wanted) << "every other wanted tile is in (the failed one counts as empty)";
+    EXPECT_EQ(st.missing, 0u);
     bool named = false;
     for (const std::string& w : s.streamer->takeWarnings()) named |= w.find(ts.names[leaf]) != std::string::npos;
     EXPECT_TRUE(named) << "the warning names the tile";
@@ -238,4 +257,7 @@ TEST_F(TileStreaming, BudgetsTooSmallToStartAreOneLineErrors) {
     stream::StreamBudgets noHost;
     noHost.hostBytes = 16;
     EXPECT_THROW(stream::TileStreamer(ctx, models::openStreamedTileset(path, {}), noHost, {}), Error);
+    stream::StreamBudgets pastTheDevice;
+    pastTheDevice.gpuBytes = 1ull << 50;
+    EXPECT_THROW(stream::TileStreamer(ctx, models::openStreamedTileset(path, {}), pastTheDevice, {}), Error);
 }
