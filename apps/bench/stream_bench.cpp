@@ -42,7 +42,7 @@ json frameJson(const FrameRecord& f) {
             {"uploaded_bytes", f.update.uploadedBytes}, {"waited", f.update.waited},
             {"resident", f.stats.resident}, {"wanted", f.stats.wanted}, {"missing", f.stats.missing},
             {"gpu_bytes", f.stats.gpuBytes}, {"gpu_bytes_used", f.stats.gpuBytesUsed},
-            {"host_bytes", f.stats.hostBytes}};
+            {"host_bytes", f.stats.hostBytes}, {"sse_scale", f.stats.sseScale}};
 }
 
 }  // namespace
@@ -117,7 +117,7 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
             {"frames_waited", waited}, {"tiles_placed", placed},
             {"tiles_placed_per_s", pathS > 0 ? double(placed) / pathS : 0.0}, {"bytes_uploaded", uploaded},
             {"tiles_loaded_total", end.loadedTotal}, {"tiles_evicted_total", end.evictedTotal},
-            {"tiles_failed", end.failed}, {"gpu_bytes_peak", gpuPeak}, {"gpu_bytes_used_end", end.gpuBytesUsed},
+            {"tiles_failed", end.failed}, {"sse_scale_end", end.sseScale}, {"gpu_bytes_peak", gpuPeak}, {"gpu_bytes_used_end", end.gpuBytesUsed},
             {"host_bytes_peak", std::max(hostPeak, end.hostPeakBytes)}, {"per_frame", perFrame}};
 }
 

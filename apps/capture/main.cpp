@@ -263,9 +263,9 @@ int captureStreamed(const Options& o) {
     const stream::StreamStats s = streamer.stats();
     if (!o.device.quiet)
         std::fprintf(stderr,
-                     "vedute-capture: %s: %u of %u tiles streamed in %.2f s (%u held coarser by the GPU budget, %u "
-                     "failed), GPU %.1f of %.1f MiB; frame %.1f ms GPU\n",
-                     o.out.c_str(), s.resident, s.tiles, cli::secondsSince(t0), s.refused, s.failed,
+                     "vedute-capture: %s: %u of %u tiles streamed in %.2f s (screen-space error x%.2f, %u tiles held "
+                     "coarser by the GPU budget, %u failed), GPU %.1f of %.1f MiB; frame %.1f ms GPU\n",
+                     o.out.c_str(), s.resident, s.tiles, cli::secondsSince(t0), double(s.sseScale), s.refused, s.failed,
                      double(s.gpuBytesUsed) / 1048576.0, double(o.stream.budgets.gpuBytes) / 1048576.0,
                      capture::medianFrame(frames).gpuMs);
     return 0;

@@ -201,7 +201,8 @@ TileStreamer::~TileStreamer() = default;
 // The tiles this view wants: from the root down, a resident tile's
 // children when it refines by screen-space error and its sphere meets the
 // view (those outside stay coarse); coarse levels first, then by error.
-void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t height, float maxSse) {
+void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t height, float requestedSse) {
+    const float maxSse = requestedSse * sseScale_;
     gpu::CullUniforms u = render::cullUniforms(cam, width, height, render::EdgeLodStyle{}, 0, true);
     u.maxScreenSpaceError = maxSse;
     const std::vector<gpu::GpuTile>& records = scene_->tileTable();
@@ -234,6 +235,25 @@ void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t
         level = std::move(next);
     }
     wantedHash_ = hashTiles(wantedOrder_);
+}
+
+// When the view wants more than the GPU budget holds, it wants coarser
+// tiles everywhere (the screen-space error threshold raised by a quarter
+// at each refusal, as 3D Tiles clients do over their memory budget)
+// instead of a ragged mix decided by arrival order; after a calm while
+// with room to spare, finer again.
+void TileStreamer::adaptLevelOfDetail(const StreamUpdate& u) {
+    constexpr float kStep = 1.25f, kMaxScale = 64.0f;
+    constexpr uint32_t kCalmUpdates = 60;
+    const render::ScenePools& pools = *scene_->pools();
+    if (u.refused > 0) {
+        sseScale_ = std::min(sseScale_ * kStep, kMaxScale);
+        calmUpdates_ = 0;
+    } else if (++calmUpdates_ >= kCalmUpdates && sseScale_ > 1.0f &&
+               pools.usedBytes() < pools.capacity().bytes() / 4 * 3) {
+        sseScale_ = std::max(1.0f, sseScale_ / kStep);
+        calmUpdates_ = 0;
+    }
 }
 
 bool TileStreamer::refusedNow(const TileState& s) const { return s.refused && s.refusedFor == wantedHash_; }
@@ -360,7 +380,8 @@ StreamUpdate TileStreamer::update(const render::Camera& cam, uint32_t width, uin
     takeArrivals(u);
     wantTiles(cam, width, height, maxSse);
     placeReady(u, idle);
-    if (u.placed > 0) wantTiles(cam, width, height, maxSse);  // the new tiles' children may be wanted now
+    adaptLevelOfDetail(u);
+    if (u.placed > 0 || u.refused > 0) wantTiles(cam, width, height, maxSse);  // the new tiles' children, or a coarser want
     requestWanted();
     u.seconds = since(t0);
     totals_.hostPeakBytes = std::max(totals_.hostPeakBytes, stats().hostBytes);
@@ -403,6 +424,7 @@ StreamStats TileStreamer::stats() const {
     s.gpuBytes = scene_->bytes();
     s.gpuBytesUsed = scene_->pools()->usedBytes();
     s.settled = !busy;
+    s.sseScale = sseScale_;
     return s;
 }
 

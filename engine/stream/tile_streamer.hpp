@@ -52,6 +52,9 @@ struct StreamStats {
     uint64_t hostBytes = 0;     // the tile table and the tiles waiting (never above the budget)
     uint64_t hostPeakBytes = 0;
     bool settled = false;       // everything wanted is resident, refused or failed
+    // The screen-space error the wanted tiles are chosen by, over the one
+    // asked for: above 1 while the GPU budget cannot hold the view's finer tiles.
+    float sseScale = 1.0f;
 };
 
 class TileStreamer {
@@ -96,6 +99,7 @@ private:
     bool makeRoom(const render::PreparedTile& t, StreamUpdate& u);
     void requestWanted();
     bool refusedNow(const TileState& s) const;
+    void adaptLevelOfDetail(const StreamUpdate& u);
 
     vk::Context& ctx_;
     models::StreamedTileset tileset_;
@@ -108,6 +112,8 @@ private:
     std::vector<std::string> warnings_;
     uint64_t frame_ = 0;
     uint64_t wantedHash_ = 0;  // of wantedOrder_
+    float sseScale_ = 1.0f;    // the wanted tiles' threshold over the requested one (adaptLevelOfDetail)
+    uint32_t calmUpdates_ = 0;
     StreamStats totals_;
     std::unique_ptr<Loader> loader_;  // last: its threads stop first
 };

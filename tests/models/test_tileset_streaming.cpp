@@ -194,6 +194,7 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     ASSERT_TRUE(s.settle(stop));
     ASSERT_TRUE(full.settle(stop));
     EXPECT_EQ(s.streamer->stats().refused, 0u) << "the stopped view fits the budget";
+    EXPECT_EQ(s.streamer->stats().sseScale, 1.0f);
     const image::ImageRGBA stopped = s.render(stop, style), whole = full.render(stop, style);
     // The same tiles, drawn in their pools' order: blended strokes where
     // they overlap may differ by a few levels, nothing more.
@@ -207,14 +208,15 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     ASSERT_TRUE(s.settle(wide));
     ASSERT_TRUE(full.settle(wide));
     const uint32_t refused = s.streamer->stats().refused;
+    const float sseScale = s.streamer->stats().sseScale;
     const size_t coarser = pixelsDiffering(s.render(wide, style), full.render(wide, style), 8);
-    if (refused == 0) {
+    if (refused == 0 && sseScale == 1.0f) {
         EXPECT_EQ(coarser, 0u);
     }
     std::cout << "[ stream   ] " << buildings << " buildings, budget " << (quarter.gpuBytes >> 20) << " of "
               << (cityBytes >> 20) << " MiB: " << frames << " frames, " << st.placedTotal << " placed, " << evicted
               << " evicted, " << differ << " pixels differ (none by more than 8 levels) at the stop; the 20 km view: "
-              << refused << " tiles held coarser, " << coarser << " of " << kW * kH << " pixels differ by more than 8 levels\n";
+              << refused << " tiles held coarser, screen-space error x" << sseScale << ", " << coarser << " of " << kW * kH << " pixels differ by more than 8 levels\n";
     EXPECT_LE(s.streamer->scene().bytes(), quarter.gpuBytes);
 }
 
@@ -260,4 +262,29 @@ TEST_F(TileStreaming, BudgetsTooSmallToStartAreOneLineErrors) {
     stream::StreamBudgets pastTheDevice;
     pastTheDevice.gpuBytes = 1ull << 50;
     EXPECT_THROW(stream::TileStreamer(ctx, models::openStreamedTileset(path, {}), pastTheDevice, {}), Error);
+}
+
+TEST_F(TileStreaming, AViewLargerThanTheBudgetWantsCoarserTilesUntilItFits) {
+    vk::Context& ctx = test::gpu();
+    const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
+    stream::StreamBudgets everything;
+    everything.gpuBytes = 256ull << 20;
+    Streamed full(ctx, path, everything);
+    const models::StreamedTileset& ts = full.streamer->tileset();
+    const render::Camera cam = obliqueOf(ts.boundsMin, ts.boundsMax);
+    ASSERT_TRUE(full.streamer->settle(cam, kW, kH, 0.0f, [&] { full.renderer.finish(); }, 120.0));
+    const uint64_t cityBytes = full.streamer->stats().gpuBytesUsed;
+    ASSERT_TRUE(full.settle(cam));
+    const uint32_t wantedFine = full.streamer->stats().wanted;
+    // An eighth of the city, for a view that wants about half its tiles at 16 px.
+    stream::StreamBudgets eighth;
+    eighth.gpuBytes = cityBytes / 8 + (1u << 20);
+    Streamed s(ctx, path, eighth);
+    ASSERT_TRUE(s.settle(cam));
+    const stream::StreamStats st = s.streamer->stats();
+    EXPECT_GT(st.sseScale, 1.0f) << "coarser everywhere";
+    EXPECT_EQ(st.missing, 0u) << "every tile the coarser view wants is in: no holes of refused tiles";
+    EXPECT_LT(st.wanted, wantedFine);
+    EXPECT_LE(s.streamer->scene().bytes(), eighth.gpuBytes);
+    EXPECT_GT(st.resident, 1u);
 }
