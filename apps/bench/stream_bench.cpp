@@ -36,6 +36,13 @@ struct FrameRecord {
     stream::StreamStats stats;
 };
 
+json poolsJson(const render::PoolCapacity& used, const render::PoolCapacity& cap) {
+    auto pool = [](uint64_t u, uint64_t c) { return json{{"used", u}, {"capacity", c}}; };
+    return {{"vertices", pool(used.vertices, cap.vertices)}, {"indices", pool(used.indices, cap.indices)},
+            {"edges", pool(used.edges, cap.edges)}, {"records", pool(used.records, cap.records)},
+            {"clusters", pool(used.clusters, cap.clusters)}};
+}
+
 json frameJson(const FrameRecord& f) {
     return {{"wall_ms", f.wallMs}, {"update_ms", f.updateMs}, {"gpu_ms", f.gpuMs},
             {"placed", f.update.placed}, {"evicted", f.update.evicted}, {"refused", f.update.refused},
@@ -117,7 +124,8 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
             {"frames_waited", waited}, {"tiles_placed", placed},
             {"tiles_placed_per_s", pathS > 0 ? double(placed) / pathS : 0.0}, {"bytes_uploaded", uploaded},
             {"tiles_loaded_total", end.loadedTotal}, {"tiles_evicted_total", end.evictedTotal},
-            {"tiles_failed", end.failed}, {"sse_scale_end", end.sseScale}, {"gpu_bytes_peak", gpuPeak}, {"gpu_bytes_used_end", end.gpuBytesUsed},
+            {"tiles_failed", end.failed}, {"sse_scale_end", end.sseScale},
+            {"pools_end", poolsJson(end.poolUsed, end.poolCapacity)}, {"gpu_bytes_peak", gpuPeak}, {"gpu_bytes_used_end", end.gpuBytesUsed},
             {"host_bytes_peak", std::max(hostPeak, end.hostPeakBytes)}, {"per_frame", perFrame}};
 }
 

@@ -423,6 +423,8 @@ StreamStats TileStreamer::stats() const {
     s.hostPeakBytes = std::max(totals_.hostPeakBytes, s.hostBytes);
     s.gpuBytes = scene_->bytes();
     s.gpuBytesUsed = scene_->pools()->usedBytes();
+    s.poolUsed = scene_->pools()->used();
+    s.poolCapacity = scene_->pools()->capacity();
     s.settled = !busy;
     s.sseScale = sseScale_;
     return s;

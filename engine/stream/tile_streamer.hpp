@@ -49,6 +49,7 @@ struct StreamStats {
     uint64_t loadedTotal = 0, evictedTotal = 0, placedTotal = 0;
     uint64_t gpuBytes = 0;      // the scene's buffers (never above the budget)
     uint64_t gpuBytesUsed = 0;  // of the pools, by resident tiles
+    render::PoolCapacity poolUsed, poolCapacity;  // elements per pool: which one fills first
     uint64_t hostBytes = 0;     // the tile table and the tiles waiting (never above the budget)
     uint64_t hostPeakBytes = 0;
     bool settled = false;       // everything wanted is resident, refused or failed

@@ -161,12 +161,16 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     const glm::vec3 lo = ts.boundsMin, hi = ts.boundsMax;
     uint32_t waited = 0, frames = 0;
     uint64_t evicted = 0;
-    for (int k = 0; k <= 64; ++k) {
-        // Along x at 30 % of y, then along y at 90 % of x.
-        const float f = std::min(float(k) / 32.0f, 1.0f), g = std::max(float(k) / 32.0f - 1.0f, 0.0f);
+    for (int k = 0; k <= 96; ++k) {
+        // Along x at 30 % of y, up y at 90 % of x, back along x at 90 % of y.
+        const int leg = std::min(k / 32, 2);
+        const float t = std::min(float(k - 32 * leg) / 32.0f, 1.0f);
+        const float x = leg == 0 ? 0.1f + 0.8f * t : leg == 1 ? 0.9f : 0.9f - 0.8f * t;
+        const float y = leg == 0 ? 0.3f : leg == 1 ? 0.3f + 0.6f * t : 0.9f;
+        const glm::vec3 look[3] = {{60.0f, 200.0f, -25.0f}, {-200.0f, 60.0f, -25.0f}, {-60.0f, -200.0f, -25.0f}};
         render::Camera cam;
-        cam.eye = {lo.x + (hi.x - lo.x) * (0.1f + 0.8f * f), lo.y + (hi.y - lo.y) * (0.3f + 0.6f * g), 40.0f};
-        cam.target = cam.eye + (k < 32 ? glm::vec3(60.0f, 200.0f, -25.0f) : glm::vec3(-200.0f, 60.0f, -25.0f));
+        cam.eye = {lo.x + (hi.x - lo.x) * x, lo.y + (hi.y - lo.y) * y, 40.0f};
+        cam.target = cam.eye + look[leg];
         cam.fovYDeg = 60.0f;
         cam.nearPlane = 1.0f;
         cam.farPlane = 20000.0f;
