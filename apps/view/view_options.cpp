@@ -74,6 +74,8 @@ cli::Parser makeViewParser() {
     p.option("drop-at", "FRAME:FILE,...", "", "drop FILE (a model) onto the window after FRAME frames");
     p.option("drawn-frames", "N", "0",
              "quit after N frames drawn, those while loading included (a close during a load: it is cancelled)");
+    p.section("Streaming (a tileset larger than memory)");
+    cli::addStreamOptions(p);
     p.section("Culling and edges (baselines)");
     cli::addRenderSwitches(p);
     p.flag("no-pipeline-warmup", "no throwaway frames of a tiny city while the first scene loads (they make\n"
@@ -192,6 +194,9 @@ ViewOptions readViewOptions(const cli::Parser& p) {
     o.camera = cli::readCameraOptions(p);
     o.switches = cli::readRenderSwitches(p);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
+    o.stream = cli::readStreamOptions(p, o.city.model);
+    if (o.stream.enabled && o.switches.cull != cli::CullMode::GpuDriven)
+        throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)");
     o.present = parsePresentMode(p.str("present"));
     o.frames = uint64_t(p.integer("frames", 0, INT64_MAX));
     o.screenshot = p.str("screenshot");

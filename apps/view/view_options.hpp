@@ -8,6 +8,7 @@
 #include "common/camera_options.hpp"
 #include "common/cli.hpp"
 #include "common/render_switches.hpp"
+#include "common/stream_options.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -92,6 +93,7 @@ struct ViewOptions {
     // After the first frame, throwaway frames of a tiny city while the scene
     // loads (render/pipeline_warmup.hpp); off: --no-pipeline-warmup.
     bool pipelineWarmUp = true;
+    cli::StreamOptions stream;  // --stream: the --model tileset streamed within its budgets
 };
 
 cli::Parser makeViewParser();

@@ -144,7 +144,8 @@ int Viewer::run() {
     if (!onFrame_ && !o_.styleFile.empty()) watcher_.emplace(o_.styleFile);
     say(ctx_.deviceName() + ", " + std::to_string(target_->width()) + "x" + std::to_string(target_->height()) +
         ", present mode " + vk::presentModeName(presenter_.swapchain().presentMode()) + "; H lists the keys");
-    startLoad({o_.city, requestName(o_.city)});
+    if (o_.stream.enabled) startStream();
+    else startLoad({o_.city, requestName(o_.city)});
     const double start = secondsNow();
     double last = start;
     while (!window_.shouldClose()) {
@@ -181,6 +182,7 @@ int Viewer::run() {
         shown_ = camera_.camera();
         if (recorder_.tick(shown_, clockS_)) pathUnsaved_ = true;
         const bool counted = !loader_.busy();  // a load started by this frame's input: not counted
+        updateStream();
         if (auto s = renderer_.submitOffscreen(*target_, *current_.buffers, shown_, style_)) latest_ = s;
         presenter_.present(*target_);
         ++(counted ? frames_ : loadingFrames_);

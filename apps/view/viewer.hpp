@@ -28,6 +28,7 @@
 #include "render/offscreen_target.hpp"
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
+#include "stream/tile_streamer.hpp"
 #include "ui/style_file_watcher.hpp"
 
 #include <functional>
@@ -86,6 +87,8 @@ private:
     void cancelLoad();
     void install(LoadResult& r);
     void frameCamera();
+    void startStream();   // --stream: the tileset's tree, its tiles streamed in frame by frame
+    void updateStream();  // before each frame: what arrived placed, what the view wants asked for
     void warmUpPipelines();  // viewer_loading.cpp
     void handleDrops(const std::vector<std::string>& files);
     void scriptedDrops(Input& in) const;
@@ -148,6 +151,8 @@ private:
     bool nothingLoaded_ = false;  // the command line's scene failed to load, and nothing since
     bool warmedUp_ = false;       // warmUpPipelines() has run (or is off)
     std::optional<LoadRequest> queued_;  // the newest request made while a load ran
+    std::unique_ptr<stream::TileStreamer> streamer_;  // --stream (a dropped model replaces it)
+    bool streamSettledSaid_ = false;
     SceneLoader loader_;                 // last: its thread ends before anything else goes
 };
 

@@ -7,7 +7,9 @@
 #include "common/render_switches.hpp"
 #include "render/pipeline_warmup.hpp"
 #include "render/camera_path_file.hpp"
+#include "models/tileset_stream.hpp"
 
+#include <chrono>
 #include <cstdio>
 
 namespace vedute::view {
@@ -85,6 +87,7 @@ void Viewer::pollLoader() {
 // done.
 void Viewer::install(LoadResult& r) {
     const double uploadS = r.uploadSeconds;
+    streamer_.reset();  // a model loaded over a streamed tileset: no more streaming
     renderer_.deletionQueue().retire(renderer_.frameNumber(), std::move(current_.buffers));
     const bool first = current_.placeholder;
     nothingLoaded_ = false;
@@ -97,7 +100,8 @@ void Viewer::install(LoadResult& r) {
     pivot_ = PickPivot{};
     frameCamera();
     if (o_.play && first) player_.start(render::loadCameraPath(o_.cameraPath));
-    say("loaded " + r.name + ": " + std::to_string(current_.scene->objects) + " objects, " +
+    if (!current_.buffers->streamed())
+        say("loaded " + r.name + ": " + std::to_string(current_.scene->objects) + " objects, " +
         std::to_string(current_.buffers->indexCount() / 3) + " triangles in " + fixed(r.seconds, 2) +
         " s in the background (" + std::to_string(loadingFrames_) + " frames drawn meanwhile), of which the upload " +
         fixed(uploadS, 3) + " s (" + fixed(double(current_.buffers->bytes()) / 1048576.0, 1) + " MiB)");
@@ -122,6 +126,44 @@ void Viewer::warmUpPipelines() {
 
 // The command line's camera (an explicit one as given, a preset framed on
 // the scene), for each new scene.
+void Viewer::startStream() {
+    const auto t0 = std::chrono::steady_clock::now();
+    auto streamer = std::make_unique<stream::TileStreamer>(ctx_, models::openStreamedTileset(o_.city.model, {}),
+                                                           o_.stream.budgets, models::LoadOptions{});
+    const models::StreamedTileset& ts = streamer->tileset();
+    LoadResult r;
+    r.name = o_.city.model;
+    r.scene = std::make_unique<cli::LoadedScene>();
+    r.scene->isModel = true;
+    r.scene->format = "3D Tiles (streamed)";
+    r.scene->framing = render::framingOfBox(ts.boundsMin, ts.boundsMax);
+    r.scene->origin = ts.origin;
+    r.scene->geoFrame = ts.geoFrame;
+    r.buffers = streamer->sharedScene();
+    r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (auto s = renderer_.finish()) latest_ = s;
+    install(r);
+    streamer_ = std::move(streamer);
+    streamSettledSaid_ = false;
+    say("streaming " + o_.city.model + ": " + std::to_string(ts.tiles.size()) + " tiles, GPU budget " +
+        std::to_string(o_.stream.budgets.gpuBytes >> 20) + " MiB, host budget " +
+        std::to_string(o_.stream.budgets.hostBytes >> 20) + " MiB");
+}
+
+void Viewer::updateStream() {
+    if (!streamer_) return;
+    streamer_->update(shown_, target_->width(), target_->height(), o_.switches.maxScreenSpaceError, [&] {
+        if (auto s = renderer_.finish()) latest_ = s;
+    });
+    for (const std::string& w : streamer_->takeWarnings()) say("warning: " + w);
+    const stream::StreamStats s = streamer_->stats();
+    if (s.settled && !streamSettledSaid_)
+        say("streamed the view: " + std::to_string(s.resident) + " tiles resident, " +
+            fixed(double(s.gpuBytesUsed) / 1048576.0, 1) + " MiB of the GPU budget" +
+            (s.sseScale > 1.0f ? ", screen-space error x" + fixed(s.sseScale, 2) + " (the budget holds no finer)" : ""));
+    streamSettledSaid_ = s.settled;
+}
+
 void Viewer::frameCamera() {
     const cli::LoadedScene& s = *current_.scene;
     camera_ = render::CameraController(s.framing, s.origin, 1.0f);

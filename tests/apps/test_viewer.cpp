@@ -860,4 +860,23 @@ TEST(Viewer, SaysWhereItPlacedAnEarthCentredModel) {
     EXPECT_EQ(placedRow->second, scene.geoFrame.describe());
 }
 
+// --stream (issue 15): the viewer streams a tileset's tiles frame by frame
+// and says when the view is in.
+TEST(Viewer, StreamsATileset) {
+    REQUIRE_DISPLAY();
+    vedute::test::TempDir dir("vedute_view_stream_");
+    const CliResult made = runCommand(std::string(VEDUTE_CITYGEN_EXE) + " --buildings 2000 --quiet --tileset " +
+                                      dir / "t/tileset.json");
+    ASSERT_EQ(made.exitCode, 0) << made.output;
+    const CliResult v = view("--model " + dir / "t/tileset.json" + " --stream --gpu-budget 64 --width 320 --height 200 "
+                             "--frames 40 --validate --screenshot " + dir / "shot.png");
+    ASSERT_EQ(v.exitCode, 0) << v.output;
+    EXPECT_NE(v.output.find("vedute-view: streaming "), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("vedute-view: streamed the view: "), std::string::npos) << v.output;
+    const vedute::image::Image8 shot = vedute::image::readImage8(dir / "shot.png");
+    size_t sky = 0;
+    for (size_t i = 0; i + 2 < shot.rgb.size(); i += 3) sky += shot.rgb[i] == shot.rgb[0] && shot.rgb[i + 1] == shot.rgb[1];
+    EXPECT_LT(sky, shot.rgb.size() / 3 * 9 / 10) << "the city is drawn, not only the background";
+}
+
 }  // namespace

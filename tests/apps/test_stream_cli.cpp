@@ -1,0 +1,104 @@
+// --stream in the apps (issue 15): vedute-capture streams a written tileset
+// and renders the view as the whole load does; vedute-bench --stream
+// reports frames that waited (none), the GPU peak within its budget and
+// the time to the first complete frame; vedute-view streams and shows it;
+// misuse is a one-line error with nothing written.
+#include "app_run.hpp"
+#include "image/image_io.hpp"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace fs = std::filesystem;
+using vedute::test::CliResult;
+using vedute::test::runCommand;
+
+namespace {
+
+const std::string kCapture = VEDUTE_CAPTURE_EXE, kBench = VEDUTE_BENCH_EXE, kCitygen = VEDUTE_CITYGEN_EXE;
+
+// A 3000-building city written as a tileset, once per process.
+std::string tileset() {
+    static const std::string path = [] {
+        const fs::path dir = fs::temp_directory_path() / ("vedute_stream_cli_" + std::to_string(::getpid()));
+        fs::remove_all(dir);
+        const CliResult r = runCommand(kCitygen + " --buildings 3000 --seed 4 --quiet --tileset " + (dir / "tileset.json").string());
+        EXPECT_EQ(r.exitCode, 0) << r.output;
+        return (dir / "tileset.json").string();
+    }();
+    return path;
+}
+
+size_t pixelsDiffering(const vedute::image::Image8& a, const vedute::image::Image8& b, int levels) {
+    size_t n = 0;
+    for (size_t i = 0; i + 2 < std::min(a.rgb.size(), b.rgb.size()); i += 3) {
+        bool d = false;
+        for (size_t c = 0; c < 3; ++c) d |= std::abs(int(a.rgb[i + c]) - int(b.rgb[i + c])) > levels;
+        n += d;
+    }
+    return n;
+}
+
+}  // namespace
+
+TEST(StreamCli, CaptureStreamsTheViewAndRendersItAsTheWholeLoad) {
+    vedute::test::TempDir dir("vedute_stream_capture_");
+    const std::string common = " --model " + tileset() + " --camera oblique --width 480 --height 320 --msaa 1 --quiet";
+    const CliResult streamed = runCommand(kCapture + common + " --stream --gpu-budget 64 --out " + dir / "streamed.png");
+    ASSERT_EQ(streamed.exitCode, 0) << streamed.output;
+    const CliResult whole = runCommand(kCapture + common + " --out " + dir / "whole.png");
+    ASSERT_EQ(whole.exitCode, 0) << whole.output;
+    const vedute::image::Image8 a = vedute::image::readImage8(dir / "streamed.png");
+    const vedute::image::Image8 b = vedute::image::readImage8(dir / "whole.png");
+    ASSERT_EQ(a.width, b.width);
+    // The frames differ by their origins' float rounding and the strokes'
+    // jitter (seeded per tile when streamed): a few stroke pixels.
+    EXPECT_LE(pixelsDiffering(a, b, 24), size_t(480) * 320 * 3 / 100);
+    vedute::image::Image8 black = a;
+    std::fill(black.rgb.begin(), black.rgb.end(), uint8_t(0));
+    EXPECT_GT(pixelsDiffering(a, black, 8), size_t(480) * 320 / 2) << "something drawn";
+}
+
+TEST(StreamCli, BenchReportsNoWaitedFramesAndTheGpuPeakWithinTheBudget) {
+    vedute::test::TempDir dir("vedute_stream_bench_");
+    const CliResult r = runCommand(kBench + " --model " + tileset() +
+                                   " --stream --gpu-budget 48 --workload orbit --frames 6 --width 320 --height 240 "
+                                   "--quiet --json " + dir / "s.json");
+    ASSERT_EQ(r.exitCode, 0) << r.output;
+    std::ifstream in(dir / "s.json");
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const nlohmann::json& s = j.at("stream");
+    EXPECT_EQ(s.at("frames_waited").get<int>(), 0);
+    EXPECT_LE(s.at("gpu_bytes_peak").get<uint64_t>(), uint64_t(48) << 20);
+    EXPECT_TRUE(s.at("first_complete_settled").get<bool>());
+    EXPECT_GT(s.at("first_complete_tiles").get<int>(), 0);
+    EXPECT_EQ(s.at("per_frame").size(), 6u);
+    EXPECT_GT(s.at("tiles_loaded_total").get<int>(), 0);
+}
+
+TEST(StreamCli, MisuseIsOneLineAndWritesNothing) {
+    vedute::test::TempDir dir("vedute_stream_misuse_");
+    const std::string out = dir / "x.png";
+    const struct {
+        std::string args, says;
+    } cases[] = {
+        {"--stream", "needs --model"},
+        {"--gpu-budget 64", "only with --stream"},
+        {"--model " + tileset() + " --stream --gpu-budget 0", "--gpu-budget"},
+        {"--model " + tileset() + " --stream --gpu-budget 1000000", "device memory"},
+        {"--model " + tileset() + " --stream --no-cull", "GPU culling"},
+        {"--model " + tileset() + " --stream --width 5000 --height 3000", "stills only"},
+    };
+    for (const auto& c : cases) {
+        const CliResult r = runCommand(kCapture + " " + c.args + " --out " + out);
+        EXPECT_NE(r.exitCode, 0) << c.args;
+        EXPECT_NE(r.output.find(c.says), std::string::npos) << c.args << ": " << r.output;
+        EXPECT_EQ(std::count(r.output.begin(), r.output.end(), '\n'), 1) << c.args << ": " << r.output;
+        EXPECT_FALSE(fs::exists(out)) << c.args;
+    }
+}
