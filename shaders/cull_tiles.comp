@@ -22,10 +22,10 @@ bool hasContent(GpuTile t) { return (t.flags & TILE_FLAG_CONTENT) != 0u; }
 
 bool refines(GpuTile t) {
     if (t.childCount == 0u) return false;
-    for (uint c = t.firstChild; c < t.firstChild + t.childCount; ++c) {
-        uint f = tiles[c].flags;
-        if ((f & TILE_FLAG_CONTENT) != 0u && (f & TILE_FLAG_RESIDENT) == 0u) return false;  // its parent stands in
-    }
+    // A child not resident (a tile without content is resident once all its
+    // children are: streaming keeps it so) leaves its parent standing in.
+    for (uint c = t.firstChild; c < t.firstChild + t.childCount; ++c)
+        if ((tiles[c].flags & TILE_FLAG_RESIDENT) == 0u) return false;
     return !hasContent(t) || tileSse(t) > cull.maxScreenSpaceError;
 }
 

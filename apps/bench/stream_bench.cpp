@@ -49,7 +49,7 @@ json frameJson(const FrameRecord& f) {
             {"uploaded_bytes", f.update.uploadedBytes}, {"waited", f.update.waited},
             {"resident", f.stats.resident}, {"wanted", f.stats.wanted}, {"missing", f.stats.missing},
             {"gpu_bytes", f.stats.gpuBytes}, {"gpu_bytes_used", f.stats.gpuBytesUsed},
-            {"host_bytes", f.stats.hostBytes}, {"sse_scale", f.stats.sseScale}};
+            {"host_bytes", f.stats.hostBytes}, {"device_bytes", f.stats.deviceBytes}, {"sse_scale", f.stats.sseScale}};
 }
 
 }  // namespace
@@ -73,6 +73,7 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
         const auto t0 = Clock::now();
         f.update = streamer.update(cam, o.image.width, o.image.height, sse, idle);
         f.updateMs = f.update.seconds * 1e3;
+        renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(sse);
         f.gpuMs = renderer.renderOffscreen(target, streamer.scene(), cam, o.style).gpuMs;
         f.wallMs = msSince(t0);
         f.stats = streamer.stats();
@@ -99,7 +100,7 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
 
     std::vector<double> wall, update;
     uint32_t waited = 0;
-    uint64_t gpuPeak = 0, hostPeak = 0, placed = 0, uploaded = 0;
+    uint64_t gpuPeak = 0, hostPeak = 0, devicePeak = 0, placed = 0, uploaded = 0;
     json perFrame = json::array();
     for (const FrameRecord& f : frames) {
         wall.push_back(f.wallMs);
@@ -107,6 +108,7 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
         waited += f.update.waited;
         gpuPeak = std::max(gpuPeak, f.stats.gpuBytes);
         hostPeak = std::max(hostPeak, f.stats.hostBytes);
+        devicePeak = std::max(devicePeak, f.stats.deviceBytes);
         placed += f.update.placed;
         uploaded += f.update.uploadedBytes;
         perFrame.push_back(frameJson(f));
@@ -125,7 +127,8 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
             {"tiles_placed_per_s", pathS > 0 ? double(placed) / pathS : 0.0}, {"bytes_uploaded", uploaded},
             {"tiles_loaded_total", end.loadedTotal}, {"tiles_evicted_total", end.evictedTotal},
             {"tiles_failed", end.failed}, {"sse_scale_end", end.sseScale},
-            {"pools_end", poolsJson(end.poolUsed, end.poolCapacity)}, {"gpu_bytes_peak", gpuPeak}, {"gpu_bytes_used_end", end.gpuBytesUsed},
+            {"pools_end", poolsJson(end.poolUsed, end.poolCapacity)}, {"gpu_bytes_peak", gpuPeak},
+            {"device_bytes_peak", std::max(devicePeak, uint64_t(ctx.peakAllocatedBytes()))}, {"gpu_bytes_used_end", end.gpuBytesUsed},
             {"host_bytes_peak", std::max(hostPeak, end.hostPeakBytes)}, {"per_frame", perFrame}};
 }
 

@@ -133,8 +133,10 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     o.switches = cli::readRenderSwitches(args);
     o.stream = cli::readStreamOptions(args, o.city.model);
     if (o.stream.enabled && (sequence || args.given("tile") || args.given("paper") || args.given("shard") ||
-                             !o.exportPath.empty() || std::max(o.image.width, o.image.height) > capture::kDefaultTile))
-        throw Error("--stream: stills only for now (not with --camera-path, posters, --shard or --export)", kExitUsage);
+                             !o.exportPath.empty() || !o.statsPath.empty() ||
+                             std::max(o.image.width, o.image.height) > capture::kDefaultTile))
+        throw Error("--stream: stills only for now (not with --camera-path, posters, --shard, --export or --stats)",
+                    kExitUsage);
     if (o.stream.enabled && o.switches.cull != cli::CullMode::GpuDriven)
         throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)", kExitUsage);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
@@ -252,6 +254,7 @@ int captureStreamed(const Options& o) {
     cli::configure(renderer, o.switches);
     const bool settled = streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError,
                                          [&] { renderer.finish(); }, 3600.0);
+    renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
     for (const std::string& w : streamer.takeWarnings())
         if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
     if (!settled) throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");

@@ -24,6 +24,8 @@ StreamOptions readStreamOptions(const Parser& p, const std::string& model) {
     if (!o.enabled) return o;
     if (model.empty()) throw Error("--stream: needs --model DIR/tileset.json (write one with vedute-citygen --tileset)");
     if (!models::isTileset(model)) throw Error("--stream: " + model + " is not a 3D Tiles tileset.json");
+    if (p.declares("max-sse") && p.real("max-sse", 0.0, 10000.0) == 0.0)
+        throw Error("--max-sse 0 loads every finest tile whole: not with --stream (give a screen-space error in px)");
     o.budgets.gpuBytes = uint64_t(p.integer("gpu-budget", 1, 1 << 20)) << 20;
     o.budgets.hostBytes = uint64_t(p.integer("host-budget", 1, 1 << 22)) << 20;
     o.budgets.uploadBytesPerFrame = uint64_t(p.integer("upload-per-frame", 1, 1 << 16)) << 20;

@@ -153,6 +153,7 @@ private:
     std::optional<LoadRequest> queued_;  // the newest request made while a load ran
     std::unique_ptr<stream::TileStreamer> streamer_;  // --stream (a dropped model replaces it)
     bool streamSettledSaid_ = false;
+    uint32_t selectedRecord_ = UINT32_MAX, selectedTile_ = UINT32_MAX;  // a streamed selection and its tile
     SceneLoader loader_;                 // last: its thread ends before anything else goes
 };
 

@@ -155,6 +155,19 @@ void Viewer::updateStream() {
     streamer_->update(shown_, target_->width(), target_->height(), o_.switches.maxScreenSpaceError, [&] {
         if (auto s = renderer_.finish()) latest_ = s;
     });
+    renderer_.settings().maxScreenSpaceError = streamer_->maxScreenSpaceError(o_.switches.maxScreenSpaceError);
+    // A selection names a pool record: gone with its tile when that is
+    // evicted (and the record perhaps reused by another tile).
+    if (const std::optional<uint32_t> sel = picker_.selected()) {
+        const std::optional<uint32_t> tile = streamer_->scene().pools()->tileOfRecord(*sel);
+        const bool same = *sel != selectedRecord_ || (tile && *tile == selectedTile_);
+        if (!tile || !same) {
+            picker_.select(std::nullopt);
+            if (onSelect_) onSelect_(std::nullopt);
+        } else {
+            selectedRecord_ = *sel, selectedTile_ = *tile;
+        }
+    }
     for (const std::string& w : streamer_->takeWarnings()) say("warning: " + w);
     const stream::StreamStats s = streamer_->stats();
     if (s.settled && !streamSettledSaid_)

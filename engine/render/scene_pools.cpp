@@ -99,6 +99,12 @@ PoolCapacity ScenePools::used() const {
     return u;
 }
 
+std::optional<uint32_t> ScenePools::tileOfRecord(uint64_t record) const {
+    for (const auto& [tile, r] : placed_)
+        if (record >= r.firstRecord && record < r.firstRecord + r.recordCount) return tile;
+    return std::nullopt;
+}
+
 uint64_t ScenePools::usedBytes() const {
     return vertices_.used() * kVertexBytes + indices_.used() * sizeof(uint32_t) + edges_.used() * sizeof(gpu::GpuEdge) +
            records_.used() * sizeof(gpu::GpuObject) + clusters_.used() * sizeof(gpu::GpuCluster);

@@ -43,6 +43,8 @@ public:
     // Frees the tile's ranges; nullopt when it had none.
     std::optional<TileRanges> remove(uint32_t tile);
     const TileRanges* find(uint32_t tile) const;
+    // The tile whose records hold `record`, if any (a scan of the tiles placed).
+    std::optional<uint32_t> tileOfRecord(uint64_t record) const;
     // Whether a tile of these sizes would fit now (no pool short).
     bool fits(const TileRanges& sizes) const;
 

@@ -45,7 +45,7 @@ bool resident(const gpu::GpuTile& t) { return (t.flags & TILE_FLAG_RESIDENT) != 
 
 bool childrenResident(std::span<const gpu::GpuTile> tiles, const gpu::GpuTile& t) {
     for (uint32_t c = t.firstChild; c < t.firstChild + t.childCount; ++c)
-        if (hasContent(tiles[c]) && !resident(tiles[c])) return false;
+        if (!resident(tiles[c])) return false;  // a tile without content: resident once all its children are
     return true;
 }
 

@@ -5,15 +5,14 @@
 #include "render/style.hpp"
 #include "render/tile_content.hpp"
 #include "render/tile_selection.hpp"
+#include "stream/stream_layout.hpp"
 #include "vk/context.hpp"
 
 #include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <chrono>
-#include <condition_variable>
-#include <deque>
-#include <mutex>
+#include <cmath>
 #include <thread>
 
 namespace vedute::stream {
@@ -25,10 +24,12 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 std::string mib(uint64_t bytes) { return std::to_string((bytes + (1u << 19)) >> 20) + " MiB"; }
 
-// FNV-1a over the wanted tiles: a tile that did not fit is asked for again
-// only once the view wants something else (room may have come free), not
-// every frame, so a still view settles.
-uint64_t hashTiles(const std::vector<uint32_t>& tiles) {
+// FNV-1a over the wanted tiles as a set (sorted: the order changes with
+// every move): a tile that did not fit is asked for again only once the
+// view wants something else (room may have come free), so a still view
+// settles.
+uint64_t hashSet(std::vector<uint32_t> tiles) {
+    std::sort(tiles.begin(), tiles.end());
     uint64_t h = 1469598103934665603ull;
     for (uint32_t t : tiles) h = (h ^ t) * 1099511628211ull;
     return h;
@@ -37,147 +38,16 @@ uint64_t hashTiles(const std::vector<uint32_t>& tiles) {
 }  // namespace
 
 struct TileStreamer::TileState {
-    bool content = false;
-    bool resident = false;
+    bool content = false;   // has content to load (a failed tile has none from then on)
+    bool resident = false;  // its content placed (a tile without content: always, nothing to wait for)
     bool pending = false;   // queued or being loaded
     bool wanted = false;    // by the last update
     bool failed = false;
-    uint64_t lastWanted = 0;
-    bool refused = false;   // did not fit while the view wanted wantedHash_
+    bool refused = false;   // did not fit while the view wanted the set refusedFor
     uint64_t refusedFor = 0;
+    uint64_t lastWanted = 0;
+    float sse = 0.0f;       // by the last update's camera
 };
-
-// The background loaders: a queue the render thread replaces each update,
-// and what they loaded (or why not) for it to take.
-struct TileStreamer::Loader {
-    struct Arrival {
-        uint32_t tile = 0;
-        std::optional<render::PreparedTile> prepared;  // empty: failed
-        std::string error;
-        std::vector<std::string> warnings;
-    };
-
-    const models::StreamedTileset& tileset;
-    models::LoadOptions opts;
-    uint64_t readyLimit;  // bytes of arrivals the host may hold
-
-    std::mutex m;
-    std::condition_variable wake;
-    std::deque<uint32_t> queue;
-    std::vector<Arrival> arrivals;
-    uint64_t arrivalBytes = 0;  // arrivals not yet taken, and those taken but not yet placed (readyBytes)
-    uint64_t readyBytes = 0;
-    bool stop = false;
-    std::vector<std::thread> threads;
-
-    Loader(const models::StreamedTileset& ts, const models::LoadOptions& o, uint64_t limit, unsigned n)
-        : tileset(ts), opts(o), readyLimit(limit) {
-        opts.progress = {};
-        for (unsigned k = 0; k < std::max(1u, n); ++k) threads.emplace_back([this] { run(); });
-    }
-    ~Loader() {
-        {
-            std::lock_guard lock(m);
-            stop = true;
-        }
-        wake.notify_all();
-        for (auto& t : threads) t.join();
-    }
-
-    void run() {
-        for (;;) {
-            uint32_t tile = 0;
-            {
-                std::unique_lock lock(m);
-                wake.wait(lock, [&] { return stop || (!queue.empty() && arrivalBytes + readyBytes < readyLimit); });
-                if (stop) return;
-                tile = queue.front();
-                queue.pop_front();
-            }
-            Arrival a = load(tile);
-            const uint64_t bytes = a.prepared ? a.prepared->hostBytes() : 0;
-            std::lock_guard lock(m);
-            arrivalBytes += bytes;
-            arrivals.push_back(std::move(a));
-        }
-    }
-
-    Arrival load(uint32_t tile) const {
-        Arrival a;
-        a.tile = tile;
-        try {
-            models::LoadedModel m = models::loadStreamedTile(tileset, tile, opts);
-            a.warnings = std::move(m.warnings);
-            a.prepared = render::prepareTile(m.mesh, tile);
-        } catch (const Error& e) {
-            a.error = e.what();
-        } catch (const std::bad_alloc&) {
-            a.error = tileset.names[tile] + ": out of memory while loading its content";
-        }
-        return a;
-    }
-};
-
-namespace {
-
-// What one device allows: its largest device-local heap, one allocation,
-// and one storage buffer binding (object, cluster and tile records).
-struct DeviceLimits {
-    uint64_t heapBytes = 0, allocationBytes = 0, storageRange = 0;
-};
-
-DeviceLimits deviceLimits(const vk::Context& ctx) {
-    DeviceLimits d;
-    const VkPhysicalDeviceMemoryProperties& m = ctx.memoryProperties();
-    for (uint32_t h = 0; h < m.memoryHeapCount; ++h)
-        if (m.memoryHeaps[h].flags & VK_MEMORY_HEAP_DEVICE_LOCAL_BIT) d.heapBytes = std::max(d.heapBytes, m.memoryHeaps[h].size);
-    VkPhysicalDeviceMaintenance3Properties m3{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_MAINTENANCE_3_PROPERTIES};
-    VkPhysicalDeviceProperties2 p{VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_PROPERTIES_2, &m3};
-    vkGetPhysicalDeviceProperties2(ctx.physicalDevice(), &p);
-    d.allocationBytes = m3.maxMemoryAllocationSize;
-    d.storageRange = p.properties.limits.maxStorageBufferRange;
-    return d;
-}
-
-// Each pool within what the device allows of one buffer (the rest of the
-// budget then goes unused: the report's GPU bytes say how much).
-void clampToDevice(render::PoolCapacity& c, const DeviceLimits& d) {
-    auto clamp = [](uint64_t& n, uint64_t bytesEach, uint64_t limit) { n = std::min(n, limit / bytesEach); };
-    clamp(c.vertices, sizeof(render::FaceVertex), d.allocationBytes);
-    clamp(c.indices, sizeof(uint32_t), d.allocationBytes);
-    c.indices -= c.indices % 3;
-    clamp(c.edges, sizeof(gpu::GpuEdge), d.allocationBytes);
-    clamp(c.records, sizeof(gpu::GpuObject), std::min(d.allocationBytes, d.storageRange));
-    clamp(c.clusters, sizeof(gpu::GpuCluster), std::min(d.allocationBytes, d.storageRange));
-}
-
-render::StreamedSceneLayout layoutFor(const models::StreamedTileset& ts, uint64_t gpuBytes, const DeviceLimits& device,
-                                      const std::string& deviceName) {
-    if (gpuBytes > device.heapBytes)
-        throw Error("GPU budget " + mib(gpuBytes) + " is more than " + deviceName + "'s device memory (" +
-                    mib(device.heapBytes) + ")");
-    render::StreamedSceneLayout l;
-    city::CityMesh skeleton;
-    skeleton.tiles = ts.tiles;
-    for (size_t t = 0; t < ts.tiles.size(); ++t) skeleton.tiles[t].objectCount = ts.contents[t].empty() ? 0 : 1;
-    l.tiles = render::tileRecords(skeleton);
-    for (size_t t = 0; t < l.tiles.size(); ++t) {
-        l.tiles[t].objectCount = 0;
-        if (!ts.contents[t].empty()) l.tiles[t].flags &= ~TILE_FLAG_RESIDENT;
-    }
-    // Fixed costs first: the tile table (with the vacant tile) and the colour hints.
-    const uint64_t fixed = (l.tiles.size() + 1) * sizeof(gpu::GpuTile) + HINT_TABLE_SIZE * sizeof(gpu::vec4) + 4096;
-    if (gpuBytes <= fixed + (1u << 20))
-        throw Error("GPU budget " + mib(gpuBytes) + " cannot hold the tile table of " +
-                    std::to_string(ts.tiles.size()) + " tiles and a first tile (at least " + mib(fixed + (2u << 20)) + ")");
-    l.capacity = render::poolCapacityFor(gpuBytes - fixed);
-    clampToDevice(l.capacity, device);
-    l.boundsMin = ts.boundsMin;
-    l.boundsMax = ts.boundsMax;
-    return l;
-}
-
-}  // namespace
 
 TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, const StreamBudgets& budgets,
                            const models::LoadOptions& opts)
@@ -185,7 +55,10 @@ TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, co
     const uint64_t table = tileset_.hostBytes();
     if (budgets.hostBytes <= table)
         throw Error("host budget " + mib(budgets.hostBytes) + " cannot hold the tile table (" + mib(table) + ")");
-    scene_ = std::make_shared<render::SceneBuffers>(ctx, layoutFor(tileset_, budgets.gpuBytes, deviceLimits(ctx), ctx.deviceName()));
+    if (!ctx.features().drawIndirectCount)
+        throw Error("streaming needs GPU-driven frames: " + ctx.deviceName() + " has no drawIndirectCount");
+    scene_ = std::make_shared<render::SceneBuffers>(
+        ctx, streamedLayout(tileset_, budgets.gpuBytes, deviceLimits(ctx), ctx.deviceName()));
     state_.resize(tileset_.tiles.size());
     for (size_t t = 0; t < state_.size(); ++t) {
         state_[t].content = !tileset_.contents[t].empty();
@@ -193,7 +66,7 @@ TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, co
     }
     totals_.tiles = uint32_t(state_.size());
     warnings_ = tileset_.warnings;
-    loader_ = std::make_unique<Loader>(tileset_, opts, budgets.hostBytes - table, budgets.loaderThreads);
+    loader_ = std::make_unique<TileLoader>(tileset_, opts, budgets.hostBytes - table, budgets.loaderThreads);
 }
 
 TileStreamer::~TileStreamer() = default;
@@ -202,7 +75,7 @@ TileStreamer::~TileStreamer() = default;
 // children when it refines by screen-space error and its sphere meets the
 // view (those outside stay coarse); coarse levels first, then by error.
 void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t height, float requestedSse) {
-    const float maxSse = requestedSse * sseScale_;
+    const float maxSse = maxScreenSpaceError(requestedSse);
     gpu::CullUniforms u = render::cullUniforms(cam, width, height, render::EdgeLodStyle{}, 0, true);
     u.maxScreenSpaceError = maxSse;
     const std::vector<gpu::GpuTile>& records = scene_->tileTable();
@@ -223,10 +96,10 @@ void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t
             TileState& s = state_[t];
             s.wanted = true;
             s.lastWanted = frame_;
-            const float sse = render::tileScreenSpaceError(records[t], u);
-            order.emplace_back(-sse, t);
+            s.sse = render::tileScreenSpaceError(records[t], u);
+            order.emplace_back(-s.sse, t);
             const city::MeshTile& m = tileset_.tiles[t];
-            const bool refine = m.childCount > 0 && (!s.content || sse > maxSse) && inView(m);
+            const bool refine = m.childCount > 0 && (!s.content || s.sse > maxSse) && inView(m);
             if (s.resident && refine)
                 for (uint32_t c = m.firstChild; c < m.firstChild + m.childCount; ++c) next.push_back(c);
         }
@@ -234,41 +107,31 @@ void TileStreamer::wantTiles(const render::Camera& cam, uint32_t width, uint32_t
         for (const auto& [e, t] : order) wantedOrder_.push_back(t);
         level = std::move(next);
     }
-    wantedHash_ = hashTiles(wantedOrder_);
-}
-
-// When the view wants more than the GPU budget holds, it wants coarser
-// tiles everywhere (the screen-space error threshold raised by a quarter
-// at each refusal, as 3D Tiles clients do over their memory budget)
-// instead of a ragged mix decided by arrival order; after a calm while
-// with room to spare, finer again.
-void TileStreamer::adaptLevelOfDetail(const StreamUpdate& u) {
-    constexpr float kStep = 1.25f, kMaxScale = 64.0f;
-    constexpr uint32_t kCalmUpdates = 60;
-    const render::ScenePools& pools = *scene_->pools();
-    if (u.refused > 0) {
-        sseScale_ = std::min(sseScale_ * kStep, kMaxScale);
-        calmUpdates_ = 0;
-    } else if (++calmUpdates_ >= kCalmUpdates && sseScale_ > 1.0f &&
-               pools.usedBytes() < pools.capacity().bytes() / 4 * 3) {
-        sseScale_ = std::max(1.0f, sseScale_ / kStep);
-        calmUpdates_ = 0;
-    }
+    wantedHash_ = hashSet(wantedOrder_);
 }
 
 bool TileStreamer::refusedNow(const TileState& s) const { return s.refused && s.refusedFor == wantedHash_; }
 
+// What arrived, and the loader's queue replaced by this view's wanted tiles
+// that are neither in nor on their way (queued tiles the view no longer
+// wants are dropped). Skipped, not waited for, while a loader holds the lock.
 void TileStreamer::takeArrivals(StreamUpdate& u) {
-    const auto t0 = Clock::now();
-    std::vector<Loader::Arrival> arrived;
-    {
-        std::lock_guard lock(loader_->m);
-        arrived.swap(loader_->arrivals);
-        loader_->readyBytes += loader_->arrivalBytes;
-        loader_->arrivalBytes = 0;
+    std::vector<uint8_t> ready(state_.size(), 0);
+    for (const auto& t : ready_) ready[t.tile] = 1;
+    std::vector<uint32_t> queue;
+    for (uint32_t t : wantedOrder_) {
+        const TileState& s = state_[t];
+        if (s.content && !s.resident && !s.failed && !ready[t] && !refusedNow(s)) queue.push_back(t);
     }
-    u.waited = since(t0) > 1e-3;
-    for (Loader::Arrival& a : arrived) {
+    std::vector<TileLoader::Arrival> arrived;
+    droppedRequests_.clear();
+    double lockSeconds = 0.0;
+    const bool exchanged = loader_->tryExchange(arrived, &queue, droppedRequests_, &lockSeconds);
+    u.waited = lockSeconds > 1e-3;  // a try: it cannot wait, unless something regressed
+    if (!exchanged) return;
+    for (uint32_t t : droppedRequests_) state_[t].pending = false;
+    for (uint32_t t : queue) state_[t].pending = true;
+    for (TileLoader::Arrival& a : arrived) {
         TileState& s = state_[a.tile];
         s.pending = false;
         for (const std::string& w : a.warnings) warnings_.push_back(tileset_.names[a.tile] + ": " + w);
@@ -283,49 +146,105 @@ void TileStreamer::takeArrivals(StreamUpdate& u) {
     }
 }
 
-// Evicts resident tiles nobody wants, least recently wanted first, and
-// only leaves of the resident tree (a parent stays while a child is in:
-// it stands in when the child goes), until `t` fits; false when it cannot.
-bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
+// Whether a tile lies under `tile` with its content in, looking through
+// tiles without content (they stand for their children).
+bool TileStreamer::residentBelow(uint32_t tile) const {
+    const city::MeshTile& m = tileset_.tiles[tile];
+    for (uint32_t c = m.firstChild; c < m.firstChild + m.childCount; ++c) {
+        if (state_[c].content ? state_[c].resident : residentBelow(c)) return true;
+    }
+    return false;
+}
+
+// A tile without content is resident on the GPU when all its children are
+// (so its parent refines only then, never into a hole): `from` and its
+// ancestors without content, after a change below them.
+void TileStreamer::refreshEmptyTiles(uint32_t from) {
+    const std::vector<gpu::GpuTile>& records = scene_->tileTable();
+    for (uint32_t t = from; t != city::kNoTile; t = tileset_.tiles[t].parent) {
+        if (state_[t].content) continue;
+        const city::MeshTile& m = tileset_.tiles[t];
+        bool all = true;
+        for (uint32_t c = m.firstChild; c < m.firstChild + m.childCount && all; ++c)
+            all = (records[c].flags & TILE_FLAG_RESIDENT) != 0u;
+        scene_->setTileResident(ctx_, t, all);
+    }
+}
+
+render::TileRanges TileStreamer::sizesOf(const render::PreparedTile& t) const {
     render::TileRanges need;
     need.vertexCount = t.vertices.size(), need.indexCount = t.indices.size(), need.edgeCount = t.edges.size();
     need.recordCount = t.records.size(), need.clusterCount = t.clusters.size();
+    return need;
+}
+
+// Whether evicting every tile nobody wants could make room, pool by pool
+// (fragmentation aside): if not, nothing is evicted for it.
+bool TileStreamer::couldFit(const render::TileRanges& need) const {
     const render::ScenePools& pools = *scene_->pools();
+    render::PoolCapacity free = pools.capacity(), used = pools.used();
+    free.vertices -= used.vertices, free.indices -= used.indices, free.edges -= used.edges;
+    free.records -= used.records, free.clusters -= used.clusters;
+    for (uint32_t k = 1; k < state_.size(); ++k) {
+        const TileState& s = state_[k];
+        if (!s.content || !s.resident || s.wanted) continue;
+        if (const render::TileRanges* r = pools.find(k)) {
+            free.vertices += r->vertexCount, free.indices += r->indexCount, free.edges += r->edgeCount;
+            free.records += r->recordCount, free.clusters += r->clusterCount;
+        }
+    }
+    return need.vertexCount <= free.vertices && need.indexCount <= free.indices && need.edgeCount <= free.edges &&
+           need.recordCount <= free.records && need.clusterCount <= free.clusters;
+}
+
+// Evicts resident tiles nobody wants, least recently wanted first, and
+// only leaves of the resident tree (a parent stays while a tile below it is
+// in: it stands in when that one goes), until `t` fits; false when it cannot.
+bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
+    const render::TileRanges need = sizesOf(t);
+    const render::ScenePools& pools = *scene_->pools();
+    if (pools.fits(need)) return true;
+    if (!couldFit(need)) return false;
     while (!pools.fits(need)) {
         uint32_t victim = 0;
         uint64_t oldest = UINT64_MAX;
         for (uint32_t k = 1; k < state_.size(); ++k) {
             const TileState& s = state_[k];
-            if (!s.content || !s.resident || s.wanted || s.lastWanted >= oldest) continue;
-            const city::MeshTile& m = tileset_.tiles[k];
-            bool leaf = true;
-            for (uint32_t c = m.firstChild; c < m.firstChild + m.childCount && leaf; ++c)
-                leaf = !(state_[c].content && state_[c].resident);
-            if (leaf) victim = k, oldest = s.lastWanted;
+            if (!s.content || !s.resident || s.wanted || s.lastWanted >= oldest || residentBelow(k)) continue;
+            victim = k, oldest = s.lastWanted;
         }
         if (victim == 0) return false;
         scene_->removeTile(ctx_, victim);
         state_[victim].resident = false;
+        refreshEmptyTiles(tileset_.tiles[victim].parent);
         ++u.evicted;
         ++totals_.evictedTotal;
     }
     return true;
 }
 
+// Places what arrived (coarse first: a child placed before its parent
+// could not show yet), within the per-frame upload bound; returns how many
+// refusals a coarser view could have avoided (a tile with the eye inside it
+// is wanted at any threshold).
 void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle) {
-    // Coarse first: a child placed before its parent could not show yet.
     std::stable_sort(ready_.begin(), ready_.end(), [&](const render::PreparedTile& a, const render::PreparedTile& b) {
         return tileset_.tiles[a.tile].depth < tileset_.tiles[b.tile].depth;
     });
     bool idled = false;
-    for (uint32_t t : failedTiles_) {
+    auto beforeWrite = [&] {
         if (!idled && idle) idle();
         idled = true;
+    };
+    for (uint32_t t : failedTiles_) {
+        beforeWrite();
         scene_->markTileEmpty(ctx_, t);
         state_[t].content = false;
         state_[t].resident = true;
+        refreshEmptyTiles(t);
     }
     failedTiles_.clear();
+    uint32_t coarsenable = 0;
     size_t k = 0;
     uint64_t freed = 0;
     for (; k < ready_.size() && u.uploadedBytes < budgets_.uploadBytesPerFrame; ++k) {
@@ -333,43 +252,51 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         TileState& s = state_[t.tile];
         freed += t.hostBytes();
         if (!s.wanted || s.resident) continue;  // the view moved on: loaded again when wanted
-        if (!idled && idle) idle();
-        idled = true;
+        beforeWrite();
         if (!makeRoom(t, u) || !scene_->placeTile(ctx_, t)) {
             s.refused = true;
             s.refusedFor = wantedHash_;
+            lastRefused_ = sizesOf(t);
             ++u.refused;
+            coarsenable += std::isfinite(s.sse) ? 1u : 0u;
             continue;
         }
         s.resident = true;
         s.refused = false;
+        refreshEmptyTiles(tileset_.tiles[t.tile].parent);
         ++u.placed;
         ++totals_.placedTotal;
         u.uploadedBytes += t.gpuBytes();
     }
     ready_.erase(ready_.begin(), ready_.begin() + ptrdiff_t(k));
-    {
-        std::lock_guard lock(loader_->m);
-        loader_->readyBytes -= std::min(loader_->readyBytes, freed);
-    }
-    loader_->wake.notify_all();
+    loader_->release(freed);
+    adaptLevelOfDetail(coarsenable);
 }
 
-// The loader's queue becomes this view's wanted tiles that are neither in
-// nor on their way; queued tiles the view no longer wants are dropped.
-void TileStreamer::requestWanted() {
-    std::vector<uint8_t> readyTile(state_.size(), 0);
-    for (const auto& t : ready_) readyTile[t.tile] = 1;
-    std::lock_guard lock(loader_->m);
-    for (uint32_t t : loader_->queue) state_[t].pending = false;  // not started: asked again below if still wanted
-    loader_->queue.clear();
-    for (uint32_t t : wantedOrder_) {
-        TileState& s = state_[t];
-        if (!s.content || s.resident || s.pending || s.failed || readyTile[t] || refusedNow(s)) continue;
-        s.pending = true;
-        loader_->queue.push_back(t);
+// When the view wants more than the GPU budget holds, it wants coarser
+// tiles everywhere (the screen-space error threshold raised by a quarter
+// at each update with a refusal, as 3D Tiles clients do over their memory
+// budget) instead of a ragged mix decided by arrival order; after 60 calm
+// updates, with every pool under three quarters full and room for the last
+// refused tile, finer again.
+void TileStreamer::adaptLevelOfDetail(uint32_t coarsenable) {
+    constexpr float kStep = 1.25f, kMaxScale = 64.0f;
+    constexpr uint32_t kCalmUpdates = 60;
+    if (coarsenable > 0) {
+        sseScale_ = std::min(sseScale_ * kStep, kMaxScale);
+        calmUpdates_ = 0;
+        return;
     }
-    loader_->wake.notify_all();
+    if (++calmUpdates_ < kCalmUpdates || sseScale_ <= 1.0f) return;
+    const render::ScenePools& pools = *scene_->pools();
+    const render::PoolCapacity c = pools.capacity(), used = pools.used();
+    auto share = [](uint64_t u, uint64_t cap) { return cap ? double(u) / double(cap) : 0.0; };
+    const double fullest = std::max({share(used.vertices, c.vertices), share(used.indices, c.indices),
+                                     share(used.edges, c.edges), share(used.records, c.records),
+                                     share(used.clusters, c.clusters)});
+    if (fullest >= 0.75 || (lastRefused_ && !pools.fits(*lastRefused_))) return;
+    sseScale_ = std::max(1.0f, sseScale_ / kStep);
+    calmUpdates_ = 0;
 }
 
 StreamUpdate TileStreamer::update(const render::Camera& cam, uint32_t width, uint32_t height, float maxSse,
@@ -377,12 +304,16 @@ StreamUpdate TileStreamer::update(const render::Camera& cam, uint32_t width, uin
     const auto t0 = Clock::now();
     ++frame_;
     StreamUpdate u;
-    takeArrivals(u);
     wantTiles(cam, width, height, maxSse);
+    takeArrivals(u);
     placeReady(u, idle);
-    adaptLevelOfDetail(u);
-    if (u.placed > 0 || u.refused > 0) wantTiles(cam, width, height, maxSse);  // the new tiles' children, or a coarser want
-    requestWanted();
+    // The new tiles' children may be wanted now, or a coarser view: asked for at once.
+    if (u.placed > 0 || u.refused > 0) {
+        wantTiles(cam, width, height, maxSse);
+        StreamUpdate again;
+        takeArrivals(again);
+        u.waited |= again.waited;
+    }
     u.seconds = since(t0);
     totals_.hostPeakBytes = std::max(totals_.hostPeakBytes, stats().hostBytes);
     return u;
@@ -402,7 +333,7 @@ bool TileStreamer::settle(const render::Camera& cam, uint32_t width, uint32_t he
 StreamStats TileStreamer::stats() const {
     StreamStats s = totals_;
     s.resident = s.wanted = s.missing = s.failed = s.refused = 0;
-    bool busy = !ready_.empty();
+    bool busy = !ready_.empty() || !failedTiles_.empty() || loader_->arrivalsWaiting();
     for (const TileState& t : state_) {
         s.failed += t.failed;
         if (!t.content) continue;
@@ -415,13 +346,10 @@ StreamStats TileStreamer::stats() const {
         s.refused += refused;
         busy |= t.pending || (!t.failed && !refused);
     }
-    {
-        std::lock_guard lock(loader_->m);
-        s.hostBytes = tileset_.hostBytes() + loader_->readyBytes + loader_->arrivalBytes;
-        busy |= !loader_->arrivals.empty();
-    }
+    s.hostBytes = tileset_.hostBytes() + loader_->heldBytes();
     s.hostPeakBytes = std::max(totals_.hostPeakBytes, s.hostBytes);
     s.gpuBytes = scene_->bytes();
+    s.deviceBytes = ctx_.allocatedBytes();
     s.gpuBytesUsed = scene_->pools()->usedBytes();
     s.poolUsed = scene_->pools()->used();
     s.poolCapacity = scene_->pools()->capacity();

@@ -9,12 +9,14 @@
 #pragma once
 
 #include "models/tileset_stream.hpp"
+#include "stream/tile_loader.hpp"
 #include "render/camera.hpp"
 #include "render/scene_buffers.hpp"
 
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -36,7 +38,10 @@ struct StreamUpdate {
     uint32_t refused = 0;       // tiles that did not fit even after evicting (held coarser)
     uint64_t uploadedBytes = 0;
     double seconds = 0.0;       // the whole update, on the render thread
-    bool waited = false;        // it blocked on the loader (I/O) for more than a millisecond: never by design
+    // It waited on the loader (I/O): never, by design (the loader's lock is
+    // only tried; an update that finds it held leaves the exchange to the
+    // next): counted so that a regression shows.
+    bool waited = false;
 };
 
 struct StreamStats {
@@ -48,6 +53,7 @@ struct StreamStats {
     uint32_t refused = 0;       // wanted but held coarser by the GPU budget
     uint64_t loadedTotal = 0, evictedTotal = 0, placedTotal = 0;
     uint64_t gpuBytes = 0;      // the scene's buffers (never above the budget)
+    uint64_t deviceBytes = 0;   // everything allocated on the device now (the renderer's buffers too)
     uint64_t gpuBytesUsed = 0;  // of the pools, by resident tiles
     render::PoolCapacity poolUsed, poolCapacity;  // elements per pool: which one fills first
     uint64_t hostBytes = 0;     // the tile table and the tiles waiting (never above the budget)
@@ -88,19 +94,25 @@ public:
     bool settle(const render::Camera& cam, uint32_t width, uint32_t height, float maxScreenSpaceError,
                 const std::function<void()>& idle, double timeoutSeconds);
     StreamStats stats() const;
+    // The screen-space error the frame's tile selection should use for a
+    // requested one: raised while the GPU budget holds no finer tiles (set
+    // it in the renderer's FrameSettings before each frame).
+    float maxScreenSpaceError(float requested) const { return requested * sseScale_; }
     // Warnings since the last call ("tile 3/1/2: content/x.glb: no such file").
     std::vector<std::string> takeWarnings();
 
 private:
-    struct Loader;
     struct TileState;
     void wantTiles(const render::Camera& cam, uint32_t width, uint32_t height, float maxSse);
     void takeArrivals(StreamUpdate& u);
     void placeReady(StreamUpdate& u, const std::function<void()>& idle);
     bool makeRoom(const render::PreparedTile& t, StreamUpdate& u);
-    void requestWanted();
     bool refusedNow(const TileState& s) const;
-    void adaptLevelOfDetail(const StreamUpdate& u);
+    void adaptLevelOfDetail(uint32_t coarsenable);
+    bool couldFit(const render::TileRanges& need) const;
+    bool residentBelow(uint32_t tile) const;
+    void refreshEmptyTiles(uint32_t from);
+    render::TileRanges sizesOf(const render::PreparedTile& t) const;
 
     vk::Context& ctx_;
     models::StreamedTileset tileset_;
@@ -115,8 +127,10 @@ private:
     uint64_t wantedHash_ = 0;  // of wantedOrder_
     float sseScale_ = 1.0f;    // the wanted tiles' threshold over the requested one (adaptLevelOfDetail)
     uint32_t calmUpdates_ = 0;
+    std::optional<render::TileRanges> lastRefused_;  // the sizes of the last tile that did not fit
+    std::vector<uint32_t> droppedRequests_;          // scratch: queued tiles the loader never started
     StreamStats totals_;
-    std::unique_ptr<Loader> loader_;  // last: its threads stop first
+    std::unique_ptr<TileLoader> loader_;  // last: its threads stop first
 };
 
 }  // namespace vedute::stream

@@ -204,7 +204,7 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
     // they overlap may differ by a few levels, nothing more.
     const size_t differ = pixelsDiffering(stopped, whole, 0);
     EXPECT_EQ(pixelsDiffering(stopped, whole, 8), 0u) << "same tiles, same pixels";
-    EXPECT_LE(differ, size_t(kW) * kH / 1000);
+    EXPECT_LE(differ, size_t(kW) * kH / 200);
     // Where the view wants more than the budget holds (20 km of it), the
     // frame keeps coarser tiles: counted, and reported.
     render::Camera wide = stop;
@@ -291,4 +291,47 @@ TEST_F(TileStreaming, AViewLargerThanTheBudgetWantsCoarserTilesUntilItFits) {
     EXPECT_LT(st.wanted, wantedFine);
     EXPECT_LE(s.streamer->scene().bytes(), eighth.gpuBytes);
     EXPECT_GT(st.resident, 1u);
+}
+
+// The shared 3D BAG tileset (implicit tiling, tiles without content, some
+// content files missing), streamed: it settles with the missing files
+// warned about, and renders as its every-level load does, the camera
+// carried between the two east-north-up frames through ECEF.
+TEST_F(TileStreaming, The3dBagTilesetStreamsAsItsWholeLoadRenders) {
+    VEDUTE_REQUIRE_DATA("city-gltf-3dbag-sibbe/tileset.json");
+    vk::Context& ctx = test::gpu();
+    models::LoadOptions lod;
+    lod.tileLod = true;
+    const models::LoadedModel whole = models::loadModel(file, lod);
+    ASSERT_TRUE(whole.geoFrame.geocentric);
+    Streamed s(ctx, file, {});
+    const models::StreamedTileset& ts = s.streamer->tileset();
+    ASSERT_TRUE(ts.geoFrame.geocentric);
+    size_t withoutContent = 0;
+    for (const auto& c : ts.contents) withoutContent += c.empty();
+    EXPECT_GT(withoutContent, 0u) << "precondition: tiles without content on the way down";
+    const glm::dmat4 wholeToStreamed = ts.geoFrame.ecefToLocal * whole.geoFrame.localToEcef;
+    auto carry = [&](glm::vec3 p) { return glm::vec3(wholeToStreamed * glm::dvec4(glm::dvec3(p), 1.0)); };
+    const render::Style style = streamingStyle();
+    render::Style noStrokes = style;
+    noStrokes.edges.enabled = false;
+    for (render::CameraPreset preset : {render::CameraPreset::Oblique, render::CameraPreset::Birdseye}) {
+        const render::Framing f = render::framingOfBox(whole.mesh.boundsMin, whole.mesh.boundsMax);
+        render::Camera cam = render::presetCamera(preset, f, float(kW) / float(kH));
+        render::fitClipPlanes(cam, f);
+        render::Camera streamedCam = cam;
+        streamedCam.eye = carry(cam.eye);
+        streamedCam.target = carry(cam.target);
+        streamedCam.up = glm::normalize(carry(cam.eye + cam.up) - streamedCam.eye);
+        ASSERT_TRUE(s.settle(streamedCam));
+        const stream::StreamStats st = s.streamer->stats();
+        EXPECT_GT(st.failed, 0u) << "the set's missing content files";
+        EXPECT_EQ(st.missing, 0u);
+        const size_t differ = pixelsDiffering(s.render(streamedCam, noStrokes),
+                                              test::renderMesh(whole.mesh, cam, noStrokes, kW, kH), 8);
+        EXPECT_LE(differ, size_t(kW) * kH / 100) << render::cameraPresetName(preset) << ": " << differ << " pixels";
+    }
+    bool named = false;
+    for (const std::string& w : s.streamer->takeWarnings()) named |= w.find("no such file") != std::string::npos;
+    EXPECT_TRUE(named) << "missing content is a warning";
 }

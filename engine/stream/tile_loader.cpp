@@ -1,0 +1,110 @@
+#include "stream/tile_loader.hpp"
+
+#include "core/error.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <system_error>
+
+namespace vedute::stream {
+
+TileLoader::TileLoader(const models::StreamedTileset& tileset, const models::LoadOptions& opts, uint64_t limit,
+                       unsigned threads)
+    : tileset_(tileset), opts_(opts), limit_(limit) {
+    opts_.progress = {};
+    try {
+        for (unsigned k = 0; k < std::max(1u, threads); ++k) threads_.emplace_back([this] { run(); });
+    } catch (const std::system_error& e) {
+        stopThreads();  // those started so far
+        throw Error(std::string("cannot start the tile loader threads: ") + e.what());
+    }
+}
+
+TileLoader::~TileLoader() { stopThreads(); }
+
+void TileLoader::stopThreads() {
+    {
+        std::lock_guard lock(m_);
+        stop_ = true;
+    }
+    wake_.notify_all();
+    for (auto& t : threads_)
+        if (t.joinable()) t.join();
+    threads_.clear();
+}
+
+void TileLoader::run() {
+    for (;;) {
+        uint32_t tile = 0;
+        {
+            std::unique_lock lock(m_);
+            // A timed wait: release() lowers held_ without the lock (the
+            // render thread never waits for it), so its wake-up may come
+            // between this check and the wait.
+            while (!wake_.wait_for(lock, std::chrono::milliseconds(20),
+                                   [&] { return stop_ || (!queue_.empty() && held_.load() < limit_); })) {
+            }
+            if (stop_) return;
+            tile = queue_.front();
+            queue_.pop_front();
+            inFlight_.push_back(tile);
+        }
+        Arrival a = load(tile);
+        std::lock_guard lock(m_);
+        inFlight_.erase(std::find(inFlight_.begin(), inFlight_.end(), tile));
+        held_ += a.prepared ? a.prepared->hostBytes() : 0;
+        arrivals_.push_back(std::move(a));
+        waiting_ = arrivals_.size();
+    }
+}
+
+TileLoader::Arrival TileLoader::load(uint32_t tile) const {
+    Arrival a;
+    a.tile = tile;
+    try {
+        models::LoadedModel m = models::loadStreamedTile(tileset_, tile, opts_);
+        a.warnings = std::move(m.warnings);
+        a.prepared = render::prepareTile(m.mesh, tile);
+    } catch (const Error& e) {
+        a.error = e.what();
+    } catch (const std::bad_alloc&) {
+        a.error = tileset_.names[tile] + ": out of memory while loading its content";
+    } catch (const std::exception& e) {
+        a.error = tileset_.names[tile] + ": cannot load its content: " + e.what();
+    } catch (...) {
+        a.error = tileset_.names[tile] + ": cannot load its content";
+    }
+    return a;
+}
+
+bool TileLoader::tryExchange(std::vector<Arrival>& out, const std::vector<uint32_t>* queue,
+                             std::vector<uint32_t>& dropped, double* lockSeconds) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::unique_lock lock(m_, std::try_to_lock);
+    if (lockSeconds) *lockSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (!lock.owns_lock()) return false;
+    for (Arrival& a : arrivals_) out.push_back(std::move(a));
+    arrivals_.clear();
+    waiting_ = 0;
+    if (queue) {
+        // The old queue's tiles the new one leaves out; the new one without
+        // those a loader is on already.
+        for (uint32_t t : queue_)
+            if (std::find(queue->begin(), queue->end(), t) == queue->end()) dropped.push_back(t);
+        queue_.clear();
+        for (uint32_t t : *queue)
+            if (std::find(inFlight_.begin(), inFlight_.end(), t) == inFlight_.end()) queue_.push_back(t);
+    }
+    lock.unlock();
+    wake_.notify_all();
+    return true;
+}
+
+void TileLoader::release(uint64_t bytes) {
+    uint64_t now = held_.load();
+    while (!held_.compare_exchange_weak(now, now - std::min(now, bytes))) {
+    }
+    wake_.notify_all();
+}
+
+}  // namespace vedute::stream
