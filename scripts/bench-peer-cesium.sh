@@ -22,7 +22,8 @@
 #        reports), CHROMIUM (/usr/bin/chromium), BENCHMARKS (BENCHMARKS.md;
 #        "-" prints the table instead), WIDE (1: also the 2 px edge tileset,
 #        the slowest peer run; 0: only the 1 px outline mode), STREAM (1: also
-#        vedute-bench --stream with its default budgets).
+#        vedute-bench --stream with its default budgets), REPORT_ONLY (1: no
+#        runs, the table again from the last run's reports in WORK/results).
 # Skips with one line (exit 0) where node, npm, Chromium or the peer is
 # missing or npm install fails (no network).
 set -euo pipefail
@@ -129,11 +130,18 @@ PY
 }
 
 out="$work/results"
-rm -rf "$out"
-mkdir -p "$out"
 load() { cut -d' ' -f1 /proc/loadavg; }
-load_before=$(load)
-for r in $(seq 1 "$runs"); do
+if [ "${REPORT_ONLY:-0}" = 1 ]; then  # the table again from the last run's reports
+  [ -f "$out/load" ] || { echo "bench-peer-cesium: no reports in $out" >&2; exit 1; }
+  read -r runs frames load_before load_after <"$out/load"
+  runs_to_do=""
+else
+  rm -rf "$out"
+  mkdir -p "$out"
+  load_before=$(load)
+  runs_to_do=$(seq 1 "$runs")
+fi
+for r in $runs_to_do; do
   rd="$out/run$r"
   mkdir -p "$rd"
   echo "bench-peer-cesium: round $r/$runs: CesiumJS on $list"
@@ -158,7 +166,10 @@ for r in $(seq 1 "$runs"); do
     done
   done
 done
-load_after=$(load)
+if [ "${REPORT_ONLY:-0}" != 1 ]; then
+  load_after=$(load)
+  echo "$runs $frames $load_before $load_after" >"$out/load"
+fi
 
 python3 - "$out" "$runs" "$frames" "$load_before" "$load_after" "$chromium" "$root" "$benchmarks" "${names[@]}" <<'PY'
 import datetime, glob, json, os, subprocess, sys
@@ -233,13 +244,17 @@ for r in range(1, runs + 1):
             chrome = x["browserVersion"]
         if "medianTriangles" in x:
             tris.setdefault(x["tileset"], x["medianTriangles"])
-git = subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
+# the revision vedute-bench was built from (the script's checkout may be newer)
+git = next((d["git_revision"] for d in map(load, sorted(glob.glob(f"{out}/run*/vedute_*.json"))) if d and d.get("git_revision")),
+           None) or subprocess.run(["git", "-C", root, "rev-parse", "--short", "HEAD"], capture_output=True, text=True).stdout.strip()
 cpu = next((l.split(":", 1)[1].strip() for l in open("/proc/cpuinfo") if l.startswith("model name")), "?")
 chromium_v = subprocess.run([chromium, "--version"], capture_output=True, text=True).stdout.strip() or chrome
-date = datetime.datetime.now(datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
+# when the last report was written (REPORT_ONLY renders later)
+stamps = [os.path.getmtime(p) for p in glob.glob(f"{out}/run*/*.json")]
+date = datetime.datetime.fromtimestamp(max(stamps) if stamps else None, datetime.timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
 
 L = []
-L.append(f"Measured by `scripts/bench-peer-cesium.sh` on {date} (git {git or '?'}): {runs} round(s), each CesiumJS "
+L.append(f"Measured by `scripts/bench-peer-cesium.sh` on {date} (vedute-bench git {git or '?'}): {runs} round(s), each CesiumJS "
          f"(`bench.mjs`) on every tileset, then `vedute-bench --model` on the same tilesets; {frames} timed frames a "
          f"tileset, mode and round over one orbit, 1280×720, MSAA off, both cameras on the peer's orbit (radius 0.55 × "
          f"extent, height 0.32 × extent, 45° vertical fov, the same angles). A cell is the median over the rounds of "
