@@ -32,6 +32,7 @@ double percentile(std::vector<double> v, double q) {
 
 struct FrameRecord {
     double wallMs = 0, updateMs = 0, gpuMs = 0;
+    render::FrameStats frame;
     stream::StreamUpdate update;
     stream::StreamStats stats;
 };
@@ -43,13 +44,21 @@ json poolsJson(const render::PoolCapacity& used, const render::PoolCapacity& cap
             {"clusters", pool(used.clusters, cap.clusters)}};
 }
 
+json passesJson(const render::FrameStats& s) {
+    json p = json::object();
+    for (const auto& t : s.passes) p[t.name] = t.ms;
+    return p;
+}
+
 json frameJson(const FrameRecord& f) {
     return {{"wall_ms", f.wallMs}, {"update_ms", f.updateMs}, {"gpu_ms", f.gpuMs},
             {"placed", f.update.placed}, {"evicted", f.update.evicted}, {"refused", f.update.refused},
             {"uploaded_bytes", f.update.uploadedBytes}, {"waited", f.update.waited},
             {"resident", f.stats.resident}, {"wanted", f.stats.wanted}, {"missing", f.stats.missing},
             {"gpu_bytes", f.stats.gpuBytes}, {"gpu_bytes_used", f.stats.gpuBytesUsed},
-            {"host_bytes", f.stats.hostBytes}, {"device_bytes", f.stats.deviceBytes}, {"sse_scale", f.stats.sseScale}};
+            {"host_bytes", f.stats.hostBytes}, {"tiles_selected", f.frame.cull.tilesSelected},
+            {"face_draws", f.frame.cull.faceDraws}, {"edges_drawn", f.frame.cull.edgesDrawn},
+            {"pass_ms", passesJson(f.frame)}, {"device_bytes", f.stats.deviceBytes}, {"sse_scale", f.stats.sseScale}};
 }
 
 }  // namespace
@@ -74,7 +83,8 @@ json runStreamBench(vk::Context& ctx, const Options& o, VkSampleCountFlagBits sa
         f.update = streamer.update(cam, o.image.width, o.image.height, sse, idle);
         f.updateMs = f.update.seconds * 1e3;
         renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(sse);
-        f.gpuMs = renderer.renderOffscreen(target, streamer.scene(), cam, o.style).gpuMs;
+        f.frame = renderer.renderOffscreen(target, streamer.scene(), cam, o.style);
+        f.gpuMs = f.frame.gpuMs;
         f.wallMs = msSince(t0);
         f.stats = streamer.stats();
         return f;

@@ -108,6 +108,22 @@ void SceneBuffers::setTileResident(vk::Context& ctx, uint32_t tile, bool residen
     vk::uploadBuffer(ctx, tiles_, &t, sizeof t, VkDeviceSize(tile) * sizeof(gpu::GpuTile));
 }
 
+void SceneBuffers::setTilesResident(vk::Context& ctx, const std::vector<std::pair<uint32_t, bool>>& tiles) {
+    uint32_t lo = UINT32_MAX, hi = 0;
+    for (const auto& [tile, resident] : tiles) {
+        if (tile >= tileRecords_.size()) throw Error("scene: no tile " + std::to_string(tile));
+        gpu::GpuTile& t = tileRecords_[tile];
+        const uint32_t flags = resident ? (t.flags | TILE_FLAG_RESIDENT) : (t.flags & ~TILE_FLAG_RESIDENT);
+        if (flags == t.flags) continue;
+        t.flags = flags;
+        lo = std::min(lo, tile), hi = std::max(hi, tile);
+    }
+    if (lo > hi) return;
+    ++tileVersion_;
+    vk::uploadBuffer(ctx, tiles_, &tileRecords_[lo], VkDeviceSize(hi - lo + 1) * sizeof(gpu::GpuTile),
+                     VkDeviceSize(lo) * sizeof(gpu::GpuTile));
+}
+
 // Vertices, wall coordinates and indices: the mesh's (in the cut's order),
 // then the coarse forms' (geometry_lod.hpp).
 void SceneBuffers::uploadFaces(vk::Context& ctx, const city::CityMesh& mesh, const Cut& cut) {

@@ -125,6 +125,9 @@ public:
     void markTileEmpty(vk::Context& ctx, uint32_t tile);
     // The tile records as the GPU has them (the vacant tile last in a streamed scene).
     const std::vector<gpu::GpuTile>& tileTable() const { return tileRecords_; }
+    // The same for several tiles at once: one upload of the records between
+    // the first and the last of them.
+    void setTilesResident(vk::Context& ctx, const std::vector<std::pair<uint32_t, bool>>& tiles);
     // Changes with every setTileResident that changed a flag (a still frame is one without).
     uint64_t tileVersion() const { return tileVersion_; }
     uint64_t bytes() const {

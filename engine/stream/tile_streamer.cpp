@@ -156,19 +156,30 @@ bool TileStreamer::residentBelow(uint32_t tile) const {
     return false;
 }
 
-// A tile without content is resident on the GPU when all its children are
-// (so its parent refines only then, never into a hole): `from` and its
-// ancestors without content, after a change below them.
-void TileStreamer::refreshEmptyTiles(uint32_t from) {
+// A tile without content stands for its children on the GPU: resident
+// (so its parent refines past it) when each child is resident or not
+// wanted by this view (outside it: nothing of it is seen). Recomputed
+// after every update, children before parents; written, after idle(), only
+// where it changed.
+void TileStreamer::refreshEmptyTiles(const std::function<void()>& idle) {
     const std::vector<gpu::GpuTile>& records = scene_->tileTable();
-    for (uint32_t t = from; t != city::kNoTile; t = tileset_.tiles[t].parent) {
-        if (state_[t].content) continue;
+    std::vector<uint8_t> ready(state_.size(), 0);
+    std::vector<std::pair<uint32_t, bool>> changes;
+    for (size_t t = state_.size(); t-- > 0;) {
+        if (state_[t].content) {
+            ready[t] = (records[t].flags & TILE_FLAG_RESIDENT) != 0u;
+            continue;
+        }
         const city::MeshTile& m = tileset_.tiles[t];
         bool all = true;
         for (uint32_t c = m.firstChild; c < m.firstChild + m.childCount && all; ++c)
-            all = (records[c].flags & TILE_FLAG_RESIDENT) != 0u;
-        scene_->setTileResident(ctx_, t, all);
+            all = ready[c] || !state_[c].wanted;
+        ready[t] = all;
+        if (all != ((records[t].flags & TILE_FLAG_RESIDENT) != 0u)) changes.emplace_back(uint32_t(t), all);
     }
+    if (changes.empty()) return;
+    if (idle) idle();
+    scene_->setTilesResident(ctx_, changes);
 }
 
 render::TileRanges TileStreamer::sizesOf(const render::PreparedTile& t) const {
@@ -216,7 +227,6 @@ bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
         if (victim == 0) return false;
         scene_->removeTile(ctx_, victim);
         state_[victim].resident = false;
-        refreshEmptyTiles(tileset_.tiles[victim].parent);
         ++u.evicted;
         ++totals_.evictedTotal;
     }
@@ -241,7 +251,6 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         scene_->markTileEmpty(ctx_, t);
         state_[t].content = false;
         state_[t].resident = true;
-        refreshEmptyTiles(t);
     }
     failedTiles_.clear();
     uint32_t coarsenable = 0;
@@ -263,7 +272,6 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         }
         s.resident = true;
         s.refused = false;
-        refreshEmptyTiles(tileset_.tiles[t.tile].parent);
         ++u.placed;
         ++totals_.placedTotal;
         u.uploadedBytes += t.gpuBytes();
@@ -314,6 +322,7 @@ StreamUpdate TileStreamer::update(const render::Camera& cam, uint32_t width, uin
         takeArrivals(again);
         u.waited |= again.waited;
     }
+    refreshEmptyTiles(idle);
     u.seconds = since(t0);
     totals_.hostPeakBytes = std::max(totals_.hostPeakBytes, stats().hostBytes);
     return u;

@@ -111,7 +111,7 @@ private:
     void adaptLevelOfDetail(uint32_t coarsenable);
     bool couldFit(const render::TileRanges& need) const;
     bool residentBelow(uint32_t tile) const;
-    void refreshEmptyTiles(uint32_t from);
+    void refreshEmptyTiles(const std::function<void()>& idle);
     render::TileRanges sizesOf(const render::PreparedTile& t) const;
 
     vk::Context& ctx_;

@@ -23,11 +23,16 @@
 #include "test_support.hpp"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
 
 #include <cmath>
 #include <cstdlib>
 #include <iostream>
 #include <filesystem>
+#include <fstream>
 
 namespace fs = std::filesystem;
 using namespace vedute;
@@ -331,7 +336,82 @@ TEST_F(TileStreaming, The3dBagTilesetStreamsAsItsWholeLoadRenders) {
                                               test::renderMesh(whole.mesh, cam, noStrokes, kW, kH), 8);
         EXPECT_LE(differ, size_t(kW) * kH / 100) << render::cameraPresetName(preset) << ": " << differ << " pixels";
     }
+    // Close to one leaf, the rest of the set out of view: the tiles without
+    // content above it refine past their out-of-view children (nothing of
+    // those is seen), so the leaf is drawn, not a hole.
+    uint32_t leaf = 0;
+    for (uint32_t t = 1; t < ts.tiles.size(); ++t)
+        if (ts.tiles[t].childCount == 0 && !ts.contents[t].empty() && ts.tiles[t].radius > 20.0f &&
+            fs::exists(ts.contents[t][0]))
+            leaf = t;
+    ASSERT_GT(leaf, 0u);
+    render::Camera near;
+    near.target = ts.tiles[leaf].centre;
+    near.eye = near.target + glm::vec3(0.0f, -0.6f, 0.8f) * ts.tiles[leaf].radius;
+    near.fovYDeg = 30.0f;
+    near.nearPlane = 0.5f;
+    near.farPlane = 4.0f * ts.tiles[leaf].radius;
+    ASSERT_TRUE(s.settle(near));
+    const glm::dmat4 streamedToWhole = glm::inverse(wholeToStreamed);
+    auto back = [&](glm::vec3 p) { return glm::vec3(streamedToWhole * glm::dvec4(glm::dvec3(p), 1.0)); };
+    render::Camera wholeNear = near;
+    wholeNear.eye = back(near.eye);
+    wholeNear.target = back(near.target);
+    wholeNear.up = glm::normalize(back(near.eye + near.up) - wholeNear.eye);
+    const image::ImageRGBA streamedNear = s.render(near, noStrokes);
+    const image::ImageRGBA wholeNearImage = test::renderMesh(whole.mesh, wholeNear, noStrokes, kW, kH);
+    EXPECT_LE(pixelsDiffering(streamedNear, wholeNearImage, 8), size_t(kW) * kH / 100) << "near leaf " << leaf;
+    image::ImageRGBA blank = streamedNear;
+    for (size_t i = 0; i < blank.pixels.size(); i += 4)
+        for (size_t c = 0; c < 3; ++c) blank.pixels[i + c] = streamedNear.pixels[c];  // the corner's colour everywhere
+    EXPECT_GT(pixelsDiffering(streamedNear, blank, 8), size_t(kW) * kH / 20) << "the leaf is drawn";
+
     bool named = false;
     for (const std::string& w : s.streamer->takeWarnings()) named |= w.find("no such file") != std::string::npos;
     EXPECT_TRUE(named) << "missing content is a warning";
+}
+
+// Each child of the first tile with several wrapped in a tile without content (as a deep
+// quadtree's upper levels are: the 10M city's first five): a view of one
+// corner must refine the root past the wrappers out of view, or nothing
+// but the root is drawn.
+TEST_F(TileStreaming, EmptyTilesOutOfViewDoNotHoldTheRootBack) {
+    vk::Context& ctx = test::gpu();
+    const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
+    const fs::path dir = fs::temp_directory_path() / "vedute_stream_wrapped";
+    fs::remove_all(dir);
+    fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
+    nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "tileset.json"));
+    nlohmann::json* node = &j["root"];  // down to the first tile with several children
+    while (node->contains("children") && (*node)["children"].size() == 1) node = &(*node)["children"][0];
+    nlohmann::json& children = (*node)["children"];
+    ASSERT_GE(children.size(), 2u);
+    for (nlohmann::json& c : children) {
+        nlohmann::json wrapper = {{"boundingVolume", c["boundingVolume"]}, {"geometricError", c["geometricError"]},
+                                  {"refine", "REPLACE"}, {"children", nlohmann::json::array({c})}};
+        c = wrapper;
+    }
+    std::ofstream(dir / "tileset.json") << j.dump();
+    const std::string path = (dir / "tileset.json").string();
+    models::LoadOptions lod;
+    lod.tileLod = true;
+    const models::LoadedModel whole = models::loadModel(path, lod);
+    Streamed s(ctx, path, {});
+    const glm::vec3 shift = glm::vec3(whole.origin - s.streamer->tileset().origin);
+    // Low over one corner, looking into it.
+    const glm::vec3 lo = whole.mesh.boundsMin, hi = whole.mesh.boundsMax;
+    render::Camera cam;
+    cam.eye = {lo.x + 0.1f * (hi.x - lo.x), lo.y + 0.1f * (hi.y - lo.y), 60.0f};
+    cam.target = {lo.x + 0.2f * (hi.x - lo.x), lo.y + 0.2f * (hi.y - lo.y), 0.0f};
+    cam.fovYDeg = 50.0f;
+    cam.farPlane = 0.3f * glm::length(hi - lo);
+    render::Camera streamedCam = cam;
+    streamedCam.eye += shift, streamedCam.target += shift;
+    ASSERT_TRUE(s.settle(streamedCam));
+    render::Style style = streamingStyle();
+    style.edges.enabled = false;
+    const size_t differ =
+        pixelsDiffering(s.render(streamedCam, style), test::renderMesh(whole.mesh, cam, style, kW, kH), 8);
+    EXPECT_LE(differ, size_t(kW) * kH / 100) << differ << " pixels";
+    EXPECT_LT(s.streamer->stats().wanted, s.streamer->stats().resident + 1);
 }
