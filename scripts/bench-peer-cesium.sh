@@ -202,14 +202,8 @@ def vedute(r, name, tag):
     return None, d
 
 
-def spread(values, digits=0, unit=" ms"):
-    v = sorted(x for x in values if x is not None)
-    if not v:
-        return "–"
-    m = v[len(v) // 2] if len(v) % 2 else (v[len(v) // 2 - 1] + v[len(v) // 2]) / 2
-    if len(v) == 1:
-        return f"{m:,.{digits}f}{unit}"
-    return f"{m:,.{digits}f}{unit} ({v[0]:,.{digits}f}–{v[-1]:,.{digits}f})"
+sys.path.insert(0, os.path.join(root, "scripts"))
+from bench_tables import spread  # median (min–max) of one number per run, as the three.js peer's table
 
 
 def per_run(f):

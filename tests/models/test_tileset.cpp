@@ -25,22 +25,6 @@ namespace fs = std::filesystem;
 using namespace tileset_test;
 using vedute::models::loadModel;
 
-// Share of triangle area whose normal lies within `deg` of +-Z or of the horizontal plane.
-double uprightShare(const LoadedModel& m, double deg) {
-    const double c = std::cos(deg * M_PI / 180.0), s = std::sin(deg * M_PI / 180.0);
-    double good = 0.0, all = 0.0;
-    for (size_t k = 0; k + 2 < m.mesh.indices.size(); k += 3) {
-        const glm::dvec3 a(m.mesh.vertices[m.mesh.indices[k]].pos), b(m.mesh.vertices[m.mesh.indices[k + 1]].pos),
-            d(m.mesh.vertices[m.mesh.indices[k + 2]].pos);
-        const glm::dvec3 n = glm::cross(b - a, d - a);
-        const double area = glm::length(n) / 2;
-        if (area <= 0) continue;
-        const double z = std::abs(n.z) / (2 * area);
-        all += area;
-        if (z >= c || z <= s) good += area;
-    }
-    return all > 0 ? good / all : 0.0;
-}
 
 TEST(Tileset, Sibbe3dBagStandsUprightTilesSideBySide) {
     VEDUTE_REQUIRE_DATA("city-gltf-3dbag-sibbe/tileset.json");

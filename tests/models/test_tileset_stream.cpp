@@ -149,23 +149,11 @@ Compared streamAndCompare(const StreamedTileset& ts, const LoadedModel& whole, s
     return c;
 }
 
-// Share of triangle area whose normal lies within `deg` of +-Z or of the
-// horizontal plane (roofs and walls), as test_tileset.cpp measures it.
+// Share of triangle area of every streamed tile that is roofs and walls (tileset_test::addUprightArea).
 double uprightShare(const std::vector<LoadedModel>& models, double deg) {
-    const double c = std::cos(deg * M_PI / 180.0), s = std::sin(deg * M_PI / 180.0);
-    double good = 0.0, all = 0.0;
-    for (const LoadedModel& m : models)
-        for (size_t k = 0; k + 2 < m.mesh.indices.size(); k += 3) {
-            const glm::dvec3 a(m.mesh.vertices[m.mesh.indices[k]].pos), b(m.mesh.vertices[m.mesh.indices[k + 1]].pos),
-                d(m.mesh.vertices[m.mesh.indices[k + 2]].pos);
-            const glm::dvec3 n = glm::cross(b - a, d - a);
-            const double area = glm::length(n) / 2;
-            if (area <= 0) continue;
-            const double z = std::abs(n.z) / (2 * area);
-            all += area;
-            if (z >= c || z <= s) good += area;
-        }
-    return all > 0 ? good / all : 0.0;
+    double upright = 0.0, all = 0.0;
+    for (const LoadedModel& m : models) tileset_test::addUprightArea(m.mesh, deg, upright, all);
+    return all > 0 ? upright / all : 0.0;
 }
 
 TEST(TilesetStream, Sibbe3dBagStreamedTileByTileMatchesTheLevelsLoad) {
