@@ -203,7 +203,7 @@ def vedute(r, name, tag):
 
 
 sys.path.insert(0, os.path.join(root, "scripts"))
-from bench_tables import spread  # median (min–max) of one number per run, as the three.js peer's table
+from bench_tables import spread, write_between_markers  # median (min–max) of one number per run, as the three.js peer's table
 
 
 def per_run(f):
@@ -293,15 +293,7 @@ text = "\n".join(L) + "\n"
 if benchmarks == "-":
     print(text, end="")
 else:
-    doc = open(benchmarks).read() if os.path.exists(benchmarks) else ""
-    b, e = doc.find(BEGIN), doc.find(END)
-    block = BEGIN + "\n" + text + END
-    if b >= 0 and e > b:
-        doc = doc[:b] + block + doc[e + len(END):]
-    else:
-        doc = doc.rstrip("\n") + "\n\n## Peer: CesiumJS on the same tilesets (issue 15)\n\n" + block + "\n"
-    open(benchmarks + ".tmp", "w").write(doc)
-    os.replace(benchmarks + ".tmp", benchmarks)
+    write_between_markers(benchmarks, text, BEGIN, END, "## Peer: CesiumJS on the same tilesets (issue 15)")
     print(text, end="")
     print(f"bench-peer-cesium: wrote the table into {benchmarks} (reports in {out})")
 PY

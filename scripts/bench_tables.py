@@ -170,15 +170,16 @@ def peer_table(d):
     return "\n".join(out) + "\n"
 
 
-def write_between_markers(path, text):
-    """Replaces what is between the bench-peer markers in path (appends a section with them when absent)."""
+def write_between_markers(path, text, begin=PEER_BEGIN, end=PEER_END,
+                          heading="## Peer: three.js on the same files (issue 14)"):
+    """Replaces what is between the markers in path (appends a section with them when absent)."""
     doc = open(path).read() if os.path.exists(path) else ""
-    begin, end = doc.find(PEER_BEGIN), doc.find(PEER_END)
-    block = PEER_BEGIN + "\n" + text + PEER_END
-    if begin >= 0 and end > begin:
-        doc = doc[:begin] + block + doc[end + len(PEER_END):]
+    b, e = doc.find(begin), doc.find(end)
+    block = begin + "\n" + text + end
+    if b >= 0 and e > b:
+        doc = doc[:b] + block + doc[e + len(end):]
     else:
-        doc = doc.rstrip("\n") + "\n\n## Peer: three.js on the same files (issue 14)\n\n" + block + "\n"
+        doc = doc.rstrip("\n") + "\n\n" + heading + "\n\n" + block + "\n"
     tmp = path + ".tmp"
     with open(tmp, "w") as f:
         f.write(doc)
