@@ -14,6 +14,7 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace vedute;
@@ -61,7 +62,7 @@ void expectConsistentTable(const city::CityMesh& mesh) {
 TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
     const city::City c = test::generatedCity(300, 3);
     const city::CityMesh mesh = city::meshCity(c);
-    const fs::path dir = fs::temp_directory_path() / "vedute_tileset_levels_city";
+    const fs::path dir = fs::temp_directory_path() / ("vedute_tileset_levels_city_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     models::TilesetExportOptions opts;
     opts.maxObjectsPerTile = 60;

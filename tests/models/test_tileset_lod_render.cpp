@@ -28,6 +28,7 @@
 #include <glm/geometric.hpp>
 
 #include <filesystem>
+#include <unistd.h>
 
 namespace fs = std::filesystem;
 using namespace vedute;
@@ -42,7 +43,7 @@ const Levels& writtenCity() {
     static const Levels l = [] {
         const city::City c = test::generatedCity(300, 3);
         const city::CityMesh mesh = city::meshCity(c);
-        const fs::path dir = fs::temp_directory_path() / "vedute_tileset_lod_render";
+        const fs::path dir = fs::temp_directory_path() / ("vedute_tileset_lod_render_" + std::to_string(::getpid()));
         fs::remove_all(dir);
         models::TilesetExportOptions opts;
         opts.maxObjectsPerTile = 60;

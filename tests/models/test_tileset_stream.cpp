@@ -23,6 +23,7 @@
 #include <cmath>
 #include <cstring>
 #include <filesystem>
+#include <unistd.h>
 #include <functional>
 #include <iostream>
 #include <limits>
@@ -197,7 +198,7 @@ TEST(TilesetStream, Sibbe3dBagStreamedTileByTileMatchesTheLevelsLoad) {
 void expectExportStreamsLikeTheWholeLoad(const std::string& name, const models::GeoFrame& frame) {
     const city::City c = test::generatedCity(300, 3);
     const city::CityMesh mesh = city::meshCity(c);
-    const fs::path dir = fs::temp_directory_path() / ("vedute_tileset_stream_" + name);
+    const fs::path dir = fs::temp_directory_path() / ("vedute_tileset_stream_" + name + "_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     models::TilesetExportOptions opts;
     opts.maxObjectsPerTile = 60;
@@ -268,7 +269,7 @@ std::string modelBytes(const LoadedModel& m) {
 TEST(TilesetStream, FourThreadsLoadTheSameBytesAsOneByOne) {
     const city::City c = test::generatedCity(200, 4);
     const city::CityMesh mesh = city::meshCity(c);
-    const fs::path dir = fs::temp_directory_path() / "vedute_tileset_stream_threads";
+    const fs::path dir = fs::temp_directory_path() / ("vedute_tileset_stream_threads_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     models::TilesetExportOptions opts;
     opts.maxObjectsPerTile = 40;

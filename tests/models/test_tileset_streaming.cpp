@@ -32,6 +32,7 @@
 #include <cstdlib>
 #include <iostream>
 #include <filesystem>
+#include <unistd.h>
 #include <fstream>
 
 namespace fs = std::filesystem;
@@ -45,7 +46,8 @@ class TileStreaming : public test::GpuTest {};
 
 // A city written as a tileset once per test process.
 std::string writtenTileset(const char* name, uint32_t buildings, uint32_t perTile) {
-    const fs::path dir = fs::temp_directory_path() / name;
+    // Per process: ctest runs this file's tests in processes of their own, side by side.
+    const fs::path dir = fs::temp_directory_path() / (std::string(name) + "_" + std::to_string(::getpid()));
     if (!fs::exists(dir / "tileset.json")) {
         fs::remove_all(dir);
         const city::City c = test::generatedCity(buildings, 5);
@@ -227,12 +229,14 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
               << " evicted, " << differ << " pixels differ (none by more than 8 levels) at the stop; the 20 km view: "
               << refused << " tiles held coarser, screen-space error x" << sseScale << ", " << coarser << " of " << kW * kH << " pixels differ by more than 8 levels\n";
     EXPECT_LE(s.streamer->scene().bytes(), quarter.gpuBytes);
+    std::error_code ec;
+    fs::remove_all(fs::path(path).parent_path(), ec);  // hundreds of MB: not left in /tmp
 }
 
 TEST_F(TileStreaming, MissingContentIsAWarningNamingTheTileAndTheRestDraws) {
     vk::Context& ctx = test::gpu();
     const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
-    const fs::path dir = fs::temp_directory_path() / "vedute_stream_missing";
+    const fs::path dir = fs::temp_directory_path() / ("vedute_stream_missing_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
     const models::StreamedTileset ts = models::openStreamedTileset((dir / "tileset.json").string(), {});
@@ -378,7 +382,7 @@ TEST_F(TileStreaming, The3dBagTilesetStreamsAsItsWholeLoadRenders) {
 TEST_F(TileStreaming, EmptyTilesOutOfViewDoNotHoldTheRootBack) {
     vk::Context& ctx = test::gpu();
     const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
-    const fs::path dir = fs::temp_directory_path() / "vedute_stream_wrapped";
+    const fs::path dir = fs::temp_directory_path() / ("vedute_stream_wrapped_" + std::to_string(::getpid()));
     fs::remove_all(dir);
     fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
     nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "tileset.json"));
