@@ -20,8 +20,8 @@ constexpr uint64_t kVertexBytes = sizeof(FaceVertex) + sizeof(WallVertex);
 // triangle's corners each their own), 78.5 indices, 40.5 edges (trees'
 // crowns included), 1.1 records (the inner tiles' prisms) and 0.02
 // clusters per building. A wide view of a large city wants its coarse
-// levels, which are mostly records (a prism each; the 10M city's bird's-eye
-// view filled a 1.1 record pool with half the vertices free), so records
+// levels, which are mostly records (a prism each; the 10M city's street
+// path filled a 1.1 record pool with half the vertices free), so records
 // get four a building, and clusters a tenth (0.02 used: runs of
 // records cut at every tile, shorter in other models).
 struct PerBuilding {

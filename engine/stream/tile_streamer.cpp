@@ -234,9 +234,9 @@ bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
 }
 
 // Places what arrived (coarse first: a child placed before its parent
-// could not show yet), within the per-frame upload bound; returns how many
-// refusals a coarser view could have avoided (a tile with the eye inside it
-// is wanted at any threshold).
+// could not show yet), within the per-frame upload bound; refusals that a
+// coarser view could have avoided (not a tile with the eye inside it: that
+// one is wanted at any threshold) raise the threshold.
 void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle) {
     std::stable_sort(ready_.begin(), ready_.end(), [&](const render::PreparedTile& a, const render::PreparedTile& b) {
         return tileset_.tiles[a.tile].depth < tileset_.tiles[b.tile].depth;

@@ -58,6 +58,15 @@ std::string writtenTileset(const char* name, uint32_t buildings, uint32_t perTil
     return (dir / "tileset.json").string();
 }
 
+// A copy of the small city's tileset to change (this process's own folder).
+fs::path copyOfSmallTileset(const std::string& name) {
+    const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
+    const fs::path dir = fs::temp_directory_path() / (name + "_" + std::to_string(::getpid()));
+    fs::remove_all(dir);
+    fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
+    return dir;
+}
+
 // How many of two images' pixels differ by more than `levels` (of 255, linear) in some channel.
 size_t pixelsDiffering(const image::ImageRGBA& a, const image::ImageRGBA& b, int levels) {
     EXPECT_EQ(a.pixels.size(), b.pixels.size());
@@ -235,10 +244,7 @@ TEST_F(TileStreaming, UnderAQuarterBudgetNoFrameWaitsAndTheSettledFrameMatchesTh
 
 TEST_F(TileStreaming, MissingContentIsAWarningNamingTheTileAndTheRestDraws) {
     vk::Context& ctx = test::gpu();
-    const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
-    const fs::path dir = fs::temp_directory_path() / ("vedute_stream_missing_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
+    const fs::path dir = copyOfSmallTileset("vedute_stream_missing");
     const models::StreamedTileset ts = models::openStreamedTileset((dir / "tileset.json").string(), {});
     uint32_t leaf = 0;
     for (uint32_t t = 0; t < ts.tiles.size(); ++t)
@@ -381,10 +387,7 @@ TEST_F(TileStreaming, The3dBagTilesetStreamsAsItsWholeLoadRenders) {
 // but the root is drawn.
 TEST_F(TileStreaming, EmptyTilesOutOfViewDoNotHoldTheRootBack) {
     vk::Context& ctx = test::gpu();
-    const std::string src = writtenTileset("vedute_stream_small", 1500, 60);
-    const fs::path dir = fs::temp_directory_path() / ("vedute_stream_wrapped_" + std::to_string(::getpid()));
-    fs::remove_all(dir);
-    fs::copy(fs::path(src).parent_path(), dir, fs::copy_options::recursive);
+    const fs::path dir = copyOfSmallTileset("vedute_stream_wrapped");
     nlohmann::json j = nlohmann::json::parse(std::ifstream(dir / "tileset.json"));
     nlohmann::json* node = &j["root"];  // down to the first tile with several children
     while (node->contains("children") && (*node)["children"].size() == 1) node = &(*node)["children"][0];
