@@ -1,6 +1,7 @@
 #include "stream/tile_loader.hpp"
 
 #include "core/error.hpp"
+#include "core/thread_wait.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -78,10 +79,10 @@ TileLoader::Arrival TileLoader::load(uint32_t tile) const {
 }
 
 bool TileLoader::tryExchange(std::vector<Arrival>& out, const std::vector<uint32_t>* queue,
-                             std::vector<uint32_t>& dropped, double* lockSeconds) {
-    const auto t0 = std::chrono::steady_clock::now();
+                             std::vector<uint32_t>& dropped, bool* blocked) {
+    const BlockingProbe probe;
     std::unique_lock lock(m_, std::try_to_lock);
-    if (lockSeconds) *lockSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (blocked) *blocked = probe.blocked();
     if (!lock.owns_lock()) return false;
     for (Arrival& a : arrivals_) out.push_back(std::move(a));
     arrivals_.clear();

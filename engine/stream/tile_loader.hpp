@@ -42,10 +42,10 @@ public:
     // Without waiting: what arrived (appended to `out`), and the queue
     // replaced by `queue` less the tiles being loaded now (the old queue's
     // tiles `queue` leaves out go to `dropped`). False, and nothing done,
-    // when a loader holds the lock. lockSeconds: how long the try took (the
+    // when a loader holds the lock. blocked: whether the try slept (the
     // render thread's only possible wait on the loaders).
     bool tryExchange(std::vector<Arrival>& out, const std::vector<uint32_t>* queue, std::vector<uint32_t>& dropped,
-                     double* lockSeconds = nullptr);
+                     bool* blocked = nullptr);
     // Host bytes of arrivals given back (placed or dropped): the loaders may load more.
     void release(uint64_t bytes);
     uint64_t heldBytes() const { return held_.load(); }  // arrived, not yet released

@@ -125,9 +125,9 @@ void TileStreamer::takeArrivals(StreamUpdate& u) {
     }
     std::vector<TileLoader::Arrival> arrived;
     droppedRequests_.clear();
-    double lockSeconds = 0.0;
-    const bool exchanged = loader_->tryExchange(arrived, &queue, droppedRequests_, &lockSeconds);
-    u.waited = lockSeconds > 1e-3;  // a try: it cannot wait, unless something regressed
+    bool blocked = false;
+    const bool exchanged = loader_->tryExchange(arrived, &queue, droppedRequests_, &blocked);
+    u.waited = blocked;  // a try: it cannot sleep, unless something regressed
     if (!exchanged) return;
     for (uint32_t t : droppedRequests_) state_[t].pending = false;
     for (uint32_t t : queue) state_[t].pending = true;

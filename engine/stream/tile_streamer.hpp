@@ -38,7 +38,7 @@ struct StreamUpdate {
     uint32_t refused = 0;       // tiles that did not fit even after evicting (held coarser)
     uint64_t uploadedBytes = 0;
     double seconds = 0.0;       // the whole update, on the render thread
-    // It waited on the loader (I/O): never, by design (the loader's lock is
+    // It slept on the loader (its lock, I/O): never, by design (the loader's lock is
     // only tried; an update that finds it held leaves the exchange to the
     // next): counted so that a regression shows.
     bool waited = false;

@@ -1,0 +1,19 @@
+#pragma once
+// Whether the calling thread blocked between two points: slept on a lock,
+// on I/O or on a page fault that read the disk. It counts the thread's
+// voluntary context switches, which other processes taking the core do not
+// add to (a wall-clock threshold counted those on a busy machine).
+
+namespace vedute {
+
+class BlockingProbe {
+public:
+    BlockingProbe();
+    bool blocked() const;  // since construction
+
+private:
+    static long switches();
+    long start_;
+};
+
+}  // namespace vedute
