@@ -2,6 +2,7 @@
 
 #include "core/error.hpp"
 #include "models/gltf_export.hpp"
+#include "models/tileset_districts.hpp"
 #include "models/tileset_export_tree.hpp"
 
 #include <glm/common.hpp>
@@ -72,6 +73,26 @@ struct Builder {
                 return placePrism(ch, p, box, {qx ? mid.x : lo.x, qy ? mid.y : lo.y}, {qx ? hi.x : mid.x, qy ? hi.y : mid.y});
         n.prisms.push_back(p);
     }
+
+    // Districts over the prisms of each inner node's inner children
+    // (square lo..lo+side), and the nodes' errors; returns the prisms under `n`.
+    std::vector<uint32_t> addDistricts(Node& n, glm::vec2 lo, float side) const {
+        std::vector<uint32_t> below;
+        const float half = 0.5f * side;
+        float childError = 0.0f;
+        for (Node& c : n.children) {
+            const glm::vec2 clo = lo + glm::vec2(float(c.x - 2 * n.x), float(c.y - 2 * n.y)) * half;
+            const std::vector<uint32_t> sub = addDistricts(c, clo, half);
+            below.insert(below.end(), sub.begin(), sub.end());
+            childError = std::max(childError, c.error);
+        }
+        if (!below.empty()) n.districts = tileset_export::districtBoxes(objectBox, below, lo, side);
+        if (!n.children.empty()) n.error = std::max(n.tallest, childError);
+        if (!n.districts.empty())
+            n.error = std::max({n.error, 2.0f * childError, side / float(tileset_export::kDistrictGrid)});
+        below.insert(below.end(), n.prisms.begin(), n.prisms.end());
+        return below;
+    }
 };
 
 Box rangeBox(const city::CityMesh& m, const city::BuildingRange& r) {
@@ -88,7 +109,7 @@ ojson matrixJson(const glm::dmat4& m) {
 }
 
 size_t countContents(const Node& n) {
-    size_t k = n.objects.empty() && n.prisms.empty() ? 0 : 1;
+    size_t k = n.hasContent() ? 1 : 0;
     for (const Node& c : n.children) k += countContents(c);
     return k;
 }
@@ -109,9 +130,11 @@ struct Writer {
         return std::string(prism ? "block " : "building ") + std::to_string(r);
     }
 
-    // The objects (and the ground) as the GLB `uri`, their features named.
-    void writeContent(const std::string& uri, const std::vector<uint32_t>& ranges, bool ground) {
-        const city::CityMesh part = source.mesh(ranges, ground);
+    // The objects (and the ground, and the districts of `node`) as the GLB
+    // `uri`, their features named.
+    void writeContent(const std::string& uri, const std::vector<uint32_t>& ranges, bool ground,
+                      const Node* node = nullptr) {
+        city::CityMesh part = source.mesh(ranges, ground);
         std::vector<std::string> partNames;
         GltfExportOptions go;
         go.features = true;
@@ -119,6 +142,7 @@ struct Writer {
             partNames.push_back(nameOf(r));
             go.facts.push_back(source.facts(r));
         }
+        if (node && !node->districts.empty()) appendDistricts(*node, part, partNames, go.facts);
         const fs::path file = dir / uri;
         std::error_code ec;
         fs::create_directories(file.parent_path(), ec);
@@ -128,14 +152,32 @@ struct Writer {
         if (opts.progress) opts.progress(summary.contentFiles, totalContents);
     }
 
-    // The node's own content (leaf objects or inner prisms) as `uri`; whether it has one.
+    void appendDistricts(const Node& n, city::CityMesh& part, std::vector<std::string>& names,
+                         std::vector<ObjectFacts>& facts) {
+        const size_t first = part.buildings.size();
+        tileset_export::meshDistricts(n.districts, part);
+        const std::string tile = std::to_string(n.level) + "_" + std::to_string(n.x) + "_" + std::to_string(n.y);
+        for (size_t k = first; k < part.buildings.size(); ++k) {
+            part.buildings[k].generalized = false;  // as subMesh leaves the prisms
+            names.push_back("district " + tile + " " + std::to_string(k - first));
+            facts.push_back({"district", -1.0f, ""});
+        }
+        part.boundsMin = part.boundsMax = part.vertices.front().pos;
+        for (const auto& v : part.vertices) {
+            part.boundsMin = glm::min(part.boundsMin, v.pos);
+            part.boundsMax = glm::max(part.boundsMax, v.pos);
+        }
+        summary.districts += uint32_t(n.districts.size());
+    }
+
+    // The node's own content (leaf objects, or inner prisms and districts) as `uri`; whether it has one.
     bool nodeContent(const Node& n, const std::string& uri) {
         summary.depth = std::max(summary.depth, n.level);
         if (!n.objects.empty()) {
             writeContent(uri, n.objects, false);
             summary.leafObjects += uint32_t(n.objects.size());
-        } else if (!n.prisms.empty()) {
-            writeContent(uri, n.prisms, false);
+        } else if (!n.prisms.empty() || !n.districts.empty()) {
+            writeContent(uri, n.prisms, false, &n);
             summary.prisms += uint32_t(n.prisms.size());
         } else {
             return false;
@@ -147,7 +189,7 @@ struct Writer {
         ++summary.tiles;
         ojson t;
         t["boundingVolume"] = tileset_export::boxVolume(n.bounds);
-        t["geometricError"] = n.children.empty() ? 0.0 : double(n.tallest);
+        t["geometricError"] = double(n.error);
         const std::string uri =
             "content/" + std::to_string(n.level) + "_" + std::to_string(n.x) + "_" + std::to_string(n.y) + ".glb";
         if (nodeContent(n, uri)) t["content"] = {{"uri", uri}};
@@ -312,6 +354,7 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetS
     hi = lo + glm::vec2(side);
     b.split(root, lo, hi);
     for (uint32_t p : prisms) Builder::placePrism(root, p, b.objectBox[p], lo, hi);
+    b.addDistricts(root, lo, side);
     std::vector<Box>().swap(b.objectBox);
 
     // The ground under everything: an ADD root, always drawn.
@@ -336,7 +379,7 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetS
     if (!ground.empty()) all.grow(ground);
     ojson top;
     top["boundingVolume"] = tileset_export::boxVolume(all);
-    top["geometricError"] = std::max(double(root.tallest), double(glm::length(all.hi - all.lo)) / 16.0);
+    top["geometricError"] = std::max(2.0 * double(root.error), double(glm::length(all.hi - all.lo)) / 16.0);
     top["refine"] = "ADD";
     glm::dmat4 transform = glm::translate(glm::dmat4(1.0), origin);
     if (frame.geocentric) transform = frame.localToEcef * transform;

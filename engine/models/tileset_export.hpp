@@ -52,6 +52,7 @@ struct TilesetExportSummary {
     uint32_t contentFiles = 0; // GLBs written
     uint32_t leafObjects = 0;  // objects in leaf contents (every building and tree group once)
     uint32_t prisms = 0;       // generalized prisms in parent contents
+    uint32_t districts = 0;    // boxes over cells of prisms in the contents above those
     int depth = 0;             // levels of the quadtree below the root
 };
 
@@ -62,10 +63,14 @@ struct TilesetExportSummary {
 // holds its objects, one glTF node each (writeGltf: names kept, Y up as 3D
 // Tiles wants); an inner node the generalized prisms of the patches whose
 // centres lie in it (the renderer's far stand-ins), so a client that does
-// not refine sees the blocks. Bounding volumes are boxes; the geometric
-// error of an inner node is the tallest object in it (what its prisms leave
-// out), leaves 0. The root transform places the frame: with `frame`
-// geocentric, its east-north-up frame in ECEF; else the model's own frame
+// not refine sees the blocks; the inner nodes above those hold district
+// boxes over the prisms of their inner children (tileset_districts.hpp), so
+// a far view that stops refining there still draws the city's mass.
+// Bounding volumes are boxes. Geometric errors: leaves 0, the prisms' tiles
+// the tallest object in them (what a mean-height block leaves out), each
+// level above at least twice the one below and a district cell's side. The
+// root transform places the frame: with `frame` geocentric, its
+// east-north-up frame in ECEF; else the model's own frame
 // (origin translated). Each file is written to a temporary name and renamed,
 // tileset.json last, so a failed export leaves no tileset.json. Throws
 // vedute::Error (kExitOutput) naming the path when it cannot write.

@@ -3,7 +3,7 @@
 // depth + 1, so one subtree file, subtrees/0/0/0.subtree, holds it all),
 // content URIs by the template content/{level}/{x}/{y}.glb. The subtree's
 // tileAvailability marks the tree's nodes, its contentAvailability those
-// with content (leaf objects or inner prisms); childSubtreeAvailability is
+// with content (leaf objects, inner prisms or districts); childSubtreeAvailability is
 // constant 0. Bitstreams: level L's tiles after those of levels 0..L-1, in
 // Morton order (x in bit 0, y in bit 1 of each digit), least significant
 // bit first. Tile boxes are the root square's regular subdivision (as
@@ -44,7 +44,7 @@ void mark(const Node& n, Bits& tiles, Bits& content) {
     const uint64_t first = ((uint64_t(1) << (2 * n.level)) - 1) / 3;  // tiles of the levels above
     const uint64_t i = first + morton(n.x, n.y);
     tiles.mark(i);
-    if (!n.objects.empty() || !n.prisms.empty()) content.mark(i);
+    if (n.hasContent()) content.mark(i);
     for (const Node& c : n.children) mark(c, tiles, content);
 }
 
@@ -112,7 +112,7 @@ ojson implicitRoot(const Node& root, const Box& square, const fs::path& dir, con
     writeFile(dir / "subtrees" / "0" / "0" / "0.subtree", subtreeFile(tiles, content), tilesetPath);
     ojson t;
     t["boundingVolume"] = boxVolume(square);
-    t["geometricError"] = root.children.empty() ? 0.0 : double(root.tallest);
+    t["geometricError"] = double(root.error);
     t["refine"] = "REPLACE";
     t["content"] = {{"uri", kContentTemplate}};
     t["implicitTiling"] = {{"subdivisionScheme", "QUADTREE"},

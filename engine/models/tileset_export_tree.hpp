@@ -29,17 +29,31 @@ struct Box {
     glm::vec3 centre() const { return 0.5f * (lo + hi); }
 };
 
+// A box over a cell of prisms (tileset_districts.hpp).
+struct DistrictBox {
+    glm::vec2 lo{0.0f}, hi{0.0f};
+    float height = 0.0f;  // above z = 0, as a patch's prism stands
+};
+
 // A quadtree node: an xy square (level, x, y: the square's place in the
 // root square's regular subdivision, as implicit tiling numbers tiles);
 // leaves hold objects, the deepest inner nodes the prisms whose centres
-// they cover. Empty quadrants are not nodes.
+// they cover, the inner nodes above them district boxes over the prisms of
+// their inner children. Empty quadrants are not nodes.
 struct Node {
     int level = 0;
     uint32_t x = 0, y = 0;
     std::vector<uint32_t> objects, prisms;
+    std::vector<DistrictBox> districts;
     std::vector<Node> children;
     Box bounds;        // of what it and its children hold
     float tallest = 0; // the tallest object under it (m)
+    // Its geometric error (m): 0 for a leaf; the tallest object for the
+    // prisms' tiles (what a mean-height block leaves out); above them at
+    // least twice the largest child's and a district cell's side, so each
+    // level stands for a range of distances of its own.
+    float error = 0;
+    bool hasContent() const { return !objects.empty() || !prisms.empty() || !districts.empty(); }
 };
 
 // One subtree of 15 levels at most (its bitstreams hold 4^levels bits).

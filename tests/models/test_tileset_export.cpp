@@ -68,11 +68,11 @@ struct Walk {
         for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
             EXPECT_EQ(m.attributes.find(i, "name"), m.objectNames[i]);
             const std::string_view cls = m.attributes.find(i, "class");
-            EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block") << uri << " object " << i << ": " << cls;
+            EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block" || cls == "district") << uri << " object " << i << ": " << cls;
             EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
         }
     }
-    std::multiset<std::string> leafNames, prismNames;
+    std::multiset<std::string> leafNames, prismNames, districtNames;
     std::map<std::string, std::string> roofs;  // by object name: the property table's
     uint32_t tiles = 0;
     void tile(const json& t, double parentError, const glm::vec3& parentLo, const glm::vec3& parentHi) {
@@ -95,7 +95,8 @@ struct Walk {
             }());
             checkFeatures(uri, m);
             for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
-                (leaf ? leafNames : prismNames).insert(m.objectNames[i]);
+                const bool district = m.attributes.find(i, "class") == "district";
+                (leaf ? leafNames : district ? districtNames : prismNames).insert(m.objectNames[i]);
                 roofs[m.objectNames[i]] = std::string(m.attributes.find(i, "roof"));
                 // Every vertex inside the tile's box (content coordinates are the tileset's).
                 const auto& r = m.mesh.buildings[i];
@@ -153,7 +154,7 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     EXPECT_EQ(ground.objectNames[0], "ground");
     EXPECT_EQ(ground.mesh.indices.size(), mesh.groundIndexCount);
 
-    Walk w{dir, {}, {}, {}, 0};
+    Walk w{dir, {}, {}, {}, {}, 0};
     ASSERT_EQ(root["children"].size(), 1u);
     const auto& box = root["boundingVolume"]["box"];
     const glm::vec3 c0(box[0].get<float>(), box[1].get<float>(), box[2].get<float>());
@@ -161,6 +162,9 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     w.tile(root["children"][0], root["geometricError"].get<double>(), c0 - h0, c0 + h0);
     EXPECT_EQ(w.leafNames, objects) << "every building and tree group in exactly one leaf";
     EXPECT_EQ(w.prismNames, prisms) << "every prism in exactly one inner tile";
+    EXPECT_GT(s.districts, 0u) << "the tiles above the prisms' hold districts";
+    EXPECT_EQ(w.districtNames.size(), s.districts);
+    EXPECT_EQ(std::set<std::string>(w.districtNames.begin(), w.districtNames.end()).size(), s.districts) << "named once";
     for (size_t i = 0; i < c.buildings.size(); ++i)
         EXPECT_EQ(w.roofs["building " + std::to_string(i)], city::roofStyleName(c.buildings[i].roof)) << i;
     EXPECT_EQ(w.tiles + 1, s.tiles);

@@ -72,9 +72,10 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
     const models::LoadedModel finest = models::loadModel((dir / "tileset.json").string());
     EXPECT_TRUE(finest.mesh.tiles.empty()) << "without tileLod: no tile table";
     const models::LoadedModel all = models::loadModel((dir / "tileset.json").string(), byLevel());
-    // Every level: the ground (root), the prisms (inner tiles) and the leaves' objects.
+    // Every level: the ground (root), the prisms and districts (inner tiles) and the leaves' objects.
     EXPECT_EQ(finest.mesh.buildings.size(), summary.leafObjects + 1);
-    EXPECT_EQ(all.mesh.buildings.size(), summary.leafObjects + summary.prisms + 1);
+    EXPECT_GT(summary.districts, 0u);
+    EXPECT_EQ(all.mesh.buildings.size(), summary.leafObjects + summary.prisms + summary.districts + 1);
     EXPECT_EQ(all.mesh.tiles.size(), summary.tiles);
     expectConsistentTable(all.mesh);
     EXPECT_TRUE(all.mesh.tiles[0].add) << "the writer's root is ADD";
@@ -84,6 +85,7 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
         const city::MeshTile& t = all.mesh.tiles[i];
         EXPECT_FALSE(t.add) << "tile " << i << " REPLACE";
         EXPECT_TRUE(t.resident);
+        EXPECT_GT(t.objectCount, 0u) << "tile " << i << ": every tile draws something (objects, prisms or districts)";
         if (t.childCount == 0) {
             ++leaves;
             EXPECT_EQ(t.geometricError, 0.0f);

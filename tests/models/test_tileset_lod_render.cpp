@@ -7,6 +7,7 @@
 // an ADD tile keeps its content under its children's; a child marked not
 // resident leaves its parent standing in for it; and a near view renders as
 // the finest-level load does.
+#include "image/image_io.hpp"
 #include "models/model.hpp"
 #include "models/tileset_export.hpp"
 #include "render/camera.hpp"
@@ -292,6 +293,53 @@ TEST_F(TilesetLod, ANearViewRendersAsTheFinestLevelLoad) {
     const size_t diff = differingPixels(finest, byLevel);
     // The same faces at the same positions: measured 0 pixels apart; allowed 0.05% (rounding of the merge's origin).
     EXPECT_LE(diff, size_t(kW) * kH / 2000) << "pixels differing by more than 2/255";
+}
+
+image::ImageRGBA renderAtError(const city::CityMesh& mesh, const render::Camera& cam, float maxError) {
+    vk::Context& ctx = test::gpu();
+    render::SceneBuffers scene(ctx, mesh);
+    render::OffscreenTarget target(ctx, kW, kH, VK_SAMPLE_COUNT_1_BIT);
+    render::Renderer renderer(ctx, target.formats());
+    renderer.settings().maxScreenSpaceError = maxError;
+    renderer.renderOffscreen(target, scene, cam, test::testStyle());
+    return target.read();
+}
+
+// The tree's upper tiles hold district boxes: a far view whose selection
+// stops at the quadtree's root (the ADD root's one child) draws the city's
+// blocks as boxes, covering about what the buildings cover (it drew the
+// ground alone when the upper tiles were empty).
+TEST_F(TilesetLod, AViewThatStopsAtTheTopTileDrawsItsDistricts) {
+    const Levels& l = writtenCity();
+    const city::CityMesh& mesh = l.all.mesh;
+    ASSERT_GE(mesh.tiles.size(), 3u);
+    ASSERT_EQ(mesh.tiles[0].childCount, 1u);
+    ASSERT_GT(mesh.tiles[1].childCount, 0u) << "the quadtree's root is an inner tile";
+    ASSERT_GT(mesh.tiles[1].objectCount, 0u) << "with districts";
+    const render::Framing f = render::framingOfBox(mesh.boundsMin, mesh.boundsMax);
+    const render::Camera cam = render::presetCamera(render::CameraPreset::Oblique, f, float(kW) / float(kH));
+    const std::vector<gpu::GpuTile> tiles = render::tileRecords(mesh);
+    gpu::CullUniforms u = render::cullUniforms(cam, kW, kH, render::EdgeLodStyle{}, 1, false);
+    // The thresholds at which the selection is the root alone, and the root over tile 1 alone.
+    float rootOnly = 0.0f, topTile = 0.0f;
+    for (float e = 1.0f; e < 1.0e6f && rootOnly == 0.0f; e *= 1.25f) {
+        u.maxScreenSpaceError = e;
+        const render::TileSelection sel = render::selectTiles(tiles, u);
+        uint32_t below = 0;
+        for (uint32_t t = 2; t < tiles.size(); ++t) below += sel.selected[t];
+        if (sel.selected[1] && below == 0 && topTile == 0.0f) topTile = e;
+        if (!sel.selected[1] && below == 0) rootOnly = e;
+    }
+    ASSERT_GT(topTile, 0.0f) << "some threshold selects tile 1 and nothing under it";
+    ASSERT_GT(rootOnly, topTile);
+    const image::ImageRGBA ground = renderAtError(mesh, cam, rootOnly);
+    const image::ImageRGBA districts = renderAtError(mesh, cam, topTile);
+    const image::ImageRGBA buildings = test::renderMesh(l.finest.mesh, cam, test::testStyle(), kW, kH);
+    if (const char* dir = std::getenv("VEDUTE_TEST_IMAGES")) image::writeImage(std::string(dir) + "/districts.png", districts);
+    const size_t byDistricts = differingPixels(ground, districts), byBuildings = differingPixels(ground, buildings);
+    ASSERT_GT(byBuildings, size_t(kW) * kH / 20) << "precondition: the buildings cover part of the view";
+    EXPECT_GT(byDistricts, byBuildings / 2) << byDistricts << " pixels by districts, " << byBuildings << " by buildings";
+    EXPECT_LT(byDistricts, byBuildings * 2) << byDistricts << " pixels by districts, " << byBuildings << " by buildings";
 }
 
 }  // namespace
