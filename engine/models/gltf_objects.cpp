@@ -27,6 +27,11 @@ namespace {
     return true;
 }
 
+bool isGroundSurface(city::SurfaceClass c) {
+    using S = city::SurfaceClass;
+    return c == S::Ground || c == S::Street || c == S::Block || c == S::Park || c == S::Square;
+}
+
 }  // namespace
 
 glm::dvec3 modelOrigin(const Ctx& c, Meshes& meshes, const std::vector<Instance>& inst) {
@@ -84,7 +89,7 @@ void ObjectWriter::addInstance(const Instance& in, const MeshData& md) {
         const uint32_t object = uint32_t(mesh.buildings.size());
         city::BuildingRange range;
         range.firstIndex = uint32_t(mesh.indices.size());
-        objAllTrees_ = true;
+        objAllTrees_ = objAllGround_ = true;
         for (size_t k = g; k < gEnd; ++k) {
             if (addTriangle(in, md.prims[refs_[k].prim], refs_[k].tri, object)) objTris_.push_back(refs_[k]);
             else ++degenerate_;
@@ -126,6 +131,7 @@ bool ObjectWriter::addTriangle(const Instance& in, const PrimData& pd, uint32_t 
     city::SurfaceClass sc = pd.surfaces.empty() ? guessSurface(fn) : city::SurfaceClass(stored & ~kSurfaceLandmarkBit);
     const bool landmark = (stored & kSurfaceLandmarkBit) != 0;
     objAllTrees_ = objAllTrees_ && !pd.surfaces.empty() && sc == city::SurfaceClass::Tree;
+    objAllGround_ = objAllGround_ && !pd.surfaces.empty() && isGroundSurface(sc);
     uint32_t base = uint32_t(mesh.vertices.size());
     uint32_t local = uint32_t(objPos_.size());
     for (const glm::vec3& p : {fa, fb, fc}) {
@@ -170,6 +176,7 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
 }
 
 void ObjectWriter::appendEdges(uint32_t object, InstanceFileEdges* fileEdges) {
+    if (objAllGround_) return;
     if (!fileEdges || !fileEdges->any(objTris_)) {
         city::appendFeatureEdges(objPos_, objIdx_, object, feo_, out_.mesh.edges);
         return;

@@ -66,6 +66,10 @@ private:
     // own classes (_VEDUTE_SURFACE): a group of trees as Vedute wrote it,
     // read back as one (BuildingRange::trees: drawn as trees are).
     bool objAllTrees_ = false;
+    // Likewise every triangle is ground (street, block, park, square): the
+    // ground as Vedute wrote it, which has no strokes (city::meshGround
+    // makes none), so none are guessed from its patches' borders.
+    bool objAllGround_ = false;
     uint64_t degenerate_ = 0;
     // The file's edges (gltf_outline): used unless LoadOptions::guessEdges;
     // what could not be used, counted into one warning each.

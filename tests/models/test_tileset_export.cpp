@@ -153,6 +153,10 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     ASSERT_EQ(ground.mesh.buildings.size(), 1u);
     EXPECT_EQ(ground.objectNames[0], "ground");
     EXPECT_EQ(ground.mesh.indices.size(), mesh.groundIndexCount);
+    // No strokes guessed along its patches' borders (meshCity's ground has
+    // none; they darkened a far view of a streamed city to a disk).
+    EXPECT_EQ(ground.mesh.edges.size(), 0u);
+    EXPECT_EQ(ground.mesh.buildings[0].edgeCount, 0u);
 
     Walk w{dir, {}, {}, {}, {}, 0};
     ASSERT_EQ(root["children"].size(), 1u);
