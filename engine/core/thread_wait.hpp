@@ -12,8 +12,8 @@ public:
     bool blocked() const;  // since construction
 
 private:
-    static long switches();
-    long start_;
+    long start_;            // the thread's voluntary context switches and major faults (Linux)
+    long long startUs_;     // elsewhere: the time, a coarser test
 };
 
 }  // namespace vedute

@@ -27,9 +27,10 @@ namespace {
     return true;
 }
 
+// The surfaces city::meshGround lays (a building's bottom, SurfaceClass::Ground, is not one).
 bool isGroundSurface(city::SurfaceClass c) {
     using S = city::SurfaceClass;
-    return c == S::Ground || c == S::Street || c == S::Block || c == S::Park || c == S::Square;
+    return c == S::Street || c == S::Block || c == S::Park || c == S::Square;
 }
 
 }  // namespace
@@ -164,7 +165,7 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
     }
     const glm::vec3 centre = (olo + ohi) * 0.5f;
     for (glm::vec3& p : objPos_) p -= centre;
-    appendEdges(object, fileEdges);
+    appendEdges(object, name, fileEdges);
     for (size_t e = range.firstEdge; e < mesh.edges.size(); ++e) {
         mesh.edges[e].p0 += centre;
         mesh.edges[e].p1 += centre;
@@ -175,10 +176,10 @@ void ObjectWriter::finishObject(city::BuildingRange range, uint32_t object, std:
     out_.objectNames.push_back(std::move(name));
 }
 
-void ObjectWriter::appendEdges(uint32_t object, InstanceFileEdges* fileEdges) {
-    if (objAllGround_) return;
+void ObjectWriter::appendEdges(uint32_t object, const std::string& name, InstanceFileEdges* fileEdges) {
     if (!fileEdges || !fileEdges->any(objTris_)) {
-        city::appendFeatureEdges(objPos_, objIdx_, object, feo_, out_.mesh.edges);
+        // The ground as Vedute writes it: no strokes to guess (the file's own are kept).
+        if (!(objAllGround_ && name == "ground")) city::appendFeatureEdges(objPos_, objIdx_, object, feo_, out_.mesh.edges);
         return;
     }
     const city::NamedEdges named = fileEdges->named(objTris_);

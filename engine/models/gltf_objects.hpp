@@ -48,7 +48,7 @@ private:
     // file where `fileEdges` has them) and range.
     void finishObject(city::BuildingRange range, uint32_t object, std::string name, InstanceFileEdges* fileEdges);
     // The object's edges into out_.mesh.edges, positions relative to its centre.
-    void appendEdges(uint32_t object, InstanceFileEdges* fileEdges);
+    void appendEdges(uint32_t object, const std::string& name, InstanceFileEdges* fileEdges);
     // Warnings for the unusable edge extensions of `md` not reported yet.
     void reportUnusableFileEdges(const MeshData& md);
 
@@ -66,9 +66,10 @@ private:
     // own classes (_VEDUTE_SURFACE): a group of trees as Vedute wrote it,
     // read back as one (BuildingRange::trees: drawn as trees are).
     bool objAllTrees_ = false;
-    // Likewise every triangle is ground (street, block, park, square): the
-    // ground as Vedute wrote it, which has no strokes (city::meshGround
-    // makes none), so none are guessed from its patches' borders.
+    // Likewise every triangle is ground (street, block, park, square): with
+    // the name "ground", the ground as Vedute wrote it, which has no strokes
+    // (city::meshGround makes none), so none are guessed from its patches'
+    // borders.
     bool objAllGround_ = false;
     uint64_t degenerate_ = 0;
     // The file's edges (gltf_outline): used unless LoadOptions::guessEdges;

@@ -4,6 +4,7 @@
 #include "models/gltf_export.hpp"
 #include "models/tileset_districts.hpp"
 #include "models/tileset_export_tree.hpp"
+#include "models/tileset_ground.hpp"
 
 #include <glm/common.hpp>
 #include <glm/gtc/matrix_transform.hpp>
@@ -88,6 +89,10 @@ struct Builder {
         }
         if (!below.empty()) n.districts = tileset_export::districtBoxes(objectBox, below, lo, side);
         if (!n.children.empty()) n.error = std::max(n.tallest, childError);
+        // Twice the largest child's, not a share of the side alone: near the
+        // prisms a cell is smaller than the tallest building, and levels of
+        // equal error refine together (the coarser is never drawn). A deep
+        // branch raises its ancestors' errors: they refine a little early.
         if (!n.districts.empty())
             n.error = std::max({n.error, 2.0f * childError, side / float(tileset_export::kDistrictGrid)});
         below.insert(below.end(), n.prisms.begin(), n.prisms.end());
@@ -116,6 +121,7 @@ size_t countContents(const Node& n) {
 
 struct Writer {
     const TilesetSource& source;
+    const city::CityMesh& groundMesh;  // the whole ground, cut along the tree (Node::ground)
     const TilesetExportOptions& opts;
     fs::path dir;
     size_t totalContents = 0;
@@ -130,11 +136,10 @@ struct Writer {
         return std::string(prism ? "block " : "building ") + std::to_string(r);
     }
 
-    // The objects (and the ground, and the districts of `node`) as the GLB
+    // The objects (and the districts and ground of `node`) as the GLB
     // `uri`, their features named.
-    void writeContent(const std::string& uri, const std::vector<uint32_t>& ranges, bool ground,
-                      const Node* node = nullptr) {
-        city::CityMesh part = source.mesh(ranges, ground);
+    void writeContent(const std::string& uri, const std::vector<uint32_t>& ranges, const Node& node) {
+        city::CityMesh part = source.mesh(ranges, false);
         std::vector<std::string> partNames;
         GltfExportOptions go;
         go.features = true;
@@ -142,7 +147,16 @@ struct Writer {
             partNames.push_back(nameOf(r));
             go.facts.push_back(source.facts(r));
         }
-        if (node && !node->districts.empty()) appendDistricts(*node, part, partNames, go.facts);
+        if (!node.districts.empty()) appendDistricts(node, part, partNames, go.facts);
+        if (!node.ground.empty()) {
+            tileset_export::appendGround(groundMesh, node.ground, part);
+            ++summary.grounds;
+        }
+        writePart(uri, part, partNames, go);
+    }
+
+    void writePart(const std::string& uri, const city::CityMesh& part, const std::vector<std::string>& partNames,
+                   const GltfExportOptions& go) {
         const fs::path file = dir / uri;
         std::error_code ec;
         fs::create_directories(file.parent_path(), ec);
@@ -174,10 +188,10 @@ struct Writer {
     bool nodeContent(const Node& n, const std::string& uri) {
         summary.depth = std::max(summary.depth, n.level);
         if (!n.objects.empty()) {
-            writeContent(uri, n.objects, false);
+            writeContent(uri, n.objects, n);
             summary.leafObjects += uint32_t(n.objects.size());
         } else if (!n.prisms.empty() || !n.districts.empty()) {
-            writeContent(uri, n.prisms, false, &n);
+            writeContent(uri, n.prisms, n);
             summary.prisms += uint32_t(n.prisms.size());
         } else {
             return false;
@@ -357,14 +371,14 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetS
     b.addDistricts(root, lo, side);
     std::vector<Box>().swap(b.objectBox);
 
-    // The ground under everything: an ADD root, always drawn.
+    // The ground under everything, held while the tiles are written: the
+    // block surfaces go to the leaves, the rest to the ADD root (always drawn).
+    const city::CityMesh groundMesh = source.mesh({}, true);
     Box ground;
-    {  // its bounds only: it is meshed again when written, last (not held while the tiles are)
-        const city::CityMesh g = source.mesh({}, true);
-        for (uint32_t k = g.groundFirstIndex; k < g.groundFirstIndex + g.groundIndexCount; ++k)
-            ground.grow(g.vertices[g.indices[k]].pos);
-    }
-    Writer w{source, opts, dir, countContents(root) + (ground.empty() ? 0 : 1), {}};
+    for (uint32_t k = groundMesh.groundFirstIndex; k < groundMesh.groundFirstIndex + groundMesh.groundIndexCount; ++k)
+        ground.grow(groundMesh.vertices[groundMesh.indices[k]].pos);
+    const std::vector<uint32_t> rootGround = tileset_export::cutGround(groundMesh, root, lo, side);
+    Writer w{source, groundMesh, opts, dir, countContents(root) + (rootGround.empty() ? 0 : 1), {}};
     ojson objects;
     if (opts.implicitTiling) {
         Box square;  // the root square, as tall as what it holds
@@ -384,8 +398,11 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetS
     glm::dmat4 transform = glm::translate(glm::dmat4(1.0), origin);
     if (frame.geocentric) transform = frame.localToEcef * transform;
     top["transform"] = matrixJson(transform);
-    if (!ground.empty()) {
-        w.writeContent("content/ground.glb", {}, true);
+    if (!rootGround.empty()) {
+        city::CityMesh part = source.mesh({}, false);
+        tileset_export::appendGround(groundMesh, rootGround, part);
+        w.writePart("content/ground.glb", part, {}, GltfExportOptions{true, {}});
+        ++w.summary.grounds;
         top["content"] = {{"uri", "content/ground.glb"}};
     }
     top["children"] = ojson::array({objects});

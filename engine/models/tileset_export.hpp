@@ -53,6 +53,7 @@ struct TilesetExportSummary {
     uint32_t leafObjects = 0;  // objects in leaf contents (every building and tree group once)
     uint32_t prisms = 0;       // generalized prisms in parent contents
     uint32_t districts = 0;    // boxes over cells of prisms in the contents above those
+    uint32_t grounds = 0;      // contents holding a part of the ground (the root's and leaves' block surfaces)
     int depth = 0;             // levels of the quadtree below the root
 };
 

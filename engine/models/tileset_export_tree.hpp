@@ -45,6 +45,7 @@ struct Node {
     uint32_t x = 0, y = 0;
     std::vector<uint32_t> objects, prisms;
     std::vector<DistrictBox> districts;
+    std::vector<uint32_t> ground;  // a leaf's block surfaces: triangles of the ground (tileset_ground.hpp)
     std::vector<Node> children;
     Box bounds;        // of what it and its children hold
     float tallest = 0; // the tallest object under it (m)

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <mutex>
 #include <thread>
@@ -26,23 +27,51 @@ TEST(BlockingProbe, BusyWorkIsNotBlockingHoweverLongItTakes) {
     EXPECT_FALSE(probe.blocked()) << "preemption is not a wait";
 }
 
-TEST(BlockingProbe, TryingAHeldLockDoesNotBlockTakingItDoes) {
+namespace {
+
+// One round: `other` tries the lock `main` holds, then takes it; main lets
+// go 50 ms after the other thread is about to wait. Whether the try and the
+// take slept.
+struct LockRound {
+    bool trySlept = true, tryOwned = true, takeSlept = false;
+};
+LockRound lockRound() {
     std::mutex m;
     std::unique_lock held(m);
-    bool tried = true, took = false;
+    std::atomic<bool> tried{false}, aboutToWait{false};
+    LockRound r;
     std::thread other([&] {
         {
             const vedute::BlockingProbe probe;
             std::unique_lock attempt(m, std::try_to_lock);
-            tried = probe.blocked() || attempt.owns_lock();
+            r.trySlept = probe.blocked();
+            r.tryOwned = attempt.owns_lock();
         }
+        tried = true;
         const vedute::BlockingProbe probe;
+        aboutToWait = true;
         std::lock_guard waits(m);  // the regression the streamer's count guards against
-        took = probe.blocked();
+        r.takeSlept = probe.blocked();
     });
+    while (!tried || !aboutToWait) std::this_thread::yield();
     std::this_thread::sleep_for(50ms);
     held.unlock();
     other.join();
-    EXPECT_FALSE(tried) << "a try on a held lock returns at once, unowned";
-    EXPECT_TRUE(took) << "waiting for the lock is counted";
+    return r;
+}
+
+}  // namespace
+
+TEST(BlockingProbe, TryingAHeldLockDoesNotBlockTakingItDoes) {
+    // The try happens while main holds the lock, always; the take sleeps
+    // unless the other thread was kept off its core for the whole 50 ms:
+    // a few rounds, one is enough.
+    bool takeSlept = false;
+    for (int round = 0; round < 5 && !takeSlept; ++round) {
+        const LockRound r = lockRound();
+        EXPECT_FALSE(r.tryOwned) << "round " << round;
+        EXPECT_FALSE(r.trySlept) << "round " << round << ": a try on a held lock returns at once";
+        takeSlept = r.takeSlept;
+    }
+    EXPECT_TRUE(takeSlept) << "waiting for the lock is counted";
 }

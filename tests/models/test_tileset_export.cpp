@@ -68,11 +68,13 @@ struct Walk {
         for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
             EXPECT_EQ(m.attributes.find(i, "name"), m.objectNames[i]);
             const std::string_view cls = m.attributes.find(i, "class");
-            EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block" || cls == "district") << uri << " object " << i << ": " << cls;
-            EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
+            EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block" || cls == "district" || cls == "ground")
+                << uri << " object " << i << ": " << cls;
+            if (cls != "ground") EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
         }
     }
     std::multiset<std::string> leafNames, prismNames, districtNames;
+    size_t leafGroundIndices = 0;  // the block surfaces the leaves hold
     std::map<std::string, std::string> roofs;  // by object name: the property table's
     uint32_t tiles = 0;
     void tile(const json& t, double parentError, const glm::vec3& parentLo, const glm::vec3& parentHi) {
@@ -95,6 +97,12 @@ struct Walk {
             }());
             checkFeatures(uri, m);
             for (uint32_t i = 0; i < m.mesh.buildings.size(); ++i) {
+                if (m.attributes.find(i, "class") == "ground") {
+                    EXPECT_TRUE(leaf) << uri << ": ground below the root only in leaves";
+                    EXPECT_EQ(m.mesh.buildings[i].edgeCount, 0u) << uri << ": no strokes on the ground";
+                    leafGroundIndices += m.mesh.buildings[i].indexCount;
+                    continue;
+                }
                 const bool district = m.attributes.find(i, "class") == "district";
                 (leaf ? leafNames : district ? districtNames : prismNames).insert(m.objectNames[i]);
                 roofs[m.objectNames[i]] = std::string(m.attributes.find(i, "roof"));
@@ -152,13 +160,16 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     const models::LoadedModel ground = models::loadModel((dir / root["content"]["uri"].get<std::string>()).string());
     ASSERT_EQ(ground.mesh.buildings.size(), 1u);
     EXPECT_EQ(ground.objectNames[0], "ground");
-    EXPECT_EQ(ground.mesh.indices.size(), mesh.groundIndexCount);
+    EXPECT_LT(ground.mesh.indices.size(), mesh.groundIndexCount) << "the blocks' surfaces are in the leaves";
+    for (const auto& v : ground.mesh.vertices) {
+        ASSERT_NE(v.surface, city::SurfaceClass::Block) << "no block surface left in the root";
+    }
     // No strokes guessed along its patches' borders (meshCity's ground has
     // none; they darkened a far view of a streamed city to a disk).
     EXPECT_EQ(ground.mesh.edges.size(), 0u);
     EXPECT_EQ(ground.mesh.buildings[0].edgeCount, 0u);
 
-    Walk w{dir, {}, {}, {}, {}, 0};
+    Walk w{dir, {}, {}, {}, 0, {}, 0};
     ASSERT_EQ(root["children"].size(), 1u);
     const auto& box = root["boundingVolume"]["box"];
     const glm::vec3 c0(box[0].get<float>(), box[1].get<float>(), box[2].get<float>());
@@ -166,6 +177,7 @@ TEST(TilesetExport, LeavesHoldEveryObjectOnceAndInnerTilesThePrisms) {
     w.tile(root["children"][0], root["geometricError"].get<double>(), c0 - h0, c0 + h0);
     EXPECT_EQ(w.leafNames, objects) << "every building and tree group in exactly one leaf";
     EXPECT_EQ(w.prismNames, prisms) << "every prism in exactly one inner tile";
+    EXPECT_EQ(ground.mesh.indices.size() + w.leafGroundIndices, mesh.groundIndexCount) << "the ground, each triangle once";
     EXPECT_GT(s.districts, 0u) << "the tiles above the prisms' hold districts";
     EXPECT_EQ(w.districtNames.size(), s.districts);
     EXPECT_EQ(std::set<std::string>(w.districtNames.begin(), w.districtNames.end()).size(), s.districts) << "named once";
@@ -236,7 +248,7 @@ TEST(TilesetExport, ImplicitTilingReadsBackToTheSameObjects) {
 
     const models::LoadedModel a = models::loadModel((ex / "tileset.json").string());
     const models::LoadedModel b = models::loadModel((im / "tileset.json").string());
-    EXPECT_EQ(b.mesh.buildings.size(), si.leafObjects + 1) << "every object once, and the ground";
+    EXPECT_EQ(b.mesh.buildings.size(), si.leafObjects + si.grounds) << "every object once, and the ground's parts";
     EXPECT_EQ(std::multiset<std::string>(a.objectNames.begin(), a.objectNames.end()),
               std::multiset<std::string>(b.objectNames.begin(), b.objectNames.end()));
     EXPECT_EQ(a.mesh.indices.size(), b.mesh.indices.size());
@@ -266,7 +278,8 @@ TEST_F(TilesetRoundTrip, TheTilesetReadBackCoversTheSamePixels) {
     const models::TilesetExportSummary s = models::writeTileset((dir / "tileset.json").string(), mesh, origin, {}, {}, opts);
     ASSERT_GE(s.depth, 2);
     const models::LoadedModel back = models::loadModel((dir / "tileset.json").string());
-    EXPECT_EQ(back.mesh.buildings.size(), s.leafObjects + 1) << "every object once, and the ground";
+    EXPECT_GT(s.grounds, 1u) << "the ground is cut with the leaves";
+    EXPECT_EQ(back.mesh.buildings.size(), s.leafObjects + s.grounds) << "every object once, and the ground's parts";
     EXPECT_FALSE(back.geoFrame.geocentric);
     size_t objectIndices = 0;  // the buildings' and trees' triangles, not the prisms'
     for (const auto& b : mesh.buildings) objectIndices += b.generalized ? 0 : b.indexCount;

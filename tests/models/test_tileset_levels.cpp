@@ -13,6 +13,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
@@ -73,9 +75,9 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
     EXPECT_TRUE(finest.mesh.tiles.empty()) << "without tileLod: no tile table";
     const models::LoadedModel all = models::loadModel((dir / "tileset.json").string(), byLevel());
     // Every level: the ground (root), the prisms and districts (inner tiles) and the leaves' objects.
-    EXPECT_EQ(finest.mesh.buildings.size(), summary.leafObjects + 1);
+    EXPECT_EQ(finest.mesh.buildings.size(), summary.leafObjects + summary.grounds);
     EXPECT_GT(summary.districts, 0u);
-    EXPECT_EQ(all.mesh.buildings.size(), summary.leafObjects + summary.prisms + summary.districts + 1);
+    EXPECT_EQ(all.mesh.buildings.size(), summary.leafObjects + summary.prisms + summary.districts + summary.grounds);
     EXPECT_EQ(all.mesh.tiles.size(), summary.tiles);
     expectConsistentTable(all.mesh);
     EXPECT_TRUE(all.mesh.tiles[0].add) << "the writer's root is ADD";
@@ -85,7 +87,10 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
         const city::MeshTile& t = all.mesh.tiles[i];
         EXPECT_FALSE(t.add) << "tile " << i << " REPLACE";
         EXPECT_TRUE(t.resident);
-        EXPECT_GT(t.objectCount, 0u) << "tile " << i << ": every tile draws something (objects, prisms or districts)";
+        // Every tile draws something (objects, prisms or districts): each
+        // inner square of this city holds prism centres (a property of the
+        // city, not a rule of the writer).
+        EXPECT_GT(t.objectCount, 0u) << "tile " << i;
         if (t.childCount == 0) {
             ++leaves;
             EXPECT_EQ(t.geometricError, 0.0f);
@@ -94,6 +99,20 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
         }
     }
     EXPECT_GT(leaves, 2u);
+    // Above the prisms' tiles each level's error is at least twice its children's.
+    size_t checked = 0;
+    for (const city::MeshTile& t : all.mesh.tiles) {
+        bool innerChildren = t.childCount > 0;
+        float childError = 0.0f;
+        for (uint32_t c = t.firstChild; c < t.firstChild + t.childCount; ++c) {
+            innerChildren = innerChildren && all.mesh.tiles[c].childCount > 0;
+            childError = std::max(childError, all.mesh.tiles[c].geometricError);
+        }
+        if (!innerChildren || t.add) continue;
+        EXPECT_GE(t.geometricError, 2.0f * childError);
+        ++checked;
+    }
+    EXPECT_GT(checked, 0u);
     // The same frame either way: the finest level's vertices are the tagged load's leaves'.
     EXPECT_EQ(all.origin, finest.origin);
     EXPECT_NEAR(all.mesh.boundsMin.z, finest.mesh.boundsMin.z, 1e-3f);

@@ -28,6 +28,8 @@
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <unistd.h>
 
@@ -331,9 +333,14 @@ TEST_F(TilesetLod, AViewThatStopsAtTheTopTileDrawsItsDistricts) {
         if (!sel.selected[1] && below == 0) rootOnly = e;
     }
     ASSERT_GT(topTile, 0.0f) << "some threshold selects tile 1 and nothing under it";
-    ASSERT_GT(rootOnly, topTile);
-    const image::ImageRGBA ground = renderAtError(mesh, cam, rootOnly);
-    const image::ImageRGBA districts = renderAtError(mesh, cam, topTile);
+    ASSERT_GT(rootOnly, topTile * 1.3f) << "a range of thresholds, not one step";
+    // Well inside each range, away from the thresholds' rounding.
+    const float midTop = std::sqrt(topTile * rootOnly / 1.25f), farOut = 4.0f * rootOnly;
+    u.maxScreenSpaceError = midTop;
+    const render::TileSelection mid = render::selectTiles(tiles, u);
+    ASSERT_TRUE(mid.selected[1] && mid.selected[0]);
+    const image::ImageRGBA ground = renderAtError(mesh, cam, farOut);
+    const image::ImageRGBA districts = renderAtError(mesh, cam, midTop);
     const image::ImageRGBA buildings = test::renderMesh(l.finest.mesh, cam, test::testStyle(), kW, kH);
     if (const char* dir = std::getenv("VEDUTE_TEST_IMAGES")) image::writeImage(std::string(dir) + "/districts.png", districts);
     const size_t byDistricts = differingPixels(ground, districts), byBuildings = differingPixels(ground, buildings);
