@@ -132,11 +132,10 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
     o.stream = cli::readStreamOptions(args, o.city.model);
-    if (o.stream.enabled && (sequence || args.given("tile") || args.given("paper") || args.given("shard") ||
+    if (o.stream.enabled && (args.given("tile") || args.given("paper") || (args.given("shard") && !sequence) ||
                              !o.exportPath.empty() || !o.statsPath.empty() ||
-                             std::max(o.image.width, o.image.height) > capture::kDefaultTile))
-        throw Error("--stream: stills only for now (not with --camera-path, posters, --shard, --export or --stats)",
-                    kExitUsage);
+                             (!sequence && std::max(o.image.width, o.image.height) > capture::kDefaultTile)))
+        throw Error("--stream: stills and sequences only for now (not posters, --export or --stats)", kExitUsage);
     if (o.stream.enabled && o.switches.cull != cli::CullMode::GpuDriven)
         throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)", kExitUsage);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
@@ -190,7 +189,10 @@ void checkValidation(const vk::Context& ctx) {
 int runSequence(vk::Context& ctx, const render::SceneBuffers& buffers, const cli::LoadedScene& scene,
                 const Options& o) {
     const capture::FrameSetup setup{o.image, o.switches, o.style, scene.framing, o.device.quiet};
-    const capture::SequenceResult r = capture::renderSequence(ctx, buffers, setup, *o.sequence, o.jobKey);
+    const capture::FrameScene loaded = [&](const render::Camera&, render::Renderer&) -> const render::SceneBuffers& {
+        return buffers;
+    };
+    const capture::SequenceResult r = capture::renderSequence(ctx, loaded, setup, *o.sequence, o.jobKey);
     checkValidation(ctx);
     if (!o.device.quiet) capture::printSequenceSummary(*o.sequence, r);
     return 0;
@@ -239,38 +241,54 @@ void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const r
     capture::renderPoster(ctx, job, *sink, r);
 }
 
-// --stream: the tileset's tiles this view wants streamed in within the
-// budgets (coarser ones where the GPU budget holds no more), then the frames.
+// --stream: for each view (the still's, or each frame of a sequence) the
+// tileset's tiles it wants streamed in within the budgets (coarser ones
+// where the GPU budget holds no more) and settled, then the view drawn.
 int captureStreamed(const Options& o) {
     const auto t0 = std::chrono::steady_clock::now();
     vk::Context ctx(cli::contextOptions(o.device));
+    if (o.sequence) checkFrameSize(o.image, ctx);
     stream::TileStreamer streamer(ctx, models::openStreamedTileset(o.city.model, {}), o.stream.budgets, {});
     const models::StreamedTileset& ts = streamer.tileset();
-    const render::Camera cam =
-        cli::makeCamera(o.camera, render::framingOfBox(ts.boundsMin, ts.boundsMax), o.image.aspect());
-    const VkSampleCountFlagBits samples = render::supportedSamples(ctx, o.image.msaa);
-    render::OffscreenTarget target(ctx, o.image.width, o.image.height, samples);
-    render::Renderer renderer(ctx, target.formats());
-    cli::configure(renderer, o.switches);
-    const bool settled = streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError,
-                                         [&] { renderer.finish(); }, 3600.0);
-    renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
-    for (const std::string& w : streamer.takeWarnings())
-        if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
-    if (!settled) throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
+    const render::Framing framing = render::framingOfBox(ts.boundsMin, ts.boundsMax);
+    const capture::FrameScene settled = [&](const render::Camera& cam,
+                                            render::Renderer& renderer) -> const render::SceneBuffers& {
+        if (!streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError,
+                             [&] { renderer.finish(); }, 3600.0))
+            throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
+        renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
+        for (const std::string& w : streamer.takeWarnings())
+            if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
+        return streamer.scene();
+    };
     std::vector<render::FrameStats> frames;
-    if (o.frames > 1) renderer.renderOffscreen(target, streamer.scene(), cam, o.style);  // warm-up, not counted
-    for (int i = 0; i < o.frames; ++i) frames.push_back(renderer.renderOffscreen(target, streamer.scene(), cam, o.style));
-    cli::writeFrame(o.out, target);
-    checkValidation(ctx);
+    if (o.sequence) {
+        const capture::FrameSetup setup{o.image, o.switches, o.style, framing, o.device.quiet};
+        const capture::SequenceResult r = capture::renderSequence(ctx, settled, setup, *o.sequence, o.jobKey);
+        checkValidation(ctx);
+        if (!o.device.quiet) capture::printSequenceSummary(*o.sequence, r);
+    } else {
+        const render::Camera cam = cli::makeCamera(o.camera, framing, o.image.aspect());
+        const VkSampleCountFlagBits samples = render::supportedSamples(ctx, o.image.msaa);
+        render::OffscreenTarget target(ctx, o.image.width, o.image.height, samples);
+        render::Renderer renderer(ctx, target.formats());
+        cli::configure(renderer, o.switches);
+        const render::SceneBuffers& scene = settled(cam, renderer);
+        if (o.frames > 1) renderer.renderOffscreen(target, scene, cam, o.style);  // warm-up, not counted
+        for (int i = 0; i < o.frames; ++i) frames.push_back(renderer.renderOffscreen(target, scene, cam, o.style));
+        cli::writeFrame(o.out, target);
+        checkValidation(ctx);
+    }
     const stream::StreamStats s = streamer.stats();
-    if (!o.device.quiet)
+    if (!o.device.quiet) {
         std::fprintf(stderr,
                      "vedute-capture: %s: %u of %u tiles streamed in %.2f s (screen-space error x%.2f, %u tiles held "
-                     "coarser by the GPU budget, %u failed), GPU %.1f of %.1f MiB; frame %.1f ms GPU\n",
+                     "coarser by the GPU budget, %u failed), GPU %.1f of %.1f MiB",
                      o.out.c_str(), s.resident, s.tiles, cli::secondsSince(t0), double(s.sseScale), s.refused, s.failed,
-                     double(s.gpuBytesUsed) / 1048576.0, double(o.stream.budgets.gpuBytes) / 1048576.0,
-                     capture::medianFrame(frames).gpuMs);
+                     double(s.gpuBytesUsed) / 1048576.0, double(o.stream.budgets.gpuBytes) / 1048576.0);
+        if (!frames.empty()) std::fprintf(stderr, "; frame %.1f ms GPU", capture::medianFrame(frames).gpuMs);
+        std::fprintf(stderr, "\n");
+    }
     return 0;
 }
 

@@ -83,14 +83,14 @@ struct Drawing {
         cli::configure(renderer, setup.switches);
     }
 
-    void draw(const render::SceneBuffers& scene, const FrameSetup& setup, const SequenceOptions& s, int64_t k) {
+    void draw(const FrameScene& scene, const FrameSetup& setup, const SequenceOptions& s, int64_t k) {
         render::Camera cam = render::cameraAt(s.path, frameTime(s.path, s.fps, k));
         render::fitClipPlanes(cam, setup.framing);
-        (void)renderer.renderOffscreen(target, scene, cam, setup.style);
+        (void)renderer.renderOffscreen(target, scene(cam, renderer), cam, setup.style);
     }
 };
 
-void renderVideo(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
+void renderVideo(vk::Context& ctx, const FrameScene& scene, const FrameSetup& setup,
                  const SequenceOptions& s, SequenceResult& r) {
     Drawing d(ctx, setup);
     SequenceProgress progress(r.owned, s.shard, !setup.quiet);
@@ -129,7 +129,7 @@ nlohmann::json jobWithEarlierRanges(const std::string& folder, nlohmann::json jo
     return job;
 }
 
-void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
+void renderFrames(vk::Context& ctx, const FrameScene& scene, const FrameSetup& setup,
                   const SequenceOptions& s, const std::string& jobKey, SequenceResult& r) {
     cli::WorkManifest manifest(s.folder(), jobKey);
     r.cleaned = manifest.cleanStaleTemporaries();
@@ -160,7 +160,7 @@ void renderFrames(vk::Context& ctx, const render::SceneBuffers& scene, const Fra
 
 }  // namespace
 
-SequenceResult renderSequence(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
+SequenceResult renderSequence(vk::Context& ctx, const FrameScene& scene, const FrameSetup& setup,
                               const SequenceOptions& s, const std::string& jobKey) {
     SequenceResult r;
     for (int64_t k = s.range.first; k < s.range.end; ++k) r.owned += s.shard.owns(k, s.range.end) ? 1 : 0;

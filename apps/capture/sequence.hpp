@@ -10,11 +10,13 @@
 #include "common/render_switches.hpp"
 
 #include "render/camera.hpp"
+#include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style.hpp"
 #include "vk/context.hpp"
 
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -29,6 +31,11 @@ struct FrameSetup {
     bool quiet = false;
 };
 
+// The scene a frame is drawn from, given its camera and the renderer: the
+// loaded scene, or a streamed tileset's with its tiles for that camera
+// settled first (vedute-capture --stream).
+using FrameScene = std::function<const render::SceneBuffers&(const render::Camera&, render::Renderer&)>;
+
 struct SequenceResult {
     int64_t rendered = 0;  // by this process, this run
     int64_t skipped = 0;   // this shard's frames already complete
@@ -40,7 +47,7 @@ struct SequenceResult {
 // Renders this shard's frames of `s.range`. `jobKey`: see job_key.hpp.
 // Test hook: $VEDUTE_TEST_KILL_AFTER_FRAMES=k kills the process (SIGKILL)
 // halfway through writing frame k+1 of this run, as a preemption would.
-SequenceResult renderSequence(vk::Context& ctx, const render::SceneBuffers& scene, const FrameSetup& setup,
+SequenceResult renderSequence(vk::Context& ctx, const FrameScene& scene, const FrameSetup& setup,
                               const SequenceOptions& s, const std::string& jobKey);
 
 // When every frame this shard owns is complete already (numbered images

@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -64,6 +65,44 @@ TEST(StreamCli, CaptureStreamsTheViewAndRendersItAsTheWholeLoad) {
     EXPECT_GT(pixelsDiffering(a, black, 8), size_t(480) * 320 / 2) << "something drawn";
 }
 
+// A camera path streamed in two shards (each frame's tiles settled before
+// it is drawn) gives the frames of the whole load's sequence.
+TEST(StreamCli, ASequenceStreamsEachFrameAsTheWholeLoadDrawsIt) {
+    vedute::test::TempDir dir("vedute_stream_sequence_");
+    const std::string path = dir / "fly.json";
+    std::ofstream(path) << R"({"vedute_camera_path": 1, "interpolation": "linear", "keyframes": [
+      {"time": 0.0, "position": [-500, -450, 260], "target": [0, 0, 0], "fov": 50},
+      {"time": 0.3, "position": [150, -120, 40], "target": [200, 100, 10], "fov": 60}]})";
+    // Strokes invisible: they jitter by tile when streamed (the still's test
+    // covers them); the faces, shadows and windows must agree.
+    const std::string style = dir / "faces.json";
+    std::ofstream(style) << R"({"edges": {"alpha": 0}})";
+    const std::string common = " --model " + tileset() + " --camera-path " + path + " --style " + style +
+                               " --fps 10 --width 240 --height 160 --msaa 1 --quiet --validate";
+    const std::string streamed = dir / "s/f_%02d.png", whole = dir / "w/f_%02d.png";
+    for (const char* shard : {"0/2", "1/2"}) {
+        const CliResult r =
+            runCommand(kCapture + common + " --stream --gpu-budget 24 --shard " + shard + " --out " + streamed);
+        ASSERT_EQ(r.exitCode, 0) << r.output;
+    }
+    const CliResult w = runCommand(kCapture + common + " --out " + whole);
+    ASSERT_EQ(w.exitCode, 0) << w.output;
+    for (int k = 0; k < 4; ++k) {
+        char name[16];
+        std::snprintf(name, sizeof name, "f_%02d.png", k);
+        const vedute::image::Image8 a = vedute::image::readImage8(dir / ("s/" + std::string(name)));
+        const vedute::image::Image8 b = vedute::image::readImage8(dir / ("w/" + std::string(name)));
+        ASSERT_EQ(a.width, b.width);
+        // The frames' origins differ by float rounding: measured 0 pixels apart.
+        EXPECT_LE(pixelsDiffering(a, b, 8), size_t(240) * 160 / 1000) << name;
+        if (k > 0) {
+            const vedute::image::Image8 previous =
+                vedute::image::readImage8(dir / ("s/f_0" + std::string(1, char('0' + k - 1)) + ".png"));
+            EXPECT_GT(pixelsDiffering(a, previous, 8), size_t(240) * 160 / 20) << name << ": the camera moved";
+        }
+    }
+}
+
 TEST(StreamCli, BenchReportsNoWaitedFramesAndTheGpuPeakWithinTheBudget) {
     vedute::test::TempDir dir("vedute_stream_bench_");
     const CliResult r = runCommand(kBench + " --model " + tileset() +
@@ -92,7 +131,8 @@ TEST(StreamCli, MisuseIsOneLineAndWritesNothing) {
         {"--model " + tileset() + " --stream --gpu-budget 0", "--gpu-budget"},
         {"--model " + tileset() + " --stream --gpu-budget 1000000", "device memory"},
         {"--model " + tileset() + " --stream --no-cull", "GPU culling"},
-        {"--model " + tileset() + " --stream --width 5000 --height 3000", "stills only"},
+        {"--model " + tileset() + " --stream --width 5000 --height 3000", "not posters"},
+        {"--model " + tileset() + " --stream --stats " + (dir / "s.json"), "not posters, --export or --stats"},
     };
     for (const auto& c : cases) {
         const CliResult r = runCommand(kCapture + " " + c.args + " --out " + out);
