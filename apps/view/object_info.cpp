@@ -27,9 +27,21 @@ void buildingRows(const cli::BuildingFacts& b, ui::ObjectInfo& out) {
                 {"landmark", b.landmark ? "yes" : "no"}};
 }
 
+ui::ObjectInfo describeStreamed(const cli::LoadedScene& scene, uint32_t object, const stream::TileStreamer& streamer) {
+    ui::ObjectInfo out;
+    out.title = "object " + std::to_string(object);
+    const std::optional<stream::StreamedObject> o = streamer.object(object);
+    if (!o) return out;
+    out.rows = {{"id", o->name}, {"tile", o->tileName}, {"in tile", std::to_string(o->index)}, {"format", scene.format}};
+    if (scene.geoFrame.geocentric) out.rows.emplace_back("placed", scene.geoFrame.describe());
+    for (const models::ObjectAttributes::Entry& e : o->attributes) out.rows.emplace_back(std::string(e.key), std::string(e.value));
+    return out;
+}
+
 }  // namespace
 
-ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object) {
+ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object, const stream::TileStreamer* streamer) {
+    if (streamer) return describeStreamed(scene, object, *streamer);
     ui::ObjectInfo out;
     out.title = "object " + std::to_string(object);
     if (object >= scene.mesh.buildings.size()) return out;

@@ -6,16 +6,20 @@
 // way or relation id), the model's format and what its file says of it
 // (models::ObjectAttributes: CityJSON type, parents, children and
 // attributes; glTF node and mesh names, extras, feature id and property
-// table row; OSM tags), in the file's order.
+// table row; OSM tags), in the file's order; a streamed tileset's object:
+// its tile, its place in it and what the tile's file says of it.
 #pragma once
 
 #include "common/scene_source.hpp"
+#include "stream/tile_streamer.hpp"
 #include "ui/object_window.hpp"
 
 #include <cstdint>
 
 namespace vedute::view {
 
-ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object);
+// `streamer`: the scene's when it is a streamed tileset (then it names the object).
+ui::ObjectInfo describeObject(const cli::LoadedScene& scene, uint32_t object,
+                              const stream::TileStreamer* streamer = nullptr);
 
 }  // namespace vedute::view

@@ -54,7 +54,7 @@ ViewUi::ViewUi(Viewer& viewer, Window& window, const ViewOptions& o)
     viewer.setInputClaim([this] { return ui_.wantsMouse(); }, [this] { return ui_.wantsKeyboard(); });
     viewer.setUiInFrames([this](bool on) { ui_.setDrawnInFrames(on); });
     viewer.setSelectionCallback([this](std::optional<uint32_t> object) {
-        if (object) ui_.showObject(describeObject(viewer_.scene(), *object));
+        if (object) ui_.showObject(describeObject(viewer_.scene(), *object, viewer_.streamer()));
         else ui_.showObject(std::nullopt);
     });
     viewer.setLoadCallback([this](const Viewer::LoadEvent& e) {

@@ -65,6 +65,8 @@ public:
     render::Picker& picker() { return picker_; }
     // The scene shown (the placeholder's has no objects until the first load is in).
     const cli::LoadedScene& scene() const { return *current_.scene; }
+    // The streamer of a streamed tileset (--stream); nullptr otherwise.
+    const stream::TileStreamer* streamer() const { return streamer_.get(); }
     std::optional<LoadStatus> loading() const { return loader_.status(); }
 
     // Runs until the window closes, Esc, or --frames; then writes

@@ -128,8 +128,10 @@ void Viewer::warmUpPipelines() {
 // the scene), for each new scene.
 void Viewer::startStream() {
     const auto t0 = std::chrono::steady_clock::now();
+    stream::StreamBudgets budgets = o_.stream.budgets;
+    budgets.keepObjectFacts = true;  // the selection window names what was picked
     auto streamer = std::make_unique<stream::TileStreamer>(ctx_, models::openStreamedTileset(o_.city.model, {}),
-                                                           o_.stream.budgets, models::LoadOptions{});
+                                                           budgets, models::LoadOptions{});
     const models::StreamedTileset& ts = streamer->tileset();
     LoadResult r;
     r.name = o_.city.model;

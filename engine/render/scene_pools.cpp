@@ -105,6 +105,11 @@ std::optional<uint32_t> ScenePools::tileOfRecord(uint64_t record) const {
     return std::nullopt;
 }
 
+const TileRanges* ScenePools::rangesOf(uint32_t tile) const {
+    const auto it = placed_.find(tile);
+    return it == placed_.end() ? nullptr : &it->second;
+}
+
 uint64_t ScenePools::usedBytes() const {
     return vertices_.used() * kVertexBytes + indices_.used() * sizeof(uint32_t) + edges_.used() * sizeof(gpu::GpuEdge) +
            records_.used() * sizeof(gpu::GpuObject) + clusters_.used() * sizeof(gpu::GpuCluster);

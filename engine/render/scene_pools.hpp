@@ -45,6 +45,8 @@ public:
     const TileRanges* find(uint32_t tile) const;
     // The tile whose records hold `record`, if any (a scan of the tiles placed).
     std::optional<uint32_t> tileOfRecord(uint64_t record) const;
+    // Where a placed tile's ranges lie; nullptr when it is not placed.
+    const TileRanges* rangesOf(uint32_t tile) const;
     // Whether a tile of these sizes would fit now (no pool short).
     bool fits(const TileRanges& sizes) const;
 

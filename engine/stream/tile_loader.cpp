@@ -9,9 +9,15 @@
 
 namespace vedute::stream {
 
+uint64_t TileFacts::bytes() const {
+    uint64_t n = names.capacity() * sizeof(std::string) + attributes.bytes();
+    for (const std::string& s : names) n += s.capacity() > 15 ? s.capacity() : 0;  // past the small-string buffer
+    return n;
+}
+
 TileLoader::TileLoader(const models::StreamedTileset& tileset, const models::LoadOptions& opts, uint64_t limit,
-                       unsigned threads)
-    : tileset_(tileset), opts_(opts), limit_(limit) {
+                       unsigned threads, bool keepFacts)
+    : tileset_(tileset), opts_(opts), limit_(limit), keepFacts_(keepFacts) {
     opts_.progress = {};
     try {
         for (unsigned k = 0; k < std::max(1u, threads); ++k) threads_.emplace_back([this] { run(); });
@@ -53,7 +59,7 @@ void TileLoader::run() {
         Arrival a = load(tile);
         std::lock_guard lock(m_);
         inFlight_.erase(std::find(inFlight_.begin(), inFlight_.end(), tile));
-        held_ += a.prepared ? a.prepared->hostBytes() : 0;
+        held_ += (a.prepared ? a.prepared->hostBytes() : 0) + (a.facts ? a.facts->bytes() : 0);
         arrivals_.push_back(std::move(a));
         waiting_ = arrivals_.size();
     }
@@ -66,6 +72,10 @@ TileLoader::Arrival TileLoader::load(uint32_t tile) const {
         models::LoadedModel m = models::loadStreamedTile(tileset_, tile, opts_);
         a.warnings = std::move(m.warnings);
         a.prepared = render::prepareTile(m.mesh, tile);
+        if (keepFacts_) {
+            m.attributes.shrink();
+            a.facts = TileFacts{std::move(m.objectNames), std::move(m.attributes)};
+        }
     } catch (const Error& e) {
         a.error = e.what();
     } catch (const std::bad_alloc&) {

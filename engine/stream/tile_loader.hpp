@@ -21,6 +21,14 @@
 
 namespace vedute::stream {
 
+// What a tile's file says of its objects, by object in the tile (the
+// viewer's selection window): kept only when asked for (StreamBudgets::keepObjectFacts).
+struct TileFacts {
+    std::vector<std::string> names;
+    models::ObjectAttributes attributes;
+    uint64_t bytes() const;
+};
+
 class TileLoader {
 public:
     struct Arrival {
@@ -28,13 +36,14 @@ public:
         std::optional<render::PreparedTile> prepared;  // empty: failed
         std::string error;                             // why, one line naming the tile
         std::vector<std::string> warnings;
+        std::optional<TileFacts> facts;                // when kept (its bytes held until released)
     };
 
     // limit: host bytes of tiles loaded and not yet released that the
     // loaders stop at (each thread may hold one more while loading it).
     // Throws vedute::Error when a thread cannot be started.
     TileLoader(const models::StreamedTileset& tileset, const models::LoadOptions& opts, uint64_t limit,
-               unsigned threads);
+               unsigned threads, bool keepFacts = false);
     ~TileLoader();
     TileLoader(const TileLoader&) = delete;
     TileLoader& operator=(const TileLoader&) = delete;
@@ -59,6 +68,7 @@ private:
     const models::StreamedTileset& tileset_;
     models::LoadOptions opts_;
     uint64_t limit_;
+    bool keepFacts_;
     std::mutex m_;
     std::condition_variable wake_;
     std::deque<uint32_t> queue_;

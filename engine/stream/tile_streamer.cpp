@@ -66,7 +66,8 @@ TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, co
     }
     totals_.tiles = uint32_t(state_.size());
     warnings_ = tileset_.warnings;
-    loader_ = std::make_unique<TileLoader>(tileset_, opts, budgets.hostBytes - table, budgets.loaderThreads);
+    loader_ = std::make_unique<TileLoader>(tileset_, opts, budgets.hostBytes - table, budgets.loaderThreads,
+                                           budgets.keepObjectFacts);
 }
 
 TileStreamer::~TileStreamer() = default;
@@ -142,6 +143,7 @@ void TileStreamer::takeArrivals(StreamUpdate& u) {
             continue;
         }
         ++totals_.loadedTotal;
+        if (a.facts) arrivedFacts_[a.tile] = std::move(*a.facts);
         ready_.push_back(std::move(*a.prepared));
     }
 }
@@ -227,6 +229,7 @@ bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
         if (victim == 0) return false;
         scene_->removeTile(ctx_, victim);
         state_[victim].resident = false;
+        dropFacts(placedFacts_, victim);
         ++u.evicted;
         ++totals_.evictedTotal;
     }
@@ -260,9 +263,13 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         render::PreparedTile& t = ready_[k];
         TileState& s = state_[t.tile];
         freed += t.hostBytes();
-        if (!s.wanted || s.resident) continue;  // the view moved on: loaded again when wanted
+        if (!s.wanted || s.resident) {  // the view moved on: loaded again when wanted
+            dropFacts(arrivedFacts_, t.tile);
+            continue;
+        }
         beforeWrite();
         if (!makeRoom(t, u) || !scene_->placeTile(ctx_, t)) {
+            dropFacts(arrivedFacts_, t.tile);
             s.refused = true;
             s.refusedFor = wantedHash_;
             lastRefused_ = sizesOf(t);
@@ -272,6 +279,10 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         }
         s.resident = true;
         s.refused = false;
+        if (auto f = arrivedFacts_.find(t.tile); f != arrivedFacts_.end()) {
+            placedFacts_[t.tile] = std::move(f->second);
+            arrivedFacts_.erase(f);
+        }
         ++u.placed;
         ++totals_.placedTotal;
         u.uploadedBytes += t.gpuBytes();
@@ -365,6 +376,30 @@ StreamStats TileStreamer::stats() const {
     s.settled = !busy;
     s.sseScale = sseScale_;
     return s;
+}
+
+// The facts of `tile` dropped, their bytes given back to the loaders' budget.
+void TileStreamer::dropFacts(std::unordered_map<uint32_t, TileFacts>& facts, uint32_t tile) {
+    const auto f = facts.find(tile);
+    if (f == facts.end()) return;
+    loader_->release(f->second.bytes());
+    facts.erase(f);
+}
+
+std::optional<StreamedObject> TileStreamer::object(uint32_t identity) const {
+    const std::optional<uint32_t> tile = scene_->pools()->tileOfRecord(identity);
+    if (!tile) return std::nullopt;
+    const render::TileRanges* r = scene_->pools()->rangesOf(*tile);
+    StreamedObject o;
+    o.tile = *tile;
+    o.tileName = tileset_.names[*tile];
+    o.index = uint32_t(identity - r->firstRecord);
+    const auto f = placedFacts_.find(*tile);
+    if (f == placedFacts_.end()) return o;
+    if (o.index >= f->second.names.size()) return std::nullopt;  // a part's record, not an object's
+    o.name = f->second.names[o.index];
+    o.attributes = f->second.attributes.of(o.index);
+    return o;
 }
 
 std::vector<std::string> TileStreamer::takeWarnings() {

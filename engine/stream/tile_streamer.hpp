@@ -18,6 +18,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace vedute::vk { class Context; }
@@ -29,6 +30,19 @@ struct StreamBudgets {
     uint64_t hostBytes = 2ull << 30;   // the tile table and the tiles loaded, not yet placed
     uint64_t uploadBytesPerFrame = 32ull << 20;  // bounds the time a frame spends placing tiles
     unsigned loaderThreads = 1;
+    // Keep what the files say of the placed tiles' objects (names,
+    // attributes: TileStreamer::object), within the host budget while
+    // their tiles are placed (the viewer's selection window).
+    bool keepObjectFacts = false;
+};
+
+// A placed object, as its tile's file describes it.
+struct StreamedObject {
+    uint32_t tile = 0;
+    std::string tileName;  // where the tileset names it ("/root/children/0/children/1")
+    uint32_t index = 0;    // in the tile's content
+    std::string name;      // the file's id of it ("" when facts are not kept)
+    std::vector<models::ObjectAttributes::Entry> attributes;  // valid while its tile stays placed
 };
 
 // What one update() did.
@@ -100,6 +114,9 @@ public:
     float maxScreenSpaceError(float requested) const { return requested * sseScale_; }
     // Warnings since the last call ("tile 3/1/2: content/x.glb: no such file").
     std::vector<std::string> takeWarnings();
+    // The placed object with this identity (what picking returns); nullopt
+    // when none is placed there (a part's record, an evicted tile's).
+    std::optional<StreamedObject> object(uint32_t identity) const;
 
 private:
     struct TileState;
@@ -113,6 +130,7 @@ private:
     bool residentBelow(uint32_t tile) const;
     void refreshEmptyTiles(const std::function<void()>& idle);
     render::TileRanges sizesOf(const render::PreparedTile& t) const;
+    void dropFacts(std::unordered_map<uint32_t, TileFacts>& facts, uint32_t tile);
 
     vk::Context& ctx_;
     models::StreamedTileset tileset_;
@@ -121,6 +139,10 @@ private:
     std::vector<TileState> state_;
     std::vector<uint32_t> wantedOrder_;  // this frame's wanted tiles, coarse and large first
     std::vector<render::PreparedTile> ready_;
+    // What the files say of the objects (keepObjectFacts): of tiles
+    // arrived and of tiles placed; their bytes stay held by the loader
+    // until the tile is dropped or evicted.
+    std::unordered_map<uint32_t, TileFacts> arrivedFacts_, placedFacts_;
     std::vector<uint32_t> failedTiles_;  // arrived failed, not yet marked empty in the scene
     std::vector<std::string> warnings_;
     uint64_t frame_ = 0;

@@ -869,10 +869,15 @@ TEST(Viewer, StreamsATileset) {
                                       dir / "t/tileset.json");
     ASSERT_EQ(made.exitCode, 0) << made.output;
     const CliResult v = view("--model " + dir / "t/tileset.json" + " --stream --gpu-budget 64 --width 320 --height 200 "
-                             "--frames 40 --validate --screenshot " + dir / "shot.png");
+                             "--frames 40 --click-at 30:160:100 --validate --screenshot " + dir / "shot.png");
     ASSERT_EQ(v.exitCode, 0) << v.output;
     EXPECT_NE(v.output.find("vedute-view: streaming "), std::string::npos) << v.output;
     EXPECT_NE(v.output.find("vedute-view: streamed the view: "), std::string::npos) << v.output;
+    // A click names the streamed object as its tile's file does.
+    EXPECT_NE(v.output.find("picked pixel 160,100: object "), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("  tile: /root"), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("  id: "), std::string::npos) << v.output;
+    EXPECT_NE(v.output.find("  class: "), std::string::npos) << v.output;
     const vedute::image::Image8 shot = vedute::image::readImage8(dir / "shot.png");
     size_t sky = 0;
     for (size_t i = 0; i + 2 < shot.rgb.size(); i += 3) sky += shot.rgb[i] == shot.rgb[0] && shot.rgb[i + 1] == shot.rgb[1];

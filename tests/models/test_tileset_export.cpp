@@ -70,7 +70,9 @@ struct Walk {
             const std::string_view cls = m.attributes.find(i, "class");
             EXPECT_TRUE(cls == "building" || cls == "trees" || cls == "block" || cls == "district" || cls == "ground")
                 << uri << " object " << i << ": " << cls;
-            if (cls != "ground") EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
+            if (cls != "ground") {
+                EXPECT_GT(std::stod(std::string(m.attributes.find(i, "height"))), 0.5) << uri << " object " << i;
+            }
         }
     }
     std::multiset<std::string> leafNames, prismNames, districtNames;

@@ -104,9 +104,9 @@ TEST(TilesetLevels, AWrittenCityKeepsEveryLevelEachObjectTaggedWithItsTile) {
     for (const city::MeshTile& t : all.mesh.tiles) {
         bool innerChildren = t.childCount > 0;
         float childError = 0.0f;
-        for (uint32_t c = t.firstChild; c < t.firstChild + t.childCount; ++c) {
-            innerChildren = innerChildren && all.mesh.tiles[c].childCount > 0;
-            childError = std::max(childError, all.mesh.tiles[c].geometricError);
+        for (uint32_t k = t.firstChild; k < t.firstChild + t.childCount; ++k) {
+            innerChildren = innerChildren && all.mesh.tiles[k].childCount > 0;
+            childError = std::max(childError, all.mesh.tiles[k].geometricError);
         }
         if (!innerChildren || t.add) continue;
         EXPECT_GE(t.geometricError, 2.0f * childError);

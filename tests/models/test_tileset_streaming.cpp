@@ -422,3 +422,55 @@ TEST_F(TileStreaming, EmptyTilesOutOfViewDoNotHoldTheRootBack) {
     EXPECT_LE(differ, size_t(kW) * kH / 100) << differ << " pixels";
     EXPECT_LT(s.streamer->stats().wanted, s.streamer->stats().resident + 1);
 }
+
+// What the files say of a placed object (the viewer's selection window),
+// kept when asked: by the identity picking returns, the name and attributes
+// of that object in its tile's own load; within the host budget, and given
+// back when the tile is evicted.
+TEST_F(TileStreaming, APlacedObjectIsNamedAsItsTilesFileNamesIt) {
+    vk::Context& ctx = test::gpu();
+    const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
+    stream::StreamBudgets keep;
+    keep.keepObjectFacts = true;
+    Streamed s(ctx, path, keep), plain(ctx, path, {});
+    const models::StreamedTileset& ts = s.streamer->tileset();
+    const render::Camera cam = obliqueOf(ts.boundsMin, ts.boundsMax);
+    ASSERT_TRUE(s.settle(cam));
+    ASSERT_TRUE(plain.settle(cam));
+    const render::ScenePools& pools = *s.streamer->scene().pools();
+    size_t checked = 0;
+    for (uint32_t t = 0; t < ts.tiles.size(); ++t) {
+        const render::TileRanges* r = pools.rangesOf(t);
+        if (!r) continue;
+        const models::LoadedModel own = models::loadStreamedTile(ts, t, {});
+        for (uint32_t k = 0; k < own.objectNames.size(); k += 7) {
+            const std::optional<stream::StreamedObject> o = s.streamer->object(uint32_t(r->firstRecord + k));
+            ASSERT_TRUE(o) << "tile " << t << " object " << k;
+            EXPECT_EQ(o->tile, t);
+            EXPECT_EQ(o->index, k);
+            EXPECT_EQ(o->tileName, ts.names[t]);
+            EXPECT_EQ(o->name, own.objectNames[k]);
+            const auto expected = own.attributes.of(k);
+            ASSERT_EQ(o->attributes.size(), expected.size()) << o->name;
+            ASSERT_FALSE(expected.empty());
+            for (size_t e = 0; e < expected.size(); ++e) {
+                EXPECT_EQ(o->attributes[e].key, expected[e].key);
+                EXPECT_EQ(o->attributes[e].value, expected[e].value);
+            }
+            ++checked;
+        }
+    }
+    EXPECT_GT(checked, 20u);
+    // Without facts: the object is found, unnamed; the facts' bytes are the difference in host bytes.
+    const render::TileRanges* first = nullptr;
+    uint32_t firstTile = 0;
+    for (uint32_t t = 0; t < ts.tiles.size() && !first; ++t)
+        if ((first = plain.streamer->scene().pools()->rangesOf(t))) firstTile = t;
+    ASSERT_TRUE(first);
+    const std::optional<stream::StreamedObject> unnamed = plain.streamer->object(uint32_t(first->firstRecord));
+    ASSERT_TRUE(unnamed);
+    EXPECT_EQ(unnamed->tile, firstTile);
+    EXPECT_TRUE(unnamed->name.empty());
+    EXPECT_GT(s.streamer->stats().hostBytes, plain.streamer->stats().hostBytes);
+    EXPECT_FALSE(s.streamer->object(uint32_t(pools.capacity().records + 5))) << "no record there";
+}
