@@ -132,10 +132,8 @@ Options readOptions(const cli::Parser& args, int argc, char** argv) {
     o.statsPath = args.str("stats");
     o.switches = cli::readRenderSwitches(args);
     o.stream = cli::readStreamOptions(args, o.city.model);
-    if (o.stream.enabled && (args.given("tile") || args.given("paper") || (args.given("shard") && !sequence) ||
-                             !o.exportPath.empty() || !o.statsPath.empty() ||
-                             (!sequence && std::max(o.image.width, o.image.height) > capture::kDefaultTile)))
-        throw Error("--stream: stills and sequences only for now (not posters, --export or --stats)", kExitUsage);
+    if (o.stream.enabled && (!o.exportPath.empty() || !o.statsPath.empty()))
+        throw Error("--stream: not with --export or --stats (a streamed scene is never whole)", kExitUsage);
     if (o.stream.enabled && o.switches.cull != cli::CullMode::GpuDriven)
         throw Error("--stream: needs GPU culling (drop --no-cull/--cpu-cull)", kExitUsage);
     cli::checkStrokePath(o.switches.strokePath, o.image.msaa);
@@ -241,10 +239,11 @@ void renderPosterTo(vk::Context& ctx, const render::SceneBuffers& scene, const r
     capture::renderPoster(ctx, job, *sink, r);
 }
 
-// --stream: for each view (the still's, or each frame of a sequence) the
-// tileset's tiles it wants streamed in within the budgets (coarser ones
-// where the GPU budget holds no more) and settled, then the view drawn.
-int captureStreamed(const Options& o) {
+// --stream: for each view (the still's, a poster's whole image, or each
+// frame of a sequence) the tileset's tiles it wants streamed in within the
+// budgets (coarser ones where the GPU budget holds no more) and settled,
+// then the view drawn.
+int captureStreamed(const Options& o, int argc, char** argv) {
     const auto t0 = std::chrono::steady_clock::now();
     vk::Context ctx(cli::contextOptions(o.device));
     if (o.sequence) checkFrameSize(o.image, ctx);
@@ -267,6 +266,21 @@ int captureStreamed(const Options& o) {
         const capture::SequenceResult r = capture::renderSequence(ctx, settled, setup, *o.sequence, o.jobKey);
         checkValidation(ctx);
         if (!o.device.quiet) capture::printSequenceSummary(*o.sequence, r);
+    } else if (const uint32_t tile = capture::tileSizeFor(o.poster, ctx.properties().limits.maxImageDimension2D,
+                                                          ctx.deviceName());
+               isPoster(o, tile)) {
+        // The whole image's tiles in first (its resolution sets the
+        // screen-space error), then drawn tile by tile from them.
+        const render::Camera cam = cli::makeCamera(o.camera, framing, o.image.aspect());
+        if (!streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError, {}, 3600.0))
+            throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
+        for (const std::string& w : streamer.takeWarnings())
+            if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
+        Options poster = o;
+        poster.switches.maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
+        capture::CaptureRecord r = recordOf(o);
+        renderPosterTo(ctx, streamer.scene(), cam, poster, tile, capture::posterJobKey(argc, argv, cam), r);
+        checkValidation(ctx);
     } else {
         const render::Camera cam = cli::makeCamera(o.camera, framing, o.image.aspect());
         const VkSampleCountFlagBits samples = render::supportedSamples(ctx, o.image.msaa);
@@ -307,7 +321,7 @@ int captureMain(int argc, char** argv) {
         }
     }
 
-    if (o.stream.enabled) return captureStreamed(o);
+    if (o.stream.enabled) return captureStreamed(o, argc, argv);
     const cli::LoadedScene scene = cli::loadScene(o.city, "vedute-capture", o.device.quiet);
     vk::Context ctx(cli::contextOptions(o.device));
     // A tile beyond the device is an error before anything is written.
