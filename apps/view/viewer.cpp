@@ -342,6 +342,10 @@ void Viewer::takePick() {
         drag_->exact = true;
     }
     if (selectAt_ != hit->pixel) return;
+    if (hit->frame < streamPlacedSince_) {  // a streamed tile evicted since: its records may name another object now
+        picker_.pick(hit->pixel);
+        return;
+    }
     selectAt_.reset();
     picker_.select(hit->object);
     say("picked pixel " + std::to_string(hit->pixel.x) + "," + std::to_string(hit->pixel.y) + ": " +

@@ -148,6 +148,8 @@ private:
     uint64_t loadingFrames_ = 0;         // drawn while the running load ran
     uint64_t drawn_ = 0;                 // every frame drawn (--drawn-frames)
     uint64_t sceneSince_ = 0;            // the renderer's first frame of the current scene (picks before are stale)
+    uint64_t streamPlacedSince_ = 0;     // the first frame after the streamer last evicted a tile (picks before name records placed again)
+    uint64_t streamEvictions_ = 0;
     double clockS_ = 0.0;  // seconds since the loop started
     bool screenshotAsked_ = false, pathUnsaved_ = false;
     bool nothingLoaded_ = false;  // the command line's scene failed to load, and nothing since

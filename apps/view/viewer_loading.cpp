@@ -158,6 +158,10 @@ void Viewer::updateStream() {
         if (auto s = renderer_.finish()) latest_ = s;
     });
     renderer_.settings().maxScreenSpaceError = streamer_->maxScreenSpaceError(o_.switches.maxScreenSpaceError);
+    if (streamer_->evictions() != streamEvictions_) {
+        streamEvictions_ = streamer_->evictions();
+        streamPlacedSince_ = renderer_.frameNumber() + 1;
+    }
     // A selection names a pool record: gone with its tile when that is
     // evicted (and the record perhaps reused by another tile).
     if (const std::optional<uint32_t> sel = picker_.selected()) {

@@ -377,7 +377,7 @@ TilesetExportSummary writeTileset(const std::string& tilesetPath, const TilesetS
     Box ground;
     for (uint32_t k = groundMesh.groundFirstIndex; k < groundMesh.groundFirstIndex + groundMesh.groundIndexCount; ++k)
         ground.grow(groundMesh.vertices[groundMesh.indices[k]].pos);
-    const std::vector<uint32_t> rootGround = tileset_export::cutGround(groundMesh, root, lo, side);
+    const std::vector<uint32_t> rootGround = tileset_export::cutGround(groundMesh, root, lo, side, opts.implicitTiling);
     Writer w{source, groundMesh, opts, dir, countContents(root) + (rootGround.empty() ? 0 : 1), {}};
     ojson objects;
     if (opts.implicitTiling) {

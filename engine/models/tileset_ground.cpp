@@ -8,7 +8,8 @@ namespace vedute::models::tileset_export {
 
 namespace {
 
-bool isBlockGround(city::SurfaceClass c) { return c == city::SurfaceClass::Block || c == city::SurfaceClass::Ground; }
+// A block's surface as city::meshGround lays it (under its buildings).
+bool isBlockGround(city::SurfaceClass c) { return c == city::SurfaceClass::Block; }
 
 struct Triangle {
     Box box;
@@ -16,9 +17,13 @@ struct Triangle {
 };
 
 // The leaf whose square holds the triangle's centre (as objects are
-// placed), the boxes on the way grown to hold it; false: none there.
-bool place(Node& n, uint32_t t, const Triangle& tri, glm::vec2 lo, float side) {
+// placed; with `fit`, the whole triangle), the boxes on the way grown to
+// hold it; false: none there.
+bool place(Node& n, uint32_t t, const Triangle& tri, glm::vec2 lo, float side, bool fit) {
     if (n.children.empty()) {
+        const glm::vec2 hi = lo + glm::vec2(side);
+        if (fit && !(tri.box.lo.x >= lo.x && tri.box.lo.y >= lo.y && tri.box.hi.x <= hi.x && tri.box.hi.y <= hi.y))
+            return false;
         n.ground.push_back(t);
         n.bounds.grow(tri.box);
         return true;
@@ -27,7 +32,7 @@ bool place(Node& n, uint32_t t, const Triangle& tri, glm::vec2 lo, float side) {
     const uint32_t qx = tri.centre.x >= lo.x + half ? 1 : 0, qy = tri.centre.y >= lo.y + half ? 1 : 0;
     for (Node& c : n.children)
         if (c.x == 2 * n.x + qx && c.y == 2 * n.y + qy) {
-            if (!place(c, t, tri, lo + glm::vec2(float(qx), float(qy)) * half, half)) return false;
+            if (!place(c, t, tri, lo + glm::vec2(float(qx), float(qy)) * half, half, fit)) return false;
             n.bounds.grow(tri.box);
             return true;
         }
@@ -36,7 +41,7 @@ bool place(Node& n, uint32_t t, const Triangle& tri, glm::vec2 lo, float side) {
 
 }  // namespace
 
-std::vector<uint32_t> cutGround(const city::CityMesh& ground, Node& root, glm::vec2 lo, float side) {
+std::vector<uint32_t> cutGround(const city::CityMesh& ground, Node& root, glm::vec2 lo, float side, bool fit) {
     std::vector<uint32_t> rootTriangles;
     for (uint32_t t = 0; t < ground.groundIndexCount / 3; ++t) {
         const uint32_t* v = &ground.indices[ground.groundFirstIndex + 3 * t];
@@ -44,7 +49,9 @@ std::vector<uint32_t> cutGround(const city::CityMesh& ground, Node& root, glm::v
         for (int k = 0; k < 3; ++k) tri.box.grow(ground.vertices[v[k]].pos);
         tri.centre = glm::vec2(tri.box.centre());
         const bool block = isBlockGround(ground.vertices[v[0]].surface);
-        if (!block || !place(root, t, tri, lo, side)) rootTriangles.push_back(t);
+        const bool inSquare = tri.centre.x >= lo.x && tri.centre.y >= lo.y && tri.centre.x < lo.x + side &&
+                              tri.centre.y < lo.y + side;
+        if (!block || !inSquare || !place(root, t, tri, lo, side, fit)) rootTriangles.push_back(t);
     }
     return rootTriangles;
 }

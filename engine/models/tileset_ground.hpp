@@ -17,11 +17,13 @@
 namespace vedute::models::tileset_export {
 
 // Ground triangles (numbers within `ground`'s ground range) of blocks
-// (SurfaceClass Block or Ground) go to the leaf whose square holds their
-// centre (Node::ground), the boxes on the way grown to hold them. The
-// others (and those over an empty quadrant) are returned: the root's.
-// `lo`, `side`: the quadtree's square.
-std::vector<uint32_t> cutGround(const city::CityMesh& ground, Node& root, glm::vec2 lo, float side);
+// (SurfaceClass::Block) go to the leaf whose square holds their centre
+// (Node::ground), the boxes on the way grown to hold them; with `fit`
+// (implicit tiling, whose tile volumes are the squares themselves) only
+// those that lie inside it whole. The others (and those over an empty
+// quadrant or outside the square) are returned: the root's. `lo`, `side`:
+// the quadtree's square.
+std::vector<uint32_t> cutGround(const city::CityMesh& ground, Node& root, glm::vec2 lo, float side, bool fit);
 
 // Triangles `triangles` of `ground`'s ground range appended as `out`'s
 // ground range (which must be last and empty), its bounds grown.

@@ -99,12 +99,15 @@ bool TileLoader::tryExchange(std::vector<Arrival>& out, const std::vector<uint32
     waiting_ = 0;
     if (queue) {
         // The old queue's tiles the new one leaves out; the new one without
-        // those a loader is on already.
+        // those a loader is on already or that just arrived.
         for (uint32_t t : queue_)
             if (std::find(queue->begin(), queue->end(), t) == queue->end()) dropped.push_back(t);
         queue_.clear();
+        auto arrived = [&](uint32_t t) {
+            return std::any_of(out.begin(), out.end(), [&](const Arrival& a) { return a.tile == t; });
+        };
         for (uint32_t t : *queue)
-            if (std::find(inFlight_.begin(), inFlight_.end(), t) == inFlight_.end()) queue_.push_back(t);
+            if (std::find(inFlight_.begin(), inFlight_.end(), t) == inFlight_.end() && !arrived(t)) queue_.push_back(t);
     }
     lock.unlock();
     wake_.notify_all();

@@ -47,6 +47,7 @@ struct TileStreamer::TileState {
     uint64_t refusedFor = 0;
     uint64_t lastWanted = 0;
     float sse = 0.0f;       // by the last update's camera
+    uint32_t objects = 0;   // placed: its objects (records before its parts)
 };
 
 TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, const StreamBudgets& budgets,
@@ -66,7 +67,8 @@ TileStreamer::TileStreamer(vk::Context& ctx, models::StreamedTileset tileset, co
     }
     totals_.tiles = uint32_t(state_.size());
     warnings_ = tileset_.warnings;
-    loader_ = std::make_unique<TileLoader>(tileset_, opts, budgets.hostBytes - table, budgets.loaderThreads,
+    factsLimit_ = budgets.hostBytes - table;
+    loader_ = std::make_unique<TileLoader>(tileset_, opts, factsLimit_, budgets.loaderThreads,
                                            budgets.keepObjectFacts);
 }
 
@@ -143,6 +145,7 @@ void TileStreamer::takeArrivals(StreamUpdate& u) {
             continue;
         }
         ++totals_.loadedTotal;
+        dropFacts(arrivedFacts_, a.tile);  // a tile loaded twice (queued again as it arrived): the older copy's
         if (a.facts) arrivedFacts_[a.tile] = std::move(*a.facts);
         ready_.push_back(std::move(*a.prepared));
     }
@@ -230,6 +233,7 @@ bool TileStreamer::makeRoom(const render::PreparedTile& t, StreamUpdate& u) {
         scene_->removeTile(ctx_, victim);
         state_[victim].resident = false;
         dropFacts(placedFacts_, victim);
+        ++evictionsTotal_;
         ++u.evicted;
         ++totals_.evictedTotal;
     }
@@ -279,7 +283,9 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
         }
         s.resident = true;
         s.refused = false;
+        s.objects = t.objects;
         if (auto f = arrivedFacts_.find(t.tile); f != arrivedFacts_.end()) {
+            placedFactsBytes_ += f->second.bytes();
             placedFacts_[t.tile] = std::move(f->second);
             arrivedFacts_.erase(f);
         }
@@ -289,6 +295,7 @@ void TileStreamer::placeReady(StreamUpdate& u, const std::function<void()>& idle
     }
     ready_.erase(ready_.begin(), ready_.begin() + ptrdiff_t(k));
     loader_->release(freed);
+    capPlacedFacts();
     adaptLevelOfDetail(coarsenable);
 }
 
@@ -382,8 +389,24 @@ StreamStats TileStreamer::stats() const {
 void TileStreamer::dropFacts(std::unordered_map<uint32_t, TileFacts>& facts, uint32_t tile) {
     const auto f = facts.find(tile);
     if (f == facts.end()) return;
-    loader_->release(f->second.bytes());
+    const uint64_t bytes = f->second.bytes();
+    loader_->release(bytes);
+    if (&facts == &placedFacts_) placedFactsBytes_ -= bytes;
     facts.erase(f);
+}
+
+// The placed tiles' facts take at most a quarter of the loaders' host
+// budget (they are freed only by eviction, and eviction only makes room on
+// the GPU: uncapped they could hold the loaders back for good); past it the
+// least recently wanted tiles' go first (their objects are then unnamed).
+void TileStreamer::capPlacedFacts() {
+    const uint64_t cap = factsLimit_ / 4;
+    while (placedFactsBytes_ > cap && !placedFacts_.empty()) {
+        uint32_t oldest = placedFacts_.begin()->first;
+        for (const auto& [tile, f] : placedFacts_)
+            if (state_[tile].lastWanted < state_[oldest].lastWanted) oldest = tile;
+        dropFacts(placedFacts_, oldest);
+    }
 }
 
 std::optional<StreamedObject> TileStreamer::object(uint32_t identity) const {
@@ -394,9 +417,9 @@ std::optional<StreamedObject> TileStreamer::object(uint32_t identity) const {
     o.tile = *tile;
     o.tileName = tileset_.names[*tile];
     o.index = uint32_t(identity - r->firstRecord);
+    if (o.index >= state_[*tile].objects) return std::nullopt;  // a part's record, not an object's
     const auto f = placedFacts_.find(*tile);
-    if (f == placedFacts_.end()) return o;
-    if (o.index >= f->second.names.size()) return std::nullopt;  // a part's record, not an object's
+    if (f == placedFacts_.end() || o.index >= f->second.names.size()) return o;
     o.name = f->second.names[o.index];
     o.attributes = f->second.attributes.of(o.index);
     return o;

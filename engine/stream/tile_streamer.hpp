@@ -31,8 +31,9 @@ struct StreamBudgets {
     uint64_t uploadBytesPerFrame = 32ull << 20;  // bounds the time a frame spends placing tiles
     unsigned loaderThreads = 1;
     // Keep what the files say of the placed tiles' objects (names,
-    // attributes: TileStreamer::object), within the host budget while
-    // their tiles are placed (the viewer's selection window).
+    // attributes: TileStreamer::object), within a quarter of the host
+    // budget while their tiles are placed, the least recently wanted
+    // dropped past that (the viewer's selection window).
     bool keepObjectFacts = false;
 };
 
@@ -117,6 +118,9 @@ public:
     // The placed object with this identity (what picking returns); nullopt
     // when none is placed there (a part's record, an evicted tile's).
     std::optional<StreamedObject> object(uint32_t identity) const;
+    // Tiles evicted so far: a pick from before the count last changed may
+    // name records placed again since (the viewer drops it).
+    uint64_t evictions() const { return evictionsTotal_; }
 
 private:
     struct TileState;
@@ -131,6 +135,7 @@ private:
     void refreshEmptyTiles(const std::function<void()>& idle);
     render::TileRanges sizesOf(const render::PreparedTile& t) const;
     void dropFacts(std::unordered_map<uint32_t, TileFacts>& facts, uint32_t tile);
+    void capPlacedFacts();
 
     vk::Context& ctx_;
     models::StreamedTileset tileset_;
@@ -143,6 +148,9 @@ private:
     // arrived and of tiles placed; their bytes stay held by the loader
     // until the tile is dropped or evicted.
     std::unordered_map<uint32_t, TileFacts> arrivedFacts_, placedFacts_;
+    uint64_t placedFactsBytes_ = 0;
+    uint64_t factsLimit_ = 0;  // the loaders' host budget (capPlacedFacts keeps placed facts to a quarter)
+    uint64_t evictionsTotal_ = 0;
     std::vector<uint32_t> failedTiles_;  // arrived failed, not yet marked empty in the scene
     std::vector<std::string> warnings_;
     uint64_t frame_ = 0;

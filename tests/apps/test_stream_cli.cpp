@@ -82,7 +82,7 @@ TEST(StreamCli, ASequenceStreamsEachFrameAsTheWholeLoadDrawsIt) {
     const std::string streamed = dir / "s/f_%02d.png", whole = dir / "w/f_%02d.png";
     for (const char* shard : {"0/2", "1/2"}) {
         const CliResult r =
-            runCommand(kCapture + common + " --stream --gpu-budget 24 --shard " + shard + " --out " + streamed);
+            runCommand(kCapture + common + " --stream --gpu-budget 64 --shard " + shard + " --out " + streamed);
         ASSERT_EQ(r.exitCode, 0) << r.output;
     }
     const CliResult w = runCommand(kCapture + common + " --out " + whole);

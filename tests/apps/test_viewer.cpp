@@ -869,7 +869,7 @@ TEST(Viewer, StreamsATileset) {
                                       dir / "t/tileset.json");
     ASSERT_EQ(made.exitCode, 0) << made.output;
     const CliResult v = view("--model " + dir / "t/tileset.json" + " --stream --gpu-budget 64 --width 320 --height 200 "
-                             "--frames 40 --click-at 30:160:100 --validate --screenshot " + dir / "shot.png");
+                             "--frames 60 --click-at 50:160:100 --validate --screenshot " + dir / "shot.png");
     ASSERT_EQ(v.exitCode, 0) << v.output;
     EXPECT_NE(v.output.find("vedute-view: streaming "), std::string::npos) << v.output;
     EXPECT_NE(v.output.find("vedute-view: streamed the view: "), std::string::npos) << v.output;

@@ -251,8 +251,15 @@ TEST(TilesetExport, ImplicitTilingReadsBackToTheSameObjects) {
     const models::LoadedModel a = models::loadModel((ex / "tileset.json").string());
     const models::LoadedModel b = models::loadModel((im / "tileset.json").string());
     EXPECT_EQ(b.mesh.buildings.size(), si.leafObjects + si.grounds) << "every object once, and the ground's parts";
-    EXPECT_EQ(std::multiset<std::string>(a.objectNames.begin(), a.objectNames.end()),
-              std::multiset<std::string>(b.objectNames.begin(), b.objectNames.end()));
+    // The same objects; the ground cut differently (implicit tiles take only
+    // the block surfaces that lie inside their squares), the same triangles.
+    auto objectsOf = [](const models::LoadedModel& m) {
+        std::multiset<std::string> names;
+        for (const std::string& n : m.objectNames)
+            if (n != "ground") names.insert(n);
+        return names;
+    };
+    EXPECT_EQ(objectsOf(a), objectsOf(b));
     EXPECT_EQ(a.mesh.indices.size(), b.mesh.indices.size());
     for (const auto& w : b.warnings) ADD_FAILURE() << "warning: " << w;
 }

@@ -18,6 +18,7 @@
 #include "render/renderer.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/style_file.hpp"
+#include "render/tile_content.hpp"
 #include "small_city.hpp"
 #include "stream/tile_streamer.hpp"
 #include "test_support.hpp"
@@ -425,8 +426,7 @@ TEST_F(TileStreaming, EmptyTilesOutOfViewDoNotHoldTheRootBack) {
 
 // What the files say of a placed object (the viewer's selection window),
 // kept when asked: by the identity picking returns, the name and attributes
-// of that object in its tile's own load; within the host budget, and given
-// back when the tile is evicted.
+// of that object in its tile's own load, counted in the host bytes.
 TEST_F(TileStreaming, APlacedObjectIsNamedAsItsTilesFileNamesIt) {
     vk::Context& ctx = test::gpu();
     const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
@@ -473,4 +473,42 @@ TEST_F(TileStreaming, APlacedObjectIsNamedAsItsTilesFileNamesIt) {
     EXPECT_TRUE(unnamed->name.empty());
     EXPECT_GT(s.streamer->stats().hostBytes, plain.streamer->stats().hostBytes);
     EXPECT_FALSE(s.streamer->object(uint32_t(pools.capacity().records + 5))) << "no record there";
+}
+
+// The placed tiles' facts take at most a quarter of the loaders' host
+// budget: under a budget that holds a few tiles' facts, the least recently
+// wanted are dropped (their objects unnamed), the bytes given back, and
+// streaming still settles (facts that were never freed held it back).
+TEST_F(TileStreaming, ObjectFactsPastAQuarterOfTheHostBudgetAreDroppedAndStreamingGoesOn) {
+    vk::Context& ctx = test::gpu();
+    const std::string path = writtenTileset("vedute_stream_small", 1500, 60);
+    const models::StreamedTileset ts = models::openStreamedTileset(path, {});
+    stream::StreamBudgets all;
+    all.keepObjectFacts = true;
+    Streamed measure(ctx, path, all);
+    const render::Camera cam = obliqueOf(ts.boundsMin, ts.boundsMax);
+    ASSERT_TRUE(measure.settle(cam));
+    const uint64_t factsBytes = measure.streamer->stats().hostBytes - ts.hostBytes();
+    ASSERT_GT(factsBytes, 0u);
+    // Room for the tiles while they load, and a quarter of it less than the facts.
+    stream::StreamBudgets small = all;
+    uint64_t largestTile = 0;
+    for (uint32_t t = 0; t < ts.tiles.size(); ++t)
+        if (!ts.contents[t].empty()) largestTile = std::max(largestTile, render::prepareTile(models::loadStreamedTile(ts, t, {}).mesh, t).hostBytes());
+    small.hostBytes = ts.hostBytes() + std::max(2 * largestTile, 2 * factsBytes);
+    ASSERT_LT((small.hostBytes - ts.hostBytes()) / 4, factsBytes);
+    Streamed s(ctx, path, small);
+    ASSERT_TRUE(s.settle(cam)) << "the facts do not hold the loaders back";
+    EXPECT_LE(s.streamer->stats().hostBytes - ts.hostBytes(), (small.hostBytes - ts.hostBytes()) / 4)
+        << "nothing waiting: only the facts kept, a quarter of the budget at most";
+    const render::ScenePools& pools = *s.streamer->scene().pools();
+    uint32_t named = 0, unnamed = 0;
+    for (uint32_t t = 0; t < ts.tiles.size(); ++t)
+        if (const render::TileRanges* r = pools.rangesOf(t)) {
+            const std::optional<stream::StreamedObject> o = s.streamer->object(uint32_t(r->firstRecord));
+            ASSERT_TRUE(o);
+            (o->name.empty() ? unnamed : named) += 1;
+        }
+    EXPECT_GT(named, 0u);
+    EXPECT_GT(unnamed, 0u) << "some tiles' facts dropped";
 }
