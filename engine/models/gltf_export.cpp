@@ -105,6 +105,7 @@ struct Part {
     std::string name;
     uint32_t first, count;
     ObjectFacts facts;  // cls filled in; height < 0: measured from the vertices
+    float storeyHeight = 0.0f;  // the range's floorHeight (0: unknown)
 };
 
 std::vector<Part> partsOf(const city::CityMesh& mesh, const std::vector<std::string>& names,
@@ -117,6 +118,7 @@ std::vector<Part> partsOf(const city::CityMesh& mesh, const std::vector<std::str
         Part part{i < names.size() && !names[i].empty() ? names[i] : fallback, b.firstIndex, b.indexCount,
                   i < facts.size() ? facts[i] : ObjectFacts{}};
         if (part.facts.cls.empty()) part.facts.cls = b.trees ? "trees" : "building";
+        part.storeyHeight = b.floorHeight;
         parts.push_back(std::move(part));
     }
     if (mesh.groundIndexCount > 0) parts.push_back({"ground", mesh.groundFirstIndex, mesh.groundIndexCount, {"ground", -1.0f, {}}});
@@ -260,6 +262,9 @@ private:
         featureRoofs_.push_back(part.facts.roof);
         const float h = part.facts.height >= 0.0f ? part.facts.height : lo.x <= hi.x ? hi.y - lo.y : 0.0f;  // Y up
         append(heights_, &h, sizeof h);
+        const float storey = part.storeyHeight > 0.0f ? part.storeyHeight : -1.0f;
+        append(storeyHeights_, &storey, sizeof storey);
+        anyStorey_ = anyStorey_ || storey > 0.0f;
     }
 
     void finishFeatures() {
@@ -277,7 +282,8 @@ private:
                              {{"name", stringProp},
                               {"class", optionalString},
                               {"height", {{"type", "SCALAR"}, {"componentType", "FLOAT32"}, {"noData", -1.0}}},
-                              {"roof", optionalString}}}}}}}};
+                              {"roof", optionalString},
+                              {"storey_height", {{"type", "SCALAR"}, {"componentType", "FLOAT32"}, {"noData", -1.0}}}}}}}}}};
         ojson props;
         props["name"] = stringColumn(w, featureNames_);
         props["class"] = stringColumn(w, featureClasses_);
@@ -285,6 +291,7 @@ private:
         // A column of noData only is left out (optional; and glTF has no empty buffer views).
         if (std::any_of(featureRoofs_.begin(), featureRoofs_.end(), [](const std::string& r) { return !r.empty(); }))
             props["roof"] = stringColumn(w, featureRoofs_);
+        if (anyStorey_) props["storey_height"] = {{"values", w.add(storeyHeights_)}};  // read back as BuildingRange::floorHeight
         return {{"schema", schema},
                 {"propertyTables", ojson::array({{{"class", "object"}, {"count", featureNames_.size()}, {"properties", props}}})}};
     }
@@ -328,7 +335,8 @@ private:
     // With features: the one primitive's bounds and the property table's columns.
     glm::vec3 lo_{std::numeric_limits<float>::max()}, hi_{-std::numeric_limits<float>::max()};
     std::vector<std::string> featureNames_, featureClasses_, featureRoofs_;
-    std::vector<uint8_t> heights_;
+    std::vector<uint8_t> heights_, storeyHeights_;
+    bool anyStorey_ = false;
 };
 
 void writeGlb(const std::string& path, const fs::path& target, const ojson& j, std::vector<uint8_t>& bin) {

@@ -6,6 +6,7 @@
 #include "models/i3dm.hpp"
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <new>
 
@@ -44,7 +45,20 @@ LoadedModel loadModel(const std::string& path, const LoadOptions& opts) {
     }
     reportProgress(opts, 1.0f);
     model.mesh.closedShells = false;  // a model's surfaces may be open (a wall alone, a gap)
+    storeyHeightsFromAttributes(model);
     return model;
+}
+
+void storeyHeightsFromAttributes(LoadedModel& model) {
+    const size_t n = std::min(model.mesh.buildings.size(), model.attributes.objects());
+    for (size_t i = 0; i < n; ++i) {
+        const std::string_view v = model.attributes.find(i, "storey_height");
+        if (v.empty()) continue;
+        char* end = nullptr;
+        const std::string text(v);
+        const float h = std::strtof(text.c_str(), &end);
+        if (end != text.c_str() && h > 0.0f && h <= 100.0f) model.mesh.buildings[i].floorHeight = h;
+    }
 }
 
 }  // namespace vedute::models

@@ -82,6 +82,11 @@ LoadedModel loadOsm(const std::string& path, const LoadOptions& opts);
 // up-facing is roof, down-facing ground, the rest walls.
 city::SurfaceClass guessSurface(glm::vec3 normal);
 
+// Each object's storey height (BuildingRange::floorHeight, the windows'
+// rows) from its "storey_height" attribute where it has a positive one up
+// to 100 m: what Vedute's own glTF and 3D Tiles exports carry.
+void storeyHeightsFromAttributes(LoadedModel& model);
+
 // A glTF already in memory (GLB bytes, or a .gltf's JSON text whose buffers
 // are embedded), loaded as loadGltf loads a file; errors name `name`.
 LoadedModel loadGltfBytes(const std::vector<uint8_t>& bytes, const std::string& name, const LoadOptions& opts);

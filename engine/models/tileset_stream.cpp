@@ -206,6 +206,7 @@ LoadedModel loadStreamedTile(const StreamedTileset& ts, uint32_t tile, const Loa
         out.mesh.groundFirstIndex = uint32_t(out.mesh.indices.size());
         out.mesh.groundIndexCount = 0;
         out.attributes.shrink();
+        storeyHeightsFromAttributes(out);
         return out;
     });
 }

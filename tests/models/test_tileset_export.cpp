@@ -289,6 +289,18 @@ TEST_F(TilesetRoundTrip, TheTilesetReadBackCoversTheSamePixels) {
     const models::LoadedModel back = models::loadModel((dir / "tileset.json").string());
     EXPECT_GT(s.grounds, 1u) << "the ground is cut with the leaves";
     EXPECT_EQ(back.mesh.buildings.size(), s.leafObjects + s.grounds) << "every object once, and the ground's parts";
+    // Each building's storey height read back (the windows' rows), from the property table.
+    size_t storeys = 0;
+    for (size_t i = 0; i < back.objectNames.size(); ++i) {
+        const std::string& n = back.objectNames[i];
+        if (n.rfind("building ", 0) != 0) continue;
+        const uint32_t k = uint32_t(std::stoul(n.substr(9)));
+        ASSERT_LT(k, mesh.buildings.size());
+        ASSERT_GT(mesh.buildings[k].floorHeight, 0.0f);
+        EXPECT_FLOAT_EQ(back.mesh.buildings[i].floorHeight, mesh.buildings[k].floorHeight) << n;
+        ++storeys;
+    }
+    EXPECT_GT(storeys, 100u);
     EXPECT_FALSE(back.geoFrame.geocentric);
     size_t objectIndices = 0;  // the buildings' and trees' triangles, not the prisms'
     for (const auto& b : mesh.buildings) objectIndices += b.generalized ? 0 : b.indexCount;
