@@ -45,18 +45,34 @@ size_t pixelsDiffering(const vedute::image::Image8& a, const vedute::image::Imag
     return n;
 }
 
+// vedute-capture `common` twice, with `streamArgs` and as the whole load;
+// both images (empty after a failed run, which the test is told of).
+struct StreamedAndWhole {
+    vedute::image::Image8 streamed, whole;
+};
+StreamedAndWhole captureBoth(const vedute::test::TempDir& dir, const std::string& common, const std::string& streamArgs) {
+    StreamedAndWhole out;
+    const CliResult streamed = runCommand(kCapture + common + " " + streamArgs + " --out " + dir / "streamed.png");
+    EXPECT_EQ(streamed.exitCode, 0) << streamed.output;
+    const CliResult whole = runCommand(kCapture + common + " --out " + dir / "whole.png");
+    EXPECT_EQ(whole.exitCode, 0) << whole.output;
+    if (streamed.exitCode != 0 || whole.exitCode != 0) return out;
+    out.streamed = vedute::image::readImage8(dir / "streamed.png");
+    out.whole = vedute::image::readImage8(dir / "whole.png");
+    EXPECT_EQ(out.streamed.width, out.whole.width);
+    EXPECT_EQ(out.streamed.height, out.whole.height);
+    return out;
+}
+
 }  // namespace
 
 TEST(StreamCli, CaptureStreamsTheViewAndRendersItAsTheWholeLoad) {
     vedute::test::TempDir dir("vedute_stream_capture_");
     const std::string common = " --model " + tileset() + " --camera oblique --width 480 --height 320 --msaa 1 --quiet";
-    const CliResult streamed = runCommand(kCapture + common + " --stream --gpu-budget 64 --out " + dir / "streamed.png");
-    ASSERT_EQ(streamed.exitCode, 0) << streamed.output;
-    const CliResult whole = runCommand(kCapture + common + " --out " + dir / "whole.png");
-    ASSERT_EQ(whole.exitCode, 0) << whole.output;
-    const vedute::image::Image8 a = vedute::image::readImage8(dir / "streamed.png");
-    const vedute::image::Image8 b = vedute::image::readImage8(dir / "whole.png");
-    ASSERT_EQ(a.width, b.width);
+    const StreamedAndWhole both = captureBoth(dir, common, "--stream --gpu-budget 64");
+    ASSERT_FALSE(both.streamed.rgb.empty());
+    const vedute::image::Image8& a = both.streamed;
+    const vedute::image::Image8& b = both.whole;
     // The frames differ by their origins' float rounding and the strokes'
     // jitter (seeded per tile when streamed): a few stroke pixels.
     EXPECT_LE(pixelsDiffering(a, b, 24), size_t(480) * 320 * 3 / 100);
@@ -111,16 +127,10 @@ TEST(StreamCli, APosterStreamsTheWholeImageAndTilesItAsTheWholeLoad) {
     std::ofstream(style) << R"({"edges": {"alpha": 0}})";  // strokes jitter by tile when streamed
     const std::string common = " --model " + tileset() + " --style " + style +
                                " --camera oblique --width 320 --height 200 --msaa 1 --quiet --validate";
-    const CliResult poster = runCommand(kCapture + common + " --stream --tile 128 --out " + dir / "poster.png");
-    ASSERT_EQ(poster.exitCode, 0) << poster.output;
-    const CliResult whole = runCommand(kCapture + common + " --out " + dir / "whole.png");
-    ASSERT_EQ(whole.exitCode, 0) << whole.output;
-    const vedute::image::Image8 a = vedute::image::readImage8(dir / "poster.png");
-    const vedute::image::Image8 b = vedute::image::readImage8(dir / "whole.png");
-    ASSERT_EQ(a.width, b.width);
-    ASSERT_EQ(a.height, b.height);
+    const StreamedAndWhole both = captureBoth(dir, common, "--stream --tile 128");
+    ASSERT_FALSE(both.streamed.rgb.empty());
     // Tiles meet without seams, faces and shadows as the whole load's (measured: 0 pixels apart).
-    EXPECT_LE(pixelsDiffering(a, b, 8), size_t(320) * 200 / 1000);
+    EXPECT_LE(pixelsDiffering(both.streamed, both.whole, 8), size_t(320) * 200 / 1000);
 }
 
 TEST(StreamCli, BenchReportsNoWaitedFramesAndTheGpuPeakWithinTheBudget) {
