@@ -40,12 +40,8 @@ chromium="${CHROMIUM:-/usr/bin/chromium}"
 benchmarks="${BENCHMARKS:-$root/BENCHMARKS.md}"
 bench="$build/apps/vedute-bench"
 
-skip() { echo "bench-peer-cesium: skipped: $*"; exit 0; }
-command -v node >/dev/null 2>&1 || skip "no node (the peer needs Node 20 or newer)"
-command -v npm >/dev/null 2>&1 || skip "no npm"
-[ -x "$chromium" ] || skip "no Chromium at $chromium (scripts/install-deps.sh --peer-bench)"
-[ -f "$peer/bench.mjs" ] && [ -f "$peer/make_tileset.py" ] || skip "no CesiumJS peer at $peer"
-[ -x "$bench" ] || { echo "bench-peer-cesium: $bench: not built" >&2; exit 1; }
+. "$root/scripts/peer_checks.sh"
+peer_checks bench-peer-cesium "$chromium" "$bench" "$peer/bench.mjs" "$peer/make_tileset.py"
 
 # The shared peer folder is read-only: a writable copy with its packages
 # (playwright-core downloads no browser). make_tileset.py imports

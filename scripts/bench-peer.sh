@@ -26,12 +26,8 @@ chromium="${CHROMIUM:-/usr/bin/chromium}"
 benchmarks="${BENCHMARKS:-$root/BENCHMARKS.md}"
 bench="$build/apps/vedute-bench"
 
-skip() { echo "bench-peer: skipped: $*"; exit 0; }
-command -v node >/dev/null 2>&1 || skip "no node (the peer needs Node 20 or newer)"
-command -v npm >/dev/null 2>&1 || skip "no npm"
-[ -x "$chromium" ] || skip "no Chromium at $chromium (scripts/install-deps.sh --peer-bench)"
-[ -f "$peer/bench.mjs" ] || skip "no three.js peer at $peer"
-[ -x "$bench" ] || { echo "bench-peer: $bench: not built" >&2; exit 1; }
+. "$root/scripts/peer_checks.sh"
+peer_checks bench-peer "$chromium" "$bench" "$peer/bench.mjs"
 
 # The peer's folder is read-only where it is shared: a writable copy, its
 # packages installed there (playwright-core downloads no browser).
