@@ -46,25 +46,16 @@ peer_checks bench-peer-cesium "$chromium" "$bench" "$peer/bench.mjs" "$peer/make
 # The shared peer folder is read-only: a writable copy with its packages
 # (playwright-core downloads no browser). make_tileset.py imports
 # make_city.py from its own folder or ../threejs/, so it comes along.
-mkdir -p "$work/peer" "$work/tilesets"
-cp -r "$peer/." "$work/peer/"
-[ -f "$work/peer/make_city.py" ] || cp "$peer/../threejs/make_city.py" "$work/peer/" 2>/dev/null ||
-  skip "no make_city.py beside the peer (../threejs/make_city.py)"
-chmod -R u+w "$work/peer"
-(cd "$work/peer" && npm install --no-audit --no-fund >"$work/npm.log" 2>&1) ||
-  skip "npm install failed in $work/peer (no network?), see $work/npm.log"
+mkdir -p "$work/tilesets"
+copy_make_city() {
+  [ -f "$work/peer/make_city.py" ] || cp "$peer/../threejs/make_city.py" "$work/peer/" 2>/dev/null ||
+    skip "no make_city.py beside the peer (../threejs/make_city.py)"
+}
+peer_install "$peer" "$work" copy_make_city
 # Only the modes with edges are compared (Vedute always draws strokes): the
 # copy's mode list is cut to faces+edges; the wide tileset keeps its own
-# faces+wide-edges. If bench.mjs's text changed, every mode runs.
-python3 - "$work/peer/bench.mjs" <<'PY'
-import re, sys
-p = sys.argv[1]
-s = open(p).read()
-t = re.sub(r"(const MODES = \[.*?\])(;)", r"\1.filter((m) => m.name === 'faces+edges')\2", s, count=1, flags=re.S)
-if t == s:
-    print("bench-peer-cesium: bench.mjs's MODES not found: every mode runs", file=sys.stderr)
-open(p, "w").write(t)
-PY
+# faces+wide-edges.
+peer_faces_edges_only "$work/peer/bench.mjs" '\]'
 
 # The tilesets (kept between runs: same N and seed, same city).
 names=(city_10000)

@@ -29,24 +29,10 @@ bench="$build/apps/vedute-bench"
 . "$root/scripts/peer_checks.sh"
 peer_checks bench-peer "$chromium" "$bench" "$peer/bench.mjs"
 
-# The peer's folder is read-only where it is shared: a writable copy, its
-# packages installed there (playwright-core downloads no browser).
-mkdir -p "$work/peer" "$work/cities"
-cp -r "$peer/." "$work/peer/"
-chmod -R u+w "$work/peer"
-(cd "$work/peer" && npm install --no-audit --no-fund >"$work/npm.log" 2>&1) ||
-  skip "npm install failed in $work/peer (no network?), see $work/npm.log"
-# Only the faces+edges mode is compared: the copy's mode list is cut to it
-# (bench.mjs has no option for it); if its text changed, every mode runs.
-python3 - "$work/peer/bench.mjs" <<'PY'
-import re, sys
-p = sys.argv[1]
-s = open(p).read()
-t = re.sub(r"(const MODES = \[.*?\n\])(;)", r"\1.filter((m) => m.name === 'faces+edges')\2", s, count=1, flags=re.S)
-if t == s:
-    print("bench-peer: bench.mjs's MODES not found: every mode runs", file=sys.stderr)
-open(p, "w").write(t)
-PY
+mkdir -p "$work/cities"
+peer_install "$peer" "$work"
+# Only the faces+edges mode is compared.
+peer_faces_edges_only "$work/peer/bench.mjs" '\n\]'
 
 # The issue's files (city_<buildings>_<batch>.glb); FILES="a.glb b.glb" for others.
 read -r -a files <<<"${FILES:-city_1000_block.glb city_10000_block.glb city_10000_building.glb city_10000_city.glb}"
