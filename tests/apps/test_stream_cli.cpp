@@ -104,7 +104,7 @@ TEST(StreamCli, ASequenceStreamsEachFrameAsTheWholeLoadDrawsIt) {
     const CliResult w = runCommand(kCapture + common + " --out " + whole);
     ASSERT_EQ(w.exitCode, 0) << w.output;
     for (int k = 0; k < 4; ++k) {
-        char name[16];
+        char name[32];
         std::snprintf(name, sizeof name, "f_%02d.png", k);
         const vedute::image::Image8 a = vedute::image::readImage8(dir / ("s/" + std::string(name)));
         const vedute::image::Image8 b = vedute::image::readImage8(dir / ("w/" + std::string(name)));
