@@ -35,6 +35,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <cstdio>
 #include <optional>
 
@@ -250,14 +251,18 @@ int captureStreamed(const Options& o, int argc, char** argv) {
     stream::TileStreamer streamer(ctx, models::openStreamedTileset(o.city.model, {}), o.stream.budgets, {});
     const models::StreamedTileset& ts = streamer.tileset();
     const render::Framing framing = render::framingOfBox(ts.boundsMin, ts.boundsMax);
-    const capture::FrameScene settled = [&](const render::Camera& cam,
-                                            render::Renderer& renderer) -> const render::SceneBuffers& {
-        if (!streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError,
-                             [&] { renderer.finish(); }, 3600.0))
+    // The view's tiles in (idle: the frames in flight finish first); the
+    // frame's tile selection's screen-space error.
+    auto settle = [&](const render::Camera& cam, const std::function<void()>& idle) {
+        if (!streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError, idle, 3600.0))
             throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
-        renderer.settings().maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
         for (const std::string& w : streamer.takeWarnings())
             if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
+        return streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
+    };
+    const capture::FrameScene settled = [&](const render::Camera& cam,
+                                            render::Renderer& renderer) -> const render::SceneBuffers& {
+        renderer.settings().maxScreenSpaceError = settle(cam, [&] { renderer.finish(); });
         return streamer.scene();
     };
     std::vector<render::FrameStats> frames;
@@ -272,12 +277,8 @@ int captureStreamed(const Options& o, int argc, char** argv) {
         // The whole image's tiles in first (its resolution sets the
         // screen-space error), then drawn tile by tile from them.
         const render::Camera cam = cli::makeCamera(o.camera, framing, o.image.aspect());
-        if (!streamer.settle(cam, o.image.width, o.image.height, o.switches.maxScreenSpaceError, {}, 3600.0))
-            throw Error(o.city.model + ": the view's tiles did not all arrive within an hour");
-        for (const std::string& w : streamer.takeWarnings())
-            if (!o.device.quiet) std::fprintf(stderr, "vedute-capture: %s: warning: %s\n", o.city.model.c_str(), w.c_str());
         Options poster = o;
-        poster.switches.maxScreenSpaceError = streamer.maxScreenSpaceError(o.switches.maxScreenSpaceError);
+        poster.switches.maxScreenSpaceError = settle(cam, {});
         capture::CaptureRecord r = recordOf(o);
         renderPosterTo(ctx, streamer.scene(), cam, poster, tile, capture::posterJobKey(argc, argv, cam), r);
         checkValidation(ctx);
